@@ -1,0 +1,78 @@
+# hovalid -- see README.md.  `make` builds build/hovalid and build/libhovalid.a.
+# Options: GMP=0 (no exact arithmetic), OPENMP=0, SAN=1 (ASan + UBSan), PREFIX=/usr/local
+CC      ?= cc
+PREFIX  ?= /usr/local
+GMP     ?= 1
+OPENMP  ?= 1
+SAN     ?= 0
+OPT     ?= -O2
+# -ffp-contract=off: the error bounds assume no fused multiply-add; never -ffast-math.
+CFLAGS  ?= $(OPT) -g
+CFLAGS  += -std=c11 -Wall -Wextra -ffp-contract=off -Iinclude -Isrc
+LDLIBS  = -lm
+B       = build
+ifeq ($(GMP),1)
+  CFLAGS += -DHV_HAVE_GMP
+  LDLIBS += -lgmp
+endif
+ifeq ($(OPENMP),1)
+  CFLAGS += -fopenmp
+  LDFLAGS += -fopenmp
+endif
+ifeq ($(SAN),1)
+  B = build-san
+  CFLAGS += -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+  LDFLAGS += -fsanitize=address,undefined
+endif
+
+LIBSRC = src/bernstein.c src/elements.c src/jacobian.c src/exact.c src/certify.c \
+         src/batch.c src/io_msh.c src/error.c src/tables_gen.c
+LIBOBJ = $(LIBSRC:src/%.c=$(B)/obj/%.o)
+TESTS  = test_bernstein test_jacobian test_certify test_io_msh
+TESTBIN = $(TESTS:%=$(B)/tests/%)
+
+.PHONY: all test check-deps demo bench install clean sanitize
+all: $(B)/hovalid $(B)/libhovalid.a
+
+$(B)/obj/%.o: src/%.c include/hovalid.h src/internal.h src/tables.h
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS) -c $< -o $@
+
+$(B)/libhovalid.a: $(LIBOBJ)
+	rm -f $@
+	ar rcs $@ $^
+
+$(B)/hovalid: src/cli/main.c $(B)/libhovalid.a
+	$(CC) $(CFLAGS) $< -o $@ $(B)/libhovalid.a $(LDFLAGS) $(LDLIBS)
+
+$(B)/tests/%: tests/%.c tests/testutil.h $(B)/libhovalid.a
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS) $< -o $@ $(B)/libhovalid.a $(LDFLAGS) $(LDLIBS) -lcmocka
+
+# Installs the build dependencies when they are missing (as root, with apt-get).
+check-deps:
+	@sh tools/deps.sh
+
+test: check-deps
+	$(MAKE) all $(TESTBIN)
+	@set -e; for t in $(TESTBIN); do echo "== $$t"; $$t; done
+	@sh tests/cli_test.sh $(B)/hovalid
+
+sanitize:
+	$(MAKE) SAN=1 test
+
+demo: check-deps all
+	@sh tools/demo.sh $(B)/hovalid
+
+bench: all
+	python3 tools/bench.py --hovalid $(B)/hovalid
+
+install: all
+	install -d $(DESTDIR)$(PREFIX)/include $(DESTDIR)$(PREFIX)/lib $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/lib/pkgconfig
+	install -m 644 include/hovalid.h $(DESTDIR)$(PREFIX)/include/
+	install -m 644 $(B)/libhovalid.a $(DESTDIR)$(PREFIX)/lib/
+	install -m 755 $(B)/hovalid $(DESTDIR)$(PREFIX)/bin/
+	sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@LIBS@|$(LDLIBS) $(LDFLAGS)|' tools/hovalid.pc.in > $(DESTDIR)$(PREFIX)/lib/pkgconfig/hovalid.pc
+
+clean:
+	rm -rf build build-san

@@ -1,0 +1,198 @@
+/* hovalid -- certify the geometric validity of curved (high-order) finite elements.
+ *
+ * For every element, hovalid proves that the Jacobian determinant J is strictly
+ * positive on the whole reference element (valid), or exhibits a point where
+ * J <= 0 (invalid, with the witness), or -- only when the per-element work
+ * budget runs out -- says undecided with proved bounds on min J.
+ *
+ * Conventions
+ * - Functions return 0 or a negative HV_E... code; hv_strerror() names it.
+ *   A verdict is a result, never an error code.
+ * - All buffers are owned by the caller unless a function says otherwise; every
+ *   object allocated by hovalid has exactly one free function.
+ * - An hv_context is read-only after hv_context_new(): share it between threads.
+ *   An hv_workspace is scratch memory for one thread at a time.
+ * - Reference elements: unit simplex (vertices 0, e_1, ..., e_n) for triangles
+ *   and tetrahedra, [0,1]^n for quadrilaterals and hexahedra, unit triangle x
+ *   [0,1] for prisms.  Jacobian values and bounds are d x / d xi on these
+ *   reference elements (Gmsh's [-1,1] boxes give 2^-n times these values).
+ */
+#ifndef HOVALID_H
+#define HOVALID_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define HV_VERSION "0.1.0"
+
+/* Error codes (negative).  One table, see hv_strerror(). */
+enum {
+  HV_OK = 0,
+  HV_EINVAL = -1,       /* invalid argument */
+  HV_ENOMEM = -2,       /* out of memory */
+  HV_EUNSUPPORTED = -3, /* element type or feature not supported */
+  HV_EIO = -4,          /* cannot open or read a file */
+  HV_EFORMAT = -5,      /* malformed input file */
+  HV_ENOGMP = -6        /* exact arithmetic requested but built without GMP */
+};
+
+/* [in] code: a return value of a hovalid function.  Returns a static string. */
+const char *hv_strerror(int code);
+
+/* Element shapes. */
+typedef enum { HV_TRI = 1, HV_QUAD = 2, HV_TET = 3, HV_HEX = 4, HV_PRISM = 5 } hv_shape;
+
+/* How the node coordinates of an element are to be read. */
+typedef enum {
+  HV_LAGRANGE = 0, /* equispaced Lagrange nodes in Gmsh order */
+  HV_BEZIER = 1    /* Bezier control points, in the same order: the control point of
+                      multi-index alpha stands where the Lagrange node at alpha/p does */
+} hv_basis;
+
+/* An element type: shape, polynomial order, basis. */
+typedef struct {
+  int shape; /* hv_shape */
+  int order; /* 1..4 for simplices, 1..3 for boxes, 1..2 for prisms */
+  int basis; /* hv_basis */
+} hv_elemtype;
+
+/* Number of nodes (control points) of a type, or a negative HV_E... code. */
+int hv_type_nnodes(const hv_elemtype *type);
+/* Parametric (= physical) dimension of a shape: 2 or 3; 0 for an unknown shape. */
+int hv_shape_dim(int shape);
+/* Short name of a type, e.g. "tet10"; "?" for unknown. */
+const char *hv_type_name(const hv_elemtype *type);
+
+/* Gmsh element types.
+ * [in]  gmsh_type  Gmsh element type number (e.g. 11 for the 10-node tetrahedron)
+ * [out] type       the matching Lagrange hv_elemtype
+ * Returns 0, or HV_EUNSUPPORTED (pyramids, serendipity, orders hovalid lacks). */
+int hv_type_from_gmsh(int gmsh_type, hv_elemtype *type);
+/* Facts about any Gmsh type hovalid knows of (supported or not).
+ * [out] dim, nnodes, name (static string); any may be NULL.  Returns 0 or HV_EINVAL. */
+int hv_gmsh_type_info(int gmsh_type, int *dim, int *nnodes, const char **name);
+/* The lattice point of node i of a type: alpha[k] in 0..order such that the node
+ * sits at xi_k = alpha[k] / order on the reference element.  Returns 0 or HV_EINVAL. */
+int hv_type_node_lattice(const hv_elemtype *type, int i, int alpha[3]);
+
+/* Verdicts and statuses. */
+typedef enum { HV_VALID = 0, HV_INVALID = 1, HV_UNDECIDED = 2, HV_SKIPPED = 3 } hv_verdict;
+typedef enum {
+  HV_ST_OK = 0,        /* valid */
+  HV_ST_TANGLED = 1,   /* invalid: J <= 0 at the witness, J > 0 elsewhere or not proved otherwise */
+  HV_ST_REVERSED = 2,  /* invalid: J < 0 proved everywhere (nodes numbered the other way round) */
+  HV_ST_COLLAPSED = 3, /* invalid: J = 0 identically (all nodes on a lower-dimensional set) */
+  HV_ST_BUDGET = 4,    /* undecided: the work budget ran out */
+  HV_ST_INEXACT = 5,   /* undecided: only exact arithmetic could decide (--exact=never or no GMP) */
+  HV_ST_NONFINITE = 6, /* undecided: a coordinate is NaN or infinite */
+  HV_ST_BADWEIGHT = 7, /* undecided: a weight is <= 0 or not finite */
+  HV_ST_UNSUPPORTED = 8, /* skipped: type not supported or lower-dimensional */
+  HV_ST_DEGENERATE = 9   /* invalid: J <= 0 at the witness; neither reversed nor J > 0 proved anywhere */
+} hv_status;
+const char *hv_verdict_name(int verdict);
+const char *hv_status_name(int status);
+
+typedef enum { HV_EXACT_AUTO = 0, HV_EXACT_ALWAYS = 1, HV_EXACT_NEVER = 2 } hv_exact_mode;
+
+/* Options; initialise with hv_options_default(). */
+typedef struct {
+  int max_subdomains; /* per-element budget: sub-domains examined (default 4096) */
+  int max_depth;      /* per-element budget: subdivision depth (default 40, at most 60) */
+  int exact;          /* hv_exact_mode (default HV_EXACT_AUTO) */
+  int classify;       /* nonzero: tell reversed from tangled for invalid elements (default 1) */
+} hv_options;
+void hv_options_default(hv_options *opt);
+
+/* The result for one element. */
+typedef struct {
+  int verdict;           /* hv_verdict */
+  int status;            /* hv_status */
+  double jmin_lower;     /* proved: min J >= jmin_lower (-inf when nothing is proved) */
+  double jmin_upper;     /* proved: min J <= jmin_upper (J at a point; +inf when none) */
+  double witness_ref[3]; /* invalid: reference coordinates (exact dyadic) where J <= 0 */
+  double witness_xyz[3]; /* invalid: physical point there (rounded evaluation) */
+  int subdomains;        /* sub-domains examined */
+  int exact;             /* 1 when GMP arithmetic was used */
+} hv_result;
+
+typedef struct hv_context hv_context;
+typedef struct hv_workspace hv_workspace;
+
+/* [out] ctx: tables for every supported type, read-only afterwards (thread-safe).
+ * Free with hv_context_free().  Returns 0 or HV_ENOMEM. */
+int hv_context_new(hv_context **ctx);
+void hv_context_free(hv_context *ctx);
+/* 1 when this build has exact (GMP) arithmetic. */
+int hv_have_gmp(void);
+
+/* [in] ctx  [out] ws: per-thread scratch; free with hv_workspace_free(). */
+int hv_workspace_new(const hv_context *ctx, hv_workspace **ws);
+void hv_workspace_free(hv_workspace *ws);
+
+/* Certify one element.
+ * [in]  ws       a workspace (not shared with a concurrent call)
+ * [in]  type     element type
+ * [in]  xyz      nnodes points, dim = hv_shape_dim(type->shape) doubles each
+ * [in]  weights  NULL (polynomial element) or nnodes weights > 0 (rational Bezier:
+ *                requires type->basis == HV_BEZIER)
+ * [in]  opt      options, or NULL for the defaults
+ * [out] res      the verdict and its evidence
+ * Returns 0 (whatever the verdict) or a negative HV_E... code. */
+int hv_certify(hv_workspace *ws, const hv_elemtype *type, const double *xyz,
+               const double *weights, const hv_options *opt, hv_result *res);
+
+/* Bernstein (control) coefficients of the sign polynomial of an element, in
+ * hovalid's internal order, as computed by the floating-point path.
+ * [out] coef  caller buffer of at least *ncoef doubles (call with coef = NULL to
+ *             get the count); [out] err: proved bound on |coef_i - exact_i|.
+ * The coefficients are those of J (polynomial elements) or of
+ * S = det[dX/dxi..., X] (rational elements) scaled by a positive constant. */
+int hv_control_coefficients(hv_workspace *ws, const hv_elemtype *type, const double *xyz,
+                            const double *weights, double *coef, int *ncoef, double *err);
+
+/* ---- Meshes ---------------------------------------------------------------- */
+
+/* A mesh as read from a file: nodes and elements of any Gmsh type. */
+typedef struct {
+  int dim;             /* mesh dimension: largest dimension of its elements */
+  size_t nnodes;
+  double *xyz;         /* 3 doubles per node */
+  size_t nelem;
+  int *gmsh_type;      /* per element: Gmsh type number */
+  int64_t *tag;        /* per element: id in the file */
+  size_t *conn_ptr;    /* nelem + 1 offsets into conn */
+  size_t *conn;        /* 0-based node indices */
+  int planar;          /* 1 when dim == 2 and every node has the same z (a z = const plane) */
+} hv_mesh;
+
+/* Why hv_certify_mesh() skips element e: 0 (it does not), or one of these. */
+enum { HV_SKIP_LOWER_DIM = 1, HV_SKIP_UNSUPPORTED = 2, HV_SKIP_NOT_PLANAR = 3 };
+int hv_mesh_skip_reason(const hv_mesh *mesh, size_t e);
+
+/* Read a Gmsh .msh file (MSH 2.2 or 4.1, ASCII or binary).
+ * [in]  path
+ * [out] mesh     filled on success; free with hv_mesh_free()
+ * [out] err      NULL, or a buffer receiving "file:line: message" on failure
+ * [in]  errlen   size of err
+ * Returns 0, HV_EIO, HV_EFORMAT or HV_ENOMEM. */
+int hv_read_msh(const char *path, hv_mesh *mesh, char *err, size_t errlen);
+void hv_mesh_free(hv_mesh *mesh);
+
+/* Certify every element of a mesh with OpenMP (identical results for any
+ * thread count).  Elements whose dimension is below mesh->dim, or whose type is
+ * not supported, get verdict HV_SKIPPED.
+ * [in]  ctx, mesh, opt (NULL: defaults)
+ * [in]  nthreads  0: OpenMP's default
+ * [out] res       caller array of mesh->nelem results
+ * Returns 0 or a negative HV_E... code. */
+int hv_certify_mesh(const hv_context *ctx, const hv_mesh *mesh, const hv_options *opt,
+                    int nthreads, hv_result *res);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

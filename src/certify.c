@@ -1,0 +1,555 @@
+/* The decision procedure (DESIGN 2): sufficient test, then best-first
+ * de Casteljau subdivision, in double with proved error bounds, escalating to
+ * exact GMP integers only when a sign cannot be decided in double. */
+#include <stdlib.h>
+#include <string.h>
+#include <math.h>
+#include "internal.h"
+
+#define U 0x1p-53
+#define ZTMP (HV__MAXDEG * 4 + 4) /* mpz scratch of split_z, at the start of zbuf */
+
+typedef struct {
+  double lower;                   /* proved lower bound of the net (for ordering) */
+  double err;                     /* float: bound on |coef - exact| */
+  int shift;                      /* exact: coefficients are 2^shift times the net */
+  int depth;
+  double vtx[HV__MAXF][4][3];     /* per factor: vertices of the sub-domain */
+} node_t;
+
+/* ---- workspace ------------------------------------------------------------ */
+
+int hv_workspace_new(const hv_context *ctx, hv_workspace **out) {
+  hv_workspace *ws = calloc(1, sizeof *ws);
+  if (!ws) return HV_ENOMEM;
+  ws->ctx = ctx;
+  *out = ws;
+  return 0;
+}
+
+void hv_workspace_free(hv_workspace *ws) {
+  if (!ws) return;
+  free(ws->buf); free(ws->pool); free(ws->nodes); free(ws->heap); free(ws->freel);
+#ifdef HV_HAVE_GMP
+  size_t i;
+  for (i = 0; i < ws->nzbuf; i++) mpz_clear(ws->zbuf[i]);
+  for (i = 0; i < ws->nzpool; i++) mpz_clear(ws->zpool[i]);
+  free(ws->zbuf); free(ws->zpool);
+#endif
+  free(ws);
+}
+
+static int grow_buf(hv_workspace *ws, size_t n) {
+  if (ws->nbuf >= n) return 0;
+  double *b = realloc(ws->buf, sizeof(double) * n);
+  if (!b) return HV_ENOMEM;
+  ws->buf = b; ws->nbuf = n;
+  return 0;
+}
+
+/* Room for slot index < ncap with nets of nj doubles (float) or mpz (exact). */
+static int grow_slots(hv_workspace *ws, size_t ncap, size_t nj, int exact) {
+  if (ws->ncap < ncap) {
+    size_t c = ws->ncap ? ws->ncap : 16;
+    while (c < ncap) c *= 2;
+    void *nd = realloc(ws->nodes, sizeof(node_t) * c);
+    if (!nd) return HV_ENOMEM;
+    ws->nodes = nd;
+    int *h = realloc(ws->heap, sizeof(int) * c), *f;
+    if (!h) return HV_ENOMEM;
+    ws->heap = h;
+    f = realloc(ws->freel, sizeof(int) * c);
+    if (!f) return HV_ENOMEM;
+    ws->freel = f;
+    ws->ncap = c;
+  }
+  if (!exact) {
+    if (ws->npool < ws->ncap * nj) {
+      double *p = realloc(ws->pool, sizeof(double) * ws->ncap * nj);
+      if (!p) return HV_ENOMEM;
+      ws->pool = p; ws->npool = ws->ncap * nj;
+    }
+  }
+#ifdef HV_HAVE_GMP
+  else if (ws->nzpool < ws->ncap * nj) {
+    size_t want = ws->ncap * nj, i;
+    mpz_t *p = realloc(ws->zpool, sizeof(mpz_t) * want);
+    if (!p) return HV_ENOMEM;
+    for (i = ws->nzpool; i < want; i++) mpz_init(p[i]);
+    ws->zpool = p; ws->nzpool = want;
+  }
+#endif
+  return 0;
+}
+
+/* ---- heap of slots keyed by lower ------------------------------------------ */
+
+typedef struct { int *h; int n; node_t *nd; } heap_t;
+
+static void heap_push(heap_t *hp, int s) {
+  int i = hp->n++;
+  while (i > 0) {
+    int p = (i - 1) / 2;
+    if (hp->nd[hp->h[p]].lower <= hp->nd[s].lower) break;
+    hp->h[i] = hp->h[p]; i = p;
+  }
+  hp->h[i] = s;
+}
+
+static int heap_pop(heap_t *hp) {
+  int top = hp->h[0], last = hp->h[--hp->n], i = 0;
+  while (1) {
+    int c = 2 * i + 1;
+    if (c >= hp->n) break;
+    if (c + 1 < hp->n && hp->nd[hp->h[c + 1]].lower < hp->nd[hp->h[c]].lower) c++;
+    if (hp->nd[hp->h[c]].lower >= hp->nd[last].lower) break;
+    hp->h[i] = hp->h[c]; i = c;
+  }
+  if (hp->n > 0) hp->h[i] = last;
+  return top;
+}
+
+/* ---- geometry ---------------------------------------------------------------- */
+
+static void root_geometry(const hv__plan *pl, node_t *nd) {
+  int f, v, c;
+  memset(nd->vtx, 0, sizeof nd->vtx);
+  for (f = 0; f < pl->jsp.nf; f++)
+    for (v = 1; v <= pl->jsp.fdim[f]; v++)
+      for (c = 0; c < pl->jsp.fdim[f]; c++) nd->vtx[f][v][c] = (c == v - 1);
+}
+
+/* the longest parametric edge of the sub-domain (ties: first) */
+static int choose_split(const hv__plan *pl, const node_t *nd) {
+  int s, best = 0, c;
+  double bl = -1;
+  for (s = 0; s < pl->nsplit; s++) {
+    const hv__lines *l = &pl->split[s];
+    double len = 0;
+    for (c = 0; c < pl->jsp.fdim[l->f]; c++) {
+      double d = nd->vtx[l->f][l->vi][c] - nd->vtx[l->f][l->vj][c];
+      len += d * d;
+    }
+    if (len > bl) { bl = len; best = s; }
+  }
+  return best;
+}
+
+static void child_geometry(const hv__plan *pl, const node_t *par, int s, node_t *l, node_t *r) {
+  const hv__lines *sp = &pl->split[s];
+  int c;
+  memcpy(l->vtx, par->vtx, sizeof par->vtx);
+  memcpy(r->vtx, par->vtx, sizeof par->vtx);
+  for (c = 0; c < pl->jsp.fdim[sp->f]; c++) {
+    double m = (par->vtx[sp->f][sp->vi][c] + par->vtx[sp->f][sp->vj][c]) * 0.5; /* dyadic: exact */
+    l->vtx[sp->f][sp->vj][c] = m;
+    r->vtx[sp->f][sp->vi][c] = m;
+  }
+  l->depth = r->depth = par->depth + 1;
+}
+
+/* reference coordinates of corner ci of a sub-domain */
+static void corner_point(const hv__plan *pl, const node_t *nd, int ci, double xi[3]) {
+  int f, c, d = 0;
+  for (f = 0; f < pl->jsp.nf; f++) {
+    int v = pl->corner_vtx[ci * pl->jsp.nf + f];
+    for (c = 0; c < pl->jsp.fdim[f]; c++) xi[d++] = nd->vtx[f][v][c];
+  }
+  for (; d < 3; d++) xi[d] = 0;
+}
+
+/* x(xi) from the nodes, for reporting the physical witness (rounded) */
+static void physical_point(const hv_workspace *ws, const hv__plan *pl, int lagrange,
+                           const double *xyz, const double *w, const double xi[3], double out[3]) {
+  const hv_context *ctx = ws->ctx;
+  int n = pl->n, nn = pl->nnodes, i, j, c, f, d = 0;
+  double lam[HV__MAXF][4] = {{0}}, num[3] = {0, 0, 0}, den = 0;
+  for (f = 0; f < pl->cp.nf; f++) {
+    double s = 0;
+    for (c = 1; c <= pl->cp.fdim[f]; c++) { lam[f][c] = xi[d++]; s += lam[f][c]; }
+    lam[f][0] = 1 - s;
+  }
+  for (i = 0; i < nn; i++) {
+    double P[3] = {0, 0, 0};
+    if (lagrange) {
+      for (j = pl->gt->conv_ptr[i]; j < pl->gt->conv_ptr[i + 1]; j++)
+        for (c = 0; c < n; c++) P[c] += pl->gt->conv_val[j] * xyz[pl->gt->conv_col[j] * n + c];
+      for (c = 0; c < n; c++) P[c] /= pl->gt->conv_den;
+    } else {
+      for (c = 0; c < n; c++) P[c] = xyz[i * n + c];
+    }
+    /* Bernstein value of control point i */
+    int a[HV__MAXF][4];
+    double b;
+    hv__space_alpha(ctx, &pl->cp, pl->cp_of_node[i], a);
+    b = hv__space_multinom(ctx, &pl->cp, pl->cp_of_node[i]);
+    for (f = 0; f < pl->cp.nf; f++)
+      for (c = 0; c <= pl->cp.fdim[f]; c++) b *= pow(lam[f][c], a[f][c]);
+    double wi = w ? w[i] : 1;
+    for (c = 0; c < n; c++) num[c] += b * wi * P[c];
+    den += b * wi;
+  }
+  for (c = 0; c < 3; c++) out[c] = c < n ? num[c] / den : 0;
+}
+
+/* a >= 0: a value <= a * f, where f is known within a relative 5u */
+static double mul_down(double a, double f) {
+  if (a == -INFINITY || a == INFINITY) return a;
+  return hv__down(a >= 0 ? a * f * (1 - 8 * U) : a * f * (1 + 8 * U));
+}
+static double mul_up(double a, double f) { return -mul_down(-a, f); }
+
+/* ---- the loops ------------------------------------------------------------------ */
+
+enum { LOOP_VALID, LOOP_INVALID, LOOP_UNDECIDED, LOOP_ESCALATE };
+
+typedef struct {
+  const hv__plan *pl;
+  hv_workspace *ws;
+  const hv_options *opt;
+  int nj;
+  /* out */
+  double lower, upper;  /* in units of the net */
+  double witness[3];
+  int count, inexact;
+  int pos;            /* a corner with J > 0 proved was seen */
+  int strict;         /* the witness has J < 0 proved (not just <= 0) */
+} loop_t;
+
+static double net_min(const double *c, int n, double *amax) {
+  double m = INFINITY, a = 0;
+  int i;
+  for (i = 0; i < n; i++) { if (c[i] < m) m = c[i]; if (fabs(c[i]) > a) a = fabs(c[i]); }
+  *amax = a;
+  return m;
+}
+
+/* Float loop on the net N (nj doubles, uniform error bound err).
+ * allow_escalate: return LOOP_ESCALATE when a needed sign is beyond double. */
+static int loop_d(loop_t *L, const double *N, double err, int allow_escalate) {
+  const hv__plan *pl = L->pl;
+  hv_workspace *ws = L->ws;
+  int nj = L->nj, nfree = 0, nslot = 0, rc;
+  heap_t hp;
+  double amax;
+  L->upper = INFINITY; L->count = 0; L->inexact = 0; L->pos = 0; L->strict = 0;
+  if ((rc = grow_slots(ws, 2, (size_t)nj, 0))) return rc;
+  node_t *nd = ws->nodes;
+  memcpy(ws->pool, N, sizeof(double) * nj);
+  root_geometry(pl, &nd[0]);
+  nd[0].err = err; nd[0].depth = 0;
+  nd[0].lower = hv__down(net_min(N, nj, &amax) - err);
+  nslot = 1;
+  hp.h = ws->heap; hp.n = 0; hp.nd = nd;
+  heap_push(&hp, 0);
+  while (1) {
+    int s = heap_pop(&hp), ci;
+    node_t *cur = &nd[s];
+    const double *c = ws->pool + (size_t)s * nj;
+    int amb = 0;
+    L->count++;
+    /* corners: true values of J at points */
+    int neg = -1;
+    for (ci = 0; ci < pl->ncorner; ci++) {
+      double v = c[pl->corner[ci]], e = cur->err;
+      double hi = hv__up(v + e), lo = hv__down(v - e);
+      if (hi < L->upper) L->upper = hi;
+      if (hi <= 0 && neg < 0) { neg = ci; L->strict = hi < 0; }
+      if (lo > 0) L->pos = 1;
+      if (!(lo > 0) && !(hi <= 0)) amb = 1; /* sign of J at this corner unknown */
+    }
+    if (neg >= 0) {
+      corner_point(pl, cur, neg, L->witness);
+      L->lower = cur->lower;
+      return LOOP_INVALID;
+    }
+    if (cur->lower > 0) { L->lower = cur->lower; return LOOP_VALID; }
+    (void)net_min(c, nj, &amax);
+    /* double cannot go on: a corner sign within the error, or precision lost */
+    if (amb || cur->err > amax * 0x1p-26) {
+      if (allow_escalate) return LOOP_ESCALATE;
+      L->inexact = 1;
+    }
+    if (L->count >= L->opt->max_subdomains || cur->depth >= L->opt->max_depth) {
+      L->lower = cur->lower;
+      return LOOP_UNDECIDED;
+    }
+    /* split: two children; the parent's slot is reused by the left one */
+    int sp = choose_split(pl, cur), ls, rs;
+    rs = nfree ? ws->freel[--nfree] : nslot++;
+    if ((rc = grow_slots(ws, (size_t)nslot + 1, (size_t)nj, 0))) return rc;
+    nd = ws->nodes; hp.nd = nd; hp.h = ws->heap; cur = &nd[s];
+    c = ws->pool + (size_t)s * nj;
+    ls = nslot++;
+    if ((rc = grow_slots(ws, (size_t)nslot + 1, (size_t)nj, 0))) return rc;
+    nd = ws->nodes; hp.nd = nd; hp.h = ws->heap; cur = &nd[s];
+    c = ws->pool + (size_t)s * nj;
+    double *lc = ws->pool + (size_t)ls * nj, *rcf = ws->pool + (size_t)rs * nj;
+    hv__split_d(&pl->split[sp], c, lc, rcf, nj);
+    child_geometry(pl, cur, sp, &nd[ls], &nd[rs]);
+    /* Error of a split: each output is s <= deg levels of fl((a+b)/2) on values
+     * of magnitude <= amax (convex combinations), each level adding at most
+     * u * amax (1+u)^deg, so err' <= err + (deg+1) u amax; the sum is computed
+     * rounding up.  Underflow: 2^-1074 per level, covered by 2^-1000. */
+    int deg = pl->jsp.fdeg[pl->split[sp].f];
+    double e2 = hv__up(hv__up(cur->err + hv__up((deg + 1) * U * amax)) + 0x1p-1000);
+    nd[ls].err = nd[rs].err = e2;
+    double a1, a2;
+    nd[ls].lower = hv__down(net_min(lc, nj, &a1) - e2);
+    nd[rs].lower = hv__down(net_min(rcf, nj, &a2) - e2);
+    /* slot s is free again */
+    ws->freel[nfree++] = s;
+    heap_push(&hp, ls);
+    heap_push(&hp, rs);
+  }
+}
+
+#ifdef HV_HAVE_GMP
+/* approximate value of c / 2^shift, for ordering only */
+static double zval(mpz_t c, int shift) {
+  long e;
+  double d = mpz_get_d_2exp(&e, c);
+  return ldexp(d, (int)(e - shift));
+}
+
+/* a double <= c / 2^shift (proved) */
+static double zdown(mpz_t c, int shift) {
+  double d = mpz_get_d(c); /* truncates toward zero */
+  if (mpz_sgn(c) < 0) d = hv__down(d);
+  if (d == -INFINITY || d == INFINITY) return d;
+  double r = ldexp(d, -shift);
+  return (r != 0 && fabs(r) < 0x1p-1000) ? hv__down(r) : r;
+}
+
+/* a double >= c / 2^shift (proved) */
+static double zup(mpz_t c, int shift) {
+  double d = mpz_get_d(c);
+  if (mpz_sgn(c) > 0) d = hv__up(d);
+  if (d == -INFINITY || d == INFINITY) return d;
+  double r = ldexp(d, -shift);
+  return (r != 0 && fabs(r) < 0x1p-1000) ? hv__up(r) : r;
+}
+
+static int zmin(mpz_t *c, int n) {
+  int i, m = 0;
+  for (i = 1; i < n; i++) if (mpz_cmp(c[i], c[m]) < 0) m = i;
+  return m;
+}
+
+/* Exact loop on the integer net N. */
+static int loop_z(loop_t *L, mpz_t *N) {
+  const hv__plan *pl = L->pl;
+  hv_workspace *ws = L->ws;
+  int nj = L->nj, nfree = 0, nslot, rc, i;
+  heap_t hp;
+  L->upper = INFINITY; L->count = 0; L->inexact = 0; L->pos = 0; L->strict = 0;
+  if ((rc = grow_slots(ws, 2, (size_t)nj, 1))) return rc;
+  node_t *nd = ws->nodes;
+  for (i = 0; i < nj; i++) mpz_set(ws->zpool[i], N[i]);
+  root_geometry(pl, &nd[0]);
+  nd[0].shift = 0; nd[0].depth = 0; nd[0].err = 0;
+  nd[0].lower = zval(N[zmin(N, nj)], 0);
+  nslot = 1;
+  hp.h = ws->heap; hp.n = 0; hp.nd = nd;
+  heap_push(&hp, 0);
+  while (1) {
+    int s = heap_pop(&hp), ci;
+    node_t *cur = &nd[s];
+    mpz_t *c = ws->zpool + (size_t)s * nj;
+    int m = zmin(c, nj);
+    L->count++;
+    int neg = -1;
+    for (ci = 0; ci < pl->ncorner; ci++) {
+      mpz_ptr v = c[pl->corner[ci]];
+      double up = zup(v, cur->shift);
+      if (up < L->upper) L->upper = up;
+      if (mpz_sgn(v) <= 0 && neg < 0) { neg = ci; L->strict = mpz_sgn(v) < 0; }
+      if (mpz_sgn(v) > 0) L->pos = 1;
+    }
+    if (neg >= 0) {
+      corner_point(pl, cur, neg, L->witness);
+      L->lower = zdown(c[m], cur->shift);
+      return LOOP_INVALID;
+    }
+    if (mpz_sgn(c[m]) > 0) { L->lower = zdown(c[m], cur->shift); return LOOP_VALID; }
+    if (L->count >= L->opt->max_subdomains || cur->depth >= L->opt->max_depth) {
+      L->lower = zdown(c[m], cur->shift);
+      return LOOP_UNDECIDED;
+    }
+    int sp = choose_split(pl, cur), ls, rs;
+    rs = nfree ? ws->freel[--nfree] : nslot++;
+    ls = nslot++;
+    if ((rc = grow_slots(ws, (size_t)nslot + 1, (size_t)nj, 1))) return rc;
+    nd = ws->nodes; hp.nd = nd; hp.h = ws->heap; cur = &nd[s];
+    c = ws->zpool + (size_t)s * nj;
+    int deg = pl->jsp.fdeg[pl->split[sp].f];
+    hv__split_z(&pl->split[sp], c, ws->zpool + (size_t)ls * nj, ws->zpool + (size_t)rs * nj, deg,
+                ws->zbuf); /* the first ZTMP entries of zbuf */
+    child_geometry(pl, cur, sp, &nd[ls], &nd[rs]);
+    nd[ls].shift = nd[rs].shift = cur->shift + deg;
+    nd[ls].err = nd[rs].err = 0;
+    mpz_t *lc = ws->zpool + (size_t)ls * nj, *rz = ws->zpool + (size_t)rs * nj;
+    nd[ls].lower = zval(lc[zmin(lc, nj)], nd[ls].shift);
+    nd[rs].lower = zval(rz[zmin(rz, nj)], nd[rs].shift);
+    ws->freel[nfree++] = s;
+    heap_push(&hp, ls);
+    heap_push(&hp, rs);
+  }
+}
+
+static int grow_zbuf(hv_workspace *ws, size_t n) {
+  if (ws->nzbuf >= n) return 0;
+  mpz_t *z = realloc(ws->zbuf, sizeof(mpz_t) * n);
+  size_t i;
+  if (!z) return HV_ENOMEM;
+  for (i = ws->nzbuf; i < n; i++) mpz_init(z[i]);
+  ws->zbuf = z; ws->nzbuf = n;
+  return 0;
+}
+#endif
+
+/* Invalid element: reversed (-J proved > 0 everywhere), tangled (J > 0 proved
+ * at some point too), or degenerate (neither could be proved). */
+static int classify_d(loop_t *L, const double *N, double err, const hv_options *opt,
+                      hv_result *res) {
+  int pos = L->pos, i, o2, cnt = L->count;
+  if (pos || !opt->classify) return HV_ST_TANGLED;
+  double *M = L->ws->buf + hv__jacobian_work(L->pl) + L->nj;
+  for (i = 0; i < L->nj; i++) M[i] = -N[i];
+  loop_t K = *L;
+  o2 = loop_d(&K, M, err, 0);
+  if (o2 < 0) return o2;
+  (void)res; (void)cnt;
+  if (o2 == LOOP_VALID) return HV_ST_REVERSED;
+  if (K.pos || (o2 == LOOP_INVALID && K.strict)) return HV_ST_TANGLED;
+  return HV_ST_DEGENERATE;
+}
+
+#ifdef HV_HAVE_GMP
+static int classify_z(loop_t *L, mpz_t *ZN, const hv_options *opt, hv_result *res) {
+  int i, o2, cnt = L->count;
+  if (L->pos || !opt->classify) return HV_ST_TANGLED;
+  mpz_t *M = ZN + L->nj;
+  for (i = 0; i < L->nj; i++) mpz_neg(M[i], ZN[i]);
+  loop_t K = *L;
+  o2 = loop_z(&K, M);
+  if (o2 < 0) return o2;
+  (void)res; (void)cnt;
+  if (o2 == LOOP_VALID) return HV_ST_REVERSED;
+  if (K.pos || (o2 == LOOP_INVALID && K.strict)) return HV_ST_TANGLED;
+  return HV_ST_DEGENERATE;
+}
+#endif
+
+void hv_options_default(hv_options *o) {
+  o->max_subdomains = 4096;
+  o->max_depth = 40;
+  o->exact = HV_EXACT_AUTO;
+  o->classify = 1;
+}
+
+static int check_args(hv_workspace *ws, const hv_elemtype *t, const double *xyz,
+                      const double *w, const hv__plan **pl) {
+  if (!ws || !t || !xyz) return HV_EINVAL;
+  if (t->basis != HV_LAGRANGE && t->basis != HV_BEZIER) return HV_EINVAL;
+  if (w && t->basis != HV_BEZIER) return HV_EINVAL;
+  *pl = hv__plan_find(ws->ctx, t, w != NULL);
+  if (!*pl) return HV_EUNSUPPORTED;
+  return 0;
+}
+
+int hv_control_coefficients(hv_workspace *ws, const hv_elemtype *t, const double *xyz,
+                            const double *w, double *coef, int *ncoef, double *err) {
+  const hv__plan *pl;
+  double scale;
+  int rc = check_args(ws, t, xyz, w, &pl);
+  if (rc) return rc;
+  if (!ncoef) return HV_EINVAL;
+  if (!coef) { *ncoef = pl->jsp.n; return 0; }
+  if (*ncoef < pl->jsp.n) return HV_EINVAL;
+  *ncoef = pl->jsp.n;
+  if ((rc = grow_buf(ws, hv__jacobian_work(pl) + 8))) return rc;
+  rc = hv__jacobian_d(pl, t->basis == HV_LAGRANGE, xyz, w, coef, err, &scale, ws->buf);
+  return rc > 0 ? HV_EINVAL : rc;
+}
+
+int hv_certify(hv_workspace *ws, const hv_elemtype *t, const double *xyz,
+               const double *w, const hv_options *opt_in, hv_result *res) {
+  const hv__plan *pl;
+  hv_options opt;
+  loop_t L;
+  int rc = check_args(ws, t, xyz, w, &pl), nj, lagrange, st, out;
+  double err, scale, *N;
+  if (rc) return rc;
+  if (!res) return HV_EINVAL;
+  if (opt_in) opt = *opt_in; else hv_options_default(&opt);
+  if (opt.max_subdomains < 1) opt.max_subdomains = 1;
+  if (opt.max_depth < 0) opt.max_depth = 0;
+  if (opt.max_depth > 60) opt.max_depth = 60; /* vertices stay exact dyadic doubles */
+#ifndef HV_HAVE_GMP
+  if (opt.exact == HV_EXACT_ALWAYS) return HV_ENOGMP;
+  opt.exact = HV_EXACT_NEVER;
+#endif
+  memset(res, 0, sizeof *res);
+  res->jmin_lower = -INFINITY; res->jmin_upper = INFINITY;
+  nj = pl->jsp.n;
+  lagrange = t->basis == HV_LAGRANGE;
+  if ((rc = grow_buf(ws, hv__jacobian_work(pl) + 2 * (size_t)nj))) return rc;
+  N = ws->buf + hv__jacobian_work(pl);
+  st = hv__jacobian_d(pl, lagrange, xyz, w, N, &err, &scale, ws->buf);
+  if (st > 0) { res->verdict = HV_UNDECIDED; res->status = st; return 0; }
+  memset(&L, 0, sizeof L);
+  L.pl = pl; L.ws = ws; L.opt = &opt; L.nj = nj;
+  out = LOOP_ESCALATE;
+  if (opt.exact != HV_EXACT_ALWAYS) {
+    out = loop_d(&L, N, err, opt.exact == HV_EXACT_AUTO);
+    if (out < 0) return out;
+  }
+  if (out != LOOP_ESCALATE) {
+    res->subdomains = L.count;
+    res->jmin_lower = mul_down(L.lower, scale);
+    res->jmin_upper = mul_up(L.upper, scale);
+    if (out == LOOP_VALID) { res->verdict = HV_VALID; res->status = HV_ST_OK; }
+    else if (out == LOOP_UNDECIDED) {
+      res->verdict = HV_UNDECIDED; res->status = L.inexact ? HV_ST_INEXACT : HV_ST_BUDGET;
+    } else {
+      res->verdict = HV_INVALID;
+      memcpy(res->witness_ref, L.witness, sizeof L.witness);
+      res->status = classify_d(&L, N, err, &opt, res);
+      if (res->status < 0) return res->status;
+    }
+  }
+#ifdef HV_HAVE_GMP
+  else {
+    /* exact path: integers, no rounding anywhere */
+    size_t zw = hv__jacobian_zwork(pl);
+    int i, allzero = 1, zexp;
+    if ((rc = grow_zbuf(ws, ZTMP + zw + 2 * (size_t)nj))) return rc;
+    mpz_t *Z = ws->zbuf + ZTMP, *ZN = Z + zw;
+    hv__jacobian_z(pl, lagrange, xyz, w, ZN, Z, &zexp);
+    for (i = 0; i < nj; i++) if (mpz_sgn(ZN[i])) allzero = 0;
+    /* J_true = N' / L * scale0 * 2^zexp; fz is within a relative 3u */
+    double fz = ldexp(hv__scale0(pl, lagrange), zexp) / mpz_get_d(pl->lcm);
+    res->exact = 1;
+    out = loop_z(&L, ZN);
+    if (out < 0) return out;
+    res->subdomains = L.count;
+    res->jmin_lower = mul_down(L.lower, fz);
+    res->jmin_upper = L.upper <= 0 ? fmin(0, mul_up(L.upper, fz)) : mul_up(L.upper, fz);
+    if (out == LOOP_VALID) { res->verdict = HV_VALID; res->status = HV_ST_OK; }
+    else if (out == LOOP_UNDECIDED) { res->verdict = HV_UNDECIDED; res->status = HV_ST_BUDGET; }
+    else {
+      res->verdict = HV_INVALID;
+      memcpy(res->witness_ref, L.witness, sizeof L.witness);
+      if (allzero) res->status = HV_ST_COLLAPSED;
+      else {
+        res->status = classify_z(&L, ZN, &opt, res);
+        if (res->status < 0) return res->status;
+      }
+    }
+  }
+#endif
+  if (res->verdict == HV_INVALID)
+    physical_point(ws, pl, lagrange, xyz, w, res->witness_ref, res->witness_xyz);
+  return 0;
+}

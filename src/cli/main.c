@@ -1,0 +1,240 @@
+/* hovalid: the command-line tool. */
+#define _POSIX_C_SOURCE 200809L
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <math.h>
+#include <time.h>
+#include "hovalid.h"
+
+static const char *usage =
+  "usage: hovalid [options] FILE...\n"
+  "\n"
+  "Certify the geometric validity of curved (high-order) finite elements: for every\n"
+  "element, prove that the Jacobian determinant J is > 0 on the whole reference element\n"
+  "(valid), or exhibit a point where J <= 0 (invalid, with the witness), or -- only when\n"
+  "the per-element budget runs out -- say undecided with proved bounds on min J.\n"
+  "\n"
+  "Input: Gmsh .msh files (MSH 2.2 and 4.1, ASCII and binary).  Triangles and tets of\n"
+  "order 1-4, quads and hexes of order 1-3, prisms of order 1-2.  Elements of lower\n"
+  "dimension than the mesh (boundary faces) and unsupported types (pyramids,\n"
+  "serendipity) are skipped and counted by Gmsh type.\n"
+  "\n"
+  "Options:\n"
+  "  --json               print a machine-readable summary (JSON) instead of text\n"
+  "  --elements=OUT.csv   write one row per certified element:\n"
+  "                       element,type,verdict,jmin_lower,jmin_upper,witness,status,subdomains,exact\n"
+  "                       (witness: reference coordinates, then ':' and the physical point)\n"
+  "  -j N, --threads=N    threads (default: all cores); results do not depend on N\n"
+  "  --exact=MODE         auto (default): GMP integers only where the double-precision\n"
+  "                       filter cannot decide; always: exact for every element; never:\n"
+  "                       double only (an undecidable sign gives undecided, never a guess)\n"
+  "  --budget=N           sub-domains examined per element before undecided (default 4096)\n"
+  "  --max-depth=N        subdivision depth per element (default 40, at most 60)\n"
+  "  --no-classify        do not tell reversed from tangled (saves work on invalid elements)\n"
+  "  -h, --help           this help;  --version  the version\n"
+  "\n"
+  "J is d x / d xi on hovalid's reference elements: unit simplex, [0,1]^n for quads and\n"
+  "hexes, unit triangle x [0,1] for prisms (Gmsh's [-1,1] boxes give J / 2^n).\n"
+  "\n"
+  "Exit status: 0 all valid, 1 some invalid, 2 some undecided and none invalid,\n"
+  "3 bad usage or unreadable input.\n"
+  "\n"
+  "Example:  hovalid -j 2 --elements=report.csv mesh.msh\n";
+
+static double now(void) {
+  struct timespec t;
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+#define NTYPE 256
+typedef struct {
+  long long n[4];            /* per verdict */
+  long long st[10];          /* per status */
+  long long by_type[NTYPE][4];
+  long long skip[4][NTYPE]; /* per hv_mesh_skip_reason, per Gmsh type */
+  double jlo, jhi;
+  long long subdivided, exact;
+  double tread, tcert;
+} stats_t;
+
+static int parse_int(const char *s, int *v, int lo, int hi) {
+  char *e;
+  long x = strtol(s, &e, 10);
+  if (!*s || *e || x < lo || x > hi) return -1;
+  *v = (int)x;
+  return 0;
+}
+
+static void fmt_g(char *b, size_t n, double x) {
+  if (isinf(x)) snprintf(b, n, x > 0 ? "inf" : "-inf");
+  else snprintf(b, n, "%.17g", x);
+}
+
+int main(int argc, char **argv) {
+  hv_options opt;
+  int json = 0, nthreads = 0, i, nfiles = 0, rc;
+  const char *csv = NULL;
+  const char **files = calloc((size_t)argc, sizeof(char *));
+  hv_options_default(&opt);
+  for (i = 1; i < argc; i++) {
+    const char *a = argv[i];
+    if (!strcmp(a, "-h") || !strcmp(a, "--help")) { fputs(usage, stdout); return 0; }
+    else if (!strcmp(a, "--version")) { printf("hovalid %s (%s)\n", HV_VERSION, hv_have_gmp() ? "GMP" : "no GMP"); return 0; }
+    else if (!strcmp(a, "--json")) json = 1;
+    else if (!strcmp(a, "--no-classify")) opt.classify = 0;
+    else if (!strncmp(a, "--elements=", 11)) csv = a + 11;
+    else if (!strcmp(a, "-j") && i + 1 < argc) {
+      if (parse_int(argv[++i], &nthreads, 1, 1024)) { fprintf(stderr, "hovalid: -j needs a thread count >= 1, not '%s'\n", argv[i]); return 3; }
+    } else if (!strncmp(a, "-j", 2) && a[2]) {
+      if (parse_int(a + 2, &nthreads, 1, 1024)) { fprintf(stderr, "hovalid: bad thread count '%s'\n", a + 2); return 3; }
+    } else if (!strncmp(a, "--threads=", 10)) {
+      if (parse_int(a + 10, &nthreads, 1, 1024)) { fprintf(stderr, "hovalid: bad thread count '%s'\n", a + 10); return 3; }
+    } else if (!strncmp(a, "--exact=", 8)) {
+      const char *m = a + 8;
+      if (!strcmp(m, "auto")) opt.exact = HV_EXACT_AUTO;
+      else if (!strcmp(m, "always")) opt.exact = HV_EXACT_ALWAYS;
+      else if (!strcmp(m, "never")) opt.exact = HV_EXACT_NEVER;
+      else { fprintf(stderr, "hovalid: --exact must be auto, always or never, not '%s'\n", m); return 3; }
+      if (opt.exact == HV_EXACT_ALWAYS && !hv_have_gmp()) {
+        fprintf(stderr, "hovalid: --exact=always: %s\n", hv_strerror(HV_ENOGMP)); return 3;
+      }
+    } else if (!strncmp(a, "--budget=", 9)) {
+      if (parse_int(a + 9, &opt.max_subdomains, 1, 100000000)) { fprintf(stderr, "hovalid: --budget needs a count >= 1, not '%s'\n", a + 9); return 3; }
+    } else if (!strncmp(a, "--max-depth=", 12)) {
+      if (parse_int(a + 12, &opt.max_depth, 0, 60)) { fprintf(stderr, "hovalid: --max-depth must be 0..60, not '%s'\n", a + 12); return 3; }
+    } else if (a[0] == '-' && a[1]) {
+      fprintf(stderr, "hovalid: unknown option '%s' (see hovalid --help)\n", a); return 3;
+    } else files[nfiles++] = a;
+  }
+  if (!nfiles) { fputs("hovalid: no input file (see hovalid --help)\n", stderr); return 3; }
+
+  hv_context *ctx;
+  if ((rc = hv_context_new(&ctx))) { fprintf(stderr, "hovalid: %s\n", hv_strerror(rc)); return 3; }
+  FILE *out = NULL;
+  if (csv) {
+    out = fopen(csv, "w");
+    if (!out) { perror(csv); return 3; }
+    fprintf(out, "element,type,verdict,jmin_lower,jmin_upper,witness,status,subdomains,exact%s\n",
+            nfiles > 1 ? ",file" : "");
+  }
+  stats_t *S = calloc(1, sizeof *S);
+  S->jlo = INFINITY; S->jhi = INFINITY;
+  for (i = 0; i < nfiles; i++) {
+    hv_mesh m;
+    char err[512];
+    double t0 = now();
+    if ((rc = hv_read_msh(files[i], &m, err, sizeof err))) {
+      fprintf(stderr, "%s\n", err[0] ? err : hv_strerror(rc));
+      return 3;
+    }
+    double t1 = now();
+    hv_result *res = malloc(sizeof(hv_result) * (m.nelem ? m.nelem : 1));
+    if (!res) { fputs("hovalid: out of memory\n", stderr); return 3; }
+    if ((rc = hv_certify_mesh(ctx, &m, &opt, nthreads, res))) {
+      fprintf(stderr, "hovalid: %s: %s\n", files[i], hv_strerror(rc)); return 3;
+    }
+    double t2 = now();
+    S->tread += t1 - t0; S->tcert += t2 - t1;
+    size_t e;
+    for (e = 0; e < m.nelem; e++) {
+      const hv_result *r = &res[e];
+      int gt = m.gmsh_type[e] < NTYPE && m.gmsh_type[e] >= 0 ? m.gmsh_type[e] : 0;
+      S->n[r->verdict]++;
+      if (r->verdict == HV_SKIPPED) {
+        S->skip[hv_mesh_skip_reason(&m, e) & 3][gt]++;
+        continue;
+      }
+      S->st[r->status]++;
+      S->by_type[gt][r->verdict]++;
+      if (r->jmin_lower < S->jlo) S->jlo = r->jmin_lower;
+      if (r->jmin_upper < S->jhi) S->jhi = r->jmin_upper;
+      if (r->subdomains > 1) S->subdivided++;
+      if (r->exact) S->exact++;
+      if (out) {
+        hv_elemtype t;
+        char lo[40], hi[40], wit[200] = "";
+        hv_type_from_gmsh(m.gmsh_type[e], &t);
+        fmt_g(lo, sizeof lo, r->jmin_lower); fmt_g(hi, sizeof hi, r->jmin_upper);
+        if (r->verdict == HV_INVALID)
+          snprintf(wit, sizeof wit, "%.17g %.17g %.17g : %.17g %.17g %.17g", r->witness_ref[0],
+                   r->witness_ref[1], r->witness_ref[2], r->witness_xyz[0], r->witness_xyz[1], r->witness_xyz[2]);
+        fprintf(out, "%lld,%s,%s,%s,%s,%s,%s,%d,%d", (long long)m.tag[e], hv_type_name(&t),
+                hv_verdict_name(r->verdict), lo, hi, wit, hv_status_name(r->status), r->subdomains, r->exact);
+        if (nfiles > 1) fprintf(out, ",%s", files[i]);
+        fputc('\n', out);
+      }
+    }
+    free(res);
+    hv_mesh_free(&m);
+  }
+  if (out && fclose(out)) { perror(csv); return 3; }
+  long long total = S->n[0] + S->n[1] + S->n[2] + S->n[3], cert = total - S->n[3];
+  int g;
+  char lo[40], hi[40];
+  fmt_g(lo, sizeof lo, cert ? S->jlo : NAN); fmt_g(hi, sizeof hi, cert ? S->jhi : NAN);
+  if (json) {
+    printf("{\"elements\": %lld, \"certified\": %lld, \"valid\": %lld, \"invalid\": %lld, \"undecided\": %lld, \"skipped\": %lld",
+           total, cert, S->n[0], S->n[1], S->n[2], S->n[3]);
+    printf(", \"reversed\": %lld, \"tangled\": %lld, \"collapsed\": %lld, \"degenerate\": %lld",
+           S->st[HV_ST_REVERSED], S->st[HV_ST_TANGLED], S->st[HV_ST_COLLAPSED], S->st[HV_ST_DEGENERATE]);
+    printf(", \"undecided_budget\": %lld, \"undecided_inexact\": %lld, \"nonfinite\": %lld",
+           S->st[HV_ST_BUDGET], S->st[HV_ST_INEXACT], S->st[HV_ST_NONFINITE]);
+    printf(", \"subdivided\": %lld, \"exact\": %lld", S->subdivided, S->exact);
+    if (cert) printf(", \"jmin_lower\": %s, \"jmin_upper\": %s",
+                     isinf(S->jlo) ? "null" : lo, isinf(S->jhi) ? "null" : hi);
+    printf(", \"read_seconds\": %.6f, \"certify_seconds\": %.6f", S->tread, S->tcert);
+    printf(", \"types\": {");
+    int first = 1;
+    for (g = 0; g < NTYPE; g++) {
+      long long *b = S->by_type[g];
+      if (!(b[0] + b[1] + b[2])) continue;
+      hv_elemtype t; hv_type_from_gmsh(g, &t);
+      printf("%s\"%s\": {\"gmsh_type\": %d, \"valid\": %lld, \"invalid\": %lld, \"undecided\": %lld}",
+             first ? "" : ", ", hv_type_name(&t), g, b[0], b[1], b[2]);
+      first = 0;
+    }
+    printf("}, \"skipped_types\": {");
+    first = 1;
+    for (g = 0; g < NTYPE; g++) {
+      if (!(S->skip[1][g] + S->skip[2][g] + S->skip[3][g])) continue;
+      const char *nm = "?"; hv_gmsh_type_info(g, NULL, NULL, &nm);
+      printf("%s\"%d\": {\"name\": \"%s\", \"lower_dimension\": %lld, \"unsupported\": %lld, \"not_planar\": %lld}",
+             first ? "" : ", ", g, nm, S->skip[1][g], S->skip[2][g], S->skip[3][g]);
+      first = 0;
+    }
+    printf("}}\n");
+  } else {
+    printf("hovalid %s: %d file%s, %lld elements: %lld certified, %lld skipped\n", HV_VERSION, nfiles,
+           nfiles > 1 ? "s" : "", total, cert, S->n[3]);
+    printf("  valid      %lld\n", S->n[0]);
+    printf("  invalid    %lld (reversed %lld, tangled %lld, collapsed %lld, degenerate %lld)\n", S->n[1],
+           S->st[HV_ST_REVERSED], S->st[HV_ST_TANGLED], S->st[HV_ST_COLLAPSED], S->st[HV_ST_DEGENERATE]);
+    printf("  undecided  %lld (budget %lld, inexact %lld, non-finite input %lld)\n", S->n[2],
+           S->st[HV_ST_BUDGET], S->st[HV_ST_INEXACT], S->st[HV_ST_NONFINITE]);
+    for (g = 0; g < NTYPE; g++) {
+      long long *b = S->by_type[g];
+      if (!(b[0] + b[1] + b[2])) continue;
+      hv_elemtype t; hv_type_from_gmsh(g, &t);
+      printf("  %-8s (gmsh %2d): %lld valid, %lld invalid, %lld undecided\n", hv_type_name(&t), g, b[0], b[1], b[2]);
+    }
+    for (g = 0; g < NTYPE; g++) {
+      static const char *why[4] = {"", "lower dimension than the mesh", "type not supported",
+                                   "2D elements not in a z = const plane"};
+      int k;
+      const char *nm = "?"; hv_gmsh_type_info(g, NULL, NULL, &nm);
+      for (k = 1; k < 4; k++)
+        if (S->skip[k][g]) printf("  skipped %s (gmsh %d): %lld (%s)\n", nm, g, S->skip[k][g], why[k]);
+    }
+    if (cert) printf("  global min J in [%s, %s] (proved)\n", lo, hi);
+    printf("  subdivided %lld, exact arithmetic %lld\n", S->subdivided, S->exact);
+    printf("  time: read %.3f s, certify %.3f s", S->tread, S->tcert);
+    if (S->tcert > 0 && cert) printf(" (%.3g elements/s)", (double)cert / S->tcert);
+    printf("\n");
+  }
+  int status = S->n[1] ? 1 : S->n[2] ? 2 : 0;
+  hv_context_free(ctx);
+  free(S); free(files);
+  return status;
+}

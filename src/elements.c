@@ -1,0 +1,377 @@
+/* Element families: type queries and the per-type plans (index tables of the
+ * sign polynomial), built once in hv_context_new() and read-only afterwards. */
+#include <stdlib.h>
+#include <string.h>
+#include <math.h>
+#include "internal.h"
+
+const hv__gmsh_type *hv__gmsh_find(int gmsh_type) {
+  int i;
+  for (i = 0; i < hv__gmsh_ntypes; i++)
+    if (hv__gmsh_types[i].gmsh == gmsh_type) return &hv__gmsh_types[i];
+  return NULL;
+}
+
+static const hv__gmsh_type *gmsh_of(int shape, int order) {
+  int i;
+  for (i = 0; i < hv__gmsh_ntypes; i++)
+    if (hv__gmsh_types[i].shape == shape && hv__gmsh_types[i].order == order) return &hv__gmsh_types[i];
+  return NULL;
+}
+
+int hv_shape_dim(int shape) {
+  switch (shape) {
+  case HV_TRI: case HV_QUAD: return 2;
+  case HV_TET: case HV_HEX: case HV_PRISM: return 3;
+  default: return 0;
+  }
+}
+
+int hv_type_nnodes(const hv_elemtype *t) {
+  const hv__gmsh_type *g;
+  if (!t || (t->basis != HV_LAGRANGE && t->basis != HV_BEZIER)) return HV_EINVAL;
+  g = gmsh_of(t->shape, t->order);
+  return g ? g->nnodes : HV_EUNSUPPORTED;
+}
+
+const char *hv_type_name(const hv_elemtype *t) {
+  static const char *names[6] = {"?", "tri", "quad", "tet", "hex", "prism"};
+  static const char *full[6][5] = {
+    {"?", "?", "?", "?", "?"},
+    {"?", "tri3", "tri6", "tri10", "tri15"},
+    {"?", "quad4", "quad9", "quad16", "?"},
+    {"?", "tet4", "tet10", "tet20", "tet35"},
+    {"?", "hex8", "hex27", "hex64", "?"},
+    {"?", "prism6", "prism18", "?", "?"}};
+  (void)names;
+  if (!t || t->shape < 1 || t->shape > 5 || t->order < 1 || t->order > 4) return "?";
+  return full[t->shape][t->order];
+}
+
+int hv_type_from_gmsh(int gmsh_type, hv_elemtype *t) {
+  const hv__gmsh_type *g = hv__gmsh_find(gmsh_type);
+  if (!g || !g->shape) return HV_EUNSUPPORTED;
+  t->shape = g->shape; t->order = g->order; t->basis = HV_LAGRANGE;
+  return 0;
+}
+
+int hv_gmsh_type_info(int gmsh_type, int *dim, int *nnodes, const char **name) {
+  const hv__gmsh_type *g = hv__gmsh_find(gmsh_type);
+  if (!g) return HV_EINVAL;
+  if (dim) *dim = g->dim;
+  if (nnodes) *nnodes = g->nnodes;
+  if (name) *name = g->name;
+  return 0;
+}
+
+int hv_type_node_lattice(const hv_elemtype *t, int i, int alpha[3]) {
+  const hv__gmsh_type *g;
+  int k, n;
+  if (!t) return HV_EINVAL;
+  g = gmsh_of(t->shape, t->order);
+  if (!g || i < 0 || i >= g->nnodes) return HV_EINVAL;
+  n = hv_shape_dim(t->shape);
+  for (k = 0; k < 3; k++) alpha[k] = k < n ? g->lattice[n * i + k] : 0;
+  return 0;
+}
+
+/* Factor structure of a shape: nf factors, their dimensions; the parametric
+ * directions xi_1..xi_n as (factor, coordinate 1..m). */
+static int shape_factors(int shape, int *fdim, int dirf[3], int dirc[3]) {
+  switch (shape) {
+  case HV_TRI: fdim[0] = 2; dirf[0] = 0; dirc[0] = 1; dirf[1] = 0; dirc[1] = 2; return 1;
+  case HV_TET: fdim[0] = 3; dirf[0] = dirf[1] = dirf[2] = 0; dirc[0] = 1; dirc[1] = 2; dirc[2] = 3; return 1;
+  case HV_QUAD: fdim[0] = fdim[1] = 1; dirf[0] = 0; dirf[1] = 1; dirc[0] = dirc[1] = 1; return 2;
+  case HV_HEX: fdim[0] = fdim[1] = fdim[2] = 1; dirf[0] = 0; dirf[1] = 1; dirf[2] = 2;
+    dirc[0] = dirc[1] = dirc[2] = 1; return 3;
+  case HV_PRISM: fdim[0] = 2; fdim[1] = 1; dirf[0] = dirf[1] = 0; dirc[0] = 1; dirc[1] = 2;
+    dirf[2] = 1; dirc[2] = 1; return 2;
+  default: return 0;
+  }
+}
+
+static void space_sum(const hv_context *ctx, const hv__space *a, const hv__space *b, hv__space *c) {
+  int deg[HV__MAXF], f;
+  for (f = 0; f < a->nf; f++) deg[f] = a->fdeg[f] + b->fdeg[f];
+  hv__space_init(c, a->nf, a->fdim, deg, ctx);
+}
+
+/* Derivative vector v: coefficients wt * (Q[plus] - Q[minus]) in space dsp[v]. */
+static int deriv_build(const hv_context *ctx, hv__plan *pl, int v, int f, int cplus,
+                       int cminus, int lower) {
+  int deg[HV__MAXF], g, t;
+  hv__space *sp = &pl->dsp[v];
+  for (g = 0; g < pl->cp.nf; g++) deg[g] = pl->cp.fdeg[g] - (lower && g == f ? 1 : 0);
+  hv__space_init(sp, pl->cp.nf, pl->cp.fdim, deg, ctx);
+  pl->dplus[v] = malloc(sizeof(int) * (size_t)sp->n);
+  pl->dminus[v] = malloc(sizeof(int) * (size_t)sp->n);
+  pl->dwt[v] = malloc(sizeof(double) * (size_t)sp->n);
+  if (!pl->dplus[v] || !pl->dminus[v] || !pl->dwt[v]) return HV_ENOMEM;
+  for (t = 0; t < sp->n; t++) {
+    int a[HV__MAXF][4];
+    hv__space_alpha(ctx, sp, t, a);
+    pl->dwt[v][t] = hv__space_multinom(ctx, sp, t);
+    if (cplus >= 0) a[f][cplus]++;
+    pl->dplus[v][t] = hv__space_rank(ctx, &pl->cp, a);
+    if (cplus >= 0) a[f][cplus]--;
+    if (cminus >= 0) {
+      a[f][cminus]++;
+      pl->dminus[v][t] = hv__space_rank(ctx, &pl->cp, a);
+    } else {
+      pl->dminus[v][t] = -1;
+    }
+    if (pl->dplus[v][t] < 0 || (cminus >= 0 && pl->dminus[v][t] < 0)) return HV_EINVAL;
+  }
+  return 0;
+}
+
+static int max_terms(const hv__prod *p, int nout) {
+  int *cnt = calloc((size_t)nout, sizeof(int)), i, m = 0;
+  if (!cnt) return -1;
+  for (i = 0; i < p->na * p->nb; i++) if (++cnt[p->out[i]] > m) m = cnt[p->out[i]];
+  free(cnt);
+  return m;
+}
+
+/* The magnitude pipeline: every input 1, every weight and operation replaced by
+ * its absolute value, from the control net Q.  Returns max over the
+ * coefficients of J of that sum of |monomials| (see jacobian.c). */
+static double gabs_max(const hv__plan *pl) {
+  int k = pl->k, v, t, i, j, c;
+  double rowmax = 1, res = 0; /* inputs: the control net Q, all 1 */
+  double *D[HV__MAXK];
+  for (v = 0; v < k; v++) {
+    D[v] = malloc(sizeof(double) * (size_t)pl->dsp[v].n);
+    for (t = 0; t < pl->dsp[v].n; t++)
+      D[v][t] = pl->dwt[v][t] * rowmax * (pl->dminus[v][t] >= 0 ? 2 : 1);
+  }
+  double *J = calloc((size_t)pl->jsp.n, sizeof(double));
+  if (k == 2) {
+    for (i = 0; i < pl->p01.na; i++) for (j = 0; j < pl->p01.nb; j++)
+      J[pl->p01.out[i * pl->p01.nb + j]] += 2 * D[0][i] * D[1][j];
+  } else if (k == 3) {
+    double *S = calloc((size_t)pl->s12sp.n, sizeof(double));
+    for (i = 0; i < pl->p12.na; i++) for (j = 0; j < pl->p12.nb; j++)
+      S[pl->p12.out[i * pl->p12.nb + j]] += 2 * D[1][i] * D[2][j];
+    for (i = 0; i < pl->p0.na; i++) for (j = 0; j < pl->p0.nb; j++)
+      J[pl->p0.out[i * pl->p0.nb + j]] += 3 * D[0][i] * S[j];
+    free(S);
+  } else {
+    double *A = calloc((size_t)pl->s12sp.n, sizeof(double));
+    double *B = calloc((size_t)pl->s23sp.n, sizeof(double));
+    for (i = 0; i < pl->p01.na; i++) for (j = 0; j < pl->p01.nb; j++)
+      A[pl->p01.out[i * pl->p01.nb + j]] += 2 * D[0][i] * D[1][j];
+    for (i = 0; i < pl->p23.na; i++) for (j = 0; j < pl->p23.nb; j++)
+      B[pl->p23.out[i * pl->p23.nb + j]] += 2 * D[2][i] * D[3][j];
+    for (i = 0; i < pl->p0.na; i++) for (j = 0; j < pl->p0.nb; j++)
+      J[pl->p0.out[i * pl->p0.nb + j]] += 6 * A[i] * B[j];
+    free(A); free(B);
+  }
+  for (c = 0; c < pl->jsp.n; c++) if (J[c] / pl->jdiv[c] > res) res = J[c] / pl->jdiv[c];
+  for (v = 0; v < k; v++) free(D[v]);
+  free(J);
+  return res;
+}
+
+static int plan_build(const hv_context *ctx, hv__plan *pl, const hv__gmsh_type *gt, int rational) {
+  int fdim[HV__MAXF], fdeg[HV__MAXF], dirf[3], dirc[3], nf, f, i, v, rc, c;
+  int p = gt->order;
+  memset(pl, 0, sizeof *pl);
+  pl->gt = gt; pl->shape = gt->shape; pl->order = p; pl->rational = rational;
+  pl->n = hv_shape_dim(gt->shape); pl->k = pl->n + (rational ? 1 : 0);
+  pl->nnodes = gt->nnodes;
+  nf = shape_factors(gt->shape, fdim, dirf, dirc);
+  for (f = 0; f < nf; f++) fdeg[f] = p;
+  hv__space_init(&pl->cp, nf, fdim, fdeg, ctx);
+  if (pl->cp.n != pl->nnodes) return HV_EINVAL;
+  pl->cp_of_node = malloc(sizeof(int) * (size_t)pl->nnodes);
+  if (!pl->cp_of_node) return HV_ENOMEM;
+  for (i = 0; i < pl->nnodes; i++) {
+    int a[HV__MAXF][4] = {{0}}, d;
+    for (d = 0; d < pl->n; d++) a[dirf[d]][dirc[d]] = gt->lattice[pl->n * i + d];
+    for (f = 0; f < nf; f++) a[f][0] = p - a[f][1] - a[f][2] - a[f][3];
+    pl->cp_of_node[i] = hv__space_rank(ctx, &pl->cp, a);
+    if (pl->cp_of_node[i] < 0) return HV_EINVAL;
+  }
+  /* derivative vectors (DESIGN 1.2, 1.3); dscale collects the factors p dropped
+   * from d/dxi (d x / d xi_k = p sum B^{p-1} (P+ - P-)) */
+  pl->dscale = 1;
+  if (!rational) {
+    for (v = 0; v < pl->n; v++) {
+      if ((rc = deriv_build(ctx, pl, v, dirf[v], dirc[v], 0, 1))) return rc;
+      pl->dscale *= p;
+    }
+  } else if (nf == 1) {
+    /* S = (1/p) det[d_l1 X, ..., d_ln X, d_l0 X], d_lk X = p sum B^{p-1}_b Q_{b+e_k} */
+    for (v = 0; v < pl->n; v++)
+      if ((rc = deriv_build(ctx, pl, v, 0, v + 1, -1, 1))) return rc;
+    if ((rc = deriv_build(ctx, pl, pl->n, 0, 0, -1, 1))) return rc;
+    for (v = 0; v < pl->n; v++) pl->dscale *= p;
+  } else {
+    /* boxes and prisms: S = det[dX/dxi_1, ..., dX/dxi_n, X] (not degree-reduced) */
+    for (v = 0; v < pl->n; v++) {
+      if ((rc = deriv_build(ctx, pl, v, dirf[v], dirc[v], 0, 1))) return rc;
+      pl->dscale *= p;
+    }
+    if ((rc = deriv_build(ctx, pl, pl->n, 0, -1, -1, 0))) return rc;
+  }
+  /* products */
+  if (pl->k == 2) {
+    space_sum(ctx, &pl->dsp[0], &pl->dsp[1], &pl->jsp);
+    if ((rc = hv__prod_build(ctx, &pl->dsp[0], &pl->dsp[1], &pl->jsp, &pl->p01))) return rc;
+  } else if (pl->k == 3) {
+    space_sum(ctx, &pl->dsp[1], &pl->dsp[2], &pl->s12sp);
+    space_sum(ctx, &pl->dsp[0], &pl->s12sp, &pl->jsp);
+    if ((rc = hv__prod_build(ctx, &pl->dsp[1], &pl->dsp[2], &pl->s12sp, &pl->p12))) return rc;
+    if ((rc = hv__prod_build(ctx, &pl->dsp[0], &pl->s12sp, &pl->jsp, &pl->p0))) return rc;
+  } else {
+    space_sum(ctx, &pl->dsp[0], &pl->dsp[1], &pl->s12sp);
+    space_sum(ctx, &pl->dsp[2], &pl->dsp[3], &pl->s23sp);
+    space_sum(ctx, &pl->s12sp, &pl->s23sp, &pl->jsp);
+    if ((rc = hv__prod_build(ctx, &pl->dsp[0], &pl->dsp[1], &pl->s12sp, &pl->p01))) return rc;
+    if ((rc = hv__prod_build(ctx, &pl->dsp[2], &pl->dsp[3], &pl->s23sp, &pl->p23))) return rc;
+    if ((rc = hv__prod_build(ctx, &pl->s12sp, &pl->s23sp, &pl->jsp, &pl->p0))) return rc;
+  }
+  for (f = 0; f < nf; f++) if (pl->jsp.fdeg[f] > HV__MAXDEG) return HV_EUNSUPPORTED;
+  pl->jdiv = malloc(sizeof(double) * (size_t)pl->jsp.n);
+  if (!pl->jdiv) return HV_ENOMEM;
+  for (c = 0; c < pl->jsp.n; c++) pl->jdiv[c] = hv__space_multinom(ctx, &pl->jsp, c);
+  /* corners: every combination of one vertex per factor */
+  pl->ncorner = 1;
+  for (f = 0; f < nf; f++) pl->ncorner *= fdim[f] + 1;
+  pl->corner = malloc(sizeof(int) * (size_t)pl->ncorner);
+  pl->corner_vtx = malloc(sizeof(int) * (size_t)pl->ncorner * (size_t)nf);
+  if (!pl->corner || !pl->corner_vtx) return HV_ENOMEM;
+  for (i = 0; i < pl->ncorner; i++) {
+    int a[HV__MAXF][4] = {{0}}, r = i;
+    for (f = nf - 1; f >= 0; f--) {
+      int vtx = r % (fdim[f] + 1);
+      r /= fdim[f] + 1;
+      a[f][vtx] = pl->jsp.fdeg[f];
+      pl->corner_vtx[i * nf + f] = vtx;
+    }
+    pl->corner[i] = hv__space_rank(ctx, &pl->jsp, a);
+  }
+  /* splits: every edge of every factor */
+  pl->nsplit = 0;
+  for (f = 0; f < nf; f++) pl->nsplit += fdim[f] * (fdim[f] + 1) / 2;
+  pl->split = calloc((size_t)pl->nsplit, sizeof(hv__lines));
+  if (!pl->split) return HV_ENOMEM;
+  {
+    int s = 0, a, b;
+    for (f = 0; f < nf; f++)
+      for (a = 0; a <= fdim[f]; a++)
+        for (b = a + 1; b <= fdim[f]; b++)
+          if ((rc = hv__lines_build(ctx, &pl->jsp, f, a, b, &pl->split[s++]))) return rc;
+  }
+  /* Error constants of the float pipeline (derivation in jacobian.c). */
+  {
+    int mrow = 1, K;
+    double rowmax = 1, u = 0x1p-53;
+    if (!rational)
+      for (i = 0; i < pl->nnodes; i++) {
+        double sa = 0;
+        int j;
+        for (j = gt->conv_ptr[i]; j < gt->conv_ptr[i + 1]; j++) sa += fabs((double)gt->conv_val[j]);
+        if (sa > rowmax) rowmax = sa;
+        if (gt->conv_ptr[i + 1] - gt->conv_ptr[i] > mrow) mrow = gt->conv_ptr[i + 1] - gt->conv_ptr[i];
+      }
+    /* conversion: |Q^ - Q| <= gamma_{m+1} sum_j |A_ij| |X_j| (translation + m-term sum) */
+    pl->conv_gamma = (mrow + 1) * u / (1 - (mrow + 1) * u) * rowmax * (1 + 4 * u);
+    int KD = 2;                         /* wt * (Q+ - Q-), leaves Q^ exact */
+    if (pl->k == 2) {
+      K = 2 * KD + 2 + max_terms(&pl->p01, pl->jsp.n) - 1;
+    } else if (pl->k == 3) {
+      int KS = 2 * KD + 2 + max_terms(&pl->p12, pl->s12sp.n) - 1;
+      K = KD + KS + 3 + max_terms(&pl->p0, pl->jsp.n) - 1;
+    } else {
+      int KA = 2 * KD + 2 + max_terms(&pl->p01, pl->s12sp.n) - 1;
+      int KB = 2 * KD + 2 + max_terms(&pl->p23, pl->s23sp.n) - 1;
+      K = KA + KB + 6 + max_terms(&pl->p0, pl->jsp.n) - 1;
+    }
+    K += 1; /* division by C_gamma */
+    pl->err_gamma = K * u / (1 - K * u);
+    /* gabs_max is a sum of positive terms computed in double: relative error
+     * <= K u as well, hence the factor (1 + 2 K u). */
+    pl->gabs = gabs_max(pl) * (1 + 2 * K * u);
+  }
+#ifdef HV_HAVE_GMP
+  mpz_init_set_ui(pl->lcm, 1);
+  pl->jint = malloc(sizeof(mpz_t) * (size_t)pl->jsp.n);
+  if (!pl->jint) return HV_ENOMEM;
+  for (c = 0; c < pl->jsp.n; c++) {
+    mpz_t t; mpz_init_set_d(t, pl->jdiv[c]);
+    mpz_lcm(pl->lcm, pl->lcm, t);
+    mpz_clear(t);
+  }
+  for (c = 0; c < pl->jsp.n; c++) {
+    mpz_init_set_d(pl->jint[c], pl->jdiv[c]);
+    mpz_divexact(pl->jint[c], pl->lcm, pl->jint[c]);
+  }
+#endif
+  return 0;
+}
+
+static void plan_free(hv__plan *pl) {
+  int v, s;
+  free(pl->cp_of_node);
+  for (v = 0; v < HV__MAXK; v++) { free(pl->dplus[v]); free(pl->dminus[v]); free(pl->dwt[v]); }
+  free(pl->p01.out); free(pl->p12.out); free(pl->p23.out); free(pl->p0.out);
+  free(pl->jdiv); free(pl->corner); free(pl->corner_vtx);
+  for (s = 0; s < pl->nsplit && pl->split; s++) hv__lines_free(&pl->split[s]);
+  free(pl->split);
+#ifdef HV_HAVE_GMP
+  if (pl->jint) {
+    int c;
+    for (c = 0; c < pl->jsp.n; c++) mpz_clear(pl->jint[c]);
+    free(pl->jint);
+    mpz_clear(pl->lcm);
+  }
+#endif
+}
+
+int hv_context_new(hv_context **out) {
+  hv_context *ctx = calloc(1, sizeof *ctx);
+  int m, d, i, r, np = 0, rc = 0;
+  if (!ctx) return HV_ENOMEM;
+  for (m = 1; m <= 3 && !rc; m++)
+    for (d = 0; d <= HV__MAXDEG && !rc; d++) rc = hv__simplex_build(&ctx->simp[m][d], m, d);
+  for (i = 0; i < hv__gmsh_ntypes; i++) if (hv__gmsh_types[i].shape) np += 2;
+  ctx->plan = calloc((size_t)np, sizeof(hv__plan));
+  if (!ctx->plan) rc = HV_ENOMEM;
+  for (i = 0; i < hv__gmsh_ntypes && !rc; i++) {
+    if (!hv__gmsh_types[i].shape) continue;
+    for (r = 0; r < 2 && !rc; r++) {
+      rc = plan_build(ctx, &ctx->plan[ctx->nplan], &hv__gmsh_types[i], r);
+      ctx->nplan++;
+    }
+  }
+  if (rc) { hv_context_free(ctx); return rc; }
+  *out = ctx;
+  return 0;
+}
+
+void hv_context_free(hv_context *ctx) {
+  int m, d, i;
+  if (!ctx) return;
+  for (i = 0; i < ctx->nplan; i++) plan_free(&ctx->plan[i]);
+  free(ctx->plan);
+  for (m = 1; m <= 3; m++) for (d = 0; d <= HV__MAXDEG; d++) hv__simplex_free(&ctx->simp[m][d]);
+  free(ctx);
+}
+
+const hv__plan *hv__plan_find(const hv_context *ctx, const hv_elemtype *t, int rational) {
+  int i;
+  for (i = 0; i < ctx->nplan; i++)
+    if (ctx->plan[i].shape == t->shape && ctx->plan[i].order == t->order &&
+        ctx->plan[i].rational == rational) return &ctx->plan[i];
+  return NULL;
+}
+
+int hv_have_gmp(void) {
+#ifdef HV_HAVE_GMP
+  return 1;
+#else
+  return 0;
+#endif
+}

@@ -1,0 +1,157 @@
+/* Internal declarations shared by the library's modules (not installed). */
+#ifndef HV_INTERNAL_H
+#define HV_INTERNAL_H
+
+#include "hovalid.h"
+#include "tables.h"
+
+#ifdef HV_HAVE_GMP
+#include <gmp.h>
+#endif
+
+/* Largest degree of one simplex factor of a Bernstein space.  Rational P4 tet:
+ * S has degree (n+1)(p-1) = 12; rational Q3 hex unreduced: 4p-1 = 11. */
+#define HV__MAXDEG 16
+#define HV__MAXF 3   /* factors of a space: hex = 3 segments */
+#define HV__MAXK 4   /* size of the determinant: 4 for rational volumes */
+
+/* Table of the multi-indices (a_0..a_m), |a| = d, of one simplex factor. */
+typedef struct {
+  int m, d, n;            /* dimension, degree, count = binom(d+m, m) */
+  unsigned char *alpha;   /* n x 4: a_0..a_m */
+  int *rank;              /* (d+1)^m entries: rank[a_1 + (d+1) a_2 + ...] */
+  double *multinom;       /* n: d! / (a_0! ... a_m!) */
+} hv__simplex;
+
+/* A Bernstein space: tensor product of simplex factors (segment = 1-simplex).
+ * Flat index = sum_f local_f * stride[f], factor 0 varying slowest. */
+typedef struct {
+  int nf;
+  int fdim[HV__MAXF], fdeg[HV__MAXF];
+  int stride[HV__MAXF];
+  int n;
+} hv__space;
+
+/* The lines along which one edge split runs: for factor f and edge (i, j) of
+ * that factor, every set of coefficients with all other indices fixed and
+ * a_i + a_j = s, listed from the i end (a_i = s) to the j end. */
+typedef struct {
+  int f, vi, vj;          /* factor and edge */
+  int nlines;
+  int *off;               /* nlines + 1 offsets into idx */
+  int *idx;               /* flat indices */
+} hv__lines;
+
+/* A bilinear product table A x B -> C: out[i * nb + j] = flat index in C. */
+typedef struct {
+  int na, nb;
+  int *out;
+} hv__prod;
+
+/* Everything needed to compute the sign polynomial of one element type. */
+typedef struct {
+  const hv__gmsh_type *gt;  /* Gmsh facts (Lagrange conversion) */
+  int shape, order, rational;
+  int n;                    /* parametric = physical dimension */
+  int k;                    /* determinant size: n, or n + 1 when rational */
+  int nnodes;
+  hv__space cp;             /* control net */
+  int *cp_of_node;          /* nnodes: flat control index of Gmsh node i */
+  /* derivative vectors: D_v[t] = wt * (Q[plus] - Q[minus]) (minus < 0: no minus) */
+  hv__space dsp[HV__MAXK];
+  int *dplus[HV__MAXK], *dminus[HV__MAXK];
+  double *dwt[HV__MAXK];
+  /* determinant products: k = 2: p01 (D0 x D1 -> J);
+   * k = 3: p12 (D1 x D2 -> S12), p0 (D0 x S12 -> J);
+   * k = 4: p01 (D0 x D1 -> S01), p23 (D2 x D3 -> S23), p0 (S01 x S23 -> J) */
+  hv__space s12sp, s23sp;
+  hv__prod p01, p12, p23, p0;
+  hv__space jsp;            /* space of J (or S) */
+  double *jmul;             /* per coefficient: 1 / multinomial, as divisor C_gamma */
+  double *jdiv;             /* C_gamma (exact integer in a double) */
+  int ncorner;
+  int *corner;              /* flat indices of the corner coefficients */
+  int *corner_vtx;          /* per corner, per factor: vertex number (ncorner x nf) */
+  int nsplit;               /* number of distinct edge splits */
+  hv__lines *split;         /* per split */
+  double dscale;            /* J_true = dscale * N / (den^n 2^(shift)) */
+  double err_gamma;         /* gamma_K of the circuit from the control net (see jacobian.c) */
+  double gabs;              /* max_g of the circuit's sum of |monomials| at |Q| = 1 */
+  double conv_gamma;        /* Lagrange: |Q^ - Q| <= conv_gamma * Xmax_c */
+#ifdef HV_HAVE_GMP
+  mpz_t lcm;                /* L = lcm of C_gamma; N' = b * (L / C_gamma) is an integer */
+  mpz_t *jint;              /* per coefficient: L / C_gamma */
+#endif
+} hv__plan;
+
+struct hv_context {
+  hv__simplex simp[4][HV__MAXDEG + 1]; /* [m][d], m = 1..3 */
+  int nplan;
+  hv__plan *plan;            /* per supported (gmsh type, rational) */
+};
+
+/* Per-thread scratch; grows as needed, never shrinks. */
+struct hv_workspace {
+  const hv_context *ctx;
+  double *buf;   size_t nbuf;      /* float pipeline */
+  double *pool;  size_t npool;     /* float sub-domain nets, slot * nj */
+  void *nodes;   size_t ncap;      /* sub-domain records (one per slot) */
+  int *heap;                       /* ncap entries */
+  int *freel;                      /* ncap entries: free slots */
+#ifdef HV_HAVE_GMP
+  mpz_t *zbuf;   size_t nzbuf;     /* exact pipeline */
+  mpz_t *zpool;  size_t nzpool;    /* exact nets */
+#endif
+};
+
+/* bernstein.c */
+int hv__simplex_build(hv__simplex *s, int m, int d);
+void hv__simplex_free(hv__simplex *s);
+void hv__space_init(hv__space *sp, int nf, const int *fdim, const int *fdeg,
+                    const hv_context *ctx);
+/* decode flat -> per-factor multi-index (a[f][0..m]) */
+void hv__space_alpha(const hv_context *ctx, const hv__space *sp, int flat, int a[HV__MAXF][4]);
+int hv__space_rank(const hv_context *ctx, const hv__space *sp, int a[HV__MAXF][4]);
+double hv__space_multinom(const hv_context *ctx, const hv__space *sp, int flat);
+int hv__prod_build(const hv_context *ctx, const hv__space *a, const hv__space *b,
+                   const hv__space *c, hv__prod *p);
+int hv__lines_build(const hv_context *ctx, const hv__space *sp, int f, int vi, int vj,
+                    hv__lines *l);
+void hv__lines_free(hv__lines *l);
+/* de Casteljau at t = 1/2 along every line: in -> left (near vi), right (near vj).
+ * Returns max |in| (used by the error bound). */
+void hv__split_d(const hv__lines *l, const double *in, double *left, double *right, int n);
+/* Evaluate a Bernstein polynomial of space sp (true coefficients) at a point
+ * given per factor in barycentric coordinates lam[f][0..m]. */
+double hv__space_eval(const hv_context *ctx, const hv__space *sp, const double *coef,
+                      double lam[HV__MAXF][4]);
+
+/* elements.c */
+const hv__plan *hv__plan_find(const hv_context *ctx, const hv_elemtype *t, int rational);
+const hv__gmsh_type *hv__gmsh_find(int gmsh_type);
+
+/* jacobian.c: the float pipeline.
+ * [in] xyz (Lagrange nodes or control points), weights (NULL or rational)
+ * [out] N (jsp.n), *err (uniform proved bound), *scale (J_true = N * scale, up to
+ * the rounding noted in certify.c), Pc (control points, normalized, cp order,
+ * k components, for evaluation of the physical witness).
+ * Returns 0, or HV_ST_NONFINITE / HV_ST_BADWEIGHT as a positive status. */
+int hv__jacobian_d(const hv__plan *pl, int lagrange, const double *xyz, const double *w,
+                   double *N, double *err, double *scale, double *work);
+size_t hv__jacobian_work(const hv__plan *pl);
+/* dscale / den^n: J_true = N * scale0 * 2^(-shift) */
+double hv__scale0(const hv__plan *pl, int lagrange);
+
+/* exact.c */
+#ifdef HV_HAVE_GMP
+int hv__jacobian_z(const hv__plan *pl, int lagrange, const double *xyz, const double *w,
+                   mpz_t *N, mpz_t *work, int *zexp);
+size_t hv__jacobian_zwork(const hv__plan *pl);
+void hv__split_z(const hv__lines *l, mpz_t *in, mpz_t *left, mpz_t *right, int deg, mpz_t *tmp);
+#endif
+
+/* rounding helpers: one step toward -inf / +inf */
+double hv__down(double x);
+double hv__up(double x);
+
+#endif

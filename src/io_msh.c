@@ -1,0 +1,460 @@
+/* Reader of Gmsh .msh files: MSH 2.2 and 4.1, ASCII and binary.
+ * The whole file is read into memory and parsed with a cursor that counts
+ * lines, so that every error says "file:line: message". */
+#define _POSIX_C_SOURCE 200809L
+#include <stdio.h>
+#include <sys/stat.h>
+#include <stdlib.h>
+#include <string.h>
+#include <stdarg.h>
+#include <errno.h>
+#include "internal.h"
+
+typedef struct {
+  const char *path;
+  char *buf;
+  size_t len, pos;
+  long line;
+  int binary, swap, version; /* version: 22 or 41 */
+  char *err; size_t errlen;
+  int rc;
+} rd_t;
+
+static int fail(rd_t *r, const char *fmt, ...) {
+  if (r->rc) return r->rc; /* keep the first error */
+  if (r->err && r->errlen) {
+    va_list ap;
+    int n = snprintf(r->err, r->errlen, "%s:%ld: ", r->path, r->line);
+    va_start(ap, fmt);
+    if (n >= 0 && (size_t)n < r->errlen) vsnprintf(r->err + n, r->errlen - (size_t)n, fmt, ap);
+    va_end(ap);
+  }
+  r->rc = HV_EFORMAT;
+  return r->rc;
+}
+
+static void skip_ws(rd_t *r) {
+  while (r->pos < r->len) {
+    char c = r->buf[r->pos];
+    if (c == '\n') r->line++;
+    else if (c != ' ' && c != '\t' && c != '\r') break;
+    r->pos++;
+  }
+}
+
+/* next whitespace-delimited token (not NUL-terminated): returns its length */
+static size_t token(rd_t *r, const char **tok) {
+  size_t s;
+  skip_ws(r);
+  s = r->pos;
+  while (r->pos < r->len && !strchr(" \t\r\n", r->buf[r->pos])) r->pos++;
+  *tok = r->buf + s;
+  return r->pos - s;
+}
+
+static void show(char *out, const char *t, size_t n) {
+  if (n > 40) n = 40;
+  memcpy(out, t, n); out[n] = 0;
+}
+
+static int read_i64(rd_t *r, long long *v, const char *what) {
+  const char *t; size_t n = token(r, &t);
+  char *end, tmp[48];
+  if (!n) return fail(r, "unexpected end of file: expected %s", what);
+  errno = 0;
+  *v = strtoll(t, &end, 10);
+  if (end != t + n || errno) {
+    show(tmp, t, n);
+    if (t[0] == '$') return fail(r, "section ended early: expected %s, found '%s' (fewer entries than announced?)", what, tmp);
+    return fail(r, "expected %s (an integer), found '%s'", what, tmp);
+  }
+  return 0;
+}
+
+static int read_count(rd_t *r, size_t *v, const char *what) {
+  long long x;
+  if (read_i64(r, &x, what)) return r->rc;
+  if (x < 0) return fail(r, "%s must not be negative (%lld)", what, x);
+  *v = (size_t)x;
+  return 0;
+}
+
+static int read_f64(rd_t *r, double *v, const char *what) {
+  const char *t; size_t n = token(r, &t);
+  char *end, tmp[48];
+  if (!n) return fail(r, "unexpected end of file: expected %s", what);
+  *v = strtod(t, &end);  /* the buffer is NUL-terminated past its end */
+  if (end != t + n) {
+    show(tmp, t, n);
+    if (t[0] == '$') return fail(r, "section ended early: expected %s, found '%s' (fewer entries than announced?)", what, tmp);
+    return fail(r, "expected %s (a number), found '%s'", what, tmp);
+  }
+  return 0;
+}
+
+/* binary fields */
+static int bin_take(rd_t *r, void *out, size_t sz, const char *what) {
+  if (r->len - r->pos < sz) return fail(r, "unexpected end of file in binary data: expected %s", what);
+  memcpy(out, r->buf + r->pos, sz);
+  if (r->swap) {
+    unsigned char *b = out; size_t i;
+    for (i = 0; i < sz / 2; i++) { unsigned char c = b[i]; b[i] = b[sz - 1 - i]; b[sz - 1 - i] = c; }
+  }
+  r->pos += sz;
+  return 0;
+}
+static int get_int(rd_t *r, long long *v, const char *what) {
+  if (!r->binary) return read_i64(r, v, what);
+  int32_t x; if (bin_take(r, &x, 4, what)) return r->rc;
+  *v = x; return 0;
+}
+static int get_size(rd_t *r, size_t *v, const char *what) {
+  if (!r->binary) return read_count(r, v, what);
+  if (r->version == 22) {
+    int32_t x; if (bin_take(r, &x, 4, what)) return r->rc;
+    if (x < 0) return fail(r, "%s must not be negative (%d)", what, (int)x);
+    *v = (size_t)x; return 0;
+  }
+  uint64_t x; if (bin_take(r, &x, 8, what)) return r->rc;
+  *v = (size_t)x; return 0;
+}
+static int get_f64(rd_t *r, double *v, const char *what) {
+  if (!r->binary) return read_f64(r, v, what);
+  return bin_take(r, v, 8, what);
+}
+
+/* the rest of the current line (after binary data: the newline that ends it) */
+static void end_line(rd_t *r) {
+  while (r->pos < r->len && r->buf[r->pos] != '\n') r->pos++;
+  if (r->pos < r->len) { r->pos++; r->line++; }
+}
+
+static int expect(rd_t *r, const char *word) {
+  const char *t; size_t n = token(r, &t);
+  char tmp[48];
+  if (n == strlen(word) && !memcmp(t, word, n)) return 0;
+  if (!n) return fail(r, "unexpected end of file: expected %s", word);
+  show(tmp, t, n);
+  return fail(r, "expected %s, found '%s'", word, tmp);
+}
+
+/* skip a section we do not need, up to its $End line */
+static int skip_section(rd_t *r, const char *name) {
+  char end[80];
+  snprintf(end, sizeof end, "\n$End%s", name);
+  size_t el = strlen(end);
+  while (r->pos + el <= r->len) {
+    if (r->buf[r->pos] == '\n') {
+      if (!memcmp(r->buf + r->pos, end, el)) { r->pos += el; r->line++; return 0; }
+      r->line++;
+    }
+    r->pos++;
+  }
+  return fail(r, "unexpected end of file: section $%s has no $End%s", name, name);
+}
+
+/* node tag -> index */
+typedef struct { size_t tag, idx; } tagmap_t;
+static int cmp_tag(const void *a, const void *b) {
+  const tagmap_t *x = a, *y = b;
+  return x->tag < y->tag ? -1 : x->tag > y->tag;
+}
+
+typedef struct {
+  hv_mesh *m;
+  size_t *ntag;            /* per node: its tag */
+  long *eline;             /* per element: its line in the file (for errors) */
+  size_t cap_e, cap_c;
+} build_t;
+
+static int add_elem(rd_t *r, build_t *b, int type, long long tag, const size_t *nodes, int nn) {
+  hv_mesh *m = b->m;
+  int i;
+  if (m->nelem + 1 > b->cap_e) {
+    size_t c = b->cap_e ? 2 * b->cap_e : 1024;
+    int *t = realloc(m->gmsh_type, sizeof(int) * c);
+    if (t) m->gmsh_type = t;
+    int64_t *g = realloc(m->tag, sizeof(int64_t) * c);
+    if (g) m->tag = g;
+    size_t *p = realloc(m->conn_ptr, sizeof(size_t) * (c + 1));
+    if (p) m->conn_ptr = p;
+    long *l = realloc(b->eline, sizeof(long) * c);
+    if (l) b->eline = l;
+    if (!t || !g || !p || !l) { r->rc = HV_ENOMEM; return HV_ENOMEM; }
+    b->cap_e = c;
+    if (m->nelem == 0) m->conn_ptr[0] = 0;
+  }
+  size_t off = m->conn_ptr[m->nelem];
+  if (off + (size_t)nn > b->cap_c) {
+    size_t c = b->cap_c ? 2 * b->cap_c : 8192;
+    while (c < off + (size_t)nn) c *= 2;
+    size_t *cn = realloc(m->conn, sizeof(size_t) * c);
+    if (!cn) { r->rc = HV_ENOMEM; return HV_ENOMEM; }
+    m->conn = cn; b->cap_c = c;
+  }
+  for (i = 0; i < nn; i++) m->conn[off + (size_t)i] = nodes[i]; /* tags for now */
+  b->eline[m->nelem] = r->line;
+  m->gmsh_type[m->nelem] = type;
+  m->tag[m->nelem] = tag;
+  m->conn_ptr[++m->nelem] = off + (size_t)nn;
+  return 0;
+}
+
+static int read_format(rd_t *r) {
+  double v; long long ft, ds;
+  if (read_f64(r, &v, "the format version")) return r->rc;
+  if (v >= 2.0 && v < 3.0) r->version = 22;
+  else if (v >= 4.1 && v < 5.0) r->version = 41;
+  else return fail(r, "MSH version %g is not supported (2.2 and 4.1 are)", v);
+  if (read_i64(r, &ft, "the file type") || read_i64(r, &ds, "the data size")) return r->rc;
+  if (ft != 0 && ft != 1) return fail(r, "file type must be 0 (ASCII) or 1 (binary), not %lld", ft);
+  if (ds != 8) return fail(r, "data size must be 8, not %lld", ds);
+  r->binary = (int)ft;
+  if (r->binary) {
+    end_line(r);
+    int32_t one;
+    if (bin_take(r, &one, 4, "the endianness marker")) return r->rc;
+    if (one != 1) {
+      unsigned char *b = (unsigned char *)&one;
+      if (b[0] == 0 && b[3] == 1) r->swap = 1;
+      else return fail(r, "bad endianness marker in binary file");
+    }
+  }
+  return expect(r, "$EndMeshFormat");
+}
+
+static int read_entities_bin(rd_t *r) {
+  size_t cnt[4], i, k, n;
+  int d;
+  for (d = 0; d < 4; d++) if (get_size(r, &cnt[d], "an entity count")) return r->rc;
+  for (d = 0; d < 4; d++)
+    for (i = 0; i < cnt[d]; i++) {
+      long long tag; double x;
+      if (get_int(r, &tag, "an entity tag")) return r->rc;
+      for (k = 0; k < (d == 0 ? 3u : 6u); k++) if (get_f64(r, &x, "an entity bounding box")) return r->rc;
+      if (get_size(r, &n, "a physical tag count")) return r->rc;
+      if (n > r->len) return fail(r, "implausible physical tag count %zu", n);
+      for (k = 0; k < n; k++) if (get_int(r, &tag, "a physical tag")) return r->rc;
+      if (d > 0) {
+        if (get_size(r, &n, "a bounding entity count")) return r->rc;
+        if (n > r->len) return fail(r, "implausible bounding entity count %zu", n);
+        for (k = 0; k < n; k++) if (get_int(r, &tag, "a bounding entity")) return r->rc;
+      }
+    }
+  end_line(r);
+  return expect(r, "$EndEntities");
+}
+
+static int grow_nodes(rd_t *r, build_t *b, size_t n) {
+  hv_mesh *m = b->m;
+  double *x = realloc(m->xyz, sizeof(double) * 3 * (n ? n : 1));
+  size_t *t = realloc(b->ntag, sizeof(size_t) * (n ? n : 1));
+  if (x) m->xyz = x;
+  if (t) b->ntag = t;
+  if (!x || !t) { r->rc = HV_ENOMEM; return HV_ENOMEM; }
+  return 0;
+}
+
+static int read_nodes(rd_t *r, build_t *b) {
+  hv_mesh *m = b->m;
+  size_t nb = 1, nn, i, j, total = 0, lo, hi;
+  if (m->nnodes) return fail(r, "a second $Nodes section");
+  if (r->version == 41) {
+    if (get_size(r, &nb, "the number of node blocks") || get_size(r, &nn, "the number of nodes") ||
+        get_size(r, &lo, "the minimum node tag") || get_size(r, &hi, "the maximum node tag")) return r->rc;
+  } else {
+    if (read_count(r, &nn, "the number of nodes")) return r->rc;
+    if (r->binary) end_line(r);
+  }
+  if (nn > r->len) return fail(r, "implausible number of nodes %zu for a file of %zu bytes", nn, r->len);
+  if (grow_nodes(r, b, nn)) return r->rc;
+  for (i = 0; i < nb; i++) {
+    size_t cnt = nn;
+    long long edim = 0, etag, par = 0;
+    if (r->version == 41) {
+      if (get_int(r, &edim, "an entity dimension") || get_int(r, &etag, "an entity tag") ||
+          get_int(r, &par, "the parametric flag") || get_size(r, &cnt, "a node count")) return r->rc;
+      if (edim < 0 || edim > 3) return fail(r, "entity dimension %lld out of range", edim);
+      if (total + cnt > nn) return fail(r, "node blocks hold more nodes than the %zu announced", nn);
+      for (j = 0; j < cnt; j++)
+        if (get_size(r, &b->ntag[total + j], "a node tag")) return r->rc;
+    }
+    for (j = 0; j < cnt; j++) {
+      double *x = m->xyz + 3 * (total + j);
+      if (r->version == 22) {
+        long long t;
+        if (get_int(r, &t, "a node number")) return r->rc;
+        if (t < 0) return fail(r, "negative node number %lld", t);
+        b->ntag[total + j] = (size_t)t;
+      }
+      if (get_f64(r, &x[0], "a coordinate") || get_f64(r, &x[1], "a coordinate") ||
+          get_f64(r, &x[2], "a coordinate")) return r->rc;
+      if (par) {
+        long long k; double u;
+        for (k = 0; k < edim; k++) if (get_f64(r, &u, "a parametric coordinate")) return r->rc;
+      }
+    }
+    total += cnt;
+  }
+  if (total != nn) return fail(r, "node blocks hold %zu nodes, %zu announced", total, nn);
+  m->nnodes = nn;
+  if (r->binary) end_line(r);
+  return expect(r, "$EndNodes");
+}
+
+static int read_elements(rd_t *r, build_t *b) {
+  size_t nb = 1, ne, i, j, total = 0, lo, hi;
+  size_t nodes[128];
+  if (r->version == 41) {
+    if (get_size(r, &nb, "the number of element blocks") || get_size(r, &ne, "the number of elements") ||
+        get_size(r, &lo, "the minimum element tag") || get_size(r, &hi, "the maximum element tag")) return r->rc;
+  } else {
+    if (read_count(r, &ne, "the number of elements")) return r->rc;
+    if (r->binary) end_line(r);
+  }
+  if (ne > r->len) return fail(r, "implausible number of elements %zu", ne);
+  if (r->version == 22) nb = ne; /* upper bound: ASCII elements come one by one */
+  for (i = 0; i < nb && total < ne; i++) {
+    long long edim, etag, type, ntags = 0;
+    size_t cnt = 1;
+    if (r->version == 41) {
+      if (get_int(r, &edim, "an entity dimension") || get_int(r, &etag, "an entity tag") ||
+          get_int(r, &type, "an element type") || get_size(r, &cnt, "an element count")) return r->rc;
+    } else if (r->binary) {
+      size_t c2, nt;
+      if (get_int(r, &type, "an element type") || get_size(r, &c2, "an element count") ||
+          get_size(r, &nt, "a tag count")) return r->rc;
+      cnt = c2; ntags = (long long)nt;
+    }
+    if (total + cnt > ne) return fail(r, "element blocks hold more elements than the %zu announced", ne);
+    for (j = 0; j < cnt; j++) {
+      long long tag, k;
+      int nn;
+      if (r->version == 41) {
+        size_t t;
+        if (get_size(r, &t, "an element tag")) return r->rc;
+        tag = (long long)t;
+      } else if (r->binary) {
+        if (get_int(r, &tag, "an element number")) return r->rc;
+        for (k = 0; k < ntags; k++) { long long x; if (get_int(r, &x, "an element tag")) return r->rc; }
+      } else {
+        if (read_i64(r, &tag, "an element number") || read_i64(r, &type, "an element type") ||
+            read_i64(r, &ntags, "a tag count")) return r->rc;
+        if (ntags < 0 || ntags > 1000) return fail(r, "bad tag count %lld", ntags);
+        for (k = 0; k < ntags; k++) { long long x; if (read_i64(r, &x, "an element tag")) return r->rc; }
+      }
+      if (hv_gmsh_type_info((int)type, NULL, &nn, NULL) || type != (int)type)
+        return fail(r, "unknown element type %lld (element %lld)", type, tag);
+      if (nn > 128) return fail(r, "element type %lld has too many nodes", type);
+      for (k = 0; k < nn; k++) {
+        if (r->version == 22 && r->binary) {
+          long long x = 0; if (get_int(r, &x, "a node number")) return r->rc;
+          if (x < 0) return fail(r, "negative node number %lld", x);
+          nodes[k] = (size_t)x;
+        } else if (get_size(r, &nodes[k], "a node tag")) return r->rc;
+      }
+      if (add_elem(r, b, (int)type, tag, nodes, nn)) return r->rc;
+    }
+    total += cnt;
+  }
+  if (total != ne) return fail(r, "found %zu elements, %zu announced", total, ne);
+  if (r->binary) end_line(r);
+  return expect(r, "$EndElements");
+}
+
+/* node tags -> indices; errors name the element */
+static int resolve(rd_t *r, build_t *b) {
+  hv_mesh *m = b->m;
+  size_t i, n = m->nnodes;
+  tagmap_t *map = malloc(sizeof(tagmap_t) * (n ? n : 1));
+  if (!map) return HV_ENOMEM;
+  for (i = 0; i < n; i++) { map[i].tag = b->ntag[i]; map[i].idx = i; }
+  qsort(map, n, sizeof *map, cmp_tag);
+  for (i = 1; i < n; i++)
+    if (map[i].tag == map[i - 1].tag) { free(map); return fail(r, "node tag %zu defined twice", map[i].tag); }
+  for (i = 0; i < m->nelem; i++) {
+    size_t k;
+    for (k = m->conn_ptr[i]; k < m->conn_ptr[i + 1]; k++) {
+      tagmap_t key = {m->conn[k], 0}, *f = bsearch(&key, map, n, sizeof *map, cmp_tag);
+      if (!f) {
+        size_t t = m->conn[k];
+        free(map);
+        r->line = b->eline[i];
+        return fail(r, "element %lld refers to node %zu, which is not defined", (long long)m->tag[i], t);
+      }
+      m->conn[k] = f->idx;
+    }
+  }
+  free(map);
+  return 0;
+}
+
+int hv_read_msh(const char *path, hv_mesh *m, char *err, size_t errlen) {
+  rd_t r;
+  build_t b;
+  FILE *f;
+  long sz;
+  size_t i;
+  memset(m, 0, sizeof *m);
+  memset(&r, 0, sizeof r);
+  memset(&b, 0, sizeof b);
+  r.path = path; r.err = err; r.errlen = errlen; r.line = 1;
+  if (err && errlen) err[0] = 0;
+  struct stat st;
+  f = fopen(path, "rb");
+  if (!f) { if (err) snprintf(err, errlen, "%s: cannot open: %s", path, strerror(errno)); return HV_EIO; }
+  if (fstat(fileno(f), &st) || !S_ISREG(st.st_mode)) {
+    fclose(f); if (err) snprintf(err, errlen, "%s: cannot read: not a regular file", path); return HV_EIO;
+  }
+  if (fseek(f, 0, SEEK_END) || (sz = ftell(f)) < 0 || fseek(f, 0, SEEK_SET)) {
+    fclose(f); if (err) snprintf(err, errlen, "%s: cannot read (not a regular file?)", path); return HV_EIO;
+  }
+  r.buf = malloc((size_t)sz + 1);
+  if (!r.buf) { fclose(f); return HV_ENOMEM; }
+  r.len = fread(r.buf, 1, (size_t)sz, f);
+  fclose(f);
+  if (r.len != (size_t)sz) { free(r.buf); if (err) snprintf(err, errlen, "%s: read error", path); return HV_EIO; }
+  r.buf[r.len] = 0;
+  b.m = m;
+  int have_format = 0, have_nodes = 0, have_elems = 0;
+  while (!r.rc) {
+    const char *t; size_t n = token(&r, &t);
+    char name[64];
+    if (!n) break;
+    if (t[0] != '$' || n > 60) { show(name, t, n); fail(&r, "expected a section header ($Name), found '%s'", name); break; }
+    memcpy(name, t + 1, n - 1); name[n - 1] = 0;
+    if (r.binary && r.version == 41) end_line(&r); /* binary data starts on the next line */
+    if (!have_format && strcmp(name, "MeshFormat")) { fail(&r, "the file must start with $MeshFormat"); break; }
+    if (!strcmp(name, "MeshFormat")) { if (have_format++) fail(&r, "a second $MeshFormat"); else read_format(&r); }
+    else if (!strcmp(name, "Nodes")) { have_nodes = 1; read_nodes(&r, &b); }
+    else if (!strcmp(name, "Elements")) { if (have_elems++) fail(&r, "a second $Elements section"); else read_elements(&r, &b); }
+    else if (!strcmp(name, "Entities") && r.binary) read_entities_bin(&r);
+    else if (!strcmp(name, "PartitionedEntities")) fail(&r, "partitioned meshes ($PartitionedEntities) are not supported");
+    else if (!strncmp(name, "End", 3)) fail(&r, "unexpected $%s", name);
+    else skip_section(&r, name);
+  }
+  if (!r.rc && !have_format) fail(&r, "empty file: no $MeshFormat");
+  if (!r.rc && !have_nodes) fail(&r, "no $Nodes section");
+  if (!r.rc && !have_elems) fail(&r, "no $Elements section");
+  if (!r.rc) resolve(&r, &b);
+  free(r.buf);
+  free(b.ntag);
+  free(b.eline);
+  if (r.rc) { hv_mesh_free(m); return r.rc; }
+  m->dim = 0;
+  for (i = 0; i < m->nelem; i++) {
+    int d = 0;
+    hv_gmsh_type_info(m->gmsh_type[i], &d, NULL, NULL);
+    if (d > m->dim) m->dim = d;
+  }
+  m->planar = m->dim == 2;
+  for (i = 1; i < m->nnodes && m->planar; i++) if (m->xyz[3 * i + 2] != m->xyz[2]) m->planar = 0;
+  if (!m->conn_ptr) { m->conn_ptr = calloc(1, sizeof(size_t)); if (!m->conn_ptr) return HV_ENOMEM; }
+  return 0;
+}
+
+void hv_mesh_free(hv_mesh *m) {
+  if (!m) return;
+  free(m->xyz); free(m->gmsh_type); free(m->tag); free(m->conn_ptr); free(m->conn);
+  memset(m, 0, sizeof *m);
+}

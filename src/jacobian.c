@@ -1,0 +1,215 @@
+/* Control coefficients of the sign polynomial in double precision, with a
+ * proved bound on their error.
+ *
+ * Pipeline (plan built in elements.c):
+ *   1. normalise: X_j = 2^s_c (x_j - x_0) per component c (one rounding: the
+ *      subtraction; the power of two is exact), so max_j |X_j[c]| is in [1,2).
+ *      Rational: Q_j = (w_j X_j, w_j) with w scaled by a power of two.
+ *   2. Lagrange -> Bezier: Q = A X with the integer matrix A = den * M^-1.
+ *   3. derivative vectors in the scaled Bernstein basis (coefficient times its
+ *      multinomial, so that products are plain convolutions):
+ *      D_v[b] = C_b (Q[b + e_c] - Q[b + e_0]).
+ *   4. determinant by products of Bernstein sums: k = 2 det2; k = 3 cross then
+ *      dot; k = 4 two bivectors then their contraction.
+ *   5. N_g = b_g / C_g, the Bernstein coefficients of J (times a positive
+ *      constant returned in *scale).
+ *
+ * Error bound, in two parts.
+ * (a) Input error.  The computed control net Q^ differs from the exact one Q
+ *     by at most delta_c per component c: Lagrange, delta_c = gamma_{m+1}
+ *     rowmax |A| Xmax_c (one rounding in the translation, an m-term sum;
+ *     conv_gamma); Bezier, gamma_1 Xmax_c (the translation); rational,
+ *     2 gamma_2 Qmax_c for the spatial components (translation, product by w)
+ *     and 0 for the weights (exact powers of two).
+ * (b) Rounding in steps 3-5.  Every N_g is a polynomial in the Q_j[c],
+ *     multilinear with one factor of every component c (the determinant is
+ *     multilinear in rows), and the circuit computes it with +, -, x only.
+ *     Expanding fl(a op b) = (a op b)(1 + d), |d| <= u = 2^-53, the computed
+ *     value is a sum of the circuit's monomials each multiplied by at most K
+ *     factors (1 + d), K counting the roundings on the paths from its leaves to
+ *     the root (a product adds the counts of both operands).  So
+ *         |N^_g - N_g(Q^)| <= gamma_K G prod_c Qmax_c,  gamma_K = K u / (1 - K u),
+ *     with G = max_g of the circuit run on absolute values at every |Q| = 1.
+ *     And since the coefficients of the monomials sum in absolute value to at
+ *     most G, |N_g(Q^) - N_g(Q)| <= G (prod_c (Qmax_c + delta_c) - prod_c Qmax_c).
+ * err = G (gamma_K prod Qmax + prod (Qmax + delta) - prod Qmax), computed
+ * without cancellation and inflated by (1 + 16u) for its own roundings.
+ * Underflow breaks the relative model: each underflowing operation errs by at
+ * most 2^-1075 absolutely, there are fewer than 2^40 operations, and no value
+ * is multiplied by more than 2^60 afterwards (inputs below 2, weights below
+ * 2^20): the absolute term 2^-900 covers them all. */
+#include <math.h>
+#include <string.h>
+#include "internal.h"
+
+#define HV__TINY 0x1p-900
+
+size_t hv__jacobian_work(const hv__plan *pl) {
+  size_t n = (size_t)pl->nnodes * 4 + (size_t)pl->cp.n * 4;
+  int v;
+  for (v = 0; v < pl->k; v++) n += (size_t)pl->dsp[v].n * 4;
+  n += (size_t)pl->s12sp.n * 6 + (size_t)pl->s23sp.n * 6;
+  return n;
+}
+
+/* Steps 1-2: normalized control net Q (cp order, k components per point).
+ * Returns 0 or a positive status; *shift = total power of two applied to S. */
+static int control_net(const hv__plan *pl, const double *xyz, const double *w, int lagrange,
+                       double *Q, double *qmax, double *delta, int *shift, double *X) {
+  int n = pl->n, k = pl->k, nn = pl->nnodes, i, c, j;
+  int s[3] = {0, 0, 0}, t = 0;
+  for (i = 0; i < nn * n; i++) if (!isfinite(xyz[i])) return HV_ST_NONFINITE;
+  if (w) {
+    double wm = 0;
+    for (i = 0; i < nn; i++) {
+      if (!isfinite(w[i]) || !(w[i] > 0)) return HV_ST_BADWEIGHT;
+      if (w[i] > wm) wm = w[i];
+    }
+    int e; frexp(wm, &e); t = 1 - e;
+  }
+  for (c = 0; c < n; c++) {
+    double m = 0;
+    for (i = 1; i < nn; i++) {
+      double d = xyz[i * n + c] - xyz[c];
+      if (!isfinite(d)) return HV_ST_NONFINITE; /* overflow of the difference */
+      if (fabs(d) > m) m = fabs(d);
+    }
+    if (m > 0) { int e; frexp(m, &e); s[c] = 1 - e; }
+  }
+  /* X in Gmsh node order */
+  for (i = 0; i < nn; i++) {
+    for (c = 0; c < n; c++) X[i * k + c] = ldexp(xyz[i * n + c] - xyz[c], s[c]);
+    if (w) {
+      double wi = ldexp(w[i], t);
+      for (c = 0; c < n; c++) X[i * k + c] *= wi;
+      X[i * k + n] = wi;
+    }
+  }
+  /* Q in control-net order */
+  if (lagrange) {
+    const hv__gmsh_type *g = pl->gt;
+    for (i = 0; i < nn; i++) {
+      double *q = Q + (size_t)pl->cp_of_node[i] * k;
+      for (c = 0; c < k; c++) q[c] = 0;
+      for (j = g->conv_ptr[i]; j < g->conv_ptr[i + 1]; j++) {
+        const double a = g->conv_val[j], *x = X + (size_t)g->conv_col[j] * k;
+        for (c = 0; c < k; c++) q[c] += a * x[c];
+      }
+    }
+  } else {
+    for (i = 0; i < nn; i++) memcpy(Q + (size_t)pl->cp_of_node[i] * k, X + (size_t)i * k, sizeof(double) * k);
+  }
+  /* qmax[c]: max |Q^| ; delta[c]: bound on |Q^ - Q| (part (a) above) */
+  for (c = 0; c < k; c++) {
+    double m = 0, xm = 0;
+    for (i = 0; i < nn; i++) if (fabs(Q[i * k + c]) > m) m = fabs(Q[i * k + c]);
+    for (i = 0; i < nn; i++) if (fabs(X[i * k + c]) > xm) xm = fabs(X[i * k + c]);
+    qmax[c] = m;
+    if (w) delta[c] = c < n ? 2 * (2 * 0x1p-53 / (1 - 2 * 0x1p-53)) * m : 0;
+    else if (lagrange) delta[c] = pl->conv_gamma * xm;
+    else delta[c] = 0x1p-53 / (1 - 0x1p-53) * xm;
+  }
+  *shift = s[0] + s[1] + s[2] + (w ? t * (n + 1) : 0);
+  return 0;
+}
+
+static void deriv(const hv__plan *pl, int v, const double *restrict Q, double *restrict D) {
+  int k = pl->k, t, c;
+  const int *pp = pl->dplus[v], *pm = pl->dminus[v];
+  const double *wt = pl->dwt[v];
+  for (t = 0; t < pl->dsp[v].n; t++) {
+    const double *a = Q + (size_t)pp[t] * k;
+    if (pm[t] >= 0) {
+      const double *b = Q + (size_t)pm[t] * k;
+      for (c = 0; c < k; c++) D[t * k + c] = wt[t] * (a[c] - b[c]);
+    } else {
+      for (c = 0; c < k; c++) D[t * k + c] = wt[t] * a[c];
+    }
+  }
+}
+
+/* bivector a ^ b of two vectors of R^4: components 01 02 03 12 13 23 */
+static inline void wedge4(const double *restrict a, const double *restrict b, double *restrict o) {
+  o[0] += a[0] * b[1] - a[1] * b[0];
+  o[1] += a[0] * b[2] - a[2] * b[0];
+  o[2] += a[0] * b[3] - a[3] * b[0];
+  o[3] += a[1] * b[2] - a[2] * b[1];
+  o[4] += a[1] * b[3] - a[3] * b[1];
+  o[5] += a[2] * b[3] - a[3] * b[2];
+}
+
+double hv__scale0(const hv__plan *pl, int lagrange) {
+  double den = lagrange ? pl->gt->conv_den : 1, dn = 1;
+  int c;
+  for (c = 0; c < pl->n; c++) dn *= den; /* exact: den <= 216, n <= 3 */
+  return pl->dscale / dn;
+}
+
+int hv__jacobian_d(const hv__plan *pl, int lagrange, const double *xyz, const double *w,
+                   double *N, double *err, double *scale, double *work) {
+  int k = pl->k, v, i, j, shift, st, c;
+  double qmax[4], delta[4], *X = work, *Q = X + (size_t)pl->nnodes * 4, *D[HV__MAXK], *S = NULL, *B = NULL;
+  double *p = Q + (size_t)pl->cp.n * 4;
+  if ((st = control_net(pl, xyz, w, lagrange, Q, qmax, delta, &shift, X))) return st;
+  for (v = 0; v < k; v++) { D[v] = p; p += (size_t)pl->dsp[v].n * k; deriv(pl, v, Q, D[v]); }
+  for (c = 0; c < pl->jsp.n; c++) N[c] = 0;
+  if (k == 2) {
+    const int *o = pl->p01.out;
+    for (i = 0; i < pl->p01.na; i++) {
+      const double *a = D[0] + 2 * i;
+      for (j = 0; j < pl->p01.nb; j++) {
+        const double *b = D[1] + 2 * j;
+        N[o[i * pl->p01.nb + j]] += a[0] * b[1] - a[1] * b[0];
+      }
+    }
+  } else if (k == 3) {
+    S = p;
+    memset(S, 0, sizeof(double) * 3 * (size_t)pl->s12sp.n);
+    const int *o = pl->p12.out;
+    for (i = 0; i < pl->p12.na; i++) {
+      const double *a = D[1] + 3 * i;
+      for (j = 0; j < pl->p12.nb; j++) {
+        const double *b = D[2] + 3 * j;
+        double *s = S + 3 * o[i * pl->p12.nb + j];
+        s[0] += a[1] * b[2] - a[2] * b[1];
+        s[1] += a[2] * b[0] - a[0] * b[2];
+        s[2] += a[0] * b[1] - a[1] * b[0];
+      }
+    }
+    o = pl->p0.out;
+    for (i = 0; i < pl->p0.na; i++) {
+      const double *a = D[0] + 3 * i;
+      for (j = 0; j < pl->p0.nb; j++) {
+        const double *s = S + 3 * j;
+        N[o[i * pl->p0.nb + j]] += a[0] * s[0] + a[1] * s[1] + a[2] * s[2];
+      }
+    }
+  } else {
+    S = p; B = S + 6 * (size_t)pl->s12sp.n;
+    memset(S, 0, sizeof(double) * 6 * (size_t)(pl->s12sp.n + pl->s23sp.n));
+    for (i = 0; i < pl->p01.na; i++)
+      for (j = 0; j < pl->p01.nb; j++)
+        wedge4(D[0] + 4 * i, D[1] + 4 * j, S + 6 * pl->p01.out[i * pl->p01.nb + j]);
+    for (i = 0; i < pl->p23.na; i++)
+      for (j = 0; j < pl->p23.nb; j++)
+        wedge4(D[2] + 4 * i, D[3] + 4 * j, B + 6 * pl->p23.out[i * pl->p23.nb + j]);
+    /* det[a b c d] = A01 B23 - A02 B13 + A03 B12 + A12 B03 - A13 B02 + A23 B01 */
+    const int *o = pl->p0.out;
+    for (i = 0; i < pl->p0.na; i++) {
+      const double *a = S + 6 * i;
+      for (j = 0; j < pl->p0.nb; j++) {
+        const double *b = B + 6 * j;
+        N[o[i * pl->p0.nb + j]] += a[0] * b[5] - a[1] * b[4] + a[2] * b[3] + a[3] * b[2] - a[4] * b[1] + a[5] * b[0];
+      }
+    }
+  }
+  for (c = 0; c < pl->jsp.n; c++) N[c] /= pl->jdiv[c];
+  {
+    /* prod (q + d) - prod q = sum of positive terms: dp = dp (q_c + d_c) + p d_c */
+    double pq = 1, dp = 0;
+    for (c = 0; c < k; c++) { dp = dp * (qmax[c] + delta[c]) + pq * delta[c]; pq *= qmax[c]; }
+    *err = pl->gabs * (pl->err_gamma * pq + dp) * (1 + 16 * 0x1p-53) + HV__TINY;
+  }
+  *scale = ldexp(hv__scale0(pl, lagrange), -shift);
+  return 0;
+}

@@ -1,0 +1,82 @@
+#!/bin/sh
+# End-to-end tests of the command-line tool.  Expected verdict counts were
+# established independently with Gmsh's own code (tools/make_testdata.py:
+# getJacobians on a dense grid of points proves invalid, and Gmsh's minDetJac
+# bound with all samples positive gives valid; generated meshes are re-drawn
+# until every element is clear-cut by that method).
+# Usage: sh tests/cli_test.sh build/hovalid
+HV=${1:-build/hovalid}
+T=$(mktemp -d)
+trap 'rm -rf "$T"' EXIT
+pass=0; failn=0
+ok() { pass=$((pass + 1)); }
+ko() { failn=$((failn + 1)); echo "FAIL: $*"; }
+field() { # json key
+  sed -n "s/.*\"$1\": \([^,}]*\).*/\1/p" "$2"
+}
+
+check_counts() { # file valid invalid skipped
+  f=$1; v=$2; i=$3; s=$4
+  "$HV" --json "$f" > "$T/out.json"; rc=$?
+  gv=$(field valid "$T/out.json"); gi=$(field invalid "$T/out.json"); gs=$(field skipped "$T/out.json")
+  gu=$(field undecided "$T/out.json")
+  if [ "$gv $gi $gs $gu" = "$v $i $s 0" ]; then ok; else ko "$f: got valid $gv invalid $gi skipped $gs undecided $gu, expected $v $i $s 0"; fi
+  want=0; [ "$i" -gt 0 ] && want=1
+  if [ "$rc" = "$want" ]; then ok; else ko "$f: exit status $rc, expected $want"; fi
+}
+
+while read -r f v i s; do
+  case "$f" in "#"*|"") continue;; esac
+  check_counts "tests/data/$f" "$v" "$i" "$s"
+done < tests/data/expected.txt
+
+REAL=../shared/data/real
+if [ -d "$REAL" ]; then
+  while read -r f v i s; do
+    case "$f" in "#"*|"") continue;; esac
+    check_counts "$REAL/$f" "$v" "$i" "$s"
+  done < tests/data/real_expected.txt
+else
+  echo "note: $REAL not found, real meshes not checked"
+fi
+
+# the same verdicts whatever the arithmetic mode and the thread count
+for f in tests/data/box-tet10-perturbed.msh tests/data/disk-tri10-perturbed.msh tests/data/cube-hex27-perturbed.msh; do
+  "$HV" -j 1 --elements="$T/a.csv" "$f" > /dev/null
+  "$HV" -j 2 --elements="$T/b.csv" "$f" > /dev/null
+  if cmp -s "$T/a.csv" "$T/b.csv"; then ok; else ko "$f: CSV differs between -j 1 and -j 2"; fi
+  "$HV" --exact=always --elements="$T/c.csv" "$f" > /dev/null
+  cut -d, -f1-3 "$T/a.csv" > "$T/a3"; cut -d, -f1-3 "$T/c.csv" > "$T/c3"
+  if cmp -s "$T/a3" "$T/c3"; then ok; else ko "$f: verdicts differ between --exact=auto and always"; fi
+done
+
+# CSV: header, one row per certified element, ids are Gmsh tags, witness for invalid rows
+f=tests/data/box-tet10-perturbed.msh
+"$HV" --elements="$T/e.csv" "$f" > /dev/null
+if [ "$(head -1 "$T/e.csv" | cut -d, -f1-6)" = "element,type,verdict,jmin_lower,jmin_upper,witness" ]; then ok; else ko "CSV header"; fi
+rows=$(($(wc -l < "$T/e.csv") - 1))
+if [ "$rows" = 184 ]; then ok; else ko "CSV rows: $rows, expected 184"; fi
+bad=$(awk -F, 'NR > 1 && $3 == "invalid" && $6 == "" {n++} NR > 1 && $3 == "valid" && $4 <= 0 {n++} END {print n + 0}' "$T/e.csv")
+if [ "$bad" = 0 ]; then ok; else ko "CSV: $bad rows without witness or with lower <= 0 for valid"; fi
+if awk -F, 'NR > 1 && $2 != "tet10" {exit 1}' "$T/e.csv"; then ok; else ko "CSV type column"; fi
+
+# a reversed element is flagged as such
+"$HV" --elements="$T/r.csv" tests/data/bad/reversed-v22.msh > /dev/null; rc=$?
+if [ $rc = 1 ] && grep -q ",invalid,.*,reversed," "$T/r.csv"; then ok; else ko "reversed element (rc $rc)"; fi
+
+# non-finite coordinates: undecided (exit 2), never valid
+"$HV" --json tests/data/bad/nonfinite.msh > "$T/n.json"; rc=$?
+if [ $rc = 2 ] && [ "$(field nonfinite "$T/n.json")" = 1 ]; then ok; else ko "non-finite input (rc $rc)"; fi
+
+# bad usage and unreadable input: exit 3 with a message naming file and line
+for args in "--bogus x.msh" "" "--exact=sometimes x.msh" "-j 0 x.msh" "--budget=0 x.msh" "no-such-file.msh"; do
+  # shellcheck disable=SC2086
+  "$HV" $args > /dev/null 2> "$T/err"; rc=$?
+  if [ $rc = 3 ] && [ -s "$T/err" ]; then ok; else ko "'hovalid $args': exit $rc, stderr '$(cat "$T/err")'"; fi
+done
+"$HV" tests/data/bad/nonnumeric.msh > /dev/null 2> "$T/err"; rc=$?
+if [ $rc = 3 ] && grep -q "nonnumeric.msh:9: " "$T/err"; then ok; else ko "malformed file message: $(cat "$T/err")"; fi
+"$HV" --help | grep -q "Exit status" && ok || ko "--help"
+
+echo "cli: $pass passed, $failn failed"
+[ "$failn" = 0 ]

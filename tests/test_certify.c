@@ -1,0 +1,250 @@
+/* The decision procedure: float path against exact path, invariances,
+ * near-degenerate cases, statuses. */
+#include "testutil.h"
+
+static hv_context *ctx;
+static hv_workspace *ws;
+static int setup(void **s) { (void)s; return hv_context_new(&ctx) || hv_workspace_new(ctx, &ws); }
+static int teardown(void **s) { (void)s; hv_workspace_free(ws); hv_context_free(ctx); return 0; }
+
+static hv_result run(const hv_elemtype *t, const double *x, const double *w, int exact) {
+  hv_options o;
+  hv_result r;
+  hv_options_default(&o);
+  o.exact = exact;
+  assert_int_equal(hv_certify(ws, t, x, w, &o, &r), 0);
+  return r;
+}
+
+/* the properties every result must have, whatever the path */
+static void check_result(const hv_elemtype *t, const double *x, const hv_result *r) {
+  assert_true(r->jmin_lower <= r->jmin_upper);
+  if (r->verdict == HV_VALID) assert_true(r->jmin_lower > 0);
+  if (r->verdict == HV_INVALID) {
+    assert_true(r->jmin_upper <= 0);
+    if (t->basis == HV_LAGRANGE) {
+      /* the witness: J <= 0 there (direct evaluation, rounding tolerance) */
+      double j = direct_jac(t, x, r->witness_ref);
+      assert_true(j <= 1e-9);
+    }
+  }
+  /* a proved lower bound: no sampled value of J is below it */
+  if (t->basis == HV_LAGRANGE && isfinite(r->jmin_lower)) {
+    int q;
+    for (q = 0; q < 4; q++) {
+      double xi[3];
+      random_point(t->shape, xi);
+      assert_true(direct_jac(t, x, xi) >= r->jmin_lower - 1e-9 * (1 + fabs(r->jmin_lower)));
+    }
+  }
+}
+
+/* 10^4 random and adversarial elements: the float path (auto and never) never
+ * contradicts the exact path; never may only say undecided. */
+static void test_float_vs_exact(void **s) {
+  static const hv_elemtype types[] = {{HV_TRI, 2, 0}, {HV_TET, 2, 0}, {HV_QUAD, 2, 0}, {HV_TRI, 3, 0},
+                                      {HV_TET, 3, 0}, {HV_HEX, 1, 0}, {HV_PRISM, 2, 0}, {HV_TRI, 4, 0},
+                                      {HV_QUAD, 3, 0}, {HV_HEX, 2, 0}, {HV_PRISM, 1, 0}, {HV_TET, 1, 0}};
+  int i, agree = 0, undec_never = 0, ninvalid = 0, nsub = 0;
+  (void)s;
+  for (i = 0; i < 10000; i++) {
+    const hv_elemtype *t = &types[i % 12];
+    double x[64 * 3];
+    if (t->shape == HV_HEX && t->order == 2 && i % 5) continue; /* keep the run short */
+    /* noise from tiny to element-breaking, so that every verdict occurs */
+    double eps = ldexp(1.0, -(int)(rng_u64() % 12)) * 0.4;
+    make_element(t, eps, x);
+    if (i % 7 == 0) { /* adversarial: a node snapped onto another (J = 0 somewhere) */
+      int nn = hv_type_nnodes(t), a = (int)(rng_u64() % nn), b = (int)(rng_u64() % nn), c, n = hv_shape_dim(t->shape);
+      for (c = 0; c < n; c++) x[a * n + c] = x[b * n + c];
+    }
+    hv_result ra = run(t, x, NULL, HV_EXACT_AUTO), rn = run(t, x, NULL, HV_EXACT_NEVER),
+              rx = run(t, x, NULL, HV_EXACT_ALWAYS);
+    check_result(t, x, &ra); check_result(t, x, &rx);
+    if (rx.verdict != HV_UNDECIDED) {
+      assert_int_equal(ra.verdict == HV_UNDECIDED ? rx.verdict : ra.verdict, rx.verdict);
+      assert_true(rn.verdict == rx.verdict || rn.verdict == HV_UNDECIDED);
+    }
+    if (rn.verdict != HV_UNDECIDED && rx.verdict != HV_UNDECIDED) assert_int_equal(rn.verdict, rx.verdict);
+    agree += ra.verdict == rx.verdict;
+    undec_never += rn.verdict == HV_UNDECIDED;
+    ninvalid += rx.verdict == HV_INVALID;
+    nsub += rx.subdomains > 1;
+  }
+  /* the mix exercises every branch */
+  assert_true(ninvalid > 500);
+  assert_true(nsub > 100);
+  assert_true(undec_never > 0);
+  print_message("float vs exact: %d agree (auto), %d undecided in never mode, %d invalid, %d subdivided\n",
+                agree, undec_never, ninvalid, nsub);
+}
+
+static void transform(const hv_elemtype *t, const double *x, double *y, const double *off, int e2, int mirror) {
+  int i, c, n = hv_shape_dim(t->shape), nn = hv_type_nnodes(t);
+  for (i = 0; i < nn; i++)
+    for (c = 0; c < n; c++) {
+      double v = ldexp(x[i * n + c], e2);
+      if (mirror && c == 0) v = -v;
+      y[i * n + c] = v + off[c];
+    }
+}
+
+static void test_invariances(void **s) {
+  int ti, rep;
+  (void)s;
+  for (ti = 0; ti < NALL; ti++) {
+    const hv_elemtype *t = &ALL_TYPES[ti];
+    for (rep = 0; rep < 6; rep++) {
+      double x[64 * 3], y[64 * 3], off[3] = {0, 0, 0};
+      make_element(t, rep < 3 ? 0.02 : 0.25, x);
+      hv_result r0 = run(t, x, NULL, HV_EXACT_AUTO);
+      /* scaling by powers of two: the same verdict, bounds scaled exactly */
+      transform(t, x, y, off, -30, 0);
+      hv_result r1 = run(t, y, NULL, HV_EXACT_AUTO);
+      assert_int_equal(r1.verdict, r0.verdict);
+      transform(t, x, y, off, 20, 0);
+      assert_int_equal(run(t, y, NULL, HV_EXACT_AUTO).verdict, r0.verdict);
+      /* translation (offset 1e6: rounding of the coordinates changes the
+       * element slightly; for well-shaped ones the verdict must stay valid) */
+      off[0] = 1e6; off[1] = -3e5; off[2] = 7e5;
+      transform(t, x, y, off, 0, 0);
+      hv_result r2 = run(t, y, NULL, HV_EXACT_AUTO);
+      if (r0.verdict == HV_VALID && r0.jmin_lower > 1e-6) assert_int_equal(r2.verdict, HV_VALID);
+      /* scaled by ~1e-9 and offset: still decided the same for well-shaped elements */
+      off[0] = 1.5; off[1] = 2.5; off[2] = -0.5;
+      transform(t, x, y, off, -30, 0);
+      hv_result r3 = run(t, y, NULL, HV_EXACT_AUTO);
+      if (r0.verdict == HV_VALID && r0.jmin_lower > 1e-3) assert_int_equal(r3.verdict, HV_VALID);
+    }
+    /* mirror image of a straight element: valid <-> invalid, reversed */
+    double x[64 * 3], y[64 * 3], off[3] = {0, 0, 0};
+    make_element(t, 0, x);
+    assert_int_equal(run(t, x, NULL, HV_EXACT_AUTO).verdict, HV_VALID);
+    transform(t, x, y, off, 0, 1);
+    hv_result rm = run(t, y, NULL, HV_EXACT_AUTO);
+    assert_int_equal(rm.verdict, HV_INVALID);
+    assert_int_equal(rm.status, HV_ST_REVERSED);
+  }
+}
+
+/* P2 triangle (0,0) (1,0) (0,1) whose edge 01 node makes J(vertex 0) = 4 d
+ * exactly: d/dxi1 = 4 m01 - x1 - 3 x0 = (4 (0.25 + d) - 1, 0.4) and d/dxi2 = (0, 1). */
+static void p2_tri(double d, double *x) {
+  double v[12] = {0, 0, 1, 0, 0, 1, 0.25, 0.1, 0.5, 0.5, 0, 0.5};
+  v[6] += d;
+  memcpy(x, v, sizeof v);
+}
+
+static void test_zero_at_vertex(void **s) {
+  hv_elemtype t = {HV_TRI, 2, HV_LAGRANGE};
+  double x[12];
+  (void)s;
+  p2_tri(0, x);
+  hv_result r = run(&t, x, NULL, HV_EXACT_AUTO);
+  assert_int_equal(r.verdict, HV_INVALID);   /* J = 0 exactly at vertex 0 */
+  assert_int_equal(r.exact, 1);              /* only exact arithmetic proves a zero */
+  assert_true(r.witness_ref[0] == 0 && r.witness_ref[1] == 0);
+  assert_true(r.jmin_upper <= 0);
+  hv_result rn = run(&t, x, NULL, HV_EXACT_NEVER);
+  assert_int_equal(rn.verdict, HV_UNDECIDED);
+  assert_int_equal(rn.status, HV_ST_INEXACT);
+  /* +-1e-12 relative: J(vertex 0) = 4 d */
+  p2_tri(0x1p-40, x);
+  hv_result rp = run(&t, x, NULL, HV_EXACT_AUTO), rpx = run(&t, x, NULL, HV_EXACT_ALWAYS);
+  assert_int_equal(rp.verdict, rpx.verdict);
+  assert_int_equal(rp.verdict, HV_VALID);
+  assert_true(rp.jmin_lower > 0 && rp.jmin_lower <= 4 * 0x1p-40);
+  p2_tri(-0x1p-40, x);
+  hv_result rq = run(&t, x, NULL, HV_EXACT_AUTO);
+  assert_int_equal(rq.verdict, HV_INVALID);
+  assert_true(rq.witness_ref[0] == 0 && rq.witness_ref[1] == 0);
+  assert_int_equal(rq.status, HV_ST_TANGLED);
+}
+
+/* Bezier Q3 quad x = ((u - 1/2)^3, Y(v)): J = 3 (u - 1/2)^2 Y'(v) >= 0 with
+ * J = 0 exactly on the dyadic line u = 1/2; control points of (u-1/2)^3 are
+ * (-1/8, 1/8, -1/8, 1/8). */
+static void test_zero_inside(void **s) {
+  hv_elemtype t = {HV_QUAD, 3, HV_BEZIER};
+  double x[32], bu[4] = {-0.125, 0.125, -0.125, 0.125}, cv[4] = {0, 0.25, 0.75, 1};
+  int i;
+  (void)s;
+  for (i = 0; i < 16; i++) {
+    int a[3];
+    hv_type_node_lattice(&t, i, a);
+    x[2 * i] = bu[a[0]]; x[2 * i + 1] = cv[a[1]];
+  }
+  hv_result r = run(&t, x, NULL, HV_EXACT_AUTO);
+  assert_int_equal(r.verdict, HV_INVALID);
+  assert_true(r.witness_ref[0] == 0.5);
+  assert_true(r.jmin_upper <= 0 && r.jmin_lower <= 0);
+  assert_int_equal(r.status, HV_ST_TANGLED);
+  hv_result rn = run(&t, x, NULL, HV_EXACT_NEVER);
+  assert_int_equal(rn.verdict, HV_UNDECIDED);
+}
+
+static void test_statuses(void **s) {
+  hv_elemtype t = {HV_TET, 2, HV_LAGRANGE}, tb = {HV_TRI, 2, HV_BEZIER};
+  double x[30], w[6] = {1, 1, 1, 1, 1, 1}, xb[12];
+  hv_result r;
+  hv_options o;
+  (void)s;
+  make_element(&t, 0.01, x);
+  x[7] = NAN;
+  r = run(&t, x, NULL, HV_EXACT_AUTO);
+  assert_int_equal(r.verdict, HV_UNDECIDED); assert_int_equal(r.status, HV_ST_NONFINITE);
+  x[7] = INFINITY;
+  r = run(&t, x, NULL, HV_EXACT_AUTO);
+  assert_int_equal(r.status, HV_ST_NONFINITE);
+  /* collapsed: every node at one point */
+  memset(x, 0, sizeof x);
+  r = run(&t, x, NULL, HV_EXACT_AUTO);
+  assert_int_equal(r.verdict, HV_INVALID); assert_int_equal(r.status, HV_ST_COLLAPSED);
+  /* weights */
+  make_element(&tb, 0.01, xb);
+  w[3] = 0;
+  r = run(&tb, xb, w, HV_EXACT_AUTO);
+  assert_int_equal(r.verdict, HV_UNDECIDED); assert_int_equal(r.status, HV_ST_BADWEIGHT);
+  w[3] = -1;
+  assert_int_equal(run(&tb, xb, w, HV_EXACT_AUTO).status, HV_ST_BADWEIGHT);
+  w[3] = 2;
+  assert_int_equal(run(&tb, xb, w, HV_EXACT_AUTO).verdict, HV_VALID);
+  /* weights with a Lagrange basis: an argument error */
+  assert_int_equal(hv_certify(ws, &t, x, w, NULL, &r), HV_EINVAL);
+  /* tangled: a mid-edge node pushed across the element */
+  make_element(&t, 0, x);
+  x[3 * 4 + 1] += 2.0;
+  r = run(&t, x, NULL, HV_EXACT_AUTO);
+  assert_int_equal(r.verdict, HV_INVALID); assert_int_equal(r.status, HV_ST_TANGLED);
+  check_result(&t, x, &r);
+  /* budget: a valid element that needs subdivision, with a budget of one */
+  hv_elemtype tl = {HV_TRI, 2, HV_LAGRANGE};
+  int tries = 0;
+  do {
+    make_element(&tl, 0.3, xb);
+    r = run(&tl, xb, NULL, HV_EXACT_AUTO);
+    assert_true(++tries < 10000);
+  } while (!(r.verdict == HV_VALID && r.subdomains > 3));
+  hv_options_default(&o); o.max_subdomains = 1;
+  assert_int_equal(hv_certify(ws, &tl, xb, NULL, &o, &r), 0);
+  assert_int_equal(r.verdict, HV_UNDECIDED); assert_int_equal(r.status, HV_ST_BUDGET);
+  assert_true(r.jmin_lower <= r.jmin_upper && r.jmin_lower <= 0 && r.jmin_upper > 0);
+  hv_options_default(&o);
+  assert_int_equal(hv_certify(ws, &tl, xb, NULL, &o, &r), 0);
+  assert_int_equal(r.verdict, HV_VALID);
+  assert_true(r.subdomains > 1);
+  /* unsupported */
+  hv_elemtype bad = {HV_HEX, 4, HV_LAGRANGE};
+  assert_int_equal(hv_certify(ws, &bad, x, NULL, NULL, &r), HV_EUNSUPPORTED);
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+    cmocka_unit_test(test_statuses),
+    cmocka_unit_test(test_zero_at_vertex),
+    cmocka_unit_test(test_zero_inside),
+    cmocka_unit_test(test_invariances),
+    cmocka_unit_test(test_float_vs_exact),
+  };
+  return cmocka_run_group_tests(tests, setup, teardown);
+}

@@ -1,0 +1,21 @@
+#!/bin/sh
+# Make sure the build dependencies are there: a C compiler with OpenMP, GMP, cmocka.
+# Installs the missing Debian packages with apt-get when run as root; otherwise
+# says exactly what to run.
+missing=""
+[ -f /usr/include/gmp.h ] || [ -f /usr/include/x86_64-linux-gnu/gmp.h ] || missing="$missing libgmp-dev"
+[ -f /usr/include/cmocka.h ] || missing="$missing libcmocka-dev"
+cc=${CC:-cc}
+if ! command -v "$cc" >/dev/null 2>&1; then missing="$missing gcc make"; fi
+if command -v "$cc" >/dev/null 2>&1 && ! echo 'int main(void){return 0;}' | "$cc" -fopenmp -x c - -o /dev/null 2>/dev/null; then
+  missing="$missing libgomp1"
+fi
+[ -z "$missing" ] && exit 0
+if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then
+  echo "hovalid: installing missing build dependencies:$missing"
+  apt-get update -q >/dev/null && DEBIAN_FRONTEND=noninteractive apt-get install -y -q $missing >/dev/null || {
+    echo "hovalid: apt-get failed; run: apt-get install$missing" >&2; exit 1; }
+else
+  echo "hovalid: missing build dependencies. Run (as root): apt-get install$missing" >&2
+  exit 1
+fi
