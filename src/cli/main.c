@@ -76,7 +76,7 @@ int main(int argc, char **argv) {
   hv_options opt;
   int json = 0, nthreads = 0, i, nfiles = 0, rc;
   const char *csv = NULL;
-  const char **files = calloc((size_t)argc, sizeof(char *));
+  char **files = argv; /* file arguments are compacted in place: no allocation */
   hv_options_default(&opt);
   for (i = 1; i < argc; i++) {
     const char *a = argv[i];
@@ -106,20 +106,23 @@ int main(int argc, char **argv) {
       if (parse_int(a + 12, &opt.max_depth, 0, 60)) { fprintf(stderr, "hovalid: --max-depth must be 0..60, not '%s'\n", a + 12); return 3; }
     } else if (a[0] == '-' && a[1]) {
       fprintf(stderr, "hovalid: unknown option '%s' (see hovalid --help)\n", a); return 3;
-    } else files[nfiles++] = a;
+    } else files[nfiles++] = argv[i];
   }
   if (!nfiles) { fputs("hovalid: no input file (see hovalid --help)\n", stderr); return 3; }
 
-  hv_context *ctx;
-  if ((rc = hv_context_new(&ctx))) { fprintf(stderr, "hovalid: %s\n", hv_strerror(rc)); return 3; }
+  hv_context *ctx = NULL;
   FILE *out = NULL;
+  stats_t *S = NULL;
+  int status = 3;
+  if ((rc = hv_context_new(&ctx))) { fprintf(stderr, "hovalid: %s\n", hv_strerror(rc)); goto done; }
   if (csv) {
     out = fopen(csv, "w");
-    if (!out) { perror(csv); return 3; }
+    if (!out) { perror(csv); goto done; }
     fprintf(out, "element,type,verdict,jmin_lower,jmin_upper,witness,status,subdomains,exact%s\n",
             nfiles > 1 ? ",file" : "");
   }
-  stats_t *S = calloc(1, sizeof *S);
+  S = calloc(1, sizeof *S);
+  if (!S) { fputs("hovalid: out of memory\n", stderr); goto done; }
   S->jlo = INFINITY; S->jhi = INFINITY;
   for (i = 0; i < nfiles; i++) {
     hv_mesh m;
@@ -127,13 +130,14 @@ int main(int argc, char **argv) {
     double t0 = now();
     if ((rc = hv_read_msh(files[i], &m, err, sizeof err))) {
       fprintf(stderr, "%s\n", err[0] ? err : hv_strerror(rc));
-      return 3;
+      goto done;
     }
     double t1 = now();
     hv_result *res = malloc(sizeof(hv_result) * (m.nelem ? m.nelem : 1));
-    if (!res) { fputs("hovalid: out of memory\n", stderr); return 3; }
+    if (!res) { fputs("hovalid: out of memory\n", stderr); hv_mesh_free(&m); goto done; }
     if ((rc = hv_certify_mesh(ctx, &m, &opt, nthreads, res))) {
-      fprintf(stderr, "hovalid: %s: %s\n", files[i], hv_strerror(rc)); return 3;
+      fprintf(stderr, "hovalid: %s: %s\n", files[i], hv_strerror(rc));
+      free(res); hv_mesh_free(&m); goto done;
     }
     double t2 = now();
     S->tread += t1 - t0; S->tcert += t2 - t1;
@@ -169,7 +173,7 @@ int main(int argc, char **argv) {
     free(res);
     hv_mesh_free(&m);
   }
-  if (out && fclose(out)) { perror(csv); return 3; }
+  if (out) { FILE *o = out; out = NULL; if (fclose(o)) { perror(csv); goto done; } }
   long long total = S->n[0] + S->n[1] + S->n[2] + S->n[3], cert = total - S->n[3];
   int g;
   char lo[40], hi[40];
@@ -233,8 +237,10 @@ int main(int argc, char **argv) {
     if (S->tcert > 0 && cert) printf(" (%.3g elements/s)", (double)cert / S->tcert);
     printf("\n");
   }
-  int status = S->n[1] ? 1 : S->n[2] ? 2 : 0;
+  status = S->n[1] ? 1 : S->n[2] ? 2 : 0;
+done:
+  if (out) fclose(out);
   hv_context_free(ctx);
-  free(S); free(files);
+  free(S);
   return status;
 }
