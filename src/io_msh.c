@@ -33,23 +33,90 @@ static int fail(rd_t *r, const char *fmt, ...) {
   return r->rc;
 }
 
-static void skip_ws(rd_t *r) {
-  while (r->pos < r->len) {
-    char c = r->buf[r->pos];
+static inline void skip_ws(rd_t *r) {
+  const char *b = r->buf;
+  size_t p = r->pos, n = r->len;
+  while (p < n) {
+    char c = b[p];
     if (c == '\n') r->line++;
     else if (c != ' ' && c != '\t' && c != '\r') break;
-    r->pos++;
+    p++;
   }
+  r->pos = p;
 }
 
+static inline int is_sep(char c) { return c == ' ' || c == '\n' || c == '\t' || c == '\r' || c == 0; }
+
 /* next whitespace-delimited token (not NUL-terminated): returns its length */
-static size_t token(rd_t *r, const char **tok) {
-  size_t s;
+static inline size_t token(rd_t *r, const char **tok) {
+  size_t s, p;
   skip_ws(r);
-  s = r->pos;
-  while (r->pos < r->len && !strchr(" \t\r\n", r->buf[r->pos])) r->pos++;
+  s = p = r->pos;
+  while (p < r->len && !is_sep(r->buf[p])) p++;
+  r->pos = p;
   *tok = r->buf + s;
-  return r->pos - s;
+  return p - s;
+}
+
+/* Decimal -> double.  Fast path (Clinger): at most 19 significant digits
+ * forming an integer m < 2^53 and a power of ten 10^|e| with |e| <= 22 are both
+ * exact doubles, so m * 10^e or m / 10^-e is one correctly rounded operation:
+ * the same result as strtod.  Anything else goes to strtod.  Returns 0 when
+ * the token is not a number. */
+static int parse_double(const char *t, size_t n, double *v) {
+  static const double p10[23] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11,
+                                 1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+  const char *p = t, *e = t + n;
+  int neg = 0, nd = 0, ex = 0, any = 0;
+  uint64_t m = 0;
+  if (p < e && (*p == '-' || *p == '+')) neg = *p++ == '-';
+  while (p < e && *p >= '0' && *p <= '9') {
+    if (nd < 19) { m = m * 10 + (uint64_t)(*p - '0'); if (m) nd++; } else ex++;
+    p++; any = 1;
+  }
+  if (p < e && *p == '.') {
+    p++;
+    while (p < e && *p >= '0' && *p <= '9') {
+      if (nd < 19) { m = m * 10 + (uint64_t)(*p - '0'); if (m) nd++; ex--; }
+      p++; any = 1;
+    }
+  }
+  if (any && p < e && (*p == 'e' || *p == 'E')) {
+    const char *q = p + 1;
+    int eneg = 0, ev = 0, dig = 0;
+    if (q < e && (*q == '-' || *q == '+')) eneg = *q++ == '-';
+    while (q < e && *q >= '0' && *q <= '9') { if (ev < 100000) ev = ev * 10 + (*q - '0'); q++; dig = 1; }
+    if (dig) { ex += eneg ? -ev : ev; p = q; }
+  }
+  if (any && p == e && m < (1ull << 53) && ex >= -22 && ex <= 22) {
+    double d = (double)m;
+    d = ex >= 0 ? d * p10[ex] : d / p10[-ex];
+    *v = neg ? -d : d;
+    return 1;
+  }
+  char *end;
+  *v = strtod(t, &end);  /* the buffer is NUL-terminated past its end */
+  return end == e;
+}
+
+/* Decimal integer; returns 0 when the token is not one (or overflows). */
+static int parse_int(const char *t, size_t n, long long *v) {
+  const char *p = t, *e = t + n;
+  int neg = 0;
+  unsigned long long x = 0;
+  if (p < e && (*p == '-' || *p == '+')) neg = *p++ == '-';
+  if (p == e || e - p > 18) {
+    char *end;
+    errno = 0;
+    *v = strtoll(t, &end, 10);
+    return end == e && !errno && n > 0;
+  }
+  for (; p < e; p++) {
+    if (*p < '0' || *p > '9') return 0;
+    x = x * 10 + (unsigned)(*p - '0');
+  }
+  *v = neg ? -(long long)x : (long long)x;
+  return 1;
 }
 
 static void show(char *out, const char *t, size_t n) {
@@ -59,11 +126,9 @@ static void show(char *out, const char *t, size_t n) {
 
 static int read_i64(rd_t *r, long long *v, const char *what) {
   const char *t; size_t n = token(r, &t);
-  char *end, tmp[48];
+  char tmp[48];
   if (!n) return fail(r, "unexpected end of file: expected %s", what);
-  errno = 0;
-  *v = strtoll(t, &end, 10);
-  if (end != t + n || errno) {
+  if (!parse_int(t, n, v)) {
     show(tmp, t, n);
     if (t[0] == '$') return fail(r, "section ended early: expected %s, found '%s' (fewer entries than announced?)", what, tmp);
     return fail(r, "expected %s (an integer), found '%s'", what, tmp);
@@ -81,10 +146,9 @@ static int read_count(rd_t *r, size_t *v, const char *what) {
 
 static int read_f64(rd_t *r, double *v, const char *what) {
   const char *t; size_t n = token(r, &t);
-  char *end, tmp[48];
+  char tmp[48];
   if (!n) return fail(r, "unexpected end of file: expected %s", what);
-  *v = strtod(t, &end);  /* the buffer is NUL-terminated past its end */
-  if (end != t + n) {
+  if (!parse_double(t, n, v)) {
     show(tmp, t, n);
     if (t[0] == '$') return fail(r, "section ended early: expected %s, found '%s' (fewer entries than announced?)", what, tmp);
     return fail(r, "expected %s (a number), found '%s'", what, tmp);
@@ -362,16 +426,41 @@ static int read_elements(rd_t *r, build_t *b) {
   return expect(r, "$EndElements");
 }
 
-/* node tags -> indices; errors name the element */
+/* node tags -> indices; errors name the element.  Gmsh's tags are nearly
+ * contiguous: a dense table when the largest tag allows it, else binary search. */
 static int resolve(rd_t *r, build_t *b) {
   hv_mesh *m = b->m;
-  size_t i, n = m->nnodes;
+  size_t i, n = m->nnodes, maxtag = 0;
+  for (i = 0; i < n; i++) if (b->ntag[i] > maxtag) maxtag = b->ntag[i];
+  if (maxtag <= 4 * n + 1000000) {
+    size_t *dense = malloc(sizeof(size_t) * (maxtag + 1)), none = (size_t)-1;
+    if (!dense) return r->rc = HV_ENOMEM;
+    for (i = 0; i <= maxtag; i++) dense[i] = none;
+    for (i = 0; i < n; i++) {
+      if (dense[b->ntag[i]] != none) { size_t t = b->ntag[i]; free(dense); return fail(r, "node tag %zu defined twice", t); }
+      dense[b->ntag[i]] = i;
+    }
+    for (i = 0; i < m->nelem; i++) {
+      size_t k;
+      for (k = m->conn_ptr[i]; k < m->conn_ptr[i + 1]; k++) {
+        size_t t = m->conn[k];
+        if (t > maxtag || dense[t] == none) {
+          free(dense);
+          r->line = b->eline[i];
+          return fail(r, "element %lld refers to node %zu, which is not defined", (long long)m->tag[i], t);
+        }
+        m->conn[k] = dense[t];
+      }
+    }
+    free(dense);
+    return 0;
+  }
   tagmap_t *map = malloc(sizeof(tagmap_t) * (n ? n : 1));
-  if (!map) return HV_ENOMEM;
+  if (!map) return r->rc = HV_ENOMEM;
   for (i = 0; i < n; i++) { map[i].tag = b->ntag[i]; map[i].idx = i; }
   qsort(map, n, sizeof *map, cmp_tag);
   for (i = 1; i < n; i++)
-    if (map[i].tag == map[i - 1].tag) { free(map); return fail(r, "node tag %zu defined twice", map[i].tag); }
+    if (map[i].tag == map[i - 1].tag) { size_t t = map[i].tag; free(map); return fail(r, "node tag %zu defined twice", t); }
   for (i = 0; i < m->nelem; i++) {
     size_t k;
     for (k = m->conn_ptr[i]; k < m->conn_ptr[i + 1]; k++) {
