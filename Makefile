@@ -26,12 +26,12 @@ ifeq ($(SAN),1)
 endif
 
 LIBSRC = src/bernstein.c src/elements.c src/jacobian.c src/exact.c src/certify.c \
-         src/batch.c src/io_msh.c src/error.c src/tables_gen.c
+         src/batch.c src/io_msh.c src/error.c src/tables_gen.c src/kernels_gen.c
 LIBOBJ = $(LIBSRC:src/%.c=$(B)/obj/%.o)
 TESTS  = test_bernstein test_jacobian test_certify test_io_msh
 TESTBIN = $(TESTS:%=$(B)/tests/%)
 
-.PHONY: all test check-deps demo bench install clean sanitize
+.PHONY: all test check-deps demo bench install clean sanitize kernels
 all: $(B)/hovalid $(B)/libhovalid.a
 
 $(B)/obj/%.o: src/%.c include/hovalid.h src/internal.h src/tables.h
@@ -63,6 +63,11 @@ sanitize:
 
 demo: check-deps all
 	@sh tools/demo.sh $(B)/hovalid
+
+# Regenerate the straight-line kernels from the plans (needs only the compiler).
+kernels: $(B)/libhovalid.a
+	$(CC) $(CFLAGS) tools/gen_kernels.c -o $(B)/gen_kernels $(B)/libhovalid.a $(LDFLAGS) $(LDLIBS)
+	$(B)/gen_kernels > src/kernels_gen.c.new && mv src/kernels_gen.c.new src/kernels_gen.c
 
 bench: all
 	python3 tools/bench.py --hovalid $(B)/hovalid

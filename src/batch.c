@@ -19,9 +19,18 @@ int hv_mesh_skip_reason(const hv_mesh *m, size_t e) {
 
 int hv_certify_mesh(const hv_context *ctx, const hv_mesh *m, const hv_options *opt,
                     int nthreads, hv_result *res) {
-  int err = 0;
+  int err = 0, g;
   long long e, ne = (long long)m->nelem;
+  const hv__plan *plan_of[HV__NGMSH] = {0}; /* per Gmsh type: its plan, NULL when skipped */
   if (!ctx || !m || !res) return HV_EINVAL;
+  for (g = 0; g < HV__NGMSH; g++) {
+    hv_elemtype t;
+    int dim = 0;
+    /* a type is certified when supported, of the mesh's dimension, and planar in 2D */
+    if (hv_type_from_gmsh(g, &t) || hv_gmsh_type_info(g, &dim, NULL, NULL) || dim < m->dim) continue;
+    if (dim == 2 && !m->planar) continue;
+    plan_of[g] = hv__plan_find(ctx, &t, 0);
+  }
 #ifdef _OPENMP
   if (nthreads <= 0) nthreads = omp_get_max_threads();
 #else
@@ -34,20 +43,21 @@ int hv_certify_mesh(const hv_context *ctx, const hv_mesh *m, const hv_options *o
     int myerr = hv_workspace_new(ctx, &ws);
 #pragma omp for schedule(dynamic, 256)
     for (e = 0; e < ne; e++) {
-      hv_elemtype t;
       hv_result *r = &res[e];
+      int gt = m->gmsh_type[e];
+      const hv__plan *pl = gt >= 0 && gt < HV__NGMSH ? plan_of[gt] : NULL;
       if (myerr) continue;
-      if (hv_mesh_skip_reason(m, (size_t)e) || hv_type_from_gmsh(m->gmsh_type[e], &t)) {
+      if (!pl) { /* hv_mesh_skip_reason() says why */
         memset(r, 0, sizeof *r);
         r->verdict = HV_SKIPPED; r->status = HV_ST_UNSUPPORTED;
         r->jmin_lower = -INFINITY; r->jmin_upper = INFINITY;
         continue;
       }
-      int n = hv_shape_dim(t.shape), nn = (int)(m->conn_ptr[e + 1] - m->conn_ptr[e]), i, c;
+      int n = pl->n, nn = (int)(m->conn_ptr[e + 1] - m->conn_ptr[e]), i, c;
       const size_t *cn = m->conn + m->conn_ptr[e];
       for (i = 0; i < nn; i++)
         for (c = 0; c < n; c++) xyz[i * n + c] = m->xyz[3 * cn[i] + c];
-      int rc = hv_certify(ws, &t, xyz, NULL, opt, r);
+      int rc = hv__certify_plan(ws, pl, 1, xyz, NULL, opt, r);
       if (rc) myerr = rc;
     }
     hv_workspace_free(ws);

@@ -177,5 +177,4 @@ double hv__space_eval(const hv_context *ctx, const hv__space *sp, const double *
   return sum;
 }
 
-double hv__down(double x) { return nextafter(x, -INFINITY); }
-double hv__up(double x) { return nextafter(x, INFINITY); }
+

@@ -476,12 +476,18 @@ int hv_control_coefficients(hv_workspace *ws, const hv_elemtype *t, const double
 int hv_certify(hv_workspace *ws, const hv_elemtype *t, const double *xyz,
                const double *w, const hv_options *opt_in, hv_result *res) {
   const hv__plan *pl;
-  hv_options opt;
-  loop_t L;
-  int rc = check_args(ws, t, xyz, w, &pl), nj, lagrange, st, out;
-  double err, scale, *N;
+  int rc = check_args(ws, t, xyz, w, &pl);
   if (rc) return rc;
   if (!res) return HV_EINVAL;
+  return hv__certify_plan(ws, pl, t->basis == HV_LAGRANGE, xyz, w, opt_in, res);
+}
+
+int hv__certify_plan(hv_workspace *ws, const hv__plan *pl, int lagrange, const double *xyz,
+                     const double *w, const hv_options *opt_in, hv_result *res) {
+  hv_options opt;
+  loop_t L;
+  int rc, nj, st, out;
+  double err, scale, *N;
   if (opt_in) opt = *opt_in; else hv_options_default(&opt);
   if (opt.max_subdomains < 1) opt.max_subdomains = 1;
   if (opt.max_depth < 0) opt.max_depth = 0;
@@ -493,11 +499,26 @@ int hv_certify(hv_workspace *ws, const hv_elemtype *t, const double *xyz,
   memset(res, 0, sizeof *res);
   res->jmin_lower = -INFINITY; res->jmin_upper = INFINITY;
   nj = pl->jsp.n;
-  lagrange = t->basis == HV_LAGRANGE;
   if ((rc = grow_buf(ws, hv__jacobian_work(pl) + 2 * (size_t)nj))) return rc;
   N = ws->buf + hv__jacobian_work(pl);
   st = hv__jacobian_d(pl, lagrange, xyz, w, N, &err, &scale, ws->buf);
   if (st > 0) { res->verdict = HV_UNDECIDED; res->status = st; return 0; }
+  if (opt.exact != HV_EXACT_ALWAYS) {
+    /* the sufficient test, without the queue: every coefficient > err */
+    double amax, lo = hv__down(net_min(N, nj, &amax) - err);
+    if (lo > 0) {
+      double up = INFINITY;
+      int ci;
+      for (ci = 0; ci < pl->ncorner; ci++) {
+        double v = hv__up(N[pl->corner[ci]] + err);
+        if (v < up) up = v;
+      }
+      res->verdict = HV_VALID; res->status = HV_ST_OK; res->subdomains = 1;
+      res->jmin_lower = mul_down(lo, scale);
+      res->jmin_upper = mul_up(up, scale);
+      return 0;
+    }
+  }
   memset(&L, 0, sizeof L);
   L.pl = pl; L.ws = ws; L.opt = &opt; L.nj = nj;
   out = LOOP_ESCALATE;

@@ -5,10 +5,14 @@
 #include <math.h>
 #include "internal.h"
 
+/* the generated table is sorted by Gmsh type number */
 const hv__gmsh_type *hv__gmsh_find(int gmsh_type) {
-  int i;
-  for (i = 0; i < hv__gmsh_ntypes; i++)
-    if (hv__gmsh_types[i].gmsh == gmsh_type) return &hv__gmsh_types[i];
+  int lo = 0, hi = hv__gmsh_ntypes - 1;
+  while (lo <= hi) {
+    int mid = (lo + hi) / 2, g = hv__gmsh_types[mid].gmsh;
+    if (g == gmsh_type) return &hv__gmsh_types[mid];
+    if (g < gmsh_type) lo = mid + 1; else hi = mid - 1;
+  }
   return NULL;
 }
 
@@ -180,6 +184,7 @@ static int plan_build(const hv_context *ctx, hv__plan *pl, const hv__gmsh_type *
   pl->gt = gt; pl->shape = gt->shape; pl->order = p; pl->rational = rational;
   pl->n = hv_shape_dim(gt->shape); pl->k = pl->n + (rational ? 1 : 0);
   pl->nnodes = gt->nnodes;
+  pl->kernel = rational ? NULL : hv__kernel_for(gt->gmsh);
   nf = shape_factors(gt->shape, fdim, dirf, dirc);
   for (f = 0; f < nf; f++) fdeg[f] = p;
   hv__space_init(&pl->cp, nf, fdim, fdeg, ctx);

@@ -2,6 +2,8 @@
 #ifndef HV_INTERNAL_H
 #define HV_INTERNAL_H
 
+#include <math.h>
+#include <string.h>
 #include "hovalid.h"
 #include "tables.h"
 
@@ -48,6 +50,11 @@ typedef struct {
   int *out;
 } hv__prod;
 
+/* A generated straight-line kernel (kernels_gen.c): normalized nodes X (Gmsh
+ * order) -> control net Q and coefficients N, the same doubles as jacobian.c. */
+typedef void (*hv__kernel)(const double *restrict X, double *restrict Q, double *restrict N);
+hv__kernel hv__kernel_for(int gmsh_type);
+
 /* Everything needed to compute the sign polynomial of one element type. */
 typedef struct {
   const hv__gmsh_type *gt;  /* Gmsh facts (Lagrange conversion) */
@@ -78,6 +85,7 @@ typedef struct {
   double err_gamma;         /* gamma_K of the circuit from the control net (see jacobian.c) */
   double gabs;              /* max_g of the circuit's sum of |monomials| at |Q| = 1 */
   double conv_gamma;        /* Lagrange: |Q^ - Q| <= conv_gamma * Xmax_c */
+  hv__kernel kernel;        /* Lagrange polynomial fast path, or NULL */
 #ifdef HV_HAVE_GMP
   mpz_t lcm;                /* L = lcm of C_gamma; N' = b * (L / C_gamma) is an integer */
   mpz_t *jint;              /* per coefficient: L / C_gamma */
@@ -150,8 +158,20 @@ size_t hv__jacobian_zwork(const hv__plan *pl);
 void hv__split_z(const hv__lines *l, mpz_t *in, mpz_t *left, mpz_t *right, int deg, mpz_t *tmp);
 #endif
 
-/* rounding helpers: one step toward -inf / +inf */
-double hv__down(double x);
-double hv__up(double x);
+/* certify.c: hv_certify() once the plan is known (no argument checks) */
+int hv__certify_plan(hv_workspace *ws, const hv__plan *pl, int lagrange, const double *xyz,
+                     const double *w, const hv_options *opt, hv_result *res);
+
+/* rounding helpers: the next double toward +inf / -inf (nextafter, inline) */
+static inline double hv__up(double x) {
+  uint64_t b;
+  if (x != x || x == (double)INFINITY) return x;
+  if (x == 0) return 0x1p-1074;
+  memcpy(&b, &x, 8);
+  b = x > 0 ? b + 1 : b - 1;
+  memcpy(&x, &b, 8);
+  return x;
+}
+static inline double hv__down(double x) { return -hv__up(-x); }
 
 #endif

@@ -38,6 +38,7 @@
  * most 2^-1075 absolutely, there are fewer than 2^40 operations, and no value
  * is multiplied by more than 2^60 afterwards (inputs below 2, weights below
  * 2^20): the absolute term 2^-900 covers them all. */
+#include <float.h>
 #include <math.h>
 #include <string.h>
 #include "internal.h"
@@ -55,10 +56,10 @@ size_t hv__jacobian_work(const hv__plan *pl) {
 /* Steps 1-2: normalized control net Q (cp order, k components per point).
  * Returns 0 or a positive status; *shift = total power of two applied to S. */
 static int control_net(const hv__plan *pl, const double *xyz, const double *w, int lagrange,
-                       double *Q, double *qmax, double *delta, int *shift, double *X) {
+                       double *Q, int *shift, double *X, double *xmax) {
   int n = pl->n, k = pl->k, nn = pl->nnodes, i, c, j;
   int s[3] = {0, 0, 0}, t = 0;
-  for (i = 0; i < nn * n; i++) if (!isfinite(xyz[i])) return HV_ST_NONFINITE;
+  double xm[3] = {0, 0, 0};
   if (w) {
     double wm = 0;
     for (i = 0; i < nn; i++) {
@@ -67,26 +68,36 @@ static int control_net(const hv__plan *pl, const double *xyz, const double *w, i
     }
     int e; frexp(wm, &e); t = 1 - e;
   }
+  /* a non-finite coordinate makes some difference non-finite (x_0 too: all of them) */
   for (c = 0; c < n; c++) {
     double m = 0;
+    if (!isfinite(xyz[c])) return HV_ST_NONFINITE;
     for (i = 1; i < nn; i++) {
-      double d = xyz[i * n + c] - xyz[c];
-      if (!isfinite(d)) return HV_ST_NONFINITE; /* overflow of the difference */
-      if (fabs(d) > m) m = fabs(d);
+      double d = fabs(xyz[i * n + c] - xyz[c]);
+      if (!(d <= DBL_MAX)) return HV_ST_NONFINITE; /* NaN, infinite, or overflow of the difference */
+      if (d > m) m = d;
     }
     if (m > 0) { int e; frexp(m, &e); s[c] = 1 - e; }
+    xm[c] = m;
   }
-  /* X in Gmsh node order */
+  /* X in Gmsh node order; multiplying by 2^s is ldexp (same rounding) */
+  double f[3], fw = 1;
+  int big = t < -1000 || t > 1000;
+  for (c = 0; c < n; c++) { f[c] = ldexp(1.0, s[c]); big |= s[c] < -1000 || s[c] > 1000; xmax[c] = ldexp(xm[c], s[c]); }
+  if (w) fw = ldexp(1.0, t);
   for (i = 0; i < nn; i++) {
-    for (c = 0; c < n; c++) X[i * k + c] = ldexp(xyz[i * n + c] - xyz[c], s[c]);
+    for (c = 0; c < n; c++)
+      X[i * k + c] = big ? ldexp(xyz[i * n + c] - xyz[c], s[c]) : (xyz[i * n + c] - xyz[c]) * f[c];
     if (w) {
-      double wi = ldexp(w[i], t);
+      double wi = big ? ldexp(w[i], t) : w[i] * fw;
       for (c = 0; c < n; c++) X[i * k + c] *= wi;
       X[i * k + n] = wi;
     }
   }
-  /* Q in control-net order */
-  if (lagrange) {
+  /* Q in control-net order (the generated kernel does it for common types) */
+  if (lagrange && pl->kernel) {
+    /* done with N in hv__jacobian_d */
+  } else if (lagrange) {
     const hv__gmsh_type *g = pl->gt;
     for (i = 0; i < nn; i++) {
       double *q = Q + (size_t)pl->cp_of_node[i] * k;
@@ -99,18 +110,22 @@ static int control_net(const hv__plan *pl, const double *xyz, const double *w, i
   } else {
     for (i = 0; i < nn; i++) memcpy(Q + (size_t)pl->cp_of_node[i] * k, X + (size_t)i * k, sizeof(double) * k);
   }
-  /* qmax[c]: max |Q^| ; delta[c]: bound on |Q^ - Q| (part (a) above) */
+  *shift = s[0] + s[1] + s[2] + (w ? t * (n + 1) : 0);
+  return 0;
+}
+
+/* qmax[c]: max |Q^| ; delta[c]: bound on |Q^ - Q| (part (a) above) */
+static void input_bounds(const hv__plan *pl, const double *Q, const double *xmax, int lagrange, int rational,
+                         double *qmax, double *delta) {
+  int n = pl->n, k = pl->k, nn = pl->nnodes, i, c;
   for (c = 0; c < k; c++) {
-    double m = 0, xm = 0;
+    double m = 0, xm = c < n ? xmax[c] : 0; /* max |X| over the nodes (exact) */
     for (i = 0; i < nn; i++) if (fabs(Q[i * k + c]) > m) m = fabs(Q[i * k + c]);
-    for (i = 0; i < nn; i++) if (fabs(X[i * k + c]) > xm) xm = fabs(X[i * k + c]);
     qmax[c] = m;
-    if (w) delta[c] = c < n ? 2 * (2 * 0x1p-53 / (1 - 2 * 0x1p-53)) * m : 0;
+    if (rational) delta[c] = c < n ? 2 * (2 * 0x1p-53 / (1 - 2 * 0x1p-53)) * m : 0;
     else if (lagrange) delta[c] = pl->conv_gamma * xm;
     else delta[c] = 0x1p-53 / (1 - 0x1p-53) * xm;
   }
-  *shift = s[0] + s[1] + s[2] + (w ? t * (n + 1) : 0);
-  return 0;
 }
 
 static void deriv(const hv__plan *pl, int v, const double *restrict Q, double *restrict D) {
@@ -148,9 +163,13 @@ double hv__scale0(const hv__plan *pl, int lagrange) {
 int hv__jacobian_d(const hv__plan *pl, int lagrange, const double *xyz, const double *w,
                    double *N, double *err, double *scale, double *work) {
   int k = pl->k, v, i, j, shift, st, c;
-  double qmax[4], delta[4], *X = work, *Q = X + (size_t)pl->nnodes * 4, *D[HV__MAXK], *S = NULL, *B = NULL;
+  double qmax[4], delta[4], xmax[3], *X = work, *Q = X + (size_t)pl->nnodes * 4, *D[HV__MAXK], *S = NULL, *B = NULL;
   double *p = Q + (size_t)pl->cp.n * 4;
-  if ((st = control_net(pl, xyz, w, lagrange, Q, qmax, delta, &shift, X))) return st;
+  if ((st = control_net(pl, xyz, w, lagrange, Q, &shift, X, xmax))) return st;
+  if (lagrange && pl->kernel) {
+    pl->kernel(X, Q, N);
+    goto bounds;
+  }
   for (v = 0; v < k; v++) { D[v] = p; p += (size_t)pl->dsp[v].n * k; deriv(pl, v, Q, D[v]); }
   for (c = 0; c < pl->jsp.n; c++) N[c] = 0;
   if (k == 2) {
@@ -204,6 +223,8 @@ int hv__jacobian_d(const hv__plan *pl, int lagrange, const double *xyz, const do
     }
   }
   for (c = 0; c < pl->jsp.n; c++) N[c] /= pl->jdiv[c];
+bounds:
+  input_bounds(pl, Q, xmax, lagrange, w != NULL, qmax, delta);
   {
     /* prod (q + d) - prod q = sum of positive terms: dp = dp (q_c + d_c) + p d_c */
     double pq = 1, dp = 0;

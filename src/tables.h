@@ -15,6 +15,7 @@ typedef struct {
   const int *conv_ptr, *conv_col, *conv_val; /* A in CSR, rows and columns in Gmsh node order */
 } hv__gmsh_type;
 
+#define HV__NGMSH 141 /* Gmsh type numbers are below this */
 extern const hv__gmsh_type hv__gmsh_types[];
 extern const int hv__gmsh_ntypes;
 

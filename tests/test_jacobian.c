@@ -391,9 +391,35 @@ static void test_coefficient_counts(void **s) {
   }
 }
 
+/* The generated kernels return exactly the generic path's doubles. */
+static void test_kernels_equal_generic(void **s) {
+  int ti, rep, nk = 0;
+  (void)s;
+  for (ti = 0; ti < NALL; ti++) {
+    const hv_elemtype *t = &ALL_TYPES[ti];
+    hv__plan pl = *hv__plan_find(ctx, t, 0); /* a copy without its kernel */
+    if (!pl.kernel) continue;
+    nk++;
+    pl.kernel = NULL;
+    for (rep = 0; rep < 50; rep++) {
+      double xyz[64 * 3], N1[1000], N2[1000], s1, s2, e1, e2;
+      double *w1 = malloc(sizeof(double) * hv__jacobian_work(&pl)), *w2 = malloc(sizeof(double) * hv__jacobian_work(&pl));
+      int c;
+      make_element(t, rep % 2 ? 0.3 : 0.01, xyz);
+      assert_int_equal(hv__jacobian_d(hv__plan_find(ctx, t, 0), 1, xyz, NULL, N1, &e1, &s1, w1), 0);
+      assert_int_equal(hv__jacobian_d(&pl, 1, xyz, NULL, N2, &e2, &s2, w2), 0);
+      for (c = 0; c < pl.jsp.n; c++) assert_true(N1[c] == N2[c]);
+      assert_true(e1 == e2 && s1 == s2);
+      free(w1); free(w2);
+    }
+  }
+  assert_true(nk >= 10);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(test_coefficient_counts),
+    cmocka_unit_test(test_kernels_equal_generic),
     cmocka_unit_test(test_sum_equals_direct),
     cmocka_unit_test(test_exact_at_rational_points),
     cmocka_unit_test(test_rational_vs_finite_differences),
