@@ -55,6 +55,14 @@ int hv_certify_mesh(const hv_context *ctx, const hv_mesh *m, const hv_options *o
       }
       int n = pl->n, nn = (int)(m->conn_ptr[e + 1] - m->conn_ptr[e]), i, c;
       const size_t *cn = m->conn + m->conn_ptr[e];
+#ifdef __GNUC__
+      /* node coordinates are scattered in memory: ask for those of a later element now */
+      if (e + 4 < ne) {
+        const size_t *cf = m->conn + m->conn_ptr[e + 4];
+        int q, nf = (int)(m->conn_ptr[e + 5] - m->conn_ptr[e + 4]);
+        for (q = 0; q < nf; q++) __builtin_prefetch(m->xyz + 3 * cf[q]);
+      }
+#endif
       for (i = 0; i < nn; i++)
         for (c = 0; c < n; c++) xyz[i * n + c] = m->xyz[3 * cn[i] + c];
       int rc = hv__certify_plan(ws, pl, 1, xyz, NULL, opt, r);

@@ -220,6 +220,12 @@ static int plan_build(const hv_context *ctx, hv__plan *pl, const hv__gmsh_type *
     }
     if ((rc = deriv_build(ctx, pl, pl->n, 0, -1, -1, 0))) return rc;
   }
+  {
+    double dn = 1;
+    for (i = 0; i < pl->n; i++) dn *= gt->conv_den; /* exact: den <= 216, n <= 3 */
+    pl->scale0[0] = pl->dscale;
+    pl->scale0[1] = pl->dscale / dn; /* one rounding (relative u), as mul_down allows */
+  }
   /* products */
   if (pl->k == 2) {
     space_sum(ctx, &pl->dsp[0], &pl->dsp[1], &pl->jsp);
@@ -269,6 +275,7 @@ static int plan_build(const hv_context *ctx, hv__plan *pl, const hv__gmsh_type *
         for (b = a + 1; b <= fdim[f]; b++)
           if ((rc = hv__lines_build(ctx, &pl->jsp, f, a, b, &pl->split[s++]))) return rc;
   }
+  pl->work = hv__jacobian_work(pl);
   /* Error constants of the float pipeline (derivation in jacobian.c). */
   {
     int mrow = 1, K;

@@ -86,6 +86,8 @@ typedef struct {
   double gabs;              /* max_g of the circuit's sum of |monomials| at |Q| = 1 */
   double conv_gamma;        /* Lagrange: |Q^ - Q| <= conv_gamma * Xmax_c */
   hv__kernel kernel;        /* Lagrange polynomial fast path, or NULL */
+  size_t work;              /* hv__jacobian_work() */
+  double scale0[2];         /* dscale / den^n for Bezier [0] and Lagrange [1] input */
 #ifdef HV_HAVE_GMP
   mpz_t lcm;                /* L = lcm of C_gamma; N' = b * (L / C_gamma) is an integer */
   mpz_t *jint;              /* per coefficient: L / C_gamma */
@@ -157,6 +159,10 @@ int hv__jacobian_z(const hv__plan *pl, int lagrange, const double *xyz, const do
 size_t hv__jacobian_zwork(const hv__plan *pl);
 void hv__split_z(const hv__lines *l, mpz_t *in, mpz_t *left, mpz_t *right, int deg, mpz_t *tmp);
 #endif
+
+/* io_msh.c: decimal -> double, the same result as strtod (t need not be
+ * NUL-terminated at n, but a separator or NUL must follow); 0 if not a number */
+int hv__parse_double(const char *t, size_t n, double *v);
 
 /* certify.c: hv_certify() once the plan is known (no argument checks) */
 int hv__certify_plan(hv_workspace *ws, const hv__plan *pl, int lagrange, const double *xyz,

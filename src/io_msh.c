@@ -63,7 +63,7 @@ static inline size_t token(rd_t *r, const char **tok) {
  * exact doubles, so m * 10^e or m / 10^-e is one correctly rounded operation:
  * the same result as strtod.  Anything else goes to strtod.  Returns 0 when
  * the token is not a number. */
-static int parse_double(const char *t, size_t n, double *v) {
+int hv__parse_double(const char *t, size_t n, double *v) {
   static const double p10[23] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11,
                                  1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
   const char *p = t, *e = t + n;
@@ -148,7 +148,7 @@ static int read_f64(rd_t *r, double *v, const char *what) {
   const char *t; size_t n = token(r, &t);
   char tmp[48];
   if (!n) return fail(r, "unexpected end of file: expected %s", what);
-  if (!parse_double(t, n, v)) {
+  if (!hv__parse_double(t, n, v)) {
     show(tmp, t, n);
     if (t[0] == '$') return fail(r, "section ended early: expected %s, found '%s' (fewer entries than announced?)", what, tmp);
     return fail(r, "expected %s (a number), found '%s'", what, tmp);

@@ -3,7 +3,8 @@
  *
  * Pipeline (plan built in elements.c):
  *   1. normalise: X_j = 2^s_c (x_j - x_0) per component c (one rounding: the
- *      subtraction; the power of two is exact), so max_j |X_j[c]| is in [1,2).
+ *      subtraction; the power of two is exact); s_c = 0 unless max_j |X_j[c]|
+ *      is outside [2^-60, 2^60], else it brings that maximum into [1, 2).
  *      Rational: Q_j = (w_j X_j, w_j) with w scaled by a power of two.
  *   2. Lagrange -> Bezier: Q = A X with the integer matrix A = den * M^-1.
  *   3. derivative vectors in the scaled Bernstein basis (coefficient times its
@@ -36,16 +37,20 @@
  * without cancellation and inflated by (1 + 16u) for its own roundings.
  * Underflow breaks the relative model: each underflowing operation errs by at
  * most 2^-1075 absolutely, there are fewer than 2^40 operations, and no value
- * is multiplied by more than 2^60 afterwards (inputs below 2, weights below
- * 2^20): the absolute term 2^-900 covers them all. */
+ * is multiplied by more than 2^220 afterwards (per-component input maxima in
+ * [2^-60, 2^60], else scaled into [1, 2); products of at most 4 of them and of
+ * the integer weights, below 2^20): the absolute term 2^-800 covers them all,
+ * and it is negligible next to any J built from such inputs (>= 2^-240 for a
+ * non-degenerate element). */
 #include <float.h>
 #include <math.h>
 #include <string.h>
 #include "internal.h"
 
-#define HV__TINY 0x1p-900
+#define HV__TINY 0x1p-800
 
 size_t hv__jacobian_work(const hv__plan *pl) {
+  if (pl->work) return pl->work;
   size_t n = (size_t)pl->nnodes * 4 + (size_t)pl->cp.n * 4;
   int v;
   for (v = 0; v < pl->k; v++) n += (size_t)pl->dsp[v].n * 4;
@@ -77,15 +82,25 @@ static int control_net(const hv__plan *pl, const double *xyz, const double *w, i
       if (!(d <= DBL_MAX)) return HV_ST_NONFINITE; /* NaN, infinite, or overflow of the difference */
       if (d > m) m = d;
     }
-    if (m > 0) { int e; frexp(m, &e); s[c] = 1 - e; }
+    /* scale by a power of two only when the range is extreme: within
+     * [2^-60, 2^60] the bound below holds as it is (see HV__TINY) */
+    if (m > 0 && (m < 0x1p-60 || m > 0x1p60)) { int e; frexp(m, &e); s[c] = 1 - e; }
     xm[c] = m;
   }
   /* X in Gmsh node order; multiplying by 2^s is ldexp (same rounding) */
   double f[3], fw = 1;
-  int big = t < -1000 || t > 1000;
-  for (c = 0; c < n; c++) { f[c] = ldexp(1.0, s[c]); big |= s[c] < -1000 || s[c] > 1000; xmax[c] = ldexp(xm[c], s[c]); }
+  int big = t < -1000 || t > 1000, unit = !w;
+  for (c = 0; c < n; c++) unit &= s[c] == 0;
+  for (c = 0; c < n && !unit; c++) {
+    f[c] = ldexp(1.0, s[c]);
+    big |= s[c] < -1000 || s[c] > 1000;
+  }
+  for (c = 0; c < n; c++) xmax[c] = unit ? xm[c] : ldexp(xm[c], s[c]);
   if (w) fw = ldexp(1.0, t);
-  for (i = 0; i < nn; i++) {
+  if (unit) { /* the common case: differences only */
+    for (i = 0; i < nn; i++)
+      for (c = 0; c < n; c++) X[i * k + c] = xyz[i * n + c] - xyz[c];
+  } else for (i = 0; i < nn; i++) {
     for (c = 0; c < n; c++)
       X[i * k + c] = big ? ldexp(xyz[i * n + c] - xyz[c], s[c]) : (xyz[i * n + c] - xyz[c]) * f[c];
     if (w) {
@@ -154,10 +169,7 @@ static inline void wedge4(const double *restrict a, const double *restrict b, do
 }
 
 double hv__scale0(const hv__plan *pl, int lagrange) {
-  double den = lagrange ? pl->gt->conv_den : 1, dn = 1;
-  int c;
-  for (c = 0; c < pl->n; c++) dn *= den; /* exact: den <= 216, n <= 3 */
-  return pl->dscale / dn;
+  return lagrange ? pl->scale0[1] : pl->scale0[0];
 }
 
 int hv__jacobian_d(const hv__plan *pl, int lagrange, const double *xyz, const double *w,
@@ -231,6 +243,6 @@ bounds:
     for (c = 0; c < k; c++) { dp = dp * (qmax[c] + delta[c]) + pq * delta[c]; pq *= qmax[c]; }
     *err = pl->gabs * (pl->err_gamma * pq + dp) * (1 + 16 * 0x1p-53) + HV__TINY;
   }
-  *scale = ldexp(hv__scale0(pl, lagrange), -shift);
+  *scale = shift ? ldexp(hv__scale0(pl, lagrange), -shift) : hv__scale0(pl, lagrange);
   return 0;
 }

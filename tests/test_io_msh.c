@@ -112,8 +112,37 @@ static void test_truncated_binary(void **s) {
   remove("build/trunc.msh");
 }
 
+/* the fast decimal parser gives strtod's double, bit for bit */
+static void test_parse_double(void **s) {
+  static const char *fmt[] = {"%.16g", "%.17g", "%g", "%.3e", "%.15f", "%.20g", "%a"};
+  static const char *odd[] = {"0", "-0", "1e22", "1e23", "9007199254740993", "123456789012345678901234",
+                              "0.000000000000000000001", "1e-400", "1e400", "-inf", "nan", ".5", "5.", "+3"};
+  char buf[64];
+  int i, f;
+  (void)s;
+  for (i = 0; i < 200000; i++) {
+    double x = ldexp(rng_sym(), (int)(rng_u64() % 80) - 40), y, z;
+    if (i % 3 == 0) x = (double)(int64_t)(rng_u64() % 2000001) / 1000.0 - 1000;
+    f = i % 7;
+    snprintf(buf, sizeof buf, fmt[f], x);
+    z = strtod(buf, NULL);
+    assert_true(hv__parse_double(buf, strlen(buf), &y));
+    if (memcmp(&y, &z, 8)) { print_error("'%s': %.17g != strtod %.17g\n", buf, y, z); fail(); }
+  }
+  for (i = 0; i < (int)(sizeof odd / sizeof odd[0]); i++) {
+    double y, z = strtod(odd[i], NULL);
+    assert_true(hv__parse_double(odd[i], strlen(odd[i]), &y));
+    if (!(isnan(z) && isnan(y))) assert_true(memcmp(&y, &z, 8) == 0);
+  }
+  double y;
+  assert_false(hv__parse_double("1.2.3", 5, &y));
+  assert_false(hv__parse_double("abc", 3, &y));
+  assert_false(hv__parse_double("1e", 2, &y));
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
+    cmocka_unit_test(test_parse_double),
     cmocka_unit_test(test_four_encodings),
     cmocka_unit_test(test_small_files),
     cmocka_unit_test(test_malformed),

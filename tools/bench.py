@@ -24,9 +24,9 @@ import gmsh
 
 CASES = {  # name: (dim, order, builder, target count, perturbation fraction)
     "p2tet": (3, 2, "box", 2e5, 0.10),
-    "p3tet": (3, 3, "box", 2e5, 0.08),
+    "p3tet": (3, 3, "box", 2e5, 0.03),
     "p2tri": (2, 2, "square", 2e5, 0.12),
-    "q2hex": (3, 2, "hexbox", 2e5, 0.12),
+    "q2hex": (3, 2, "hexbox", 2e5, 0.08),
 }
 
 
