@@ -57,6 +57,10 @@ test: check-deps
 	$(MAKE) all $(TESTBIN)
 	@set -e; for t in $(TESTBIN); do echo "== $$t"; $$t; done
 	@sh tests/cli_test.sh $(B)/hovalid
+	@echo "== without GMP (make GMP=0): the CLI tests again"
+	@$(MAKE) -s GMP=0 B=build-nogmp build-nogmp/hovalid > /dev/null
+	@sh tests/cli_test.sh build-nogmp/hovalid
+	@sh tests/install_test.sh
 
 sanitize:
 	$(MAKE) SAN=1 test
@@ -80,4 +84,4 @@ install: all
 	sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@LIBS@|$(LDLIBS) $(LDFLAGS)|' tools/hovalid.pc.in > $(DESTDIR)$(PREFIX)/lib/pkgconfig/hovalid.pc
 
 clean:
-	rm -rf build build-san
+	rm -rf build build-san build-nogmp

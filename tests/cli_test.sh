@@ -41,13 +41,19 @@ else
 fi
 
 # the same verdicts whatever the arithmetic mode and the thread count
+gmp=1; "$HV" --version | grep -q "no GMP" && gmp=0
 for f in tests/data/box-tet10-perturbed.msh tests/data/disk-tri10-perturbed.msh tests/data/cube-hex27-perturbed.msh; do
   "$HV" -j 1 --elements="$T/a.csv" "$f" > /dev/null
   "$HV" -j 2 --elements="$T/b.csv" "$f" > /dev/null
   if cmp -s "$T/a.csv" "$T/b.csv"; then ok; else ko "$f: CSV differs between -j 1 and -j 2"; fi
-  "$HV" --exact=always --elements="$T/c.csv" "$f" > /dev/null
-  cut -d, -f1-3 "$T/a.csv" > "$T/a3"; cut -d, -f1-3 "$T/c.csv" > "$T/c3"
-  if cmp -s "$T/a3" "$T/c3"; then ok; else ko "$f: verdicts differ between --exact=auto and always"; fi
+  if [ $gmp = 1 ]; then
+    "$HV" --exact=always --elements="$T/c.csv" "$f" > /dev/null
+    cut -d, -f1-3 "$T/a.csv" > "$T/a3"; cut -d, -f1-3 "$T/c.csv" > "$T/c3"
+    if cmp -s "$T/a3" "$T/c3"; then ok; else ko "$f: verdicts differ between --exact=auto and always"; fi
+  else
+    "$HV" --exact=always "$f" > /dev/null 2>&1; rc=$?
+    if [ $rc = 3 ]; then ok; else ko "--exact=always without GMP: exit $rc, expected 3"; fi
+  fi
 done
 
 # CSV: header, one row per certified element, ids are Gmsh tags, witness for invalid rows
