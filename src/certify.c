@@ -484,10 +484,27 @@ int hv_certify(hv_workspace *ws, const hv_elemtype *t, const double *xyz,
 
 int hv__certify_plan(hv_workspace *ws, const hv__plan *pl, int lagrange, const double *xyz,
                      const double *w, const hv_options *opt_in, hv_result *res) {
+  int rc, st;
+  double err, scale, *N;
+  if ((rc = grow_buf(ws, hv__jacobian_work(pl) + 2 * (size_t)pl->jsp.n))) return rc;
+  N = ws->buf + hv__jacobian_work(pl);
+  st = hv__jacobian_d(pl, lagrange, xyz, w, N, &err, &scale, ws->buf);
+  if (st > 0) {
+    memset(res, 0, sizeof *res);
+    res->jmin_lower = -INFINITY; res->jmin_upper = INFINITY;
+    res->verdict = HV_UNDECIDED; res->status = st;
+    return 0;
+  }
+  return hv__certify_net(ws, pl, lagrange, xyz, w, opt_in, N, err, scale, res);
+}
+
+int hv__certify_net(hv_workspace *ws, const hv__plan *pl, int lagrange, const double *xyz,
+                    const double *w, const hv_options *opt_in, const double *Nin, double err,
+                    double scale, hv_result *res) {
   hv_options opt;
   loop_t L;
-  int rc, nj, st, out;
-  double err, scale, *N;
+  int rc, nj, out;
+  double *N;
   if (opt_in) opt = *opt_in; else hv_options_default(&opt);
   if (opt.max_subdomains < 1) opt.max_subdomains = 1;
   if (opt.max_depth < 0) opt.max_depth = 0;
@@ -499,18 +516,14 @@ int hv__certify_plan(hv_workspace *ws, const hv__plan *pl, int lagrange, const d
   memset(res, 0, sizeof *res);
   res->jmin_lower = -INFINITY; res->jmin_upper = INFINITY;
   nj = pl->jsp.n;
-  if ((rc = grow_buf(ws, hv__jacobian_work(pl) + 2 * (size_t)nj))) return rc;
-  N = ws->buf + hv__jacobian_work(pl);
-  st = hv__jacobian_d(pl, lagrange, xyz, w, N, &err, &scale, ws->buf);
-  if (st > 0) { res->verdict = HV_UNDECIDED; res->status = st; return 0; }
   if (opt.exact != HV_EXACT_ALWAYS) {
     /* the sufficient test, without the queue: every coefficient > err */
-    double amax, lo = hv__down(net_min(N, nj, &amax) - err);
+    double amax, lo = hv__down(net_min(Nin, nj, &amax) - err);
     if (lo > 0) {
       double up = INFINITY;
       int ci;
       for (ci = 0; ci < pl->ncorner; ci++) {
-        double v = hv__up(N[pl->corner[ci]] + err);
+        double v = hv__up(Nin[pl->corner[ci]] + err);
         if (v < up) up = v;
       }
       res->verdict = HV_VALID; res->status = HV_ST_OK; res->subdomains = 1;
@@ -519,6 +532,10 @@ int hv__certify_plan(hv_workspace *ws, const hv__plan *pl, int lagrange, const d
       return 0;
     }
   }
+  /* the slow path keeps N (and -N for classification) in the workspace */
+  if ((rc = grow_buf(ws, hv__jacobian_work(pl) + 2 * (size_t)nj))) return rc;
+  N = ws->buf + hv__jacobian_work(pl);
+  if (N != Nin) memcpy(N, Nin, sizeof(double) * nj);
   memset(&L, 0, sizeof L);
   L.pl = pl; L.ws = ws; L.opt = &opt; L.nj = nj;
   out = LOOP_ESCALATE;

@@ -185,6 +185,7 @@ static int plan_build(const hv_context *ctx, hv__plan *pl, const hv__gmsh_type *
   pl->n = hv_shape_dim(gt->shape); pl->k = pl->n + (rational ? 1 : 0);
   pl->nnodes = gt->nnodes;
   pl->kernel = rational ? NULL : hv__kernel_for(gt->gmsh);
+  pl->kernel4 = rational ? NULL : hv__kernel4_for(gt->gmsh);
   nf = shape_factors(gt->shape, fdim, dirf, dirc);
   for (f = 0; f < nf; f++) fdeg[f] = p;
   hv__space_init(&pl->cp, nf, fdim, fdeg, ctx);

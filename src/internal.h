@@ -54,6 +54,8 @@ typedef struct {
  * order) -> control net Q and coefficients N, the same doubles as jacobian.c. */
 typedef void (*hv__kernel)(const double *restrict X, double *restrict Q, double *restrict N);
 hv__kernel hv__kernel_for(int gmsh_type);
+/* The same for four elements at once: X, Q, N lane-major (entry i of element l at [4 i + l]). */
+hv__kernel hv__kernel4_for(int gmsh_type);
 
 /* Everything needed to compute the sign polynomial of one element type. */
 typedef struct {
@@ -86,6 +88,7 @@ typedef struct {
   double gabs;              /* max_g of the circuit's sum of |monomials| at |Q| = 1 */
   double conv_gamma;        /* Lagrange: |Q^ - Q| <= conv_gamma * Xmax_c */
   hv__kernel kernel;        /* Lagrange polynomial fast path, or NULL */
+  hv__kernel kernel4;       /* the same, four elements at once */
   size_t work;              /* hv__jacobian_work() */
   double scale0[2];         /* dscale / den^n for Bezier [0] and Lagrange [1] input */
 #ifdef HV_HAVE_GMP
@@ -149,6 +152,12 @@ const hv__gmsh_type *hv__gmsh_find(int gmsh_type);
 int hv__jacobian_d(const hv__plan *pl, int lagrange, const double *xyz, const double *w,
                    double *N, double *err, double *scale, double *work);
 size_t hv__jacobian_work(const hv__plan *pl);
+/* The pieces of hv__jacobian_d, for the 4-lane batch path: step 1 (and step 2
+ * when no kernel does it), then the error bound and scale from Q. */
+int hv__jacobian_pre(const hv__plan *pl, int lagrange, const double *xyz, const double *w,
+                     double *X, double *Q, int *shift, double *xmax);
+void hv__jacobian_post(const hv__plan *pl, int lagrange, int rational, const double *Q,
+                       const double *xmax, int shift, double *err, double *scale);
 /* dscale / den^n: J_true = N * scale0 * 2^(-shift) */
 double hv__scale0(const hv__plan *pl, int lagrange);
 
@@ -167,6 +176,10 @@ int hv__parse_double(const char *t, size_t n, double *v);
 /* certify.c: hv_certify() once the plan is known (no argument checks) */
 int hv__certify_plan(hv_workspace *ws, const hv__plan *pl, int lagrange, const double *xyz,
                      const double *w, const hv_options *opt, hv_result *res);
+/* The same once the float net is known: N (jsp.n doubles), err, scale. */
+int hv__certify_net(hv_workspace *ws, const hv__plan *pl, int lagrange, const double *xyz,
+                    const double *w, const hv_options *opt, const double *N, double err,
+                    double scale, hv_result *res);
 
 /* rounding helpers: the next double toward +inf / -inf (nextafter, inline) */
 static inline double hv__up(double x) {
