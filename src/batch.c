@@ -17,10 +17,76 @@ int hv_mesh_skip_reason(const hv_mesh *m, size_t e) {
   return 0;
 }
 
+static const hv__plan *elem_plan(const hv_mesh *m, const hv__plan *const *plan_of, long long e) {
+  int gt = m->gmsh_type[e];
+  return gt >= 0 && gt < HV__NGMSH ? plan_of[gt] : NULL;
+}
+
+/* the element's node coordinates, contiguous, prefetching those of element e + 4 */
+static void gather(const hv_mesh *m, const hv__plan *pl, long long e, double *xyz) {
+  int n = pl->n, nn = (int)(m->conn_ptr[e + 1] - m->conn_ptr[e]), i, c;
+  const size_t *cn = m->conn + m->conn_ptr[e];
+#ifdef __GNUC__
+  if ((size_t)e + 4 < m->nelem) {
+    const size_t *cf = m->conn + m->conn_ptr[e + 4];
+    int q, nf = (int)(m->conn_ptr[e + 5] - m->conn_ptr[e + 4]);
+    for (q = 0; q < nf; q++) __builtin_prefetch(m->xyz + 3 * cf[q]);
+  }
+#endif
+  for (i = 0; i < nn; i++)
+    for (c = 0; c < n; c++) xyz[i * n + c] = m->xyz[3 * cn[i] + c];
+}
+
+static int certify1(hv_workspace *ws, const hv__plan *pl, const hv_mesh *m, long long e,
+                    const hv_options *opt, hv_result *r) {
+  double xyz[64 * 3];
+  if (!pl) { /* hv_mesh_skip_reason() says why */
+    memset(r, 0, sizeof *r);
+    r->verdict = HV_SKIPPED; r->status = HV_ST_UNSUPPORTED;
+    r->jmin_lower = -INFINITY; r->jmin_upper = INFINITY;
+    return 0;
+  }
+  gather(m, pl, e, xyz);
+  return hv__certify_plan(ws, pl, 1, xyz, NULL, opt, r);
+}
+
+/* Four elements of one type: normalise each, one 4-lane kernel call for the
+ * control coefficients (the same doubles as the scalar kernel), then each
+ * element's bound and decision. */
+#define HV__LANE_NJ 256   /* largest J space among the kernel types (hex27: 216) */
+#define HV__LANE_NX (27 * 3)
+static int certify4(hv_workspace *ws, const hv__plan *pl, const hv_mesh *m, long long e0,
+                    const hv_options *opt, hv_result *r) {
+  double xyz[4][64 * 3], X[HV__LANE_NX], X4[4 * HV__LANE_NX], Q4[4 * HV__LANE_NX], N4[4 * HV__LANE_NJ];
+  double xmax[4][3], Q[HV__LANE_NX], N[HV__LANE_NJ], err, scale;
+  int shift[4], st[4], l, i, nx = pl->nnodes * pl->k, nj = pl->jsp.n, rc;
+  if (nx > HV__LANE_NX || nj > HV__LANE_NJ) {
+    for (l = 0; l < 4; l++) if ((rc = certify1(ws, pl, m, e0 + l, opt, &r[l]))) return rc;
+    return 0;
+  }
+  for (l = 0; l < 4; l++) {
+    gather(m, pl, e0 + l, xyz[l]);
+    st[l] = hv__jacobian_pre(pl, 1, xyz[l], NULL, X, Q, &shift[l], xmax[l]);
+    for (i = 0; i < nx; i++) X4[4 * i + l] = st[l] ? 0 : X[i];
+  }
+  pl->kernel4(X4, Q4, N4);
+  for (l = 0; l < 4; l++) {
+    if (st[l]) { /* non-finite input: the scalar path reports it */
+      if ((rc = hv__certify_plan(ws, pl, 1, xyz[l], NULL, opt, &r[l]))) return rc;
+      continue;
+    }
+    for (i = 0; i < nx; i++) Q[i] = Q4[4 * i + l];
+    for (i = 0; i < nj; i++) N[i] = N4[4 * i + l];
+    hv__jacobian_post(pl, 1, 0, Q, xmax[l], shift[l], &err, &scale);
+    if ((rc = hv__certify_net(ws, pl, 1, xyz[l], NULL, opt, N, err, scale, &r[l]))) return rc;
+  }
+  return 0;
+}
+
 int hv_certify_mesh(const hv_context *ctx, const hv_mesh *m, const hv_options *opt,
                     int nthreads, hv_result *res) {
   int err = 0, g;
-  long long e, ne = (long long)m->nelem;
+  long long ne = (long long)m->nelem;
   const hv__plan *plan_of[HV__NGMSH] = {0}; /* per Gmsh type: its plan, NULL when skipped */
   if (!ctx || !m || !res) return HV_EINVAL;
   for (g = 0; g < HV__NGMSH; g++) {
@@ -39,34 +105,28 @@ int hv_certify_mesh(const hv_context *ctx, const hv_mesh *m, const hv_options *o
 #pragma omp parallel num_threads(nthreads) reduction(min : err)
   {
     hv_workspace *ws = NULL;
-    double xyz[64 * 3];
     int myerr = hv_workspace_new(ctx, &ws);
-#pragma omp for schedule(dynamic, 256)
-    for (e = 0; e < ne; e++) {
-      hv_result *r = &res[e];
-      int gt = m->gmsh_type[e];
-      const hv__plan *pl = gt >= 0 && gt < HV__NGMSH ? plan_of[gt] : NULL;
+    long long gi, ng = (ne + 3) / 4;
+    /* groups of four consecutive elements: the 4-lane kernel when they share a
+     * type that has one, else one by one; results are the same either way */
+#pragma omp for schedule(dynamic, 64)
+    for (gi = 0; gi < ng; gi++) {
+      long long e0 = 4 * gi, e1 = e0 + 4 < ne ? e0 + 4 : ne;
+      const hv__plan *pl = elem_plan(m, plan_of, e0);
+      /* small nets: the copies cost more than the lanes save */
+      int lanes = e1 - e0 == 4 && pl && pl->kernel4 && pl->jsp.n >= 10, l;
+      for (l = 1; l < 4 && lanes; l++) lanes = elem_plan(m, plan_of, e0 + l) == pl;
       if (myerr) continue;
-      if (!pl) { /* hv_mesh_skip_reason() says why */
-        memset(r, 0, sizeof *r);
-        r->verdict = HV_SKIPPED; r->status = HV_ST_UNSUPPORTED;
-        r->jmin_lower = -INFINITY; r->jmin_upper = INFINITY;
+      if (lanes) {
+        int rc = certify4(ws, pl, m, e0, opt, res + e0);
+        if (rc) myerr = rc;
         continue;
       }
-      int n = pl->n, nn = (int)(m->conn_ptr[e + 1] - m->conn_ptr[e]), i, c;
-      const size_t *cn = m->conn + m->conn_ptr[e];
-#ifdef __GNUC__
-      /* node coordinates are scattered in memory: ask for those of a later element now */
-      if (e + 4 < ne) {
-        const size_t *cf = m->conn + m->conn_ptr[e + 4];
-        int q, nf = (int)(m->conn_ptr[e + 5] - m->conn_ptr[e + 4]);
-        for (q = 0; q < nf; q++) __builtin_prefetch(m->xyz + 3 * cf[q]);
+      long long e;
+      for (e = e0; e < e1; e++) {
+        int rc = certify1(ws, elem_plan(m, plan_of, e), m, e, opt, &res[e]);
+        if (rc) myerr = rc;
       }
-#endif
-      for (i = 0; i < nn; i++)
-        for (c = 0; c < n; c++) xyz[i * n + c] = m->xyz[3 * cn[i] + c];
-      int rc = hv__certify_plan(ws, pl, 1, xyz, NULL, opt, r);
-      if (rc) myerr = rc;
     }
     hv_workspace_free(ws);
     if (myerr < err) err = myerr;

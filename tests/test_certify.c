@@ -238,9 +238,49 @@ static void test_statuses(void **s) {
   assert_int_equal(hv_certify(ws, &bad, x, NULL, NULL, &r), HV_EUNSUPPORTED);
 }
 
+/* hv_certify_mesh (OpenMP, 4-lane kernels) gives, element by element, exactly
+ * what hv_certify gives alone */
+static void test_mesh_equals_single(void **s) {
+  static const char *files[] = {"tests/data/box-tet10-perturbed.msh", "tests/data/cube-hex27-perturbed.msh",
+                                "tests/data/slab-prism18-perturbed.msh", "tests/data/disk-tri10-perturbed.msh",
+                                "tests/data/square-quad9-perturbed.msh"};
+  unsigned f;
+  (void)s;
+  for (f = 0; f < sizeof files / sizeof files[0]; f++) {
+    hv_mesh m;
+    char err[256];
+    size_t e;
+    int th;
+    assert_int_equal(hv_read_msh(files[f], &m, err, sizeof err), 0);
+    hv_result *r = malloc(sizeof(hv_result) * m.nelem);
+    for (th = 1; th <= 2; th++) {
+      assert_int_equal(hv_certify_mesh(ctx, &m, NULL, th, r), 0);
+      for (e = 0; e < m.nelem; e++) {
+        hv_elemtype t;
+        hv_result one;
+        double x[64 * 3];
+        int i, c, n;
+        if (r[e].verdict == HV_SKIPPED) { assert_true(hv_mesh_skip_reason(&m, e) != 0); continue; }
+        assert_int_equal(hv_type_from_gmsh(m.gmsh_type[e], &t), 0);
+        n = hv_shape_dim(t.shape);
+        for (i = 0; i < hv_type_nnodes(&t); i++)
+          for (c = 0; c < n; c++) x[i * n + c] = m.xyz[3 * m.conn[m.conn_ptr[e] + i] + c];
+        assert_int_equal(hv_certify(ws, &t, x, NULL, NULL, &one), 0);
+        assert_int_equal(one.verdict, r[e].verdict);
+        assert_int_equal(one.status, r[e].status);
+        assert_true(one.jmin_lower == r[e].jmin_lower && one.jmin_upper == r[e].jmin_upper);
+        assert_true(memcmp(one.witness_ref, r[e].witness_ref, sizeof one.witness_ref) == 0);
+      }
+    }
+    free(r);
+    hv_mesh_free(&m);
+  }
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(test_statuses),
+    cmocka_unit_test(test_mesh_equals_single),
     cmocka_unit_test(test_zero_at_vertex),
     cmocka_unit_test(test_zero_inside),
     cmocka_unit_test(test_invariances),
