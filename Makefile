@@ -58,8 +58,8 @@ test: check-deps
 	@set -e; for t in $(TESTBIN); do echo "== $$t"; $$t; done
 	@sh tests/cli_test.sh $(B)/hovalid
 	@echo "== without GMP (make GMP=0): the CLI tests again"
-	@$(MAKE) -s GMP=0 B=build-nogmp build-nogmp/hovalid > /dev/null
-	@sh tests/cli_test.sh build-nogmp/hovalid
+	@$(MAKE) -s GMP=0 B=$(B)-nogmp $(B)-nogmp/hovalid > /dev/null
+	@sh tests/cli_test.sh $(B)-nogmp/hovalid
 	@sh tests/install_test.sh
 
 sanitize:
@@ -84,4 +84,4 @@ install: all
 	sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@LIBS@|$(LDLIBS) $(LDFLAGS)|' tools/hovalid.pc.in > $(DESTDIR)$(PREFIX)/lib/pkgconfig/hovalid.pc
 
 clean:
-	rm -rf build build-san build-nogmp
+	rm -rf build build-san build-nogmp build-san-nogmp
