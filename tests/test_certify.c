@@ -127,6 +127,56 @@ static void test_invariances(void **s) {
   }
 }
 
+/* Orientation-preserving symmetries of the reference element renumber the
+ * nodes without changing the map's image: the verdict stays.  Simplices: even
+ * permutations of the barycentric coordinates; boxes: a quarter turn in the
+ * (xi_1, xi_2) plane.  Node j of the new element is the old node whose lattice
+ * point is the image of node j's. */
+static int sym_lattice(const hv_elemtype *t, const int *a, int *b) {
+  int p = t->order, n = hv_shape_dim(t->shape), k;
+  if (t->shape == HV_TRI || t->shape == HV_TET) {
+    int lam[4], mu[4];
+    lam[0] = p; for (k = 0; k < n; k++) { lam[k + 1] = a[k]; lam[0] -= a[k]; }
+    /* 3-cycle (0 1 2): even */
+    mu[0] = lam[1]; mu[1] = lam[2]; mu[2] = lam[0]; mu[3] = n == 3 ? lam[3] : 0;
+    for (k = 0; k < n; k++) b[k] = mu[k + 1];
+  } else if (t->shape == HV_PRISM) { /* the 3-cycle on the triangle, the segment kept */
+    int l0 = p - a[0] - a[1];
+    b[0] = a[1]; b[1] = l0; b[2] = a[2];
+  } else { /* (u, v) -> (p - v, u): a rotation, determinant +1 */
+    b[0] = p - a[1]; b[1] = a[0]; if (n == 3) b[2] = a[2];
+  }
+  return 0;
+}
+
+static void test_symmetries(void **s) {
+  int ti, rep;
+  (void)s;
+  for (ti = 0; ti < NALL; ti++) {
+    const hv_elemtype *t = &ALL_TYPES[ti];
+    int nn = hv_type_nnodes(t), n = hv_shape_dim(t->shape), i, j, c, map[64];
+    for (j = 0; j < nn; j++) {
+      int a[3], b[3], q[3];
+      hv_type_node_lattice(t, j, a);
+      sym_lattice(t, a, b);
+      map[j] = -1;
+      for (i = 0; i < nn; i++) {
+        hv_type_node_lattice(t, i, q);
+        if (q[0] == b[0] && q[1] == b[1] && (n == 2 || q[2] == b[2])) map[j] = i;
+      }
+      assert_true(map[j] >= 0);
+    }
+    for (rep = 0; rep < 8; rep++) {
+      double x[64 * 3], y[64 * 3];
+      make_element(t, 0.02 + 0.05 * rep, x);
+      for (j = 0; j < nn; j++) for (c = 0; c < n; c++) y[j * n + c] = x[map[j] * n + c];
+      hv_result r0 = run(t, x, NULL, HV_EXACT_AUTO), r1 = run(t, y, NULL, HV_EXACT_AUTO);
+      assert_int_equal(r0.verdict, r1.verdict);
+      if (r0.verdict == HV_VALID) assert_true(r1.jmin_lower <= r0.jmin_upper && r0.jmin_lower <= r1.jmin_upper);
+    }
+  }
+}
+
 /* P2 triangle (0,0) (1,0) (0,1) whose edge 01 node makes J(vertex 0) = 4 d
  * exactly: d/dxi1 = 4 m01 - x1 - 3 x0 = (4 (0.25 + d) - 1, 0.4) and d/dxi2 = (0, 1). */
 static void p2_tri(double d, double *x) {
@@ -284,6 +334,7 @@ int main(void) {
     cmocka_unit_test(test_zero_at_vertex),
     cmocka_unit_test(test_zero_inside),
     cmocka_unit_test(test_invariances),
+    cmocka_unit_test(test_symmetries),
     cmocka_unit_test(test_float_vs_exact),
   };
   return cmocka_run_group_tests(tests, setup, teardown);
