@@ -274,12 +274,10 @@ static int loop_d(loop_t *L, const double *N, double err, int allow_escalate) {
       L->lower = cur->lower;
       return LOOP_UNDECIDED;
     }
-    /* split: two children; the parent's slot is reused by the left one */
+    /* split: two children in a recycled or new slot and a new one; the
+     * parent's slot is recycled once they are made */
     int sp = choose_split(pl, cur), ls, rs;
     rs = nfree ? ws->freel[--nfree] : nslot++;
-    if ((rc = grow_slots(ws, (size_t)nslot + 1, (size_t)nj, 0))) return rc;
-    nd = ws->nodes; hp.nd = nd; hp.h = ws->heap; cur = &nd[s];
-    c = ws->pool + (size_t)s * nj;
     ls = nslot++;
     if ((rc = grow_slots(ws, (size_t)nslot + 1, (size_t)nj, 0))) return rc;
     nd = ws->nodes; hp.nd = nd; hp.h = ws->heap; cur = &nd[s];

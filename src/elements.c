@@ -39,7 +39,6 @@ int hv_type_nnodes(const hv_elemtype *t) {
 }
 
 const char *hv_type_name(const hv_elemtype *t) {
-  static const char *names[6] = {"?", "tri", "quad", "tet", "hex", "prism"};
   static const char *full[6][5] = {
     {"?", "?", "?", "?", "?"},
     {"?", "tri3", "tri6", "tri10", "tri15"},
@@ -47,7 +46,6 @@ const char *hv_type_name(const hv_elemtype *t) {
     {"?", "tet4", "tet10", "tet20", "tet35"},
     {"?", "hex8", "hex27", "hex64", "?"},
     {"?", "prism6", "prism18", "?", "?"}};
-  (void)names;
   if (!t || t->shape < 1 || t->shape > 5 || t->order < 1 || t->order > 4) return "?";
   return full[t->shape][t->order];
 }

@@ -46,7 +46,7 @@ static int min_exp(const double *x, int n, int stride) {
 int hv__jacobian_z(const hv__plan *pl, int lagrange, const double *xyz, const double *w,
                    mpz_t *N, mpz_t *z, int *zexp) {
   int n = pl->n, k = pl->k, nn = pl->nnodes, i, j, c, v, t;
-  mpz_t *X = z, *Q = X + (size_t)nn * 4, *D[HV__MAXK], *p, *tmp;
+  mpz_t *X = z, *Q = X + (size_t)nn * 4, *D[HV__MAXK], *p;
   int ew = 0;
   if (w) ew = min_exp(w, nn, 1);
   *zexp = w ? (n + 1) * ew : 0;
@@ -100,7 +100,6 @@ int hv__jacobian_z(const hv__plan *pl, int lagrange, const double *xyz, const do
     }
   }
   for (c = 0; c < pl->jsp.n; c++) mpz_set_ui(N[c], 0);
-  tmp = p + (size_t)pl->s12sp.n * 6 + (size_t)pl->s23sp.n * 6;
   if (k == 2) {
     for (i = 0; i < pl->p01.na; i++)
       for (j = 0; j < pl->p01.nb; j++) {
@@ -146,7 +145,6 @@ int hv__jacobian_z(const hv__plan *pl, int lagrange, const double *xyz, const do
         mpz_addmul(o, a[3], b[2]); mpz_submul(o, a[4], b[1]); mpz_addmul(o, a[5], b[0]);
       }
   }
-  (void)tmp;
   for (c = 0; c < pl->jsp.n; c++) mpz_mul(N[c], N[c], pl->jint[c]);
   return 0;
 }

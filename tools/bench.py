@@ -20,7 +20,10 @@ import subprocess
 import sys
 import time
 
-import gmsh
+try:
+    import gmsh
+except ImportError:
+    sys.exit("make bench needs the gmsh Python package: pip install gmsh")
 
 CASES = {  # name: (dim, order, builder, target count, perturbation fraction)
     "p2tet": (3, 2, "box", 2e5, 0.10),
