@@ -192,10 +192,12 @@ static void physical_point(const hv_workspace *ws, const hv__plan *pl, int lagra
   for (c = 0; c < 3; c++) out[c] = c < n ? num[c] / den : 0;
 }
 
-/* a >= 0: a value <= a * f, where f is known within a relative 5u */
+/* A value <= a * f, where f > 0 is known within a relative 5u.  When a > 0 the
+ * product is > 0, so 0 is a bound too (it matters when a * f underflows). */
 static double mul_down(double a, double f) {
   if (a == -INFINITY || a == INFINITY) return a;
-  return hv__down(a >= 0 ? a * f * (1 - 8 * U) : a * f * (1 + 8 * U));
+  double r = hv__down(a >= 0 ? a * f * (1 - 8 * U) : a * f * (1 + 8 * U));
+  return a > 0 && r < 0 ? 0 : r;
 }
 static double mul_up(double a, double f) { return -mul_down(-a, f); }
 
