@@ -78,7 +78,7 @@ static int certify4(hv_workspace *ws, const hv__plan *pl, const hv_mesh *m, long
     for (i = 0; i < nx; i++) Q[i] = Q4[4 * i + l];
     for (i = 0; i < nj; i++) N[i] = N4[4 * i + l];
     hv__jacobian_post(pl, 1, 0, Q, xmax[l], shift[l], &err, &scale);
-    if ((rc = hv__certify_net(ws, pl, 1, xyz[l], NULL, opt, N, err, scale, &r[l]))) return rc;
+    if ((rc = hv__certify_net(ws, pl, 1, xyz[l], NULL, NULL, opt, N, err, scale, &r[l]))) return rc;
   }
   return 0;
 }

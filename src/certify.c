@@ -495,12 +495,12 @@ int hv__certify_plan(hv_workspace *ws, const hv__plan *pl, int lagrange, const d
     res->verdict = HV_UNDECIDED; res->status = st;
     return 0;
   }
-  return hv__certify_net(ws, pl, lagrange, xyz, w, opt_in, N, err, scale, res);
+  return hv__certify_net(ws, pl, lagrange, xyz, w, NULL, opt_in, N, err, scale, res);
 }
 
 int hv__certify_net(hv_workspace *ws, const hv__plan *pl, int lagrange, const double *xyz,
-                    const double *w, const hv_options *opt_in, const double *Nin, double err,
-                    double scale, hv_result *res) {
+                    const double *w, const hv__netsrc *src, const hv_options *opt_in,
+                    const double *Nin, double err, double scale, hv_result *res) {
   hv_options opt;
   loop_t L;
   int rc, nj, out;
@@ -562,12 +562,17 @@ int hv__certify_net(hv_workspace *ws, const hv__plan *pl, int lagrange, const do
     /* exact path: integers, no rounding anywhere */
     size_t zw = hv__jacobian_zwork(pl);
     int i, allzero = 1, zexp;
+    double fz;
     if ((rc = grow_zbuf(ws, ZTMP + zw + 2 * (size_t)nj))) return rc;
     mpz_t *Z = ws->zbuf + ZTMP, *ZN = Z + zw;
-    hv__jacobian_z(pl, lagrange, xyz, w, ZN, Z, &zexp);
+    if (src) {
+      if ((rc = src->exact_net(src, pl, ZN, Z, zw, &fz))) return rc;
+    } else {
+      hv__jacobian_z(pl, lagrange, xyz, w, ZN, Z, &zexp);
+      /* J_true = N' / L * scale0 * 2^zexp; fz is within a relative 3u */
+      fz = ldexp(hv__scale0(pl, lagrange), zexp) / mpz_get_d(pl->lcm);
+    }
     for (i = 0; i < nj; i++) if (mpz_sgn(ZN[i])) allzero = 0;
-    /* J_true = N' / L * scale0 * 2^zexp; fz is within a relative 3u */
-    double fz = ldexp(hv__scale0(pl, lagrange), zexp) / mpz_get_d(pl->lcm);
     res->exact = 1;
     out = loop_z(&L, ZN);
     if (out < 0) return out;
@@ -587,7 +592,9 @@ int hv__certify_net(hv_workspace *ws, const hv__plan *pl, int lagrange, const do
     }
   }
 #endif
-  if (res->verdict == HV_INVALID)
-    physical_point(ws, pl, lagrange, xyz, w, res->witness_ref, res->witness_xyz);
+  if (res->verdict == HV_INVALID) {
+    if (src) src->point(src, res->witness_ref, res->witness_xyz);
+    else physical_point(ws, pl, lagrange, xyz, w, res->witness_ref, res->witness_xyz);
+  }
   return 0;
 }

@@ -175,25 +175,34 @@ static double gabs_max(const hv__plan *pl) {
   return res;
 }
 
-static int plan_build(const hv_context *ctx, hv__plan *pl, const hv__gmsh_type *gt, int rational) {
+/* A plan for a shape with one degree per factor (deg[f]); gt: the Gmsh type
+ * whose Lagrange nodes and conversion the plan serves, or NULL for a Bezier net
+ * given in tensor order (box direction 0 fastest: NURBS spans). */
+static int plan_build_deg(const hv_context *ctx, hv__plan *pl, int shape, const int *deg,
+                          const hv__gmsh_type *gt, int rational) {
   int fdim[HV__MAXF], fdeg[HV__MAXF], dirf[3], dirc[3], nf, f, i, v, rc, c;
-  int p = gt->order;
+  int p = deg[0];
   memset(pl, 0, sizeof *pl);
-  pl->gt = gt; pl->shape = gt->shape; pl->order = p; pl->rational = rational;
-  pl->n = hv_shape_dim(gt->shape); pl->k = pl->n + (rational ? 1 : 0);
-  pl->nnodes = gt->nnodes;
-  pl->kernel = rational ? NULL : hv__kernel_for(gt->gmsh);
-  pl->kernel4 = rational ? NULL : hv__kernel4_for(gt->gmsh);
-  nf = shape_factors(gt->shape, fdim, dirf, dirc);
-  for (f = 0; f < nf; f++) fdeg[f] = p;
+  pl->gt = gt; pl->shape = shape; pl->order = p; pl->rational = rational;
+  pl->n = hv_shape_dim(shape); pl->k = pl->n + (rational ? 1 : 0);
+  pl->kernel = rational || !gt ? NULL : hv__kernel_for(gt->gmsh);
+  pl->kernel4 = rational || !gt ? NULL : hv__kernel4_for(gt->gmsh);
+  nf = shape_factors(shape, fdim, dirf, dirc);
+  for (f = 0; f < nf; f++) { fdeg[f] = deg[f]; if (deg[f] < 1 || deg[f] > HV__MAXDEG) return HV_EUNSUPPORTED; }
   hv__space_init(&pl->cp, nf, fdim, fdeg, ctx);
+  pl->nnodes = gt ? gt->nnodes : pl->cp.n;
   if (pl->cp.n != pl->nnodes) return HV_EINVAL;
   pl->cp_of_node = malloc(sizeof(int) * (size_t)pl->nnodes);
   if (!pl->cp_of_node) return HV_ENOMEM;
   for (i = 0; i < pl->nnodes; i++) {
     int a[HV__MAXF][4] = {{0}}, d;
-    for (d = 0; d < pl->n; d++) a[dirf[d]][dirc[d]] = gt->lattice[pl->n * i + d];
-    for (f = 0; f < nf; f++) a[f][0] = p - a[f][1] - a[f][2] - a[f][3];
+    if (gt) {
+      for (d = 0; d < pl->n; d++) a[dirf[d]][dirc[d]] = gt->lattice[pl->n * i + d];
+    } else { /* tensor order, direction 0 fastest (boxes only) */
+      int r = i;
+      for (d = 0; d < pl->n; d++) { a[d][1] = r % (deg[d] + 1); r /= deg[d] + 1; }
+    }
+    for (f = 0; f < nf; f++) a[f][0] = fdeg[f] - a[f][1] - a[f][2] - a[f][3];
     pl->cp_of_node[i] = hv__space_rank(ctx, &pl->cp, a);
     if (pl->cp_of_node[i] < 0) return HV_EINVAL;
   }
@@ -203,7 +212,7 @@ static int plan_build(const hv_context *ctx, hv__plan *pl, const hv__gmsh_type *
   if (!rational) {
     for (v = 0; v < pl->n; v++) {
       if ((rc = deriv_build(ctx, pl, v, dirf[v], dirc[v], 0, 1))) return rc;
-      pl->dscale *= p;
+      pl->dscale *= fdeg[dirf[v]];
     }
   } else if (nf == 1) {
     /* S = (1/p) det[d_l1 X, ..., d_ln X, d_l0 X], d_lk X = p sum B^{p-1}_b Q_{b+e_k} */
@@ -215,13 +224,13 @@ static int plan_build(const hv_context *ctx, hv__plan *pl, const hv__gmsh_type *
     /* boxes and prisms: S = det[dX/dxi_1, ..., dX/dxi_n, X] (not degree-reduced) */
     for (v = 0; v < pl->n; v++) {
       if ((rc = deriv_build(ctx, pl, v, dirf[v], dirc[v], 0, 1))) return rc;
-      pl->dscale *= p;
+      pl->dscale *= fdeg[dirf[v]];
     }
     if ((rc = deriv_build(ctx, pl, pl->n, 0, -1, -1, 0))) return rc;
   }
   {
     double dn = 1;
-    for (i = 0; i < pl->n; i++) dn *= gt->conv_den; /* exact: den <= 216, n <= 3 */
+    for (i = 0; i < pl->n && gt; i++) dn *= gt->conv_den; /* exact: den <= 216, n <= 3 */
     pl->scale0[0] = pl->dscale;
     pl->scale0[1] = pl->dscale / dn; /* one rounding (relative u), as mul_down allows */
   }
@@ -279,7 +288,7 @@ static int plan_build(const hv_context *ctx, hv__plan *pl, const hv__gmsh_type *
   {
     int mrow = 1, K;
     double rowmax = 1, u = 0x1p-53;
-    if (!rational)
+    if (!rational && gt)
       for (i = 0; i < pl->nnodes; i++) {
         double sa = 0;
         int j;
@@ -321,6 +330,29 @@ static int plan_build(const hv_context *ctx, hv__plan *pl, const hv__gmsh_type *
   }
 #endif
   return 0;
+}
+
+static void plan_free(hv__plan *pl);
+
+static int plan_build(const hv_context *ctx, hv__plan *pl, const hv__gmsh_type *gt, int rational) {
+  int deg[3] = {gt->order, gt->order, gt->order};
+  return plan_build_deg(ctx, pl, gt->shape, deg, gt, rational);
+}
+
+int hv__plan_new_box(const hv_context *ctx, int dim, const int *deg, int rational, hv__plan **out) {
+  hv__plan *pl = calloc(1, sizeof *pl);
+  int rc;
+  if (!pl) return HV_ENOMEM;
+  rc = plan_build_deg(ctx, pl, dim == 2 ? HV_QUAD : HV_HEX, deg, NULL, rational);
+  if (rc) { hv__plan_free(pl); return rc; }
+  *out = pl;
+  return 0;
+}
+
+void hv__plan_free(hv__plan *pl) {
+  if (!pl) return;
+  plan_free(pl);
+  free(pl);
 }
 
 static void plan_free(hv__plan *pl) {

@@ -45,8 +45,8 @@ static int min_exp(const double *x, int n, int stride) {
 
 int hv__jacobian_z(const hv__plan *pl, int lagrange, const double *xyz, const double *w,
                    mpz_t *N, mpz_t *z, int *zexp) {
-  int n = pl->n, k = pl->k, nn = pl->nnodes, i, j, c, v, t;
-  mpz_t *X = z, *Q = X + (size_t)nn * 4, *D[HV__MAXK], *p;
+  int n = pl->n, k = pl->k, nn = pl->nnodes, i, j, c;
+  mpz_t *X = z, *Q = X + (size_t)nn * 4;
   int ew = 0;
   if (w) ew = min_exp(w, nn, 1);
   *zexp = w ? (n + 1) * ew : 0;
@@ -84,7 +84,13 @@ int hv__jacobian_z(const hv__plan *pl, int lagrange, const double *xyz, const do
     for (i = 0; i < nn; i++)
       for (c = 0; c < k; c++) mpz_set(Q[(size_t)pl->cp_of_node[i] * k + c], X[i * k + c]);
   }
-  p = Q + (size_t)pl->cp.n * 4;
+  return hv__net_z(pl, Q, N, Q + (size_t)pl->cp.n * 4);
+}
+
+/* Steps 3-5 on an integer control net Q (cp order, k components). */
+int hv__net_z(const hv__plan *pl, mpz_t *Q, mpz_t *N, mpz_t *p) {
+  int k = pl->k, i, j, c, v, t;
+  mpz_t *D[HV__MAXK];
   for (v = 0; v < k; v++) {
     D[v] = p; p += (size_t)pl->dsp[v].n * k;
     for (t = 0; t < pl->dsp[v].n; t++) {

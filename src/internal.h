@@ -142,6 +142,10 @@ double hv__space_eval(const hv_context *ctx, const hv__space *sp, const double *
 /* elements.c */
 const hv__plan *hv__plan_find(const hv_context *ctx, const hv_elemtype *t, int rational);
 const hv__gmsh_type *hv__gmsh_find(int gmsh_type);
+/* A plan for a Bezier box of degrees deg[0..dim-1], control points in tensor
+ * order (direction 0 fastest); owned by the caller, free with hv__plan_free. */
+int hv__plan_new_box(const hv_context *ctx, int dim, const int *deg, int rational, hv__plan **pl);
+void hv__plan_free(hv__plan *pl);
 
 /* jacobian.c: the float pipeline.
  * [in] xyz (Lagrange nodes or control points), weights (NULL or rational)
@@ -166,6 +170,9 @@ double hv__scale0(const hv__plan *pl, int lagrange);
 int hv__jacobian_z(const hv__plan *pl, int lagrange, const double *xyz, const double *w,
                    mpz_t *N, mpz_t *work, int *zexp);
 size_t hv__jacobian_zwork(const hv__plan *pl);
+/* steps 3-5 on an integer control net Q (cp order, k components); work: the
+ * part of hv__jacobian_zwork() after 4 (nnodes + cp.n) entries */
+int hv__net_z(const hv__plan *pl, mpz_t *Q, mpz_t *N, mpz_t *work);
 void hv__split_z(const hv__lines *l, mpz_t *in, mpz_t *left, mpz_t *right, int deg, mpz_t *tmp);
 #endif
 
@@ -176,10 +183,23 @@ int hv__parse_double(const char *t, size_t n, double *v);
 /* certify.c: hv_certify() once the plan is known (no argument checks) */
 int hv__certify_plan(hv_workspace *ws, const hv__plan *pl, int lagrange, const double *xyz,
                      const double *w, const hv_options *opt, hv_result *res);
-/* The same once the float net is known: N (jsp.n doubles), err, scale. */
+/* A net that does not come from nodes (a NURBS span): how to get its exact
+ * integer net (N' with J_true = N' * fz, fz > 0 known within a relative 3u;
+ * returns 0 or a negative code) and the physical point of a reference point. */
+typedef struct hv__netsrc {
+#ifdef HV_HAVE_GMP
+  int (*exact_net)(const struct hv__netsrc *src, const hv__plan *pl, mpz_t *N, mpz_t *work,
+                   size_t nwork, double *fz);
+#endif
+  void (*point)(const struct hv__netsrc *src, const double *ref, double *xyz);
+  const void *data;
+} hv__netsrc;
+
+/* The same once the float net is known: N (jsp.n doubles), err, scale; the
+ * element is xyz/w (lagrange: its basis), or src when src is not NULL. */
 int hv__certify_net(hv_workspace *ws, const hv__plan *pl, int lagrange, const double *xyz,
-                    const double *w, const hv_options *opt, const double *N, double err,
-                    double scale, hv_result *res);
+                    const double *w, const hv__netsrc *src, const hv_options *opt,
+                    const double *N, double err, double scale, hv_result *res);
 
 /* rounding helpers: the next double toward +inf / -inf (nextafter, inline) */
 static inline double hv__up(double x) {
