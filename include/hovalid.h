@@ -154,6 +154,43 @@ int hv_certify(hv_workspace *ws, const hv_elemtype *type, const double *xyz,
 int hv_control_coefficients(hv_workspace *ws, const hv_elemtype *type, const double *xyz,
                             const double *weights, double *coef, int *ncoef, double *err);
 
+/* ---- B-spline and NURBS patches --------------------------------------------- */
+
+/* A tensor-product B-spline (weights NULL) or NURBS patch.  All arrays are the
+ * caller's.  Control points are numbered with direction 0 fastest:
+ * point (i, j, k) is at index i + ncp[0] (j + ncp[1] k). */
+typedef struct {
+  int dim;               /* 2 (planar patch, x in R^2) or 3 (volume, x in R^3) */
+  int degree[3];         /* per direction, 1..4 */
+  int ncp[3];            /* control points per direction (> degree) */
+  const double *knots[3];/* per direction: ncp + degree + 1 non-decreasing values,
+                            clamped (first and last repeated degree + 1 times);
+                            interior multiplicity at most degree (C^0) */
+  const double *xyz;     /* dim doubles per control point */
+  const double *weights; /* NULL, or one weight > 0 per control point */
+} hv_patch;
+
+/* Check a patch.  Returns 0, or HV_EINVAL with a sentence in err (may be NULL)
+ * naming what is wrong: knot vector not non-decreasing, wrong knot count,
+ * unclamped ends, a weight <= 0 or not finite, a non-finite coordinate. */
+int hv_patch_check(const hv_patch *p, char *err, size_t errlen);
+
+/* Number of non-empty knot spans per direction (zero-length spans do not
+ * count); *total = their product.  Returns 0 or HV_EINVAL. */
+int hv_patch_spans(const hv_patch *p, int nspan[3], size_t *total);
+
+/* Certify every non-empty span (Bezier extraction in homogeneous coordinates,
+ * then the element procedure on each rational Bezier box).
+ * [out] res    caller array of `total` results (hv_patch_spans), span (i, j, k)
+ *              at i + nspan[0] (j + nspan[1] k); witness_ref holds the patch
+ *              parameters (u, v, w) of the witness
+ * [out] worst  NULL, or the patch verdict: the worst span's
+ * For B-splines the bounds are those of J; for NURBS those of
+ * S = det[dX/du, dX/dv, (dX/dw,) X] with X = (w x, w) (the sign of J).
+ * Returns 0 or a negative HV_E... code (HV_EINVAL for a bad patch). */
+int hv_certify_patch(hv_workspace *ws, const hv_patch *p, const hv_options *opt,
+                     hv_result *res, int *worst);
+
 /* ---- Meshes ---------------------------------------------------------------- */
 
 /* A mesh as read from a file: nodes and elements of any Gmsh type. */

@@ -162,6 +162,10 @@ int hv__jacobian_pre(const hv__plan *pl, int lagrange, const double *xyz, const 
                      double *X, double *Q, int *shift, double *xmax);
 void hv__jacobian_post(const hv__plan *pl, int lagrange, int rational, const double *Q,
                        const double *xmax, int shift, double *err, double *scale);
+/* Steps 3-5 on a given control net Q (cp order, k components) known within
+ * delta[c] per component: N and its proved error bound (work: jacobian_work). */
+int hv__net_d(const hv__plan *pl, const double *Q, const double *delta, double *N, double *err,
+              double *work);
 /* dscale / den^n: J_true = N * scale0 * 2^(-shift) */
 double hv__scale0(const hv__plan *pl, int lagrange);
 
@@ -175,6 +179,9 @@ size_t hv__jacobian_zwork(const hv__plan *pl);
 int hv__net_z(const hv__plan *pl, mpz_t *Q, mpz_t *N, mpz_t *work);
 void hv__split_z(const hv__lines *l, mpz_t *in, mpz_t *left, mpz_t *right, int deg, mpz_t *tmp);
 #endif
+
+/* nurbs.c: x(u, v[, w]) of a patch through its Bezier extraction */
+int hv__patch_eval(const hv_patch *p, const double *uvw, double *xyz);
 
 /* io_msh.c: decimal -> double, the same result as strtod (t need not be
  * NUL-terminated at n, but a separator or NUL must follow); 0 if not a number */

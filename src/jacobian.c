@@ -172,32 +172,10 @@ double hv__scale0(const hv__plan *pl, int lagrange) {
   return lagrange ? pl->scale0[1] : pl->scale0[0];
 }
 
-int hv__jacobian_pre(const hv__plan *pl, int lagrange, const double *xyz, const double *w,
-                     double *X, double *Q, int *shift, double *xmax) {
-  return control_net(pl, xyz, w, lagrange, Q, shift, X, xmax);
-}
-
-void hv__jacobian_post(const hv__plan *pl, int lagrange, int rational, const double *Q,
-                       const double *xmax, int shift, double *err, double *scale) {
-  double qmax[4], delta[4], pq = 1, dp = 0;
-  int c;
-  input_bounds(pl, Q, xmax, lagrange, rational, qmax, delta);
-  /* prod (q + d) - prod q = sum of positive terms: dp = dp (q_c + d_c) + p d_c */
-  for (c = 0; c < pl->k; c++) { dp = dp * (qmax[c] + delta[c]) + pq * delta[c]; pq *= qmax[c]; }
-  *err = pl->gabs * (pl->err_gamma * pq + dp) * (1 + 16 * 0x1p-53) + HV__TINY;
-  *scale = shift ? ldexp(hv__scale0(pl, lagrange), -shift) : hv__scale0(pl, lagrange);
-}
-
-int hv__jacobian_d(const hv__plan *pl, int lagrange, const double *xyz, const double *w,
-                   double *N, double *err, double *scale, double *work) {
-  int k = pl->k, v, i, j, shift, st, c;
-  double xmax[3], *X = work, *Q = X + (size_t)pl->nnodes * 4, *D[HV__MAXK], *S = NULL, *B = NULL;
-  double *p = Q + (size_t)pl->cp.n * 4;
-  if ((st = control_net(pl, xyz, w, lagrange, Q, &shift, X, xmax))) return st;
-  if (lagrange && pl->kernel) {
-    pl->kernel(X, Q, N);
-    goto bounds;
-  }
+/* Steps 3-5: derivative vectors, products, division, from the control net Q. */
+static void products_d(const hv__plan *pl, const double *Q, double *N, double *p) {
+  int k = pl->k, v, i, j, c;
+  double *D[HV__MAXK], *S = NULL, *B = NULL;
   for (v = 0; v < k; v++) { D[v] = p; p += (size_t)pl->dsp[v].n * k; deriv(pl, v, Q, D[v]); }
   for (c = 0; c < pl->jsp.n; c++) N[c] = 0;
   if (k == 2) {
@@ -251,6 +229,50 @@ int hv__jacobian_d(const hv__plan *pl, int lagrange, const double *xyz, const do
     }
   }
   for (c = 0; c < pl->jsp.n; c++) N[c] /= pl->jdiv[c];
+}
+
+int hv__net_d(const hv__plan *pl, const double *Q, const double *delta, double *N, double *err,
+              double *work) {
+  int k = pl->k, c, i;
+  double qmax[4], pq = 1, dp = 0;
+  products_d(pl, Q, N, work);
+  for (c = 0; c < k; c++) {
+    double m = 0;
+    for (i = 0; i < pl->cp.n; i++) if (fabs(Q[i * k + c]) > m) m = fabs(Q[i * k + c]);
+    qmax[c] = m;
+  }
+  for (c = 0; c < k; c++) { dp = dp * (qmax[c] + delta[c]) + pq * delta[c]; pq *= qmax[c]; }
+  *err = pl->gabs * (pl->err_gamma * pq + dp) * (1 + 16 * 0x1p-53) + HV__TINY;
+  return 0;
+}
+
+int hv__jacobian_pre(const hv__plan *pl, int lagrange, const double *xyz, const double *w,
+                     double *X, double *Q, int *shift, double *xmax) {
+  return control_net(pl, xyz, w, lagrange, Q, shift, X, xmax);
+}
+
+void hv__jacobian_post(const hv__plan *pl, int lagrange, int rational, const double *Q,
+                       const double *xmax, int shift, double *err, double *scale) {
+  double qmax[4], delta[4], pq = 1, dp = 0;
+  int c;
+  input_bounds(pl, Q, xmax, lagrange, rational, qmax, delta);
+  /* prod (q + d) - prod q = sum of positive terms: dp = dp (q_c + d_c) + p d_c */
+  for (c = 0; c < pl->k; c++) { dp = dp * (qmax[c] + delta[c]) + pq * delta[c]; pq *= qmax[c]; }
+  *err = pl->gabs * (pl->err_gamma * pq + dp) * (1 + 16 * 0x1p-53) + HV__TINY;
+  *scale = shift ? ldexp(hv__scale0(pl, lagrange), -shift) : hv__scale0(pl, lagrange);
+}
+
+int hv__jacobian_d(const hv__plan *pl, int lagrange, const double *xyz, const double *w,
+                   double *N, double *err, double *scale, double *work) {
+  int shift, st;
+  double xmax[3], *X = work, *Q = X + (size_t)pl->nnodes * 4;
+  double *p = Q + (size_t)pl->cp.n * 4;
+  if ((st = control_net(pl, xyz, w, lagrange, Q, &shift, X, xmax))) return st;
+  if (lagrange && pl->kernel) {
+    pl->kernel(X, Q, N);
+    goto bounds;
+  }
+  products_d(pl, Q, N, p);
 bounds:
   hv__jacobian_post(pl, lagrange, w != NULL, Q, xmax, shift, err, scale);
   return 0;
