@@ -191,6 +191,20 @@ int hv_patch_spans(const hv_patch *p, int nspan[3], size_t *total);
 int hv_certify_patch(hv_workspace *ws, const hv_patch *p, const hv_options *opt,
                      hv_result *res, int *worst);
 
+/* A set of patches read from a file (owns every array it points to). */
+typedef struct {
+  int dim;
+  int npatch;
+  hv_patch *patch;
+} hv_nurbs_mesh;
+
+/* Read an MFEM NURBS mesh ("MFEM NURBS mesh v1.0"): the 'patches' form and
+ * the topology form (elements, edges, knotvectors, weights, FiniteElementSpace).
+ * [out] m: free with hv_nurbs_mesh_free().  [out] err: "file:line: message".
+ * Returns 0, HV_EIO, HV_EFORMAT or HV_ENOMEM. */
+int hv_read_mfem_nurbs(const char *path, hv_nurbs_mesh *m, char *err, size_t errlen);
+void hv_nurbs_mesh_free(hv_nurbs_mesh *m);
+
 /* ---- Meshes ---------------------------------------------------------------- */
 
 /* A mesh as read from a file: nodes and elements of any Gmsh type. */
