@@ -24,7 +24,7 @@ typedef struct {
   const char *path;
   char *buf;
   size_t len, pos;
-  long line;
+  long line, tline;   /* current line; line of the last token read */
   char *err; size_t errlen;
   int rc;
 } mr_t;
@@ -33,7 +33,7 @@ static int mfail(mr_t *r, const char *fmt, ...) {
   if (r->rc) return r->rc;
   if (r->err && r->errlen) {
     va_list ap;
-    int n = snprintf(r->err, r->errlen, "%s:%ld: ", r->path, r->line);
+    int n = snprintf(r->err, r->errlen, "%s:%ld: ", r->path, r->tline ? r->tline : r->line);
     va_start(ap, fmt);
     if (n >= 0 && (size_t)n < r->errlen) vsnprintf(r->err + n, r->errlen - (size_t)n, fmt, ap);
     va_end(ap);
@@ -50,6 +50,7 @@ static char *tok(mr_t *r) {
     else if (c != ' ' && c != '\t' && c != '\r' && c != 0) break;
     r->pos++;
   }
+  r->tline = r->line;
   if (r->pos >= r->len) return NULL;
   char *t = r->buf + r->pos;
   while (r->pos < r->len && !strchr(" \t\r\n#", r->buf[r->pos]) && r->buf[r->pos]) r->pos++;
@@ -144,20 +145,30 @@ static int read_patches(mr_t *r, hv_nurbs_mesh *m, int dim) {
     tok(r);
     if (geti(r, &nkv, "the number of knot vectors")) return r->rc;
     if (nkv != dim) return mfail(r, "a patch of a %dD mesh needs %d knot vectors, not %ld", dim, dim, nkv);
-    for (d = 0; d < nkv; d++) { if (read_kv(r, &kv[d])) return r->rc; n *= kv[d].ncp; }
-    if (expect(r, "dimension") || geti(r, &sd, "the space dimension")) return r->rc;
-    if (sd != dim) return mfail(r, "patch space dimension %ld differs from the mesh dimension %d", sd, dim);
-    char *kind = tok(r);
-    if (!kind || (strcmp(kind, "controlpoints") && strcmp(kind, "controlpoints_homogeneous") &&
-                  strcmp(kind, "controlpoints_cartesian")))
-      return mfail(r, "expected 'controlpoints' or 'controlpoints_cartesian'");
+    for (d = 0; d < nkv && !read_kv(r, &kv[d]); d++) n *= kv[d].ncp;
+    if (!r->rc && (expect(r, "dimension") || geti(r, &sd, "the space dimension"))) {}
+    if (!r->rc && sd != dim) mfail(r, "patch space dimension %ld differs from the mesh dimension %d", sd, dim);
+    char *kind = r->rc ? NULL : tok(r);
+    if (!r->rc && (!kind || (strcmp(kind, "controlpoints") && strcmp(kind, "controlpoints_homogeneous") &&
+                             strcmp(kind, "controlpoints_cartesian"))))
+      mfail(r, "expected 'controlpoints' or 'controlpoints_cartesian'");
+    if (r->rc) { for (d = 0; d < 3; d++) free(kv[d].k); return r->rc; }
     int cart = !strcmp(kind, "controlpoints_cartesian");
     double *x = malloc(sizeof(double) * (size_t)(n * dim)), *w = malloc(sizeof(double) * (size_t)n);
     if (!x || !w) { free(x); free(w); return r->rc = HV_ENOMEM; }
     for (i = 0; i < n; i++) {
       for (c = 0; c < dim; c++) if (getd(r, &x[i * dim + c], "a control point coordinate")) break;
-      if (r->rc || getd(r, &w[i], "a weight")) { free(x); free(w); return r->rc; }
-      if (!(w[i] > 0)) { free(x); free(w); return mfail(r, "control point %ld: weight %g is not > 0", i, w[i]); }
+      if (r->rc || getd(r, &w[i], "a weight")) {
+        free(x); free(w);
+        for (d = 0; d < nkv; d++) free(kv[d].k);
+        return r->rc;
+      }
+      if (!(w[i] > 0)) {
+        double wi = w[i];
+        free(x); free(w);
+        for (d = 0; d < nkv; d++) free(kv[d].k);
+        return mfail(r, "control point %ld: weight %g is not > 0", i, wi);
+      }
       if (!cart) for (c = 0; c < dim; c++) x[i * dim + c] /= w[i]; /* homogeneous -> Cartesian */
     }
     if (add_patch(r, m, dim, kv, x, w)) return r->rc;

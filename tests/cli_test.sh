@@ -40,6 +40,20 @@ else
   echo "note: $REAL not found, real meshes not checked"
 fi
 
+# MFEM NURBS meshes: every span valid (cross-checked in tests/test_nurbs.c by
+# Cox-de Boor sampling), rows named patch:i:j[:k]
+if [ -d "$REAL" ]; then
+  for spec in "mfem-square-disc-nurbs.mesh 4" "mfem-square-disc-nurbs-patch.mesh 9" "mfem-beam-quad-nurbs.mesh 8" \
+              "mfem-beam-hex-nurbs.mesh 8" "mfem-3patch-nurbs.mesh 3" "mfem-plus-nurbs.mesh 5"; do
+    set -- $spec
+    "$HV" --json --elements="$T/n.csv" "$REAL/$1" > "$T/n.json"; rc=$?
+    if [ $rc = 0 ] && [ "$(field valid "$T/n.json")" = "$2" ] && [ "$(field elements "$T/n.json")" = "$2" ]; then ok; else ko "$1: exit $rc, $(cat "$T/n.json")"; fi
+    if sed -n 2p "$T/n.csv" | grep -q "^patch:1:0:0"; then ok; else ko "$1: CSV ids: $(sed -n 2p "$T/n.csv")"; fi
+  done
+fi
+"$HV" tests/data/bad/mfem-bad-knots.mesh > /dev/null 2> "$T/err"; rc=$?
+if [ $rc = 3 ] && grep -q "mfem-bad-knots.mesh:34: " "$T/err"; then ok; else ko "bad MFEM file: exit $rc, $(cat "$T/err")"; fi
+
 # the same verdicts whatever the arithmetic mode and the thread count
 gmp=1; "$HV" --version | grep -q "no GMP" && gmp=0
 for f in tests/data/box-tet10-perturbed.msh tests/data/disk-tri10-perturbed.msh tests/data/cube-hex27-perturbed.msh; do

@@ -236,6 +236,136 @@ static void test_bad_patches(void **s) {
   assert_int_equal(hv_certify_patch(ws, &p, NULL, &r, NULL), HV_EINVAL);
 }
 
+/* ---- MFEM NURBS files ------------------------------------------------------- */
+
+#define REAL "../shared/data/real/"
+
+/* samples of the boundary sides of a patch (2D: 4 sides x 5 points; 3D: 6 faces
+ * x 3x3 points), in patch parameters at the knot-vector ends */
+static int side_samples(const hv_patch *p, int side, double pts[9][3]) {
+  int d = side / 2, hi = side % 2, a, b, n = 0, c;
+  double lo[3], up[3];
+  for (c = 0; c < p->dim; c++) { lo[c] = p->knots[c][0]; up[c] = p->knots[c][p->ncp[c] + p->degree[c]]; }
+  if (p->dim == 2) {
+    for (a = 0; a < 5; a++) {
+      double uv[3] = {0, 0, 0};
+      uv[d] = hi ? up[d] : lo[d];
+      uv[1 - d] = lo[1 - d] + (up[1 - d] - lo[1 - d]) * a / 4.0;
+      hv__patch_eval(p, uv, pts[n++]);
+    }
+    return n;
+  }
+  int e1 = (d + 1) % 3, e2 = (d + 2) % 3;
+  for (a = 0; a < 3; a++)
+    for (b = 0; b < 3; b++) {
+      double uvw[3];
+      uvw[d] = hi ? up[d] : lo[d];
+      uvw[e1] = lo[e1] + (up[e1] - lo[e1]) * a / 2.0;
+      uvw[e2] = lo[e2] + (up[e2] - lo[e2]) * b / 2.0;
+      hv__patch_eval(p, uvw, pts[n++]);
+    }
+  return n;
+}
+
+/* number of side pairs of different patches whose samples coincide as sets;
+ * a side that matches only partly fails the test */
+static int shared_sides(const hv_nurbs_mesh *m) {
+  int pa, pb, sa, sb, count = 0;
+  for (pa = 0; pa < m->npatch; pa++)
+    for (pb = pa + 1; pb < m->npatch; pb++)
+      for (sa = 0; sa < 2 * m->dim; sa++)
+        for (sb = 0; sb < 2 * m->dim; sb++) {
+          double A[9][3], B[9][3];
+          int na = side_samples(&m->patch[pa], sa, A), nb = side_samples(&m->patch[pb], sb, B), i, j, hit = 0;
+          for (i = 0; i < na; i++)
+            for (j = 0; j < nb; j++) {
+              double dd = 0;
+              int c;
+              for (c = 0; c < m->dim; c++) dd += (A[i][c] - B[j][c]) * (A[i][c] - B[j][c]);
+              if (dd < 1e-20) { hit++; break; }
+            }
+          if (hit == na) count++;
+          else if (hit > (m->dim == 2 ? 2 : 3)) { print_error("patches %d and %d: sides meet in %d of %d points\n", pa + 1, pb + 1, hit, na); fail(); }
+        }
+  return count;
+}
+
+/* independent verdict: J of the Cox-de Boor map by central differences on a
+ * grid inside every span; all positive -> the patch must be valid */
+static int sampled_positive(const hv_patch *p) {
+  int i, j, l, nl = p->dim == 3 ? 6 : 1;
+  double lo[3] = {0, 0, 0}, up[3] = {0, 0, 0};
+  int c;
+  for (c = 0; c < p->dim; c++) { lo[c] = p->knots[c][0]; up[c] = p->knots[c][p->ncp[c] + p->degree[c]]; }
+  for (l = 0; l < nl; l++)
+    for (j = 0; j < 13; j++)
+      for (i = 0; i < 13; i++) {
+        double uvw[3] = {lo[0] + (up[0] - lo[0]) * (i + 0.5) / 13, lo[1] + (up[1] - lo[1]) * (j + 0.5) / 13,
+                         lo[2] + (up[2] - lo[2]) * (l + 0.5) / nl}, G[3][3], h = 1e-6;
+        int d, e;
+        for (d = 0; d < p->dim; d++) {
+          double a[3], b[3], x1[3], x2[3];
+          memcpy(a, uvw, sizeof a); memcpy(b, uvw, sizeof b);
+          a[d] += h; b[d] -= h;
+          deboor_eval(p, a, x1); deboor_eval(p, b, x2);
+          for (e = 0; e < p->dim; e++) G[e][d] = (x1[e] - x2[e]) / (2 * h);
+        }
+        double J = p->dim == 2 ? G[0][0] * G[1][1] - G[0][1] * G[1][0]
+                               : G[0][0] * (G[1][1] * G[2][2] - G[1][2] * G[2][1]) - G[0][1] * (G[1][0] * G[2][2] - G[1][2] * G[2][0]) +
+                                     G[0][2] * (G[1][0] * G[2][1] - G[1][1] * G[2][0]);
+        if (!(J > 0)) return 0;
+      }
+  return 1;
+}
+
+static void test_mfem_files(void **s) {
+  static const struct { const char *f; int npatch, shared; } files[] = {
+    {REAL "mfem-square-disc-nurbs.mesh", 4, 4}, {REAL "mfem-square-disc-nurbs-patch.mesh", 5, 5},
+    {REAL "mfem-beam-quad-nurbs.mesh", 2, 1}, {REAL "mfem-beam-hex-nurbs.mesh", 2, 1},
+    {REAL "mfem-3patch-nurbs.mesh", 3, 3}, {REAL "mfem-plus-nurbs.mesh", 5, 4}};
+  unsigned f;
+  (void)s;
+  FILE *probe = fopen(files[0].f, "r");
+  if (!probe) { print_message("../shared/data/real not found: MFEM files not checked\n"); return; }
+  fclose(probe);
+  for (f = 0; f < sizeof files / sizeof files[0]; f++) {
+    hv_nurbs_mesh m;
+    char err[300];
+    int i;
+    if (hv_read_mfem_nurbs(files[f].f, &m, err, sizeof err)) { print_error("%s\n", err); fail(); }
+    assert_int_equal(m.npatch, files[f].npatch);
+    int sh = shared_sides(&m);
+    if (sh != files[f].shared) { print_error("%s: %d shared sides, expected %d\n", files[f].f, sh, files[f].shared); fail(); }
+    for (i = 0; i < m.npatch; i++) {
+      int ns[3], worst;
+      size_t tot;
+      assert_int_equal(hv_patch_spans(&m.patch[i], ns, &tot), 0);
+      hv_result *r = malloc(sizeof(hv_result) * tot);
+      assert_int_equal(hv_certify_patch(ws, &m.patch[i], NULL, r, &worst), 0);
+      assert_true(sampled_positive(&m.patch[i]));
+      assert_int_equal(worst, HV_VALID);
+      free(r);
+    }
+    hv_nurbs_mesh_free(&m);
+  }
+}
+
+static void expect_mfem_error(const char *file, int line, const char *needle) {
+  hv_nurbs_mesh m;
+  char err[400], want[300];
+  assert_int_equal(hv_read_mfem_nurbs(file, &m, err, sizeof err), HV_EFORMAT);
+  snprintf(want, sizeof want, "%s:%d: ", file, line);
+  if (strncmp(err, want, strlen(want)) || !strstr(err, needle)) { print_error("got '%s'\n", err); fail(); }
+}
+
+static void test_mfem_bad(void **s) {
+  (void)s;
+  expect_mfem_error("tests/data/bad/mfem-bad-knots.mesh", 34, "non-decreasing");
+  expect_mfem_error("tests/data/bad/mfem-bad-weight.mesh", 41, "weight -1");
+  expect_mfem_error("tests/data/bad/mfem-nonnumeric.mesh", 56, "'zero'");
+  expect_mfem_error("tests/data/bad/ok-v22.msh", 1, "not an MFEM NURBS mesh");
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(test_extraction_keeps_geometry),
@@ -244,6 +374,8 @@ int main(void) {
     cmocka_unit_test(test_full_annulus),
     cmocka_unit_test(test_fold),
     cmocka_unit_test(test_bad_patches),
+    cmocka_unit_test(test_mfem_files),
+    cmocka_unit_test(test_mfem_bad),
   };
   return cmocka_run_group_tests(tests, setup, teardown);
 }

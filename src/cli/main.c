@@ -42,10 +42,16 @@ static const char *usage =
   "\n"
   "Example:  hovalid -j 2 --elements=report.csv mesh.msh\n";
 
+
 static double now(void) {
   struct timespec t;
   clock_gettime(CLOCK_MONOTONIC, &t);
   return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+static void fmt_g(char *b, size_t n, double x) {
+  if (isinf(x)) snprintf(b, n, x > 0 ? "inf" : "-inf");
+  else snprintf(b, n, "%.17g", x);
 }
 
 #define NTYPE 256
@@ -57,7 +63,90 @@ typedef struct {
   double jlo, jhi;
   long long subdivided, exact;
   double tread, tcert;
+  /* patch spans, by kind and degrees ("nurbs2x2", "bspline1x1x1") */
+  int nkind;
+  char kind[64][24];
+  long long by_kind[64][4];
 } stats_t;
+
+/* the verdict of one certified element or span into the totals */
+static void tally(stats_t *S, const hv_result *r) {
+  S->n[r->verdict]++;
+  S->st[r->status]++;
+  if (r->jmin_lower < S->jlo) S->jlo = r->jmin_lower;
+  if (r->jmin_upper < S->jhi) S->jhi = r->jmin_upper;
+  if (r->subdomains > 1) S->subdivided++;
+  if (r->exact) S->exact++;
+}
+
+static void csv_row(FILE *out, const char *id, const char *type, const hv_result *r, const char *file) {
+  char lo[40], hi[40], wit[200] = "";
+  fmt_g(lo, sizeof lo, r->jmin_lower); fmt_g(hi, sizeof hi, r->jmin_upper);
+  if (r->verdict == HV_INVALID)
+    snprintf(wit, sizeof wit, "%.17g %.17g %.17g : %.17g %.17g %.17g", r->witness_ref[0], r->witness_ref[1],
+             r->witness_ref[2], r->witness_xyz[0], r->witness_xyz[1], r->witness_xyz[2]);
+  fprintf(out, "%s,%s,%s,%s,%s,%s,%s,%d,%d", id, type, hv_verdict_name(r->verdict), lo, hi, wit,
+          hv_status_name(r->status), r->subdomains, r->exact);
+  if (file) fprintf(out, ",%s", file);
+  fputc('\n', out);
+}
+
+static int is_mfem_nurbs(const char *path) {
+  char b[24] = {0};
+  FILE *f = fopen(path, "rb");
+  if (!f) return 0;
+  size_t n = fread(b, 1, 20, f);
+  fclose(f);
+  return n == 20 && !strncmp(b, "MFEM NURBS mesh v1.0", 20);
+}
+
+/* an MFEM NURBS file: every non-empty span of every patch is a row */
+static int run_nurbs(const char *path, hv_workspace *ws, const hv_options *opt, stats_t *S, FILE *out,
+                     int multi) {
+  hv_nurbs_mesh nm;
+  char err[512];
+  int rc, i;
+  double t0 = now();
+  if ((rc = hv_read_mfem_nurbs(path, &nm, err, sizeof err))) {
+    fprintf(stderr, "%s\n", err[0] ? err : hv_strerror(rc));
+    return rc;
+  }
+  double t1 = now();
+  S->tread += t1 - t0;
+  for (i = 0; i < nm.npatch && !rc; i++) {
+    const hv_patch *p = &nm.patch[i];
+    int ns[3], k, kd;
+    size_t tot, sidx;
+    char kname[24];
+    hv_patch_spans(p, ns, &tot);
+    hv_result *res = malloc(sizeof(hv_result) * tot);
+    if (!res) { rc = HV_ENOMEM; break; }
+    double c0 = now();
+    rc = hv_certify_patch(ws, p, opt, res, NULL);
+    S->tcert += now() - c0;
+    if (rc) { fprintf(stderr, "hovalid: %s: patch %d: %s\n", path, i + 1, hv_strerror(rc)); free(res); break; }
+    if (p->dim == 2) snprintf(kname, sizeof kname, "%s%dx%d", p->weights ? "nurbs" : "bspline", p->degree[0], p->degree[1]);
+    else snprintf(kname, sizeof kname, "%s%dx%dx%d", p->weights ? "nurbs" : "bspline", p->degree[0], p->degree[1], p->degree[2]);
+    for (kd = 0; kd < S->nkind && strcmp(S->kind[kd], kname); kd++) {}
+    if (kd == S->nkind && kd < 64) { strcpy(S->kind[kd], kname); S->nkind++; }
+    for (sidx = 0; sidx < tot; sidx++) {
+      const hv_result *r = &res[sidx];
+      tally(S, r);
+      if (kd < 64) S->by_kind[kd][r->verdict]++;
+      if (out) {
+        char id[64];
+        int a = (int)(sidx % (size_t)ns[0]), b = (int)(sidx / (size_t)ns[0] % (size_t)ns[1]), c = (int)(sidx / ((size_t)ns[0] * ns[1]));
+        if (p->dim == 2) snprintf(id, sizeof id, "patch:%d:%d:%d", i + 1, a, b);
+        else snprintf(id, sizeof id, "patch:%d:%d:%d:%d", i + 1, a, b, c);
+        csv_row(out, id, kname, r, multi ? path : NULL);
+      }
+    }
+    (void)k;
+    free(res);
+  }
+  hv_nurbs_mesh_free(&nm);
+  return rc;
+}
 
 static int parse_int(const char *s, int *v, int lo, int hi) {
   char *e;
@@ -67,10 +156,6 @@ static int parse_int(const char *s, int *v, int lo, int hi) {
   return 0;
 }
 
-static void fmt_g(char *b, size_t n, double x) {
-  if (isinf(x)) snprintf(b, n, x > 0 ? "inf" : "-inf");
-  else snprintf(b, n, "%.17g", x);
-}
 
 int main(int argc, char **argv) {
   hv_options opt;
@@ -111,6 +196,7 @@ int main(int argc, char **argv) {
   if (!nfiles) { fputs("hovalid: no input file (see hovalid --help)\n", stderr); return 3; }
 
   hv_context *ctx = NULL;
+  hv_workspace *ws = NULL;
   FILE *out = NULL;
   stats_t *S = NULL;
   int status = 3;
@@ -124,10 +210,15 @@ int main(int argc, char **argv) {
   S = calloc(1, sizeof *S);
   if (!S) { fputs("hovalid: out of memory\n", stderr); goto done; }
   S->jlo = INFINITY; S->jhi = INFINITY;
+  if ((rc = hv_workspace_new(ctx, &ws))) { fprintf(stderr, "hovalid: %s\n", hv_strerror(rc)); goto done; }
   for (i = 0; i < nfiles; i++) {
     hv_mesh m;
     char err[512];
     double t0 = now();
+    if (is_mfem_nurbs(files[i])) {
+      if (run_nurbs(files[i], ws, &opt, S, out, nfiles > 1)) goto done;
+      continue;
+    }
     if ((rc = hv_read_msh(files[i], &m, err, sizeof err))) {
       fprintf(stderr, "%s\n", err[0] ? err : hv_strerror(rc));
       goto done;
@@ -145,29 +236,19 @@ int main(int argc, char **argv) {
     for (e = 0; e < m.nelem; e++) {
       const hv_result *r = &res[e];
       int gt = m.gmsh_type[e] < NTYPE && m.gmsh_type[e] >= 0 ? m.gmsh_type[e] : 0;
-      S->n[r->verdict]++;
       if (r->verdict == HV_SKIPPED) {
+        S->n[HV_SKIPPED]++;
         S->skip[hv_mesh_skip_reason(&m, e) & 3][gt]++;
         continue;
       }
-      S->st[r->status]++;
+      tally(S, r);
       S->by_type[gt][r->verdict]++;
-      if (r->jmin_lower < S->jlo) S->jlo = r->jmin_lower;
-      if (r->jmin_upper < S->jhi) S->jhi = r->jmin_upper;
-      if (r->subdomains > 1) S->subdivided++;
-      if (r->exact) S->exact++;
       if (out) {
         hv_elemtype t;
-        char lo[40], hi[40], wit[200] = "";
+        char id[32];
         hv_type_from_gmsh(m.gmsh_type[e], &t);
-        fmt_g(lo, sizeof lo, r->jmin_lower); fmt_g(hi, sizeof hi, r->jmin_upper);
-        if (r->verdict == HV_INVALID)
-          snprintf(wit, sizeof wit, "%.17g %.17g %.17g : %.17g %.17g %.17g", r->witness_ref[0],
-                   r->witness_ref[1], r->witness_ref[2], r->witness_xyz[0], r->witness_xyz[1], r->witness_xyz[2]);
-        fprintf(out, "%lld,%s,%s,%s,%s,%s,%s,%d,%d", (long long)m.tag[e], hv_type_name(&t),
-                hv_verdict_name(r->verdict), lo, hi, wit, hv_status_name(r->status), r->subdomains, r->exact);
-        if (nfiles > 1) fprintf(out, ",%s", files[i]);
-        fputc('\n', out);
+        snprintf(id, sizeof id, "%lld", (long long)m.tag[e]);
+        csv_row(out, id, hv_type_name(&t), r, nfiles > 1 ? files[i] : NULL);
       }
     }
     free(res);
@@ -199,6 +280,12 @@ int main(int argc, char **argv) {
              first ? "" : ", ", hv_type_name(&t), g, b[0], b[1], b[2]);
       first = 0;
     }
+    for (g = 0; g < S->nkind; g++) {
+      long long *b = S->by_kind[g];
+      printf("%s\"%s\": {\"valid\": %lld, \"invalid\": %lld, \"undecided\": %lld}", first ? "" : ", ",
+             S->kind[g], b[0], b[1], b[2]);
+      first = 0;
+    }
     printf("}, \"skipped_types\": {");
     first = 1;
     for (g = 0; g < NTYPE; g++) {
@@ -223,6 +310,9 @@ int main(int argc, char **argv) {
       hv_elemtype t; hv_type_from_gmsh(g, &t);
       printf("  %-8s (gmsh %2d): %lld valid, %lld invalid, %lld undecided\n", hv_type_name(&t), g, b[0], b[1], b[2]);
     }
+    for (g = 0; g < S->nkind; g++)
+      printf("  %-12s spans: %lld valid, %lld invalid, %lld undecided\n", S->kind[g], S->by_kind[g][0],
+             S->by_kind[g][1], S->by_kind[g][2]);
     for (g = 0; g < NTYPE; g++) {
       static const char *why[4] = {"", "lower dimension than the mesh", "type not supported",
                                    "2D elements not in a z = const plane"};
@@ -239,6 +329,7 @@ int main(int argc, char **argv) {
   }
   status = S->n[1] ? 1 : S->n[2] ? 2 : 0;
 done:
+  hv_workspace_free(ws);
   if (out) fclose(out);
   hv_context_free(ctx);
   free(S);
