@@ -218,6 +218,8 @@ typedef struct {
   size_t *conn_ptr;    /* nelem + 1 offsets into conn */
   size_t *conn;        /* 0-based node indices */
   int planar;          /* 1 when dim == 2 and every node has the same z (a z = const plane) */
+  int *basis;          /* NULL (all Lagrange), or per element hv_basis */
+  double *weights;     /* NULL, or per node: rational weights of Bezier elements */
 } hv_mesh;
 
 /* Why hv_certify_mesh() skips element e: 0 (it does not), or one of these. */
@@ -232,6 +234,16 @@ int hv_mesh_skip_reason(const hv_mesh *mesh, size_t e);
  * Returns 0, HV_EIO, HV_EFORMAT or HV_ENOMEM. */
 int hv_read_msh(const char *path, hv_mesh *mesh, char *err, size_t errlen);
 void hv_mesh_free(hv_mesh *mesh);
+
+/* Read a VTK unstructured grid: XML .vtu (DataArrays ascii or inline base64
+ * binary, uncompressed) or legacy ASCII .vtk.  Lagrange cells (69-73), Bezier
+ * cells (76-80, with the point array named by the RationalWeights attribute as
+ * weights) and the classic linear and quadratic cells become the Gmsh element
+ * of the same shape and order (gmsh_type; nodes in Gmsh order); element ids are
+ * 1-based positions.  Other cells are kept and skipped (pyramids, serendipity,
+ * curves; unknown types get gmsh_type = -(VTK type)).
+ * Same contract as hv_read_msh(). */
+int hv_read_vtk(const char *path, hv_mesh *mesh, char *err, size_t errlen);
 
 /* Certify every element of a mesh with OpenMP (identical results for any
  * thread count).  Elements whose dimension is below mesh->dim, or whose type is

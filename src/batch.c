@@ -11,7 +11,8 @@
 int hv_mesh_skip_reason(const hv_mesh *m, size_t e) {
   int dim = 0;
   hv_elemtype t;
-  if (hv_gmsh_type_info(m->gmsh_type[e], &dim, NULL, NULL) || dim < m->dim) return HV_SKIP_LOWER_DIM;
+  if (hv_gmsh_type_info(m->gmsh_type[e], &dim, NULL, NULL)) return HV_SKIP_UNSUPPORTED;
+  if (dim < m->dim) return HV_SKIP_LOWER_DIM;
   if (hv_type_from_gmsh(m->gmsh_type[e], &t)) return HV_SKIP_UNSUPPORTED;
   if (dim == 2 && !m->planar) return HV_SKIP_NOT_PLANAR; /* a curved surface has no Jacobian determinant */
   return 0;
@@ -39,7 +40,7 @@ static void gather(const hv_mesh *m, const hv__plan *pl, long long e, double *xy
 
 static int certify1(hv_workspace *ws, const hv__plan *pl, const hv_mesh *m, long long e,
                     const hv_options *opt, hv_result *r) {
-  double xyz[64 * 3];
+  double xyz[64 * 3], w[64];
   if (!pl) { /* hv_mesh_skip_reason() says why */
     memset(r, 0, sizeof *r);
     r->verdict = HV_SKIPPED; r->status = HV_ST_UNSUPPORTED;
@@ -47,6 +48,13 @@ static int certify1(hv_workspace *ws, const hv__plan *pl, const hv_mesh *m, long
     return 0;
   }
   gather(m, pl, e, xyz);
+  if (m->basis && m->basis[e] == HV_BEZIER) {
+    /* a Bezier net (VTK Bezier cells), rational when the mesh has weights */
+    hv_elemtype t = {pl->shape, pl->order, HV_BEZIER};
+    int i, nn = (int)(m->conn_ptr[e + 1] - m->conn_ptr[e]);
+    if (m->weights) for (i = 0; i < nn; i++) w[i] = m->weights[m->conn[m->conn_ptr[e] + i]];
+    return hv_certify(ws, &t, xyz, m->weights ? w : NULL, opt, r);
+  }
   return hv__certify_plan(ws, pl, 1, xyz, NULL, opt, r);
 }
 
@@ -114,7 +122,7 @@ int hv_certify_mesh(const hv_context *ctx, const hv_mesh *m, const hv_options *o
       long long e0 = 4 * gi, e1 = e0 + 4 < ne ? e0 + 4 : ne;
       const hv__plan *pl = elem_plan(m, plan_of, e0);
       /* small nets: the copies cost more than the lanes save */
-      int lanes = e1 - e0 == 4 && pl && pl->kernel4 && pl->jsp.n >= 10, l;
+      int lanes = e1 - e0 == 4 && pl && pl->kernel4 && pl->jsp.n >= 10 && !m->basis, l;
       for (l = 1; l < 4 && lanes; l++) lanes = elem_plan(m, plan_of, e0 + l) == pl;
       if (myerr) continue;
       if (lanes) {

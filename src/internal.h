@@ -180,6 +180,16 @@ int hv__net_z(const hv__plan *pl, mpz_t *Q, mpz_t *N, mpz_t *work);
 void hv__split_z(const hv__lines *l, mpz_t *in, mpz_t *left, mpz_t *right, int deg, mpz_t *tmp);
 #endif
 
+/* vtk_gen.c: VTK cell types (tools/gen_vtk_tables.py) */
+typedef struct {
+  int vtk, npts;            /* VTK cell type and its number of points (0: any, skipped) */
+  int gmsh;                 /* the Gmsh type of the same element */
+  int basis;                /* hv_basis; 0 with npts 0 */
+  const unsigned char *perm;/* VTK point k is Gmsh node perm[k] */
+} hv__vtk_type;
+extern const hv__vtk_type hv__vtk_types[];
+extern const int hv__vtk_ntypes;
+
 /* nurbs.c: x(u, v[, w]) of a patch through its Bezier extraction */
 int hv__patch_eval(const hv_patch *p, const double *uvw, double *xyz);
 

@@ -545,5 +545,6 @@ int hv_read_msh(const char *path, hv_mesh *m, char *err, size_t errlen) {
 void hv_mesh_free(hv_mesh *m) {
   if (!m) return;
   free(m->xyz); free(m->gmsh_type); free(m->tag); free(m->conn_ptr); free(m->conn);
+  free(m->basis); free(m->weights);
   memset(m, 0, sizeof *m);
 }

@@ -40,6 +40,31 @@ else
   echo "note: $REAL not found, real meshes not checked"
 fi
 
+# VTK files (tools/make_vtk_testdata.py): expected counts from VTK's own shape
+# functions (EvaluateLocation, sampled J), Lagrange, Bezier, rational Bezier,
+# ascii and inline binary; then the legacy .vtk files of ../shared/data/real
+check_vtk() { # file valid invalid
+  "$HV" --json "$1" > "$T/v.json"; rc=$?
+  gv=$(field valid "$T/v.json"); gi=$(field invalid "$T/v.json")
+  want=0; [ "$3" -gt 0 ] && want=1
+  if [ "$gv $gi $rc" = "$2 $3 $want" ]; then ok; else ko "$1: got valid $gv invalid $gi exit $rc, expected $2 $3 $want"; fi
+}
+while read -r f v i; do
+  case "$f" in "#"*|"") continue;; esac
+  check_vtk "tests/data/vtk/$f" "$v" "$i"
+done < tests/data/vtk/expected.txt
+if [ -d "$REAL" ]; then
+  while read -r f v i; do
+    case "$f" in "#"*|"") continue;; esac
+    check_vtk "$REAL/$f" "$v" "$i"
+  done < tests/data/vtk/real_expected.txt
+fi
+for spec in "vtk-truncated.vtu:10:" "vtk-compressed.vtu:2:" "vtk-bad-point.vtu:45:"; do
+  f=${spec%%:*}
+  "$HV" "tests/data/bad/$f" > /dev/null 2> "$T/err"; rc=$?
+  if [ $rc = 3 ] && grep -q "$spec" "$T/err"; then ok; else ko "bad VTK $f: exit $rc, $(cat "$T/err")"; fi
+done
+
 # MFEM NURBS meshes: every span valid (cross-checked in tests/test_nurbs.c by
 # Cox-de Boor sampling), rows named patch:i:j[:k]
 if [ -d "$REAL" ]; then

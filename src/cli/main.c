@@ -15,7 +15,10 @@ static const char *usage =
   "(valid), or exhibit a point where J <= 0 (invalid, with the witness), or -- only when\n"
   "the per-element budget runs out -- say undecided with proved bounds on min J.\n"
   "\n"
-  "Input: Gmsh .msh files (MSH 2.2 and 4.1, ASCII and binary).  Triangles and tets of\n"
+  "Input: Gmsh .msh files (MSH 2.2 and 4.1, ASCII and binary); VTK unstructured grids\n"
+  "(.vtu XML, ascii or inline binary; legacy ASCII .vtk) with Lagrange, Bezier (rational\n"
+  "with RationalWeights) and quadratic cells; MFEM NURBS meshes (every knot span of every\n"
+  "patch is certified; CSV rows patch:i:j[:k]).  Triangles and tets of\n"
   "order 1-4, quads and hexes of order 1-3, prisms of order 1-2.  Elements of lower\n"
   "dimension than the mesh (boundary faces) and unsupported types (pyramids,\n"
   "serendipity) are skipped and counted by Gmsh type.\n"
@@ -60,6 +63,7 @@ typedef struct {
   long long st[10];          /* per status */
   long long by_type[NTYPE][4];
   long long skip[4][NTYPE]; /* per hv_mesh_skip_reason, per Gmsh type */
+  long long skip_vtk[NTYPE]; /* VTK cell types without a Gmsh twin */
   double jlo, jhi;
   long long subdivided, exact;
   double tread, tcert;
@@ -89,6 +93,16 @@ static void csv_row(FILE *out, const char *id, const char *type, const hv_result
           hv_status_name(r->status), r->subdomains, r->exact);
   if (file) fprintf(out, ",%s", file);
   fputc('\n', out);
+}
+
+static int is_vtk(const char *path) {
+  char b[256] = {0};
+  FILE *f = fopen(path, "rb");
+  if (!f) return 0;
+  size_t n = fread(b, 1, sizeof b - 1, f);
+  fclose(f);
+  b[n] = 0;
+  return !strncmp(b, "# vtk DataFile", 14) || strstr(b, "<VTKFile") || !strncmp(b, "<?xml", 5);
 }
 
 static int is_mfem_nurbs(const char *path) {
@@ -219,7 +233,7 @@ int main(int argc, char **argv) {
       if (run_nurbs(files[i], ws, &opt, S, out, nfiles > 1)) goto done;
       continue;
     }
-    if ((rc = hv_read_msh(files[i], &m, err, sizeof err))) {
+    if ((rc = is_vtk(files[i]) ? hv_read_vtk(files[i], &m, err, sizeof err) : hv_read_msh(files[i], &m, err, sizeof err))) {
       fprintf(stderr, "%s\n", err[0] ? err : hv_strerror(rc));
       goto done;
     }
@@ -236,6 +250,12 @@ int main(int argc, char **argv) {
     for (e = 0; e < m.nelem; e++) {
       const hv_result *r = &res[e];
       int gt = m.gmsh_type[e] < NTYPE && m.gmsh_type[e] >= 0 ? m.gmsh_type[e] : 0;
+      if (r->verdict == HV_SKIPPED && m.gmsh_type[e] < 0) { /* a VTK cell type with no Gmsh twin */
+        int vt = -m.gmsh_type[e];
+        S->n[HV_SKIPPED]++;
+        S->skip_vtk[vt < NTYPE ? vt : 0]++;
+        continue;
+      }
       if (r->verdict == HV_SKIPPED) {
         S->n[HV_SKIPPED]++;
         S->skip[hv_mesh_skip_reason(&m, e) & 3][gt]++;
@@ -295,6 +315,13 @@ int main(int argc, char **argv) {
              first ? "" : ", ", g, nm, S->skip[1][g], S->skip[2][g], S->skip[3][g]);
       first = 0;
     }
+    printf("}, \"skipped_vtk_types\": {");
+    first = 1;
+    for (g = 0; g < NTYPE; g++) {
+      if (!S->skip_vtk[g]) continue;
+      printf("%s\"%d\": %lld", first ? "" : ", ", g, S->skip_vtk[g]);
+      first = 0;
+    }
     printf("}}\n");
   } else {
     printf("hovalid %s: %d file%s, %lld elements: %lld certified, %lld skipped\n", HV_VERSION, nfiles,
@@ -321,6 +348,8 @@ int main(int argc, char **argv) {
       for (k = 1; k < 4; k++)
         if (S->skip[k][g]) printf("  skipped %s (gmsh %d): %lld (%s)\n", nm, g, S->skip[k][g], why[k]);
     }
+    for (g = 0; g < NTYPE; g++)
+      if (S->skip_vtk[g]) printf("  skipped VTK cell type %d: %lld (type not supported)\n", g, S->skip_vtk[g]);
     if (cert) printf("  global min J in [%s, %s] (proved)\n", lo, hi);
     printf("  subdivided %lld, exact arithmetic %lld\n", S->subdivided, S->exact);
     printf("  time: read %.3f s, certify %.3f s", S->tread, S->tcert);
