@@ -192,6 +192,8 @@ extern const int hv__vtk_ntypes;
 
 /* nurbs.c: x(u, v[, w]) of a patch through its Bezier extraction */
 int hv__patch_eval(const hv_patch *p, const double *uvw, double *xyz);
+/* the homogeneous Bezier net of one span, tensor order (for tests) */
+int hv__patch_span_net(const hv_patch *p, const int *span, double *Q);
 
 /* io_msh.c: decimal -> double, the same result as strtod (t need not be
  * NUL-terminated at n, but a separator or NUL must follow); 0 if not a number */

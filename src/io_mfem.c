@@ -115,7 +115,11 @@ static int read_kv(mr_t *r, kv_t *kv) {
   kv->order = (int)o; kv->ncp = (int)n;
   kv->k = malloc(sizeof(double) * (size_t)(n + o + 1));
   if (!kv->k) return r->rc = HV_ENOMEM;
-  for (i = 0; i < n + o + 1; i++) if (getd(r, &kv->k[i], "a knot")) return r->rc;
+  for (i = 0; i < n + o + 1; i++) {
+    char what[96];
+    snprintf(what, sizeof what, "knot %ld of %ld (order %ld, %ld control points)", i + 1, n + o + 1, o, n);
+    if (getd(r, &kv->k[i], what)) return r->rc;
+  }
   for (i = 1; i < n + o + 1; i++)
     if (kv->k[i] < kv->k[i - 1]) return mfail(r, "knot vector is not non-decreasing (knot %ld)", i);
   return 0;

@@ -497,3 +497,23 @@ int hv__patch_eval(const hv_patch *p, const double *uvw, double *xyz) {
   grid_free(&g);
   return 0;
 }
+
+/* The extracted (homogeneous) Bezier net of span (s0, s1[, s2]): Q in tensor
+ * order, direction 0 fastest, k = dim (+1 with weights) doubles per point, the
+ * translation by the first control point undone.  For tests. */
+int hv__patch_span_net(const hv_patch *p, const int *span, double *Q) {
+  grid_t g;
+  int rc, t, c, d, ncp = 1;
+  if ((rc = hv_patch_check(p, NULL, 0))) return rc;
+  if ((rc = extract_d(p, &g))) { grid_free(&g); return rc; }
+  for (d = p->dim; d < 3; d++) g.deg[d] = 0;
+  for (d = 0; d < p->dim; d++) ncp *= g.deg[d] + 1;
+  int sp[3] = {span[0], span[1], p->dim == 3 ? span[2] : 0};
+  for (t = 0; t < ncp; t++) {
+    size_t o = span_point(g.n, g.deg, sp, t);
+    double w = g.k > p->dim ? g.H[o * g.k + p->dim] : 1;
+    for (c = 0; c < g.k; c++) Q[t * g.k + c] = g.H[o * g.k + c] + (c < p->dim ? w * p->xyz[c] : 0);
+  }
+  grid_free(&g);
+  return 0;
+}

@@ -107,6 +107,30 @@ static void test_seed_curve(void **s) {
   assert_int_equal(ns[0], 4); assert_int_equal(ns[1], 1); assert_int_equal((int)tot, 4);
 }
 
+/* RR-8550: the uniform 6x6 degree-2 patch; its sub-patch 0x0 has
+ * Q_0j = P_0j, Q_1j = P_1j (j = 0, 1), Q_2j = (P_1j + P_2j)/2,
+ * Q_i2 = (P_i1 + P_i2)/2 (i = 0, 1), Q_22 = (P_11 + P_12 + P_21 + P_22)/4 */
+static void test_seed_uniform_patch(void **s) {
+  double U[9] = {0, 0, 0, 1, 2, 3, 4, 4, 4}, x[36 * 2], Q[9 * 2];
+  hv_patch p = {2, {2, 2, 0}, {6, 6, 0}, {U, U, NULL}, x, NULL};
+  int i, j, c, span[3] = {0, 0, 0};
+  (void)s;
+  for (i = 0; i < 72; i++) x[i] = rng_sym();
+#define P(i, j, c) x[2 * ((i) + 6 * (j)) + (c)]
+  assert_int_equal(hv__patch_span_net(&p, span, Q), 0);
+  for (j = 0; j < 3; j++)
+    for (i = 0; i < 3; i++)
+      for (c = 0; c < 2; c++) {
+        double want;
+        if (i < 2 && j < 2) want = P(i, j, c);
+        else if (i == 2 && j < 2) want = (P(1, j, c) + P(2, j, c)) / 2;
+        else if (i < 2 && j == 2) want = (P(i, 1, c) + P(i, 2, c)) / 2;
+        else want = (P(1, 1, c) + P(1, 2, c) + P(2, 1, c) + P(2, 2, c)) / 4;
+        assert_close(Q[2 * (i + 3 * j) + c], want, 1e-14);
+      }
+#undef P
+}
+
 /* quarter annulus, radius 1 to 2, exact with weights sqrt(2)/2: valid */
 static void annulus(double *x, double *w, double r0, double r1, int pinch) {
   static const double dir[3][2] = {{1, 0}, {1, 1}, {0, 1}};
@@ -370,6 +394,7 @@ int main(void) {
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(test_extraction_keeps_geometry),
     cmocka_unit_test(test_seed_curve),
+    cmocka_unit_test(test_seed_uniform_patch),
     cmocka_unit_test(test_annulus),
     cmocka_unit_test(test_full_annulus),
     cmocka_unit_test(test_fold),
