@@ -131,6 +131,43 @@ static void test_seed_uniform_patch(void **s) {
 #undef P
 }
 
+static double det3h(const double *a, const double *b, const double *c) {
+  return a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0]);
+}
+
+/* RR-8550's closed form for a NURBS span, N_10 = |Q20 Q01 Q00| + 2 |Q10 Q11 Q00|
+ * (and N_00 = 4 |Q10 Q01 Q00|), coefficients of S = det[X_u, X_v, X] in degree
+ * (4, 4).  hovalid keeps S in degree (5, 5), an elevation of the same
+ * polynomial (S has degree <= 3p - 2 per direction): exact degree reduction
+ * gives N4_00 = N5_00 and N4_10 = (5 N5_10 - N5_00) / 4. */
+static void test_seed_closed_form(void **s) {
+  double U[9] = {0, 0, 0, 1, 2, 3, 4, 4, 4}, x[36 * 2], w[36], Q[9 * 3];
+  hv_patch p = {2, {2, 2, 0}, {6, 6, 0}, {U, U, NULL}, x, w};
+  int i, rep, span[3] = {1, 2, 0};
+  (void)s;
+  for (rep = 0; rep < 10; rep++) {
+    for (i = 0; i < 36; i++) { x[2 * i] = (i % 6) + 0.2 * rng_sym(); x[2 * i + 1] = (i / 6) + 0.2 * rng_sym(); w[i] = 0.5 + rng_unit(); }
+    assert_int_equal(hv__patch_span_net(&p, span, Q), 0);
+    hv__plan *pl;
+    int deg[3] = {2, 2, 1};
+    assert_int_equal(hv__plan_new_box(ctx, 2, deg, 1, &pl), 0);
+    double *Qc = malloc(sizeof(double) * 9 * 3), *N = malloc(sizeof(double) * pl->jsp.n);
+    double *work = malloc(sizeof(double) * hv__jacobian_work(pl)), delta[3] = {0, 0, 0}, err;
+    for (i = 0; i < 9; i++) memcpy(Qc + 3 * pl->cp_of_node[i], Q + 3 * i, sizeof(double) * 3);
+    hv__net_d(pl, Qc, delta, N, &err, work);
+    int a5[HV__MAXF][4] = {{5, 0}, {5, 0}}, a10[HV__MAXF][4] = {{4, 1}, {5, 0}};
+    double n00 = N[hv__space_rank(ctx, &pl->jsp, a5)] * pl->dscale, n10 = N[hv__space_rank(ctx, &pl->jsp, a10)] * pl->dscale;
+#define QQ(i, j) (Q + 3 * ((i) + 3 * (j)))
+    double want00 = 4 * det3h(QQ(1, 0), QQ(0, 1), QQ(0, 0));
+    double want10 = det3h(QQ(2, 0), QQ(0, 1), QQ(0, 0)) + 2 * det3h(QQ(1, 0), QQ(1, 1), QQ(0, 0));
+#undef QQ
+    assert_close(n00, want00, 1e-12);
+    assert_close((5 * n10 - n00) / 4, want10, 1e-12);
+    free(Qc); free(N); free(work);
+    hv__plan_free(pl);
+  }
+}
+
 /* quarter annulus, radius 1 to 2, exact with weights sqrt(2)/2: valid */
 static void annulus(double *x, double *w, double r0, double r1, int pinch) {
   static const double dir[3][2] = {{1, 0}, {1, 1}, {0, 1}};
@@ -395,6 +432,7 @@ int main(void) {
     cmocka_unit_test(test_extraction_keeps_geometry),
     cmocka_unit_test(test_seed_curve),
     cmocka_unit_test(test_seed_uniform_patch),
+    cmocka_unit_test(test_seed_closed_form),
     cmocka_unit_test(test_annulus),
     cmocka_unit_test(test_full_annulus),
     cmocka_unit_test(test_fold),
