@@ -101,6 +101,13 @@ typedef struct {
   int nk[3];
 } grid_t;
 
+/* grid indices of point e of the line (a, b) along direction d */
+static void line_pos(int d, int a, int b, int e, int ijk[3]) {
+  if (d == 0) { ijk[0] = e; ijk[1] = a; ijk[2] = b; }
+  else if (d == 1) { ijk[0] = a; ijk[1] = e; ijk[2] = b; }
+  else { ijk[0] = a; ijk[1] = b; ijk[2] = e; }
+}
+
 static size_t gidx(const grid_t *g, int i, int j, int l) {
   return (size_t)i + (size_t)g->n[0] * ((size_t)j + (size_t)g->n[1] * (size_t)l);
 }
@@ -129,10 +136,7 @@ static int insert_d(grid_t *g, int d, double u) {
     for (b = 0; b < (d == 2 ? n1 : n2); b++)
       for (e = 0; e < L; e++) {
         int ijk[3], src[3];
-        /* position along the line: e in the new grid */
-        if (d == 0) { ijk[0] = e; ijk[1] = a; ijk[2] = b; }
-        else if (d == 1) { ijk[0] = a; ijk[1] = e; ijk[2] = b; }
-        else { ijk[0] = a; ijk[1] = b; ijk[2] = e; }
+        line_pos(d, a, b, e, ijk); /* position e along the line, in the new grid */
         memcpy(src, ijk, sizeof src);
         size_t o = (size_t)ijk[0] + (size_t)nn[0] * ((size_t)ijk[1] + (size_t)nn[1] * (size_t)ijk[2]);
         if (e <= kk - p) {
@@ -258,9 +262,7 @@ static int extract_q(const hv_patch *p, qgrid_t *g) {
           for (b = 0; b < (d == 2 ? n[1] : n[2]); b++)
             for (e = 0; e < nn[d]; e++) {
               int ijk[3], src[3];
-              if (d == 0) { ijk[0] = e; ijk[1] = a; ijk[2] = b; }
-              else if (d == 1) { ijk[0] = a; ijk[1] = e; ijk[2] = b; }
-              else { ijk[0] = a; ijk[1] = b; ijk[2] = e; }
+              line_pos(d, a, b, e, ijk);
               memcpy(src, ijk, sizeof src);
               size_t o = (size_t)ijk[0] + (size_t)nn[0] * ((size_t)ijk[1] + (size_t)nn[1] * (size_t)ijk[2]);
 #define QI(s) ((size_t)(s)[0] + (size_t)n[0] * ((size_t)(s)[1] + (size_t)n[1] * (size_t)(s)[2]))

@@ -178,8 +178,9 @@ static void test_exact_at_rational_points(void **s) {
 
 /* ---- rational elements ----------------------------------------------------- */
 
-/* x(xi) of a rational Bezier element (control points in Gmsh order) */
-static void rat_map(const hv__plan *pl, const double *P, const double *w, const double *xi, double *x) {
+/* x(xi) of a rational Bezier element (control points in Gmsh order); returns
+ * the weight function w(xi) */
+static double rat_map(const hv__plan *pl, const double *P, const double *w, const double *xi, double *x) {
   double lam[HV__MAXF][4], num[3] = {0, 0, 0}, den = 0;
   int i, c, f;
   point_lambda(pl, xi, lam);
@@ -192,19 +193,6 @@ static void rat_map(const hv__plan *pl, const double *P, const double *w, const 
     den += b * w[i];
   }
   for (c = 0; c < pl->n; c++) x[c] = num[c] / den;
-}
-
-static double rat_weight(const hv__plan *pl, const double *w, const double *xi) {
-  double lam[HV__MAXF][4], den = 0;
-  int i, c, f;
-  point_lambda(pl, xi, lam);
-  for (i = 0; i < pl->nnodes; i++) {
-    int a[HV__MAXF][4];
-    double b = hv__space_multinom(ctx, &pl->cp, pl->cp_of_node[i]);
-    hv__space_alpha(ctx, &pl->cp, pl->cp_of_node[i], a);
-    for (f = 0; f < pl->cp.nf; f++) for (c = 0; c <= pl->cp.fdim[f]; c++) b *= pow(lam[f][c], a[f][c]);
-    den += b * w[i];
-  }
   return den;
 }
 
@@ -239,7 +227,7 @@ static void test_rational_vs_finite_differences(void **s) {
         double J = n == 2 ? G[0][0] * G[1][1] - G[0][1] * G[1][0]
                           : G[0][0] * (G[1][1] * G[2][2] - G[1][2] * G[2][1]) - G[0][1] * (G[1][0] * G[2][2] - G[1][2] * G[2][0]) +
                                 G[0][2] * (G[1][0] * G[2][1] - G[1][1] * G[2][0]);
-        double W = rat_weight(pl, w, xi), Sx = J * pow(W, n + 1);
+        double xw[3], W = rat_map(pl, P, w, xi, xw), Sx = J * pow(W, n + 1);
         point_lambda(pl, xi, lam);
         double S = hv__space_eval(ctx, &pl->jsp, N, lam) * scale;
         assert_close(S, Sx, 1e-6);
