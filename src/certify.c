@@ -518,14 +518,16 @@ int hv__certify_net(hv_workspace *ws, const hv__plan *pl, int lagrange, const do
   nj = pl->jsp.n;
   if (opt.exact != HV_EXACT_ALWAYS) {
     /* the sufficient test, without the queue: every coefficient > err */
-    double amax, lo = hv__down(net_min(Nin, nj, &amax) - err);
+    double mn = Nin[0], lo;
+    int i;
+    for (i = 1; i < nj; i++) if (Nin[i] < mn) mn = Nin[i];
+    lo = hv__down(mn - err);
     if (lo > 0) {
-      double up = INFINITY;
+      /* J(corner) <= c + err for every corner: one rounding up of min c + err */
+      double cm = Nin[pl->corner[0]], up;
       int ci;
-      for (ci = 0; ci < pl->ncorner; ci++) {
-        double v = hv__up(Nin[pl->corner[ci]] + err);
-        if (v < up) up = v;
-      }
+      for (ci = 1; ci < pl->ncorner; ci++) if (Nin[pl->corner[ci]] < cm) cm = Nin[pl->corner[ci]];
+      up = hv__up(cm + err);
       res->verdict = HV_VALID; res->status = HV_ST_OK; res->subdomains = 1;
       res->jmin_lower = mul_down(lo, scale);
       res->jmin_upper = mul_up(up, scale);

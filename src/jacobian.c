@@ -73,42 +73,37 @@ static int control_net(const hv__plan *pl, const double *xyz, const double *w, i
     }
     int e; frexp(wm, &e); t = 1 - e;
   }
-  /* a non-finite coordinate makes some difference non-finite (x_0 too: all of them) */
+  /* X = x - x_0 (stored as it is computed); a non-finite coordinate makes some
+   * difference non-finite (x_0 too: all of them) */
   for (c = 0; c < n; c++) {
-    double m = 0;
-    if (!isfinite(xyz[c])) return HV_ST_NONFINITE;
+    double m = 0, x0 = xyz[c];
+    if (!isfinite(x0)) return HV_ST_NONFINITE;
+    X[c] = 0;
     for (i = 1; i < nn; i++) {
-      double d = fabs(xyz[i * n + c] - xyz[c]);
-      if (!(d <= DBL_MAX)) return HV_ST_NONFINITE; /* NaN, infinite, or overflow of the difference */
-      if (d > m) m = d;
+      double d = xyz[i * n + c] - x0, a = fabs(d);
+      if (!(a <= DBL_MAX)) return HV_ST_NONFINITE; /* NaN, infinite, or overflow of the difference */
+      X[i * k + c] = d;
+      if (a > m) m = a;
     }
     /* scale by a power of two only when the range is extreme: within
      * [2^-60, 2^60] the bound below holds as it is (see HV__TINY) */
     if (m > 0 && (m < 0x1p-60 || m > 0x1p60)) { int e; frexp(m, &e); s[c] = 1 - e; }
     xm[c] = m;
   }
-  /* X in Gmsh node order; multiplying by 2^s is ldexp (same rounding) */
-  double f[3], fw = 1;
-  int big = t < -1000 || t > 1000, unit = !w;
+  /* the rare cases: powers of two (ldexp: the same rounding as a product by
+   * 2^s, and safe for any s), then the weights */
+  int unit = !w;
   for (c = 0; c < n; c++) unit &= s[c] == 0;
-  for (c = 0; c < n && !unit; c++) {
-    f[c] = ldexp(1.0, s[c]);
-    big |= s[c] < -1000 || s[c] > 1000;
-  }
-  for (c = 0; c < n; c++) xmax[c] = unit ? xm[c] : ldexp(xm[c], s[c]);
-  if (w) fw = ldexp(1.0, t);
-  if (unit) { /* the common case: differences only */
-    for (i = 0; i < nn; i++)
-      for (c = 0; c < n; c++) X[i * k + c] = xyz[i * n + c] - xyz[c];
-  } else for (i = 0; i < nn; i++) {
-    for (c = 0; c < n; c++)
-      X[i * k + c] = big ? ldexp(xyz[i * n + c] - xyz[c], s[c]) : (xyz[i * n + c] - xyz[c]) * f[c];
-    if (w) {
-      double wi = big ? ldexp(w[i], t) : w[i] * fw;
-      for (c = 0; c < n; c++) X[i * k + c] *= wi;
-      X[i * k + n] = wi;
+  for (c = 0; c < n; c++) xmax[c] = s[c] ? ldexp(xm[c], s[c]) : xm[c];
+  if (!unit)
+    for (i = 0; i < nn; i++) {
+      for (c = 0; c < n; c++) if (s[c]) X[i * k + c] = ldexp(X[i * k + c], s[c]);
+      if (w) {
+        double wi = ldexp(w[i], t);
+        for (c = 0; c < n; c++) X[i * k + c] *= wi;
+        X[i * k + n] = wi;
+      }
     }
-  }
   /* Q in control-net order (the generated kernel does it for common types) */
   if (lagrange && pl->kernel) {
     /* done with N in hv__jacobian_d */
