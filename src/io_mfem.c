@@ -216,17 +216,19 @@ static int read_topology(mr_t *r, hv_nurbs_mesh *m, int dim, long nel, long *ev,
   }
   eoff[nedge] = off;
   for (el = 0; el < nel; el++) {
-    kv_t kv[3];
+    kv_t kv[3] = {{0}};
+    long *dof = NULL;
+    double *x = NULL, *w = NULL;
     int d, n[3] = {1, 1, 1}, rev, a, b, ok = 1;
     long *V = ev + el * nvpe;
     for (d = 0; d < dim; d++) {
       a = dim == 2 ? e2[d][0] : e3[d][0]; b = dim == 2 ? e2[d][1] : e3[d][1];
       int ei = find_edge(edges, (int)nedge, (int)V[a], (int)V[b], &rev);
-      if (ei < 0) { free(eoff); return mfail(r, "element %ld: no edge joins vertices %ld and %ld", el, V[a], V[b]); }
+      if (ei < 0) { mfail(r, "element %ld: no edge joins vertices %ld and %ld", el, V[a], V[b]); goto bad; }
       kv_t *src = &kvs[edges[ei].kv];
       kv[d].order = src->order; kv[d].ncp = src->ncp;
       kv[d].k = malloc(sizeof(double) * (size_t)(src->ncp + src->order + 1));
-      if (!kv[d].k) { free(eoff); return r->rc = HV_ENOMEM; }
+      if (!kv[d].k) { r->rc = HV_ENOMEM; goto bad; }
       int nk = src->ncp + src->order + 1, q;
       for (q = 0; q < nk; q++) /* reversed edge: the knot vector read backwards */
         kv[d].k[q] = rev ? src->k[0] + src->k[nk - 1] - src->k[nk - 1 - q] : src->k[q];
@@ -242,9 +244,9 @@ static int read_topology(mr_t *r, hv_nurbs_mesh *m, int dim, long nel, long *ev,
       return mfail(r, "element %ld: 3D faces with interior control points are not supported in the topology form (use the 'patches' form)", el);
     }
     long np = (long)n[0] * n[1] * n[2];
-    long *dof = malloc(sizeof(long) * (size_t)np);
-    double *x = malloc(sizeof(double) * (size_t)(np * dim)), *w = malloc(sizeof(double) * (size_t)np);
-    if (!dof || !x || !w) { free(dof); free(x); free(w); free(eoff); return r->rc = HV_ENOMEM; }
+    dof = malloc(sizeof(long) * (size_t)np);
+    x = malloc(sizeof(double) * (size_t)(np * dim)); w = malloc(sizeof(double) * (size_t)np);
+    if (!dof || !x || !w) { r->rc = HV_ENOMEM; goto bad; }
     for (i = 0; i < np; i++) dof[i] = -1;
 #define PI(i, j, k) ((i) + (long)n[0] * ((j) + (long)n[1] * (k)))
     /* corners */
@@ -259,12 +261,11 @@ static int read_topology(mr_t *r, hv_nurbs_mesh *m, int dim, long nel, long *ev,
       const int *E = dim == 2 ? sq_edges[c] : cube_edges[c];
       int dd = E[0], ca = E[1], cb = E[2], q;
       int ei = find_edge(edges, (int)nedge, (int)V[ca], (int)V[cb], &rev);
-      if (ei < 0) { free(dof); free(x); free(w); free(eoff); return mfail(r, "element %ld: no edge joins vertices %ld and %ld", el, V[ca], V[cb]); }
+      if (ei < 0) { mfail(r, "element %ld: no edge joins vertices %ld and %ld", el, V[ca], V[cb]); goto bad; }
       int len = n[dd] - 2;
       if (eoff[ei + 1] - eoff[ei] != len) {
-        long have = eoff[ei + 1] - eoff[ei];
-        free(dof); free(x); free(w); free(eoff);
-        return mfail(r, "element %ld: edge %d has %ld interior points, the element needs %d", el, ei, have, len);
+        mfail(r, "element %ld: edge %d has %ld interior points, the element needs %d", el, ei, eoff[ei + 1] - eoff[ei], len);
+        goto bad;
       }
       int ci = (ca == 1 || ca == 2 || ca == 5 || ca == 6) ? n[0] - 1 : 0;
       int cj = (ca == 2 || ca == 3 || ca == 6 || ca == 7) ? n[1] - 1 : 0;
@@ -288,20 +289,26 @@ static int read_topology(mr_t *r, hv_nurbs_mesh *m, int dim, long nel, long *ev,
       for (dd = 0; dd < dim; dd++) {
         int a2 = dim == 2 ? e2[dd][0] : e3[dd][0], b2 = dim == 2 ? e2[dd][1] : e3[dd][1], rv;
         int ei = find_edge(edges, (int)nedge, (int)V2[a2], (int)V2[b2], &rv);
+        if (ei < 0) { mfail(r, "element %ld: no edge joins vertices %ld and %ld", i, V2[a2], V2[b2]); goto bad; }
         s *= kvs[edges[ei].kv].ncp - 2;
       }
       base += s;
     }
     long q2 = 0;
     for (i = 0; i < np; i++) if (dof[i] < 0) dof[i] = base + q2++;
-    if (q2 != inner) { free(dof); free(x); free(w); free(eoff); return mfail(r, "element %ld: inconsistent interior count", el); }
+    if (q2 != inner) { mfail(r, "element %ld: inconsistent interior count", el); goto bad; }
     for (i = 0; i < np; i++) {
-      if (dof[i] < 0 || dof[i] >= ndof) { free(dof); free(x); free(w); free(eoff); return mfail(r, "element %ld: degree of freedom %ld beyond the %ld given", el, dof[i], ndof); }
+      if (dof[i] < 0 || dof[i] >= ndof) { mfail(r, "element %ld: degree of freedom %ld beyond the %ld given", el, dof[i], ndof); goto bad; }
       for (c = 0; c < dim; c++) x[i * dim + c] = xdof[dof[i] * dim + c];
       w[i] = wdof[dof[i]];
     }
-    free(dof);
+    free(dof); dof = NULL;
     if (add_patch(r, m, dim, kv, x, w)) { free(eoff); return r->rc; }
+    continue;
+  bad:
+    for (d = 0; d < 3; d++) free(kv[d].k);
+    free(dof); free(x); free(w); free(eoff);
+    return r->rc;
   }
   free(eoff);
   return 0;
