@@ -31,7 +31,7 @@ LIBOBJ = $(LIBSRC:src/%.c=$(B)/obj/%.o)
 TESTS  = test_bernstein test_jacobian test_certify test_io_msh test_nurbs
 TESTBIN = $(TESTS:%=$(B)/tests/%)
 
-.PHONY: all test check-deps demo bench install clean sanitize kernels
+.PHONY: all test check-deps demo bench install clean sanitize kernels fuzz
 all: $(B)/hovalid $(B)/libhovalid.a
 
 $(B)/obj/%.o: src/%.c include/hovalid.h src/internal.h src/tables.h
@@ -72,6 +72,16 @@ demo: check-deps all
 kernels: $(B)/libhovalid.a
 	$(CC) $(CFLAGS) tools/gen_kernels.c -o $(B)/gen_kernels $(B)/libhovalid.a $(LDFLAGS) $(LDLIBS)
 	$(B)/gen_kernels > src/kernels_gen.c.new && mv src/kernels_gen.c.new src/kernels_gen.c
+
+# Mutation fuzzing of the readers under ASan + UBSan (a few minutes; not part of test).
+fuzz:
+	$(MAKE) SAN=1 build-san/libhovalid.a
+	$(CC) -std=c11 -g -fsanitize=address,undefined -fno-sanitize-recover=undefined -Iinclude tools/fuzz_readers.c \
+	  -o build-san/fuzz_readers build-san/libhovalid.a -fopenmp -lgmp -lm
+	mkdir -p build && build-san/fuzz_readers 500 tests/data/bad/ok-v22.msh tests/data/bad/ok-v41.msh \
+	  tests/data/box-tet10-v41-bin.msh tests/data/box-tet10-v22-bin.msh tests/data/vtk/bezier-tri-p2-bin-rational.vtu \
+	  tests/data/vtk/lagrange-tet-p2-ascii.vtu ../shared/data/real/mfem-square-disc-nurbs.mesh \
+	  ../shared/data/real/mfem-3patch-nurbs.mesh ../shared/data/real/mfem-star-q2.vtk
 
 bench: all
 	python3 tools/bench.py --hovalid $(B)/hovalid
