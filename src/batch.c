@@ -23,14 +23,18 @@ static const hv__plan *elem_plan(const hv_mesh *m, const hv__plan *const *plan_o
   return gt >= 0 && gt < HV__NGMSH ? plan_of[gt] : NULL;
 }
 
-/* the element's node coordinates, contiguous, prefetching those of element e + 4 */
+/* the element's node coordinates, contiguous, prefetching those of a later
+ * element (the distance hides a cache miss behind the work of a few elements) */
+#ifndef HV__PREFETCH
+#define HV__PREFETCH 16
+#endif
 static void gather(const hv_mesh *m, const hv__plan *pl, long long e, double *xyz) {
   int n = pl->n, nn = (int)(m->conn_ptr[e + 1] - m->conn_ptr[e]), i, c;
   const size_t *cn = m->conn + m->conn_ptr[e];
 #ifdef __GNUC__
-  if ((size_t)e + 4 < m->nelem) {
-    const size_t *cf = m->conn + m->conn_ptr[e + 4];
-    int q, nf = (int)(m->conn_ptr[e + 5] - m->conn_ptr[e + 4]);
+  if ((size_t)e + HV__PREFETCH < m->nelem) {
+    const size_t *cf = m->conn + m->conn_ptr[e + HV__PREFETCH];
+    int q, nf = (int)(m->conn_ptr[e + HV__PREFETCH + 1] - m->conn_ptr[e + HV__PREFETCH]);
     for (q = 0; q < nf; q++) __builtin_prefetch(m->xyz + 3 * cf[q]);
   }
 #endif

@@ -35,7 +35,8 @@ CASES = {  # name: (dim, order, builder, target count, perturbation fraction)
 
 def build(name, out):
     dim, order, kind, target, frac = CASES[name]
-    rnd = random.Random(hash(name) & 0xffff)
+    # a fixed seed per case (str hash() is salted per process: not reproducible)
+    rnd = random.Random(sum(ord(ch) * 131 ** i for i, ch in enumerate(name)))
     gmsh.model.add(name)
     if kind == "box":
         gmsh.model.occ.addBox(0, 0, 0, 1, 1, 1)
