@@ -132,6 +132,8 @@ int hv_have_gmp(void);
 /* [in] ctx  [out] ws: per-thread scratch; free with hv_workspace_free(). */
 int hv_workspace_new(const hv_context *ctx, hv_workspace **ws);
 void hv_workspace_free(hv_workspace *ws);
+/* the context a workspace was made for */
+const hv_context *hv_workspace_context(const hv_workspace *ws);
 
 /* Certify one element.
  * [in]  ws       a workspace (not shared with a concurrent call)
@@ -190,6 +192,15 @@ int hv_patch_spans(const hv_patch *p, int nspan[3], size_t *total);
  * Returns 0 or a negative HV_E... code (HV_EINVAL for a bad patch). */
 int hv_certify_patch(hv_workspace *ws, const hv_patch *p, const hv_options *opt,
                      hv_result *res, int *worst);
+
+/* Certify several patches with OpenMP (one patch per task; results identical
+ * for any thread count).
+ * [in]  off     npatch + 1 offsets: patch i's spans go to res[off[i] .. off[i+1])
+ *               (off[i+1] - off[i] = its hv_patch_spans() total)
+ * [out] res     caller array of off[npatch] results
+ * Returns 0 or the first negative HV_E... code met. */
+int hv_certify_patches(const hv_context *ctx, const hv_patch *patches, int npatch,
+                       const hv_options *opt, int nthreads, const size_t *off, hv_result *res);
 
 /* A set of patches read from a file (owns every array it points to). */
 typedef struct {

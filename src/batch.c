@@ -145,3 +145,30 @@ int hv_certify_mesh(const hv_context *ctx, const hv_mesh *m, const hv_options *o
   }
   return err;
 }
+
+int hv_certify_patches(const hv_context *ctx, const hv_patch *patches, int npatch,
+                       const hv_options *opt, int nthreads, const size_t *off, hv_result *res) {
+  int err = 0, i;
+  if (!ctx || (npatch && (!patches || !off || !res))) return HV_EINVAL;
+#ifdef _OPENMP
+  if (nthreads <= 0) nthreads = omp_get_max_threads();
+#else
+  nthreads = 1;
+#endif
+#pragma omp parallel num_threads(nthreads) reduction(min : err)
+  {
+    hv_workspace *ws = NULL;
+    int myerr = hv_workspace_new(ctx, &ws);
+#pragma omp for schedule(dynamic, 1)
+    for (i = 0; i < npatch; i++) {
+      int ns[3], rc;
+      size_t tot;
+      if (myerr) continue;
+      if ((rc = hv_patch_spans(&patches[i], ns, &tot)) || tot != off[i + 1] - off[i]) { myerr = rc ? rc : HV_EINVAL; continue; }
+      if ((rc = hv_certify_patch(ws, &patches[i], opt, res + off[i], NULL))) myerr = rc;
+    }
+    hv_workspace_free(ws);
+    if (myerr < err) err = myerr;
+  }
+  return err;
+}

@@ -27,6 +27,8 @@ int hv_workspace_new(const hv_context *ctx, hv_workspace **out) {
   return 0;
 }
 
+const hv_context *hv_workspace_context(const hv_workspace *ws) { return ws ? ws->ctx : NULL; }
+
 void hv_workspace_free(hv_workspace *ws) {
   if (!ws) return;
   free(ws->buf); free(ws->pool); free(ws->nodes); free(ws->heap); free(ws->freel);

@@ -76,6 +76,11 @@ if [ -d "$REAL" ]; then
     if sed -n 2p "$T/n.csv" | grep -q "^patch:1:0:0"; then ok; else ko "$1: CSV ids: $(sed -n 2p "$T/n.csv")"; fi
   done
 fi
+if [ -d "$REAL" ]; then
+  "$HV" -j 1 --elements="$T/a.csv" "$REAL/mfem-square-disc-nurbs-patch.mesh" > /dev/null
+  "$HV" -j 2 --elements="$T/b.csv" "$REAL/mfem-square-disc-nurbs-patch.mesh" > /dev/null
+  if cmp -s "$T/a.csv" "$T/b.csv"; then ok; else ko "NURBS CSV differs between -j 1 and -j 2"; fi
+fi
 "$HV" tests/data/bad/mfem-bad-knots.mesh > /dev/null 2> "$T/err"; rc=$?
 if [ $rc = 3 ] && grep -q "mfem-bad-knots.mesh:34: " "$T/err"; then ok; else ko "bad MFEM file: exit $rc, $(cat "$T/err")"; fi
 

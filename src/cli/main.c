@@ -115,8 +115,8 @@ static int is_mfem_nurbs(const char *path) {
 }
 
 /* an MFEM NURBS file: every non-empty span of every patch is a row */
-static int run_nurbs(const char *path, hv_workspace *ws, const hv_options *opt, stats_t *S, FILE *out,
-                     int multi) {
+static int run_nurbs(const char *path, hv_workspace *ws, const hv_options *opt, int nthreads, stats_t *S,
+                     FILE *out, int multi) {
   hv_nurbs_mesh nm;
   char err[512];
   int rc, i;
@@ -127,18 +127,30 @@ static int run_nurbs(const char *path, hv_workspace *ws, const hv_options *opt, 
   }
   double t1 = now();
   S->tread += t1 - t0;
+  /* every span of every patch, in one array; patches certified in parallel */
+  size_t *off = malloc(sizeof(size_t) * (size_t)(nm.npatch + 1));
+  hv_result *all = NULL;
+  if (!off) { hv_nurbs_mesh_free(&nm); return HV_ENOMEM; }
+  off[0] = 0;
+  for (i = 0; i < nm.npatch; i++) {
+    int ns[3];
+    size_t tot;
+    hv_patch_spans(&nm.patch[i], ns, &tot);
+    off[i + 1] = off[i] + tot;
+  }
+  all = malloc(sizeof(hv_result) * (off[nm.npatch] + 1));
+  if (!all) { free(off); hv_nurbs_mesh_free(&nm); return HV_ENOMEM; }
+  double c0 = now();
+  rc = hv_certify_patches(hv_workspace_context(ws), nm.patch, nm.npatch, opt, nthreads, off, all);
+  S->tcert += now() - c0;
+  if (rc) fprintf(stderr, "hovalid: %s: %s\n", path, hv_strerror(rc));
   for (i = 0; i < nm.npatch && !rc; i++) {
     const hv_patch *p = &nm.patch[i];
     int ns[3], k, kd;
     size_t tot, sidx;
     char kname[24];
     hv_patch_spans(p, ns, &tot);
-    hv_result *res = malloc(sizeof(hv_result) * tot);
-    if (!res) { rc = HV_ENOMEM; break; }
-    double c0 = now();
-    rc = hv_certify_patch(ws, p, opt, res, NULL);
-    S->tcert += now() - c0;
-    if (rc) { fprintf(stderr, "hovalid: %s: patch %d: %s\n", path, i + 1, hv_strerror(rc)); free(res); break; }
+    const hv_result *res = all + off[i];
     if (p->dim == 2) snprintf(kname, sizeof kname, "%s%dx%d", p->weights ? "nurbs" : "bspline", p->degree[0], p->degree[1]);
     else snprintf(kname, sizeof kname, "%s%dx%dx%d", p->weights ? "nurbs" : "bspline", p->degree[0], p->degree[1], p->degree[2]);
     for (kd = 0; kd < S->nkind && strcmp(S->kind[kd], kname); kd++) {}
@@ -156,8 +168,8 @@ static int run_nurbs(const char *path, hv_workspace *ws, const hv_options *opt, 
       }
     }
     (void)k;
-    free(res);
   }
+  free(all); free(off);
   hv_nurbs_mesh_free(&nm);
   return rc;
 }
@@ -230,7 +242,7 @@ int main(int argc, char **argv) {
     char err[512];
     double t0 = now();
     if (is_mfem_nurbs(files[i])) {
-      if (run_nurbs(files[i], ws, &opt, S, out, nfiles > 1)) goto done;
+      if (run_nurbs(files[i], ws, &opt, nthreads, S, out, nfiles > 1)) goto done;
       continue;
     }
     if ((rc = is_vtk(files[i]) ? hv_read_vtk(files[i], &m, err, sizeof err) : hv_read_msh(files[i], &m, err, sizeof err))) {
