@@ -17,6 +17,27 @@ typedef struct {
   double vtx[HV__MAXF][4][3];     /* per factor: vertices of the sub-domain */
 } node_t;
 
+/* min of x[0], x[s], ..., x[(n-1) s], n >= 1: four independent chains (min is
+ * exact, so the order does not matter; one chain is latency-bound) */
+static double min_d(const double *restrict x, int n, int s) {
+  double m0 = x[0], m1 = x[0], m2 = x[0], m3 = x[0];
+  int i;
+  if (n < 12) { /* short nets: one chain is as fast */
+    for (i = 1; i < n; i++) m0 = x[i * s] < m0 ? x[i * s] : m0;
+    return m0;
+  }
+  for (i = 0; i + 4 <= n; i += 4) {
+    m0 = x[i * s] < m0 ? x[i * s] : m0;
+    m1 = x[(i + 1) * s] < m1 ? x[(i + 1) * s] : m1;
+    m2 = x[(i + 2) * s] < m2 ? x[(i + 2) * s] : m2;
+    m3 = x[(i + 3) * s] < m3 ? x[(i + 3) * s] : m3;
+  }
+  for (; i < n; i++) m0 = x[i * s] < m0 ? x[i * s] : m0;
+  m0 = m1 < m0 ? m1 : m0;
+  m2 = m3 < m2 ? m3 : m2;
+  return m2 < m0 ? m2 : m0;
+}
+
 /* ---- workspace ------------------------------------------------------------ */
 
 int hv_workspace_new(const hv_context *ctx, hv_workspace **out) {
@@ -450,6 +471,22 @@ void hv_options_default(hv_options *o) {
   o->classify = 1;
 }
 
+int hv__sufficient(const hv__plan *pl, const double *N, int stride, double err, double scale,
+                   hv_result *res) {
+  double lo = hv__down(min_d(N, pl->jsp.n, stride) - err), cm, up;
+  int ci;
+  if (!(lo > 0)) return 0;
+  /* J(corner) <= c + err for every corner: one rounding up of min c + err */
+  cm = N[(size_t)pl->corner[0] * stride];
+  for (ci = 1; ci < pl->ncorner; ci++) if (N[(size_t)pl->corner[ci] * stride] < cm) cm = N[(size_t)pl->corner[ci] * stride];
+  up = hv__up(cm + err);
+  memset(res, 0, sizeof *res);
+  res->verdict = HV_VALID; res->status = HV_ST_OK; res->subdomains = 1;
+  res->jmin_lower = mul_down(lo, scale);
+  res->jmin_upper = mul_up(up, scale);
+  return 1;
+}
+
 static int check_args(hv_workspace *ws, const hv_elemtype *t, const double *xyz,
                       const double *w, const hv__plan **pl) {
   if (!ws || !t || !xyz) return HV_EINVAL;
@@ -515,27 +552,10 @@ int hv__certify_net(hv_workspace *ws, const hv__plan *pl, int lagrange, const do
   if (opt.exact == HV_EXACT_ALWAYS) return HV_ENOGMP;
   opt.exact = HV_EXACT_NEVER;
 #endif
+  if (opt.exact != HV_EXACT_ALWAYS && hv__sufficient(pl, Nin, 1, err, scale, res)) return 0;
   memset(res, 0, sizeof *res);
   res->jmin_lower = -INFINITY; res->jmin_upper = INFINITY;
   nj = pl->jsp.n;
-  if (opt.exact != HV_EXACT_ALWAYS) {
-    /* the sufficient test, without the queue: every coefficient > err */
-    double mn = Nin[0], lo;
-    int i;
-    for (i = 1; i < nj; i++) if (Nin[i] < mn) mn = Nin[i];
-    lo = hv__down(mn - err);
-    if (lo > 0) {
-      /* J(corner) <= c + err for every corner: one rounding up of min c + err */
-      double cm = Nin[pl->corner[0]], up;
-      int ci;
-      for (ci = 1; ci < pl->ncorner; ci++) if (Nin[pl->corner[ci]] < cm) cm = Nin[pl->corner[ci]];
-      up = hv__up(cm + err);
-      res->verdict = HV_VALID; res->status = HV_ST_OK; res->subdomains = 1;
-      res->jmin_lower = mul_down(lo, scale);
-      res->jmin_upper = mul_up(up, scale);
-      return 0;
-    }
-  }
   /* the slow path keeps N (and -N for classification) in the workspace */
   if ((rc = grow_buf(ws, hv__jacobian_work(pl) + 2 * (size_t)nj))) return rc;
   N = ws->buf + hv__jacobian_work(pl);

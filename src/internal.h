@@ -160,7 +160,7 @@ size_t hv__jacobian_work(const hv__plan *pl);
  * when no kernel does it), then the error bound and scale from Q. */
 int hv__jacobian_pre(const hv__plan *pl, int lagrange, const double *xyz, const double *w,
                      double *X, double *Q, int *shift, double *xmax);
-void hv__jacobian_post(const hv__plan *pl, int lagrange, int rational, const double *Q,
+void hv__jacobian_post(const hv__plan *pl, int lagrange, int rational, const double *Q, int qstride,
                        const double *xmax, int shift, double *err, double *scale);
 /* Steps 3-5 on a given control net Q (cp order, k components) known within
  * delta[c] per component: N and its proved error bound (work: jacobian_work). */
@@ -202,6 +202,12 @@ int hv__parse_double(const char *t, size_t n, double *v);
 /* certify.c: hv_certify() once the plan is known (no argument checks) */
 int hv__certify_plan(hv_workspace *ws, const hv__plan *pl, int lagrange, const double *xyz,
                      const double *w, const hv_options *opt, hv_result *res);
+/* The sufficient test alone on a float net (entry i at N[i * stride]): when
+ * every coefficient exceeds err, fills res (valid) exactly as hv__certify_net
+ * would and returns 1; else returns 0 and leaves res alone. */
+int hv__sufficient(const hv__plan *pl, const double *N, int stride, double err, double scale,
+                   hv_result *res);
+
 /* A net that does not come from nodes (a NURBS span): how to get its exact
  * integer net (N' with J_true = N' * fz, fz > 0 known within a relative 3u;
  * returns 0 or a negative code) and the physical point of a reference point. */

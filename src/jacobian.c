@@ -125,12 +125,12 @@ static int control_net(const hv__plan *pl, const double *xyz, const double *w, i
 }
 
 /* qmax[c]: max |Q^| ; delta[c]: bound on |Q^ - Q| (part (a) above) */
-static void input_bounds(const hv__plan *pl, const double *Q, const double *xmax, int lagrange, int rational,
-                         double *qmax, double *delta) {
+static void input_bounds(const hv__plan *pl, const double *Q, int qs, const double *xmax, int lagrange,
+                         int rational, double *qmax, double *delta) {
   int n = pl->n, k = pl->k, nn = pl->nnodes, i, c;
   for (c = 0; c < k; c++) {
     double m = 0, xm = c < n ? xmax[c] : 0; /* max |X| over the nodes (exact) */
-    for (i = 0; i < nn; i++) if (fabs(Q[i * k + c]) > m) m = fabs(Q[i * k + c]);
+    for (i = 0; i < nn; i++) if (fabs(Q[(size_t)(i * k + c) * qs]) > m) m = fabs(Q[(size_t)(i * k + c) * qs]);
     qmax[c] = m;
     if (rational) delta[c] = c < n ? 2 * (2 * 0x1p-53 / (1 - 2 * 0x1p-53)) * m : 0;
     else if (lagrange) delta[c] = pl->conv_gamma * xm;
@@ -246,11 +246,11 @@ int hv__jacobian_pre(const hv__plan *pl, int lagrange, const double *xyz, const 
   return control_net(pl, xyz, w, lagrange, Q, shift, X, xmax);
 }
 
-void hv__jacobian_post(const hv__plan *pl, int lagrange, int rational, const double *Q,
+void hv__jacobian_post(const hv__plan *pl, int lagrange, int rational, const double *Q, int qs,
                        const double *xmax, int shift, double *err, double *scale) {
   double qmax[4], delta[4], pq = 1, dp = 0;
   int c;
-  input_bounds(pl, Q, xmax, lagrange, rational, qmax, delta);
+  input_bounds(pl, Q, qs, xmax, lagrange, rational, qmax, delta);
   /* prod (q + d) - prod q = sum of positive terms: dp = dp (q_c + d_c) + p d_c */
   for (c = 0; c < pl->k; c++) { dp = dp * (qmax[c] + delta[c]) + pq * delta[c]; pq *= qmax[c]; }
   *err = pl->gabs * (pl->err_gamma * pq + dp) * (1 + 16 * 0x1p-53) + HV__TINY;
@@ -269,6 +269,6 @@ int hv__jacobian_d(const hv__plan *pl, int lagrange, const double *xyz, const do
   }
   products_d(pl, Q, N, p);
 bounds:
-  hv__jacobian_post(pl, lagrange, w != NULL, Q, xmax, shift, err, scale);
+  hv__jacobian_post(pl, lagrange, w != NULL, Q, 1, xmax, shift, err, scale);
   return 0;
 }
