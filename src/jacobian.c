@@ -246,22 +246,65 @@ int hv__jacobian_pre(const hv__plan *pl, int lagrange, const double *xyz, const 
   return control_net(pl, xyz, w, lagrange, Q, shift, X, xmax);
 }
 
-void hv__jacobian_post(const hv__plan *pl, int lagrange, int rational, const double *Q, int qs,
-                       const double *xmax, int shift, double *err, double *scale) {
-  double qmax[4], delta[4], pq = 1, dp = 0;
+/* the bound of part (b) from qmax and delta (see the header of this file) */
+static inline double bound(const hv__plan *pl, const double *qmax, const double *delta) {
+  double pq = 1, dp = 0;
   int c;
-  input_bounds(pl, Q, qs, xmax, lagrange, rational, qmax, delta);
   /* prod (q + d) - prod q = sum of positive terms: dp = dp (q_c + d_c) + p d_c */
   for (c = 0; c < pl->k; c++) { dp = dp * (qmax[c] + delta[c]) + pq * delta[c]; pq *= qmax[c]; }
-  *err = pl->gabs * (pl->err_gamma * pq + dp) * (1 + 16 * 0x1p-53) + HV__TINY;
+  return pl->gabs * (pl->err_gamma * pq + dp) * (1 + 16 * 0x1p-53) + HV__TINY;
+}
+
+void hv__jacobian_post(const hv__plan *pl, int lagrange, int rational, const double *Q, int qs,
+                       const double *xmax, int shift, double *err, double *scale) {
+  double qmax[4], delta[4];
+  input_bounds(pl, Q, qs, xmax, lagrange, rational, qmax, delta);
+  *err = bound(pl, qmax, delta);
   *scale = shift ? ldexp(hv__scale0(pl, lagrange), -shift) : hv__scale0(pl, lagrange);
 }
+
+/* The common case of hv__jacobian_d in one pass: Lagrange nodes, a generated
+ * kernel, coordinate ranges that need no power of two.  The same operations
+ * on the same values as control_net + kernel + hv__jacobian_post, so the same
+ * doubles; returns 0 when the case does not apply (then nothing is claimed). */
+static inline int fast_lagrange(const hv__plan *pl, const double *restrict xyz, double *restrict N,
+                                double *err, double *scale, double *restrict X, double *restrict Q,
+                                const int n) {
+  const int nn = pl->nnodes;
+  double x0[3] = {0, 0, 0}, m[3] = {0, 0, 0}, qmax[3] = {0, 0, 0}, delta[3];
+  int i, c, bad = 0;
+  for (c = 0; c < n; c++) x0[c] = xyz[c];
+  for (i = 0; i < nn; i++)
+    for (c = 0; c < n; c++) {
+      double d = xyz[i * n + c] - x0[c], a = fabs(d);
+      bad |= !(a <= DBL_MAX);  /* NaN, infinite (x_0 too), or overflow */
+      X[i * n + c] = d;
+      m[c] = a > m[c] ? a : m[c];
+    }
+  for (c = 0; c < n; c++) bad |= m[c] > 0 && (m[c] < 0x1p-60 || m[c] > 0x1p60);
+  if (bad) return 0;
+  pl->kernel(X, Q, N);
+  for (i = 0; i < nn; i++)
+    for (c = 0; c < n; c++) { double a = fabs(Q[i * n + c]); qmax[c] = a > qmax[c] ? a : qmax[c]; }
+  for (c = 0; c < n; c++) delta[c] = pl->conv_gamma * m[c];
+  *err = bound(pl, qmax, delta);
+  *scale = pl->scale0[1];
+  return 1;
+}
+/* n as a constant, so that the loops over components unroll */
+static int fast_lagrange2(const hv__plan *pl, const double *xyz, double *N, double *err, double *scale,
+                          double *X, double *Q) { return fast_lagrange(pl, xyz, N, err, scale, X, Q, 2); }
+static int fast_lagrange3(const hv__plan *pl, const double *xyz, double *N, double *err, double *scale,
+                          double *X, double *Q) { return fast_lagrange(pl, xyz, N, err, scale, X, Q, 3); }
 
 int hv__jacobian_d(const hv__plan *pl, int lagrange, const double *xyz, const double *w,
                    double *N, double *err, double *scale, double *work) {
   int shift, st;
   double xmax[3], *X = work, *Q = X + (size_t)pl->nnodes * 4;
   double *p = Q + (size_t)pl->cp.n * 4;
+  if (lagrange && !w && pl->kernel &&
+      (pl->n == 2 ? fast_lagrange2(pl, xyz, N, err, scale, X, Q) : fast_lagrange3(pl, xyz, N, err, scale, X, Q)))
+    return 0;
   if ((st = control_net(pl, xyz, w, lagrange, Q, &shift, X, xmax))) return st;
   if (lagrange && pl->kernel) {
     pl->kernel(X, Q, N);
