@@ -28,8 +28,8 @@ static const hv__plan *elem_plan(const hv_mesh *m, const hv__plan *const *plan_o
 #ifndef HV__PREFETCH
 #define HV__PREFETCH 16
 #endif
-static void gather(const hv_mesh *m, const hv__plan *pl, long long e, double *xyz) {
-  int n = pl->n, nn = (int)(m->conn_ptr[e + 1] - m->conn_ptr[e]), i, c;
+static inline void gather_n(const hv_mesh *m, long long e, double *restrict xyz, const int n) {
+  int nn = (int)(m->conn_ptr[e + 1] - m->conn_ptr[e]), i, c;
   const size_t *cn = m->conn + m->conn_ptr[e];
 #ifdef __GNUC__
   if ((size_t)e + HV__PREFETCH < m->nelem) {
@@ -40,6 +40,10 @@ static void gather(const hv_mesh *m, const hv__plan *pl, long long e, double *xy
 #endif
   for (i = 0; i < nn; i++)
     for (c = 0; c < n; c++) xyz[i * n + c] = m->xyz[3 * cn[i] + c];
+}
+/* n as a constant, so that the copy unrolls */
+static void gather(const hv_mesh *m, const hv__plan *pl, long long e, double *xyz) {
+  if (pl->n == 2) gather_n(m, e, xyz, 2); else gather_n(m, e, xyz, 3);
 }
 
 static int certify1(hv_workspace *ws, const hv__plan *pl, const hv_mesh *m, long long e,

@@ -272,15 +272,17 @@ static inline int fast_lagrange(const hv__plan *pl, const double *restrict xyz, 
                                 const int n) {
   const int nn = pl->nnodes;
   double x0[3] = {0, 0, 0}, m[3] = {0, 0, 0}, qmax[3] = {0, 0, 0}, delta[3];
+  double z = 0;
   int i, c, bad = 0;
   for (c = 0; c < n; c++) x0[c] = xyz[c];
   for (i = 0; i < nn; i++)
     for (c = 0; c < n; c++) {
       double d = xyz[i * n + c] - x0[c], a = fabs(d);
-      bad |= !(a <= DBL_MAX);  /* NaN, infinite (x_0 too), or overflow */
+      z += 0 * d;  /* stays 0 unless some d is NaN or infinite (x_0 too, or overflow) */
       X[i * n + c] = d;
       m[c] = a > m[c] ? a : m[c];
     }
+  bad = z != 0 || z != z;
   for (c = 0; c < n; c++) bad |= m[c] > 0 && (m[c] < 0x1p-60 || m[c] > 0x1p60);
   if (bad) return 0;
   pl->kernel(X, Q, N);
