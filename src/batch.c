@@ -83,7 +83,8 @@ static int certify4(hv_workspace *ws, const hv__plan *pl, const hv_mesh *m, long
   }
   for (l = 0; l < 4; l++) {
     gather(m, pl, e0 + l, xyz[l]);
-    st[l] = hv__jacobian_pre(pl, 1, xyz[l], NULL, X, Q, &shift[l], xmax[l]);
+    if (hv__fast_pre(pl, xyz[l], X, xmax[l])) { st[l] = 0; shift[l] = 0; }
+    else st[l] = hv__jacobian_pre(pl, 1, xyz[l], NULL, X, Q, &shift[l], xmax[l]);
     for (i = 0; i < nx; i++) X4[4 * i + l] = st[l] ? 0 : X[i];
   }
   pl->kernel4(X4, Q4, N4);

@@ -160,6 +160,9 @@ size_t hv__jacobian_work(const hv__plan *pl);
  * when no kernel does it), then the error bound and scale from Q. */
 int hv__jacobian_pre(const hv__plan *pl, int lagrange, const double *xyz, const double *w,
                      double *X, double *Q, int *shift, double *xmax);
+/* step 1 for Lagrange nodes in the common range (see jacobian.c): X and the
+ * per-component maxima; 0 when hv__jacobian_pre must do it */
+int hv__fast_pre(const hv__plan *pl, const double *xyz, double *X, double *xmax);
 void hv__jacobian_post(const hv__plan *pl, int lagrange, int rational, const double *Q, int qstride,
                        const double *xmax, int shift, double *err, double *scale);
 /* Steps 3-5 on a given control net Q (cp order, k components) known within

@@ -267,14 +267,15 @@ void hv__jacobian_post(const hv__plan *pl, int lagrange, int rational, const dou
  * kernel, coordinate ranges that need no power of two.  The same operations
  * on the same values as control_net + kernel + hv__jacobian_post, so the same
  * doubles; returns 0 when the case does not apply (then nothing is claimed). */
-static inline int fast_lagrange(const hv__plan *pl, const double *restrict xyz, double *restrict N,
-                                double *err, double *scale, double *restrict X, double *restrict Q,
-                                const int n) {
+/* Step 1 of the common case: X = x - x_0 and the per-component maxima, when no
+ * coordinate is non-finite and no range needs a power of two (as control_net
+ * would then compute them); returns 0 otherwise (then nothing is claimed). */
+static inline int fast_pre(const hv__plan *pl, const double *restrict xyz, double *restrict X,
+                           double *restrict m, const int n) {
   const int nn = pl->nnodes;
-  double x0[3] = {0, 0, 0}, m[3] = {0, 0, 0}, qmax[3] = {0, 0, 0}, delta[3];
-  double z = 0;
-  int i, c, bad = 0;
-  for (c = 0; c < n; c++) x0[c] = xyz[c];
+  double x0[3] = {0, 0, 0}, z = 0;
+  int i, c, bad;
+  for (c = 0; c < n; c++) { x0[c] = xyz[c]; m[c] = 0; }
   for (i = 0; i < nn; i++)
     for (c = 0; c < n; c++) {
       double d = xyz[i * n + c] - x0[c], a = fabs(d);
@@ -284,7 +285,20 @@ static inline int fast_lagrange(const hv__plan *pl, const double *restrict xyz, 
     }
   bad = z != 0 || z != z;
   for (c = 0; c < n; c++) bad |= m[c] > 0 && (m[c] < 0x1p-60 || m[c] > 0x1p60);
-  if (bad) return 0;
+  return !bad;
+}
+
+int hv__fast_pre(const hv__plan *pl, const double *xyz, double *X, double *xmax) {
+  return pl->n == 2 ? fast_pre(pl, xyz, X, xmax, 2) : fast_pre(pl, xyz, X, xmax, 3);
+}
+
+static inline int fast_lagrange(const hv__plan *pl, const double *restrict xyz, double *restrict N,
+                                double *err, double *scale, double *restrict X, double *restrict Q,
+                                const int n) {
+  const int nn = pl->nnodes;
+  double m[3], qmax[3] = {0, 0, 0}, delta[3];
+  int i, c;
+  if (!fast_pre(pl, xyz, X, m, n)) return 0;
   pl->kernel(X, Q, N);
   for (i = 0; i < nn; i++)
     for (c = 0; c < n; c++) { double a = fabs(Q[i * n + c]); qmax[c] = a > qmax[c] ? a : qmax[c]; }
