@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <math.h>
+#include <float.h>
 #include "internal.h"
 
 #define U 0x1p-53
@@ -215,12 +216,20 @@ static void physical_point(const hv_workspace *ws, const hv__plan *pl, int lagra
   for (c = 0; c < 3; c++) out[c] = c < n ? num[c] / den : 0;
 }
 
-/* A value <= a * f, where f > 0 is known within a relative 5u.  When a > 0 the
- * product is > 0, so 0 is a bound too (it matters when a * f underflows). */
+/* A value <= a * f, where f > 0 is known within a relative 5u (f^ = f (1 + t),
+ * |t| <= 5u).  For a > 0, r = fl(fl(a f^) (1 - 8u)) <= a f (1 + 5u)(1 + u)^2 (1 - 8u)
+ * < a f: the margin 8u covers f's error and both roundings (1 - 8u is exact);
+ * symmetrically for a < 0 with 1 + 8u.  The relative model fails near
+ * underflow, so a tiny result is replaced by a safe one: 0 when a >= 0 (the
+ * product is >= 0), -2^-999 when a < 0 (|a f| < 2^-1000 (1 + 9u) + 2^-1073). */
 static double mul_down(double a, double f) {
-  if (a == -INFINITY || a == INFINITY) return a;
-  double r = hv__down(a >= 0 ? a * f * (1 - 8 * U) : a * f * (1 + 8 * U));
-  return a > 0 && r < 0 ? 0 : r;
+  double r;
+  if (a != a || a == -INFINITY || a == INFINITY) return a;
+  if (!(f > 0x1p-900 && f < 0x1p900)) return a >= 0 ? 0 : -INFINITY; /* nothing finer is claimed */
+  r = a >= 0 ? a * f * (1 - 8 * U) : a * f * (1 + 8 * U);
+  if (!(fabs(r) <= DBL_MAX)) return a >= 0 ? DBL_MAX : -INFINITY;  /* overflow */
+  if (!(fabs(r) >= 0x1p-1000)) return a >= 0 ? 0 : -0x1p-999;
+  return r;
 }
 static double mul_up(double a, double f) { return -mul_down(-a, f); }
 
