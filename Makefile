@@ -6,7 +6,7 @@ GMP     ?= 1
 OPENMP  ?= 1
 SAN     ?= 0
 OPT     ?= -O2
-# -ffp-contract=off: the error bounds assume no fused multiply-add; never -ffast-math.
+# -ffp-contract=off: the error bounds assume no fused multiply-add and no fast-math options.
 CFLAGS  ?= $(OPT) -g
 CFLAGS  += -std=c11 -Wall -Wextra -ffp-contract=off -Iinclude -Isrc
 LDLIBS  = -lm

@@ -18,6 +18,16 @@ int hv_mesh_skip_reason(const hv_mesh *m, size_t e) {
   return 0;
 }
 
+/* the number of threads to use: n, or OpenMP's default when n <= 0 (1 without OpenMP) */
+static int thread_count(int n) {
+#ifdef _OPENMP
+  return n > 0 ? n : omp_get_max_threads();
+#else
+  (void)n;
+  return 1;
+#endif
+}
+
 static const hv__plan *elem_plan(const hv_mesh *m, const hv__plan *const *plan_of, long long e) {
   int gt = m->gmsh_type[e];
   return gt >= 0 && gt < HV__NGMSH ? plan_of[gt] : NULL;
@@ -116,11 +126,7 @@ int hv_certify_mesh(const hv_context *ctx, const hv_mesh *m, const hv_options *o
     if (dim == 2 && !m->planar) continue;
     plan_of[g] = hv__plan_find(ctx, &t, 0);
   }
-#ifdef _OPENMP
-  if (nthreads <= 0) nthreads = omp_get_max_threads();
-#else
-  nthreads = 1;
-#endif
+  nthreads = thread_count(nthreads);
 #pragma omp parallel num_threads(nthreads) reduction(min : err)
   {
     hv_workspace *ws = NULL;
@@ -157,11 +163,7 @@ int hv_certify_patches(const hv_context *ctx, const hv_patch *patches, int npatc
                        const hv_options *opt, int nthreads, const size_t *off, hv_result *res) {
   int err = 0, i;
   if (!ctx || (npatch && (!patches || !off || !res))) return HV_EINVAL;
-#ifdef _OPENMP
-  if (nthreads <= 0) nthreads = omp_get_max_threads();
-#else
-  nthreads = 1;
-#endif
+  nthreads = thread_count(nthreads);
 #pragma omp parallel num_threads(nthreads) reduction(min : err)
   {
     hv_workspace *ws = NULL;
