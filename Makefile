@@ -18,6 +18,8 @@ endif
 ifeq ($(OPENMP),1)
   CFLAGS += -fopenmp
   LDFLAGS += -fopenmp
+else
+  CFLAGS += -Wno-unknown-pragmas
 endif
 ifeq ($(SAN),1)
   B = build-san
