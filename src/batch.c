@@ -86,14 +86,15 @@ static int certify4(hv_workspace *ws, const hv__plan *pl, const hv_mesh *m, long
   double xyz[4][64 * 3], X[HV__LANE_NX], X4[4 * HV__LANE_NX], Q4[4 * HV__LANE_NX], N4[4 * HV__LANE_NJ];
   double xmax[4][3], Q[HV__LANE_NX], N[HV__LANE_NJ], err, scale;
 
-  int shift[4], st[4], l, i, nx = pl->nnodes * pl->k, nj = pl->jsp.n, rc;
+  int shift[4], st[4], fast[4], l, i, nx = pl->nnodes * pl->k, nj = pl->jsp.n, rc;
   if (nx > HV__LANE_NX || nj > HV__LANE_NJ) {
     for (l = 0; l < 4; l++) if ((rc = certify1(ws, pl, m, e0 + l, opt, &r[l]))) return rc;
     return 0;
   }
   for (l = 0; l < 4; l++) {
     gather(m, pl, e0 + l, xyz[l]);
-    if (hv__fast_pre(pl, xyz[l], X, xmax[l])) { st[l] = 0; shift[l] = 0; }
+    fast[l] = hv__fast_pre(pl, xyz[l], X, xmax[l]);
+    if (fast[l]) { st[l] = 0; shift[l] = 0; }
     else st[l] = hv__jacobian_pre(pl, 1, xyz[l], NULL, X, Q, &shift[l], xmax[l]);
     for (i = 0; i < nx; i++) X4[4 * i + l] = st[l] ? 0 : X[i];
   }
@@ -103,7 +104,8 @@ static int certify4(hv_workspace *ws, const hv__plan *pl, const hv_mesh *m, long
       if ((rc = hv__certify_plan(ws, pl, 1, xyz[l], NULL, opt, &r[l]))) return rc;
       continue;
     }
-    hv__jacobian_post(pl, 1, 0, Q4 + l, 4, xmax[l], shift[l], &err, &scale);
+    if (fast[l]) hv__fast_post(pl, Q4 + l, 4, xmax[l], &err, &scale);
+    else hv__jacobian_post(pl, 1, 0, Q4 + l, 4, xmax[l], shift[l], &err, &scale);
     /* the common case straight from the lanes; the rest as one element */
     if (!(opt && opt->exact == HV_EXACT_ALWAYS) && hv__sufficient(pl, N4 + l, 4, err, scale, &r[l])) continue;
     for (i = 0; i < nj; i++) N[i] = N4[4 * i + l];

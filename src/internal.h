@@ -163,6 +163,9 @@ int hv__jacobian_pre(const hv__plan *pl, int lagrange, const double *xyz, const 
 /* step 1 for Lagrange nodes in the common range (see jacobian.c): X and the
  * per-component maxima; 0 when hv__jacobian_pre must do it */
 int hv__fast_pre(const hv__plan *pl, const double *xyz, double *X, double *xmax);
+/* hv__jacobian_post after a successful hv__fast_pre (Q entry i at Q[i * qstride]) */
+void hv__fast_post(const hv__plan *pl, const double *Q, int qstride, const double *xmax, double *err,
+                   double *scale);
 void hv__jacobian_post(const hv__plan *pl, int lagrange, int rational, const double *Q, int qstride,
                        const double *xmax, int shift, double *err, double *scale);
 /* Steps 3-5 on a given control net Q (cp order, k components) known within

@@ -288,6 +288,23 @@ static inline int fast_pre(const hv__plan *pl, const double *restrict xyz, doubl
   return !bad;
 }
 
+/* hv__jacobian_post for Lagrange nodes without powers of two (after a
+ * successful fast_pre), with the dimension as a constant */
+static inline void fast_post(const hv__plan *pl, const double *restrict Q, int qs, const double *m,
+                             double *err, double *scale, const int n) {
+  double qmax[3] = {0, 0, 0}, delta[3];
+  int i, c;
+  for (i = 0; i < pl->nnodes; i++)
+    for (c = 0; c < n; c++) { double a = fabs(Q[(size_t)(i * n + c) * qs]); qmax[c] = a > qmax[c] ? a : qmax[c]; }
+  for (c = 0; c < n; c++) delta[c] = pl->conv_gamma * m[c];
+  *err = bound(pl, qmax, delta);
+  *scale = pl->scale0[1];
+}
+
+void hv__fast_post(const hv__plan *pl, const double *Q, int qs, const double *xmax, double *err, double *scale) {
+  if (pl->n == 2) fast_post(pl, Q, qs, xmax, err, scale, 2); else fast_post(pl, Q, qs, xmax, err, scale, 3);
+}
+
 int hv__fast_pre(const hv__plan *pl, const double *xyz, double *X, double *xmax) {
   return pl->n == 2 ? fast_pre(pl, xyz, X, xmax, 2) : fast_pre(pl, xyz, X, xmax, 3);
 }
@@ -295,16 +312,10 @@ int hv__fast_pre(const hv__plan *pl, const double *xyz, double *X, double *xmax)
 static inline int fast_lagrange(const hv__plan *pl, const double *restrict xyz, double *restrict N,
                                 double *err, double *scale, double *restrict X, double *restrict Q,
                                 const int n) {
-  const int nn = pl->nnodes;
-  double m[3], qmax[3] = {0, 0, 0}, delta[3];
-  int i, c;
+  double m[3];
   if (!fast_pre(pl, xyz, X, m, n)) return 0;
   pl->kernel(X, Q, N);
-  for (i = 0; i < nn; i++)
-    for (c = 0; c < n; c++) { double a = fabs(Q[i * n + c]); qmax[c] = a > qmax[c] ? a : qmax[c]; }
-  for (c = 0; c < n; c++) delta[c] = pl->conv_gamma * m[c];
-  *err = bound(pl, qmax, delta);
-  *scale = pl->scale0[1];
+  fast_post(pl, Q, 1, m, err, scale, n);
   return 1;
 }
 /* n as a constant, so that the loops over components unroll */
