@@ -8,15 +8,18 @@
 #endif
 #include "internal.h"
 
-int hv_mesh_skip_reason(const hv_mesh *m, size_t e) {
+/* why elements of Gmsh type g are skipped in mesh m, or 0 */
+static int type_skip_reason(const hv_mesh *m, int g) {
   int dim = 0;
   hv_elemtype t;
-  if (hv_gmsh_type_info(m->gmsh_type[e], &dim, NULL, NULL)) return HV_SKIP_UNSUPPORTED;
+  if (hv_gmsh_type_info(g, &dim, NULL, NULL)) return HV_SKIP_UNSUPPORTED;
   if (dim < m->dim) return HV_SKIP_LOWER_DIM;
-  if (hv_type_from_gmsh(m->gmsh_type[e], &t)) return HV_SKIP_UNSUPPORTED;
+  if (hv_type_from_gmsh(g, &t)) return HV_SKIP_UNSUPPORTED;
   if (dim == 2 && !m->planar) return HV_SKIP_NOT_PLANAR; /* a curved surface has no Jacobian determinant */
   return 0;
 }
+
+int hv_mesh_skip_reason(const hv_mesh *m, size_t e) { return type_skip_reason(m, m->gmsh_type[e]); }
 
 /* the number of threads to use: n, or OpenMP's default when n <= 0 (1 without OpenMP) */
 static int thread_count(int n) {
@@ -122,10 +125,7 @@ int hv_certify_mesh(const hv_context *ctx, const hv_mesh *m, const hv_options *o
   if (!ctx || !m || !res) return HV_EINVAL;
   for (g = 0; g < HV__NGMSH; g++) {
     hv_elemtype t;
-    int dim = 0;
-    /* a type is certified when supported, of the mesh's dimension, and planar in 2D */
-    if (hv_type_from_gmsh(g, &t) || hv_gmsh_type_info(g, &dim, NULL, NULL) || dim < m->dim) continue;
-    if (dim == 2 && !m->planar) continue;
+    if (type_skip_reason(m, g) || hv_type_from_gmsh(g, &t)) continue;
     plan_of[g] = hv__plan_find(ctx, &t, 0);
   }
   nthreads = thread_count(nthreads);

@@ -144,10 +144,9 @@ void hv__lines_free(hv__lines *l) { free(l->off); free(l->idx); l->off = l->idx 
 
 /* Each output is a convex combination of inputs computed by s levels of
  * fl((a + b) * 0.5); the error this adds is bounded in certify.c. */
-void hv__split_d(const hv__lines *l, const double *in, double *left, double *right, int n) {
+void hv__split_d(const hv__lines *l, const double *in, double *left, double *right) {
   int q, r, i;
   double c[HV__MAXDEG * 4 + 2];
-  (void)n;
   for (q = 0; q < l->nlines; q++) {
     const int *ix = l->idx + l->off[q];
     int len = l->off[q + 1] - l->off[q];

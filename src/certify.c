@@ -317,7 +317,7 @@ static int loop_d(loop_t *L, const double *N, double err, int allow_escalate) {
     nd = ws->nodes; hp.nd = nd; hp.h = ws->heap; cur = &nd[s];
     c = ws->pool + (size_t)s * nj;
     double *lc = ws->pool + (size_t)ls * nj, *rcf = ws->pool + (size_t)rs * nj;
-    hv__split_d(&pl->split[sp], c, lc, rcf, nj);
+    hv__split_d(&pl->split[sp], c, lc, rcf);
     child_geometry(pl, cur, sp, &nd[ls], &nd[rs]);
     /* Error of a split: each output is s <= deg levels of fl((a+b)/2) on values
      * of magnitude <= amax (convex combinations), each level adding at most

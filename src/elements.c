@@ -140,12 +140,12 @@ static int max_terms(const hv__prod *p, int nout) {
  * coefficients of J of that sum of |monomials| (see jacobian.c). */
 static double gabs_max(const hv__plan *pl) {
   int k = pl->k, v, t, i, j, c;
-  double rowmax = 1, res = 0; /* inputs: the control net Q, all 1 */
+  double res = 0; /* inputs: the control net Q, all 1 */
   double *D[HV__MAXK];
   for (v = 0; v < k; v++) {
     D[v] = malloc(sizeof(double) * (size_t)pl->dsp[v].n);
     for (t = 0; t < pl->dsp[v].n; t++)
-      D[v][t] = pl->dwt[v][t] * rowmax * (pl->dminus[v][t] >= 0 ? 2 : 1);
+      D[v][t] = pl->dwt[v][t] * (pl->dminus[v][t] >= 0 ? 2 : 1);
   }
   double *J = calloc((size_t)pl->jsp.n, sizeof(double));
   if (k == 2) {

@@ -133,7 +133,7 @@ int hv__lines_build(const hv_context *ctx, const hv__space *sp, int f, int vi, i
 void hv__lines_free(hv__lines *l);
 /* de Casteljau at t = 1/2 along every line: in -> left (near vi), right (near vj).
  * Returns max |in| (used by the error bound). */
-void hv__split_d(const hv__lines *l, const double *in, double *left, double *right, int n);
+void hv__split_d(const hv__lines *l, const double *in, double *left, double *right);
 /* Evaluate a Bernstein polynomial of space sp (true coefficients) at a point
  * given per factor in barycentric coordinates lam[f][0..m]. */
 double hv__space_eval(const hv_context *ctx, const hv__space *sp, const double *coef,

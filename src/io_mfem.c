@@ -62,8 +62,6 @@ static char *tok(mr_t *r) {
 /* peek: the next token without consuming it */
 static char *peek(mr_t *r, long *line) {
   size_t p = r->pos; long l = r->line;
-  char save[2] = {0, 0};
-  (void)save;
   while (p < r->len) {
     char c = r->buf[p];
     if (c == '#') { while (p < r->len && r->buf[p] != '\n') p++; continue; }

@@ -82,7 +82,6 @@ static int build_cells(vr_t *r, hv_mesh *m, const int64_t *conn, const int64_t *
     } else {
       m->gmsh_type[c] = vt ? vt->gmsh : -(int)types[c]; /* kept, skipped and counted */
       for (k = 0; k < n; k++) m->conn[b + k] = (size_t)conn[b + k];
-      if (vt && vt->gmsh == 15) {} /* vertices */
     }
     m->conn_ptr[c + 1] = e;
   }

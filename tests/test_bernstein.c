@@ -105,7 +105,7 @@ static void test_split_exact(void **s) {
       const hv__lines *ln = &pl->split[sp];
       int deg = J->fdeg[ln->f];
       hv__split_z(ln, in, L, R, deg, tmp);
-      hv__split_d(ln, din, dl, dr, n);
+      hv__split_d(ln, din, dl, dr);
       for (i = 0; i < n; i++) {
         /* float: averages of integers below 2^11 over <= 16 levels are exact */
         assert_true(ldexp(dl[i], deg) == mpz_get_d(L[i]));

@@ -54,18 +54,23 @@ def gmsh_lattice(t):
     return out, dim
 
 
-def vtk_lattice(cls, npts, order, dim):
+def ref_coords(cls, n):
+    """VTK's parametric coordinates of the n points of a cell of class cls"""
     c = cls()
-    c.GetPointIds().SetNumberOfIds(npts)
-    c.GetPoints().SetNumberOfPoints(npts)
+    c.GetPointIds().SetNumberOfIds(n)
+    c.GetPoints().SetNumberOfPoints(n)
     if hasattr(c, "SetUniformOrderFromNumPoints"):
-        c.SetUniformOrderFromNumPoints(npts)
+        c.SetUniformOrderFromNumPoints(n)
     if hasattr(c, "Initialize"):
         c.Initialize()
     pc = c.GetParametricCoords()
+    return [(pc[3 * k], pc[3 * k + 1], pc[3 * k + 2]) for k in range(n)]
+
+
+def vtk_lattice(cls, npts, order, dim):
     out = []
-    for k in range(npts):
-        x = [pc[3 * k + d] for d in range(dim)]
+    for p in ref_coords(cls, npts):
+        x = p[:dim]
         lv = [v * order for v in x]
         assert all(abs(v - round(v)) < 1e-9 for v in lv), (cls, order, x)
         out.append(tuple(round(v) for v in lv))

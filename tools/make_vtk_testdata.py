@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Make the VTK test files of tests/data/vtk and their expected verdicts.
 
-Needs the vtk Python package (pip install vtk); `make test` only reads the
+Needs the vtk and gmsh Python packages (pip install vtk gmsh: it shares the cell
+set-up of tools/gen_vtk_tables.py); `make test` only reads the
 committed files.  For every Lagrange and Bezier cell type and order hovalid
 reads (and the classic quadratic cells), a few cells are made from the
 reference cell by a random affine map plus a seeded perturbation of the
@@ -20,6 +21,8 @@ Usage: python3 tools/make_vtk_testdata.py
 import os
 import random
 import vtk
+
+from gen_vtk_tables import ref_coords  # the same cell set-up as the permutation tables
 
 OUT = "tests/data/vtk"
 rnd = random.Random(20261213)
@@ -45,17 +48,6 @@ NPTS = {  # points of a cell of each order
     vtk.VTK_LAGRANGE_WEDGE: lambda p: (p + 1) ** 2 * (p + 2) // 2, vtk.VTK_BEZIER_WEDGE: lambda p: (p + 1) ** 2 * (p + 2) // 2,
 }
 
-
-def ref_coords(cls, n):
-    c = cls()
-    c.GetPointIds().SetNumberOfIds(n)
-    c.GetPoints().SetNumberOfPoints(n)
-    if hasattr(c, "SetUniformOrderFromNumPoints"):
-        c.SetUniformOrderFromNumPoints(n)
-    if hasattr(c, "Initialize"):
-        c.Initialize()
-    pc = c.GetParametricCoords()
-    return [(pc[3 * k], pc[3 * k + 1], pc[3 * k + 2]) for k in range(n)]
 
 
 def samples(vt, dim, m=7):

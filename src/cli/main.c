@@ -146,7 +146,7 @@ static int run_nurbs(const char *path, hv_workspace *ws, const hv_options *opt, 
   if (rc) fprintf(stderr, "hovalid: %s: %s\n", path, hv_strerror(rc));
   for (i = 0; i < nm.npatch && !rc; i++) {
     const hv_patch *p = &nm.patch[i];
-    int ns[3], k, kd;
+    int ns[3], kd;
     size_t tot, sidx;
     char kname[24];
     hv_patch_spans(p, ns, &tot);
@@ -167,7 +167,6 @@ static int run_nurbs(const char *path, hv_workspace *ws, const hv_options *opt, 
         csv_row(out, id, kname, r, multi ? path : NULL);
       }
     }
-    (void)k;
   }
   free(all); free(off);
   hv_nurbs_mesh_free(&nm);
