@@ -442,31 +442,28 @@ static int grow_zbuf(hv_workspace *ws, size_t n) {
 
 /* Invalid element: reversed (-J proved > 0 everywhere), tangled (J > 0 proved
  * at some point too), or degenerate (neither could be proved). */
-static int classify_d(loop_t *L, const double *N, double err, const hv_options *opt,
-                      hv_result *res) {
-  int pos = L->pos, i, o2, cnt = L->count;
+static int classify_d(loop_t *L, const double *N, double err, const hv_options *opt) {
+  int pos = L->pos, i, o2;
   if (pos || !opt->classify) return HV_ST_TANGLED;
   double *M = L->ws->buf + hv__jacobian_work(L->pl) + L->nj;
   for (i = 0; i < L->nj; i++) M[i] = -N[i];
   loop_t K = *L;
   o2 = loop_d(&K, M, err, 0);
   if (o2 < 0) return o2;
-  (void)res; (void)cnt;
   if (o2 == LOOP_VALID) return HV_ST_REVERSED;
   if (K.pos || (o2 == LOOP_INVALID && K.strict)) return HV_ST_TANGLED;
   return HV_ST_DEGENERATE;
 }
 
 #ifdef HV_HAVE_GMP
-static int classify_z(loop_t *L, mpz_t *ZN, const hv_options *opt, hv_result *res) {
-  int i, o2, cnt = L->count;
+static int classify_z(loop_t *L, mpz_t *ZN, const hv_options *opt) {
+  int i, o2;
   if (L->pos || !opt->classify) return HV_ST_TANGLED;
   mpz_t *M = ZN + L->nj;
   for (i = 0; i < L->nj; i++) mpz_neg(M[i], ZN[i]);
   loop_t K = *L;
   o2 = loop_z(&K, M);
   if (o2 < 0) return o2;
-  (void)res; (void)cnt;
   if (o2 == LOOP_VALID) return HV_ST_REVERSED;
   if (K.pos || (o2 == LOOP_INVALID && K.strict)) return HV_ST_TANGLED;
   return HV_ST_DEGENERATE;
@@ -586,7 +583,7 @@ int hv__certify_net(hv_workspace *ws, const hv__plan *pl, int lagrange, const do
     } else {
       res->verdict = HV_INVALID;
       memcpy(res->witness_ref, L.witness, sizeof L.witness);
-      res->status = classify_d(&L, N, err, &opt, res);
+      res->status = classify_d(&L, N, err, &opt);
       if (res->status < 0) return res->status;
     }
   }
@@ -619,7 +616,7 @@ int hv__certify_net(hv_workspace *ws, const hv__plan *pl, int lagrange, const do
       memcpy(res->witness_ref, L.witness, sizeof L.witness);
       if (allzero) res->status = HV_ST_COLLAPSED;
       else {
-        res->status = classify_z(&L, ZN, &opt, res);
+        res->status = classify_z(&L, ZN, &opt);
         if (res->status < 0) return res->status;
       }
     }
