@@ -1,5 +1,6 @@
 # hovalid -- see README.md.  `make` builds build/hovalid and build/libhovalid.a.
-# Options: GMP=0 (no exact arithmetic), OPENMP=0, SAN=1 (ASan + UBSan), PREFIX=/usr/local
+# Options: GMP=0 (no exact arithmetic), OPENMP=0, SAN=1 (ASan + UBSan), PREFIX=/usr/local,
+# CLI_BLOCK=n (elements per result block of the command-line tool; tests use a tiny one)
 CC      ?= cc
 PREFIX  ?= /usr/local
 GMP     ?= 1
@@ -20,6 +21,9 @@ ifeq ($(OPENMP),1)
   LDFLAGS += -fopenmp
 else
   CFLAGS += -Wno-unknown-pragmas
+endif
+ifdef CLI_BLOCK
+  CFLAGS += -DHV_CLI_BLOCK=$(CLI_BLOCK)
 endif
 ifeq ($(SAN),1)
   B = build-san
@@ -59,8 +63,8 @@ test: check-deps
 	$(MAKE) all $(TESTBIN)
 	@set -e; for t in $(TESTBIN); do echo "== $$t"; $$t; done
 	@sh tests/cli_test.sh $(B)/hovalid
-	@echo "== without GMP (make GMP=0): the CLI tests again"
-	@$(MAKE) -s GMP=0 B=$(B)-nogmp $(B)-nogmp/hovalid > /dev/null
+	@echo "== without GMP (make GMP=0), results in blocks of 5 elements: the CLI tests again"
+	@$(MAKE) -s GMP=0 CLI_BLOCK=5 B=$(B)-nogmp $(B)-nogmp/hovalid > /dev/null
 	@sh tests/cli_test.sh $(B)-nogmp/hovalid
 	@sh tests/install_test.sh
 

@@ -266,6 +266,17 @@ int hv_read_vtk(const char *path, hv_mesh *mesh, char *err, size_t errlen);
 int hv_certify_mesh(const hv_context *ctx, const hv_mesh *mesh, const hv_options *opt,
                     int nthreads, hv_result *res);
 
+/* hv_certify_mesh() on elements first .. first + count - 1 only: res[i] is the
+ * result of element first + i, the same as hv_certify_mesh() gives it.  Lets a
+ * caller certify a large mesh in blocks through one small, reused result
+ * buffer (the command-line tool does: less memory, no page faults on a buffer
+ * of mesh->nelem results).
+ * [in]  first, count  a range within [0, mesh->nelem)
+ * [out] res           caller array of count results
+ * Returns 0, HV_EINVAL (range outside the mesh) or a negative HV_E... code. */
+int hv_certify_mesh_range(const hv_context *ctx, const hv_mesh *mesh, const hv_options *opt,
+                          int nthreads, size_t first, size_t count, hv_result *res);
+
 #ifdef __cplusplus
 }
 #endif

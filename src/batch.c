@@ -117,18 +117,20 @@ static int certify4(hv_workspace *ws, const hv__plan *pl, const hv_mesh *m, long
   return 0;
 }
 
-int hv_certify_mesh(const hv_context *ctx, const hv_mesh *m, const hv_options *opt,
-                    int nthreads, hv_result *res) {
+int hv_certify_mesh_range(const hv_context *ctx, const hv_mesh *m, const hv_options *opt,
+                          int nthreads, size_t first, size_t count, hv_result *res) {
   int err = 0, g;
-  long long ne = (long long)m->nelem;
+  long long ne, base;
   const hv__plan *plan_of[HV__NGMSH] = {0}; /* per Gmsh type: its plan, NULL when skipped */
-  if (!ctx || !m || !res) return HV_EINVAL;
+  if (!ctx || !m || (count && !res) || first > m->nelem || count > m->nelem - first) return HV_EINVAL;
+  ne = (long long)count; base = (long long)first;
   for (g = 0; g < HV__NGMSH; g++) {
     hv_elemtype t;
     if (type_skip_reason(m, g) || hv_type_from_gmsh(g, &t)) continue;
     plan_of[g] = hv__plan_find(ctx, &t, 0);
   }
   nthreads = thread_count(nthreads);
+  if (ne < 256) nthreads = 1; /* less than one scheduling chunk: not worth a thread */
 #pragma omp parallel num_threads(nthreads) reduction(min : err)
   {
     hv_workspace *ws = NULL;
@@ -138,20 +140,20 @@ int hv_certify_mesh(const hv_context *ctx, const hv_mesh *m, const hv_options *o
      * type that has one, else one by one; results are the same either way */
 #pragma omp for schedule(dynamic, 64)
     for (gi = 0; gi < ng; gi++) {
-      long long e0 = 4 * gi, e1 = e0 + 4 < ne ? e0 + 4 : ne;
+      long long e0 = base + 4 * gi, e1 = e0 + 4 < base + ne ? e0 + 4 : base + ne;
       const hv__plan *pl = elem_plan(m, plan_of, e0);
       /* small nets: the copies cost more than the lanes save */
       int lanes = e1 - e0 == 4 && pl && pl->kernel4 && pl->jsp.n >= 10 && !m->basis, l;
       for (l = 1; l < 4 && lanes; l++) lanes = elem_plan(m, plan_of, e0 + l) == pl;
       if (myerr) continue;
       if (lanes) {
-        int rc = certify4(ws, pl, m, e0, opt, res + e0);
+        int rc = certify4(ws, pl, m, e0, opt, res + (e0 - base));
         if (rc) myerr = rc;
         continue;
       }
       long long e;
       for (e = e0; e < e1; e++) {
-        int rc = certify1(ws, elem_plan(m, plan_of, e), m, e, opt, &res[e]);
+        int rc = certify1(ws, elem_plan(m, plan_of, e), m, e, opt, &res[e - base]);
         if (rc) myerr = rc;
       }
     }
@@ -159,6 +161,12 @@ int hv_certify_mesh(const hv_context *ctx, const hv_mesh *m, const hv_options *o
     if (myerr < err) err = myerr;
   }
   return err;
+}
+
+int hv_certify_mesh(const hv_context *ctx, const hv_mesh *m, const hv_options *opt,
+                    int nthreads, hv_result *res) {
+  if (!m) return HV_EINVAL;
+  return hv_certify_mesh_range(ctx, m, opt, nthreads, 0, m->nelem, res);
 }
 
 int hv_certify_patches(const hv_context *ctx, const hv_patch *patches, int npatch,

@@ -322,6 +322,29 @@ static void test_mesh_equals_single(void **s) {
         assert_true(memcmp(one.witness_ref, r[e].witness_ref, sizeof one.witness_ref) == 0);
       }
     }
+    /* in blocks (odd sizes and offsets, so that the groups of four shift):
+     * the same results as the whole mesh */
+    {
+      hv_result *rb = malloc(sizeof(hv_result) * m.nelem);
+      size_t blk[] = {1, 3, 7, 300}, b, e0;
+      for (b = 0; b < sizeof blk / sizeof blk[0]; b++)
+        for (e0 = 0; e0 < m.nelem; e0 += blk[b]) {
+          size_t nb = m.nelem - e0 < blk[b] ? m.nelem - e0 : blk[b];
+          assert_int_equal(hv_certify_mesh_range(ctx, &m, NULL, 2, e0, nb, rb), 0);
+          for (e = 0; e < nb; e++) {
+            const hv_result *p = &r[e0 + e], *q = &rb[e];
+            assert_int_equal(p->verdict, q->verdict);
+            assert_int_equal(p->status, q->status);
+            assert_true(p->jmin_lower == q->jmin_lower && p->jmin_upper == q->jmin_upper);
+            assert_int_equal(p->subdomains, q->subdomains);
+          }
+        }
+      /* a range outside the mesh is refused */
+      assert_int_equal(hv_certify_mesh_range(ctx, &m, NULL, 1, m.nelem, 1, rb), HV_EINVAL);
+      assert_int_equal(hv_certify_mesh_range(ctx, &m, NULL, 1, 1, m.nelem, rb), HV_EINVAL);
+      assert_int_equal(hv_certify_mesh_range(ctx, &m, NULL, 1, m.nelem, 0, rb), 0);
+      free(rb);
+    }
     free(r);
     hv_mesh_free(&m);
   }

@@ -58,6 +58,10 @@ static void fmt_g(char *b, size_t n, double x) {
 }
 
 #define NTYPE 256
+/* elements certified per block (results through one reused buffer of this size) */
+#ifndef HV_CLI_BLOCK
+#define HV_CLI_BLOCK 16384
+#endif
 typedef struct {
   long long n[4];            /* per verdict */
   long long st[10];          /* per status */
@@ -249,37 +253,43 @@ int main(int argc, char **argv) {
       goto done;
     }
     double t1 = now();
-    hv_result *res = malloc(sizeof(hv_result) * (m.nelem ? m.nelem : 1));
+    S->tread += t1 - t0;
+    /* blocks of results through one reused buffer: memory stays small and
+     * the buffer stays in cache (a buffer of every result costs page faults) */
+    size_t nblk = m.nelem < HV_CLI_BLOCK ? (m.nelem ? m.nelem : 1) : HV_CLI_BLOCK, b0, e;
+    hv_result *res = malloc(sizeof(hv_result) * nblk);
     if (!res) { fputs("hovalid: out of memory\n", stderr); hv_mesh_free(&m); goto done; }
-    if ((rc = hv_certify_mesh(ctx, &m, &opt, nthreads, res))) {
-      fprintf(stderr, "hovalid: %s: %s\n", files[i], hv_strerror(rc));
-      free(res); hv_mesh_free(&m); goto done;
-    }
-    double t2 = now();
-    S->tread += t1 - t0; S->tcert += t2 - t1;
-    size_t e;
-    for (e = 0; e < m.nelem; e++) {
-      const hv_result *r = &res[e];
-      int gt = m.gmsh_type[e] < NTYPE && m.gmsh_type[e] >= 0 ? m.gmsh_type[e] : 0;
-      if (r->verdict == HV_SKIPPED && m.gmsh_type[e] < 0) { /* a VTK cell type with no Gmsh twin */
-        int vt = -m.gmsh_type[e];
-        S->n[HV_SKIPPED]++;
-        S->skip_vtk[vt < NTYPE ? vt : 0]++;
-        continue;
+    for (b0 = 0; b0 < m.nelem; b0 += nblk) {
+      size_t nb = m.nelem - b0 < nblk ? m.nelem - b0 : nblk;
+      t1 = now();
+      if ((rc = hv_certify_mesh_range(ctx, &m, &opt, nthreads, b0, nb, res))) {
+        fprintf(stderr, "hovalid: %s: %s\n", files[i], hv_strerror(rc));
+        free(res); hv_mesh_free(&m); goto done;
       }
-      if (r->verdict == HV_SKIPPED) {
-        S->n[HV_SKIPPED]++;
-        S->skip[hv_mesh_skip_reason(&m, e) & 3][gt]++;
-        continue;
-      }
-      tally(S, r);
-      S->by_type[gt][r->verdict]++;
-      if (out) {
-        hv_elemtype t;
-        char id[32];
-        hv_type_from_gmsh(m.gmsh_type[e], &t);
-        snprintf(id, sizeof id, "%lld", (long long)m.tag[e]);
-        csv_row(out, id, hv_type_name(&t), r, nfiles > 1 ? files[i] : NULL);
+      S->tcert += now() - t1;
+      for (e = b0; e < b0 + nb; e++) {
+        const hv_result *r = &res[e - b0];
+        int gt = m.gmsh_type[e] < NTYPE && m.gmsh_type[e] >= 0 ? m.gmsh_type[e] : 0;
+        if (r->verdict == HV_SKIPPED && m.gmsh_type[e] < 0) { /* a VTK cell type with no Gmsh twin */
+          int vt = -m.gmsh_type[e];
+          S->n[HV_SKIPPED]++;
+          S->skip_vtk[vt < NTYPE ? vt : 0]++;
+          continue;
+        }
+        if (r->verdict == HV_SKIPPED) {
+          S->n[HV_SKIPPED]++;
+          S->skip[hv_mesh_skip_reason(&m, e) & 3][gt]++;
+          continue;
+        }
+        tally(S, r);
+        S->by_type[gt][r->verdict]++;
+        if (out) {
+          hv_elemtype t;
+          char id[32];
+          hv_type_from_gmsh(m.gmsh_type[e], &t);
+          snprintf(id, sizeof id, "%lld", (long long)m.tag[e]);
+          csv_row(out, id, hv_type_name(&t), r, nfiles > 1 ? files[i] : NULL);
+        }
       }
     }
     free(res);
