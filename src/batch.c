@@ -79,40 +79,62 @@ static int certify1(hv_workspace *ws, const hv__plan *pl, const hv_mesh *m, long
   return hv__certify_plan(ws, pl, 1, xyz, NULL, opt, r);
 }
 
-/* Four elements of one type: normalise each, one 4-lane kernel call for the
- * control coefficients (the same doubles as the scalar kernel), then each
- * element's bound and decision. */
+/* The raw node coordinates of four elements of one type with nn nodes, in
+ * lanes (coordinate c of node i of element e0 + l at G[4 (i n + c) + l]) */
+static inline void gather4_n(const hv_mesh *m, long long e0, int nn, double *restrict G, const int n) {
+  const double *restrict xyz = m->xyz;
+  int l, i, c;
+#ifdef __GNUC__
+  if ((size_t)e0 + HV__PREFETCH + 4 <= m->nelem) {
+    const size_t *restrict cf = m->conn + m->conn_ptr[e0 + HV__PREFETCH];
+    int nf = (int)(m->conn_ptr[e0 + HV__PREFETCH + 4] - m->conn_ptr[e0 + HV__PREFETCH]);
+#pragma GCC unroll 4
+    for (i = 0; i < nf; i++) __builtin_prefetch(xyz + 3 * cf[i]);
+  }
+#endif
+  for (l = 0; l < 4; l++) {
+    const size_t *restrict cn = m->conn + m->conn_ptr[e0 + l];
+    double *restrict g = G + l;
+    for (i = 0; i < nn; i++, g += 4 * n) {
+      const double *restrict p = xyz + 3 * cn[i];
+#pragma GCC unroll 3
+      for (c = 0; c < n; c++) g[4 * c] = p[c];
+    }
+  }
+}
+
+/* Four consecutive elements of one type, in lanes from the gather to the
+ * sufficient test (the same doubles as one by one: hv__fast_pre4 and
+ * hv__sufficient4 say why); an element the sufficient test does not decide
+ * goes on alone, from its net when it is in the common range. */
 #define HV__LANE_NJ 256   /* largest J space among the kernel types (hex27: 216) */
 #define HV__LANE_NX (27 * 3)
 static int certify4(hv_workspace *ws, const hv__plan *pl, const hv_mesh *m, long long e0,
                     const hv_options *opt, hv_result *r) {
-  double xyz[4][64 * 3], X[HV__LANE_NX], X4[4 * HV__LANE_NX], Q4[4 * HV__LANE_NX], N4[4 * HV__LANE_NJ];
-  double xmax[4][3], Q[HV__LANE_NX], N[HV__LANE_NJ], err, scale;
-
-  int shift[4], st[4], fast[4], l, i, nx = pl->nnodes * pl->k, nj = pl->jsp.n, rc;
-  if (nx > HV__LANE_NX || nj > HV__LANE_NJ) {
+  double G[4 * HV__LANE_NX], X4[4 * HV__LANE_NX], Q4[4 * HV__LANE_NX], N4[4 * HV__LANE_NJ];
+  double xmax4[4 * 3], err4[4], xyz[64 * 3], N[HV__LANE_NJ];
+  int ok[4], use[4], done[4], l, i, rc, nn = pl->nnodes, nx = nn * pl->k, nj = pl->jsp.n;
+  int same = nx <= HV__LANE_NX && nj <= HV__LANE_NJ;
+  for (l = 0; l < 4 && same; l++) same = (int)(m->conn_ptr[e0 + l + 1] - m->conn_ptr[e0 + l]) == nn;
+  if (!same) {
     for (l = 0; l < 4; l++) if ((rc = certify1(ws, pl, m, e0 + l, opt, &r[l]))) return rc;
     return 0;
   }
-  for (l = 0; l < 4; l++) {
-    gather(m, pl, e0 + l, xyz[l]);
-    fast[l] = hv__fast_pre(pl, xyz[l], X, xmax[l]);
-    if (fast[l]) { st[l] = 0; shift[l] = 0; }
-    else st[l] = hv__jacobian_pre(pl, 1, xyz[l], NULL, X, Q, &shift[l], xmax[l]);
-    for (i = 0; i < nx; i++) X4[4 * i + l] = st[l] ? 0 : X[i];
-  }
+  if (pl->n == 2) gather4_n(m, e0, nn, G, 2); else gather4_n(m, e0, nn, G, 3);
+  hv__fast_pre4(pl, G, X4, xmax4, ok);
   pl->kernel4(X4, Q4, N4);
+  hv__fast_post4(pl, Q4, xmax4, err4);
+  for (l = 0; l < 4; l++) use[l] = ok[l] && !(opt && opt->exact == HV_EXACT_ALWAYS);
+  hv__sufficient4(pl, N4, err4, pl->scale0[1], use, done, r);
   for (l = 0; l < 4; l++) {
-    if (st[l]) { /* non-finite input: the scalar path reports it */
-      if ((rc = hv__certify_plan(ws, pl, 1, xyz[l], NULL, opt, &r[l]))) return rc;
+    if (done[l]) continue;
+    if (!ok[l]) { /* outside the common range (or non-finite): the scalar path */
+      if ((rc = certify1(ws, pl, m, e0 + l, opt, &r[l]))) return rc;
       continue;
     }
-    if (fast[l]) hv__fast_post(pl, Q4 + l, 4, xmax[l], &err, &scale);
-    else hv__jacobian_post(pl, 1, 0, Q4 + l, 4, xmax[l], shift[l], &err, &scale);
-    /* the common case straight from the lanes; the rest as one element */
-    if (!(opt && opt->exact == HV_EXACT_ALWAYS) && hv__sufficient(pl, N4 + l, 4, err, scale, &r[l])) continue;
+    gather(m, pl, e0 + l, xyz);
     for (i = 0; i < nj; i++) N[i] = N4[4 * i + l];
-    if ((rc = hv__certify_net(ws, pl, 1, xyz[l], NULL, NULL, opt, N, err, scale, &r[l]))) return rc;
+    if ((rc = hv__certify_net(ws, pl, 1, xyz, NULL, NULL, opt, N, err4[l], pl->scale0[1], &r[l]))) return rc;
   }
   return 0;
 }
@@ -142,8 +164,7 @@ int hv_certify_mesh_range(const hv_context *ctx, const hv_mesh *m, const hv_opti
     for (gi = 0; gi < ng; gi++) {
       long long e0 = base + 4 * gi, e1 = e0 + 4 < base + ne ? e0 + 4 : base + ne;
       const hv__plan *pl = elem_plan(m, plan_of, e0);
-      /* small nets: the copies cost more than the lanes save */
-      int lanes = e1 - e0 == 4 && pl && pl->kernel4 && pl->jsp.n >= 10 && !m->basis, l;
+      int lanes = e1 - e0 == 4 && pl && pl->kernel4 && !m->basis, l;
       for (l = 1; l < 4 && lanes; l++) lanes = elem_plan(m, plan_of, e0 + l) == pl;
       if (myerr) continue;
       if (lanes) {

@@ -477,9 +477,10 @@ void hv_options_default(hv_options *o) {
   o->classify = 1;
 }
 
-int hv__sufficient(const hv__plan *pl, const double *N, int stride, double err, double scale,
-                   hv_result *res) {
-  double lo = hv__down(min_d(N, pl->jsp.n, stride) - err), cm, up;
+/* hv__sufficient once the minimum mn of the coefficients is known */
+static inline int sufficient_min(const hv__plan *pl, double mn, const double *N, int stride, double err,
+                                 double scale, hv_result *res) {
+  double lo = hv__down(mn - err), cm, up;
   int ci;
   if (!(lo > 0)) return 0;
   /* J(corner) <= c + err for every corner: one rounding up of min c + err */
@@ -491,6 +492,70 @@ int hv__sufficient(const hv__plan *pl, const double *N, int stride, double err, 
   res->jmin_lower = mul_down(lo, scale);
   res->jmin_upper = mul_up(up, scale);
   return 1;
+}
+
+int hv__sufficient(const hv__plan *pl, const double *N, int stride, double err, double scale,
+                   hv_result *res) {
+  return sufficient_min(pl, min_d(N, pl->jsp.n, stride), N, stride, err, scale, res);
+}
+
+/* The sufficient test of four lanes in the common range, where every step of
+ * sufficient_min reduces to plain arithmetic: for a positive normal double x,
+ * hv__down(x) and hv__up(x) are the neighbouring doubles (bits - 1, bits + 1),
+ * and mul_down / mul_up are the product by (1 -/+ 8u) when scale and the
+ * products stay within [2^-1000, DBL_MAX] (scale's range is checked by the
+ * caller).  ok[l] = 1 when lane l is valid by the test and in that range: then
+ * lo[l], up[l] are exactly what sufficient_min stores; otherwise sufficient_min
+ * itself decides.  Minima: two chains per lane (min is exact: any order gives
+ * the same value when no coefficient is NaN; a lane with NaN coefficients
+ * comes from non-finite input, which the caller never uses).  Built for AVX2
+ * and calls nothing: code built without AVX called from an AVX clone runs in
+ * the slow dirty-upper state (it made the P2 tet benchmark 2.5x slower). */
+HV__WIDE static void lanes_sufficient(const double *restrict N4, int nj, const int *restrict corner, int ncorner,
+                                      const double *restrict err, double scale, double *restrict lo,
+                                      double *restrict up, int *restrict ok) {
+  double a[4], b[4], cm[4], t[4], sm[4];
+  uint64_t bt[4], bs[4];
+  int i, l;
+  for (l = 0; l < 4; l++) { a[l] = N4[l]; b[l] = N4[l]; cm[l] = N4[4 * corner[0] + l]; }
+  for (i = 1; i + 1 < nj; i += 2)
+    for (l = 0; l < 4; l++) {
+      a[l] = N4[4 * i + l] < a[l] ? N4[4 * i + l] : a[l];
+      b[l] = N4[4 * i + 4 + l] < b[l] ? N4[4 * i + 4 + l] : b[l];
+    }
+  for (; i < nj; i++)
+    for (l = 0; l < 4; l++) a[l] = N4[4 * i + l] < a[l] ? N4[4 * i + l] : a[l];
+  for (i = 1; i < ncorner; i++)
+    for (l = 0; l < 4; l++) cm[l] = N4[4 * corner[i] + l] < cm[l] ? N4[4 * corner[i] + l] : cm[l];
+  for (l = 0; l < 4; l++) {
+    t[l] = (b[l] < a[l] ? b[l] : a[l]) - err[l];
+    sm[l] = cm[l] + err[l];
+  }
+  memcpy(bt, t, sizeof t); memcpy(bs, sm, sizeof sm);
+  for (l = 0; l < 4; l++) { bt[l] -= 1; bs[l] += 1; }
+  memcpy(lo, bt, sizeof bt); memcpy(up, bs, sizeof bs);
+  for (l = 0; l < 4; l++) {
+    double rl = lo[l] * scale * (1 - 8 * U), ru = up[l] * scale * (1 + 8 * U);
+    ok[l] = (t[l] >= 0x1p-1000) & (t[l] <= 0x1p1000) & (rl >= 0x1p-1000) & (ru <= DBL_MAX);
+    lo[l] = rl; up[l] = ru;
+  }
+}
+
+void hv__sufficient4(const hv__plan *pl, const double *N4, const double *err4, double scale,
+                     const int *use, int *done, hv_result *res) {
+  double lo[4], up[4];
+  int ok[4], l;
+  lanes_sufficient(N4, pl->jsp.n, pl->corner, pl->ncorner, err4, scale, lo, up, ok);
+  for (l = 0; l < 4; l++) {
+    if (!use[l]) { done[l] = 0; continue; }
+    if (ok[l] && scale > 0x1p-900 && scale < 0x1p900) {
+      hv_result *r = &res[l];
+      memset(r, 0, sizeof *r);
+      r->verdict = HV_VALID; r->status = HV_ST_OK; r->subdomains = 1;
+      r->jmin_lower = lo[l]; r->jmin_upper = up[l];
+      done[l] = 1;
+    } else done[l] = hv__sufficient(pl, N4 + l, 4, err4[l], scale, &res[l]);
+  }
 }
 
 static int check_args(hv_workspace *ws, const hv_elemtype *t, const double *xyz,

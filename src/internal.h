@@ -15,6 +15,15 @@
  * S has degree (n+1)(p-1) = 12; rational Q3 hex unreduced: 4p-1 = 11. */
 #define HV__MAXDEG 16
 #define HV__MAXF 3   /* factors of a space: hex = 3 segments */
+/* Functions of the 4-lane path (lane l of entry j at A[4 j + l]) are also
+ * built for AVX2 and chosen at load time (GCC, x86-64): the same operations,
+ * 4 lanes per instruction; no FMA (not enabled, and -ffp-contract=off), so
+ * the same doubles. */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(HV_NO_CLONES)
+#define HV__WIDE __attribute__((target_clones("avx2", "default")))
+#else
+#define HV__WIDE
+#endif
 #define HV__MAXK 4   /* size of the determinant: 4 for rational volumes */
 
 /* Table of the multi-indices (a_0..a_m), |a| = d, of one simplex factor. */
@@ -156,18 +165,13 @@ void hv__plan_free(hv__plan *pl);
 int hv__jacobian_d(const hv__plan *pl, int lagrange, const double *xyz, const double *w,
                    double *N, double *err, double *scale, double *work);
 size_t hv__jacobian_work(const hv__plan *pl);
-/* The pieces of hv__jacobian_d, for the 4-lane batch path: step 1 (and step 2
- * when no kernel does it), then the error bound and scale from Q. */
-int hv__jacobian_pre(const hv__plan *pl, int lagrange, const double *xyz, const double *w,
-                     double *X, double *Q, int *shift, double *xmax);
-/* step 1 for Lagrange nodes in the common range (see jacobian.c): X and the
- * per-component maxima; 0 when hv__jacobian_pre must do it */
-int hv__fast_pre(const hv__plan *pl, const double *xyz, double *X, double *xmax);
-/* hv__jacobian_post after a successful hv__fast_pre (Q entry i at Q[i * qstride]) */
-void hv__fast_post(const hv__plan *pl, const double *Q, int qstride, const double *xmax, double *err,
-                   double *scale);
-void hv__jacobian_post(const hv__plan *pl, int lagrange, int rational, const double *Q, int qstride,
-                       const double *xmax, int shift, double *err, double *scale);
+/* The common case of hv__jacobian_d (Lagrange nodes, a generated kernel, no
+ * power of two needed) for four elements of one type in lanes
+ * (entry j of lane l at A[4 j + l]): G the raw node coordinates; X4 for the
+ * 4-lane kernel, xmax4[4 c + l], ok[l] = 1 when lane l is in the common case (lanes
+ * outside the common case hold garbage); err4[l] the bound (the scale is pl->scale0[1]). */
+void hv__fast_pre4(const hv__plan *pl, const double *G, double *X4, double *xmax4, int *ok);
+void hv__fast_post4(const hv__plan *pl, const double *Q4, const double *xmax4, double *err4);
 /* Steps 3-5 on a given control net Q (cp order, k components) known within
  * delta[c] per component: N and its proved error bound (work: jacobian_work). */
 int hv__net_d(const hv__plan *pl, const double *Q, const double *delta, double *N, double *err,
@@ -213,6 +217,11 @@ int hv__certify_plan(hv_workspace *ws, const hv__plan *pl, int lagrange, const d
  * would and returns 1; else returns 0 and leaves res alone. */
 int hv__sufficient(const hv__plan *pl, const double *N, int stride, double err, double scale,
                    hv_result *res);
+/* hv__sufficient for four nets in lanes (coefficient i of lane l at N4[4 i + l],
+ * its bound err4[l]): lanes with use[l] = 0 are left alone; done[l] = the
+ * return value of hv__sufficient for lane l (res[l] filled when 1). */
+void hv__sufficient4(const hv__plan *pl, const double *N4, const double *err4, double scale,
+                     const int *use, int *done, hv_result *res);
 
 /* A net that does not come from nodes (a NURBS span): how to get its exact
  * integer net (N' with J_true = N' * fz, fz > 0 known within a relative 3u;

@@ -226,24 +226,9 @@ static void products_d(const hv__plan *pl, const double *Q, double *N, double *p
   for (c = 0; c < pl->jsp.n; c++) N[c] /= pl->jdiv[c];
 }
 
-int hv__net_d(const hv__plan *pl, const double *Q, const double *delta, double *N, double *err,
-              double *work) {
-  int k = pl->k, c, i;
-  double qmax[4], pq = 1, dp = 0;
-  products_d(pl, Q, N, work);
-  for (c = 0; c < k; c++) {
-    double m = 0;
-    for (i = 0; i < pl->cp.n; i++) if (fabs(Q[i * k + c]) > m) m = fabs(Q[i * k + c]);
-    qmax[c] = m;
-  }
-  for (c = 0; c < k; c++) { dp = dp * (qmax[c] + delta[c]) + pq * delta[c]; pq *= qmax[c]; }
-  *err = pl->gabs * (pl->err_gamma * pq + dp) * (1 + 16 * 0x1p-53) + HV__TINY;
-  return 0;
-}
-
-int hv__jacobian_pre(const hv__plan *pl, int lagrange, const double *xyz, const double *w,
-                     double *X, double *Q, int *shift, double *xmax) {
-  return control_net(pl, xyz, w, lagrange, Q, shift, X, xmax);
+/* err from pq = prod qmax_c and dp = prod (qmax_c + delta_c) - prod qmax_c */
+static inline double bound_of(const hv__plan *pl, double pq, double dp) {
+  return pl->gabs * (pl->err_gamma * pq + dp) * (1 + 16 * 0x1p-53) + HV__TINY;
 }
 
 /* the bound of part (b) from qmax and delta (see the header of this file) */
@@ -252,10 +237,24 @@ static inline double bound(const hv__plan *pl, const double *qmax, const double 
   int c;
   /* prod (q + d) - prod q = sum of positive terms: dp = dp (q_c + d_c) + p d_c */
   for (c = 0; c < pl->k; c++) { dp = dp * (qmax[c] + delta[c]) + pq * delta[c]; pq *= qmax[c]; }
-  return pl->gabs * (pl->err_gamma * pq + dp) * (1 + 16 * 0x1p-53) + HV__TINY;
+  return bound_of(pl, pq, dp);
 }
 
-void hv__jacobian_post(const hv__plan *pl, int lagrange, int rational, const double *Q, int qs,
+int hv__net_d(const hv__plan *pl, const double *Q, const double *delta, double *N, double *err,
+              double *work) {
+  int k = pl->k, c, i;
+  double qmax[4];
+  products_d(pl, Q, N, work);
+  for (c = 0; c < k; c++) {
+    double m = 0;
+    for (i = 0; i < pl->cp.n; i++) if (fabs(Q[i * k + c]) > m) m = fabs(Q[i * k + c]);
+    qmax[c] = m;
+  }
+  *err = bound(pl, qmax, delta);
+  return 0;
+}
+
+static void jacobian_post(const hv__plan *pl, int lagrange, int rational, const double *Q, int qs,
                        const double *xmax, int shift, double *err, double *scale) {
   double qmax[4], delta[4];
   input_bounds(pl, Q, qs, xmax, lagrange, rational, qmax, delta);
@@ -301,12 +300,64 @@ static inline void fast_post(const hv__plan *pl, const double *restrict Q, int q
   *scale = pl->scale0[1];
 }
 
-void hv__fast_post(const hv__plan *pl, const double *Q, int qs, const double *xmax, double *err, double *scale) {
-  if (pl->n == 2) fast_post(pl, Q, qs, xmax, err, scale, 2); else fast_post(pl, Q, qs, xmax, err, scale, 3);
+/* fast_pre and fast_post for four elements of one type at once, in lanes
+ * (entry j of lane l at A[4 j + l]): per lane the same operations on the same
+ * values as fast_pre / fast_post, so the same doubles; the loops over the
+ * lanes vectorise.  G holds the raw node coordinates (n per node). */
+static inline void fast_pre4(const hv__plan *pl, const double *restrict G, double *restrict X,
+                             double *restrict m, int *restrict ok, const int n) {
+  const int nn = pl->nnodes;
+  double z[4] = {0, 0, 0, 0}, mx[3 * 4] = {0};
+  int i, c, l;
+  for (i = 0; i < nn; i++)
+#pragma GCC unroll 3
+    for (c = 0; c < n; c++)
+      for (l = 0; l < 4; l++) {
+        double d = G[4 * (i * n + c) + l] - G[4 * c + l], a = fabs(d);
+        z[l] += 0 * d;  /* as in fast_pre */
+        X[4 * (i * n + c) + l] = d;
+        mx[4 * c + l] = a > mx[4 * c + l] ? a : mx[4 * c + l];
+      }
+  for (l = 0; l < 4; l++) {
+    int bad = (z[l] != 0) | (z[l] != z[l]);
+    for (c = 0; c < n; c++) {
+      double a = mx[4 * c + l];
+      bad |= (a > 0) & ((a < 0x1p-60) | (a > 0x1p60));
+      m[4 * c + l] = a;
+    }
+    ok[l] = !bad;
+  }
 }
 
-int hv__fast_pre(const hv__plan *pl, const double *xyz, double *X, double *xmax) {
-  return pl->n == 2 ? fast_pre(pl, xyz, X, xmax, 2) : fast_pre(pl, xyz, X, xmax, 3);
+static inline void fast_post4(const hv__plan *pl, const double *restrict Q, const double *restrict m,
+                              double *restrict err, const int n) {
+  double qmax[3 * 4] = {0};
+  int i, c, l;
+  for (i = 0; i < pl->nnodes; i++)
+#pragma GCC unroll 3
+    for (c = 0; c < n; c++)
+      for (l = 0; l < 4; l++) {
+        double a = fabs(Q[4 * (i * n + c) + l]);
+        qmax[4 * c + l] = a > qmax[4 * c + l] ? a : qmax[4 * c + l];
+      }
+  { /* bound() lane by lane: the same operations in the same order */
+    double pq[4] = {1, 1, 1, 1}, dp[4] = {0, 0, 0, 0};
+    for (c = 0; c < n; c++)
+      for (l = 0; l < 4; l++) {
+        double q = qmax[4 * c + l], d = pl->conv_gamma * m[4 * c + l];
+        dp[l] = dp[l] * (q + d) + pq[l] * d;
+        pq[l] *= q;
+      }
+    for (l = 0; l < 4; l++) err[l] = bound_of(pl, pq[l], dp[l]);
+  }
+}
+
+HV__WIDE void hv__fast_pre4(const hv__plan *pl, const double *G, double *X4, double *xmax4, int *ok) {
+  if (pl->n == 2) fast_pre4(pl, G, X4, xmax4, ok, 2); else fast_pre4(pl, G, X4, xmax4, ok, 3);
+}
+
+HV__WIDE void hv__fast_post4(const hv__plan *pl, const double *Q4, const double *xmax4, double *err4) {
+  if (pl->n == 2) fast_post4(pl, Q4, xmax4, err4, 2); else fast_post4(pl, Q4, xmax4, err4, 3);
 }
 
 static inline int fast_lagrange(const hv__plan *pl, const double *restrict xyz, double *restrict N,
@@ -339,6 +390,6 @@ int hv__jacobian_d(const hv__plan *pl, int lagrange, const double *xyz, const do
   }
   products_d(pl, Q, N, p);
 bounds:
-  hv__jacobian_post(pl, lagrange, w != NULL, Q, 1, xmax, shift, err, scale);
+  jacobian_post(pl, lagrange, w != NULL, Q, 1, xmax, shift, err, scale);
   return 0;
 }

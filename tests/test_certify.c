@@ -350,10 +350,92 @@ static void test_mesh_equals_single(void **s) {
   }
 }
 
+/* The gmsh type of t (by search: the library maps only the other way) */
+static int gmsh_of(const hv_elemtype *t) {
+  int g;
+  for (g = 1; g < 200; g++) {
+    hv_elemtype u;
+    if (!hv_type_from_gmsh(g, &u) && u.shape == t->shape && u.order == t->order) return g;
+  }
+  return -1;
+}
+
+/* Every type, through the 4-lane path of hv_certify_mesh: elements in groups
+ * of four mixing the common case with the cases it must hand on (ranges that
+ * need a power of two, non-finite nodes, offsets, mirrors, tangles), with
+ * default options and with --exact=always; every result equals hv_certify's
+ * on the element alone. */
+static void test_lanes_every_type(void **s) {
+  int ti;
+  (void)s;
+  for (ti = 0; ti < NALL; ti++) {
+    const hv_elemtype *t = &ALL_TYPES[ti];
+    const int ne = 48, nn = hv_type_nnodes(t), n = hv_shape_dim(t->shape);
+    hv_mesh m;
+    size_t e;
+    int i, c, g = gmsh_of(t), mode, nv[4] = {0, 0, 0, 0};
+    memset(&m, 0, sizeof m);
+    assert_true(g > 0);
+    m.dim = n; m.planar = n == 2; m.nnodes = (size_t)ne * nn; m.nelem = ne;
+    m.xyz = calloc(3 * m.nnodes, sizeof(double));
+    m.gmsh_type = malloc(sizeof(int) * ne);
+    m.conn_ptr = malloc(sizeof(size_t) * (ne + 1));
+    m.conn = malloc(sizeof(size_t) * m.nnodes);
+    for (e = 0; e < (size_t)ne; e++) {
+      double x[64 * 3];
+      int kind = (int)(e % 12);
+      make_element(t, (kind == 3 ? 0.4 : 0.1) / t->order, x);
+      for (i = 0; i < nn; i++)
+        for (c = 0; c < n; c++) {
+          double v = x[i * n + c];
+          if (kind == 1) v *= 0x1p-300;                /* tiny: a power of two is needed */
+          if (kind == 2) v *= 0x1p400;                 /* huge: likewise */
+          if (kind == 4) v += 1e6;                     /* offset */
+          if (kind == 5 && c == 0) v = -v;             /* mirror: reversed */
+          if (kind == 6 && c == 1) v *= 0x1p-65;       /* one component tiny */
+          m.xyz[3 * (e * nn + i) + c] = v;
+        }
+      if (kind == 7) m.xyz[3 * (e * nn + 1)] = NAN;
+      if (kind == 8) m.xyz[3 * (e * nn)] = INFINITY;  /* node 0: the translation */
+      if (kind == 9) for (c = 0; c < n; c++) m.xyz[3 * (e * nn + nn - 1) + c] = m.xyz[3 * (e * nn) + c]; /* merged */
+      m.gmsh_type[e] = g;
+      m.conn_ptr[e] = e * nn;
+      for (i = 0; i < nn; i++) m.conn[e * nn + i] = e * nn + i;
+    }
+    m.conn_ptr[ne] = (size_t)ne * nn;
+    for (mode = 0; mode < 2; mode++) {
+      hv_options opt;
+      hv_result r[48];
+      hv_options_default(&opt);
+      if (mode) opt.exact = HV_EXACT_ALWAYS;
+      assert_int_equal(hv_certify_mesh(ctx, &m, &opt, 2, r), 0);
+      for (e = 0; e < (size_t)ne; e++) {
+        double x[64 * 3];
+        hv_result one;
+        for (i = 0; i < nn; i++) for (c = 0; c < n; c++) x[i * n + c] = m.xyz[3 * (e * nn + i) + c];
+        assert_int_equal(hv_certify(ws, t, x, NULL, &opt, &one), 0);
+        assert_int_equal(one.verdict, r[e].verdict);
+        assert_int_equal(one.status, r[e].status);
+        assert_int_equal(one.subdomains, r[e].subdomains);
+        assert_int_equal(one.exact, r[e].exact);
+        assert_true(memcmp(&one.jmin_lower, &r[e].jmin_lower, sizeof(double)) == 0);
+        assert_true(memcmp(&one.jmin_upper, &r[e].jmin_upper, sizeof(double)) == 0);
+        assert_true(memcmp(one.witness_ref, r[e].witness_ref, sizeof one.witness_ref) == 0);
+        if (e % 12 == 7 || e % 12 == 8) assert_int_equal(r[e].status, HV_ST_NONFINITE);
+        nv[r[e].verdict & 3]++;
+      }
+    }
+    /* the mix reached both verdicts */
+    assert_true(nv[HV_VALID] >= 24 && nv[HV_INVALID] >= 12);
+    free(m.xyz); free(m.gmsh_type); free(m.conn_ptr); free(m.conn);
+  }
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(test_statuses),
     cmocka_unit_test(test_mesh_equals_single),
+    cmocka_unit_test(test_lanes_every_type),
     cmocka_unit_test(test_zero_at_vertex),
     cmocka_unit_test(test_zero_inside),
     cmocka_unit_test(test_invariances),
