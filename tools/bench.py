@@ -6,11 +6,14 @@ Generates (once, cached in build/bench/) reproducible perturbed meshes of about
 hexes.  High-order nodes are moved by a seeded random fraction of the local
 element size, so that some elements are invalid and some need subdivision.
 Times, on one thread and certification only:
-  * hovalid (certify_seconds of --json, -j 1), best of --repeat runs;
+  * hovalid (certify_seconds of --json, -j 1), best of --hv-repeat runs;
   * gmsh.model.mesh.getElementQualities(tags, "minDetJac") with
     General.NumThreads = 1, best of --repeat runs;
-and hovalid -j 2 against -j 1, and hovalid's reading speed on the ASCII file.
-Usage: python3 tools/bench.py [--hovalid build/hovalid] [--repeat 3] [--only p2tet,...]
+and hovalid -j 2 against -j 1 (runs interleaved with the -j 1 ones), and
+hovalid's reading speed on the ASCII file (best read_seconds of all its runs).
+The machine is shared: the best of many short runs is the estimate least
+disturbed by other load.
+Usage: python3 tools/bench.py [--hovalid build/hovalid] [--repeat 3] [--hv-repeat 10] [--only p2tet,...]
 """
 import argparse
 import json
@@ -119,7 +122,8 @@ def hv_run(hv, path, threads):
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--hovalid", default="build/hovalid")
-    ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--repeat", type=int, default=3, help="Gmsh timings: best of this many")
+    ap.add_argument("--hv-repeat", type=int, default=10, help="hovalid runs per thread count (best taken)")
     ap.add_argument("--only", default=",".join(CASES))
     a = ap.parse_args()
     gmsh.initialize()
@@ -134,12 +138,19 @@ def main():
             build(name, path)
         dim = CASES[name][0]
         n, tg, ginv = gmsh_time(path, dim, a.repeat)
-        r1 = min((hv_run(a.hovalid, path, 1) for _ in range(a.repeat)), key=lambda d: d["certify_seconds"])
-        r2 = min((hv_run(a.hovalid, path, 2) for _ in range(a.repeat)), key=lambda d: d["certify_seconds"])
+        # hovalid runs are short (tens of ms of certification): many of them,
+        # one and two threads interleaved, so that both see the same machine
+        runs = {1: [], 2: []}
+        for _ in range(a.hv_repeat):
+            for th in (1, 2):
+                runs[th].append(hv_run(a.hovalid, path, th))
+        r1 = min(runs[1], key=lambda d: d["certify_seconds"])
+        r2 = min(runs[2], key=lambda d: d["certify_seconds"])
+        tread = min(d["read_seconds"] for d in runs[1] + runs[2])
         mb = os.path.getsize(path) / 1e6
         rows.append((name, n, r1["invalid"], r1["undecided"], r1["subdivided"], r1["exact"], ginv,
                      n / r1["certify_seconds"], n / tg, tg / r1["certify_seconds"],
-                     r1["certify_seconds"] / r2["certify_seconds"], mb / r1["read_seconds"]))
+                     r1["certify_seconds"] / r2["certify_seconds"], mb / tread))
     gmsh.finalize()
     print("| mesh | elements | invalid | undecided | subdivided | exact | gmsh minDetJac<=0 "
           "| hovalid el/s (1 thread) | gmsh el/s (1 thread) | ratio | 2 threads speed-up | read MB/s |")
