@@ -170,7 +170,7 @@ double hv__space_eval(const hv_context *ctx, const hv__space *sp, const double *
     double b = hv__space_multinom(ctx, sp, t);
     hv__space_alpha(ctx, sp, t, a);
     for (f = 0; f < sp->nf; f++)
-      for (k = 0; k <= sp->fdim[f]; k++) b *= pow(lam[f][k], a[f][k]);
+      for (k = 0; k <= sp->fdim[f]; k++) b *= hv__ipow(lam[f][k], a[f][k]);
     sum += b * coef[t];
   }
   return sum;

@@ -208,7 +208,7 @@ static void physical_point(const hv_workspace *ws, const hv__plan *pl, int lagra
     hv__space_alpha(ctx, &pl->cp, pl->cp_of_node[i], a);
     b = hv__space_multinom(ctx, &pl->cp, pl->cp_of_node[i]);
     for (f = 0; f < pl->cp.nf; f++)
-      for (c = 0; c <= pl->cp.fdim[f]; c++) b *= pow(lam[f][c], a[f][c]);
+      for (c = 0; c <= pl->cp.fdim[f]; c++) b *= hv__ipow(lam[f][c], a[f][c]);
     double wi = w ? w[i] : 1;
     for (c = 0; c < n; c++) num[c] += b * wi * P[c];
     den += b * wi;

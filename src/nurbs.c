@@ -382,7 +382,7 @@ static void span_point_xyz(const hv__netsrc *src, const double *ref, double *xyz
       double bc = 1;
       r /= m;
       for (q = 1; q <= i; q++) bc = bc * (g->deg[d] - i + q) / q;
-      b *= bc * pow(ref[d], i) * pow(1 - ref[d], g->deg[d] - i);
+      b *= bc * hv__ipow(ref[d], i) * hv__ipow(1 - ref[d], g->deg[d] - i);
     }
     size_t o = span_point(g->n, g->deg, sp->span, t);
     for (c = 0; c < g->k; c++) num[c] += b * g->H[o * g->k + c];
