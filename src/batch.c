@@ -36,21 +36,30 @@ static const hv__plan *elem_plan(const hv_mesh *m, const hv__plan *const *plan_o
   return gt >= 0 && gt < HV__NGMSH ? plan_of[gt] : NULL;
 }
 
-/* the element's node coordinates, contiguous, prefetching those of a later
- * element (the distance hides a cache miss behind the work of a few elements) */
 #ifndef HV__PREFETCH
 #define HV__PREFETCH 16
 #endif
+/* Prefetch the node coordinates of elements e .. e + k - 1, when they exist:
+ * called HV__PREFETCH elements ahead, the distance hides a cache miss behind
+ * the work of a few elements. */
+static inline void prefetch_nodes(const hv_mesh *m, size_t e, size_t k) {
+#ifdef __GNUC__
+  if (e + k <= m->nelem) {
+    const size_t *restrict cf = m->conn + m->conn_ptr[e];
+    int i, nf = (int)(m->conn_ptr[e + k] - m->conn_ptr[e]);
+#pragma GCC unroll 4
+    for (i = 0; i < nf; i++) __builtin_prefetch(m->xyz + 3 * cf[i]);
+  }
+#else
+  (void)m; (void)e; (void)k;
+#endif
+}
+
+/* the element's node coordinates, contiguous */
 static inline void gather_n(const hv_mesh *m, long long e, double *restrict xyz, const int n) {
   int nn = (int)(m->conn_ptr[e + 1] - m->conn_ptr[e]), i, c;
   const size_t *cn = m->conn + m->conn_ptr[e];
-#ifdef __GNUC__
-  if ((size_t)e + HV__PREFETCH < m->nelem) {
-    const size_t *cf = m->conn + m->conn_ptr[e + HV__PREFETCH];
-    int q, nf = (int)(m->conn_ptr[e + HV__PREFETCH + 1] - m->conn_ptr[e + HV__PREFETCH]);
-    for (q = 0; q < nf; q++) __builtin_prefetch(m->xyz + 3 * cf[q]);
-  }
-#endif
+  prefetch_nodes(m, (size_t)e + HV__PREFETCH, 1);
   for (i = 0; i < nn; i++)
     for (c = 0; c < n; c++) xyz[i * n + c] = m->xyz[3 * cn[i] + c];
 }
@@ -84,14 +93,7 @@ static int certify1(hv_workspace *ws, const hv__plan *pl, const hv_mesh *m, long
 static inline void gather4_n(const hv_mesh *m, long long e0, int nn, double *restrict G, const int n) {
   const double *restrict xyz = m->xyz;
   int l, i, c;
-#ifdef __GNUC__
-  if ((size_t)e0 + HV__PREFETCH + 4 <= m->nelem) {
-    const size_t *restrict cf = m->conn + m->conn_ptr[e0 + HV__PREFETCH];
-    int nf = (int)(m->conn_ptr[e0 + HV__PREFETCH + 4] - m->conn_ptr[e0 + HV__PREFETCH]);
-#pragma GCC unroll 4
-    for (i = 0; i < nf; i++) __builtin_prefetch(xyz + 3 * cf[i]);
-  }
-#endif
+  prefetch_nodes(m, (size_t)e0 + HV__PREFETCH, 4);
   for (l = 0; l < 4; l++) {
     const size_t *restrict cn = m->conn + m->conn_ptr[e0 + l];
     double *restrict g = G + l;
