@@ -241,13 +241,13 @@ int hv__certify_net(hv_workspace *ws, const hv__plan *pl, int lagrange, const do
                     const double *w, const hv__netsrc *src, const hv_options *opt,
                     const double *N, double err, double scale, hv_result *res);
 
-/* rounding helpers: the next double toward +inf / -inf (nextafter, inline) */
 /* x^e for a small exponent e >= 0 (Bernstein monomials; cheaper than pow) */
 static inline double hv__ipow(double x, int e) {
   double r = 1;
   while (e-- > 0) r *= x;
   return r;
 }
+/* rounding helpers: the next double toward +inf / -inf (nextafter, inline) */
 static inline double hv__up(double x) {
   uint64_t b;
   if (x != x || x == (double)INFINITY) return x;

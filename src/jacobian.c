@@ -262,10 +262,6 @@ static void jacobian_post(const hv__plan *pl, int lagrange, int rational, const 
   *scale = shift ? ldexp(hv__scale0(pl, lagrange), -shift) : hv__scale0(pl, lagrange);
 }
 
-/* The common case of hv__jacobian_d in one pass: Lagrange nodes, a generated
- * kernel, coordinate ranges that need no power of two.  The same operations
- * on the same values as control_net + kernel + hv__jacobian_post, so the same
- * doubles; returns 0 when the case does not apply (then nothing is claimed). */
 /* Step 1 of the common case: X = x - x_0 and the per-component maxima, when no
  * coordinate is non-finite and no range needs a power of two (as control_net
  * would then compute them); returns 0 otherwise (then nothing is claimed). */
@@ -287,7 +283,7 @@ static inline int fast_pre(const hv__plan *pl, const double *restrict xyz, doubl
   return !bad;
 }
 
-/* hv__jacobian_post for Lagrange nodes without powers of two (after a
+/* jacobian_post for Lagrange nodes without powers of two (after a
  * successful fast_pre), with the dimension as a constant */
 static inline void fast_post(const hv__plan *pl, const double *restrict Q, int qs, const double *m,
                              double *err, double *scale, const int n) {
@@ -360,6 +356,10 @@ HV__WIDE void hv__fast_post4(const hv__plan *pl, const double *Q4, const double 
   if (pl->n == 2) fast_post4(pl, Q4, xmax4, err4, 2); else fast_post4(pl, Q4, xmax4, err4, 3);
 }
 
+/* The common case of hv__jacobian_d in one pass: Lagrange nodes, a generated
+ * kernel, coordinate ranges that need no power of two.  The same operations
+ * on the same values as control_net + kernel + jacobian_post, so the same
+ * doubles; returns 0 when the case does not apply (then nothing is claimed). */
 static inline int fast_lagrange(const hv__plan *pl, const double *restrict xyz, double *restrict N,
                                 double *err, double *scale, double *restrict X, double *restrict Q,
                                 const int n) {
