@@ -5,6 +5,9 @@
 #include <string.h>
 #include <math.h>
 #include <time.h>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 #include "hovalid.h"
 
 static const char *usage =
@@ -244,13 +247,8 @@ int main(int argc, char **argv) {
    * start the OpenMP threads now (they are reused by every certification) */
   memset(res, 1, sizeof(hv_result) * HV_CLI_BLOCK); /* not 0: GCC turns malloc + zeroing into calloc, which touches nothing */
 #ifdef _OPENMP
-  if (nthreads > 0) {
-#pragma omp parallel num_threads(nthreads)
-    { (void)0; }
-  } else {
-#pragma omp parallel
-    { (void)0; }
-  }
+#pragma omp parallel num_threads(nthreads > 0 ? nthreads : omp_get_max_threads())
+  { (void)0; }
 #endif
   S->jlo = INFINITY; S->jhi = INFINITY;
   if ((rc = hv_workspace_new(ctx, &ws))) { fprintf(stderr, "hovalid: %s\n", hv_strerror(rc)); goto done; }
