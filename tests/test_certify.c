@@ -350,16 +350,6 @@ static void test_mesh_equals_single(void **s) {
   }
 }
 
-/* The gmsh type of t (by search: the library maps only the other way) */
-static int gmsh_of(const hv_elemtype *t) {
-  int g;
-  for (g = 1; g < 200; g++) {
-    hv_elemtype u;
-    if (!hv_type_from_gmsh(g, &u) && u.shape == t->shape && u.order == t->order) return g;
-  }
-  return -1;
-}
-
 /* Every type, through the 4-lane path of hv_certify_mesh: elements in groups
  * of four mixing the common case with the cases it must hand on (ranges that
  * need a power of two, non-finite nodes, offsets, mirrors, tangles), with
@@ -373,7 +363,7 @@ static void test_lanes_every_type(void **s) {
     const int ne = 48, nn = hv_type_nnodes(t), n = hv_shape_dim(t->shape);
     hv_mesh m;
     size_t e;
-    int i, c, g = gmsh_of(t), mode, nv[4] = {0, 0, 0, 0};
+    int i, c, g = hv__plan_find(ctx, t, 0)->gt->gmsh, mode, nv[4] = {0, 0, 0, 0};
     memset(&m, 0, sizeof m);
     assert_true(g > 0);
     m.dim = n; m.planar = n == 2; m.nnodes = (size_t)ne * nn; m.nelem = ne;
