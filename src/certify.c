@@ -544,11 +544,11 @@ HV__WIDE static void lanes_sufficient(const double *restrict N4, int nj, const i
 void hv__sufficient4(const hv__plan *pl, const double *N4, const double *err4, double scale,
                      const int *use, int *done, hv_result *res) {
   double lo[4], up[4];
-  int ok[4], l;
+  int ok[4], l, scale_ok = scale > 0x1p-900 && scale < 0x1p900; /* mul_down's range for f */
   lanes_sufficient(N4, pl->jsp.n, pl->corner, pl->ncorner, err4, scale, lo, up, ok);
   for (l = 0; l < 4; l++) {
     if (!use[l]) { done[l] = 0; continue; }
-    if (ok[l] && scale > 0x1p-900 && scale < 0x1p900) {
+    if (ok[l] && scale_ok) {
       hv_result *r = &res[l];
       memset(r, 0, sizeof *r);
       r->verdict = HV_VALID; r->status = HV_ST_OK; r->subdomains = 1;
