@@ -102,23 +102,19 @@ static void csv_row(FILE *out, const char *id, const char *type, const hv_result
   fputc('\n', out);
 }
 
-static int is_vtk(const char *path) {
+enum { FILE_MSH, FILE_VTK, FILE_MFEM_NURBS };
+/* the reader for a file, from its first bytes (an unreadable file goes to the
+ * .msh reader, which reports it) */
+static int file_kind(const char *path) {
   char b[256] = {0};
   FILE *f = fopen(path, "rb");
-  if (!f) return 0;
+  if (!f) return FILE_MSH;
   size_t n = fread(b, 1, sizeof b - 1, f);
   fclose(f);
   b[n] = 0;
-  return !strncmp(b, "# vtk DataFile", 14) || strstr(b, "<VTKFile") || !strncmp(b, "<?xml", 5);
-}
-
-static int is_mfem_nurbs(const char *path) {
-  char b[24] = {0};
-  FILE *f = fopen(path, "rb");
-  if (!f) return 0;
-  size_t n = fread(b, 1, 20, f);
-  fclose(f);
-  return n == 20 && !strncmp(b, "MFEM NURBS mesh v1.0", 20);
+  if (n >= 20 && !strncmp(b, "MFEM NURBS mesh v1.0", 20)) return FILE_MFEM_NURBS;
+  if (!strncmp(b, "# vtk DataFile", 14) || strstr(b, "<VTKFile") || !strncmp(b, "<?xml", 5)) return FILE_VTK;
+  return FILE_MSH;
 }
 
 /* an MFEM NURBS file: every non-empty span of every patch is a row */
@@ -256,11 +252,12 @@ int main(int argc, char **argv) {
     hv_mesh m;
     char err[512];
     double t0 = now();
-    if (is_mfem_nurbs(files[i])) {
+    int kind = file_kind(files[i]);
+    if (kind == FILE_MFEM_NURBS) {
       if (run_nurbs(files[i], ws, &opt, nthreads, S, out, nfiles > 1)) goto done;
       continue;
     }
-    if ((rc = is_vtk(files[i]) ? hv_read_vtk(files[i], &m, err, sizeof err) : hv_read_msh(files[i], &m, err, sizeof err))) {
+    if ((rc = kind == FILE_VTK ? hv_read_vtk(files[i], &m, err, sizeof err) : hv_read_msh(files[i], &m, err, sizeof err))) {
       fprintf(stderr, "%s\n", err[0] ? err : hv_strerror(rc));
       goto done;
     }
