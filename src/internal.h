@@ -208,6 +208,11 @@ int hv__patch_span_net(const hv_patch *p, const int *span, double *Q);
 /* io_msh.c: decimal -> double, the same result as strtod (t need not be
  * NUL-terminated at n, but a separator or NUL must follow); 0 if not a number */
 int hv__parse_double(const char *t, size_t n, double *v);
+/* hv_read_msh() with the parallel ASCII path's segment size in lines (0: the
+ * token parser alone) and, in *nfast if not NULL, the number of sections that
+ * path read: for tests, which compare the two paths */
+#define HV__MSH_SEG 4096
+int hv__read_msh(const char *path, hv_mesh *m, char *err, size_t errlen, size_t seg, int *nfast);
 
 /* certify.c: hv_certify() once the plan is known (no argument checks) */
 int hv__certify_plan(hv_workspace *ws, const hv__plan *pl, int lagrange, const double *xyz,

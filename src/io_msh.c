@@ -4,6 +4,8 @@
 #define _POSIX_C_SOURCE 200809L
 #include <stdio.h>
 #include <sys/stat.h>
+#include <fcntl.h>
+#include <unistd.h>
 #include <stdlib.h>
 #include <string.h>
 #include <stdarg.h>
@@ -16,6 +18,8 @@ typedef struct {
   size_t len, pos;
   long line;
   int binary, swap, version; /* version: 22 or 41 */
+  size_t seg;      /* lines per segment of the parallel ASCII path; 0: token parser only */
+  int nfast;       /* sections read by that path */
   char *err; size_t errlen;
   int rc;
 } rd_t;
@@ -264,6 +268,259 @@ static int add_elem(rd_t *r, build_t *b, int type, long long tag, const size_t *
   return 0;
 }
 
+/* ---- The parallel path for ASCII $Nodes and $Elements ----
+ * Gmsh writes one entry per line: a node ("tag x y z" in 2.2; a tag, or
+ * "x y z", in 4.1) or an element ("tag n1 .. nn"; 2.2: "num type ntags tags..
+ * nodes..").  A sequential pass walks the section's line structure (block
+ * headers parsed strictly, data lines skipped with memchr) and cuts it into
+ * segments of at most r->seg lines whose first entry and file line are known;
+ * threads then parse the segments with strict line parsers that accept
+ * exactly the expected fields on each line.  Anything else (fields split over
+ * lines, a bad number, a count that does not match, a check of the token
+ * parser) sends the whole section back to the token parser above, from its
+ * start, which reads it or reports the error with its line.  The strict
+ * parsers use the same conversions (parse_int, hv__parse_double) and the same
+ * checks, so this path changes the speed, never the mesh or a message:
+ * tests/test_io_msh.c compares the two on every prefix of the ASCII test files
+ * and on random mutations of them. */
+
+enum { SG_NODE22, SG_TAG, SG_XYZ, SG_ELEM41, SG_ELEM22 };
+typedef struct {
+  const char *s;  /* its first line */
+  size_t first;   /* index of its first node or element */
+  size_t count;   /* its lines */
+  size_t cbase;   /* elements: conn offset of its first element (SG_ELEM22: after the count pass) */
+  long line0;     /* file line of its first line */
+  int kind;
+  int aux;        /* SG_XYZ: parametric coordinates per line; SG_ELEM41: the Gmsh type */
+  int nn;         /* SG_ELEM41: nodes per element */
+} seg_t;
+
+typedef struct { seg_t *v; size_t n, cap; } segs_t;
+
+static inline int ln_sep(char c) { return c == ' ' || c == '\t' || c == '\r'; }
+
+/* the next field of the line at *pp (never crosses '\n'); its length, 0 at the end of the line */
+static inline size_t ln_field(const char **pp, const char *e, const char **tok) {
+  const char *p = *pp;
+  while (p < e && ln_sep(*p)) p++;
+  *tok = p;
+  while (p < e && !ln_sep(*p) && *p != '\n') p++;
+  *pp = p;
+  return (size_t)(p - *tok);
+}
+static inline int ln_int(const char **pp, const char *e, long long *v) {
+  const char *t; size_t n = ln_field(pp, e, &t);
+  return n && parse_int(t, n, v);
+}
+/* a non-negative integer, as read_count accepts it */
+static inline int ln_size(const char **pp, const char *e, size_t *v) {
+  long long x;
+  if (!ln_int(pp, e, &x) || x < 0) return 0;
+  *v = (size_t)x;
+  return 1;
+}
+static inline int ln_f64(const char **pp, const char *e, double *v) {
+  const char *t; size_t n = ln_field(pp, e, &t);
+  return n && hv__parse_double(t, n, v);
+}
+/* only separators left on the line: the next line's start, or NULL */
+static inline const char *ln_end(const char *p, const char *e) {
+  while (p < e && ln_sep(*p)) p++;
+  return p < e && *p == '\n' ? p + 1 : NULL;
+}
+
+/* the rest of the line at r->pos holds exactly n integers (no message: a
+ * failure only means "not the fast path") */
+static int ln_header(rd_t *r, long long *v, int n) {
+  const char *p = r->buf + r->pos, *e = r->buf + r->len;
+  int i;
+  for (i = 0; i < n; i++) if (!ln_int(&p, e, &v[i])) return 0;
+  if (!(p = ln_end(p, e))) return 0;
+  r->pos = (size_t)(p - r->buf); r->line++;
+  return 1;
+}
+
+/* the next `count` lines from r->pos as segments like proto; 0 if the file ends first */
+static int cut(rd_t *r, segs_t *S, size_t count, seg_t proto) {
+  const char *p = r->buf + r->pos, *e = r->buf + r->len;
+  while (count) {
+    size_t k = count < r->seg ? count : r->seg, i;
+    seg_t s = proto;
+    s.s = p; s.count = k; s.line0 = r->line;
+    for (i = 0; i < k; i++) {
+      const char *q = memchr(p, '\n', (size_t)(e - p));
+      if (!q) return 0;
+      p = q + 1;
+    }
+    if (S->n == S->cap) {
+      size_t c = S->cap ? 2 * S->cap : 64;
+      seg_t *v = realloc(S->v, sizeof *v * c);
+      if (!v) { r->rc = HV_ENOMEM; return 0; }
+      S->v = v; S->cap = c;
+    }
+    S->v[S->n++] = s;
+    proto.first += k;
+    proto.cbase += k * (size_t)proto.nn;
+    r->line += (long)k; count -= k;
+    r->pos = (size_t)(p - r->buf);
+  }
+  return 1;
+}
+
+/* the first three fields of a 2.2 element line; 0 unless read_elements would accept them */
+static inline int elem22_head(const char **pp, const char *e, long long *tag, int *type, int *nn, long long *ntags) {
+  long long t;
+  if (!ln_int(pp, e, tag) || !ln_int(pp, e, &t) || !ln_int(pp, e, ntags)) return 0;
+  if (*ntags < 0 || *ntags > 1000 || t != (int)t || hv_gmsh_type_info((int)t, NULL, nn, NULL) || *nn > 128) return 0;
+  *type = (int)t;
+  return 1;
+}
+
+/* parse one segment; pass 0 of SG_ELEM22 only counts its nodes (into cbase).  1 on a mismatch. */
+static int parse_seg(seg_t *s, build_t *b, const char *e, int pass) {
+  hv_mesh *m = b->m;
+  const char *p = s->s;
+  size_t i, j = s->first, c = s->cbase;
+  int k;
+  for (i = 0; i < s->count; i++, j++) {
+    double *x = m->xyz + 3 * j;
+    long long t, ntags;
+    int type, nn;
+    switch (s->kind) {
+    case SG_NODE22:
+      if (!ln_int(&p, e, &t) || t < 0 || !ln_f64(&p, e, &x[0]) || !ln_f64(&p, e, &x[1]) || !ln_f64(&p, e, &x[2]))
+        return 1;
+      b->ntag[j] = (size_t)t;
+      break;
+    case SG_TAG:
+      if (!ln_size(&p, e, &b->ntag[j])) return 1;
+      break;
+    case SG_XYZ:
+      if (!ln_f64(&p, e, &x[0]) || !ln_f64(&p, e, &x[1]) || !ln_f64(&p, e, &x[2])) return 1;
+      for (k = 0; k < s->aux; k++) { double u; if (!ln_f64(&p, e, &u)) return 1; }
+      break;
+    case SG_ELEM41: {
+      size_t tg, *cn = m->conn + s->cbase + i * (size_t)s->nn;
+      if (!ln_size(&p, e, &tg)) return 1;
+      for (k = 0; k < s->nn; k++) if (!ln_size(&p, e, &cn[k])) return 1;
+      m->tag[j] = (int64_t)tg; m->gmsh_type[j] = s->aux;
+      m->conn_ptr[j + 1] = s->cbase + (i + 1) * (size_t)s->nn;
+      b->eline[j] = s->line0 + (long)i;
+      break;
+    }
+    default: /* SG_ELEM22 */
+      if (!elem22_head(&p, e, &t, &type, &nn, &ntags)) return 1;
+      if (pass == 0) {
+        const char *q = memchr(p, '\n', (size_t)(e - p));
+        if (!q) return 1;
+        c += (size_t)nn; p = q + 1;
+        continue;
+      }
+      for (k = 0; k < ntags; k++) { long long y; if (!ln_int(&p, e, &y)) return 1; }
+      for (k = 0; k < nn; k++) if (!ln_size(&p, e, &m->conn[c + (size_t)k])) return 1;
+      c += (size_t)nn;
+      m->tag[j] = t; m->gmsh_type[j] = type; m->conn_ptr[j + 1] = c;
+      b->eline[j] = s->line0 + (long)i;
+      break;
+    }
+    if (!(p = ln_end(p, e))) return 1;
+  }
+  if (s->kind == SG_ELEM22 && pass == 0) s->cbase = c;
+  return 0;
+}
+
+/* every segment, in parallel; 1 if one of them does not match */
+static int parse_segs(segs_t *S, build_t *b, const rd_t *r, int pass) {
+  long i, n = (long)S->n;
+  int bad = 0;
+#pragma omp parallel for schedule(dynamic, 1) reduction(| : bad) if (n > 1)
+  for (i = 0; i < n; i++)
+    if (!bad) bad |= parse_seg(&S->v[i], b, r->buf + r->len, pass);
+  return bad;
+}
+
+/* $Nodes after its header (nb blocks, nn nodes; arrays sized): 1 if read
+ * here, 0 if not taken (r->pos and r->line as they were; r->rc on ENOMEM) */
+static int fast_nodes(rd_t *r, build_t *b, size_t nb, size_t nn) {
+  size_t pos = r->pos, i, total = 0;
+  long line = r->line;
+  segs_t S = {0};
+  seg_t proto = {0};
+  const char *p = ln_end(r->buf + pos, r->buf + r->len);
+  int ok = p != NULL;
+  if (ok) { r->pos = (size_t)(p - r->buf); r->line++; }
+  if (ok && r->version == 22) { proto.kind = SG_NODE22; ok = cut(r, &S, nn, proto); total = nn; }
+  for (i = 0; ok && r->version == 41 && i < nb; i++) {
+    long long h[4]; /* entity dimension, entity tag, parametric, count */
+    ok = ln_header(r, h, 4) && h[0] >= 0 && h[0] <= 3 && h[3] >= 0 && (size_t)h[3] <= nn - total;
+    if (!ok) break;
+    proto.first = total;
+    proto.kind = SG_TAG; proto.aux = 0;
+    ok = cut(r, &S, (size_t)h[3], proto);
+    proto.kind = SG_XYZ; proto.aux = h[2] ? (int)h[0] : 0;
+    ok = ok && cut(r, &S, (size_t)h[3], proto);
+    total += (size_t)h[3];
+  }
+  ok = ok && total == nn && !parse_segs(&S, b, r, 1);
+  free(S.v);
+  if (!ok) { r->pos = pos; r->line = line; }
+  return ok;
+}
+
+static void drop_elements(build_t *b) {
+  hv_mesh *m = b->m;
+  free(m->gmsh_type); free(m->tag); free(m->conn_ptr); free(m->conn); free(b->eline);
+  m->gmsh_type = NULL; m->tag = NULL; m->conn_ptr = NULL; m->conn = NULL; b->eline = NULL;
+  m->nelem = 0; b->cap_e = b->cap_c = 0;
+}
+
+/* $Elements after its header (nb blocks, ne elements): as fast_nodes */
+static int fast_elements(rd_t *r, build_t *b, size_t nb, size_t ne) {
+  hv_mesh *m = b->m;
+  size_t pos = r->pos, i, total = 0, nconn = 0;
+  long line = r->line;
+  segs_t S = {0};
+  seg_t proto = {0};
+  const char *p = ln_end(r->buf + pos, r->buf + r->len);
+  int ok = p != NULL;
+  if (ok) { r->pos = (size_t)(p - r->buf); r->line++; }
+  if (ok && r->version == 22) {
+    proto.kind = SG_ELEM22;
+    ok = cut(r, &S, ne, proto) && !parse_segs(&S, b, r, 0);
+    for (i = 0; ok && i < S.n; i++) { size_t c = S.v[i].cbase; S.v[i].cbase = nconn; nconn += c; }
+    total = ne;
+  }
+  for (i = 0; ok && r->version == 41 && i < nb && total < ne; i++) {
+    long long h[4]; /* entity dimension, entity tag, type, count */
+    int nn = 0;
+    ok = ln_header(r, h, 4) && h[3] >= 0 && (size_t)h[3] <= ne - total && /* the type is checked per element: */
+         (!h[3] || (h[2] == (int)h[2] && !hv_gmsh_type_info((int)h[2], NULL, &nn, NULL) && nn <= 128));
+    if (!ok) break;
+    proto.kind = SG_ELEM41; proto.aux = (int)h[2]; proto.nn = nn;
+    proto.first = total; proto.cbase = nconn;
+    ok = cut(r, &S, (size_t)h[3], proto);
+    total += (size_t)h[3]; nconn += (size_t)h[3] * (size_t)nn;
+  }
+  ok = ok && total == ne;
+  if (ok) {
+    m->gmsh_type = malloc(sizeof(int) * (ne ? ne : 1));
+    m->tag = malloc(sizeof(int64_t) * (ne ? ne : 1));
+    m->conn_ptr = malloc(sizeof(size_t) * (ne + 1));
+    m->conn = malloc(sizeof(size_t) * (nconn ? nconn : 1));
+    b->eline = malloc(sizeof(long) * (ne ? ne : 1));
+    if (!m->gmsh_type || !m->tag || !m->conn_ptr || !m->conn || !b->eline) { r->rc = HV_ENOMEM; ok = 0; }
+  }
+  if (ok) {
+    m->conn_ptr[0] = 0;
+    ok = !parse_segs(&S, b, r, 1);
+  }
+  free(S.v);
+  if (ok) { m->nelem = ne; b->cap_e = ne; b->cap_c = nconn; }
+  else { drop_elements(b); r->pos = pos; r->line = line; }
+  return ok;
+}
+
 static int read_format(rd_t *r) {
   double v; long long ft, ds;
   if (read_f64(r, &v, "the format version")) return r->rc;
@@ -332,6 +589,10 @@ static int read_nodes(rd_t *r, build_t *b) {
   }
   if (nn > r->len) return fail(r, "implausible number of nodes %zu for a file of %zu bytes", nn, r->len);
   if (grow_nodes(r, b, nn)) return r->rc;
+  if (!r->binary && r->seg) {
+    if (fast_nodes(r, b, nb, nn)) { m->nnodes = nn; r->nfast++; return expect(r, "$EndNodes"); }
+    if (r->rc) return r->rc;
+  }
   for (i = 0; i < nb; i++) {
     size_t cnt = nn;
     long long edim = 0, etag, par = 0;
@@ -377,6 +638,10 @@ static int read_elements(rd_t *r, build_t *b) {
     if (r->binary) end_line(r);
   }
   if (ne > r->len) return fail(r, "implausible number of elements %zu", ne);
+  if (!r->binary && r->seg) {
+    if (fast_elements(r, b, nb, ne)) { r->nfast++; return expect(r, "$EndElements"); }
+    if (r->rc) return r->rc;
+  }
   if (r->version == 22) nb = ne; /* upper bound: ASCII elements come one by one */
   for (i = 0; i < nb && total < ne; i++) {
     long long edim, etag, type, ntags = 0;
@@ -478,31 +743,55 @@ static int resolve(rd_t *r, build_t *b) {
   return 0;
 }
 
+/* the file into buf[0..len), in pieces read by every thread (the page faults
+ * of a fresh buffer and the copies from the page cache are a tenth of the
+ * reading time of a large ASCII file); 0 or errno */
+static int read_all(int fd, char *buf, size_t len) {
+  const size_t piece = (size_t)1 << 23;
+  long i, n = (long)((len + piece - 1) / piece);
+  int bad = 0;
+#pragma omp parallel for schedule(dynamic, 1) reduction(max : bad) if (n > 1)
+  for (i = 0; i < n; i++) {
+    size_t off = (size_t)i * piece, want = len - off < piece ? len - off : piece;
+    int e = 0; /* the private copy of bad starts at INT_MIN: test e, not bad */
+    while (want) {
+      ssize_t k = pread(fd, buf + off, want, (off_t)off);
+      if (k < 0 && errno == EINTR) continue;
+      if (k <= 0) { e = k < 0 ? errno : EIO; break; }
+      off += (size_t)k; want -= (size_t)k;
+    }
+    if (e > bad) bad = e;
+  }
+  return bad;
+}
+
 int hv_read_msh(const char *path, hv_mesh *m, char *err, size_t errlen) {
+  return hv__read_msh(path, m, err, errlen, HV__MSH_SEG, NULL);
+}
+
+int hv__read_msh(const char *path, hv_mesh *m, char *err, size_t errlen, size_t seg, int *nfast) {
   rd_t r;
   build_t b;
-  FILE *f;
-  long sz;
+  struct stat st;
   size_t i;
+  int fd, e;
   memset(m, 0, sizeof *m);
   memset(&r, 0, sizeof r);
   memset(&b, 0, sizeof b);
-  r.path = path; r.err = err; r.errlen = errlen; r.line = 1;
+  r.path = path; r.err = err; r.errlen = errlen; r.line = 1; r.seg = seg;
+  if (nfast) *nfast = 0;
   if (err && errlen) err[0] = 0;
-  struct stat st;
-  f = fopen(path, "rb");
-  if (!f) { if (err) snprintf(err, errlen, "%s: cannot open: %s", path, strerror(errno)); return HV_EIO; }
-  if (fstat(fileno(f), &st) || !S_ISREG(st.st_mode)) {
-    fclose(f); if (err) snprintf(err, errlen, "%s: cannot read: not a regular file", path); return HV_EIO;
+  fd = open(path, O_RDONLY);
+  if (fd < 0) { if (err) snprintf(err, errlen, "%s: cannot open: %s", path, strerror(errno)); return HV_EIO; }
+  if (fstat(fd, &st) || !S_ISREG(st.st_mode)) {
+    close(fd); if (err) snprintf(err, errlen, "%s: cannot read: not a regular file", path); return HV_EIO;
   }
-  if (fseek(f, 0, SEEK_END) || (sz = ftell(f)) < 0 || fseek(f, 0, SEEK_SET)) {
-    fclose(f); if (err) snprintf(err, errlen, "%s: cannot read (not a regular file?)", path); return HV_EIO;
-  }
-  r.buf = malloc((size_t)sz + 1);
-  if (!r.buf) { fclose(f); return HV_ENOMEM; }
-  r.len = fread(r.buf, 1, (size_t)sz, f);
-  fclose(f);
-  if (r.len != (size_t)sz) { free(r.buf); if (err) snprintf(err, errlen, "%s: read error", path); return HV_EIO; }
+  r.len = (size_t)st.st_size;
+  r.buf = malloc(r.len + 1);
+  if (!r.buf) { close(fd); return HV_ENOMEM; }
+  e = read_all(fd, r.buf, r.len);
+  close(fd);
+  if (e) { free(r.buf); if (err) snprintf(err, errlen, "%s: read error: %s", path, strerror(e)); return HV_EIO; }
   r.buf[r.len] = 0;
   b.m = m;
   int have_format = 0, have_nodes = 0, have_elems = 0;
@@ -529,6 +818,7 @@ int hv_read_msh(const char *path, hv_mesh *m, char *err, size_t errlen) {
   free(r.buf);
   free(b.ntag);
   free(b.eline);
+  if (nfast) *nfast = r.nfast;
   if (r.rc) { hv_mesh_free(m); return r.rc; }
   m->dim = 0;
   for (i = 0; i < m->nelem; i++) {

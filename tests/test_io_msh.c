@@ -1,5 +1,6 @@
 /* The Gmsh reader: the four encodings of one mesh read identically; every
- * malformed file gets HV_EFORMAT and "file:line: message" with the right line. */
+ * malformed file gets HV_EFORMAT and "file:line: message" with the right line;
+ * the parallel ASCII path reads and refuses exactly what the token parser does. */
 #include "testutil.h"
 
 #define D "tests/data/"
@@ -140,6 +141,220 @@ static void test_parse_double(void **s) {
   assert_false(hv__parse_double("1e", 2, &y));
 }
 
+/* ---- the parallel ASCII path against the token parser ---- */
+
+static char *slurp(const char *path, size_t *n) {
+  FILE *f = fopen(path, "rb");
+  char *b;
+  long k;
+  assert_non_null(f);
+  fseek(f, 0, SEEK_END); k = ftell(f); fseek(f, 0, SEEK_SET);
+  b = malloc((size_t)k + 1);
+  assert_non_null(b);
+  assert_int_equal(fread(b, 1, (size_t)k, f), (size_t)k);
+  fclose(f);
+  *n = (size_t)k;
+  return b;
+}
+static void spit(const char *path, const char *b, size_t n) {
+  FILE *f = fopen(path, "wb");
+  assert_non_null(f);
+  assert_int_equal(fwrite(b, 1, n, f), n);
+  fclose(f);
+}
+
+static void identical(const hv_mesh *a, const hv_mesh *b) {
+  size_t nc = a->conn_ptr[a->nelem];
+  assert_int_equal(a->nnodes, b->nnodes);
+  assert_int_equal(a->nelem, b->nelem);
+  assert_int_equal(a->dim, b->dim);
+  assert_int_equal(a->planar, b->planar);
+  assert_true(a->nnodes == 0 || memcmp(a->xyz, b->xyz, sizeof(double) * 3 * a->nnodes) == 0);
+  assert_true(a->nelem == 0 || memcmp(a->gmsh_type, b->gmsh_type, sizeof(int) * a->nelem) == 0);
+  assert_true(a->nelem == 0 || memcmp(a->tag, b->tag, sizeof(int64_t) * a->nelem) == 0);
+  assert_true(memcmp(a->conn_ptr, b->conn_ptr, sizeof(size_t) * (a->nelem + 1)) == 0);
+  assert_true(nc == 0 || memcmp(a->conn, b->conn, sizeof(size_t) * nc) == 0);
+}
+
+/* path read by the token parser alone and by the parallel path with
+ * segments of seg lines: the same return code, the same message, the same
+ * mesh bit for bit.  Returns the number of sections the parallel path read
+ * (so that a test can check it was not bypassed), or -1 if the file is refused. */
+static int both_ways(const char *path, size_t seg) {
+  hv_mesh a, b;
+  char ea[512], eb[512];
+  int na, nb, ra, rb;
+  ra = hv__read_msh(path, &a, ea, sizeof ea, 0, &na);
+  rb = hv__read_msh(path, &b, eb, sizeof eb, seg, &nb);
+  assert_int_equal(na, 0);
+  if (ra != rb || strcmp(ea, eb)) {
+    print_error("%s, segments of %zu lines: token parser %d '%s', parallel path %d '%s'\n", path, seg, ra, ea, rb, eb);
+    fail();
+  }
+  if (ra) return -1;
+  identical(&a, &b);
+  hv_mesh_free(&a); hv_mesh_free(&b);
+  return nb;
+}
+
+static void test_fast_path_files(void **s) {
+  static const char *ascii[] = {D "box-tet10-perturbed.msh", D "box-tet10-v22-ascii.msh", D "box-tet10-v41-ascii.msh",
+                                D "disk-tri10-perturbed.msh", D "slab-prism18-perturbed.msh", D "bad/ok-v22.msh", D "bad/ok-v41.msh",
+                                D "bad/reversed-v22.msh", D "bad/nonfinite.msh"};
+  static const char *other[] = {D "box-tet10-v22-bin.msh", D "box-tet10-v41-bin.msh", D "cube-hex27-perturbed.msh",
+                                D "square-quad9-perturbed.msh", D "bad/bad-section.msh",
+                                D "bad/bad-version.msh", D "bad/empty.msh", D "bad/nonnumeric.msh", D "bad/truncated.msh",
+                                D "bad/unknown-node.msh", D "bad/unknown-type.msh", D "bad/v41-block-count.msh",
+                                D "bad/v41-unknown-node.msh", D "bad/wrong-count.msh"};
+  static const size_t segs[] = {1, 3, HV__MSH_SEG};
+  size_t i, k;
+  (void)s;
+  for (i = 0; i < sizeof ascii / sizeof *ascii; i++)
+    for (k = 0; k < 3; k++) {
+      int nf = both_ways(ascii[i], segs[k]);
+      if (nf != 2) { print_error("%s: %d sections by the parallel path, 2 expected\n", ascii[i], nf); fail(); }
+    }
+  for (i = 0; i < sizeof other / sizeof *other; i++)
+    for (k = 0; k < 3; k++) assert_true(both_ways(other[i], segs[k]) <= 0); /* binary, or refused */
+}
+
+/* the same mesh written differently: CRLF, tabs, trailing blanks (parallel
+ * path), a node split over two lines and a blank line (token parser) */
+static void test_fast_path_layouts(void **s) {
+  static const char *src[] = {D "box-tet10-v22-ascii.msh", D "box-tet10-v41-ascii.msh"};
+  const char *tmp = "build/layout.msh";
+  hv_mesh ref, m;
+  char err[256];
+  size_t f;
+  (void)s;
+  for (f = 0; f < 2; f++) {
+    size_t n, i, k, v;
+    char *b = slurp(src[f], &n), *o = malloc(3 * n + 16);
+    assert_int_equal(hv_read_msh(src[f], &ref, err, sizeof err), 0);
+    for (v = 0; v < 5; v++) {
+      size_t nl = 0, target = 0, split = 0;
+      /* the line of the 200th node's coordinates, well inside $Nodes */
+      for (i = 0; i < n; i++) if (b[i] == '\n' && ++nl == (f ? 260 : 220)) { target = i + 1; break; }
+      for (i = k = 0; i < n; i++) {
+        char c = b[i];
+        if (v == 0 && c == '\n') o[k++] = '\r';
+        if (v == 1 && c == ' ') { o[k++] = '\t'; continue; }
+        if (v == 2 && c == '\n') { o[k++] = ' '; o[k++] = '\t'; }
+        if (v == 3 && i > target && c == ' ' && !split) { o[k++] = '\n'; split = 1; continue; }
+        if (v == 4 && i == target) o[k++] = '\n';
+        o[k++] = c;
+      }
+      spit(tmp, o, k);
+      assert_int_equal(both_ways(tmp, 3), v < 3 ? 2 : 1);
+      assert_int_equal(hv_read_msh(tmp, &m, err, sizeof err), 0);
+      same_mesh(&ref, &m);
+      hv_mesh_free(&m);
+    }
+    hv_mesh_free(&ref);
+    free(b); free(o);
+  }
+  remove(tmp);
+}
+
+/* block headers and line contents the parallel path must check as the token
+ * parser does: parametric coordinates, dimensions, counts, types, tags */
+static void test_fast_path_headers(void **s) {
+  static const struct { const char *nodes, *elems; int want; } c[] = {
+    /* parametric coordinates: edim of them per node */
+    {"2 5 1 7\n0 1 0 1\n1\n0 0 0\n3 1 1 4\n2\n3\n7\n4\n1 0 0 .5 .5 .5\n0 1 0 .1 .2 .3\n0 0 1 1 1 1\n2 2 2 1 1 1\n",
+     "1 1 5 5\n3 1 4 1\n5 1 2 3 7\n", 2},
+    {"1 4 1 7\n2 1 1 4\n1\n2\n3\n7\n0 0 0 .5 .5\n1 0 0 .5 .5\n0 1 0 .5 .5\n0 0 1 .5 .5\n",
+     "1 1 5 5\n3 1 4 1\n5 1 2 3 7\n", 2},
+    {"1 4 1 7\n2 1 1 4\n1\n2\n3\n7\n0 0 0 .5\n1 0 0 .5\n0 1 0 .5\n0 0 1 .5\n", /* one too few */
+     "1 1 5 5\n3 1 4 1\n5 1 2 3 7\n", -1},
+    {"1 4 1 7\n4 1 0 4\n1\n2\n3\n7\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n", "1 1 5 5\n3 1 4 1\n5 1 2 3 7\n", -1}, /* edim 4 */
+    {"1 4 1 7\n3 1 0 -4\n", "1 1 5 5\n3 1 4 1\n5 1 2 3 7\n", -1},
+    {"1 4 1 7\n3 1 0 5\n1\n2\n3\n7\n8\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n0 0 2\n", "1 1 5 5\n3 1 4 1\n5 1 2 3 7\n", -1},
+    {"1 4 1 7\n3 1 0 4\n1\n2\n-3\n7\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n", "1 1 5 5\n3 1 4 1\n5 1 2 3 7\n", -1},
+    {"1 4 1 7\n3 1 0 4\n1\n2\n3\n7\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n", "2 1 5 5\n3 1 999 0\n3 1 4 1\n5 1 2 3 7\n", 2},
+    {"1 4 1 7\n3 1 0 4\n1\n2\n3\n7\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n", "1 1 5 5\n3 1 999 1\n5 1 2 3 7\n", -1},
+    {"1 4 1 7\n3 1 0 4\n1\n2\n3\n7\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n", "1 1 5 5\n3 1 4 1\n5 1 2 3 -7\n", -1},
+    {"1 4 1 7\n3 1 0 4\n1\n2\n3\n7\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n", "1 1 5 5\n3 1 4 2\n5 1 2 3 7\n", -1},
+    {"1 4 1 7\n3 1 0 4\n1\n2\n3\n7\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n", "2 1 5 5\n3 1 4 1\n5 1 2 3 7\n3 1 4 0\n", -1},
+    {"1 4 1 7 \n3 1 0 4\t\n1\n2\n3\n7\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n", "1 1 5 5  \n3 1 4 1\n5 1 2 3 7\n", 2},
+    {"1 4 1 7 x\n3 1 0 4\n1\n2\n3\n7\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n", "1 1 5 5\n3 1 4 1\n5 1 2 3 7\n", -1},
+  };
+  static const struct { const char *body; int want; } c22[] = {
+    {"$Nodes\n4\n1 0 0 0\n2 1 0 0\n3 0 1 0\n7 0 0 1\n$EndNodes\n$Elements\n2\n1 4 2 0 1 1 2 3 7\n2 2 0 1 2 3\n$EndElements\n", 2},
+    {"$Nodes\n4\n1 0 0 0\n2 1 0 0\n3 0 1 0\n7 0 0 1\n$EndNodes\n$Elements\n1\n1 4 1001 0 1 1 2 3 7\n$EndElements\n", -1},
+    {"$Nodes\n4\n1 0 0 0\n2 1 0 0\n3 0 1 0\n7 0 0 1\n$EndNodes\n$Elements\n1\n1 4 -1 0 1 1 2 3 7\n$EndElements\n", -1},
+    {"$Nodes\n4\n1 0 0 0\n2 1 0 0\n3 0 1 0\n-7 0 0 1\n$EndNodes\n$Elements\n1\n1 4 0 1 2 3 7\n$EndElements\n", -1},
+    {"$Nodes\n4\n1 0 0 0\n2 1 0 0\n3 0 1 0\n7 0 0 1\n$EndNodes\n$Elements\n1\n-1 4 0 1 2 3 7\n$EndElements\n", 2},
+    {"$Nodes\n4\n1 0 0 0\n2 1 0 0\n3 0 1 0\n7 0 0 1\n$EndNodes\n$Elements\n1\n1 4294967300 0 1 2 3 7\n$EndElements\n", -1},
+    {"$Nodes\n4\n1 0 0 0\n2 1 0 0\n3 0 1 0\n7 0 0 1\n$EndNodes\n$Elements\n2\n1 4 0 1 2 3 7\n$EndElements\n", -1},
+  };
+  const char *tmp = "build/headers.msh";
+  char buf[1024];
+  size_t i;
+  (void)s;
+  for (i = 0; i < sizeof c / sizeof *c; i++) {
+    int n = snprintf(buf, sizeof buf,
+                     "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n%s$EndNodes\n$Elements\n%s$EndElements\n",
+                     c[i].nodes, c[i].elems);
+    spit(tmp, buf, (size_t)n);
+    if ((n = both_ways(tmp, 1)) != c[i].want) { print_error("4.1 case %zu: %d\n", i, n); fail(); }
+  }
+  for (i = 0; i < sizeof c22 / sizeof *c22; i++) {
+    int n = snprintf(buf, sizeof buf, "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n%s", c22[i].body);
+    spit(tmp, buf, (size_t)n);
+    if ((n = both_ways(tmp, 1)) != c22[i].want) { print_error("2.2 case %zu: %d\n", i, n); fail(); }
+  }
+  { /* a 2.2 element with 1001 tags on its line: refused by both */
+    char *big = malloc(8192);
+    int n = snprintf(big, 8192, "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n4\n1 0 0 0\n2 1 0 0\n3 0 1 0\n"
+                     "7 0 0 1\n$EndNodes\n$Elements\n1\n1 4 1001");
+    for (i = 0; i < 1001; i++) n += snprintf(big + n, 8192 - (size_t)n, " 0");
+    n += snprintf(big + n, 8192 - (size_t)n, " 1 2 3 7\n$EndElements\n");
+    spit(tmp, big, (size_t)n);
+    assert_int_equal(both_ways(tmp, 1), -1);
+    free(big);
+  }
+  remove(tmp);
+}
+
+/* every prefix, and thousands of random edits, of the two ASCII files: the
+ * parallel path reads what the token parser reads and fails with its message */
+static void test_fast_path_mutations(void **s) {
+  static const char *src[] = {D "box-tet10-v22-ascii.msh", D "box-tet10-v41-ascii.msh"};
+  static const char edit[] = " \n\t\r-+.e$x09";
+  const char *tmp = "build/mutant.msh";
+  size_t f;
+  int read = 0, refused = 0, fast = 0, i;
+  (void)s;
+  for (f = 0; f < 2; f++) {
+    size_t n, cut, k;
+    char *b = slurp(src[f], &n), *o = malloc(n + 8);
+    for (cut = 0; cut < n; cut += 13) { spit(tmp, b, cut); both_ways(tmp, 3); }
+    for (i = 0; i < 2500; i++) {
+      size_t len = n;
+      int ne = 1 + (int)(rng_u64() % 3), j;
+      memcpy(o, b, n);
+      for (j = 0; j < ne; j++) {
+        size_t at = (size_t)(rng_u64() % len);
+        int kind = (int)(rng_u64() % 4);
+        if (kind == 0 && len > 1) { memmove(o + at, o + at + 1, len - at - 1); len--; }     /* delete */
+        else if (kind == 1 && len < n + 8) { memmove(o + at + 1, o + at, len - at); len++; /* insert */
+          o[at] = edit[rng_u64() % (sizeof edit - 1)]; }
+        else o[at] = edit[rng_u64() % (sizeof edit - 1)];                                   /* replace */
+      }
+      spit(tmp, o, len);
+      k = (size_t)(i % 2 ? 1 : 5);
+      j = both_ways(tmp, k);
+      if (j < 0) refused++; else { read++; fast += j; }
+    }
+    free(b); free(o);
+  }
+  /* both outcomes occur, and the parallel path read most of the accepted ones */
+  assert_true(read > 500 && refused > 500);
+  assert_true(fast > read);
+  remove(tmp);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(test_parse_double),
@@ -147,6 +362,10 @@ int main(void) {
     cmocka_unit_test(test_small_files),
     cmocka_unit_test(test_malformed),
     cmocka_unit_test(test_truncated_binary),
+    cmocka_unit_test(test_fast_path_files),
+    cmocka_unit_test(test_fast_path_layouts),
+    cmocka_unit_test(test_fast_path_headers),
+    cmocka_unit_test(test_fast_path_mutations),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
