@@ -11,6 +11,9 @@
 #include <stdarg.h>
 #include <errno.h>
 #include "internal.h"
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 
 typedef struct {
   const char *path;
@@ -67,9 +70,10 @@ static inline size_t token(rd_t *r, const char **tok) {
  * exact doubles, so m * 10^e or m / 10^-e is one correctly rounded operation:
  * the same result as strtod.  Anything else goes to strtod.  Returns 0 when
  * the token is not a number. */
+static const double hv__p10[23] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11,
+                                   1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+
 int hv__parse_double(const char *t, size_t n, double *v) {
-  static const double p10[23] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11,
-                                 1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
   const char *p = t, *e = t + n;
   int neg = 0, nd = 0, ex = 0, any = 0;
   uint64_t m = 0;
@@ -94,7 +98,7 @@ int hv__parse_double(const char *t, size_t n, double *v) {
   }
   if (any && p == e && m < (1ull << 53) && ex >= -22 && ex <= 22) {
     double d = (double)m;
-    d = ex >= 0 ? d * p10[ex] : d / p10[-ex];
+    d = ex >= 0 ? d * hv__p10[ex] : d / hv__p10[-ex];
     *v = neg ? -d : d;
     return 1;
   }
@@ -309,9 +313,21 @@ static inline size_t ln_field(const char **pp, const char *e, const char **tok) 
   *pp = p;
   return (size_t)(p - *tok);
 }
+/* an integer field; plain digits (at most 18, so no overflow) in one pass,
+ * anything else through parse_int */
 static inline int ln_int(const char **pp, const char *e, long long *v) {
-  const char *t; size_t n = ln_field(pp, e, &t);
-  return n && parse_int(t, n, v);
+  const char *p = *pp, *t;
+  long long x = 0;
+  while (p < e && ln_sep(*p)) p++;
+  t = p;
+  while (p < e && (unsigned)(*p - '0') < 10 && p - t < 18) x = x * 10 + (*p++ - '0');
+  if (p > t && (p == e || ln_sep(*p) || *p == '\n')) { *v = x; *pp = p; return 1; }
+  {
+    size_t n;
+    *pp = t;
+    n = ln_field(pp, e, &t);
+    return n && parse_int(t, n, v);
+  }
 }
 /* a non-negative integer, as read_count accepts it */
 static inline int ln_size(const char **pp, const char *e, size_t *v) {
@@ -320,9 +336,43 @@ static inline int ln_size(const char **pp, const char *e, size_t *v) {
   *v = (size_t)x;
   return 1;
 }
+/* A number in one pass for the common form [-]digits[.digits][(e|E)[+-]digits]
+ * with at most 19 digits: then hv__parse_double accumulates every digit, so
+ * the same m and exponent give the same correctly rounded product or
+ * quotient (see there).  Any other token goes to hv__parse_double itself. */
 static inline int ln_f64(const char **pp, const char *e, double *v) {
-  const char *t; size_t n = ln_field(pp, e, &t);
-  return n && hv__parse_double(t, n, v);
+  const char *p = *pp, *t;
+  uint64_t m = 0;
+  int neg = 0, nd = 0, ex = 0;
+  while (p < e && ln_sep(*p)) p++;
+  t = p;
+  if (p < e && *p == '-') { neg = 1; p++; }
+  while (p < e && (unsigned)(*p - '0') < 10) { m = m * 10 + (unsigned)(*p - '0'); p++; nd++; }
+  if (p < e && *p == '.') {
+    p++;
+    while (p < e && (unsigned)(*p - '0') < 10) { m = m * 10 + (unsigned)(*p - '0'); p++; nd++; ex--; }
+  }
+  if (nd && p < e && (*p == 'e' || *p == 'E')) {
+    int eneg = 0, ev = 0, dig = 0;
+    p++;
+    if (p < e && (*p == '-' || *p == '+')) eneg = *p++ == '-';
+    while (p < e && (unsigned)(*p - '0') < 10 && dig < 4) { ev = ev * 10 + (*p - '0'); p++; dig++; }
+    ex += eneg ? -ev : ev;
+    if (!dig) nd = 99;
+  }
+  if (nd && nd <= 19 && (p == e || ln_sep(*p) || *p == '\n') && m < (1ull << 53) && ex >= -22 && ex <= 22) {
+    double d = (double)m;
+    d = ex >= 0 ? d * hv__p10[ex] : d / hv__p10[-ex];
+    *v = neg ? -d : d;
+    *pp = p;
+    return 1;
+  }
+  {
+    size_t n;
+    *pp = t;
+    n = ln_field(pp, e, &t);
+    return n && hv__parse_double(t, n, v);
+  }
 }
 /* only separators left on the line: the next line's start, or NULL */
 static inline const char *ln_end(const char *p, const char *e) {
@@ -341,18 +391,38 @@ static int ln_header(rd_t *r, long long *v, int n) {
   return 1;
 }
 
+/* just after the k-th newline from p (k >= 1), NULL if there are fewer: 16
+ * bytes at a time where SSE2 is there (x86-64), memchr elsewhere */
+static const char *skip_lines(const char *p, const char *e, size_t k) {
+#ifdef __SSE2__
+  const __m128i nl = _mm_set1_epi8('\n');
+  while (e - p >= 16) {
+    unsigned mask = (unsigned)_mm_movemask_epi8(_mm_cmpeq_epi8(_mm_loadu_si128((const __m128i *)(const void *)p), nl));
+    unsigned c = mask - ((mask >> 1) & 0x5555u); /* popcount of 16 bits */
+    c = (c & 0x3333u) + ((c >> 2) & 0x3333u);
+    c = (c + (c >> 4)) & 0x0f0fu;
+    c = (c + (c >> 8)) & 0x1fu;
+    if (c < k) { k -= c; p += 16; continue; }
+    while (--k) mask &= mask - 1; /* keep the k-th newline */
+    return p + __builtin_ctz(mask) + 1;
+  }
+#endif
+  for (; k; k--) {
+    const char *q = memchr(p, '\n', (size_t)(e - p));
+    if (!q) return NULL;
+    p = q + 1;
+  }
+  return p;
+}
+
 /* the next `count` lines from r->pos as segments like proto; 0 if the file ends first */
 static int cut(rd_t *r, segs_t *S, size_t count, seg_t proto) {
   const char *p = r->buf + r->pos, *e = r->buf + r->len;
   while (count) {
-    size_t k = count < r->seg ? count : r->seg, i;
+    size_t k = count < r->seg ? count : r->seg;
     seg_t s = proto;
     s.s = p; s.count = k; s.line0 = r->line;
-    for (i = 0; i < k; i++) {
-      const char *q = memchr(p, '\n', (size_t)(e - p));
-      if (!q) return 0;
-      p = q + 1;
-    }
+    if (!(p = skip_lines(p, e, k))) return 0;
     if (S->n == S->cap) {
       size_t c = S->cap ? 2 * S->cap : 64;
       seg_t *v = realloc(S->v, sizeof *v * c);

@@ -10,7 +10,8 @@ Times, on one thread and certification only:
   * gmsh.model.mesh.getElementQualities(tags, "minDetJac") with
     General.NumThreads = 1, best of --repeat runs;
 and hovalid -j 2 against -j 1 (runs interleaved with the -j 1 ones), and
-hovalid's reading speed on the ASCII file (best read_seconds of all its runs).
+hovalid's reading speed on the ASCII file with 1 and 2 threads (best read_seconds
+of the -j 1 runs and of the -j 2 runs).
 The machine is shared: the best of many short runs is the estimate least
 disturbed by other load.
 Usage: python3 tools/bench.py [--hovalid build/hovalid] [--repeat 3] [--hv-repeat 10] [--only p2tet,...]
@@ -146,17 +147,19 @@ def main():
                 runs[th].append(hv_run(a.hovalid, path, th))
         r1 = min(runs[1], key=lambda d: d["certify_seconds"])
         r2 = min(runs[2], key=lambda d: d["certify_seconds"])
-        tread = min(d["read_seconds"] for d in runs[1] + runs[2])
+        tread1 = min(d["read_seconds"] for d in runs[1])
+        tread2 = min(d["read_seconds"] for d in runs[2])
         mb = os.path.getsize(path) / 1e6
         rows.append((name, n, r1["invalid"], r1["undecided"], r1["subdivided"], r1["exact"], ginv,
                      n / r1["certify_seconds"], n / tg, tg / r1["certify_seconds"],
-                     r1["certify_seconds"] / r2["certify_seconds"], mb / tread))
+                     r1["certify_seconds"] / r2["certify_seconds"], mb / tread1, mb / tread2))
     gmsh.finalize()
     print("| mesh | elements | invalid | undecided | subdivided | exact | gmsh minDetJac<=0 "
-          "| hovalid el/s (1 thread) | gmsh el/s (1 thread) | ratio | 2 threads speed-up | read MB/s |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+          "| hovalid el/s (1 thread) | gmsh el/s (1 thread) | ratio | 2 threads speed-up "
+          "| read MB/s (1 thread) | read MB/s (2 threads) |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
-        print("| %s | %d | %d | %d | %d | %d | %d | %.3g | %.3g | %.1fx | %.2fx | %.0f |" % r)
+        print("| %s | %d | %d | %d | %d | %d | %d | %.3g | %.3g | %.1fx | %.2fx | %.0f | %.0f |" % r)
 
 
 if __name__ == "__main__":

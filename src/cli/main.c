@@ -31,7 +31,8 @@ static const char *usage =
   "  --elements=OUT.csv   write one row per certified element:\n"
   "                       element,type,verdict,jmin_lower,jmin_upper,witness,status,subdomains,exact\n"
   "                       (witness: reference coordinates, then ':' and the physical point)\n"
-  "  -j N, --threads=N    threads (default: all cores); results do not depend on N\n"
+  "  -j N, --threads=N    threads for reading and certifying (default: all cores);\n"
+  "                       results do not depend on N\n"
   "  --exact=MODE         auto (default): GMP integers only where the double-precision\n"
   "                       filter cannot decide; always: exact for every element; never:\n"
   "                       double only (an undecidable sign gives undecided, never a guess)\n"
@@ -243,7 +244,8 @@ int main(int argc, char **argv) {
    * start the OpenMP threads now (they are reused by every certification) */
   memset(res, 1, sizeof(hv_result) * HV_CLI_BLOCK); /* not 0: GCC turns malloc + zeroing into calloc, which touches nothing */
 #ifdef _OPENMP
-#pragma omp parallel num_threads(nthreads > 0 ? nthreads : omp_get_max_threads())
+  if (nthreads > 0) omp_set_num_threads(nthreads); /* -j holds for reading too */
+#pragma omp parallel
   { (void)0; }
 #endif
   S->jlo = INFINITY; S->jhi = INFINITY;
