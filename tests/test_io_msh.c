@@ -287,6 +287,9 @@ static void test_fast_path_headers(void **s) {
     {"$Nodes\n4\n1 0 0 0\n2 1 0 0\n3 0 1 0\n7 0 0 1\n$EndNodes\n$Elements\n1\n-1 4 0 1 2 3 7\n$EndElements\n", 2},
     {"$Nodes\n4\n1 0 0 0\n2 1 0 0\n3 0 1 0\n7 0 0 1\n$EndNodes\n$Elements\n1\n1 4294967300 0 1 2 3 7\n$EndElements\n", -1},
     {"$Nodes\n4\n1 0 0 0\n2 1 0 0\n3 0 1 0\n7 0 0 1\n$EndNodes\n$Elements\n2\n1 4 0 1 2 3 7\n$EndElements\n", -1},
+    {"$Nodes\n4\n1 0 0 0\n2 1 0 0\n3 0 1 0\n99999999999999999999 0 0 1\n$EndNodes\n$Elements\n0\n$EndElements\n", -1},
+    {"$Nodes\n4\n1 0 0 0\n2 1 0 0\n3 0 1 0\n000000000000000000007 0 0 1\n$EndNodes\n$Elements\n1\n"
+     "1 4 0 1 2 3 0000000000000000000000007\n$EndElements\n", 2},
   };
   const char *tmp = "build/headers.msh";
   char buf[1024];
@@ -314,6 +317,38 @@ static void test_fast_path_headers(void **s) {
     assert_int_equal(both_ways(tmp, 1), -1);
     free(big);
   }
+  remove(tmp);
+}
+
+/* node coordinates written in many ways (the parallel path converts the
+ * common forms itself): the same doubles as the token parser, bit for bit */
+static void test_fast_path_numbers(void **s) {
+  static const char *fmt[] = {"%.16g", "%.17g", "%g", "%.3e", "%.15f", "%.20g", "%a", "%.0f", "%.19g", "%E"};
+  static const char *odd[] = {"0", "-0", "1e22", "1e23", "9007199254740993", "123456789012345678901234", "+3",
+                              "0.000000000000000000001", "1e-400", "1e400", "-inf", "nan", ".5", "5.", "-.5e-3",
+                              "1234567890123456789", "12345678901234567890", "1e+0005", "1e00000022", "00000000000000000001.5"};
+  const char *tmp = "build/numbers.msh";
+  size_t cap = 1 << 22, n = 0;
+  char *b = malloc(cap);
+  int i, nn = 30000;
+  (void)s;
+  n += (size_t)snprintf(b + n, cap - n, "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n%d\n", nn);
+  for (i = 0; i < nn; i++) {
+    int c;
+    n += (size_t)snprintf(b + n, cap - n, "%d", i + 1);
+    for (c = 0; c < 3; c++) {
+      double x = ldexp(rng_sym(), (int)(rng_u64() % 100) - 50);
+      if (rng_u64() % 3 == 0) x = (double)(int64_t)(rng_u64() % 2000001) / 1000.0 - 1000;
+      if (i % 50 == 49 && c == 1) n += (size_t)snprintf(b + n, cap - n, " %s", odd[(i / 50) % (int)(sizeof odd / sizeof *odd)]);
+      else { b[n++] = ' '; n += (size_t)snprintf(b + n, cap - n, fmt[rng_u64() % (sizeof fmt / sizeof *fmt)], x); }
+    }
+    b[n++] = '\n';
+  }
+  n += (size_t)snprintf(b + n, cap - n, "$EndNodes\n$Elements\n0\n$EndElements\n");
+  assert_true(n < cap);
+  spit(tmp, b, n);
+  assert_int_equal(both_ways(tmp, 7), 2);
+  free(b);
   remove(tmp);
 }
 
@@ -365,6 +400,7 @@ int main(void) {
     cmocka_unit_test(test_fast_path_files),
     cmocka_unit_test(test_fast_path_layouts),
     cmocka_unit_test(test_fast_path_headers),
+    cmocka_unit_test(test_fast_path_numbers),
     cmocka_unit_test(test_fast_path_mutations),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
