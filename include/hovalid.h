@@ -226,8 +226,8 @@ typedef struct {
   size_t nelem;
   int *gmsh_type;      /* per element: Gmsh type number */
   int64_t *tag;        /* per element: id in the file */
-  size_t *conn_ptr;    /* nelem + 1 offsets into conn */
-  size_t *conn;        /* 0-based node indices */
+  size_t *conn_ptr;    /* nelem + 1 offsets into conn; element e has its type's node count */
+  size_t *conn;        /* 0-based node indices, each < nnodes */
   int planar;          /* 1 when dim == 2 and every node has the same z (a z = const plane) */
   int *basis;          /* NULL (all Lagrange), or per element hv_basis */
   double *weights;     /* NULL, or per node: rational weights of Bezier elements */
@@ -262,7 +262,9 @@ int hv_read_vtk(const char *path, hv_mesh *mesh, char *err, size_t errlen);
  * [in]  ctx, mesh, opt (NULL: defaults)
  * [in]  nthreads  0: OpenMP's default
  * [out] res       caller array of mesh->nelem results
- * Returns 0 or a negative HV_E... code. */
+ * Returns 0 or a negative HV_E... code: HV_EINVAL when a certified element's
+ * node count (conn_ptr) is not its type's (node indices are not checked: the
+ * readers give indices < nnodes, a caller building a mesh must too). */
 int hv_certify_mesh(const hv_context *ctx, const hv_mesh *mesh, const hv_options *opt,
                     int nthreads, hv_result *res);
 

@@ -77,6 +77,10 @@ static int certify1(hv_workspace *ws, const hv__plan *pl, const hv_mesh *m, long
     r->jmin_lower = -INFINITY; r->jmin_upper = INFINITY;
     return 0;
   }
+  /* a hand-built mesh whose offsets disagree with the element's type would
+   * overflow xyz: refuse it (the readers never make one) */
+  if (m->conn_ptr[e + 1] < m->conn_ptr[e] || m->conn_ptr[e + 1] - m->conn_ptr[e] != (size_t)pl->nnodes)
+    return HV_EINVAL;
   gather(m, pl, e, xyz);
   if (m->basis && m->basis[e] == HV_BEZIER) {
     /* a Bezier net (VTK Bezier cells), rational when the mesh has weights */

@@ -350,6 +350,26 @@ static void test_mesh_equals_single(void **s) {
   }
 }
 
+/* A hand-built mesh whose offsets give an element more (or fewer) nodes than
+ * its type: HV_EINVAL, not an overflow, alone and in a group of four. */
+static void test_mesh_bad_offsets(void **s) {
+  double xyz[3 * 10] = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1}; /* the midside nodes at 0: no matter */
+  size_t conn[4 * 200] = {0}, ptr[5], nn[2] = {100, 4};
+  int types[4] = {11, 11, 11, 11}, k, i;
+  hv_result r[4];
+  (void)s;
+  for (k = 0; k < 2; k++) {
+    for (int ne = 1; ne <= 4; ne += 3) {
+      hv_mesh m = {0};
+      m.dim = 3; m.nnodes = 10; m.xyz = xyz; m.nelem = (size_t)ne; m.gmsh_type = types;
+      m.conn_ptr = ptr; m.conn = conn;
+      ptr[0] = 0;
+      for (i = 0; i < ne; i++) ptr[i + 1] = ptr[i] + (i == ne - 1 ? nn[k] : 10);
+      assert_int_equal(hv_certify_mesh(ctx, &m, NULL, 1, r), HV_EINVAL);
+    }
+  }
+}
+
 /* Every type, through the 4-lane path of hv_certify_mesh: elements in groups
  * of four mixing the common case with the cases it must hand on (ranges that
  * need a power of two, non-finite nodes, offsets, mirrors, tangles), with
@@ -425,6 +445,7 @@ int main(void) {
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(test_statuses),
     cmocka_unit_test(test_mesh_equals_single),
+    cmocka_unit_test(test_mesh_bad_offsets),
     cmocka_unit_test(test_lanes_every_type),
     cmocka_unit_test(test_zero_at_vertex),
     cmocka_unit_test(test_zero_inside),
