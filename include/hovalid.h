@@ -237,7 +237,11 @@ typedef struct {
 enum { HV_SKIP_LOWER_DIM = 1, HV_SKIP_UNSUPPORTED = 2, HV_SKIP_NOT_PLANAR = 3 };
 int hv_mesh_skip_reason(const hv_mesh *mesh, size_t e);
 
-/* Read a Gmsh .msh file (MSH 2.2 or 4.1, ASCII or binary).
+/* Read a Gmsh .msh file (MSH 2.2 or 4.1, ASCII or binary).  The file is read,
+ * and the $Nodes and $Elements sections of an ASCII file parsed, by OpenMP's
+ * default number of threads (omp_set_num_threads, OMP_NUM_THREADS; one when
+ * called inside a parallel region); the mesh and every message are the same
+ * for any thread count.
  * [in]  path
  * [out] mesh     filled on success; free with hv_mesh_free()
  * [out] err      NULL, or a buffer receiving "file:line: message" on failure
