@@ -510,6 +510,14 @@ static int parse_segs(segs_t *S, build_t *b, const rd_t *r, int pass) {
   return bad;
 }
 
+/* past the end of the section's header line, when nothing else is on it */
+static int end_header(rd_t *r) {
+  const char *p = ln_end(r->buf + r->pos, r->buf + r->len);
+  if (!p) return 0;
+  r->pos = (size_t)(p - r->buf); r->line++;
+  return 1;
+}
+
 /* $Nodes after its header (nb blocks, nn nodes; arrays sized): 1 if read
  * here, 0 if not taken (r->pos and r->line as they were; r->rc on ENOMEM) */
 static int fast_nodes(rd_t *r, build_t *b, size_t nb, size_t nn) {
@@ -517,9 +525,7 @@ static int fast_nodes(rd_t *r, build_t *b, size_t nb, size_t nn) {
   long line = r->line;
   segs_t S = {0};
   seg_t proto = {0};
-  const char *p = ln_end(r->buf + pos, r->buf + r->len);
-  int ok = p != NULL;
-  if (ok) { r->pos = (size_t)(p - r->buf); r->line++; }
+  int ok = end_header(r);
   if (ok && r->version == 22) { proto.kind = SG_NODE22; ok = cut(r, &S, nn, proto); total = nn; }
   for (i = 0; ok && r->version == 41 && i < nb; i++) {
     long long h[4]; /* entity dimension, entity tag, parametric, count */
@@ -552,9 +558,7 @@ static int fast_elements(rd_t *r, build_t *b, size_t nb, size_t ne) {
   long line = r->line;
   segs_t S = {0};
   seg_t proto = {0};
-  const char *p = ln_end(r->buf + pos, r->buf + r->len);
-  int ok = p != NULL;
-  if (ok) { r->pos = (size_t)(p - r->buf); r->line++; }
+  int ok = end_header(r);
   if (ok && r->version == 22) {
     proto.kind = SG_ELEM22;
     ok = cut(r, &S, ne, proto) && !parse_segs(&S, b, r, 0);
