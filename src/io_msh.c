@@ -73,19 +73,56 @@ static inline size_t token(rd_t *r, const char **tok) {
 static const double hv__p10[23] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11,
                                    1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
 
+/* m * 10^ex rounded to the nearest double (ties to even), as strtod does, in
+ * the two cases that need no big numbers; 0 otherwise (the caller uses strtod).
+ * - m < 2^53 and |ex| <= 22 (Clinger): m and 10^|ex| are exact doubles, so one
+ *   product or quotient is the one rounding.
+ * - -21 <= ex <= 0 and m >= 2^53 (Gmsh's 16-17 digit coordinates): with D =
+ *   10^-ex and s chosen so that q = floor(m 2^s / D) has 55 bits (2^54 <= q <
+ *   2^55), q is computed exactly in 128-bit integers (m 2^s < 2^55 D < 2^125
+ *   as D < 2^70); the double is then q's top 53 bits rounded with q's next bit
+ *   as the rounding bit and (q's last bit or a nonzero remainder) as the sticky
+ *   bit, times 2^(2 - s): normal, since m / D > 2^53 / 10^21. */
+static int dec_to_double(uint64_t m, int ex, double *v) {
+  if (m < (1ull << 53) && ex >= -22 && ex <= 22) {
+    double d = (double)m;
+    *v = ex >= 0 ? d * hv__p10[ex] : d / hv__p10[-ex];
+    return 1;
+  }
+#ifdef __SIZEOF_INT128__
+  if (ex <= 0 && ex >= -21 && m >= (1ull << 53)) {
+    unsigned __int128 D = 1, num, q;
+    uint64_t mant;
+    int i, lm = 63 - __builtin_clzll(m), ld, sh;
+    for (i = 0; i < -ex; i++) D *= 10;
+    ld = (uint64_t)(D >> 64) ? 127 - __builtin_clzll((uint64_t)(D >> 64)) : 63 - __builtin_clzll((uint64_t)D);
+    sh = 54 - lm + ld; /* m 2^sh / D in [2^53, 2^55) */
+    if (sh < 0) return 0;
+    num = (unsigned __int128)m << sh;
+    q = num / D;
+    if (q < ((unsigned __int128)1 << 54)) { sh++; num <<= 1; q = num / D; }
+    mant = (uint64_t)(q >> 2);
+    if (((uint64_t)q & 2) && (((uint64_t)q & 1) || num % D != 0 || (mant & 1))) mant++;
+    *v = ldexp((double)mant, 2 - sh);
+    return 1;
+  }
+#endif
+  return 0;
+}
+
 int hv__parse_double(const char *t, size_t n, double *v) {
   const char *p = t, *e = t + n;
-  int neg = 0, nd = 0, ex = 0, any = 0;
+  int neg = 0, nd = 0, ex = 0, any = 0, cut = 0;
   uint64_t m = 0;
   if (p < e && (*p == '-' || *p == '+')) neg = *p++ == '-';
   while (p < e && *p >= '0' && *p <= '9') {
-    if (nd < 19) { m = m * 10 + (uint64_t)(*p - '0'); if (m) nd++; } else ex++;
+    if (nd < 19) { m = m * 10 + (uint64_t)(*p - '0'); if (m) nd++; } else { ex++; cut = 1; }
     p++; any = 1;
   }
   if (p < e && *p == '.') {
     p++;
     while (p < e && *p >= '0' && *p <= '9') {
-      if (nd < 19) { m = m * 10 + (uint64_t)(*p - '0'); if (m) nd++; ex--; }
+      if (nd < 19) { m = m * 10 + (uint64_t)(*p - '0'); if (m) nd++; ex--; } else cut = 1;
       p++; any = 1;
     }
   }
@@ -96,10 +133,10 @@ int hv__parse_double(const char *t, size_t n, double *v) {
     while (q < e && *q >= '0' && *q <= '9') { if (ev < 100000) ev = ev * 10 + (*q - '0'); q++; dig = 1; }
     if (dig) { ex += eneg ? -ev : ev; p = q; }
   }
-  if (any && p == e && m < (1ull << 53) && ex >= -22 && ex <= 22) {
-    double d = (double)m;
-    d = ex >= 0 ? d * hv__p10[ex] : d / hv__p10[-ex];
-    *v = neg ? -d : d;
+  /* a cut m (digits past the 19th dropped) is >= 10^18: dec_to_double would
+   * round it wrongly, and only its exact branch could take it */
+  if (any && p == e && !cut && dec_to_double(m, ex, v)) {
+    if (neg) *v = -*v;
     return 1;
   }
   char *end;
@@ -288,6 +325,13 @@ static int add_elem(rd_t *r, build_t *b, int type, long long tag, const size_t *
  * tests/test_io_msh.c compares the two on every prefix of the ASCII test files
  * and on random mutations of them. */
 
+/* the line parsers are inlined into parse_seg: a call costs as much as a short number */
+#ifdef __GNUC__
+#define HV__ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#define HV__ALWAYS_INLINE inline
+#endif
+
 enum { SG_NODE22, SG_TAG, SG_XYZ, SG_ELEM41, SG_ELEM22 };
 typedef struct {
   const char *s;  /* its first line */
@@ -313,15 +357,51 @@ static inline size_t ln_field(const char **pp, const char *e, const char **tok) 
   *pp = p;
   return (size_t)(p - *tok);
 }
-/* an integer field; plain digits (at most 18, so no overflow) in one pass,
+/* The decimal digits at p (before e), appended to *m (modulo 2^64: callers
+ * use m only when the count is small enough); returns how many.  Eight bytes
+ * at a time as one little-endian word where that is the byte order: a byte is
+ * a digit iff (byte ^ '0') < 10, i.e. the high bit of ((t & 0x7f) + 0x76) | t
+ * is clear (no carry between bytes: 0x7f + 0x76 < 0x100); the k leading digits
+ * are moved to the top bytes and combined pairwise (x 10, x 100, x 10^4, the
+ * multiply-shift steps of Lemire's fast_float). */
+static HV__ALWAYS_INLINE size_t ln_digits(const char *p, const char *e, uint64_t *m) {
+  static const uint64_t p10u[9] = {1, 10, 100, 1000, 10000, 100000, 1000000, 10000000, 100000000};
+  const char *s = p;
+  uint64_t x = *m;
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+  while (e - p >= 8) {
+    uint64_t w, t, nd, v;
+    int k;
+    memcpy(&w, p, 8);
+    t = w ^ 0x3030303030303030ull;
+    nd = (((t & 0x7f7f7f7f7f7f7f7full) + 0x7676767676767676ull) | t) & 0x8080808080808080ull;
+    k = nd ? __builtin_ctzll(nd) >> 3 : 8;
+    if (!k) break;
+    v = k == 8 ? t : t << (8 * (8 - k));
+    v = (v * 10 + (v >> 8)) & 0x00ff00ff00ff00ffull;
+    v = (v * 100 + (v >> 16)) & 0x0000ffff0000ffffull;
+    v = (v * 10000 + (v >> 32)) & 0xffffffffull;
+    x = x * p10u[k] + v;
+    p += k;
+    if (k < 8) { *m = x; return (size_t)(p - s); }
+  }
+#endif
+  while (p < e && (unsigned)(*p - '0') < 10) x = x * 10 + (uint64_t)(*p++ - '0');
+  *m = x;
+  return (size_t)(p - s);
+}
+
+/* an integer field; plain digits (at most 18: no overflow) in one pass,
  * anything else through parse_int */
-static inline int ln_int(const char **pp, const char *e, long long *v) {
+static HV__ALWAYS_INLINE int ln_int(const char **pp, const char *e, long long *v) {
   const char *p = *pp, *t;
-  long long x = 0;
+  uint64_t x = 0;
+  size_t nd;
   while (p < e && ln_sep(*p)) p++;
   t = p;
-  while (p < e && (unsigned)(*p - '0') < 10 && p - t < 18) x = x * 10 + (*p++ - '0');
-  if (p > t && (p == e || ln_sep(*p) || *p == '\n')) { *v = x; *pp = p; return 1; }
+  nd = ln_digits(p, e, &x);
+  p += nd;
+  if (nd && nd <= 18 && (p == e || ln_sep(*p) || *p == '\n')) { *v = (long long)x; *pp = p; return 1; }
   {
     size_t n;
     *pp = t;
@@ -330,7 +410,7 @@ static inline int ln_int(const char **pp, const char *e, long long *v) {
   }
 }
 /* a non-negative integer, as read_count accepts it */
-static inline int ln_size(const char **pp, const char *e, size_t *v) {
+static HV__ALWAYS_INLINE int ln_size(const char **pp, const char *e, size_t *v) {
   long long x;
   if (!ln_int(pp, e, &x) || x < 0) return 0;
   *v = (size_t)x;
@@ -338,20 +418,20 @@ static inline int ln_size(const char **pp, const char *e, size_t *v) {
 }
 /* A number in one pass for the common form [-]digits[.digits][(e|E)[+-]digits]
  * with at most 19 digits: then hv__parse_double accumulates every digit, so
- * the same m and exponent give the same correctly rounded product or
- * quotient (see there).  Any other token goes to hv__parse_double itself. */
-static inline int ln_f64(const char **pp, const char *e, double *v) {
+ * the same m and exponent give the same correctly rounded double
+ * (dec_to_double).  Any other token goes to hv__parse_double itself. */
+static HV__ALWAYS_INLINE int ln_f64(const char **pp, const char *e, double *v) {
   const char *p = *pp, *t;
   uint64_t m = 0;
-  int neg = 0, nd = 0, ex = 0;
+  size_t nd, f = 0;
+  int neg = 0, ex;
   while (p < e && ln_sep(*p)) p++;
   t = p;
   if (p < e && *p == '-') { neg = 1; p++; }
-  while (p < e && (unsigned)(*p - '0') < 10) { m = m * 10 + (unsigned)(*p - '0'); p++; nd++; }
-  if (p < e && *p == '.') {
-    p++;
-    while (p < e && (unsigned)(*p - '0') < 10) { m = m * 10 + (unsigned)(*p - '0'); p++; nd++; ex--; }
-  }
+  nd = ln_digits(p, e, &m);
+  p += nd;
+  if (p < e && *p == '.') { f = ln_digits(p + 1, e, &m); p += 1 + f; nd += f; }
+  ex = f <= 19 ? -(int)f : 0; /* f > 19 means nd > 19: not taken below */
   if (nd && p < e && (*p == 'e' || *p == 'E')) {
     int eneg = 0, ev = 0, dig = 0;
     p++;
@@ -360,10 +440,8 @@ static inline int ln_f64(const char **pp, const char *e, double *v) {
     ex += eneg ? -ev : ev;
     if (!dig) nd = 99;
   }
-  if (nd && nd <= 19 && (p == e || ln_sep(*p) || *p == '\n') && m < (1ull << 53) && ex >= -22 && ex <= 22) {
-    double d = (double)m;
-    d = ex >= 0 ? d * hv__p10[ex] : d / hv__p10[-ex];
-    *v = neg ? -d : d;
+  if (nd && nd <= 19 && (p == e || ln_sep(*p) || *p == '\n') && dec_to_double(m, ex, v)) {
+    if (neg) *v = -*v;
     *pp = p;
     return 1;
   }
@@ -391,11 +469,23 @@ static int ln_header(rd_t *r, long long *v, int n) {
   return 1;
 }
 
-/* just after the k-th newline from p (k >= 1), NULL if there are fewer: 16
- * bytes at a time where SSE2 is there (x86-64), memchr elsewhere */
+/* just after the k-th newline from p (k >= 1), NULL if there are fewer: 64
+ * and 16 bytes at a time where SSE2 is there (x86-64), memchr elsewhere */
 static const char *skip_lines(const char *p, const char *e, size_t k) {
 #ifdef __SSE2__
   const __m128i nl = _mm_set1_epi8('\n');
+  while (e - p >= 64) { /* 64 bytes: one 64-bit mask of their newlines */
+    uint64_t mask = 0;
+    unsigned c;
+    int i;
+    for (i = 0; i < 4; i++)
+      mask |= (uint64_t)(unsigned)_mm_movemask_epi8(
+                  _mm_cmpeq_epi8(_mm_loadu_si128((const __m128i *)(const void *)(p + 16 * i)), nl)) << (16 * i);
+    c = (unsigned)__builtin_popcountll(mask);
+    if (c < k) { k -= c; p += 64; continue; }
+    while (--k) mask &= mask - 1;
+    return p + __builtin_ctzll(mask) + 1;
+  }
   while (e - p >= 16) {
     unsigned mask = (unsigned)_mm_movemask_epi8(_mm_cmpeq_epi8(_mm_loadu_si128((const __m128i *)(const void *)p), nl));
     unsigned c = mask - ((mask >> 1) & 0x5555u); /* popcount of 16 bits */
@@ -773,23 +863,28 @@ static int resolve(rd_t *r, build_t *b) {
   for (i = 0; i < n; i++) if (b->ntag[i] > maxtag) maxtag = b->ntag[i];
   if (maxtag <= 4 * n + 1000000) {
     size_t *dense = malloc(sizeof(size_t) * (maxtag + 1)), none = (size_t)-1;
+    long long e, ne = (long long)m->nelem, bad = ne;
     if (!dense) return r->rc = HV_ENOMEM;
-    for (i = 0; i <= maxtag; i++) dense[i] = none;
+    memset(dense, 0xff, sizeof(size_t) * (maxtag + 1)); /* every entry none */
     for (i = 0; i < n; i++) {
       if (dense[b->ntag[i]] != none) { size_t t = b->ntag[i]; free(dense); return fail(r, "node tag %zu defined twice", t); }
       dense[b->ntag[i]] = i;
     }
-    for (i = 0; i < m->nelem; i++) {
-      size_t k;
-      for (k = m->conn_ptr[i]; k < m->conn_ptr[i + 1]; k++) {
-        size_t t = m->conn[k];
-        if (t > maxtag || dense[t] == none) {
-          free(dense);
-          r->line = b->eline[i];
-          return fail(r, "element %lld refers to node %zu, which is not defined", (long long)m->tag[i], t);
-        }
-        m->conn[k] = dense[t];
-      }
+    /* in parallel: an element with an undefined node is left as it is, and
+     * the first such element is the one reported, as by a sequential loop */
+#pragma omp parallel for schedule(static) reduction(min : bad) if (ne > 100000)
+    for (e = 0; e < ne; e++) {
+      size_t k, a = m->conn_ptr[e], z = m->conn_ptr[e + 1];
+      for (k = a; k < z && m->conn[k] <= maxtag && dense[m->conn[k]] != none; k++) continue;
+      if (k < z) { if (e < bad) bad = e; continue; }
+      for (k = a; k < z; k++) m->conn[k] = dense[m->conn[k]];
+    }
+    if (bad < ne) {
+      size_t k = m->conn_ptr[bad];
+      while (m->conn[k] <= maxtag && dense[m->conn[k]] != none) k++;
+      free(dense);
+      r->line = b->eline[bad];
+      return fail(r, "element %lld refers to node %zu, which is not defined", (long long)m->tag[bad], m->conn[k]);
     }
     free(dense);
     return 0;
@@ -897,6 +992,7 @@ int hv__read_msh(const char *path, hv_mesh *m, char *err, size_t errlen, size_t 
   m->dim = 0;
   for (i = 0; i < m->nelem; i++) {
     int d = 0;
+    if (i && m->gmsh_type[i] == m->gmsh_type[i - 1]) continue; /* types come in runs */
     hv_gmsh_type_info(m->gmsh_type[i], &d, NULL, NULL);
     if (d > m->dim) m->dim = d;
   }

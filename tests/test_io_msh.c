@@ -135,6 +135,26 @@ static void test_parse_double(void **s) {
     assert_true(hv__parse_double(odd[i], strlen(odd[i]), &y));
     if (!(isnan(z) && isnan(y))) assert_true(memcmp(&y, &z, 8) == 0);
   }
+  /* 16 to 19 digits (m >= 2^53: the exact 128-bit branch), and decimal
+   * values exactly halfway between two doubles (ties to even) */
+  for (i = 0; i < 100000; i++) {
+    double x = ldexp(1.0 + rng_unit(), (int)(rng_u64() % 110) - 60), y, z;
+    uint64_t j = (1ull << 52) + (rng_u64() >> 12), k = (1ull << 51) + (rng_u64() >> 13);
+    switch (i % 9) {
+    case 8: snprintf(buf, sizeof buf, "%llu.50000000000001", (unsigned long long)(j & ~1ull)); break; /* past 19 digits */
+    case 0: snprintf(buf, sizeof buf, "%.17g", x); break;
+    case 1: snprintf(buf, sizeof buf, "%.18g", x); break;
+    case 2: snprintf(buf, sizeof buf, "%.19g", -x); break;
+    case 3: snprintf(buf, sizeof buf, "%.16g", x); break;
+    case 4: snprintf(buf, sizeof buf, "%llu.5", (unsigned long long)j); break;       /* ulp 1 */
+    case 5: snprintf(buf, sizeof buf, "%llu.%s", (unsigned long long)k, i % 16 < 8 ? "25" : "75"); break;
+    case 6: snprintf(buf, sizeof buf, "%llu", (unsigned long long)(2 * j + 1)); break; /* ulp 2 */
+    default: snprintf(buf, sizeof buf, "%llu.0000", (unsigned long long)(2 * j + 1)); break;
+    }
+    z = strtod(buf, NULL);
+    assert_true(hv__parse_double(buf, strlen(buf), &y));
+    if (memcmp(&y, &z, 8)) { print_error("'%s': %.17g != strtod %.17g\n", buf, y, z); fail(); }
+  }
   double y;
   assert_false(hv__parse_double("1.2.3", 5, &y));
   assert_false(hv__parse_double("abc", 3, &y));
@@ -352,6 +372,40 @@ static void test_fast_path_numbers(void **s) {
   remove(tmp);
 }
 
+/* a file large enough for the parallel node-tag resolution, with two
+ * elements naming undefined nodes: the first one is reported, with its line */
+static void test_large_undefined_node(void **s) {
+  const char *tmp = "build/large.msh";
+  size_t cap = 1 << 23, n = 0;
+  char *b = malloc(cap), want[128];
+  int i, ne = 150000, k;
+  hv_mesh m;
+  char err[512];
+  (void)s;
+  for (k = 0; k < 2; k++) {
+    n = (size_t)snprintf(b, cap, "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n4\n1 0 0 0\n2 1 0 0\n3 0 1 0\n"
+                         "4 0 0 1\n$EndNodes\n$Elements\n%d\n", ne);
+    for (i = 0; i < ne; i++)
+      n += (size_t)snprintf(b + n, cap - n, "%d 4 0 1 2 3 %d\n", i + 1, k && (i == 90000 || i == 140000) ? 9 : 4);
+    n += (size_t)snprintf(b + n, cap - n, "$EndElements\n");
+    spit(tmp, b, n);
+    if (!k) {
+      assert_int_equal(both_ways(tmp, HV__MSH_SEG), 2);
+      assert_int_equal(hv_read_msh(tmp, &m, err, sizeof err), 0);
+      assert_int_equal(m.nelem, (size_t)ne);
+      assert_int_equal(m.conn[4 * 140000 + 3], 3);
+      hv_mesh_free(&m);
+    } else {
+      assert_int_equal(both_ways(tmp, HV__MSH_SEG), -1);
+      snprintf(want, sizeof want, "%s:%d: element 90001 refers to node 9", tmp, 90001 + 12);
+      assert_int_equal(hv_read_msh(tmp, &m, err, sizeof err), HV_EFORMAT);
+      if (strncmp(err, want, strlen(want))) { print_error("got '%s', wanted '%s'\n", err, want); fail(); }
+    }
+  }
+  free(b);
+  remove(tmp);
+}
+
 /* every prefix, and thousands of random edits, of the two ASCII files: the
  * parallel path reads what the token parser reads and fails with its message */
 static void test_fast_path_mutations(void **s) {
@@ -401,6 +455,7 @@ int main(void) {
     cmocka_unit_test(test_fast_path_layouts),
     cmocka_unit_test(test_fast_path_headers),
     cmocka_unit_test(test_fast_path_numbers),
+    cmocka_unit_test(test_large_undefined_node),
     cmocka_unit_test(test_fast_path_mutations),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

@@ -9,7 +9,9 @@ Times, on one thread and certification only:
   * hovalid (certify_seconds of --json, -j 1), best of --hv-repeat runs;
   * gmsh.model.mesh.getElementQualities(tags, "minDetJac") with
     General.NumThreads = 1, best of --repeat runs;
-and hovalid -j 2 against -j 1 (runs interleaved with the -j 1 ones), and
+and hovalid -j 2 against -j 1: runs interleaved, -j 1 then -j 2; the speed-up
+is the median over these pairs of the ratio of their certify_seconds (and,
+for comparison, best -j 1 over best -j 2), and
 hovalid's reading speed on the ASCII file with 1 and 2 threads (best read_seconds
 of the -j 1 runs and of the -j 2 runs).
 The machine is shared: the best of many short runs is the estimate least
@@ -19,6 +21,7 @@ Usage: python3 tools/bench.py [--hovalid build/hovalid] [--repeat 3] [--hv-repea
 import argparse
 import json
 import os
+import statistics
 import random
 import subprocess
 import sys
@@ -147,19 +150,24 @@ def main():
                 runs[th].append(hv_run(a.hovalid, path, th))
         r1 = min(runs[1], key=lambda d: d["certify_seconds"])
         r2 = min(runs[2], key=lambda d: d["certify_seconds"])
+        # speed-up per pair of consecutive -j 1 / -j 2 runs (same machine state),
+        # median over the pairs: a best-of-N favours the one-thread runs, which
+        # need one quiet core where a two-thread run needs two at once
+        pairs = sorted(a["certify_seconds"] / b["certify_seconds"] for a, b in zip(runs[1], runs[2]))
+        med = statistics.median(pairs)
         tread1 = min(d["read_seconds"] for d in runs[1])
         tread2 = min(d["read_seconds"] for d in runs[2])
         mb = os.path.getsize(path) / 1e6
         rows.append((name, n, r1["invalid"], r1["undecided"], r1["subdivided"], r1["exact"], ginv,
                      n / r1["certify_seconds"], n / tg, tg / r1["certify_seconds"],
-                     r1["certify_seconds"] / r2["certify_seconds"], mb / tread1, mb / tread2))
+                     med, r1["certify_seconds"] / r2["certify_seconds"], mb / tread1, mb / tread2))
     gmsh.finalize()
     print("| mesh | elements | invalid | undecided | subdivided | exact | gmsh minDetJac<=0 "
-          "| hovalid el/s (1 thread) | gmsh el/s (1 thread) | ratio | 2 threads speed-up "
-          "| read MB/s (1 thread) | read MB/s (2 threads) |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+          "| hovalid el/s (1 thread) | gmsh el/s (1 thread) | ratio | 2 threads (median of pairs) "
+          "| 2 threads (best / best) | read MB/s (1 thread) | read MB/s (2 threads) |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
-        print("| %s | %d | %d | %d | %d | %d | %d | %.3g | %.3g | %.1fx | %.2fx | %.0f | %.0f |" % r)
+        print("| %s | %d | %d | %d | %d | %d | %d | %.3g | %.3g | %.1fx | %.2fx | %.2fx | %.0f | %.0f |" % r)
 
 
 if __name__ == "__main__":
