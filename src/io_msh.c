@@ -1,6 +1,8 @@
 /* Reader of Gmsh .msh files: MSH 2.2 and 4.1, ASCII and binary.
  * The whole file is read into memory and parsed with a cursor that counts
- * lines, so that every error says "file:line: message". */
+ * lines, so that every error says "file:line: message"; the $Nodes and
+ * $Elements of an ASCII file go first to a parallel path (below) that falls
+ * back on that parser whenever it is not sure. */
 #define _POSIX_C_SOURCE 200809L
 #include <stdio.h>
 #include <sys/stat.h>
@@ -313,15 +315,17 @@ static int add_elem(rd_t *r, build_t *b, int type, long long tag, const size_t *
  * Gmsh writes one entry per line: a node ("tag x y z" in 2.2; a tag, or
  * "x y z", in 4.1) or an element ("tag n1 .. nn"; 2.2: "num type ntags tags..
  * nodes..").  A sequential pass walks the section's line structure (block
- * headers parsed strictly, data lines skipped with memchr) and cuts it into
+ * headers parsed strictly, data lines counted by skip_lines) and cuts it into
  * segments of at most r->seg lines whose first entry and file line are known;
  * threads then parse the segments with strict line parsers that accept
  * exactly the expected fields on each line.  Anything else (fields split over
  * lines, a bad number, a count that does not match, a check of the token
  * parser) sends the whole section back to the token parser above, from its
  * start, which reads it or reports the error with its line.  The strict
- * parsers use the same conversions (parse_int, hv__parse_double) and the same
- * checks, so this path changes the speed, never the mesh or a message:
+ * parsers convert the common forms of numbers in one pass into the same m and
+ * exponent as the token parser (dec_to_double rounds both), hand every other
+ * form to parse_int and hv__parse_double, and make the same checks, so this
+ * path changes the speed, never the mesh or a message:
  * tests/test_io_msh.c compares the two on every prefix of the ASCII test files
  * and on random mutations of them. */
 

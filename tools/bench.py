@@ -16,7 +16,7 @@ hovalid's reading speed on the ASCII file with 1 and 2 threads (best read_second
 of the -j 1 runs and of the -j 2 runs).
 The machine is shared: the best of many short runs is the estimate least
 disturbed by other load.
-Usage: python3 tools/bench.py [--hovalid build/hovalid] [--repeat 3] [--hv-repeat 10] [--only p2tet,...]
+Usage: python3 tools/bench.py [--hovalid build/hovalid] [--repeat 3] [--hv-repeat 15] [--only p2tet,...]
 """
 import argparse
 import json
@@ -127,7 +127,7 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--hovalid", default="build/hovalid")
     ap.add_argument("--repeat", type=int, default=3, help="Gmsh timings: best of this many")
-    ap.add_argument("--hv-repeat", type=int, default=10, help="hovalid runs per thread count (best taken)")
+    ap.add_argument("--hv-repeat", type=int, default=15, help="hovalid runs per thread count (best taken; as many -j 1 / -j 2 pairs)")
     ap.add_argument("--only", default=",".join(CASES))
     a = ap.parse_args()
     gmsh.initialize()
