@@ -85,7 +85,8 @@ fuzz:
 	$(CC) -std=c11 -g -fsanitize=address,undefined -fno-sanitize-recover=undefined -Iinclude tools/fuzz_readers.c \
 	  -o build-san/fuzz_readers build-san/libhovalid.a -fopenmp -lgmp -lm
 	mkdir -p build && build-san/fuzz_readers 500 tests/data/bad/ok-v22.msh tests/data/bad/ok-v41.msh \
-	  tests/data/box-tet10-v41-bin.msh tests/data/box-tet10-v22-bin.msh tests/data/vtk/bezier-tri-p2-bin-rational.vtu \
+	  tests/data/box-tet10-v41-bin.msh tests/data/box-tet10-v22-bin.msh \
+	  tests/data/box-tet10-v41-ascii.msh tests/data/box-tet10-v22-ascii.msh tests/data/vtk/bezier-tri-p2-bin-rational.vtu \
 	  tests/data/vtk/lagrange-tet-p2-ascii.vtu ../shared/data/real/mfem-square-disc-nurbs.mesh \
 	  ../shared/data/real/mfem-3patch-nurbs.mesh ../shared/data/real/mfem-star-q2.vtk
 
