@@ -4,9 +4,11 @@
  * $Elements of an ASCII file go first to a parallel path (below) that falls
  * back on that parser whenever it is not sure. */
 #define _POSIX_C_SOURCE 200809L
+#define _DEFAULT_SOURCE /* madvise, MADV_HUGEPAGE */
 #include <stdio.h>
 #include <sys/stat.h>
 #include <fcntl.h>
+#include <sys/mman.h>
 #include <unistd.h>
 #include <stdlib.h>
 #include <string.h>
@@ -40,6 +42,20 @@ static int fail(rd_t *r, const char *fmt, ...) {
   }
   r->rc = HV_EFORMAT;
   return r->rc;
+}
+
+/* Ask for transparent huge pages on the 2 MiB-aligned interior of a large
+ * fresh buffer, where Linux has them: one page fault per 2 MiB instead of per
+ * 4 KiB (the faults of a fresh 100 MB buffer cost about as much as copying
+ * a file into it).  Advice only: nothing changes if it is refused. */
+static void hint_huge(void *p, size_t n) {
+#if defined(MADV_HUGEPAGE)
+  const uintptr_t H = (uintptr_t)2 << 20;
+  uintptr_t a = ((uintptr_t)p + H - 1) / H * H, z = ((uintptr_t)p + n) / H * H;
+  if (p && n >= 4 * H && z > a) madvise((void *)a, z - a, MADV_HUGEPAGE);
+#else
+  (void)p; (void)n;
+#endif
 }
 
 static inline void skip_ws(rd_t *r) {
@@ -678,6 +694,8 @@ static int fast_elements(rd_t *r, build_t *b, size_t nb, size_t ne) {
     m->conn = malloc(sizeof(size_t) * (nconn ? nconn : 1));
     b->eline = malloc(sizeof(long) * (ne ? ne : 1));
     if (!m->gmsh_type || !m->tag || !m->conn_ptr || !m->conn || !b->eline) { r->rc = HV_ENOMEM; ok = 0; }
+    hint_huge(m->conn, sizeof(size_t) * nconn);
+    hint_huge(m->conn_ptr, sizeof(size_t) * (ne + 1));
   }
   if (ok) {
     m->conn_ptr[0] = 0;
@@ -741,6 +759,8 @@ static int grow_nodes(rd_t *r, build_t *b, size_t n) {
   if (x) m->xyz = x;
   if (t) b->ntag = t;
   if (!x || !t) { r->rc = HV_ENOMEM; return HV_ENOMEM; }
+  hint_huge(x, sizeof(double) * 3 * n);
+  hint_huge(t, sizeof(size_t) * n);
   return 0;
 }
 
@@ -869,6 +889,7 @@ static int resolve(rd_t *r, build_t *b) {
     size_t *dense = malloc(sizeof(size_t) * (maxtag + 1)), none = (size_t)-1;
     long long e, ne = (long long)m->nelem, bad = ne;
     if (!dense) return r->rc = HV_ENOMEM;
+    hint_huge(dense, sizeof(size_t) * (maxtag + 1));
     memset(dense, 0xff, sizeof(size_t) * (maxtag + 1)); /* every entry none */
     for (i = 0; i < n; i++) {
       if (dense[b->ntag[i]] != none) { size_t t = b->ntag[i]; free(dense); return fail(r, "node tag %zu defined twice", t); }
@@ -961,6 +982,7 @@ int hv__read_msh(const char *path, hv_mesh *m, char *err, size_t errlen, size_t 
   }
   r.len = (size_t)st.st_size;
   r.buf = malloc(r.len + 1);
+  hint_huge(r.buf, r.len + 1);
   if (!r.buf) { close(fd); return HV_ENOMEM; }
   e = read_all(fd, r.buf, r.len);
   close(fd);
