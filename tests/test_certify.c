@@ -24,8 +24,12 @@ static void check_result(const hv_elemtype *t, const double *x, const hv_result 
     assert_true(r->jmin_upper <= 0);
     if (t->basis == HV_LAGRANGE) {
       /* the witness: J <= 0 there (direct evaluation, rounding tolerance) */
-      double j = direct_jac(t, x, r->witness_ref);
+      double j = direct_jac(t, x, r->witness_ref), X[3];
+      int c;
       assert_true(j <= 1e-9);
+      /* and the physical witness is x there */
+      direct_pos(t, x, r->witness_ref, X);
+      for (c = 0; c < 3; c++) assert_close(r->witness_xyz[c], X[c], 1e-9);
     }
   }
   /* a proved lower bound: no sampled value of J is below it */

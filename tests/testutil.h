@@ -123,6 +123,24 @@ static inline double direct_jac(const hv_elemtype *t, const double *xyz, const d
          G[0][2] * (G[1][0] * G[2][1] - G[1][1] * G[2][0]);
 }
 
+/* x(xi), straight from the Lagrange interpolant (double): the same monomial fit */
+static inline void direct_pos(const hv_elemtype *t, const double *xyz, const double *xi, double *out) {
+  int e[128][3], nm = monomials(t, e), nn = hv_type_nnodes(t), n = hv_shape_dim(t->shape), i, j, c, d;
+  double *V = malloc(sizeof(double) * nm * nm), *C = malloc(sizeof(double) * nm * 3);
+  for (i = 0; i < nn; i++) {
+    int al[3]; double x[3];
+    hv_type_node_lattice(t, i, al);
+    for (d = 0; d < 3; d++) x[d] = al[d] / (double)t->order;
+    for (j = 0; j < nm; j++) V[i * nm + j] = pow(x[0], e[j][0]) * pow(x[1], e[j][1]) * pow(x[2], e[j][2]);
+    for (c = 0; c < n; c++) C[i * n + c] = xyz[i * n + c];
+  }
+  solve_d(V, C, nm, n);
+  for (c = 0; c < 3; c++) out[c] = 0;
+  for (j = 0; j < nm; j++)
+    for (c = 0; c < n; c++) out[c] += C[j * n + c] * pow(xi[0], e[j][0]) * pow(xi[1], e[j][1]) * pow(xi[2], e[j][2]);
+  free(V); free(C);
+}
+
 /* a random point of the reference element */
 static inline void random_point(int shape, double *xi) {
   int k;
