@@ -193,6 +193,19 @@ static void physical_point(const hv_workspace *ws, const hv__plan *pl, int lagra
     for (c = 1; c <= pl->cp.fdim[f]; c++) { lam[f][c] = xi[d++]; s += lam[f][c]; }
     lam[f][0] = 1 - s;
   }
+  /* At a vertex of the reference element (every barycentric coordinate 0 or
+   * 1; most witnesses are there) x is the vertex's node: Lagrange, Bezier and
+   * rational Bezier maps all interpolate their vertices. */
+  int vertex = 1;
+  for (f = 0; f < pl->cp.nf; f++)
+    for (c = 0; c <= pl->cp.fdim[f]; c++) vertex &= lam[f][c] == 0 || lam[f][c] == 1;
+  for (i = 0; i < nn && vertex; i++) { /* Gmsh numbers the vertices first */
+    int a[HV__MAXF][4], hit = 1;
+    hv__space_alpha(ctx, &pl->cp, pl->cp_of_node[i], a);
+    for (f = 0; f < pl->cp.nf; f++)
+      for (c = 0; c <= pl->cp.fdim[f]; c++) hit &= lam[f][c] == 0 || a[f][c] == pl->cp.fdeg[f];
+    if (hit) { for (c = 0; c < 3; c++) out[c] = c < n ? xyz[i * n + c] : 0; return; }
+  }
   for (i = 0; i < nn; i++) {
     double P[3] = {0, 0, 0};
     if (lagrange) {
