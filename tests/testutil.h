@@ -93,10 +93,11 @@ static inline void solve_d(double *V, double *rhs, int n, int nr) {
   for (k = 0; k < n; k++) for (r = 0; r < nr; r++) rhs[k * nr + r] /= V[k * n + k];
 }
 
-/* J at reference point xi, straight from the Lagrange interpolant (double). */
-static inline double direct_jac(const hv_elemtype *t, const double *xyz, const double *xi) {
-  int e[128][3], nm = monomials(t, e), nn = hv_type_nnodes(t), n = hv_shape_dim(t->shape), i, j, c, d;
-  double *V = malloc(sizeof(double) * nm * nm), *C = malloc(sizeof(double) * nm * 3), G[3][3];
+/* The Lagrange interpolant of the nodes in the monomial basis e (nm terms):
+ * its coefficients, C[j * n + c] for term j and coordinate c (free them). */
+static inline double *lagrange_fit(const hv_elemtype *t, const double *xyz, int (*e)[3], int *nm_out) {
+  int nm = monomials(t, e), nn = hv_type_nnodes(t), n = hv_shape_dim(t->shape), i, j, c, d;
+  double *V = malloc(sizeof(double) * nm * nm), *C = malloc(sizeof(double) * nm * 3);
   for (i = 0; i < nn; i++) {
     int al[3]; double x[3];
     hv_type_node_lattice(t, i, al);
@@ -105,6 +106,15 @@ static inline double direct_jac(const hv_elemtype *t, const double *xyz, const d
     for (c = 0; c < n; c++) C[i * n + c] = xyz[i * n + c];
   }
   solve_d(V, C, nm, n);
+  free(V);
+  *nm_out = nm;
+  return C;
+}
+
+/* J at reference point xi, straight from the Lagrange interpolant (double). */
+static inline double direct_jac(const hv_elemtype *t, const double *xyz, const double *xi) {
+  int e[128][3], nm, n = hv_shape_dim(t->shape), j, c, d;
+  double *C = lagrange_fit(t, xyz, e, &nm), G[3][3];
   for (c = 0; c < n; c++)
     for (d = 0; d < n; d++) {
       double s = 0;
@@ -117,28 +127,20 @@ static inline double direct_jac(const hv_elemtype *t, const double *xyz, const d
       }
       G[c][d] = s;
     }
-  free(V); free(C);
+  free(C);
   if (n == 2) return G[0][0] * G[1][1] - G[0][1] * G[1][0];
   return G[0][0] * (G[1][1] * G[2][2] - G[1][2] * G[2][1]) - G[0][1] * (G[1][0] * G[2][2] - G[1][2] * G[2][0]) +
          G[0][2] * (G[1][0] * G[2][1] - G[1][1] * G[2][0]);
 }
 
-/* x(xi), straight from the Lagrange interpolant (double): the same monomial fit */
+/* x(xi), straight from the Lagrange interpolant (double) */
 static inline void direct_pos(const hv_elemtype *t, const double *xyz, const double *xi, double *out) {
-  int e[128][3], nm = monomials(t, e), nn = hv_type_nnodes(t), n = hv_shape_dim(t->shape), i, j, c, d;
-  double *V = malloc(sizeof(double) * nm * nm), *C = malloc(sizeof(double) * nm * 3);
-  for (i = 0; i < nn; i++) {
-    int al[3]; double x[3];
-    hv_type_node_lattice(t, i, al);
-    for (d = 0; d < 3; d++) x[d] = al[d] / (double)t->order;
-    for (j = 0; j < nm; j++) V[i * nm + j] = pow(x[0], e[j][0]) * pow(x[1], e[j][1]) * pow(x[2], e[j][2]);
-    for (c = 0; c < n; c++) C[i * n + c] = xyz[i * n + c];
-  }
-  solve_d(V, C, nm, n);
+  int e[128][3], nm, n = hv_shape_dim(t->shape), j, c;
+  double *C = lagrange_fit(t, xyz, e, &nm);
   for (c = 0; c < 3; c++) out[c] = 0;
   for (j = 0; j < nm; j++)
     for (c = 0; c < n; c++) out[c] += C[j * n + c] * pow(xi[0], e[j][0]) * pow(xi[1], e[j][1]) * pow(xi[2], e[j][2]);
-  free(V); free(C);
+  free(C);
 }
 
 /* a random point of the reference element */
