@@ -130,17 +130,17 @@ static int dec_to_double(uint64_t m, int ex, double *v) {
 
 int hv__parse_double(const char *t, size_t n, double *v) {
   const char *p = t, *e = t + n;
-  int neg = 0, nd = 0, ex = 0, any = 0, cut = 0;
+  int neg = 0, nd = 0, ex = 0, any = 0, dropped = 0;
   uint64_t m = 0;
   if (p < e && (*p == '-' || *p == '+')) neg = *p++ == '-';
   while (p < e && *p >= '0' && *p <= '9') {
-    if (nd < 19) { m = m * 10 + (uint64_t)(*p - '0'); if (m) nd++; } else { ex++; cut = 1; }
+    if (nd < 19) { m = m * 10 + (uint64_t)(*p - '0'); if (m) nd++; } else { ex++; dropped = 1; }
     p++; any = 1;
   }
   if (p < e && *p == '.') {
     p++;
     while (p < e && *p >= '0' && *p <= '9') {
-      if (nd < 19) { m = m * 10 + (uint64_t)(*p - '0'); if (m) nd++; ex--; } else cut = 1;
+      if (nd < 19) { m = m * 10 + (uint64_t)(*p - '0'); if (m) nd++; ex--; } else dropped = 1;
       p++; any = 1;
     }
   }
@@ -151,9 +151,9 @@ int hv__parse_double(const char *t, size_t n, double *v) {
     while (q < e && *q >= '0' && *q <= '9') { if (ev < 100000) ev = ev * 10 + (*q - '0'); q++; dig = 1; }
     if (dig) { ex += eneg ? -ev : ev; p = q; }
   }
-  /* a cut m (digits past the 19th dropped) is >= 10^18: dec_to_double would
-   * round it wrongly, and only its exact branch could take it */
-  if (any && p == e && !cut && dec_to_double(m, ex, v)) {
+  /* an m with digits past the 19th dropped is >= 10^18: dec_to_double would
+   * round it as if exact, and only its exact branch could take it */
+  if (any && p == e && !dropped && dec_to_double(m, ex, v)) {
     if (neg) *v = -*v;
     return 1;
   }
