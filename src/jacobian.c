@@ -125,12 +125,12 @@ static int control_net(const hv__plan *pl, const double *xyz, const double *w, i
 }
 
 /* qmax[c]: max |Q^| ; delta[c]: bound on |Q^ - Q| (part (a) above) */
-static void input_bounds(const hv__plan *pl, const double *Q, int qs, const double *xmax, int lagrange,
-                         int rational, double *qmax, double *delta) {
+static void input_bounds(const hv__plan *pl, const double *Q, const double *xmax, int lagrange, int rational,
+                         double *qmax, double *delta) {
   int n = pl->n, k = pl->k, nn = pl->nnodes, i, c;
   for (c = 0; c < k; c++) {
     double m = 0, xm = c < n ? xmax[c] : 0; /* max |X| over the nodes (exact) */
-    for (i = 0; i < nn; i++) if (fabs(Q[(size_t)(i * k + c) * qs]) > m) m = fabs(Q[(size_t)(i * k + c) * qs]);
+    for (i = 0; i < nn; i++) if (fabs(Q[i * k + c]) > m) m = fabs(Q[i * k + c]);
     qmax[c] = m;
     if (rational) delta[c] = c < n ? 2 * (2 * 0x1p-53 / (1 - 2 * 0x1p-53)) * m : 0;
     else if (lagrange) delta[c] = pl->conv_gamma * xm;
@@ -254,10 +254,10 @@ int hv__net_d(const hv__plan *pl, const double *Q, const double *delta, double *
   return 0;
 }
 
-static void jacobian_post(const hv__plan *pl, int lagrange, int rational, const double *Q, int qs,
+static void jacobian_post(const hv__plan *pl, int lagrange, int rational, const double *Q,
                        const double *xmax, int shift, double *err, double *scale) {
   double qmax[4], delta[4];
-  input_bounds(pl, Q, qs, xmax, lagrange, rational, qmax, delta);
+  input_bounds(pl, Q, xmax, lagrange, rational, qmax, delta);
   *err = bound(pl, qmax, delta);
   *scale = shift ? ldexp(hv__scale0(pl, lagrange), -shift) : hv__scale0(pl, lagrange);
 }
@@ -285,12 +285,12 @@ static inline int fast_pre(const hv__plan *pl, const double *restrict xyz, doubl
 
 /* jacobian_post for Lagrange nodes without powers of two (after a
  * successful fast_pre), with the dimension as a constant */
-static inline void fast_post(const hv__plan *pl, const double *restrict Q, int qs, const double *m,
+static inline void fast_post(const hv__plan *pl, const double *restrict Q, const double *m,
                              double *err, double *scale, const int n) {
   double qmax[3] = {0, 0, 0}, delta[3];
   int i, c;
   for (i = 0; i < pl->nnodes; i++)
-    for (c = 0; c < n; c++) { double a = fabs(Q[(size_t)(i * n + c) * qs]); qmax[c] = a > qmax[c] ? a : qmax[c]; }
+    for (c = 0; c < n; c++) { double a = fabs(Q[i * n + c]); qmax[c] = a > qmax[c] ? a : qmax[c]; }
   for (c = 0; c < n; c++) delta[c] = pl->conv_gamma * m[c];
   *err = bound(pl, qmax, delta);
   *scale = pl->scale0[1];
@@ -366,7 +366,7 @@ static inline int fast_lagrange(const hv__plan *pl, const double *restrict xyz, 
   double m[3];
   if (!fast_pre(pl, xyz, X, m, n)) return 0;
   pl->kernel(X, Q, N);
-  fast_post(pl, Q, 1, m, err, scale, n);
+  fast_post(pl, Q, m, err, scale, n);
   return 1;
 }
 /* n as a constant, so that the loops over components unroll */
@@ -390,6 +390,6 @@ int hv__jacobian_d(const hv__plan *pl, int lagrange, const double *xyz, const do
   }
   products_d(pl, Q, N, p);
 bounds:
-  jacobian_post(pl, lagrange, w != NULL, Q, 1, xmax, shift, err, scale);
+  jacobian_post(pl, lagrange, w != NULL, Q, xmax, shift, err, scale);
   return 0;
 }
