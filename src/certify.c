@@ -490,6 +490,13 @@ void hv_options_default(hv_options *o) {
   o->classify = 1;
 }
 
+/* the result of an element proved valid by the sufficient test */
+static inline void valid_by_test(hv_result *res, double lo, double up) {
+  memset(res, 0, sizeof *res);
+  res->verdict = HV_VALID; res->status = HV_ST_OK; res->subdomains = 1;
+  res->jmin_lower = lo; res->jmin_upper = up;
+}
+
 /* hv__sufficient once the minimum mn of the coefficients is known */
 static inline int sufficient_min(const hv__plan *pl, double mn, const double *N, int stride, double err,
                                  double scale, hv_result *res) {
@@ -500,10 +507,7 @@ static inline int sufficient_min(const hv__plan *pl, double mn, const double *N,
   cm = N[(size_t)pl->corner[0] * stride];
   for (ci = 1; ci < pl->ncorner; ci++) if (N[(size_t)pl->corner[ci] * stride] < cm) cm = N[(size_t)pl->corner[ci] * stride];
   up = hv__up(cm + err);
-  memset(res, 0, sizeof *res);
-  res->verdict = HV_VALID; res->status = HV_ST_OK; res->subdomains = 1;
-  res->jmin_lower = mul_down(lo, scale);
-  res->jmin_upper = mul_up(up, scale);
+  valid_by_test(res, mul_down(lo, scale), mul_up(up, scale));
   return 1;
 }
 
@@ -562,10 +566,7 @@ void hv__sufficient4(const hv__plan *pl, const double *N4, const double *err4, d
   for (l = 0; l < 4; l++) {
     if (!use[l]) { done[l] = 0; continue; }
     if (ok[l] && scale_ok) {
-      hv_result *r = &res[l];
-      memset(r, 0, sizeof *r);
-      r->verdict = HV_VALID; r->status = HV_ST_OK; r->subdomains = 1;
-      r->jmin_lower = lo[l]; r->jmin_upper = up[l];
+      valid_by_test(&res[l], lo[l], up[l]);
       done[l] = 1;
     } else done[l] = hv__sufficient(pl, N4 + l, 4, err4[l], scale, &res[l]);
   }
