@@ -138,7 +138,7 @@ static int certify4(hv_workspace *ws, const hv__plan *pl, const hv_mesh *m, long
       if ((rc = certify1(ws, pl, m, e0 + l, opt, &r[l]))) return rc;
       continue;
     }
-    gather(m, pl, e0 + l, xyz);
+    for (i = 0; i < nn * pl->n; i++) xyz[i] = G[4 * i + l]; /* its nodes, already gathered */
     for (i = 0; i < nj; i++) N[i] = N4[4 * i + l];
     if ((rc = hv__certify_net(ws, pl, 1, xyz, NULL, NULL, opt, N, err4[l], pl->scale0[1], &r[l]))) return rc;
   }
