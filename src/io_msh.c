@@ -327,6 +327,12 @@ static int add_elem(rd_t *r, build_t *b, int type, long long tag, const size_t *
   return 0;
 }
 
+/* a Gmsh element type this reader knows (*nn: its node count), as read_elements
+ * checks it; the parallel path makes the same check */
+static int known_type(long long type, int *nn) {
+  return type == (int)type && !hv_gmsh_type_info((int)type, NULL, nn, NULL);
+}
+
 /* ---- The parallel path for ASCII $Nodes and $Elements ----
  * Gmsh writes one entry per line: a node ("tag x y z" in 2.2; a tag, or
  * "x y z", in 4.1) or an element ("tag n1 .. nn"; 2.2: "num type ntags tags..
@@ -552,7 +558,7 @@ static int cut(rd_t *r, segs_t *S, size_t count, seg_t proto) {
 static inline int elem22_head(const char **pp, const char *e, long long *tag, int *type, int *nn, long long *ntags) {
   long long t;
   if (!ln_int(pp, e, tag) || !ln_int(pp, e, &t) || !ln_int(pp, e, ntags)) return 0;
-  if (*ntags < 0 || *ntags > 1000 || t != (int)t || hv_gmsh_type_info((int)t, NULL, nn, NULL) || *nn > 128) return 0;
+  if (*ntags < 0 || *ntags > 1000 || !known_type(t, nn) || *nn > 128) return 0;
   *type = (int)t;
   return 1;
 }
@@ -679,7 +685,7 @@ static int fast_elements(rd_t *r, build_t *b, size_t nb, size_t ne) {
     long long h[4]; /* entity dimension, entity tag, type, count */
     int nn = 0;
     ok = ln_header(r, h, 4) && h[3] >= 0 && (size_t)h[3] <= ne - total && /* the type is checked per element: */
-         (!h[3] || (h[2] == (int)h[2] && !hv_gmsh_type_info((int)h[2], NULL, &nn, NULL) && nn <= 128));
+         (!h[3] || (known_type(h[2], &nn) && nn <= 128));
     if (!ok) break;
     proto.kind = SG_ELEM41; proto.aux = (int)h[2]; proto.nn = nn;
     proto.first = total; proto.cbase = nconn;
@@ -860,7 +866,7 @@ static int read_elements(rd_t *r, build_t *b) {
         if (ntags < 0 || ntags > 1000) return fail(r, "bad tag count %lld", ntags);
         for (k = 0; k < ntags; k++) { long long x; if (read_i64(r, &x, "an element tag")) return r->rc; }
       }
-      if (hv_gmsh_type_info((int)type, NULL, &nn, NULL) || type != (int)type)
+      if (!known_type(type, &nn))
         return fail(r, "unknown element type %lld (element %lld)", type, tag);
       if (nn > 128) return fail(r, "element type %lld has too many nodes", type);
       for (k = 0; k < nn; k++) {
