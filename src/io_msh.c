@@ -988,8 +988,8 @@ int hv__read_msh(const char *path, hv_mesh *m, char *err, size_t errlen, size_t 
   }
   r.len = (size_t)st.st_size;
   r.buf = malloc(r.len + 1);
-  hint_huge(r.buf, r.len + 1);
   if (!r.buf) { close(fd); return HV_ENOMEM; }
+  hint_huge(r.buf, r.len + 1);
   e = read_all(fd, r.buf, r.len);
   close(fd);
   if (e) { free(r.buf); if (err) snprintf(err, errlen, "%s: read error: %s", path, strerror(e)); return HV_EIO; }
