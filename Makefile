@@ -79,7 +79,7 @@ kernels: $(B)/libhovalid.a
 	$(CC) $(CFLAGS) tools/gen_kernels.c -o $(B)/gen_kernels $(B)/libhovalid.a $(LDFLAGS) $(LDLIBS)
 	$(B)/gen_kernels > src/kernels_gen.c.new && mv src/kernels_gen.c.new src/kernels_gen.c
 
-# Mutation fuzzing of the readers under ASan + UBSan (a few minutes; not part of test).
+# Mutation fuzzing of the readers under ASan + UBSan (about 10 s with the build; not part of test).
 fuzz:
 	$(MAKE) SAN=1 build-san/libhovalid.a
 	$(CC) -std=c11 -g -fsanitize=address,undefined -fno-sanitize-recover=undefined -Iinclude tools/fuzz_readers.c \
