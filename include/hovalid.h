@@ -216,6 +216,24 @@ typedef struct {
 int hv_read_mfem_nurbs(const char *path, hv_nurbs_mesh *m, char *err, size_t errlen);
 void hv_nurbs_mesh_free(hv_nurbs_mesh *m);
 
+/* ---- Input files ------------------------------------------------------------ */
+
+/* File formats, as told by content (never by file name). */
+typedef enum {
+  HV_FMT_UNKNOWN = 0, HV_FMT_MSH = 1, HV_FMT_VTK_LEGACY = 2, HV_FMT_VTK_XML = 3,
+  HV_FMT_MFEM_NURBS = 4, HV_FMT_MFEM = 5, HV_FMT_NETCDF = 6, HV_FMT_HDF5 = 7,
+  HV_FMT_GZIP = 8, HV_FMT_ZIP = 9, HV_FMT_MEDIT = 10, HV_FMT_XML = 11
+} hv_format;
+/* What a file looks like from its first bytes.
+ * [in]  head, n  the file's first n bytes (512 are plenty; fewer at its end)
+ * [out] name     NULL, or a static phrase for messages ("an MFEM mesh",
+ *                "an HDF5 file (CGNS or Exodus II?)", ...)
+ * Returns an hv_format.  The readers are hv_read_msh (HV_FMT_MSH),
+ * hv_read_vtk (HV_FMT_VTK_LEGACY, HV_FMT_VTK_XML), hv_read_mfem_nurbs
+ * (HV_FMT_MFEM_NURBS); every reader takes "-" as standard input and refuses
+ * a FIFO or other non-regular file without blocking. */
+int hv_detect_format(const char *head, size_t n, const char **name);
+
 /* ---- Meshes ---------------------------------------------------------------- */
 
 /* A mesh as read from a file: nodes and elements of any Gmsh type. */
@@ -259,6 +277,19 @@ void hv_mesh_free(hv_mesh *mesh);
  * curves; unknown types get gmsh_type = -(VTK type)).
  * Same contract as hv_read_msh(). */
 int hv_read_vtk(const char *path, hv_mesh *mesh, char *err, size_t errlen);
+
+/* Read any mesh file hovalid reads, chosen by its content (hv_detect_format).
+ * [in]  path    a file, or "-" for standard input
+ * [out] mesh    filled (free with hv_mesh_free) for .msh and VTK files
+ * [out] nurbs   filled (free with hv_nurbs_mesh_free) for MFEM NURBS files;
+ *               the one not filled is zeroed (freeing it is harmless)
+ * [out] format  the hv_format found
+ * [out] err     "file:line: message", or for another format "file: this looks
+ *               like ..., not a mesh hovalid reads (...)"
+ * Returns 0, HV_EINVAL, HV_EIO, HV_EFORMAT, HV_EUNSUPPORTED (a format hovalid
+ * does not read) or HV_ENOMEM. */
+int hv_read_mesh(const char *path, hv_mesh *mesh, hv_nurbs_mesh *nurbs, int *format, char *err,
+                 size_t errlen);
 
 /* Certify every element of a mesh with OpenMP (identical results for any
  * thread count).  Elements whose dimension is below mesh->dim, or whose type is

@@ -246,6 +246,32 @@ int hv__certify_net(hv_workspace *ws, const hv__plan *pl, int lagrange, const do
                     const double *w, const hv__netsrc *src, const hv_options *opt,
                     const double *N, double err, double scale, hv_result *res);
 
+/* io_file.c: an input file into a fresh buffer (*buf, *len bytes, NUL after
+ * them; free() it).  "-" reads standard input; a non-regular file is refused
+ * without blocking.  Returns 0, HV_EIO (message "path: ..." in err) or
+ * HV_ENOMEM. */
+int hv__load_file(const char *path, char **buf, size_t *len, char *err, size_t errlen);
+/* The readers on a loaded file (buf[len] == 0; they may write into buf; the
+ * caller frees it): what hv_read_msh / hv_read_vtk / hv_read_mfem_nurbs do
+ * after hv__load_file.  path names the file in messages. */
+int hv__read_msh_buf(const char *path, char *buf, size_t len, hv_mesh *m, char *err, size_t errlen,
+                     size_t seg, int *nfast);
+int hv__read_vtk_buf(const char *path, char *buf, size_t len, hv_mesh *m, char *err, size_t errlen);
+int hv__read_mfem_nurbs_buf(const char *path, char *buf, size_t len, hv_nurbs_mesh *m, char *err,
+                            size_t errlen);
+/* ask for transparent huge pages on a large fresh buffer (advice only) */
+void hv__hint_huge(void *p, size_t n);
+
+/* Checked size arithmetic, the one place for it: *r = a + b or a * b;
+ * returns 1 (and leaves *r unspecified) when the result does not fit. */
+static inline int hv__add_ovf(size_t a, size_t b, size_t *r) { return __builtin_add_overflow(a, b, r); }
+static inline int hv__mul_ovf(size_t a, size_t b, size_t *r) { return __builtin_mul_overflow(a, b, r); }
+/* a * b bytes for an array of a elements of size b, refusing anything above
+ * the limit (0: no limit but SIZE_MAX); returns 1 when too large */
+static inline int hv__array_ovf(size_t a, size_t b, size_t limit, size_t *r) {
+  return __builtin_mul_overflow(a, b, r) || (limit && *r > limit);
+}
+
 /* x^e for a small exponent e >= 0 (Bernstein monomials; cheaper than pow) */
 static inline double hv__ipow(double x, int e) {
   double r = 1;

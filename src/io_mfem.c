@@ -313,9 +313,22 @@ static int read_topology(mr_t *r, hv_nurbs_mesh *m, int dim, long nel, long *ev,
 }
 
 int hv_read_mfem_nurbs(const char *path, hv_nurbs_mesh *m, char *err, size_t errlen) {
+  char *buf;
+  size_t len;
+  int e;
+  if (!m) return HV_EINVAL;
+  memset(m, 0, sizeof *m);
+  if (err && errlen) err[0] = 0;
+  if ((e = hv__load_file(path, &buf, &len, err, errlen))) return e;
+  e = hv__read_mfem_nurbs_buf(path, buf, len, m, err, errlen);
+  free(buf);
+  return e;
+}
+
+int hv__read_mfem_nurbs_buf(const char *path, char *buf, size_t len, hv_nurbs_mesh *m, char *err,
+                            size_t errlen) {
   mr_t r;
-  FILE *f;
-  long sz, dim = 0, nel = 0, nedge = 0, nv = 0, nkv = 0, ndof = 0, i, c;
+  long dim = 0, nel = 0, nedge = 0, nv = 0, nkv = 0, ndof = 0, i, c;
   long *ev = NULL;
   edge_t *edges = NULL;
   kv_t *kvs = NULL;
@@ -325,16 +338,7 @@ int hv_read_mfem_nurbs(const char *path, hv_nurbs_mesh *m, char *err, size_t err
   memset(&r, 0, sizeof r);
   r.path = path; r.err = err; r.errlen = errlen; r.line = 1;
   if (err && errlen) err[0] = 0;
-  f = fopen(path, "rb");
-  if (!f) { if (err) snprintf(err, errlen, "%s: cannot open: %s", path, strerror(errno)); return HV_EIO; }
-  if (fseek(f, 0, SEEK_END) || (sz = ftell(f)) < 0 || fseek(f, 0, SEEK_SET) || sz > (1L << 34)) {
-    fclose(f); if (err) snprintf(err, errlen, "%s: cannot read", path); return HV_EIO;
-  }
-  r.buf = malloc((size_t)sz + 1);
-  if (!r.buf) { fclose(f); return HV_ENOMEM; }
-  r.len = fread(r.buf, 1, (size_t)sz, f);
-  fclose(f);
-  r.buf[r.len] = 0;
+  r.buf = buf; r.len = len;
   if (strncmp(r.buf, "MFEM NURBS mesh v1.0", 20)) { mfail(&r, "not an MFEM NURBS mesh (first line must be 'MFEM NURBS mesh v1.0')"); goto done; }
   r.pos = 20;
   while (!r.rc) {
@@ -434,7 +438,7 @@ int hv_read_mfem_nurbs(const char *path, hv_nurbs_mesh *m, char *err, size_t err
     else read_topology(&r, m, (int)dim, nel, ev, nedge, edges, nv, nkv, kvs, wdof, ndof, xdof);
   }
 done:
-  free(r.buf); free(ev); free(edges); free(wdof); free(xdof);
+  free(ev); free(edges); free(wdof); free(xdof);
   if (kvs) { for (i = 0; i < nkv; i++) free(kvs[i].k); free(kvs); }
   if (r.rc) { hv_nurbs_mesh_free(m); return r.rc; }
   m->dim = (int)dim;

@@ -44,20 +44,6 @@ static int fail(rd_t *r, const char *fmt, ...) {
   return r->rc;
 }
 
-/* Ask for transparent huge pages on the 2 MiB-aligned interior of a large
- * fresh buffer, where Linux has them: one page fault per 2 MiB instead of per
- * 4 KiB (the faults of a fresh 100 MB buffer cost about as much as copying
- * a file into it).  Advice only: nothing changes if it is refused. */
-static void hint_huge(void *p, size_t n) {
-#if defined(MADV_HUGEPAGE)
-  const uintptr_t H = (uintptr_t)2 << 20;
-  uintptr_t a = ((uintptr_t)p + H - 1) / H * H, z = ((uintptr_t)p + n) / H * H;
-  if (p && n >= 4 * H && z > a) madvise((void *)a, z - a, MADV_HUGEPAGE);
-#else
-  (void)p; (void)n;
-#endif
-}
-
 static inline void skip_ws(rd_t *r) {
   const char *b = r->buf;
   size_t p = r->pos, n = r->len;
@@ -700,8 +686,8 @@ static int fast_elements(rd_t *r, build_t *b, size_t nb, size_t ne) {
     m->conn = malloc(sizeof(size_t) * (nconn ? nconn : 1));
     b->eline = malloc(sizeof(long) * (ne ? ne : 1));
     if (!m->gmsh_type || !m->tag || !m->conn_ptr || !m->conn || !b->eline) { r->rc = HV_ENOMEM; ok = 0; }
-    hint_huge(m->conn, sizeof(size_t) * nconn);
-    hint_huge(m->conn_ptr, sizeof(size_t) * (ne + 1));
+    hv__hint_huge(m->conn, sizeof(size_t) * nconn);
+    hv__hint_huge(m->conn_ptr, sizeof(size_t) * (ne + 1));
   }
   if (ok) {
     m->conn_ptr[0] = 0;
@@ -765,8 +751,8 @@ static int grow_nodes(rd_t *r, build_t *b, size_t n) {
   if (x) m->xyz = x;
   if (t) b->ntag = t;
   if (!x || !t) { r->rc = HV_ENOMEM; return HV_ENOMEM; }
-  hint_huge(x, sizeof(double) * 3 * n);
-  hint_huge(t, sizeof(size_t) * n);
+  hv__hint_huge(x, sizeof(double) * 3 * n);
+  hv__hint_huge(t, sizeof(size_t) * n);
   return 0;
 }
 
@@ -895,7 +881,7 @@ static int resolve(rd_t *r, build_t *b) {
     size_t *dense = malloc(sizeof(size_t) * (maxtag + 1)), none = (size_t)-1;
     long long e, ne = (long long)m->nelem, bad = ne;
     if (!dense) return r->rc = HV_ENOMEM;
-    hint_huge(dense, sizeof(size_t) * (maxtag + 1));
+    hv__hint_huge(dense, sizeof(size_t) * (maxtag + 1));
     memset(dense, 0xff, sizeof(size_t) * (maxtag + 1)); /* every entry none */
     for (i = 0; i < n; i++) {
       if (dense[b->ntag[i]] != none) { size_t t = b->ntag[i]; free(dense); return fail(r, "node tag %zu defined twice", t); }
@@ -943,57 +929,36 @@ static int resolve(rd_t *r, build_t *b) {
   return 0;
 }
 
-/* the file into buf[0..len), in pieces read by every thread (the page faults
- * of a fresh buffer and the copies from the page cache are a tenth of the
- * reading time of a large ASCII file); 0 or errno */
-static int read_all(int fd, char *buf, size_t len) {
-  const size_t piece = (size_t)1 << 23;
-  long i, n = (long)((len + piece - 1) / piece);
-  int bad = 0;
-#pragma omp parallel for schedule(dynamic, 1) reduction(max : bad) if (n > 1)
-  for (i = 0; i < n; i++) {
-    size_t off = (size_t)i * piece, want = len - off < piece ? len - off : piece;
-    int e = 0; /* the private copy of bad starts at INT_MIN: test e, not bad */
-    while (want) {
-      ssize_t k = pread(fd, buf + off, want, (off_t)off);
-      if (k < 0 && errno == EINTR) continue;
-      if (k <= 0) { e = k < 0 ? errno : EIO; break; }
-      off += (size_t)k; want -= (size_t)k;
-    }
-    if (e > bad) bad = e;
-  }
-  return bad;
-}
-
 int hv_read_msh(const char *path, hv_mesh *m, char *err, size_t errlen) {
   return hv__read_msh(path, m, err, errlen, HV__MSH_SEG, NULL);
 }
 
 int hv__read_msh(const char *path, hv_mesh *m, char *err, size_t errlen, size_t seg, int *nfast) {
+  char *buf;
+  size_t len;
+  int e;
+  if (!m) return HV_EINVAL;
+  memset(m, 0, sizeof *m);
+  if (nfast) *nfast = 0;
+  if (err && errlen) err[0] = 0;
+  if ((e = hv__load_file(path, &buf, &len, err, errlen))) return e;
+  e = hv__read_msh_buf(path, buf, len, m, err, errlen, seg, nfast);
+  free(buf);
+  return e;
+}
+
+int hv__read_msh_buf(const char *path, char *buf, size_t len, hv_mesh *m, char *err, size_t errlen,
+                     size_t seg, int *nfast) {
   rd_t r;
   build_t b;
-  struct stat st;
   size_t i;
-  int fd, e;
   memset(m, 0, sizeof *m);
   memset(&r, 0, sizeof r);
   memset(&b, 0, sizeof b);
   r.path = path; r.err = err; r.errlen = errlen; r.line = 1; r.seg = seg;
   if (nfast) *nfast = 0;
   if (err && errlen) err[0] = 0;
-  fd = open(path, O_RDONLY);
-  if (fd < 0) { if (err) snprintf(err, errlen, "%s: cannot open: %s", path, strerror(errno)); return HV_EIO; }
-  if (fstat(fd, &st) || !S_ISREG(st.st_mode)) {
-    close(fd); if (err) snprintf(err, errlen, "%s: cannot read: not a regular file", path); return HV_EIO;
-  }
-  r.len = (size_t)st.st_size;
-  r.buf = malloc(r.len + 1);
-  if (!r.buf) { close(fd); return HV_ENOMEM; }
-  hint_huge(r.buf, r.len + 1);
-  e = read_all(fd, r.buf, r.len);
-  close(fd);
-  if (e) { free(r.buf); if (err) snprintf(err, errlen, "%s: read error: %s", path, strerror(e)); return HV_EIO; }
-  r.buf[r.len] = 0;
+  r.buf = buf; r.len = len;
   b.m = m;
   int have_format = 0, have_nodes = 0, have_elems = 0;
   while (!r.rc) {
@@ -1016,7 +981,6 @@ int hv__read_msh(const char *path, hv_mesh *m, char *err, size_t errlen, size_t 
   if (!r.rc && !have_nodes) fail(&r, "no $Nodes section");
   if (!r.rc && !have_elems) fail(&r, "no $Elements section");
   if (!r.rc) resolve(&r, &b);
-  free(r.buf);
   free(b.ntag);
   free(b.eline);
   if (nfast) *nfast = r.nfast;

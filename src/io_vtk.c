@@ -384,27 +384,28 @@ static int read_legacy(vr_t *r, hv_mesh *m) {
 }
 
 int hv_read_vtk(const char *path, hv_mesh *m, char *err, size_t errlen) {
+  char *buf;
+  size_t len;
+  int e;
+  if (!m) return HV_EINVAL;
+  memset(m, 0, sizeof *m);
+  if (err && errlen) err[0] = 0;
+  if ((e = hv__load_file(path, &buf, &len, err, errlen))) return e;
+  e = hv__read_vtk_buf(path, buf, len, m, err, errlen);
+  free(buf);
+  return e;
+}
+
+int hv__read_vtk_buf(const char *path, char *buf, size_t len, hv_mesh *m, char *err, size_t errlen) {
   vr_t r;
-  FILE *f;
-  struct stat st;
   memset(m, 0, sizeof *m);
   memset(&r, 0, sizeof r);
   r.path = path; r.err = err; r.errlen = errlen;
   if (err && errlen) err[0] = 0;
-  f = fopen(path, "rb");
-  if (!f) { if (err) snprintf(err, errlen, "%s: cannot open: %s", path, strerror(errno)); return HV_EIO; }
-  if (fstat(fileno(f), &st) || !S_ISREG(st.st_mode)) {
-    fclose(f); if (err) snprintf(err, errlen, "%s: cannot read: not a regular file", path); return HV_EIO;
-  }
-  r.buf = malloc((size_t)st.st_size + 1);
-  if (!r.buf) { fclose(f); return HV_ENOMEM; }
-  r.len = fread(r.buf, 1, (size_t)st.st_size, f);
-  fclose(f);
-  r.buf[r.len] = 0;
+  r.buf = buf; r.len = len;
   if (!strncmp(r.buf, "# vtk DataFile", 14)) read_legacy(&r, m);
   else if (strstr(r.buf, "<VTKFile")) read_vtu(&r, m);
   else vfail(&r, NULL, "neither a legacy VTK file nor a VTK XML file");
-  free(r.buf);
   if (r.rc) { hv_mesh_free(m); return r.rc; }
   finish(m);
   return 0;

@@ -128,5 +128,22 @@ done
 if [ $rc = 3 ] && grep -q "nonnumeric.msh:9: " "$T/err"; then ok; else ko "malformed file message: $(cat "$T/err")"; fi
 "$HV" --help | grep -q "Exit status" && ok || ko "--help"
 
+# input by content: stdin as '-', FIFOs and directories refused without
+# blocking, other formats named (never a message about .msh syntax)
+"$HV" --json - < tests/data/box-tet10-v41-bin.msh > "$T/s.json"; rc=$?
+if [ $rc = 0 ] && [ "$(field valid "$T/s.json")" = 184 ]; then ok; else ko "stdin: exit $rc"; fi
+mkfifo "$T/fifo" 2>/dev/null && {
+  timeout 10 "$HV" "$T/fifo" > /dev/null 2> "$T/err"; rc=$?
+  if [ $rc = 3 ] && grep -q "fifo: cannot read: a FIFO" "$T/err"; then ok; else ko "FIFO: exit $rc, $(cat "$T/err")"; fi
+}
+"$HV" "$T" > /dev/null 2> "$T/err"; rc=$?
+if [ $rc = 3 ] && grep -q "a directory" "$T/err"; then ok; else ko "directory: exit $rc, $(cat "$T/err")"; fi
+for spec in "MFEM mesh v1.0:an MFEM mesh" "CDF\001:a netCDF file" "\211HDF\r\n\032\n:an HDF5 file" \
+            "\037\213:gzip" "MeshVersionFormatted 2:a Medit .mesh file" "<?xml version=\"1.0\"?><Other/>:an XML file"; do
+  printf "${spec%%:*}\nrest\n" > "$T/other"
+  "$HV" "$T/other" > /dev/null 2> "$T/err"; rc=$?
+  if [ $rc = 3 ] && grep -q "other: this looks like ${spec#*:}" "$T/err"; then ok; else ko "format '${spec#*:}': exit $rc, $(cat "$T/err")"; fi
+done
+
 echo "cli: $pass passed, $failn failed"
 [ "$failn" = 0 ]

@@ -103,34 +103,11 @@ static void csv_row(FILE *out, const char *id, const char *type, const hv_result
   fputc('\n', out);
 }
 
-enum { FILE_MSH, FILE_VTK, FILE_MFEM_NURBS };
-/* the reader for a file, from its first bytes (an unreadable file goes to the
- * .msh reader, which reports it) */
-static int file_kind(const char *path) {
-  char b[256] = {0};
-  FILE *f = fopen(path, "rb");
-  if (!f) return FILE_MSH;
-  size_t n = fread(b, 1, sizeof b - 1, f);
-  fclose(f);
-  b[n] = 0;
-  if (n >= 20 && !strncmp(b, "MFEM NURBS mesh v1.0", 20)) return FILE_MFEM_NURBS;
-  if (!strncmp(b, "# vtk DataFile", 14) || strstr(b, "<VTKFile") || !strncmp(b, "<?xml", 5)) return FILE_VTK;
-  return FILE_MSH;
-}
-
 /* an MFEM NURBS file: every non-empty span of every patch is a row */
-static int run_nurbs(const char *path, hv_workspace *ws, const hv_options *opt, int nthreads, stats_t *S,
-                     FILE *out, int multi) {
-  hv_nurbs_mesh nm;
-  char err[512];
+static int run_nurbs(const char *path, hv_nurbs_mesh *pnm, hv_workspace *ws, const hv_options *opt, int nthreads,
+                     stats_t *S, FILE *out, int multi) {
+  hv_nurbs_mesh nm = *pnm;
   int rc, i;
-  double t0 = now();
-  if ((rc = hv_read_mfem_nurbs(path, &nm, err, sizeof err))) {
-    fprintf(stderr, "%s\n", err[0] ? err : hv_strerror(rc));
-    return rc;
-  }
-  double t1 = now();
-  S->tread += t1 - t0;
   /* every span of every patch, in one array; patches certified in parallel */
   size_t *off = malloc(sizeof(size_t) * (size_t)(nm.npatch + 1));
   hv_result *all = NULL;
@@ -252,19 +229,20 @@ int main(int argc, char **argv) {
   if ((rc = hv_workspace_new(ctx, &ws))) { fprintf(stderr, "hovalid: %s\n", hv_strerror(rc)); goto done; }
   for (i = 0; i < nfiles; i++) {
     hv_mesh m;
+    hv_nurbs_mesh nm;
     char err[512];
     double t0 = now();
-    int kind = file_kind(files[i]);
-    if (kind == FILE_MFEM_NURBS) {
-      if (run_nurbs(files[i], ws, &opt, nthreads, S, out, nfiles > 1)) goto done;
-      continue;
-    }
-    if ((rc = kind == FILE_VTK ? hv_read_vtk(files[i], &m, err, sizeof err) : hv_read_msh(files[i], &m, err, sizeof err))) {
+    int fmt;
+    if ((rc = hv_read_mesh(files[i], &m, &nm, &fmt, err, sizeof err))) {
       fprintf(stderr, "%s\n", err[0] ? err : hv_strerror(rc));
       goto done;
     }
     double t1 = now();
     S->tread += t1 - t0;
+    if (fmt == HV_FMT_MFEM_NURBS) {
+      if (run_nurbs(files[i], &nm, ws, &opt, nthreads, S, out, nfiles > 1)) goto done;
+      continue;
+    }
     /* blocks of results through one reused buffer: memory stays small and
      * the buffer stays in cache (a buffer of every result costs page faults) */
     size_t nblk = HV_CLI_BLOCK, b0, e;

@@ -1,0 +1,194 @@
+/* Loading an input file into memory: the one place every reader gets its
+ * bytes from.  A regular file is read in pieces by every thread; "-" is
+ * standard input, read to its end; anything else (a FIFO, a directory, a
+ * device) is refused after an fstat made on a descriptor opened with
+ * O_NONBLOCK, so that opening a FIFO with no writer does not hang. */
+#define _POSIX_C_SOURCE 200809L
+#define _DEFAULT_SOURCE /* madvise, MADV_HUGEPAGE */
+#include <stdio.h>
+#include <sys/stat.h>
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <unistd.h>
+#include <stdlib.h>
+#include <string.h>
+#include <errno.h>
+#include "internal.h"
+
+void hv__hint_huge(void *p, size_t n) {
+#if defined(MADV_HUGEPAGE)
+  const uintptr_t H = (uintptr_t)2 << 20;
+  uintptr_t a = ((uintptr_t)p + H - 1) / H * H, z = ((uintptr_t)p + n) / H * H;
+  if (p && n >= 4 * H && z > a) madvise((void *)a, z - a, MADV_HUGEPAGE);
+#else
+  (void)p; (void)n;
+#endif
+}
+
+/* the file into buf[0..len), in pieces read by every thread (the page faults
+ * of a fresh buffer and the copies from the page cache are a tenth of the
+ * reading time of a large ASCII file); 0 or errno */
+static int read_all(int fd, char *buf, size_t len) {
+  const size_t piece = (size_t)1 << 23;
+  long i, n = (long)((len + piece - 1) / piece);
+  int bad = 0;
+#pragma omp parallel for schedule(dynamic, 1) reduction(max : bad) if (n > 1)
+  for (i = 0; i < n; i++) {
+    size_t off = (size_t)i * piece, want = len - off < piece ? len - off : piece;
+    int e = 0; /* the private copy of bad starts at INT_MIN: test e, not bad */
+    while (want) {
+      ssize_t k = pread(fd, buf + off, want, (off_t)off);
+      if (k < 0 && errno == EINTR) continue;
+      if (k <= 0) { e = k < 0 ? errno : EIO; break; } /* 0: the file shrank while read */
+      off += (size_t)k; want -= (size_t)k;
+    }
+    if (e > bad) bad = e;
+  }
+  return bad;
+}
+
+/* standard input (a pipe, a terminal, a file): read to its end, growing */
+static int read_stream(int fd, char **out, size_t *len) {
+  size_t cap = 1 << 16, n = 0;
+  char *b = malloc(cap + 1);
+  if (!b) return ENOMEM;
+  while (1) {
+    if (n == cap) {
+      if (cap > ((size_t)1 << 40)) { free(b); return EFBIG; }
+      char *nb = realloc(b, 2 * cap + 1);
+      if (!nb) { free(b); return ENOMEM; }
+      b = nb; cap *= 2;
+    }
+    ssize_t k = read(fd, b + n, cap - n);
+    if (k < 0 && errno == EINTR) continue;
+    if (k < 0) { int e = errno; free(b); return e; }
+    if (k == 0) break;
+    n += (size_t)k;
+  }
+  *out = b; *len = n;
+  return 0;
+}
+
+int hv__load_file(const char *path, char **buf, size_t *len, char *err, size_t errlen) {
+  struct stat st;
+  int fd, e;
+  *buf = NULL; *len = 0;
+  if (!path) { if (err && errlen) snprintf(err, errlen, "no file name"); return HV_EINVAL; }
+  if (!strcmp(path, "-")) {
+    e = read_stream(STDIN_FILENO, buf, len);
+    if (e == ENOMEM) return HV_ENOMEM;
+    if (e) { if (err && errlen) snprintf(err, errlen, "-: cannot read standard input: %s", strerror(e)); return HV_EIO; }
+    (*buf)[*len] = 0;
+    return 0;
+  }
+  fd = open(path, O_RDONLY | O_NONBLOCK);
+  if (fd < 0) { if (err && errlen) snprintf(err, errlen, "%s: cannot open: %s", path, strerror(errno)); return HV_EIO; }
+  if (fstat(fd, &st)) {
+    e = errno; close(fd);
+    if (err && errlen) snprintf(err, errlen, "%s: cannot read: %s", path, strerror(e));
+    return HV_EIO;
+  }
+  if (!S_ISREG(st.st_mode)) {
+    close(fd);
+    if (err && errlen)
+      snprintf(err, errlen, "%s: cannot read: %s (hovalid reads regular files, and standard input as '-')", path,
+               S_ISDIR(st.st_mode) ? "a directory" : S_ISFIFO(st.st_mode) ? "a FIFO" : "not a regular file");
+    return HV_EIO;
+  }
+  /* regular files never block: back to ordinary reads */
+  int fl = fcntl(fd, F_GETFL);
+  if (fl >= 0) fcntl(fd, F_SETFL, fl & ~O_NONBLOCK);
+  if ((uint64_t)st.st_size >= (uint64_t)SIZE_MAX / 2) {
+    close(fd);
+    if (err && errlen) snprintf(err, errlen, "%s: cannot read: file too large", path);
+    return HV_EIO;
+  }
+  *len = (size_t)st.st_size;
+  *buf = malloc(*len + 1);
+  if (!*buf) { close(fd); *len = 0; return HV_ENOMEM; }
+  hv__hint_huge(*buf, *len + 1);
+  e = read_all(fd, *buf, *len);
+  close(fd);
+  if (e) {
+    free(*buf); *buf = NULL; *len = 0;
+    if (err && errlen) snprintf(err, errlen, "%s: read error: %s", path, strerror(e));
+    return HV_EIO;
+  }
+  (*buf)[*len] = 0;
+  return 0;
+}
+
+/* What the first bytes of a file look like.  Magic numbers: netCDF "CDF\1",
+ * "CDF\2", "CDF\5" (Exodus II files are netCDF); HDF5 "\x89HDF\r\n\x1a\n"
+ * (CGNS and Exodus files written through netCDF-4 are HDF5); gzip 1f 8b;
+ * zip "PK\3\4"; Medit starts with "MeshVersionFormatted" (ASCII) or the int 1
+ * (binary .meshb: code 1 then the version, little- or big-endian). */
+static int starts(const char *b, size_t n, const char *s) {
+  size_t k = strlen(s);
+  return n >= k && !memcmp(b, s, k);
+}
+
+int hv_detect_format(const char *head, size_t n, const char **name) {
+  const char *nm = "a file of unknown format";
+  int f = HV_FMT_UNKNOWN;
+  size_t i = 0;
+  if (!head) n = 0;
+  /* text formats may start with blank lines or a byte-order mark */
+  if (n >= 3 && !memcmp(head, "\xEF\xBB\xBF", 3)) i = 3;
+  while (i < n && (head[i] == ' ' || head[i] == '\t' || head[i] == '\r' || head[i] == '\n')) i++;
+  const char *b = head ? head + i : head;
+  size_t m = n - i;
+  if (starts(head, n, "CDF\x01") || starts(head, n, "CDF\x02") || starts(head, n, "CDF\x05"))
+    { f = HV_FMT_NETCDF; nm = "a netCDF file (Exodus II?)"; }
+  else if (starts(head, n, "\x89HDF\r\n\x1a\n")) { f = HV_FMT_HDF5; nm = "an HDF5 file (CGNS or Exodus II?)"; }
+  else if (starts(head, n, "\x1f\x8b")) { f = HV_FMT_GZIP; nm = "a gzip-compressed file (decompress it first)"; }
+  else if (starts(head, n, "PK\x03\x04")) { f = HV_FMT_ZIP; nm = "a zip archive (extract it first)"; }
+  else if (starts(b, m, "$MeshFormat")) { f = HV_FMT_MSH; nm = "a Gmsh .msh file"; }
+  else if (starts(b, m, "MFEM NURBS mesh") || starts(b, m, "MFEM NURBS NC-patch mesh"))
+    { f = HV_FMT_MFEM_NURBS; nm = "an MFEM NURBS mesh"; }
+  else if (starts(b, m, "MFEM ")) { f = HV_FMT_MFEM; nm = "an MFEM mesh"; }
+  else if (starts(b, m, "# vtk DataFile")) { f = HV_FMT_VTK_LEGACY; nm = "a legacy VTK file"; }
+  else if (starts(b, m, "<?xml") || starts(b, m, "<VTKFile")) {
+    /* an XML file: VTK's only if it says so within its first bytes */
+    size_t k;
+    f = HV_FMT_XML; nm = "an XML file that is not a VTK file";
+    for (k = 0; k + 8 <= m; k++)
+      if (!memcmp(b + k, "<VTKFile", 8)) { f = HV_FMT_VTK_XML; nm = "a VTK XML file"; break; }
+  } else if (starts(b, m, "MeshVersionFormatted")) { f = HV_FMT_MEDIT; nm = "a Medit .mesh file"; }
+  else if (n >= 8 && ((!memcmp(head, "\x01\0\0\0", 4)) || !memcmp(head, "\0\0\0\x01", 4)))
+    { f = HV_FMT_MEDIT; nm = "a binary Medit .meshb file (or another binary file)"; }
+  else if (starts(b, m, "$NOD") || starts(b, m, "$ENDNOD")) { f = HV_FMT_UNKNOWN; nm = "a Gmsh MSH 1 file (hovalid reads MSH 2.2 and 4.1)"; }
+  if (name) *name = nm;
+  return f;
+}
+
+/* the formats hovalid reads, for messages about the others */
+#define READS "hovalid reads Gmsh .msh (MSH 2.2 and 4.1), VTK unstructured grids (.vtu, legacy .vtk) and MFEM NURBS meshes"
+
+int hv_read_mesh(const char *path, hv_mesh *mesh, hv_nurbs_mesh *nurbs, int *format, char *err, size_t errlen) {
+  char *buf;
+  size_t len;
+  const char *what;
+  int e, f;
+  if (err && errlen) err[0] = 0;
+  if (!path || !mesh || !nurbs || !format) return HV_EINVAL;
+  memset(mesh, 0, sizeof *mesh);
+  memset(nurbs, 0, sizeof *nurbs);
+  *format = HV_FMT_UNKNOWN;
+  if ((e = hv__load_file(path, &buf, &len, err, errlen))) return e;
+  f = hv_detect_format(buf, len < 512 ? len : 512, &what);
+  *format = f;
+  switch (f) {
+  case HV_FMT_MSH: e = hv__read_msh_buf(path, buf, len, mesh, err, errlen, HV__MSH_SEG, NULL); break;
+  case HV_FMT_VTK_LEGACY: case HV_FMT_VTK_XML: e = hv__read_vtk_buf(path, buf, len, mesh, err, errlen); break;
+  case HV_FMT_MFEM_NURBS: e = hv__read_mfem_nurbs_buf(path, buf, len, nurbs, err, errlen); break;
+  default:
+    if (err && errlen) {
+      if (len == 0) snprintf(err, errlen, "%s: empty file (%s)", path, READS);
+      else snprintf(err, errlen, "%s: this looks like %s, not a mesh hovalid reads (%s)", path, what, READS);
+    }
+    e = HV_EUNSUPPORTED;
+  }
+  free(buf);
+  return e;
+}
