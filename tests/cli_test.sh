@@ -139,7 +139,7 @@ mkfifo "$T/fifo" 2>/dev/null && {
 "$HV" "$T" > /dev/null 2> "$T/err"; rc=$?
 if [ $rc = 3 ] && grep -q "a directory" "$T/err"; then ok; else ko "directory: exit $rc, $(cat "$T/err")"; fi
 for spec in "MFEM mesh v1.0:an MFEM mesh" "CDF\001:a netCDF file" "\211HDF\r\n\032\n:an HDF5 file" \
-            "\037\213:gzip" "MeshVersionFormatted 2:a Medit .mesh file" "<?xml version=\"1.0\"?><Other/>:an XML file"; do
+            "\037\213:a gzip" "MeshVersionFormatted 2:a Medit .mesh file" "<?xml version=\"1.0\"?><Other/>:an XML file"; do
   printf "${spec%%:*}\nrest\n" > "$T/other"
   "$HV" "$T/other" > /dev/null 2> "$T/err"; rc=$?
   if [ $rc = 3 ] && grep -q "other: this looks like ${spec#*:}" "$T/err"; then ok; else ko "format '${spec#*:}': exit $rc, $(cat "$T/err")"; fi
