@@ -145,5 +145,31 @@ for spec in "MFEM mesh v1.0:an MFEM mesh" "CDF\001:a netCDF file" "\211HDF\r\n\0
   if [ $rc = 3 ] && grep -q "other: this looks like ${spec#*:}" "$T/err"; then ok; else ko "format '${spec#*:}': exit $rc, $(cat "$T/err")"; fi
 done
 
+# hostile and broken inputs: tests/data/bad/*_errors.txt list, one per line,
+# "FILE<TAB>text the message must contain"; each must end with that message on
+# stderr and exit 3 within 60 s, print nothing on stdout and write no CSV
+for tab in tests/data/bad/*_errors.txt; do
+  [ -f "$tab" ] || continue
+  while IFS='	' read -r f want; do
+    case "$f" in "#"*|"") continue;; esac
+    rm -f "$T/bad.csv"
+    timeout 60 "$HV" --elements="$T/bad.csv" "tests/data/bad/$f" > "$T/out" 2> "$T/err"; rc=$?
+    if [ $rc = 3 ] && grep -qF -- "$want" "$T/err" && [ ! -s "$T/out" ] && [ ! -e "$T/bad.csv" ]; then ok
+    else ko "bad input $f: exit $rc, stderr '$(head -c 300 "$T/err")', expected '$want'$([ -e "$T/bad.csv" ] && echo ', CSV written')"; fi
+  done < "$tab"
+done
+
+# output errors are errors: a full disk on stdout or on the CSV exits 3
+if [ -w /dev/full ]; then
+  "$HV" tests/data/box-tet10-v41-bin.msh > /dev/full 2> "$T/err"; rc=$?
+  if [ $rc = 3 ] && grep -q "standard output" "$T/err"; then ok; else ko "stdout on /dev/full: exit $rc"; fi
+  "$HV" --elements=/dev/full tests/data/box-tet10-v41-bin.msh > /dev/null 2> "$T/err"; rc=$?
+  if [ $rc = 3 ] && grep -q "cannot write /dev/full" "$T/err"; then ok; else ko "CSV on /dev/full: exit $rc"; fi
+fi
+# a later bad file: exit 3 and the CSV of an earlier run left as it was
+echo keep > "$T/k.csv"
+"$HV" --elements="$T/k.csv" tests/data/box-tet10-v41-bin.msh tests/data/bad/truncated.msh > /dev/null 2>&1; rc=$?
+if [ $rc = 3 ] && [ "$(cat "$T/k.csv")" = keep ] && [ -z "$(ls "$T" | grep 'k.csv.tmp')" ]; then ok; else ko "later bad file: exit $rc, CSV '$(head -c 80 "$T/k.csv")'"; fi
+
 echo "cli: $pass passed, $failn failed"
 [ "$failn" = 0 ]

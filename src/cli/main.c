@@ -5,6 +5,9 @@
 #include <string.h>
 #include <math.h>
 #include <time.h>
+#include <errno.h>
+#include <unistd.h>
+#include <sys/stat.h>
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -49,6 +52,13 @@ static const char *usage =
   "\n"
   "Example:  hovalid -j 2 --elements=report.csv mesh.msh\n";
 
+
+/* the process's umask (read by setting it back): the CSV gets the mode fopen would give */
+static mode_t old_umask(void) {
+  mode_t m = umask(022);
+  umask(m);
+  return m;
+}
 
 static double now(void) {
   struct timespec t;
@@ -204,13 +214,33 @@ int main(int argc, char **argv) {
   hv_context *ctx = NULL;
   hv_workspace *ws = NULL;
   FILE *out = NULL;
+  char *tmpcsv = NULL; /* the CSV while it is written */
   stats_t *S = NULL;
   hv_result *res = NULL;  /* one block of results, reused */
   int status = 3;
   if ((rc = hv_context_new(&ctx))) { fprintf(stderr, "hovalid: %s\n", hv_strerror(rc)); goto done; }
   if (csv) {
-    out = fopen(csv, "w");
-    if (!out) { perror(csv); goto done; }
+    /* the CSV is written beside its destination and renamed there only when
+     * every file was read and every row written: a failed run leaves no
+     * partial CSV (and an older one stays as it was) */
+    size_t cl = strlen(csv);
+    struct stat cst;
+    if (!stat(csv, &cst) && !S_ISREG(cst.st_mode)) { /* /dev/stdout, a FIFO: written as it goes */
+      out = fopen(csv, "w");
+      if (!out) { fprintf(stderr, "hovalid: cannot write %s: %s\n", csv, strerror(errno)); goto done; }
+    } else {
+      tmpcsv = malloc(cl + 16);
+      if (!tmpcsv) { fputs("hovalid: out of memory\n", stderr); goto done; }
+      snprintf(tmpcsv, cl + 16, "%s.tmp-XXXXXX", csv);
+      int fd = mkstemp(tmpcsv);
+      if (fd < 0 || !(out = fdopen(fd, "w"))) {
+        fprintf(stderr, "hovalid: cannot write %s: %s\n", csv, strerror(errno));
+        if (fd >= 0) { close(fd); unlink(tmpcsv); }
+        free(tmpcsv); tmpcsv = NULL;
+        goto done;
+      }
+      fchmod(fd, 0666 & ~old_umask());
+    }
     fprintf(out, "element,type,verdict,jmin_lower,jmin_upper,witness,status,subdomains,exact%s\n",
             nfiles > 1 ? ",file" : "");
   }
@@ -281,7 +311,14 @@ int main(int argc, char **argv) {
     }
     hv_mesh_free(&m);
   }
-  if (out) { FILE *o = out; out = NULL; if (fclose(o)) { perror(csv); goto done; } }
+  if (out) {
+    FILE *o = out;
+    int bad = ferror(o);
+    out = NULL;
+    if (fclose(o) || bad) { fprintf(stderr, "hovalid: cannot write %s: %s\n", csv, strerror(errno)); goto done; }
+    if (tmpcsv && rename(tmpcsv, csv)) { fprintf(stderr, "hovalid: cannot write %s: %s\n", csv, strerror(errno)); goto done; }
+    free(tmpcsv); tmpcsv = NULL;
+  }
   long long total = S->n[0] + S->n[1] + S->n[2] + S->n[3], cert = total - S->n[3];
   int g;
   char lo[40], hi[40];
@@ -364,9 +401,15 @@ int main(int argc, char **argv) {
     printf("\n");
   }
   status = S->n[1] ? 1 : S->n[2] ? 2 : 0;
+  /* stdout on a full disk or a closed pipe: an error, not a success */
+  if (fflush(stdout) || ferror(stdout)) {
+    fprintf(stderr, "hovalid: cannot write the summary to standard output: %s\n", strerror(errno));
+    status = 3;
+  }
 done:
   hv_workspace_free(ws);
   if (out) fclose(out);
+  if (tmpcsv) { unlink(tmpcsv); free(tmpcsv); }
   hv_context_free(ctx);
   free(S);
   free(res);
