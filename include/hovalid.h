@@ -37,7 +37,9 @@ enum {
   HV_EUNSUPPORTED = -3, /* element type or feature not supported */
   HV_EIO = -4,          /* cannot open or read a file */
   HV_EFORMAT = -5,      /* malformed input file */
-  HV_ENOGMP = -6        /* exact arithmetic requested but built without GMP */
+  HV_ENOGMP = -6,       /* exact arithmetic requested but built without GMP */
+  HV_EFPENV = -7        /* the calling thread's floating-point rounding mode is not
+                           round-to-nearest (fesetround): every error bound assumes it */
 };
 
 /* [in] code: a return value of a hovalid function.  Returns a static string. */
@@ -91,7 +93,10 @@ typedef enum {
   HV_ST_NONFINITE = 6, /* undecided: a coordinate is NaN or infinite */
   HV_ST_BADWEIGHT = 7, /* undecided: a weight is <= 0 or not finite */
   HV_ST_UNSUPPORTED = 8, /* skipped: type not supported or lower-dimensional */
-  HV_ST_DEGENERATE = 9   /* invalid: J <= 0 at the witness; neither reversed nor J > 0 proved anywhere */
+  HV_ST_DEGENERATE = 9,  /* invalid: J <= 0 at the witness; neither reversed nor J > 0 proved anywhere */
+  HV_ST_DEPTH = 10       /* undecided: pieces were left that are too small to split (max_depth
+                            halvings of the diameter, or their midpoints are no longer exact
+                            doubles), and none of the rest showed J <= 0 */
 } hv_status;
 const char *hv_verdict_name(int verdict);
 const char *hv_status_name(int status);
@@ -100,11 +105,15 @@ typedef enum { HV_EXACT_AUTO = 0, HV_EXACT_ALWAYS = 1, HV_EXACT_NEVER = 2 } hv_e
 
 /* Options; initialise with hv_options_default(). */
 typedef struct {
-  int max_subdomains; /* per-element budget: sub-domains examined (default 4096) */
-  int max_depth;      /* per-element budget: subdivision depth (default 40, at most 60) */
+  int max_subdomains; /* per-element budget: sub-domains examined, >= 1 (default 4096) */
+  int max_depth;      /* smallest piece: a sub-domain whose diameter is 2^-max_depth of the
+                         reference element's or less is not split (0..1000, default 50);
+                         pieces left unsplit do not stop the search elsewhere */
   int exact;          /* hv_exact_mode (default HV_EXACT_AUTO) */
   int classify;       /* nonzero: tell reversed from tangled for invalid elements (default 1) */
 } hv_options;
+/* [out] opt: the defaults (nothing happens when opt is NULL).  The functions
+ * taking options return HV_EINVAL for values outside the ranges above. */
 void hv_options_default(hv_options *opt);
 
 /* The result for one element. */

@@ -151,6 +151,7 @@ int hv_certify_mesh_range(const hv_context *ctx, const hv_mesh *m, const hv_opti
   long long ne, base;
   const hv__plan *plan_of[HV__NGMSH] = {0}; /* per Gmsh type: its plan, NULL when skipped */
   if (!ctx || !m || (count && !res) || first > m->nelem || count > m->nelem - first) return HV_EINVAL;
+  if (opt && hv__options_check(opt)) return HV_EINVAL;
   ne = (long long)count; base = (long long)first;
   for (g = 0; g < HV__NGMSH; g++) {
     hv_elemtype t;
@@ -163,6 +164,7 @@ int hv_certify_mesh_range(const hv_context *ctx, const hv_mesh *m, const hv_opti
   {
     hv_workspace *ws = NULL;
     int myerr = hv_workspace_new(ctx, &ws);
+    if (!myerr) myerr = hv__fpenv_check(); /* the rounding mode is per thread */
     long long gi, ng = (ne + 3) / 4;
     /* groups of four consecutive elements: the 4-lane kernel when they share a
      * type that has one, else one by one; results are the same either way */
@@ -199,12 +201,14 @@ int hv_certify_mesh(const hv_context *ctx, const hv_mesh *m, const hv_options *o
 int hv_certify_patches(const hv_context *ctx, const hv_patch *patches, int npatch,
                        const hv_options *opt, int nthreads, const size_t *off, hv_result *res) {
   int err = 0, i;
-  if (!ctx || (npatch && (!patches || !off || !res))) return HV_EINVAL;
+  if (!ctx || npatch < 0 || (npatch && (!patches || !off || !res))) return HV_EINVAL;
+  if (opt && hv__options_check(opt)) return HV_EINVAL;
   nthreads = thread_count(nthreads);
 #pragma omp parallel num_threads(nthreads) reduction(min : err)
   {
     hv_workspace *ws = NULL;
     int myerr = hv_workspace_new(ctx, &ws);
+    if (!myerr) myerr = hv__fpenv_check();
 #pragma omp for schedule(dynamic, 1)
     for (i = 0; i < npatch; i++) {
       int ns[3], rc;

@@ -5,7 +5,31 @@
 #include <string.h>
 #include <math.h>
 #include <float.h>
+#include <fenv.h>
 #include "internal.h"
+
+/* Every error bound of the float path assumes IEEE double arithmetic rounded
+ * to nearest, each operation rounded once: no extended intermediate precision
+ * (FLT_EVAL_METHOD 0: x87 code would double-round), no value-changing
+ * optimisations (-ffast-math reassociates and flushes subnormals), no fused
+ * multiply-add (-ffp-contract=off in the Makefile).  The rounding mode is
+ * checked at run time (hv__fpenv_check), the rest here. */
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD != 0
+#error "hovalid needs FLT_EVAL_METHOD == 0 (SSE2 doubles, not x87): build with -msse2 -mfpmath=sse"
+#endif
+#if defined(__FAST_MATH__)
+#error "hovalid must not be built with -ffast-math: its error bounds assume IEEE arithmetic"
+#endif
+
+/* Round-to-nearest, and no fused multiply-add in this build: with a = 1 + 2^-30,
+ * b = 1 - 2^-30, a b = 1 - 2^-60 rounds to 1, so a b - 1 is 0 when the product
+ * is rounded and -2^-60 when it is fused (volatile: not folded at compile
+ * time).  A build with -ffp-contract=fast on an FMA target fails here. */
+int hv__fpenv_check(void) {
+  volatile double a = 1 + 0x1p-30, b = 1 - 0x1p-30;
+  double p = a * b - 1;
+  return fegetround() == FE_TONEAREST && p == 0 ? 0 : HV_EFPENV;
+}
 
 #define U 0x1p-53
 #define ZTMP (HV__MAXDEG * 4 + 4) /* mpz scratch of split_z, at the start of zbuf */
@@ -143,8 +167,9 @@ static void root_geometry(const hv__plan *pl, node_t *nd) {
       for (c = 0; c < pl->jsp.fdim[f]; c++) nd->vtx[f][v][c] = (c == v - 1);
 }
 
-/* the longest parametric edge of the sub-domain (ties: first) */
-static int choose_split(const hv__plan *pl, const node_t *nd) {
+/* the longest parametric edge of the sub-domain (ties: first); *len2 its
+ * squared length */
+static int choose_split(const hv__plan *pl, const node_t *nd, double *len2) {
   int s, best = 0, c;
   double bl = -1;
   for (s = 0; s < pl->nsplit; s++) {
@@ -156,7 +181,36 @@ static int choose_split(const hv__plan *pl, const node_t *nd) {
     }
     if (len > bl) { bl = len; best = s; }
   }
+  *len2 = bl;
   return best;
+}
+
+/* Whether a sub-domain may be split: its longest edge (squared: len2) is
+ * still above 2^-max_depth times the reference element's (squared: root2),
+ * i.e. fewer than max_depth halvings of the diameter (a box halves it every
+ * n splits, a simplex within a bounded number of longest-edge bisections), and
+ * the midpoint of the edge to split is an exact double in every coordinate
+ * (TwoSum: a + b is exact iff its error term is 0; then * 0.5 is exact unless
+ * it underflows, checked by doubling back).  Vertices, and so witnesses, stay
+ * exact dyadic rationals. */
+static int can_split(const hv__plan *pl, const node_t *nd, int s, double len2, double root2, int max_depth) {
+  const hv__lines *sp = &pl->split[s];
+  int c;
+  if (ldexp(len2, 2 * max_depth) <= root2) return 0;
+  for (c = 0; c < pl->jsp.fdim[sp->f]; c++) {
+    double a = nd->vtx[sp->f][sp->vi][c], b = nd->vtx[sp->f][sp->vj][c];
+    double t = a + b, bv = t - a, e = (a - (t - bv)) + (b - bv), m = t * 0.5;
+    if (e != 0 || m * 2 != t) return 0;
+  }
+  return 1;
+}
+
+/* squared longest edge of the reference element: sqrt 2 for the simplex
+ * factors' edge (e_1, e_2) when a factor has dimension >= 2, else 1 */
+static double root_len2(const hv__plan *pl) {
+  int f;
+  for (f = 0; f < pl->jsp.nf; f++) if (pl->jsp.fdim[f] >= 2) return 2;
+  return 1;
 }
 
 static void child_geometry(const hv__plan *pl, const node_t *par, int s, node_t *l, node_t *r) {
@@ -259,6 +313,9 @@ typedef struct {
   double lower, upper;  /* in units of the net */
   double witness[3];
   int count, inexact;
+  int stuck;          /* sub-domains dropped undecided: too small to split (depth) */
+  double stuck_lower; /* the least lower bound among them */
+  int out_of_budget;  /* ended undecided because the budget ran out */
   int pos;            /* a corner with J > 0 proved was seen */
   int strict;         /* the witness has J < 0 proved (not just <= 0) */
 } loop_t;
@@ -280,6 +337,8 @@ static int loop_d(loop_t *L, const double *N, double err, int allow_escalate) {
   heap_t hp;
   double amax;
   L->upper = INFINITY; L->count = 0; L->inexact = 0; L->pos = 0; L->strict = 0;
+  L->stuck = 0; L->stuck_lower = INFINITY; L->out_of_budget = 0;
+  double root2 = root_len2(pl), len2;
   if ((rc = grow_slots(ws, 2, (size_t)nj, 0))) return rc;
   node_t *nd = ws->nodes;
   memcpy(ws->pool, N, sizeof(double) * nj);
@@ -290,6 +349,7 @@ static int loop_d(loop_t *L, const double *N, double err, int allow_escalate) {
   hp.h = ws->heap; hp.n = 0; hp.nd = nd;
   heap_push(&hp, 0);
   while (1) {
+    if (!hp.n) { L->lower = L->stuck_lower; return LOOP_UNDECIDED; } /* only stuck pieces were left */
     int s = heap_pop(&hp), ci;
     node_t *cur = &nd[s];
     const double *c = ws->pool + (size_t)s * nj;
@@ -310,20 +370,32 @@ static int loop_d(loop_t *L, const double *N, double err, int allow_escalate) {
       L->lower = cur->lower;
       return LOOP_INVALID;
     }
-    if (cur->lower > 0) { L->lower = cur->lower; return LOOP_VALID; }
+    /* best first: every piece left is positive too (the stuck ones are not) */
+    if (cur->lower > 0) {
+      if (L->stuck) { L->lower = L->stuck_lower; return LOOP_UNDECIDED; }
+      L->lower = cur->lower; return LOOP_VALID;
+    }
     (void)net_min(c, nj, &amax);
     /* double cannot go on: a corner sign within the error, or precision lost */
     if (amb || cur->err > amax * 0x1p-26) {
       if (allow_escalate) return LOOP_ESCALATE;
       L->inexact = 1;
     }
-    if (L->count >= L->opt->max_subdomains || cur->depth >= L->opt->max_depth) {
-      L->lower = cur->lower;
+    if (L->count >= L->opt->max_subdomains) {
+      L->lower = fmin(cur->lower, L->stuck_lower);
+      L->out_of_budget = 1;
       return LOOP_UNDECIDED;
+    }
+    int sp = choose_split(pl, cur, &len2), ls, rs;
+    if (!can_split(pl, cur, sp, len2, root2, L->opt->max_depth)) {
+      /* dropped undecided; the search goes on elsewhere (a witness may be there) */
+      L->stuck++;
+      if (cur->lower < L->stuck_lower) L->stuck_lower = cur->lower;
+      ws->freel[nfree++] = s;
+      continue;
     }
     /* split: two children in a recycled or new slot and a new one; the
      * parent's slot is recycled once they are made */
-    int sp = choose_split(pl, cur), ls, rs;
     rs = nfree ? ws->freel[--nfree] : nslot++;
     ls = nslot++;
     if ((rc = grow_slots(ws, (size_t)nslot + 1, (size_t)nj, 0))) return rc;
@@ -388,6 +460,8 @@ static int loop_z(loop_t *L, mpz_t *N) {
   int nj = L->nj, nfree = 0, nslot, rc, i;
   heap_t hp;
   L->upper = INFINITY; L->count = 0; L->inexact = 0; L->pos = 0; L->strict = 0;
+  L->stuck = 0; L->stuck_lower = INFINITY; L->out_of_budget = 0;
+  double root2 = root_len2(pl), len2;
   if ((rc = grow_slots(ws, 2, (size_t)nj, 1))) return rc;
   node_t *nd = ws->nodes;
   for (i = 0; i < nj; i++) mpz_set(ws->zpool[i], N[i]);
@@ -398,6 +472,7 @@ static int loop_z(loop_t *L, mpz_t *N) {
   hp.h = ws->heap; hp.n = 0; hp.nd = nd;
   heap_push(&hp, 0);
   while (1) {
+    if (!hp.n) { L->lower = L->stuck_lower; return LOOP_UNDECIDED; }
     int s = heap_pop(&hp), ci;
     node_t *cur = &nd[s];
     mpz_t *c = ws->zpool + (size_t)s * nj;
@@ -416,12 +491,23 @@ static int loop_z(loop_t *L, mpz_t *N) {
       L->lower = zdown(c[m], cur->shift);
       return LOOP_INVALID;
     }
-    if (mpz_sgn(c[m]) > 0) { L->lower = zdown(c[m], cur->shift); return LOOP_VALID; }
-    if (L->count >= L->opt->max_subdomains || cur->depth >= L->opt->max_depth) {
-      L->lower = zdown(c[m], cur->shift);
+    if (mpz_sgn(c[m]) > 0) {
+      if (L->stuck) { L->lower = L->stuck_lower; return LOOP_UNDECIDED; }
+      L->lower = zdown(c[m], cur->shift); return LOOP_VALID;
+    }
+    if (L->count >= L->opt->max_subdomains) {
+      L->lower = fmin(zdown(c[m], cur->shift), L->stuck_lower);
+      L->out_of_budget = 1;
       return LOOP_UNDECIDED;
     }
-    int sp = choose_split(pl, cur), ls, rs;
+    int sp = choose_split(pl, cur, &len2), ls, rs;
+    if (!can_split(pl, cur, sp, len2, root2, L->opt->max_depth)) {
+      double lo = zdown(c[m], cur->shift);
+      L->stuck++;
+      if (lo < L->stuck_lower) L->stuck_lower = lo;
+      ws->freel[nfree++] = s;
+      continue;
+    }
     rs = nfree ? ws->freel[--nfree] : nslot++;
     ls = nslot++;
     if ((rc = grow_slots(ws, (size_t)nslot + 1, (size_t)nj, 1))) return rc;
@@ -453,22 +539,27 @@ static int grow_zbuf(hv_workspace *ws, size_t n) {
 }
 #endif
 
-/* Invalid element: reversed (-J proved > 0 everywhere), tangled (J > 0 proved
- * at some point too), or degenerate (neither could be proved). */
-static int classify_d(loop_t *L, const double *N, double err, const hv_options *opt) {
-  int pos = L->pos, i, o2;
-  if (pos || !opt->classify) return HV_ST_TANGLED;
-  double *M = L->ws->buf + hv__jacobian_work(L->pl) + L->nj;
-  for (i = 0; i < L->nj; i++) M[i] = -N[i];
-  loop_t K = *L;
-  o2 = loop_d(&K, M, err, 0);
-  if (o2 < 0) return o2;
-  if (o2 == LOOP_VALID) return HV_ST_REVERSED;
-  if (K.pos || (o2 == LOOP_INVALID && K.strict)) return HV_ST_TANGLED;
-  return HV_ST_DEGENERATE;
+#ifdef HV_HAVE_GMP
+/* The exact integer net of the element into the workspace (*ZN: nj entries,
+ * followed by nj more for -N): J_true = N' * fz, fz > 0 within a relative 3u. */
+static int exact_net(hv_workspace *ws, const hv__plan *pl, int lagrange, const double *xyz, const double *w,
+                     const hv__netsrc *src, mpz_t **ZNp, double *fz) {
+  size_t zw = hv__jacobian_zwork(pl);
+  int rc, zexp;
+  if ((rc = grow_zbuf(ws, ZTMP + zw + 2 * (size_t)pl->jsp.n))) return rc;
+  mpz_t *Z = ws->zbuf + ZTMP, *ZN = Z + zw;
+  if (src) {
+    if ((rc = src->exact_net(src, pl, ZN, Z, zw, fz))) return rc;
+  } else {
+    hv__jacobian_z(pl, lagrange, xyz, w, ZN, Z, &zexp);
+    /* J_true = N' / L * scale0 * 2^zexp; fz is within a relative 3u */
+    *fz = ldexp(hv__scale0(pl, lagrange), zexp) / mpz_get_d(pl->lcm);
+  }
+  *ZNp = ZN;
+  return 0;
 }
 
-#ifdef HV_HAVE_GMP
+/* classify_d's second loop in exact arithmetic: the same on -N' */
 static int classify_z(loop_t *L, mpz_t *ZN, const hv_options *opt) {
   int i, o2;
   if (L->pos || !opt->classify) return HV_ST_TANGLED;
@@ -478,14 +569,63 @@ static int classify_z(loop_t *L, mpz_t *ZN, const hv_options *opt) {
   o2 = loop_z(&K, M);
   if (o2 < 0) return o2;
   if (o2 == LOOP_VALID) return HV_ST_REVERSED;
-  if (K.pos || (o2 == LOOP_INVALID && K.strict)) return HV_ST_TANGLED;
+  /* a corner of -J proved < 0 is a point where J > 0 */
+  if (o2 == LOOP_INVALID && K.strict) return HV_ST_TANGLED;
   return HV_ST_DEGENERATE;
 }
 #endif
 
+/* The status of an invalid element, proved like a verdict: tangled when J > 0
+ * was proved at a corner during the search (L->pos) or is proved at a corner
+ * of the loop on -J (one where -J < 0); reversed when that loop proves -J > 0
+ * everywhere; degenerate otherwise (J = 0 at the point found, or the budget).
+ * In auto mode any sign that loop cannot decide in double -- and a corner of
+ * -J found <= 0 but not < 0 -- is decided in exact arithmetic, so that the
+ * status does not depend on the arithmetic mode (auto = always). */
+static int classify_d(loop_t *L, const double *N, double err, const hv_options *opt, int lagrange,
+                      const double *xyz, const double *w, const hv__netsrc *src) {
+  int i, o2;
+  if (L->pos || !opt->classify) return HV_ST_TANGLED;
+  double *M = L->ws->buf + hv__jacobian_work(L->pl) + L->nj;
+  for (i = 0; i < L->nj; i++) M[i] = -N[i];
+  loop_t K = *L;
+  o2 = loop_d(&K, M, err, opt->exact == HV_EXACT_AUTO);
+  if (o2 < 0) return o2;
+  if (o2 == LOOP_VALID) return HV_ST_REVERSED;
+  if (o2 == LOOP_INVALID && K.strict) return HV_ST_TANGLED;
+#ifdef HV_HAVE_GMP
+  if (opt->exact == HV_EXACT_AUTO && (o2 == LOOP_ESCALATE || o2 == LOOP_INVALID)) {
+    mpz_t *ZN;
+    double fz;
+    int rc = exact_net(L->ws, L->pl, lagrange, xyz, w, src, &ZN, &fz);
+    if (rc) return rc;
+    return classify_z(L, ZN, opt);
+  }
+#else
+  (void)lagrange; (void)xyz; (void)w; (void)src;
+#endif
+  return HV_ST_DEGENERATE;
+}
+
+int hv__options_check(const hv_options *o) {
+  if (o->max_subdomains < 1 || o->max_depth < 0 || o->max_depth > 1000) return HV_EINVAL;
+  if (o->exact != HV_EXACT_AUTO && o->exact != HV_EXACT_ALWAYS && o->exact != HV_EXACT_NEVER) return HV_EINVAL;
+  return 0;
+}
+
+/* why a loop ended undecided: only exact arithmetic could go on (never mode),
+ * the budget ran out, or pieces too small to split were left */
+static int undecided_status(const loop_t *L) {
+  return L->inexact ? HV_ST_INEXACT : L->out_of_budget ? HV_ST_BUDGET : HV_ST_DEPTH;
+}
+
 void hv_options_default(hv_options *o) {
+  if (!o) return;
   o->max_subdomains = 4096;
-  o->max_depth = 40;
+  /* 50 halvings: past the resolution any margin hovalid is asked to decide
+   * needs (a relative margin m needs pieces of size ~sqrt(m) near a minimum);
+   * the budget, not the depth, is what runs out first */
+  o->max_depth = 50;
   o->exact = HV_EXACT_AUTO;
   o->classify = 1;
 }
@@ -603,6 +743,7 @@ int hv_certify(hv_workspace *ws, const hv_elemtype *t, const double *xyz,
   int rc = check_args(ws, t, xyz, w, &pl);
   if (rc) return rc;
   if (!res) return HV_EINVAL;
+  if ((rc = hv__fpenv_check())) return rc;
   return hv__certify_plan(ws, pl, t->basis == HV_LAGRANGE, xyz, w, opt_in, res);
 }
 
@@ -630,9 +771,7 @@ int hv__certify_net(hv_workspace *ws, const hv__plan *pl, int lagrange, const do
   int rc, nj, out;
   double *N;
   if (opt_in) opt = *opt_in; else hv_options_default(&opt);
-  if (opt.max_subdomains < 1) opt.max_subdomains = 1;
-  if (opt.max_depth < 0) opt.max_depth = 0;
-  if (opt.max_depth > 60) opt.max_depth = 60; /* vertices stay exact dyadic doubles */
+  if (hv__options_check(&opt)) return HV_EINVAL;
 #ifndef HV_HAVE_GMP
   if (opt.exact == HV_EXACT_ALWAYS) return HV_ENOGMP;
   opt.exact = HV_EXACT_NEVER;
@@ -658,29 +797,21 @@ int hv__certify_net(hv_workspace *ws, const hv__plan *pl, int lagrange, const do
     res->jmin_upper = mul_up(L.upper, scale);
     if (out == LOOP_VALID) { res->verdict = HV_VALID; res->status = HV_ST_OK; }
     else if (out == LOOP_UNDECIDED) {
-      res->verdict = HV_UNDECIDED; res->status = L.inexact ? HV_ST_INEXACT : HV_ST_BUDGET;
+      res->verdict = HV_UNDECIDED; res->status = undecided_status(&L);
     } else {
       res->verdict = HV_INVALID;
       memcpy(res->witness_ref, L.witness, sizeof L.witness);
-      res->status = classify_d(&L, N, err, &opt);
+      res->status = classify_d(&L, N, err, &opt, lagrange, xyz, w, src);
       if (res->status < 0) return res->status;
     }
   }
 #ifdef HV_HAVE_GMP
   else {
     /* exact path: integers, no rounding anywhere */
-    size_t zw = hv__jacobian_zwork(pl);
-    int i, allzero = 1, zexp;
+    int i, allzero = 1;
     double fz;
-    if ((rc = grow_zbuf(ws, ZTMP + zw + 2 * (size_t)nj))) return rc;
-    mpz_t *Z = ws->zbuf + ZTMP, *ZN = Z + zw;
-    if (src) {
-      if ((rc = src->exact_net(src, pl, ZN, Z, zw, &fz))) return rc;
-    } else {
-      hv__jacobian_z(pl, lagrange, xyz, w, ZN, Z, &zexp);
-      /* J_true = N' / L * scale0 * 2^zexp; fz is within a relative 3u */
-      fz = ldexp(hv__scale0(pl, lagrange), zexp) / mpz_get_d(pl->lcm);
-    }
+    mpz_t *ZN;
+    if ((rc = exact_net(ws, pl, lagrange, xyz, w, src, &ZN, &fz))) return rc;
     for (i = 0; i < nj; i++) if (mpz_sgn(ZN[i])) allzero = 0;
     res->exact = 1;
     out = loop_z(&L, ZN);
@@ -689,7 +820,7 @@ int hv__certify_net(hv_workspace *ws, const hv__plan *pl, int lagrange, const do
     res->jmin_lower = mul_down(L.lower, fz);
     res->jmin_upper = L.upper <= 0 ? fmin(0, mul_up(L.upper, fz)) : mul_up(L.upper, fz);
     if (out == LOOP_VALID) { res->verdict = HV_VALID; res->status = HV_ST_OK; }
-    else if (out == LOOP_UNDECIDED) { res->verdict = HV_UNDECIDED; res->status = HV_ST_BUDGET; }
+    else if (out == LOOP_UNDECIDED) { res->verdict = HV_UNDECIDED; res->status = undecided_status(&L); }
     else {
       res->verdict = HV_INVALID;
       memcpy(res->witness_ref, L.witness, sizeof L.witness);

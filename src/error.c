@@ -10,6 +10,7 @@ const char *hv_strerror(int code) {
   case HV_EIO: return "cannot open or read file";
   case HV_EFORMAT: return "malformed input file";
   case HV_ENOGMP: return "exact arithmetic requested but hovalid was built without GMP";
+  case HV_EFPENV: return "the floating-point rounding mode is not round-to-nearest";
   default: return "unknown error";
   }
 }
@@ -21,6 +22,6 @@ const char *hv_verdict_name(int v) {
 
 const char *hv_status_name(int s) {
   static const char *n[] = {"ok", "tangled", "reversed", "collapsed", "budget", "inexact",
-                            "nonfinite", "badweight", "unsupported", "degenerate"};
-  return s >= 0 && s <= 9 ? n[s] : "?";
+                            "nonfinite", "badweight", "unsupported", "degenerate", "depth"};
+  return s >= 0 && s <= 10 ? n[s] : "?";
 }

@@ -214,7 +214,12 @@ int hv__parse_double(const char *t, size_t n, double *v);
 #define HV__MSH_SEG 4096
 int hv__read_msh(const char *path, hv_mesh *m, char *err, size_t errlen, size_t seg, int *nfast);
 
-/* certify.c: hv_certify() once the plan is known (no argument checks) */
+/* certify.c: 0, or HV_EFPENV when the calling thread does not round to
+ * nearest (every error bound assumes it) */
+int hv__fpenv_check(void);
+/* certify.c: 0, or HV_EINVAL for options outside their documented ranges */
+int hv__options_check(const hv_options *o);
+/* hv_certify() once the plan is known (no argument checks) */
 int hv__certify_plan(hv_workspace *ws, const hv__plan *pl, int lagrange, const double *xyz,
                      const double *w, const hv_options *opt, hv_result *res);
 /* The sufficient test alone on a float net (entry i at N[i * stride]): when

@@ -70,6 +70,8 @@ static void test_float_vs_exact(void **s) {
       assert_true(rn.verdict == rx.verdict || rn.verdict == HV_UNDECIDED);
     }
     if (rn.verdict != HV_UNDECIDED && rx.verdict != HV_UNDECIDED) assert_int_equal(rn.verdict, rx.verdict);
+    /* statuses are proved too: auto and always agree */
+    if (ra.verdict == HV_INVALID && rx.verdict == HV_INVALID) assert_int_equal(ra.status, rx.status);
     agree += ra.verdict == rx.verdict;
     undec_never += rn.verdict == HV_UNDECIDED;
     ninvalid += rx.verdict == HV_INVALID;
@@ -292,6 +294,130 @@ static void test_statuses(void **s) {
   assert_int_equal(hv_certify(ws, &bad, x, NULL, NULL, &r), HV_EUNSUPPORTED);
 }
 
+static hv_result run_opt(const hv_elemtype *t, const double *x, int budget, int depth, int exact) {
+  hv_options o;
+  hv_result r;
+  hv_options_default(&o);
+  if (budget) o.max_subdomains = budget;
+  if (depth >= 0) o.max_depth = depth;
+  o.exact = exact;
+  assert_int_equal(hv_certify(ws, t, x, NULL, &o, &r), 0);
+  return r;
+}
+
+/* The undecided tail: near-degenerate elements of every family, min J at a
+ * relative margin of 1e-3 .. 1e-15 on either side of 0, as they are and
+ * translated by 1e6.  x_t = x_straight + t d is valid at t = 0; t* (where min J
+ * reaches 0) is found by bisection with a huge budget, then x_{t* (1 +- delta)}
+ * must be decided at DEFAULT options, with the verdict of the huge budget.
+ * (Before the depth limit became geometric, 15 of 84 were undecided at 1e-9.) */
+static void test_undecided_tail(void **s) {
+  int ti, sd, k, undec = 0, total = 0;
+  (void)s;
+  for (ti = 0; ti < NALL; ti++) {
+    const hv_elemtype *t = &ALL_TYPES[ti];
+    if ((t->shape == HV_TRI || t->shape == HV_TET) && t->order == 1) continue; /* J constant */
+    int nn = hv_type_nnodes(t), n = hv_shape_dim(t->shape), i, c, kk, it;
+    for (sd = 0; sd < 3; sd++) {
+      double x0[64 * 3], d[64 * 3], x[64 * 3], A[3][3], lo = 0, hi = 1;
+      int found = 0;
+      for (c = 0; c < 3; c++) for (kk = 0; kk < 3; kk++) A[c][kk] = (c == kk) + 0.2 * rng_sym();
+      for (i = 0; i < nn; i++) {
+        int al[3];
+        hv_type_node_lattice(t, i, al);
+        for (c = 0; c < n; c++) {
+          double v = 0;
+          for (kk = 0; kk < n; kk++) v += A[c][kk] * al[kk] / (double)t->order;
+          x0[i * n + c] = v; d[i * n + c] = 0.3 * rng_sym();
+        }
+      }
+      if (run_opt(t, x0, 0, -1, HV_EXACT_AUTO).verdict != HV_VALID) continue;
+      for (it = 0; it < 12 && !found; it++) {
+        for (i = 0; i < nn * n; i++) x[i] = x0[i] + hi * d[i];
+        if (run_opt(t, x, 100000, 1000, HV_EXACT_AUTO).verdict == HV_INVALID) found = 1;
+        else { lo = hi; hi *= 2; }
+      }
+      if (!found) continue;
+      for (it = 0; it < 200; it++) {
+        double m = 0.5 * (lo + hi);
+        if (m == lo || m == hi) break;
+        for (i = 0; i < nn * n; i++) x[i] = x0[i] + m * d[i];
+        hv_result r = run_opt(t, x, 1000000, 1000, HV_EXACT_AUTO);
+        if (r.verdict == HV_VALID) lo = m; else if (r.verdict == HV_INVALID) hi = m; else break;
+      }
+      for (k = 0; k < 12; k++) {
+        double delta = pow(10, -3.0 * (k % 5 + 1)) * (k < 5 ? -1 : 1), tt = lo * (1 + delta), shift = 0;
+        if (k >= 10) { delta = k == 10 ? -1e-9 : 1e-9; tt = lo * (1 + delta); shift = 1e6; }
+        for (i = 0; i < nn * n; i++) x[i] = x0[i] + tt * d[i] + shift;
+        hv_result r = run_opt(t, x, 0, -1, HV_EXACT_AUTO), rx = run_opt(t, x, 1000000, 1000, HV_EXACT_AUTO);
+        total++;
+        if (r.verdict == HV_UNDECIDED) {
+          undec++;
+          print_message("undecided: %s seed %d delta %g shift %g: %s after %d sub-domains\n", hv_type_name(t), sd,
+                        delta, shift, hv_status_name(r.status), r.subdomains);
+        } else if (rx.verdict != HV_UNDECIDED) assert_int_equal(r.verdict, rx.verdict);
+        check_result(t, x, &r);
+      }
+    }
+  }
+  assert_true(total > 300);
+  assert_int_equal(undec, 0);
+}
+
+/* A depth limit is reported as depth, never as budget, and does not stop the
+ * search elsewhere: with max_depth 0 nothing is split. */
+static void test_depth_status(void **s) {
+  hv_elemtype tl = {HV_TRI, 2, HV_LAGRANGE};
+  double xb[64 * 3];
+  hv_result r;
+  int tries = 0;
+  (void)s;
+  do {
+    make_element(&tl, 0.3, xb);
+    r = run(&tl, xb, NULL, HV_EXACT_AUTO);
+    assert_true(++tries < 10000);
+  } while (!(r.verdict == HV_VALID && r.subdomains > 3));
+  r = run_opt(&tl, xb, 0, 0, HV_EXACT_AUTO);
+  assert_int_equal(r.verdict, HV_UNDECIDED); assert_int_equal(r.status, HV_ST_DEPTH);
+  assert_int_equal(r.subdomains, 1);
+  assert_true(r.jmin_lower <= 0 && r.jmin_upper > 0);
+  r = run_opt(&tl, xb, 0, 0, HV_EXACT_ALWAYS);
+  assert_int_equal(r.verdict, HV_UNDECIDED); assert_int_equal(r.status, HV_ST_DEPTH);
+  r = run_opt(&tl, xb, 1, -1, HV_EXACT_AUTO);
+  assert_int_equal(r.status, HV_ST_BUDGET);
+  /* options out of range are argument errors, not silently clamped */
+  hv_options o;
+  hv_options_default(&o); o.exact = 42;
+  assert_int_equal(hv_certify(ws, &tl, xb, NULL, &o, &r), HV_EINVAL);
+  hv_options_default(&o); o.max_depth = 1001;
+  assert_int_equal(hv_certify(ws, &tl, xb, NULL, &o, &r), HV_EINVAL);
+  hv_options_default(&o); o.max_subdomains = 0;
+  assert_int_equal(hv_certify(ws, &tl, xb, NULL, &o, &r), HV_EINVAL);
+  hv_options_default(NULL); /* harmless */
+}
+
+/* Statuses are proved and do not depend on the arithmetic mode:
+ * - x = (xi1, -xi2^2): J = -2 xi2, 0 on an edge and < 0 elsewhere: degenerate
+ *   (it was called tangled: a corner of -J > 0 was taken for J > 0);
+ * - x = (xi1, -e xi2 - xi2^2), e = 2^-50: J = -e - 2 xi2 < 0 everywhere but
+ *   within rounding of 0 on an edge: reversed with auto and always (auto was
+ *   tangled: the loop on -J never went exact), degenerate with never. */
+static void test_status_proved(void **s) {
+  hv_elemtype t = {HV_TRI, 2, HV_LAGRANGE};
+  double x[12] = {0, 0, 1, 0, 0, -1, 0.5, 0, 0.5, -0.25, 0, -0.25};
+  const double e = 0x1p-50;
+  double y[12] = {0, 0, 1, 0, 0, -1 - e, 0.5, 0, 0.5, -0.25 - e / 2, 0, -0.25 - e / 2};
+  int m;
+  (void)s;
+  for (m = 0; m < 3; m++) {
+    hv_result r = run(&t, x, NULL, m);
+    assert_int_equal(r.verdict, HV_INVALID); assert_int_equal(r.status, HV_ST_DEGENERATE);
+    r = run(&t, y, NULL, m);
+    assert_int_equal(r.verdict, HV_INVALID);
+    assert_int_equal(r.status, m == HV_EXACT_NEVER ? HV_ST_DEGENERATE : HV_ST_REVERSED);
+  }
+}
+
 /* hv_certify_mesh (OpenMP, 4-lane kernels) gives, element by element, exactly
  * what hv_certify gives alone */
 static void test_mesh_equals_single(void **s) {
@@ -448,6 +574,9 @@ static void test_lanes_every_type(void **s) {
 int main(void) {
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(test_statuses),
+    cmocka_unit_test(test_status_proved),
+    cmocka_unit_test(test_depth_status),
+    cmocka_unit_test(test_undecided_tail),
     cmocka_unit_test(test_mesh_equals_single),
     cmocka_unit_test(test_mesh_bad_offsets),
     cmocka_unit_test(test_lanes_every_type),

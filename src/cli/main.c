@@ -40,7 +40,9 @@ static const char *usage =
   "                       filter cannot decide; always: exact for every element; never:\n"
   "                       double only (an undecidable sign gives undecided, never a guess)\n"
   "  --budget=N           sub-domains examined per element before undecided (default 4096)\n"
-  "  --max-depth=N        subdivision depth per element (default 40, at most 60)\n"
+  "  --max-depth=N        smallest piece: sub-domains 2^-N the size of the element are not\n"
+  "                       split further (default 50, at most 1000); undecided pieces are\n"
+  "                       reported as 'depth', a spent budget as 'budget'\n"
   "  --no-classify        do not tell reversed from tangled (saves work on invalid elements)\n"
   "  -h, --help           this help;  --version  the version\n"
   "\n"
@@ -78,7 +80,7 @@ static void fmt_g(char *b, size_t n, double x) {
 #endif
 typedef struct {
   long long n[4];            /* per verdict */
-  long long st[10];          /* per status */
+  long long st[16];          /* per status */
   long long by_type[NTYPE][4];
   long long skip[4][NTYPE]; /* per hv_mesh_skip_reason, per Gmsh type */
   long long skip_vtk[NTYPE]; /* VTK cell types without a Gmsh twin */
@@ -204,7 +206,7 @@ int main(int argc, char **argv) {
     } else if (!strncmp(a, "--budget=", 9)) {
       if (parse_int(a + 9, &opt.max_subdomains, 1, 100000000)) { fprintf(stderr, "hovalid: --budget needs a count >= 1, not '%s'\n", a + 9); return 3; }
     } else if (!strncmp(a, "--max-depth=", 12)) {
-      if (parse_int(a + 12, &opt.max_depth, 0, 60)) { fprintf(stderr, "hovalid: --max-depth must be 0..60, not '%s'\n", a + 12); return 3; }
+      if (parse_int(a + 12, &opt.max_depth, 0, 1000)) { fprintf(stderr, "hovalid: --max-depth must be 0..1000, not '%s'\n", a + 12); return 3; }
     } else if (a[0] == '-' && a[1]) {
       fprintf(stderr, "hovalid: unknown option '%s' (see hovalid --help)\n", a); return 3;
     } else files[nfiles++] = argv[i];
@@ -328,8 +330,8 @@ int main(int argc, char **argv) {
            total, cert, S->n[0], S->n[1], S->n[2], S->n[3]);
     printf(", \"reversed\": %lld, \"tangled\": %lld, \"collapsed\": %lld, \"degenerate\": %lld",
            S->st[HV_ST_REVERSED], S->st[HV_ST_TANGLED], S->st[HV_ST_COLLAPSED], S->st[HV_ST_DEGENERATE]);
-    printf(", \"undecided_budget\": %lld, \"undecided_inexact\": %lld, \"nonfinite\": %lld",
-           S->st[HV_ST_BUDGET], S->st[HV_ST_INEXACT], S->st[HV_ST_NONFINITE]);
+    printf(", \"undecided_budget\": %lld, \"undecided_depth\": %lld, \"undecided_inexact\": %lld, \"nonfinite\": %lld",
+           S->st[HV_ST_BUDGET], S->st[HV_ST_DEPTH], S->st[HV_ST_INEXACT], S->st[HV_ST_NONFINITE]);
     printf(", \"subdivided\": %lld, \"exact\": %lld", S->subdivided, S->exact);
     if (cert) printf(", \"jmin_lower\": %s, \"jmin_upper\": %s",
                      isinf(S->jlo) ? "null" : lo, isinf(S->jhi) ? "null" : hi);
@@ -373,8 +375,8 @@ int main(int argc, char **argv) {
     printf("  valid      %lld\n", S->n[0]);
     printf("  invalid    %lld (reversed %lld, tangled %lld, collapsed %lld, degenerate %lld)\n", S->n[1],
            S->st[HV_ST_REVERSED], S->st[HV_ST_TANGLED], S->st[HV_ST_COLLAPSED], S->st[HV_ST_DEGENERATE]);
-    printf("  undecided  %lld (budget %lld, inexact %lld, non-finite input %lld)\n", S->n[2],
-           S->st[HV_ST_BUDGET], S->st[HV_ST_INEXACT], S->st[HV_ST_NONFINITE]);
+    printf("  undecided  %lld (budget %lld, depth %lld, inexact %lld, non-finite input %lld)\n", S->n[2],
+           S->st[HV_ST_BUDGET], S->st[HV_ST_DEPTH], S->st[HV_ST_INEXACT], S->st[HV_ST_NONFINITE]);
     for (g = 0; g < NTYPE; g++) {
       long long *b = S->by_type[g];
       if (!(b[0] + b[1] + b[2])) continue;
