@@ -7,7 +7,9 @@
  *
  * Conventions
  * - Functions return 0 or a negative HV_E... code; hv_strerror() names it.
- *   A verdict is a result, never an error code.
+ *   A verdict is a result, never an error code.  Arguments are checked: a NULL
+ *   pointer where an object or an output is required, a count or index out of
+ *   range, an option outside its range give HV_EINVAL, never a crash.
  * - All buffers are owned by the caller unless a function says otherwise; every
  *   object allocated by hovalid has exactly one free function.
  * - An hv_context is read-only after hv_context_new(): share it between threads.
@@ -72,7 +74,8 @@ const char *hv_type_name(const hv_elemtype *type);
 /* Gmsh element types.
  * [in]  gmsh_type  Gmsh element type number (e.g. 11 for the 10-node tetrahedron)
  * [out] type       the matching Lagrange hv_elemtype
- * Returns 0, or HV_EUNSUPPORTED (pyramids, serendipity, orders hovalid lacks). */
+ * Returns 0, HV_EINVAL (type NULL) or HV_EUNSUPPORTED (pyramids, serendipity,
+ * orders hovalid lacks). */
 int hv_type_from_gmsh(int gmsh_type, hv_elemtype *type);
 /* Facts about any Gmsh type hovalid knows of (supported or not).
  * [out] dim, nnodes, name (static string); any may be NULL.  Returns 0 or HV_EINVAL. */
@@ -132,13 +135,14 @@ typedef struct hv_context hv_context;
 typedef struct hv_workspace hv_workspace;
 
 /* [out] ctx: tables for every supported type, read-only afterwards (thread-safe).
- * Free with hv_context_free().  Returns 0 or HV_ENOMEM. */
+ * Free with hv_context_free().  Returns 0, HV_EINVAL (ctx NULL) or HV_ENOMEM. */
 int hv_context_new(hv_context **ctx);
 void hv_context_free(hv_context *ctx);
 /* 1 when this build has exact (GMP) arithmetic. */
 int hv_have_gmp(void);
 
-/* [in] ctx  [out] ws: per-thread scratch; free with hv_workspace_free(). */
+/* [in] ctx  [out] ws: per-thread scratch; free with hv_workspace_free().
+ * Returns 0, HV_EINVAL (ctx or ws NULL) or HV_ENOMEM. */
 int hv_workspace_new(const hv_context *ctx, hv_workspace **ws);
 void hv_workspace_free(hv_workspace *ws);
 /* the context a workspace was made for */
@@ -262,7 +266,7 @@ typedef struct {
 
 /* Why hv_certify_mesh() skips element e: 0 (it does not), or one of these. */
 enum { HV_SKIP_LOWER_DIM = 1, HV_SKIP_UNSUPPORTED = 2, HV_SKIP_NOT_PLANAR = 3 };
-int hv_mesh_skip_reason(const hv_mesh *mesh, size_t e);
+int hv_mesh_skip_reason(const hv_mesh *mesh, size_t e); /* HV_EINVAL: e >= nelem */
 
 /* Read a Gmsh .msh file (MSH 2.2 or 4.1, ASCII or binary).  The file is read,
  * and the $Nodes and $Elements sections of an ASCII file parsed, by OpenMP's

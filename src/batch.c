@@ -19,7 +19,10 @@ static int type_skip_reason(const hv_mesh *m, int g) {
   return 0;
 }
 
-int hv_mesh_skip_reason(const hv_mesh *m, size_t e) { return type_skip_reason(m, m->gmsh_type[e]); }
+int hv_mesh_skip_reason(const hv_mesh *m, size_t e) {
+  if (!m || e >= m->nelem) return HV_EINVAL;
+  return type_skip_reason(m, m->gmsh_type[e]);
+}
 
 /* the number of threads to use: n, or OpenMP's default when n <= 0 (1 without OpenMP) */
 static int thread_count(int n) {

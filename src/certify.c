@@ -66,6 +66,9 @@ static double min_d(const double *restrict x, int n, int s) {
 /* ---- workspace ------------------------------------------------------------ */
 
 int hv_workspace_new(const hv_context *ctx, hv_workspace **out) {
+  if (!out) return HV_EINVAL;
+  *out = NULL;
+  if (!ctx) return HV_EINVAL;
   hv_workspace *ws = calloc(1, sizeof *ws);
   if (!ws) return HV_ENOMEM;
   ws->ctx = ctx;
@@ -728,7 +731,7 @@ int hv_control_coefficients(hv_workspace *ws, const hv_elemtype *t, const double
   double scale;
   int rc = check_args(ws, t, xyz, w, &pl);
   if (rc) return rc;
-  if (!ncoef) return HV_EINVAL;
+  if (!ncoef || (coef && !err)) return HV_EINVAL;
   if (!coef) { *ncoef = pl->jsp.n; return 0; }
   if (*ncoef < pl->jsp.n) return HV_EINVAL;
   *ncoef = pl->jsp.n;

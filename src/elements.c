@@ -52,6 +52,7 @@ const char *hv_type_name(const hv_elemtype *t) {
 
 int hv_type_from_gmsh(int gmsh_type, hv_elemtype *t) {
   const hv__gmsh_type *g = hv__gmsh_find(gmsh_type);
+  if (!t) return HV_EINVAL;
   if (!g || !g->shape) return HV_EUNSUPPORTED;
   t->shape = g->shape; t->order = g->order; t->basis = HV_LAGRANGE;
   return 0;
@@ -69,7 +70,7 @@ int hv_gmsh_type_info(int gmsh_type, int *dim, int *nnodes, const char **name) {
 int hv_type_node_lattice(const hv_elemtype *t, int i, int alpha[3]) {
   const hv__gmsh_type *g;
   int k, n;
-  if (!t) return HV_EINVAL;
+  if (!t || !alpha) return HV_EINVAL;
   g = gmsh_of(t->shape, t->order);
   if (!g || i < 0 || i >= g->nnodes) return HV_EINVAL;
   n = hv_shape_dim(t->shape);
@@ -374,6 +375,8 @@ static void plan_free(hv__plan *pl) {
 }
 
 int hv_context_new(hv_context **out) {
+  if (!out) return HV_EINVAL;
+  *out = NULL;
   hv_context *ctx = calloc(1, sizeof *ctx);
   int m, d, i, r, np = 0, rc = 0;
   if (!ctx) return HV_ENOMEM;

@@ -1,6 +1,7 @@
 /* The decision procedure: float path against exact path, invariances,
  * near-degenerate cases, statuses. */
 #include "testutil.h"
+#include <fenv.h>
 
 static hv_context *ctx;
 static hv_workspace *ws;
@@ -418,6 +419,47 @@ static void test_status_proved(void **s) {
   }
 }
 
+/* Every public function checks its arguments: NULL outputs and objects,
+ * out-of-range counts give HV_EINVAL, never a crash; a rounding mode other
+ * than nearest gives HV_EFPENV (every error bound assumes it). */
+static void test_arguments(void **s) {
+  hv_elemtype t = {HV_TRI, 2, HV_LAGRANGE}, bad = {HV_TRI, 9, HV_LAGRANGE};
+  double x[12] = {0, 0, 1, 0, 0, 1, 0.5, 0, 0.5, 0.5, 0, 0.5}, coef[16], err;
+  hv_workspace *w = (hv_workspace *)&err;
+  hv_result r;
+  int a[3], n = 16;
+  (void)s;
+  assert_int_equal(hv_context_new(NULL), HV_EINVAL);
+  assert_int_equal(hv_workspace_new(NULL, &w), HV_EINVAL);
+  assert_null(w);
+  assert_int_equal(hv_workspace_new(ctx, NULL), HV_EINVAL);
+  assert_int_equal(hv_type_from_gmsh(9, NULL), HV_EINVAL);
+  assert_int_equal(hv_type_node_lattice(&t, 0, NULL), HV_EINVAL);
+  assert_int_equal(hv_type_node_lattice(NULL, 0, a), HV_EINVAL);
+  assert_int_equal(hv_type_node_lattice(&t, 6, a), HV_EINVAL);
+  assert_int_equal(hv_control_coefficients(ws, &t, x, NULL, coef, &n, NULL), HV_EINVAL);
+  assert_int_equal(hv_control_coefficients(ws, &t, x, NULL, coef, NULL, &err), HV_EINVAL);
+  assert_int_equal(hv_control_coefficients(NULL, &t, x, NULL, coef, &n, &err), HV_EINVAL);
+  assert_int_equal(hv_certify(ws, &t, NULL, NULL, NULL, &r), HV_EINVAL);
+  assert_int_equal(hv_certify(ws, &t, x, NULL, NULL, NULL), HV_EINVAL);
+  assert_int_equal(hv_certify(ws, NULL, x, NULL, NULL, &r), HV_EINVAL);
+  assert_int_equal(hv_certify(ws, &bad, x, NULL, NULL, &r), HV_EUNSUPPORTED);
+  assert_int_equal(hv_certify_mesh(ctx, NULL, NULL, 1, &r), HV_EINVAL);
+  assert_int_equal(hv_certify_patches(ctx, NULL, -1, NULL, 1, NULL, &r), HV_EINVAL);
+  hv_mesh m;
+  memset(&m, 0, sizeof m);
+  assert_int_equal(hv_mesh_skip_reason(&m, 0), HV_EINVAL);
+  assert_int_equal(hv_mesh_skip_reason(NULL, 0), HV_EINVAL);
+  assert_int_equal(hv_certify(ws, &t, x, NULL, NULL, &r), 0);
+  /* the rounding mode */
+  assert_int_equal(fesetround(FE_UPWARD), 0);
+  int rc = hv_certify(ws, &t, x, NULL, NULL, &r);
+  fesetround(FE_TONEAREST);
+  assert_int_equal(rc, HV_EFPENV);
+  assert_string_equal(hv_strerror(HV_EFPENV), "the floating-point rounding mode is not round-to-nearest");
+  assert_int_equal(hv_certify(ws, &t, x, NULL, NULL, &r), 0);
+}
+
 /* hv_certify_mesh (OpenMP, 4-lane kernels) gives, element by element, exactly
  * what hv_certify gives alone */
 static void test_mesh_equals_single(void **s) {
@@ -575,6 +617,7 @@ int main(void) {
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(test_statuses),
     cmocka_unit_test(test_status_proved),
+    cmocka_unit_test(test_arguments),
     cmocka_unit_test(test_depth_status),
     cmocka_unit_test(test_undecided_tail),
     cmocka_unit_test(test_mesh_equals_single),
