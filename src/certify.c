@@ -43,24 +43,29 @@ typedef struct {
 } node_t;
 
 /* min of x[0], x[s], ..., x[(n-1) s], n >= 1: four independent chains (min is
- * exact, so the order does not matter; one chain is latency-bound) */
+ * exact, so the order does not matter; one chain is latency-bound).  A
+ * comparison with NaN is false, so a plain min would skip a NaN coefficient
+ * and could prove a net valid on the others: z = sum of x * 0 is 0 for finite
+ * coefficients and NaN when one is NaN or infinite, and the result m + z (= m
+ * exactly when z = 0) is then NaN, which no test takes for > 0. */
 static double min_d(const double *restrict x, int n, int s) {
-  double m0 = x[0], m1 = x[0], m2 = x[0], m3 = x[0];
+  double m0 = x[0], m1 = x[0], m2 = x[0], m3 = x[0], z = 0;
   int i;
   if (n < 12) { /* short nets: one chain is as fast */
-    for (i = 1; i < n; i++) m0 = x[i * s] < m0 ? x[i * s] : m0;
-    return m0;
+    for (i = 1; i < n; i++) { m0 = x[i * s] < m0 ? x[i * s] : m0; z += x[i * s] * 0; }
+    return m0 + (z + x[0] * 0);
   }
   for (i = 0; i + 4 <= n; i += 4) {
     m0 = x[i * s] < m0 ? x[i * s] : m0;
     m1 = x[(i + 1) * s] < m1 ? x[(i + 1) * s] : m1;
     m2 = x[(i + 2) * s] < m2 ? x[(i + 2) * s] : m2;
     m3 = x[(i + 3) * s] < m3 ? x[(i + 3) * s] : m3;
+    z += (x[i * s] + x[(i + 1) * s] + x[(i + 2) * s] + x[(i + 3) * s]) * 0;
   }
-  for (; i < n; i++) m0 = x[i * s] < m0 ? x[i * s] : m0;
+  for (; i < n; i++) { m0 = x[i * s] < m0 ? x[i * s] : m0; z += x[i * s] * 0; }
   m0 = m1 < m0 ? m1 : m0;
   m2 = m3 < m2 ? m3 : m2;
-  return m2 < m0 ? m2 : m0;
+  return (m2 < m0 ? m2 : m0) + z;
 }
 
 /* ---- workspace ------------------------------------------------------------ */
@@ -313,7 +318,9 @@ typedef struct {
   const hv_options *opt;
   int nj;
   /* out */
-  double lower, upper;  /* in units of the net */
+  double lower, upper;  /* in units of the net (float loop), of J (exact loop) */
+  double fz;            /* exact loop: J_true = N' 2^-shift fz 2^fze */
+  int fze;
   double witness[3];
   int count, inexact;
   int stuck;          /* sub-domains dropped undecided: too small to split (depth) */
@@ -323,12 +330,14 @@ typedef struct {
   int strict;         /* the witness has J < 0 proved (not just <= 0) */
 } loop_t;
 
+/* min and max |.| of a net; NaN (never > 0) when a coefficient is not finite
+ * (see min_d) */
 static double net_min(const double *c, int n, double *amax) {
-  double m = INFINITY, a = 0;
+  double m = INFINITY, a = 0, z = 0;
   int i;
-  for (i = 0; i < n; i++) { if (c[i] < m) m = c[i]; if (fabs(c[i]) > a) a = fabs(c[i]); }
+  for (i = 0; i < n; i++) { if (c[i] < m) m = c[i]; if (fabs(c[i]) > a) a = fabs(c[i]); z += c[i] * 0; }
   *amax = a;
-  return m;
+  return m + z;
 }
 
 /* Float loop on the net N (nj doubles, uniform error bound err).
@@ -425,30 +434,47 @@ static int loop_d(loop_t *L, const double *N, double err, int allow_escalate) {
 }
 
 #ifdef HV_HAVE_GMP
-/* approximate value of c / 2^shift, for ordering only */
-static double zval(mpz_t c, int shift) {
+/* The exact loop's bounds are in units of J: J_true = c 2^-shift fz for a
+ * coefficient c of a piece, fz > 0 known within a relative 3u (exact_net).
+ * c 2^-shift alone may be far outside the doubles (a weight of 1e-300 makes
+ * the integers huge: the old bounds were "[inf, inf] (proved)"), so the
+ * exponents are added apart: c = d 2^e with d truncated toward zero
+ * (mpz_get_d_2exp: |d| in [1/2, 1), relative error below 2^-52 = 2u), fz =
+ * fm 2^fe exactly (frexp). */
+
+/* approximate value, for ordering only */
+static double zval(mpz_t c, long shift, double fz) {
   long e;
-  double d = mpz_get_d_2exp(&e, c);
-  return ldexp(d, (int)(e - shift));
+  int fe;
+  double d = mpz_get_d_2exp(&e, c), fm = frexp(fz, &fe);
+  long E = e - shift + fe;
+  return ldexp(d * fm, (int)(E < -4000 ? -4000 : E > 4000 ? 4000 : E));
 }
 
-/* a double <= c / 2^shift (proved) */
-static double zdown(mpz_t c, int shift) {
-  double d = mpz_get_d(c); /* truncates toward zero */
-  if (mpz_sgn(c) < 0) d = hv__down(d);
-  if (d == -INFINITY || d == INFINITY) return d;
-  double r = ldexp(d, -shift);
-  return (r != 0 && fabs(r) < 0x1p-1000) ? hv__down(r) : r;
+/* a double <= c 2^-shift fz (dir < 0) or >= it (dir > 0), proved.  For c > 0
+ * going down: d fm (1 - 12u) rounded twice is at most c' fz (1 + 3u)(1 + u)^2
+ * (1 - 12u) < c' fz with c' = d 2^e <= c; for c < 0 going down |d| >=
+ * |c| 2^-e (1 - 2u) and the factor 1 + 12u makes the product at least
+ * |c| fz (1 - 2u)(1 - 3u)(1 - u)^2 (1 + 12u) > |c| fz in magnitude; going up
+ * is the mirror image.  The power of two is then exact unless the result
+ * leaves the normal range: above DBL_MAX the bound saturates (a lower bound
+ * DBL_MAX of a larger value, or -inf / +inf outward); below 2^-1000 it is
+ * replaced by 0 toward the value's sign and by -+2^-999 away from it. */
+static double zbound(mpz_t c, long shift, double fz, int dir) {
+  int sg = mpz_sgn(c), fe;
+  long e;
+  if (!sg) return 0;
+  double d = mpz_get_d_2exp(&e, c), fm = frexp(fz, &fe);
+  int outward = (sg < 0) == (dir < 0); /* the bound is farther from 0 than the value */
+  double r = d * fm * (outward ? 1 + 12 * U : 1 - 12 * U);
+  long E = e - shift + fe;
+  r = ldexp(r, (int)(E < -4000 ? -4000 : E > 4000 ? 4000 : E));
+  if (!(fabs(r) <= DBL_MAX)) return outward ? (sg < 0 ? -INFINITY : INFINITY) : (sg < 0 ? -DBL_MAX : DBL_MAX);
+  if (!(fabs(r) >= 0x1p-1000)) return outward ? (sg < 0 ? -0x1p-999 : 0x1p-999) : 0;
+  return r;
 }
-
-/* a double >= c / 2^shift (proved) */
-static double zup(mpz_t c, int shift) {
-  double d = mpz_get_d(c);
-  if (mpz_sgn(c) > 0) d = hv__up(d);
-  if (d == -INFINITY || d == INFINITY) return d;
-  double r = ldexp(d, -shift);
-  return (r != 0 && fabs(r) < 0x1p-1000) ? hv__up(r) : r;
-}
+static double zdown(mpz_t c, long shift, double fz) { return zbound(c, shift, fz, -1); }
+static double zup(mpz_t c, long shift, double fz) { return zbound(c, shift, fz, 1); }
 
 static int zmin(mpz_t *c, int n) {
   int i, m = 0;
@@ -470,7 +496,7 @@ static int loop_z(loop_t *L, mpz_t *N) {
   for (i = 0; i < nj; i++) mpz_set(ws->zpool[i], N[i]);
   root_geometry(pl, &nd[0]);
   nd[0].shift = 0; nd[0].depth = 0; nd[0].err = 0;
-  nd[0].lower = zval(N[zmin(N, nj)], 0);
+  nd[0].lower = zval(N[zmin(N, nj)], -L->fze, L->fz);
   nslot = 1;
   hp.h = ws->heap; hp.n = 0; hp.nd = nd;
   heap_push(&hp, 0);
@@ -484,28 +510,28 @@ static int loop_z(loop_t *L, mpz_t *N) {
     int neg = -1;
     for (ci = 0; ci < pl->ncorner; ci++) {
       mpz_ptr v = c[pl->corner[ci]];
-      double up = zup(v, cur->shift);
+      double up = zup(v, cur->shift - L->fze, L->fz);
       if (up < L->upper) L->upper = up;
       if (mpz_sgn(v) <= 0 && neg < 0) { neg = ci; L->strict = mpz_sgn(v) < 0; }
       if (mpz_sgn(v) > 0) L->pos = 1;
     }
     if (neg >= 0) {
       corner_point(pl, cur, neg, L->witness);
-      L->lower = zdown(c[m], cur->shift);
+      L->lower = zdown(c[m], cur->shift - L->fze, L->fz);
       return LOOP_INVALID;
     }
     if (mpz_sgn(c[m]) > 0) {
       if (L->stuck) { L->lower = L->stuck_lower; return LOOP_UNDECIDED; }
-      L->lower = zdown(c[m], cur->shift); return LOOP_VALID;
+      L->lower = zdown(c[m], cur->shift - L->fze, L->fz); return LOOP_VALID;
     }
     if (L->count >= L->opt->max_subdomains) {
-      L->lower = fmin(zdown(c[m], cur->shift), L->stuck_lower);
+      L->lower = fmin(zdown(c[m], cur->shift - L->fze, L->fz), L->stuck_lower);
       L->out_of_budget = 1;
       return LOOP_UNDECIDED;
     }
     int sp = choose_split(pl, cur, &len2), ls, rs;
     if (!can_split(pl, cur, sp, len2, root2, L->opt->max_depth)) {
-      double lo = zdown(c[m], cur->shift);
+      double lo = zdown(c[m], cur->shift - L->fze, L->fz);
       L->stuck++;
       if (lo < L->stuck_lower) L->stuck_lower = lo;
       ws->freel[nfree++] = s;
@@ -523,8 +549,8 @@ static int loop_z(loop_t *L, mpz_t *N) {
     nd[ls].shift = nd[rs].shift = cur->shift + deg;
     nd[ls].err = nd[rs].err = 0;
     mpz_t *lc = ws->zpool + (size_t)ls * nj, *rz = ws->zpool + (size_t)rs * nj;
-    nd[ls].lower = zval(lc[zmin(lc, nj)], nd[ls].shift);
-    nd[rs].lower = zval(rz[zmin(rz, nj)], nd[rs].shift);
+    nd[ls].lower = zval(lc[zmin(lc, nj)], nd[ls].shift - L->fze, L->fz);
+    nd[rs].lower = zval(rz[zmin(rz, nj)], nd[rs].shift - L->fze, L->fz);
     ws->freel[nfree++] = s;
     heap_push(&hp, ls);
     heap_push(&hp, rs);
@@ -544,19 +570,24 @@ static int grow_zbuf(hv_workspace *ws, size_t n) {
 
 #ifdef HV_HAVE_GMP
 /* The exact integer net of the element into the workspace (*ZN: nj entries,
- * followed by nj more for -N): J_true = N' * fz, fz > 0 within a relative 3u. */
+ * followed by nj more for -N): J_true = N' * fz * 2^fze, fz > 0 within a
+ * relative 3u. */
 static int exact_net(hv_workspace *ws, const hv__plan *pl, int lagrange, const double *xyz, const double *w,
-                     const hv__netsrc *src, mpz_t **ZNp, double *fz) {
+                     const hv__netsrc *src, mpz_t **ZNp, double *fz, int *fze) {
   size_t zw = hv__jacobian_zwork(pl);
   int rc, zexp;
   if ((rc = grow_zbuf(ws, ZTMP + zw + 2 * (size_t)pl->jsp.n))) return rc;
   mpz_t *Z = ws->zbuf + ZTMP, *ZN = Z + zw;
   if (src) {
     if ((rc = src->exact_net(src, pl, ZN, Z, zw, fz))) return rc;
+    *fze = 0;
   } else {
     hv__jacobian_z(pl, lagrange, xyz, w, ZN, Z, &zexp);
-    /* J_true = N' / L * scale0 * 2^zexp; fz is within a relative 3u */
-    *fz = ldexp(hv__scale0(pl, lagrange), zexp) / mpz_get_d(pl->lcm);
+    /* J_true = N' / L * scale0 * 2^zexp; fz is within a relative 3u, and the
+     * power of two is kept apart (2^zexp alone may be out of range: huge or
+     * tiny weights make huge integers) */
+    *fz = hv__scale0(pl, lagrange) / mpz_get_d(pl->lcm);
+    *fze = zexp;
   }
   *ZNp = ZN;
   return 0;
@@ -600,8 +631,9 @@ static int classify_d(loop_t *L, const double *N, double err, const hv_options *
   if (opt->exact == HV_EXACT_AUTO && (o2 == LOOP_ESCALATE || o2 == LOOP_INVALID)) {
     mpz_t *ZN;
     double fz;
-    int rc = exact_net(L->ws, L->pl, lagrange, xyz, w, src, &ZN, &fz);
+    int fze, rc = exact_net(L->ws, L->pl, lagrange, xyz, w, src, &ZN, &fz, &fze);
     if (rc) return rc;
+    L->fz = fz; L->fze = fze;
     return classify_z(L, ZN, opt);
   }
 #else
@@ -667,28 +699,30 @@ int hv__sufficient(const hv__plan *pl, const double *N, int stride, double err, 
  * caller).  ok[l] = 1 when lane l is valid by the test and in that range: then
  * lo[l], up[l] are exactly what sufficient_min stores; otherwise sufficient_min
  * itself decides.  Minima: two chains per lane (min is exact: any order gives
- * the same value when no coefficient is NaN; a lane with NaN coefficients
- * comes from non-finite input, which the caller never uses).  Built for AVX2
+ * the same value when no coefficient is NaN; z[l] = sum of N * 0 makes t[l]
+ * NaN when a coefficient is NaN or infinite, as in min_d, and such a lane is
+ * not ok).  Built for AVX2
  * and calls nothing: code built without AVX called from an AVX clone runs in
  * the slow dirty-upper state (it made the P2 tet benchmark 2.5x slower). */
 HV__WIDE static void lanes_sufficient(const double *restrict N4, int nj, const int *restrict corner, int ncorner,
                                       const double *restrict err, double scale, double *restrict lo,
                                       double *restrict up, int *restrict ok) {
-  double a[4], b[4], cm[4], t[4], sm[4];
+  double a[4], b[4], cm[4], t[4], sm[4], z[4];
   uint64_t bt[4], bs[4];
   int i, l;
-  for (l = 0; l < 4; l++) { a[l] = N4[l]; b[l] = N4[l]; cm[l] = N4[4 * corner[0] + l]; }
+  for (l = 0; l < 4; l++) { a[l] = N4[l]; b[l] = N4[l]; cm[l] = N4[4 * corner[0] + l]; z[l] = N4[l] * 0; }
   for (i = 1; i + 1 < nj; i += 2)
     for (l = 0; l < 4; l++) {
       a[l] = N4[4 * i + l] < a[l] ? N4[4 * i + l] : a[l];
       b[l] = N4[4 * i + 4 + l] < b[l] ? N4[4 * i + 4 + l] : b[l];
+      z[l] += (N4[4 * i + l] + N4[4 * i + 4 + l]) * 0;
     }
   for (; i < nj; i++)
-    for (l = 0; l < 4; l++) a[l] = N4[4 * i + l] < a[l] ? N4[4 * i + l] : a[l];
+    for (l = 0; l < 4; l++) { a[l] = N4[4 * i + l] < a[l] ? N4[4 * i + l] : a[l]; z[l] += N4[4 * i + l] * 0; }
   for (i = 1; i < ncorner; i++)
     for (l = 0; l < 4; l++) cm[l] = N4[4 * corner[i] + l] < cm[l] ? N4[4 * corner[i] + l] : cm[l];
   for (l = 0; l < 4; l++) {
-    t[l] = (b[l] < a[l] ? b[l] : a[l]) - err[l];
+    t[l] = (b[l] < a[l] ? b[l] : a[l]) - err[l] + z[l];
     sm[l] = cm[l] + err[l];
   }
   memcpy(bt, t, sizeof t); memcpy(bs, sm, sizeof sm);
@@ -813,15 +847,17 @@ int hv__certify_net(hv_workspace *ws, const hv__plan *pl, int lagrange, const do
     /* exact path: integers, no rounding anywhere */
     int i, allzero = 1;
     double fz;
+    int fze;
     mpz_t *ZN;
-    if ((rc = exact_net(ws, pl, lagrange, xyz, w, src, &ZN, &fz))) return rc;
+    if ((rc = exact_net(ws, pl, lagrange, xyz, w, src, &ZN, &fz, &fze))) return rc;
     for (i = 0; i < nj; i++) if (mpz_sgn(ZN[i])) allzero = 0;
     res->exact = 1;
+    L.fz = fz; L.fze = fze;
     out = loop_z(&L, ZN);
     if (out < 0) return out;
     res->subdomains = L.count;
-    res->jmin_lower = mul_down(L.lower, fz);
-    res->jmin_upper = L.upper <= 0 ? fmin(0, mul_up(L.upper, fz)) : mul_up(L.upper, fz);
+    res->jmin_lower = L.lower; /* already in units of J (zbound) */
+    res->jmin_upper = L.upper;
     if (out == LOOP_VALID) { res->verdict = HV_VALID; res->status = HV_ST_OK; }
     else if (out == LOOP_UNDECIDED) { res->verdict = HV_UNDECIDED; res->status = undecided_status(&L); }
     else {

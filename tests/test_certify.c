@@ -419,6 +419,59 @@ static void test_status_proved(void **s) {
   }
 }
 
+/* A NaN or infinite coefficient never lets a net pass the sufficient test (a
+ * comparison with NaN is false: a plain min would skip it), whether one net
+ * at a time or four in lanes. */
+static void test_nan_coefficient(void **s) {
+  static const hv_elemtype types[] = {{HV_TRI, 2, 0}, {HV_TET, 2, 0}, {HV_HEX, 2, 0}};
+  int ti, i, l;
+  (void)s;
+  for (ti = 0; ti < 3; ti++) {
+    const hv__plan *pl = hv__plan_find(ctx, &types[ti], 0);
+    int nj = pl->jsp.n;
+    double *N = malloc(sizeof(double) * nj), *N4 = malloc(sizeof(double) * 4 * nj), err4[4] = {1e-12, 1e-12, 1e-12, 1e-12};
+    hv_result r[4];
+    int use[4] = {1, 1, 1, 1}, done[4];
+    for (i = 0; i < nj; i++) {
+      N[i] = 1;
+      for (l = 0; l < 4; l++) N4[4 * i + l] = 1;
+    }
+    assert_int_equal(hv__sufficient(pl, N, 1, 1e-12, 1, r), 1); /* the control: valid */
+    for (i = 0; i < nj; i += nj / 3 + 1) {
+      double bad = i % 2 ? NAN : INFINITY;
+      N[i] = bad;
+      assert_int_equal(hv__sufficient(pl, N, 1, 1e-12, 1, r), 0);
+      N[i] = 1;
+      N4[4 * i + 2] = bad;
+      hv__sufficient4(pl, N4, err4, 1, use, done, r);
+      assert_int_equal(done[0], 1); assert_int_equal(done[1], 1);
+      assert_int_equal(done[2], 0); assert_int_equal(done[3], 1);
+      N4[4 * i + 2] = 1;
+    }
+    free(N); free(N4);
+  }
+}
+
+/* Tiny and denormal weights: the exact path's integers are huge, and its
+ * bounds once overflowed to "[inf, inf] (proved)" for a valid element.  Every
+ * bound must now be a finite proved interval (0 and 2^-999 where S itself is
+ * below the doubles). */
+static void test_tiny_weights(void **s) {
+  hv_elemtype t = {HV_TRI, 2, HV_BEZIER};
+  double x[12] = {0, 0, 1, 0, 0, 1, 0.5, 0, 0.5, 0.5, 0, 0.5};
+  double ws_[][6] = {{1e-300, 1, 1, 1, 1, 1}, {1, 1, 1, 1e-300, 1, 1}, {4.9e-324, 1, 1, 1, 1, 1},
+                     {1e300, 1, 1, 1, 1, 1e-300}, {1e-200, 1e-200, 1e-200, 1e-200, 1e-200, 1e-200}};
+  int k, m;
+  (void)s;
+  for (k = 0; k < 5; k++)
+    for (m = 0; m < 2; m++) {
+      hv_result r = run(&t, x, ws_[k], m);
+      assert_int_equal(r.verdict, HV_VALID);
+      assert_true(r.jmin_lower >= 0 && r.jmin_lower <= r.jmin_upper);
+      if (r.exact) assert_true(r.jmin_upper < INFINITY);
+    }
+}
+
 /* Every public function checks its arguments: NULL outputs and objects,
  * out-of-range counts give HV_EINVAL, never a crash; a rounding mode other
  * than nearest gives HV_EFPENV (every error bound assumes it). */
@@ -618,6 +671,8 @@ int main(void) {
     cmocka_unit_test(test_statuses),
     cmocka_unit_test(test_status_proved),
     cmocka_unit_test(test_arguments),
+    cmocka_unit_test(test_tiny_weights),
+    cmocka_unit_test(test_nan_coefficient),
     cmocka_unit_test(test_depth_status),
     cmocka_unit_test(test_undecided_tail),
     cmocka_unit_test(test_mesh_equals_single),
