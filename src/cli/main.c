@@ -21,7 +21,8 @@ static const char *usage =
   "(valid), or exhibit a point where J <= 0 (invalid, with the witness), or -- only when\n"
   "the per-element budget runs out -- say undecided with proved bounds on min J.\n"
   "\n"
-  "Input: Gmsh .msh files (MSH 2.2 and 4.1, ASCII and binary); VTK unstructured grids\n"
+  "Input, recognised by content (FILE '-' is standard input): Gmsh .msh files\n"
+  "(MSH 2.2 and 4.1, ASCII and binary); VTK unstructured grids\n"
   "(.vtu XML, ascii or inline binary; legacy ASCII .vtk) with Lagrange, Bezier (rational\n"
   "with RationalWeights) and quadratic cells; MFEM NURBS meshes (every knot span of every\n"
   "patch is certified; CSV rows patch:i:j[:k]).  Triangles and tets of\n"
@@ -50,7 +51,7 @@ static const char *usage =
   "hexes, unit triangle x [0,1] for prisms (Gmsh's [-1,1] boxes give J / 2^n).\n"
   "\n"
   "Exit status: 0 all valid, 1 some invalid, 2 some undecided and none invalid,\n"
-  "3 bad usage or unreadable input.\n"
+  "3 bad usage, unreadable input or unwritable output (then no CSV is left).\n"
   "\n"
   "Example:  hovalid -j 2 --elements=report.csv mesh.msh\n";
 
