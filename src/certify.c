@@ -45,27 +45,28 @@ typedef struct {
 /* min of x[0], x[s], ..., x[(n-1) s], n >= 1: four independent chains (min is
  * exact, so the order does not matter; one chain is latency-bound).  A
  * comparison with NaN is false, so a plain min would skip a NaN coefficient
- * and could prove a net valid on the others: z = sum of x * 0 is 0 for finite
- * coefficients and NaN when one is NaN or infinite, and the result m + z (= m
- * exactly when z = 0) is then NaN, which no test takes for > 0. */
+ * and could prove a net valid on the others: with z = sum of the x, z - z is 0
+ * when z is finite and NaN when a coefficient is NaN or infinite (or the sum
+ * overflows: then the net is just not proved), and the result m + (z - z) (= m
+ * exactly when it is 0) is then NaN, which no test takes for > 0. */
 static double min_d(const double *restrict x, int n, int s) {
   double m0 = x[0], m1 = x[0], m2 = x[0], m3 = x[0], z = 0;
   int i;
   if (n < 12) { /* short nets: one chain is as fast */
-    for (i = 1; i < n; i++) { m0 = x[i * s] < m0 ? x[i * s] : m0; z += x[i * s] * 0; }
-    return m0 + (z + x[0] * 0);
+    for (i = 0; i < n; i++) { m0 = x[i * s] < m0 ? x[i * s] : m0; z += x[i * s]; }
+    return m0 + (z - z);
   }
   for (i = 0; i + 4 <= n; i += 4) {
     m0 = x[i * s] < m0 ? x[i * s] : m0;
     m1 = x[(i + 1) * s] < m1 ? x[(i + 1) * s] : m1;
     m2 = x[(i + 2) * s] < m2 ? x[(i + 2) * s] : m2;
     m3 = x[(i + 3) * s] < m3 ? x[(i + 3) * s] : m3;
-    z += (x[i * s] + x[(i + 1) * s] + x[(i + 2) * s] + x[(i + 3) * s]) * 0;
+    z += x[i * s] + x[(i + 1) * s] + x[(i + 2) * s] + x[(i + 3) * s];
   }
-  for (; i < n; i++) { m0 = x[i * s] < m0 ? x[i * s] : m0; z += x[i * s] * 0; }
+  for (; i < n; i++) { m0 = x[i * s] < m0 ? x[i * s] : m0; z += x[i * s]; }
   m0 = m1 < m0 ? m1 : m0;
   m2 = m3 < m2 ? m3 : m2;
-  return (m2 < m0 ? m2 : m0) + z;
+  return (m2 < m0 ? m2 : m0) + (z - z);
 }
 
 /* ---- workspace ------------------------------------------------------------ */
@@ -335,9 +336,9 @@ typedef struct {
 static double net_min(const double *c, int n, double *amax) {
   double m = INFINITY, a = 0, z = 0;
   int i;
-  for (i = 0; i < n; i++) { if (c[i] < m) m = c[i]; if (fabs(c[i]) > a) a = fabs(c[i]); z += c[i] * 0; }
+  for (i = 0; i < n; i++) { if (c[i] < m) m = c[i]; if (fabs(c[i]) > a) a = fabs(c[i]); z += c[i]; }
   *amax = a;
-  return m + z;
+  return m + (z - z);
 }
 
 /* Float loop on the net N (nj doubles, uniform error bound err).
@@ -699,9 +700,9 @@ int hv__sufficient(const hv__plan *pl, const double *N, int stride, double err, 
  * caller).  ok[l] = 1 when lane l is valid by the test and in that range: then
  * lo[l], up[l] are exactly what sufficient_min stores; otherwise sufficient_min
  * itself decides.  Minima: two chains per lane (min is exact: any order gives
- * the same value when no coefficient is NaN; z[l] = sum of N * 0 makes t[l]
- * NaN when a coefficient is NaN or infinite, as in min_d, and such a lane is
- * not ok).  Built for AVX2
+ * the same value when no coefficient is NaN; with z[l] = sum of N, z - z makes
+ * t[l] NaN when a coefficient is NaN or infinite, as in min_d, and such a lane
+ * is not ok).  Built for AVX2
  * and calls nothing: code built without AVX called from an AVX clone runs in
  * the slow dirty-upper state (it made the P2 tet benchmark 2.5x slower). */
 HV__WIDE static void lanes_sufficient(const double *restrict N4, int nj, const int *restrict corner, int ncorner,
@@ -710,19 +711,19 @@ HV__WIDE static void lanes_sufficient(const double *restrict N4, int nj, const i
   double a[4], b[4], cm[4], t[4], sm[4], z[4];
   uint64_t bt[4], bs[4];
   int i, l;
-  for (l = 0; l < 4; l++) { a[l] = N4[l]; b[l] = N4[l]; cm[l] = N4[4 * corner[0] + l]; z[l] = N4[l] * 0; }
+  for (l = 0; l < 4; l++) { a[l] = N4[l]; b[l] = N4[l]; cm[l] = N4[4 * corner[0] + l]; z[l] = N4[l]; }
   for (i = 1; i + 1 < nj; i += 2)
     for (l = 0; l < 4; l++) {
       a[l] = N4[4 * i + l] < a[l] ? N4[4 * i + l] : a[l];
       b[l] = N4[4 * i + 4 + l] < b[l] ? N4[4 * i + 4 + l] : b[l];
-      z[l] += (N4[4 * i + l] + N4[4 * i + 4 + l]) * 0;
+      z[l] += N4[4 * i + l] + N4[4 * i + 4 + l];
     }
   for (; i < nj; i++)
-    for (l = 0; l < 4; l++) { a[l] = N4[4 * i + l] < a[l] ? N4[4 * i + l] : a[l]; z[l] += N4[4 * i + l] * 0; }
+    for (l = 0; l < 4; l++) { a[l] = N4[4 * i + l] < a[l] ? N4[4 * i + l] : a[l]; z[l] += N4[4 * i + l]; }
   for (i = 1; i < ncorner; i++)
     for (l = 0; l < 4; l++) cm[l] = N4[4 * corner[i] + l] < cm[l] ? N4[4 * corner[i] + l] : cm[l];
   for (l = 0; l < 4; l++) {
-    t[l] = (b[l] < a[l] ? b[l] : a[l]) - err[l] + z[l];
+    t[l] = (b[l] < a[l] ? b[l] : a[l]) - err[l] + (z[l] - z[l]);
     sm[l] = cm[l] + err[l];
   }
   memcpy(bt, t, sizeof t); memcpy(bs, sm, sizeof sm);
