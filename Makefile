@@ -37,7 +37,7 @@ LIBOBJ = $(LIBSRC:src/%.c=$(B)/obj/%.o)
 TESTS  = test_bernstein test_jacobian test_certify test_io_msh test_nurbs
 TESTBIN = $(TESTS:%=$(B)/tests/%)
 
-.PHONY: all test check-deps demo bench install clean sanitize kernels fuzz
+.PHONY: all test check-deps demo bench install clean sanitize kernels fuzz fuzz-long fuzz-build fuzz-corpus
 all: $(B)/hovalid $(B)/libhovalid.a
 
 $(B)/obj/%.o: src/%.c include/hovalid.h src/internal.h src/tables.h
@@ -90,6 +90,43 @@ fuzz:
 	  tests/data/vtk/lagrange-tet-p2-ascii.vtu ../shared/data/real/mfem-square-disc-nurbs.mesh \
 	  ../shared/data/real/mfem-3patch-nurbs.mesh ../shared/data/real/mfem-star-q2.vtk
 
+# libFuzzer harnesses (tools/fuzz/, clang): the readers on memory buffers, format
+# detection, hv_certify's soundness invariants.  Each runs FUZZ_SECONDS on its seed
+# corpus tools/fuzz/corpus/<harness>/ (new inputs go to build-fuzz/corpus/<harness>/),
+# one at a time; any crash, leak, timeout or out-of-memory fails the target and
+# leaves its input in build-fuzz/artifacts/.  FUZZ_ARGS adds libFuzzer options.
+# Built without OpenMP: one thread, reproducible runs.
+FUZZ_SECONDS ?= 60
+FUZZ_CC ?= clang
+FUZZ_ARGS ?=
+FUZZ_HARNESSES = msh vtk mfem detect certify
+FUZZ_FLAGS = -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer \
+  -std=c11 -Wall -Wextra -Wno-unknown-pragmas -ffp-contract=off -Iinclude -Isrc -DHV_HAVE_GMP
+FUZZ_OBJ = $(LIBSRC:src/%.c=build-fuzz/obj/%.o)
+.SECONDARY: $(FUZZ_OBJ)
+build-fuzz/obj/%.o: src/%.c include/hovalid.h src/internal.h src/tables.h
+	@mkdir -p $(dir $@)
+	$(FUZZ_CC) $(FUZZ_FLAGS) -c $< -o $@
+build-fuzz/fuzz_%: tools/fuzz/fuzz_%.c tools/fuzz/fuzz_common.h $(FUZZ_OBJ)
+	$(FUZZ_CC) $(FUZZ_FLAGS) $< $(FUZZ_OBJ) -o $@ -lgmp -lm
+fuzz-build: $(FUZZ_HARNESSES:%=build-fuzz/fuzz_%)
+# Regenerate the seeds (tools/fuzz/make_corpus.py) and merge them into the committed corpus.
+fuzz-corpus: fuzz-build
+	python3 tools/fuzz/make_corpus.py build-fuzz/seeds
+	@for h in $(FUZZ_HARNESSES); do mkdir -p tools/fuzz/corpus/$$h; \
+	  build-fuzz/fuzz_$$h -merge=1 tools/fuzz/corpus/$$h build-fuzz/seeds/$$h 2>&1 | grep -E "MERGE-OUTER: [0-9]+ new files" || true; done
+fuzz-long: fuzz-build
+	@mkdir -p build-fuzz/artifacts; fail=""; \
+	for h in $(FUZZ_HARNESSES); do \
+	  mkdir -p build-fuzz/corpus/$$h; echo "== fuzz_$$h ($(FUZZ_SECONDS) s)"; \
+	  build-fuzz/fuzz_$$h -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=2048 \
+	    -print_final_stats=1 -artifact_prefix=build-fuzz/artifacts/$$h- $(FUZZ_ARGS) \
+	    build-fuzz/corpus/$$h tools/fuzz/corpus/$$h > build-fuzz/fuzz_$$h.log 2>&1 \
+	    || { fail="$$fail $$h"; grep -E -A12 "^==[0-9]+==ERROR|^SUMMARY|violated|^=+$$" build-fuzz/fuzz_$$h.log | head -30; }; \
+	  grep -E "^stat::number_of_executed_units|^Done" build-fuzz/fuzz_$$h.log || true; \
+	done; \
+	if [ -n "$$fail" ]; then echo "fuzz-long: findings in:$$fail (see build-fuzz/artifacts/, build-fuzz/fuzz_*.log)"; exit 1; fi
+
 bench: all
 	python3 tools/bench.py --hovalid $(B)/hovalid
 
@@ -101,4 +138,4 @@ install: all
 	sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@LIBS@|$(LDLIBS) $(LDFLAGS)|' tools/hovalid.pc.in > $(DESTDIR)$(PREFIX)/lib/pkgconfig/hovalid.pc
 
 clean:
-	rm -rf build build-san build-nogmp build-san-nogmp
+	rm -rf build build-san build-nogmp build-san-nogmp build-fuzz
