@@ -97,6 +97,7 @@ static inline void fuzz_check_result(const hv_result *r, int shape, const char *
  * element certified with small budgets and its result checked. */
 static inline void fuzz_certify_mesh(const hv_mesh *m) {
   size_t e, k;
+  if (!m->nelem) return; /* the arrays may be NULL then */
   FUZZ_CHECK(m->conn_ptr && m->gmsh_type, "mesh without arrays");
   FUZZ_CHECK(m->conn_ptr[0] == 0, "conn_ptr[0] = %zu", m->conn_ptr[0]);
   for (e = 0; e < m->nelem; e++) {
