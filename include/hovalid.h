@@ -274,7 +274,8 @@ void hv_mesh_free(hv_mesh *mesh);
  * weights) and the classic linear and quadratic cells become the Gmsh element
  * of the same shape and order (gmsh_type; nodes in Gmsh order); element ids are
  * 1-based positions.  Other cells are kept and skipped (pyramids, serendipity,
- * curves; unknown types get gmsh_type = -(VTK type)).
+ * curves; unknown types get gmsh_type = -(VTK type)); a cell with a point count
+ * no cell of its type has is a format error.
  * Same contract as hv_read_msh(). */
 int hv_read_vtk(const char *path, hv_mesh *mesh, char *err, size_t errlen);
 

@@ -1,15 +1,21 @@
 /* Reader of VTK unstructured grids: XML .vtu (ascii or inline base64 binary
  * DataArrays, no compression) and legacy ASCII .vtk.  Cells are translated to
  * the Gmsh element of the same shape and order with the permutations of
- * vtk_gen.c, so the rest of hovalid sees a Gmsh-ordered mesh. */
+ * vtk_gen.c, so the rest of hovalid sees a Gmsh-ordered mesh.
+ *
+ * Hostile input: the XML is read in one pass over its tags (each checked:
+ * quoted attributes, closed tags, matching end tags), which notes where the
+ * DataArrays the mesh needs are; every count the file claims is then compared
+ * with the values really present (tokens counted, base64 decoded) before
+ * anything is allocated for it, so time is linear in the file size and memory
+ * bounded by it.  Every error is "file:line: message". */
 #define _POSIX_C_SOURCE 200809L
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <stdarg.h>
-#include <errno.h>
 #include <stdint.h>
-#include <sys/stat.h>
+#include <math.h>
 #include "internal.h"
 
 typedef struct {
@@ -19,6 +25,7 @@ typedef struct {
   int rc;
 } vr_t;
 
+/* only on an error: one scan from the start */
 static long line_of(const vr_t *r, const char *at) {
   long l = 1;
   const char *p;
@@ -38,6 +45,138 @@ static int vfail(vr_t *r, const char *at, const char *fmt, ...) {
   return r->rc = HV_EFORMAT;
 }
 
+static int is_ws(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
+
+/* [s, s + n) for a message: at most 40 bytes, anything not printable as '?' */
+static const char *show(char tmp[48], const char *s, size_t n) {
+  size_t i;
+  if (n > 40) n = 40;
+  for (i = 0; i < n; i++) tmp[i] = s[i] >= 0x20 && s[i] < 0x7f ? s[i] : '?';
+  tmp[n] = 0;
+  return tmp;
+}
+
+/* the first occurrence of s in [p, e), or NULL (the buffer may hold NUL bytes) */
+static const char *find(const char *p, const char *e, const char *s) {
+  size_t k = strlen(s);
+  while ((size_t)(e - p) >= k) {
+    const char *q = memchr(p, s[0], (size_t)(e - p) - k + 1);
+    if (!q) return NULL;
+    if (!memcmp(q, s, k)) return q;
+    p = q + 1;
+  }
+  return NULL;
+}
+
+static void *alloc_array(size_t n, size_t size) {
+  size_t b;
+  if (hv__array_ovf(n + 1, size, 0, &b)) return NULL;
+  return malloc(b);
+}
+
+/* ---- numbers ----------------------------------------------------------------- */
+
+/* a whole decimal number: optional sign, then digits only, within int64 */
+static int parse_i64(const char *s, size_t n, int64_t *v) {
+  size_t i = 0;
+  int neg = 0;
+  uint64_t x = 0;
+  if (i < n && (s[i] == '-' || s[i] == '+')) neg = s[i++] == '-';
+  if (i == n) return 0;
+  for (; i < n; i++) {
+    unsigned d = (unsigned)((unsigned char)s[i] - '0');
+    if (d > 9 || x > (UINT64_MAX - d) / 10) return 0;
+    x = x * 10 + d;
+  }
+  if (x > (uint64_t)INT64_MAX + (uint64_t)neg) return 0;
+  *v = !neg ? (int64_t)x : x == (uint64_t)INT64_MAX + 1 ? INT64_MIN : -(int64_t)x;
+  return 1;
+}
+
+/* a count: digits only; 1, 0 (not a whole number >= 0) or -1 (beyond int64) */
+static int parse_count(const char *s, size_t n, size_t *v) {
+  size_t i;
+  uint64_t x = 0;
+  if (!n) return 0;
+  for (i = 0; i < n; i++) if (s[i] < '0' || s[i] > '9') return 0;
+  for (i = 0; i < n; i++) {
+    unsigned d = (unsigned)(s[i] - '0');
+    if (x > ((uint64_t)INT64_MAX - d) / 10 || x * 10 + d > SIZE_MAX) return -1;
+    x = x * 10 + d;
+  }
+  *v = (size_t)x;
+  return 1;
+}
+
+/* a real: 1, 0 (not a number) or -1 (digits beyond the range of a double:
+ * an error, while the words nan and inf are values, as VTK writes them) */
+static int parse_real(const char *s, size_t n, double *v) {
+  size_t i;
+  if (!hv__parse_double(s, n, v)) return 0;
+  if (isinf(*v)) for (i = 0; i < n; i++) if (s[i] >= '0' && s[i] <= '9') return -1;
+  return 1;
+}
+
+/* ---- cell types ---------------------------------------------------------------- */
+
+/* How many points a cell of a VTK type has (vtkCellType.h): exactly n, at
+ * least n, an order-dependent count (Lagrange and Bezier), or anything (types
+ * hovalid does not know, whose count it cannot check). */
+enum { NP_ANY, NP_FIX, NP_MIN, NP_CURVE, NP_TRI, NP_QUAD, NP_TET, NP_HEX, NP_WEDGE };
+typedef struct { int type; const char *name; int rule, n; } vtk_cell_t;
+static const vtk_cell_t vtk_cells[] = {
+  {0, "VTK_EMPTY_CELL", NP_FIX, 0}, {1, "VTK_VERTEX", NP_FIX, 1}, {2, "VTK_POLY_VERTEX", NP_MIN, 1},
+  {3, "VTK_LINE", NP_FIX, 2}, {4, "VTK_POLY_LINE", NP_MIN, 2}, {5, "VTK_TRIANGLE", NP_FIX, 3},
+  {6, "VTK_TRIANGLE_STRIP", NP_MIN, 3}, {7, "VTK_POLYGON", NP_MIN, 3}, {8, "VTK_PIXEL", NP_FIX, 4},
+  {9, "VTK_QUAD", NP_FIX, 4}, {10, "VTK_TETRA", NP_FIX, 4}, {11, "VTK_VOXEL", NP_FIX, 8},
+  {12, "VTK_HEXAHEDRON", NP_FIX, 8}, {13, "VTK_WEDGE", NP_FIX, 6}, {14, "VTK_PYRAMID", NP_FIX, 5},
+  {15, "VTK_PENTAGONAL_PRISM", NP_FIX, 10}, {16, "VTK_HEXAGONAL_PRISM", NP_FIX, 12},
+  {21, "VTK_QUADRATIC_EDGE", NP_FIX, 3}, {22, "VTK_QUADRATIC_TRIANGLE", NP_FIX, 6},
+  {23, "VTK_QUADRATIC_QUAD", NP_FIX, 8}, {24, "VTK_QUADRATIC_TETRA", NP_FIX, 10},
+  {25, "VTK_QUADRATIC_HEXAHEDRON", NP_FIX, 20}, {26, "VTK_QUADRATIC_WEDGE", NP_FIX, 15},
+  {27, "VTK_QUADRATIC_PYRAMID", NP_FIX, 13}, {28, "VTK_BIQUADRATIC_QUAD", NP_FIX, 9},
+  {29, "VTK_TRIQUADRATIC_HEXAHEDRON", NP_FIX, 27}, {30, "VTK_QUADRATIC_LINEAR_QUAD", NP_FIX, 6},
+  {31, "VTK_QUADRATIC_LINEAR_WEDGE", NP_FIX, 12}, {32, "VTK_BIQUADRATIC_QUADRATIC_WEDGE", NP_FIX, 18},
+  {33, "VTK_BIQUADRATIC_QUADRATIC_HEXAHEDRON", NP_FIX, 24}, {34, "VTK_BIQUADRATIC_TRIANGLE", NP_FIX, 7},
+  {35, "VTK_CUBIC_LINE", NP_FIX, 4}, {36, "VTK_QUADRATIC_POLYGON", NP_MIN, 6},
+  {37, "VTK_TRIQUADRATIC_PYRAMID", NP_FIX, 19},
+  {68, "VTK_LAGRANGE_CURVE", NP_CURVE, 0}, {69, "VTK_LAGRANGE_TRIANGLE", NP_TRI, 0},
+  {70, "VTK_LAGRANGE_QUADRILATERAL", NP_QUAD, 0}, {71, "VTK_LAGRANGE_TETRAHEDRON", NP_TET, 0},
+  {72, "VTK_LAGRANGE_HEXAHEDRON", NP_HEX, 0}, {73, "VTK_LAGRANGE_WEDGE", NP_WEDGE, 0},
+  {75, "VTK_BEZIER_CURVE", NP_CURVE, 0}, {76, "VTK_BEZIER_TRIANGLE", NP_TRI, 0},
+  {77, "VTK_BEZIER_QUADRILATERAL", NP_QUAD, 0}, {78, "VTK_BEZIER_TETRAHEDRON", NP_TET, 0},
+  {79, "VTK_BEZIER_HEXAHEDRON", NP_HEX, 0}, {80, "VTK_BEZIER_WEDGE", NP_WEDGE, 0},
+};
+
+static const vtk_cell_t *cell_rule(int type) {
+  size_t i;
+  for (i = 0; i < sizeof vtk_cells / sizeof vtk_cells[0]; i++) if (vtk_cells[i].type == type) return &vtk_cells[i];
+  return NULL;
+}
+
+/* Whether n points fit an order of a Lagrange/Bezier type without
+ * HigherOrderDegrees: (p+1)(p+2)/2 (triangle), (p+1)^2, (p+1)(p+2)(p+3)/6,
+ * (p+1)^3, (p+1)^2(p+2)/2 for p >= 1, and VTK's quadratic cells with bubble
+ * points: 7-point triangles, 15-point tetrahedra and 21-point wedges. */
+static int order_count_ok(int rule, size_t n) {
+  size_t p;
+  if (rule == NP_CURVE) return n >= 2;
+  if ((rule == NP_TRI && n == 7) || (rule == NP_TET && n == 15) || (rule == NP_WEDGE && n == 21)) return 1;
+  for (p = 1; p <= n; p++) { /* the counts grow at least as fast as p + 1 */
+    size_t q = p + 1, c;
+    switch (rule) {
+    case NP_TRI: c = q * (q + 1) / 2; break;
+    case NP_QUAD: c = q * q; break;
+    case NP_TET: c = q * (q + 1) * (q + 2) / 6; break;
+    case NP_HEX: c = q * q * q; break;
+    default: c = q * q * (q + 1) / 2; break;
+    }
+    if (c == n) return 1;
+    if (c > n) return 0;
+  }
+  return 0;
+}
+
 /* ---- the mesh being built --------------------------------------------------- */
 
 static const hv__vtk_type *vtk_find(int type, int npts) {
@@ -48,39 +187,129 @@ static const hv__vtk_type *vtk_find(int type, int npts) {
   return NULL;
 }
 
-/* cells -> Gmsh elements; conn: VTK point ids; off: npts per cell via offsets */
-static int build_cells(vr_t *r, hv_mesh *m, const int64_t *conn, const int64_t *off, const int64_t *types,
-                       size_t ncell, const int64_t *hod, const char *at) {
-  size_t c, total = ncell ? (size_t)off[ncell - 1] : 0, k;
+/* Where, in the file, a value of the cell arrays is (for messages): the XML
+ * reader's arrays or the legacy reader's lists, found again on an error. */
+enum { W_TYPE, W_CELL, W_POINT, W_HOD };
+typedef struct xarr xarr_t;
+static const char *xarr_value(const xarr_t *x, size_t i);
+typedef struct {
+  const xarr_t *types, *off, *conn, *hod;  /* XML */
+  const char *lcells, *ltypes, *end;       /* legacy: the first number of the CELLS and CELL_TYPES lists */
+} where_t;
+
+static const char *skip_tokens(const char *p, const char *e, size_t k) {
+  for (;;) {
+    while (p < e && is_ws(*p)) p++;
+    if (!k-- || p >= e) return p;
+    while (p < e && !is_ws(*p)) p++;
+  }
+}
+
+/* cell c; W_POINT: its point j, number i of the connectivity */
+static const char *where(const where_t *w, int what, size_t c, size_t i, size_t j) {
+  if (w->lcells) {
+    const char *p = w->lcells;
+    size_t k;
+    if (what == W_TYPE) return skip_tokens(w->ltypes, w->end, c);
+    for (k = 0; k < c; k++) { /* cell k: its count, then that many ids */
+      int64_t n;
+      const char *s = skip_tokens(p, w->end, 0), *t = s;
+      while (t < w->end && !is_ws(*t)) t++;
+      if (!parse_i64(s, (size_t)(t - s), &n) || n < 0) return s;
+      p = skip_tokens(t, w->end, (size_t)n);
+    }
+    return skip_tokens(p, w->end, what == W_POINT ? j + 1 : 0);
+  }
+  switch (what) {
+  case W_TYPE: return xarr_value(w->types, c);
+  case W_CELL: return xarr_value(w->off, c);
+  case W_POINT: return xarr_value(w->conn, i);
+  default: return xarr_value(w->hod, 3 * c);
+  }
+}
+
+/* Cells -> Gmsh elements.  conn: VTK point ids; off[c]: end of cell c in conn
+ * (checked by the callers: not decreasing, from 0 to nconn); hod: NULL
+ * or 3 degrees per cell.  A cell whose point count no cell of its type can
+ * have is an error; a cell of a type or order hovalid does not certify is
+ * kept (gmsh_type of the same Gmsh element, else -(VTK type)) and skipped. */
+static int build_cells(vr_t *r, hv_mesh *m, const int64_t *conn, size_t nconn, const int64_t *off,
+                       const int64_t *types, size_t ncell, const int64_t *hod, const where_t *w) {
+  size_t c, k;
   m->nelem = ncell;
-  m->gmsh_type = malloc(sizeof(int) * (ncell + 1));
-  m->tag = malloc(sizeof(int64_t) * (ncell + 1));
-  m->conn_ptr = malloc(sizeof(size_t) * (ncell + 1));
-  m->conn = malloc(sizeof(size_t) * (total + 1));
-  m->basis = malloc(sizeof(int) * (ncell + 1));
+  m->gmsh_type = alloc_array(ncell, sizeof(int));
+  m->tag = alloc_array(ncell, sizeof(int64_t));
+  m->conn_ptr = alloc_array(ncell, sizeof(size_t));
+  m->conn = alloc_array(nconn, sizeof(size_t));
+  m->basis = alloc_array(ncell, sizeof(int));
   if (!m->gmsh_type || !m->tag || !m->conn_ptr || !m->conn || !m->basis) return r->rc = HV_ENOMEM;
   m->conn_ptr[0] = 0;
   for (c = 0; c < ncell; c++) {
     size_t b = c ? (size_t)off[c - 1] : 0, e = (size_t)off[c], n = e - b;
-    if (off[c] < (c ? off[c - 1] : 0) || e > total) return vfail(r, at, "cell %zu: offsets decrease or exceed the connectivity", c + 1);
+    int64_t t = types[c];
+    const vtk_cell_t *rule;
+    const int64_t *d = NULL;
+    int uniform = 1;
+    if (t < 0 || t > 255) /* VTK stores cell types in an unsigned char */
+      return vfail(r, where(w, W_TYPE, c, 0, 0), "cell %zu: cell type %lld is outside VTK's 0..255", c + 1, (long long)t);
     for (k = b; k < e; k++)
-      if (conn[k] < 0 || (size_t)conn[k] >= m->nnodes)
-        return vfail(r, at, "cell %zu refers to point %lld of %zu", c + 1, (long long)conn[k], m->nnodes);
-    const hv__vtk_type *vt = vtk_find((int)types[c], (int)n);
+      if (conn[k] < 0 || (uint64_t)conn[k] >= m->nnodes)
+        return vfail(r, where(w, W_POINT, c, k, k - b), "cell %zu refers to point %lld, the file has %zu points", c + 1,
+                     (long long)conn[k], m->nnodes);
+    rule = cell_rule((int)t);
+    if (rule && hod && rule->rule >= NP_CURVE) { /* the degrees of a Lagrange or Bezier cell */
+      int nd = rule->rule == NP_CURVE ? 1 : rule->rule <= NP_QUAD ? 2 : 3, i;
+      d = hod + 3 * c;
+      for (i = 0; i < nd; i++)
+        if (d[i] < 1 || (uint64_t)d[i] > n)
+          return vfail(r, where(w, W_HOD, c, 0, 0), "cell %zu: %s with HigherOrderDegrees %lld %lld %lld", c + 1,
+                       rule->name, (long long)d[0], (long long)d[1], (long long)d[2]);
+      for (i = 1; i < nd; i++) if (d[i] != d[0]) uniform = 0;
+    }
+    if (rule) {
+      int ok;
+      size_t need = 0;
+      switch (rule->rule) {
+      case NP_FIX: ok = n == (size_t)rule->n; need = (size_t)rule->n; break;
+      case NP_MIN: ok = n >= (size_t)rule->n; break;
+      case NP_QUAD: case NP_HEX: case NP_WEDGE:
+        if (d) { /* VTK sizes these by their degrees (d <= n: no overflow) */
+          size_t d0 = (size_t)d[0] + 1, d1 = (size_t)d[1] + 1, d2 = (size_t)d[2] + 1;
+          if (rule->rule == NP_WEDGE && d0 != d1)
+            return vfail(r, where(w, W_HOD, c, 0, 0), "cell %zu: %s with triangle degrees %lld and %lld", c + 1,
+                         rule->name, (long long)d[0], (long long)d[1]);
+          if (rule->rule == NP_QUAD) ok = !hv__mul_ovf(d0, d1, &need);
+          else if (rule->rule == NP_HEX) ok = !hv__mul_ovf(d0, d1, &need) && !hv__mul_ovf(need, d2, &need);
+          else ok = !hv__mul_ovf(d0, d0 + 1, &need) && !hv__mul_ovf(need / 2, d2, &need);
+          if (!ok) need = SIZE_MAX;
+          ok = n == need || (rule->rule == NP_WEDGE && n == 21 && d0 == 3 && d2 == 3);
+          if (!ok)
+            return vfail(r, where(w, W_CELL, c, 0, 0), "cell %zu: %s of degrees %lld %lld %lld needs %zu points, has %zu",
+                         c + 1, rule->name, (long long)d[0], (long long)d[1], (long long)d[2], need, n);
+          break;
+        }
+        /* fall through */
+      case NP_CURVE: case NP_TRI: case NP_TET:
+        ok = order_count_ok(rule->rule, n);
+        if (!ok) return vfail(r, where(w, W_CELL, c, 0, 0), "cell %zu: %s has %zu points, the count of no order", c + 1, rule->name, n);
+        break;
+      default: ok = 1;
+      }
+      if (!ok && rule->rule == NP_FIX)
+        return vfail(r, where(w, W_CELL, c, 0, 0), "cell %zu: %s needs %zu points, has %zu", c + 1, rule->name, need, n);
+      if (!ok)
+        return vfail(r, where(w, W_CELL, c, 0, 0), "cell %zu: %s needs at least %d points, has %zu", c + 1, rule->name, rule->n, n);
+    }
+    const hv__vtk_type *vt = n <= 255 ? vtk_find((int)t, (int)n) : NULL;
+    if (vt && vt->npts && !uniform) vt = NULL; /* non-uniform degrees: not supported, skipped */
     m->tag[c] = (int64_t)c + 1;
     m->basis[c] = HV_LAGRANGE;
-    if (vt && vt->npts && hod) { /* non-uniform degrees: not supported, skipped */
-      const int64_t *d = hod + 3 * c;
-      int dim = 0;
-      hv_gmsh_type_info(vt->gmsh, &dim, NULL, NULL);
-      if ((dim >= 2 && d[0] != d[1]) || (dim == 3 && vt->vtk != 73 && vt->vtk != 80 && d[0] != d[2])) vt = NULL;
-    }
     if (vt && vt->npts) {
       m->gmsh_type[c] = vt->gmsh;
       m->basis[c] = vt->basis;
       for (k = 0; k < n; k++) m->conn[b + vt->perm[k]] = (size_t)conn[b + k];
     } else {
-      m->gmsh_type[c] = vt ? vt->gmsh : -(int)types[c]; /* kept, skipped and counted */
+      m->gmsh_type[c] = vt ? vt->gmsh : -(int)t; /* kept, skipped and counted */
       for (k = 0; k < n; k++) m->conn[b + k] = (size_t)conn[b + k];
     }
     m->conn_ptr[c + 1] = e;
@@ -105,23 +334,186 @@ static void finish(hv_mesh *m) {
 
 /* ---- XML --------------------------------------------------------------------- */
 
-/* value of attribute name in the tag starting at t (up to '>'), copied to out */
-static int attr(const char *t, const char *name, char *out, size_t n) {
-  const char *end = strchr(t, '>'), *p = t;
-  size_t l = strlen(name);
-  while (p && end && p < end) {
-    p = strstr(p, name);
-    if (!p || p >= end) return 0;
-    if ((p[-1] == ' ' || p[-1] == '\n' || p[-1] == '\t') && p[l] == '=' && (p[l + 1] == '"' || p[l + 1] == '\'')) {
-      char q = p[l + 1];
-      const char *v = p + l + 2, *e = strchr(v, q);
-      if (!e) return 0;
-      size_t k = (size_t)(e - v) < n - 1 ? (size_t)(e - v) : n - 1;
-      memcpy(out, v, k); out[k] = 0;
-      return 1;
-    }
-    p += l;
+/* A DataArray: where its attributes and its text are. */
+struct xarr {
+  const char *tag;          /* its '<' (NULL: absent) */
+  const char *attrs, *aend; /* its attributes: after the name, up to the '>' or "/>" */
+  const char *body, *bend;  /* its text, up to the next '<' (NULL: <DataArray .../>) */
+};
+
+enum { S_POINTS, S_CELLS, S_PDATA, S_CDATA, S_N };
+typedef struct {
+  const char *vtkfile, *va, *vae;     /* <VTKFile and its attributes */
+  const char *piece, *pa, *pae;
+  const char *sec[S_N], *sa[S_N], *sae[S_N];
+  const char *appended;
+  const char *wname, *hname;          /* the RationalWeights and HigherOrderDegrees arrays' names */
+  size_t wlen, hlen;
+  xarr_t points, conn, off, types, hod, weights;
+  int compressed, hb;                 /* a compressor named; bytes of a binary header */
+  char compressor[48];
+} xdoc_t;
+
+/* One attribute at *pp: name="value" or name='value'.  Returns 1 (*pp past
+ * it), 0 at the end of the tag (*pp at its '>' or "/>") or fails; t is the
+ * tag (for messages). */
+static int next_attr(vr_t *r, const char *t, const char **pp, const char *e, const char **nm, size_t *nl,
+                     const char **v, size_t *vl) {
+  const char *p = *pp, *s, *q;
+  char tmp[48];
+  while (p < e && is_ws(*p)) p++;
+  if (p >= e) return vfail(r, t, "tag %s is not closed", show(tmp, t, strcspn(t, " \t\r\n")));
+  if (*p == '>' || (*p == '/' && p + 1 < e && p[1] == '>')) { *pp = p; return 0; }
+  s = p;
+  while (p < e && !is_ws(*p) && !strchr("=<>/\"'", *p)) p++;
+  if (p == s) return vfail(r, p, "unexpected '%c' in a tag", *p >= 0x20 && *p < 0x7f ? *p : '?');
+  *nm = s; *nl = (size_t)(p - s);
+  while (p < e && is_ws(*p)) p++;
+  if (p >= e || *p != '=') return vfail(r, s, "attribute %s without a value", show(tmp, s, *nl));
+  p++;
+  while (p < e && is_ws(*p)) p++;
+  if (p >= e || (*p != '"' && *p != '\'')) return vfail(r, s, "the value of attribute %s is not in quotes", show(tmp, s, *nl));
+  q = memchr(p + 1, *p, (size_t)(e - p - 1));
+  if (!q || memchr(p + 1, '<', (size_t)(q - p - 1)))
+    return vfail(r, s, "the quoted value of attribute %s is not closed", show(tmp, s, *nl));
+  *v = p + 1; *vl = (size_t)(q - p - 1);
+  *pp = q + 1;
+  return 1;
+}
+
+/* attribute name of an already checked tag: 1 and its value, or 0 */
+static int xattr(const char *a, const char *ae, const char *name, const char **v, size_t *vl) {
+  vr_t dummy = {0};
+  const char *nm;
+  size_t nl, l = strlen(name);
+  while (next_attr(&dummy, a, &a, ae + 1, &nm, &nl, v, vl) == 1)
+    if (nl == l && !memcmp(nm, name, l)) return 1;
+  return 0;
+}
+
+/* its value as a string (cut at n - 1 bytes, unprintable bytes as '?') */
+static int xattr_str(const char *a, const char *ae, const char *name, char *out, size_t n) {
+  const char *v;
+  size_t vl, i;
+  if (!xattr(a, ae, name, &v, &vl)) return 0;
+  if (vl > n - 1) vl = n - 1;
+  for (i = 0; i < vl; i++) out[i] = v[i] >= 0x20 && v[i] < 0x7f ? v[i] : '?';
+  out[vl] = 0;
+  return 1;
+}
+
+static int name_is(const char *s, size_t n, const char *w) { return strlen(w) == n && !memcmp(s, w, n); }
+
+enum { K_OTHER, K_VTKFILE, K_GRID, K_PIECE, K_POINTS, K_CELLS, K_PDATA, K_CDATA };
+#define XML_DEPTH 64
+
+static int keep_array(vr_t *r, xarr_t *x, const char *t, const char *a, const char *ae, const char *body, int empty,
+                      const char *e, const char *what) {
+  if (x->tag) return vfail(r, t, "a second %s DataArray", what);
+  x->tag = t; x->attrs = a; x->aend = ae;
+  if (!empty) {
+    const char *q = memchr(body, '<', (size_t)(e - body));
+    x->body = body; x->bend = q ? q : e;
   }
+  return 0;
+}
+
+/* One pass over the tags: checks the XML and notes what read_vtu needs. */
+static int scan_xml(vr_t *r, xdoc_t *d) {
+  const char *p = r->buf, *e = r->buf + r->len;
+  struct { const char *name, *tag; size_t nl; int kind; } st[XML_DEPTH];
+  int depth = 0;
+  char tmp[48];
+  while ((p = memchr(p, '<', (size_t)(e - p)))) {
+    const char *t = p, *q, *nm, *ne, *a, *v;
+    size_t nl, vl;
+    int close, empty, kind = K_OTHER, parent, rc;
+    if (e - p >= 4 && !memcmp(p, "<!--", 4)) {
+      if (!(q = find(p + 4, e, "-->"))) return vfail(r, t, "comment not closed");
+      p = q + 3; continue;
+    }
+    if (e - p >= 2 && p[1] == '?') {
+      if (!(q = find(p + 2, e, "?>"))) return vfail(r, t, "<? not closed");
+      p = q + 2; continue;
+    }
+    if (e - p >= 2 && p[1] == '!') {
+      if (!(q = memchr(p, '>', (size_t)(e - p)))) return vfail(r, t, "<! not closed");
+      p = q + 1; continue;
+    }
+    close = e - p >= 2 && p[1] == '/';
+    nm = ne = p + 1 + close;
+    while (ne < e && !is_ws(*ne) && !strchr("<>/=\"'", *ne)) ne++;
+    nl = (size_t)(ne - nm);
+    if (!nl) return vfail(r, t, "'<' not followed by a tag name");
+    if (close) {
+      q = ne;
+      while (q < e && is_ws(*q)) q++;
+      if (q >= e || *q != '>') return vfail(r, t, "end tag </%s not closed", show(tmp, nm, nl));
+      if (!depth) return vfail(r, t, "end tag </%s> closes no element", show(tmp, nm, nl));
+      if (st[depth - 1].nl != nl || memcmp(st[depth - 1].name, nm, nl)) {
+        char tmp2[48];
+        return vfail(r, t, "end tag </%s> where <%s> of line %ld ends", show(tmp, nm, nl),
+                     show(tmp2, st[depth - 1].name, st[depth - 1].nl), line_of(r, st[depth - 1].tag));
+      }
+      depth--;
+      p = q + 1;
+      continue;
+    }
+    a = ne;
+    { /* check the attributes */
+      const char *an, *av;
+      size_t anl, avl;
+      q = a;
+      while ((rc = next_attr(r, t, &q, e, &an, &anl, &av, &avl)) == 1) {}
+      if (rc) return r->rc;
+    }
+    empty = *q == '/';
+    p = q + (empty ? 2 : 1);
+    parent = depth ? st[depth - 1].kind : -1;
+    if (name_is(nm, nl, "AppendedData")) { d->appended = t; return 0; } /* raw bytes may follow: stop */
+    if (parent < 0 && !d->vtkfile) {
+      if (!name_is(nm, nl, "VTKFile")) return vfail(r, t, "the root element is <%s>, not <VTKFile>", show(tmp, nm, nl));
+      d->vtkfile = t; d->va = a; d->vae = q; kind = K_VTKFILE;
+    } else if (parent < 0) {
+      return vfail(r, t, "element <%s> after the end of <VTKFile>", show(tmp, nm, nl));
+    } else if (parent == K_VTKFILE && name_is(nm, nl, "UnstructuredGrid")) {
+      kind = K_GRID;
+    } else if (parent == K_GRID && name_is(nm, nl, "Piece")) {
+      if (d->piece) return vfail(r, t, "several pieces are not supported");
+      d->piece = t; d->pa = a; d->pae = q; kind = K_PIECE;
+    } else if (parent == K_PIECE) {
+      static const char *const secn[S_N] = {"Points", "Cells", "PointData", "CellData"};
+      int s;
+      for (s = 0; s < S_N; s++) if (name_is(nm, nl, secn[s])) break;
+      if (s < S_N) {
+        if (d->sec[s]) return vfail(r, t, "a second <%s> in the piece", secn[s]);
+        d->sec[s] = t; d->sa[s] = a; d->sae[s] = q;
+        kind = K_POINTS + s;
+        if (s == S_PDATA && xattr(a, q, "RationalWeights", &v, &vl)) { d->wname = v; d->wlen = vl; }
+        if (s == S_CDATA && xattr(a, q, "HigherOrderDegrees", &v, &vl)) { d->hname = v; d->hlen = vl; }
+      }
+    } else if (name_is(nm, nl, "DataArray") && parent >= K_POINTS) {
+      int has = xattr(a, q, "Name", &v, &vl);
+      xarr_t *x = NULL;
+      const char *what = "";
+      if (parent == K_POINTS) { x = &d->points; what = "Points"; }
+      else if (parent == K_CELLS && has) {
+        if (name_is(v, vl, "connectivity")) { x = &d->conn; what = "connectivity"; }
+        else if (name_is(v, vl, "offsets")) { x = &d->off; what = "offsets"; }
+        else if (name_is(v, vl, "types")) { x = &d->types; what = "types"; }
+      } else if (parent == K_PDATA && has && d->wname && vl == d->wlen && !memcmp(v, d->wname, vl) && !d->weights.tag)
+        x = &d->weights;
+      else if (parent == K_CDATA && has && d->hname && vl == d->hlen && !memcmp(v, d->hname, vl) && !d->hod.tag)
+        x = &d->hod;
+      if (x && keep_array(r, x, t, a, q, p, empty, e, what)) return r->rc;
+    }
+    if (!empty) {
+      if (depth == XML_DEPTH) return vfail(r, t, "elements nested deeper than %d", XML_DEPTH);
+      st[depth].name = nm; st[depth].nl = nl; st[depth].tag = t; st[depth].kind = kind;
+      depth++;
+    }
+  }
+  if (depth) return vfail(r, st[depth - 1].tag, "<%s> is not closed (the file ends first)", show(tmp, st[depth - 1].name, st[depth - 1].nl));
   return 0;
 }
 
@@ -134,22 +526,39 @@ static int b64val(int c) {
   return -1;
 }
 
-/* decode base64 between p and e into a new buffer */
-static unsigned char *b64(const char *p, const char *e, size_t *n) {
-  unsigned char *o = malloc((size_t)(e - p) * 3 / 4 + 4);
+/* Strict base64 of [p, e) into a new buffer of *n bytes: white space between
+ * the characters, '=' only as the padding of a group of 4, which may be
+ * followed by more groups (a header encoded apart from its data). */
+static int b64(vr_t *r, const char *p, const char *e, unsigned char **out, size_t *n) {
+  unsigned char *o = malloc((size_t)(e - p) / 4 * 3 + 3);
+  const char *g = p; /* the group's start */
   size_t k = 0;
   unsigned v = 0;
-  int bits = 0;
-  if (!o) return NULL;
+  int ng = 0, pad = 0;
+  if (!o) return r->rc = HV_ENOMEM;
   for (; p < e; p++) {
-    int d = b64val((unsigned char)*p);
-    if (*p == '=') break;
-    if (d < 0) continue; /* white space */
-    v = (v << 6) | (unsigned)d; bits += 6;
-    if (bits >= 8) { bits -= 8; o[k++] = (unsigned char)(v >> bits); v &= (1u << bits) - 1; }
+    int c = (unsigned char)*p, x;
+    if (is_ws((char)c)) continue;
+    if (!ng) g = p;
+    if (c == '=') {
+      if (ng < 2) { free(o); return vfail(r, p, "base64 padding '=' at the start of a group of 4"); }
+      pad++;
+    } else {
+      if ((x = b64val(c)) < 0) { free(o); return vfail(r, p, "byte 0x%02x is not base64", (unsigned)c); }
+      if (pad) { free(o); return vfail(r, p, "base64 data after the padding '=' of its group"); }
+      v = (v << 6) | (unsigned)x;
+    }
+    if (++ng == 4) {
+      v <<= 6 * pad;
+      o[k++] = (unsigned char)(v >> 16);
+      if (pad < 2) o[k++] = (unsigned char)(v >> 8);
+      if (pad < 1) o[k++] = (unsigned char)v;
+      ng = pad = 0; v = 0;
+    }
   }
-  *n = k;
-  return o;
+  if (ng) { free(o); return vfail(r, g, "base64 data ends inside a group of 4 characters"); }
+  *out = o; *n = k;
+  return 0;
 }
 
 typedef struct { int kind, size; } vtype_t; /* kind: 0 int, 1 uint, 2 float */
@@ -179,206 +588,301 @@ static double get_num(const unsigned char *p, vtype_t t) {
   }
 }
 
-/* read the DataArray whose tag starts at t: n values into out (doubles) */
-static int data_array(vr_t *r, const char *t, size_t n, double *out, int header64) {
-  char type[32], fmt[32] = "ascii";
-  vtype_t vt;
-  const char *body = strchr(t, '>'), *end;
-  size_t i;
-  if (!body) return vfail(r, t, "unterminated DataArray tag");
-  if (body[-1] == '/') return n ? vfail(r, t, "empty DataArray, %zu values expected", n) : 0;
-  body++;
-  end = strstr(body, "</DataArray>");
-  if (!end) return vfail(r, t, "DataArray without </DataArray>");
-  if (!attr(t, "type", type, sizeof type) || !vtype(type, &vt)) return vfail(r, t, "DataArray without a known type");
-  attr(t, "format", fmt, sizeof fmt);
-  if (!strcmp(fmt, "ascii")) {
-    const char *p = body;
-    for (i = 0; i < n; i++) {
-      while (p < end && strchr(" \t\r\n", *p)) p++;
-      const char *s = p;
-      while (p < end && !strchr(" \t\r\n", *p)) p++;
-      if (s == p) return vfail(r, s, "DataArray holds %zu values, %zu expected", i, n);
-      if (!hv__parse_double(s, (size_t)(p - s), &out[i])) return vfail(r, s, "not a number: '%.*s'", (int)(p - s < 40 ? p - s : 40), s);
-    }
-    return 0;
-  }
-  if (!strcmp(fmt, "binary")) {
-    size_t nb, hb = header64 ? 8 : 4;
-    unsigned char *raw = b64(body, end, &nb);
-    if (!raw) return r->rc = HV_ENOMEM;
-    uint64_t len = 0;
-    if (nb >= hb) { if (header64) memcpy(&len, raw, 8); else { uint32_t l32; memcpy(&l32, raw, 4); len = l32; } }
-    if (nb < hb || len < (uint64_t)n * (uint64_t)vt.size || nb - hb < (size_t)n * (size_t)vt.size) {
-      free(raw);
-      return vfail(r, body, "binary DataArray holds fewer than the %zu values expected", n);
-    }
-    for (i = 0; i < n; i++) out[i] = get_num(raw + hb + i * (size_t)vt.size, vt);
-    free(raw);
-    return 0;
-  }
-  return vfail(r, t, "DataArray format '%s' is not supported (ascii and inline binary are)", fmt);
+/* an integer value; 0 when it is not a whole number within int64 */
+static int get_int(const unsigned char *p, vtype_t t, int64_t *v) {
+  if (t.kind == 0 && t.size == 8) { memcpy(v, p, 8); return 1; }
+  if (t.kind == 1 && t.size == 8) { uint64_t u; memcpy(&u, p, 8); *v = (int64_t)u; return u <= INT64_MAX; }
+  double x = get_num(p, t);
+  if (!(x == floor(x) && fabs(x) < 0x1p63)) return 0;
+  *v = (int64_t)x;
+  return 1;
 }
 
-/* the first <DataArray ... Name="name"> inside [from, to) (name NULL: the first one) */
-static const char *find_array(const char *from, const char *to, const char *name) {
-  const char *p = from;
-  char nm[128];
-  while ((p = strstr(p, "<DataArray")) && p < to) {
-    if (!name || (attr(p, "Name", nm, sizeof nm) && !strcmp(nm, name))) return p;
-    p += 10;
+/* the position of value i of an array, for a message (binary: its tag) */
+static const char *xarr_value(const xarr_t *x, size_t i) {
+  char fmt[16] = "ascii";
+  xattr_str(x->attrs, x->aend, "format", fmt, sizeof fmt);
+  if (!x->body || strcmp(fmt, "ascii")) return x->tag;
+  return skip_tokens(x->body, x->bend, i);
+}
+
+/* The n values of DataArray x (what: its role, for messages), as doubles (*od)
+ * or as integers (*oi: whole numbers within int64).  The count present must be
+ * n; what is allocated is bounded by the size of the array's text. */
+static int get_array(vr_t *r, const xdoc_t *d, const xarr_t *x, const char *what, size_t n, double **od, int64_t **oi) {
+  char type[32], fmt[32] = "ascii", tmp[48];
+  vtype_t vt;
+  size_t i, cnt = 0;
+  void *out;
+  if (!xattr_str(x->attrs, x->aend, "type", type, sizeof type) || !vtype(type, &vt))
+    return vfail(r, x->tag, "%s DataArray without a known type", what);
+  xattr_str(x->attrs, x->aend, "format", fmt, sizeof fmt);
+  if (!strcmp(fmt, "ascii")) {
+    const char *p = x->body, *e = x->bend;
+    if (p) for (;;) { /* count first: the count claimed may be anything */
+      while (p < e && is_ws(*p)) p++;
+      if (p >= e) break;
+      cnt++;
+      while (p < e && !is_ws(*p)) p++;
+    }
+    if (cnt != n) return vfail(r, x->tag, "%s DataArray holds %zu values, %zu expected", what, cnt, n);
+    if (!(out = alloc_array(n, 8))) return r->rc = HV_ENOMEM;
+    for (i = 0, p = x->body; i < n; i++) {
+      const char *s;
+      while (is_ws(*p)) p++;
+      s = p;
+      while (p < e && !is_ws(*p)) p++;
+      if (oi) {
+        double v;
+        int64_t *o = out;
+        int ok = vt.kind < 2 ? parse_i64(s, (size_t)(p - s), &o[i])
+                             : parse_real(s, (size_t)(p - s), &v) == 1 && v == floor(v) && fabs(v) < 0x1p63;
+        if (vt.kind == 2 && ok) o[i] = (int64_t)v;
+        if (!ok) { free(out); return vfail(r, s, "%s: '%s' is not an integer within 64 bits", what, show(tmp, s, (size_t)(p - s))); }
+      } else {
+        int k = parse_real(s, (size_t)(p - s), &((double *)out)[i]);
+        if (k == 0) { free(out); return vfail(r, s, "not a number: '%s'", show(tmp, s, (size_t)(p - s))); }
+        if (k < 0) { free(out); return vfail(r, s, "%s: '%s' is beyond the range of a double", what, show(tmp, s, (size_t)(p - s))); }
+      }
+    }
+  } else if (!strcmp(fmt, "binary")) {
+    unsigned char *raw = NULL;
+    size_t nb = 0, hb = (size_t)d->hb, want;
+    uint64_t len = 0;
+    if (d->compressed) /* the header's compressor applies to binary arrays only */
+      return vfail(r, d->vtkfile, "compressed .vtu files (%s) are not supported: write them uncompressed", d->compressor);
+    if (x->body && b64(r, x->body, x->bend, &raw, &nb)) return r->rc;
+    if (nb < hb) { free(raw); return vfail(r, x->tag, "binary %s DataArray without its %zu-byte header", what, hb); }
+    if (hb == 8) memcpy(&len, raw, 8);
+    else { uint32_t l32; memcpy(&l32, raw, 4); len = l32; }
+    if (len > nb - hb) {
+      free(raw);
+      return vfail(r, x->tag, "binary %s DataArray: its header announces %llu bytes, %zu follow", what, (unsigned long long)len, nb - hb);
+    }
+    if (hv__mul_ovf(n, (size_t)vt.size, &want) || len != want) {
+      free(raw);
+      return vfail(r, x->tag, "binary %s DataArray holds %llu values, %zu expected", what,
+                   (unsigned long long)(len / (uint64_t)vt.size), n);
+    }
+    if (!(out = alloc_array(n, 8))) { free(raw); return r->rc = HV_ENOMEM; }
+    for (i = 0; i < n; i++) {
+      const unsigned char *q = raw + hb + i * (size_t)vt.size;
+      if (!oi) ((double *)out)[i] = get_num(q, vt);
+      else if (!get_int(q, vt, &((int64_t *)out)[i])) {
+        free(raw); free(out);
+        return vfail(r, x->tag, "%s: value %zu is not an integer within 64 bits", what, i + 1);
+      }
+    }
+    free(raw);
+  } else {
+    return vfail(r, x->tag, "DataArray format '%s' is not supported (ascii and inline binary are)", fmt);
   }
-  return NULL;
+  if (od) *od = out; else *oi = out;
+  return 0;
+}
+
+/* a count attribute of the tag at t */
+static int count_attr(vr_t *r, const char *t, const char *a, const char *ae, const char *name, size_t *v) {
+  const char *s;
+  size_t n;
+  char tmp[48];
+  int k;
+  if (!xattr(a, ae, name, &s, &n)) return vfail(r, t, "Piece without %s", name);
+  k = parse_count(s, n, v);
+  if (k == 0) return vfail(r, t, "%s=\"%s\" is not a whole number", name, show(tmp, s, n));
+  if (k < 0) return vfail(r, t, "%s=\"%s\" is too large", name, show(tmp, s, n));
+  return 0;
 }
 
 static int read_vtu(vr_t *r, hv_mesh *m) {
-  char v[128];
-  const char *vf = strstr(r->buf, "<VTKFile"), *piece, *sec, *secend;
-  int header64 = 0;
-  size_t np, nc, i;
-  if (!vf) return vfail(r, NULL, "no <VTKFile> element");
-  if (attr(vf, "type", v, sizeof v) && strcmp(v, "UnstructuredGrid")) return vfail(r, vf, "VTKFile type '%s': only UnstructuredGrid is read", v);
-  if (attr(vf, "compressor", v, sizeof v) && v[0]) return vfail(r, vf, "compressed .vtu files (%s) are not supported: write them uncompressed", v);
-  if (attr(vf, "byte_order", v, sizeof v) && strcmp(v, "LittleEndian")) return vfail(r, vf, "byte order %s is not supported", v);
-  if (attr(vf, "header_type", v, sizeof v)) header64 = !strcmp(v, "UInt64");
-  if (strstr(r->buf, "<AppendedData")) return vfail(r, strstr(r->buf, "<AppendedData"), "appended data is not supported: write DataArrays inline (ascii or binary)");
-  piece = strstr(vf, "<Piece");
-  if (!piece) return vfail(r, vf, "no <Piece>");
-  if (strstr(piece + 6, "<Piece")) return vfail(r, strstr(piece + 6, "<Piece"), "several pieces are not supported");
-  if (!attr(piece, "NumberOfPoints", v, sizeof v)) return vfail(r, piece, "Piece without NumberOfPoints");
-  np = strtoull(v, NULL, 10);
-  if (!attr(piece, "NumberOfCells", v, sizeof v)) return vfail(r, piece, "Piece without NumberOfCells");
-  nc = strtoull(v, NULL, 10);
-  if (np > r->len || nc > r->len) return vfail(r, piece, "implausible point or cell count");
-  m->nnodes = np;
-  m->xyz = malloc(sizeof(double) * 3 * (np + 1));
-  if (!m->xyz) return r->rc = HV_ENOMEM;
-  sec = strstr(piece, "<Points");
-  if (!sec) return vfail(r, piece, "no <Points>");
-  const char *pa = find_array(sec, r->buf + r->len, NULL);
-  if (!pa || data_array(r, pa, 3 * np, m->xyz, header64)) return r->rc ? r->rc : vfail(r, sec, "no points DataArray");
-  sec = strstr(piece, "<Cells");
-  if (!sec) return vfail(r, piece, "no <Cells>");
-  secend = strstr(sec, "</Cells>");
-  if (!secend) return vfail(r, sec, "no </Cells>");
-  double *offd = malloc(sizeof(double) * (nc + 1)), *typd = malloc(sizeof(double) * (nc + 1)), *hodd = NULL;
-  double *connd = NULL, *wd = NULL;
+  xdoc_t d;
+  char v[64];
+  size_t np, nc, n3, i, total;
   int64_t *conn = NULL, *off = NULL, *typ = NULL, *hod = NULL;
-  if (!offd || !typd) { free(offd); free(typd); return r->rc = HV_ENOMEM; }
-  const char *ca = find_array(sec, secend, "connectivity"), *oa = find_array(sec, secend, "offsets"),
-             *ta = find_array(sec, secend, "types");
-  if (!ca || !oa || !ta) { vfail(r, sec, "Cells needs DataArrays named connectivity, offsets and types"); goto out; }
-  if (data_array(r, oa, nc, offd, header64) || data_array(r, ta, nc, typd, header64)) goto out;
-  size_t total = nc ? (size_t)offd[nc - 1] : 0;
-  if (nc && !(offd[nc - 1] >= 0 && offd[nc - 1] <= 1e12)) { vfail(r, oa, "bad offsets"); goto out; }
-  connd = malloc(sizeof(double) * (total + 1));
-  conn = malloc(sizeof(int64_t) * (total + 1)); off = malloc(sizeof(int64_t) * (nc + 1)); typ = malloc(sizeof(int64_t) * (nc + 1));
-  if (!connd || !conn || !off || !typ) { r->rc = HV_ENOMEM; goto out; }
-  if (data_array(r, ca, total, connd, header64)) goto out;
-  for (i = 0; i < total; i++) conn[i] = (int64_t)connd[i];
-  for (i = 0; i < nc; i++) { off[i] = (int64_t)offd[i]; typ[i] = (int64_t)typd[i]; }
-  /* optional: HigherOrderDegrees (cell data), RationalWeights (point data) */
-  const char *cd = strstr(piece, "<CellData");
-  if (cd && attr(cd, "HigherOrderDegrees", v, sizeof v)) {
-    const char *ha = find_array(cd, r->buf + r->len, v);
-    if (!ha) { vfail(r, cd, "no cell DataArray named '%s' (HigherOrderDegrees)", v); goto out; }
-    hodd = malloc(sizeof(double) * 3 * (nc + 1)); hod = malloc(sizeof(int64_t) * 3 * (nc + 1));
-    if (!hodd || !hod) { r->rc = HV_ENOMEM; goto out; }
-    if (data_array(r, ha, 3 * nc, hodd, header64)) goto out;
-    for (i = 0; i < 3 * nc; i++) hod[i] = (int64_t)hodd[i];
+  double *wd = NULL;
+  where_t w;
+  memset(&d, 0, sizeof d);
+  if (scan_xml(r, &d)) return r->rc;
+  if (!d.vtkfile) return vfail(r, NULL, "no <VTKFile> element");
+  if (d.appended) return vfail(r, d.appended, "appended data is not supported: write DataArrays inline (ascii or binary)");
+  if (xattr_str(d.va, d.vae, "type", v, sizeof v) && strcmp(v, "UnstructuredGrid"))
+    return vfail(r, d.vtkfile, "VTKFile type '%s': only UnstructuredGrid is read", v);
+  if (xattr_str(d.va, d.vae, "compressor", d.compressor, sizeof d.compressor) && d.compressor[0]) d.compressed = 1;
+  if (xattr_str(d.va, d.vae, "byte_order", v, sizeof v) && strcmp(v, "LittleEndian"))
+    return vfail(r, d.vtkfile, "byte order %s is not supported", v);
+  d.hb = 4;
+  if (xattr_str(d.va, d.vae, "header_type", v, sizeof v)) {
+    if (!strcmp(v, "UInt64")) d.hb = 8;
+    else if (strcmp(v, "UInt32")) return vfail(r, d.vtkfile, "header_type '%s' is not supported (UInt32 or UInt64)", v);
   }
-  if (build_cells(r, m, conn, off, typ, nc, hod, sec)) goto out;
-  const char *pd = strstr(piece, "<PointData");
-  if (pd && attr(pd, "RationalWeights", v, sizeof v)) {
-    const char *wa = find_array(pd, r->buf + r->len, v);
-    if (!wa) { vfail(r, pd, "no point DataArray named '%s' (RationalWeights)", v); goto out; }
-    wd = malloc(sizeof(double) * (np + 1));
-    if (!wd) { r->rc = HV_ENOMEM; goto out; }
-    if (data_array(r, wa, np, wd, header64)) goto out;
+  if (!d.piece) return vfail(r, d.vtkfile, "no <Piece>");
+  if (count_attr(r, d.piece, d.pa, d.pae, "NumberOfPoints", &np) || count_attr(r, d.piece, d.pa, d.pae, "NumberOfCells", &nc))
+    return r->rc;
+  if (hv__mul_ovf(np, 3, &n3)) return vfail(r, d.piece, "NumberOfPoints=\"%zu\" is too large", np);
+  if (!d.sec[S_POINTS]) return vfail(r, d.piece, "no <Points>");
+  if (!d.points.tag) return vfail(r, d.sec[S_POINTS], "no points DataArray");
+  if (xattr_str(d.points.attrs, d.points.aend, "NumberOfComponents", v, sizeof v) && strcmp(v, "3"))
+    return vfail(r, d.points.tag, "points with NumberOfComponents=\"%s\" (3 expected)", v);
+  if (get_array(r, &d, &d.points, "Points", n3, &m->xyz, NULL)) return r->rc;
+  m->nnodes = np;
+  if (!d.sec[S_CELLS]) return vfail(r, d.piece, "no <Cells>");
+  if (!d.conn.tag || !d.off.tag || !d.types.tag)
+    return vfail(r, d.sec[S_CELLS], "Cells needs DataArrays named connectivity, offsets and types");
+  if (get_array(r, &d, &d.off, "offsets", nc, NULL, &off) || get_array(r, &d, &d.types, "types", nc, NULL, &typ)) goto out;
+  for (i = 0; i < nc; i++)
+    if (off[i] < (i ? off[i - 1] : 0)) {
+      vfail(r, xarr_value(&d.off, i), "cell %zu: offset %lld is below %s (%lld)", i + 1, (long long)off[i],
+            i ? "the one before" : "zero", (long long)(i ? off[i - 1] : 0));
+      goto out;
+    }
+  total = nc ? (size_t)off[nc - 1] : 0;
+  if (get_array(r, &d, &d.conn, "connectivity", total, NULL, &conn)) goto out;
+  /* optional: HigherOrderDegrees (cell data), RationalWeights (point data) */
+  if (d.hname) {
+    if (!d.hod.tag) { vfail(r, d.sec[S_CDATA], "no cell DataArray named '%s' (HigherOrderDegrees)", show(v, d.hname, d.hlen)); goto out; }
+    if (hv__mul_ovf(nc, 3, &n3)) { vfail(r, d.piece, "NumberOfCells=\"%zu\" is too large", nc); goto out; }
+    if (get_array(r, &d, &d.hod, "HigherOrderDegrees", n3, NULL, &hod)) goto out;
+  }
+  w.types = &d.types; w.off = &d.off; w.conn = &d.conn; w.hod = &d.hod; w.lcells = w.ltypes = w.end = NULL;
+  if (build_cells(r, m, conn, total, off, typ, nc, hod, &w)) goto out;
+  if (d.wname) {
+    if (!d.weights.tag) { vfail(r, d.sec[S_PDATA], "no point DataArray named '%s' (RationalWeights)", show(v, d.wname, d.wlen)); goto out; }
+    if (get_array(r, &d, &d.weights, "RationalWeights", np, &wd, NULL)) goto out;
     m->weights = wd; wd = NULL;
   }
 out:
-  free(offd); free(typd); free(hodd); free(connd); free(wd); free(conn); free(off); free(typ); free(hod);
+  free(conn); free(off); free(typ); free(hod);
   return r->rc;
 }
 
 /* ---- legacy ASCII ------------------------------------------------------------ */
 
-typedef struct { vr_t *r; char *p; } lg_t;
+typedef struct { vr_t *r; char *p, *e; } lg_t;
 
-static char *ltok(lg_t *L) {
-  char *e = L->r->buf + L->r->len;
-  while (L->p < e && strchr(" \t\r\n", *L->p)) L->p++;
-  if (L->p >= e) return NULL;
-  return L->p;
-}
-
-static int lnum(lg_t *L, double *v, const char *what) {
-  char *t = ltok(L), *s;
-  if (!t) return vfail(L->r, L->p, "unexpected end of file: expected %s", what);
-  s = t;
-  while (L->p < L->r->buf + L->r->len && !strchr(" \t\r\n", *L->p)) L->p++;
-  if (!hv__parse_double(s, (size_t)(L->p - s), v)) return vfail(L->r, s, "expected %s, found '%.*s'", what, (int)(L->p - s < 40 ? L->p - s : 40), s);
-  return 0;
+/* the next token: *n bytes at the result, or NULL at the end of the file */
+static char *ltok(lg_t *L, size_t *n) {
+  char *s;
+  while (L->p < L->e && is_ws(*L->p)) L->p++;
+  if (L->p >= L->e) return NULL;
+  s = L->p;
+  while (L->p < L->e && !is_ws(*L->p)) L->p++;
+  *n = (size_t)(L->p - s);
+  return s;
 }
 
 static int lword(lg_t *L, const char *w) {
-  char *t = ltok(L);
-  size_t n = strlen(w);
-  if (t && !strncmp(t, w, n) && (t[n] == 0 || strchr(" \t\r\n", t[n]))) { L->p += n; return 1; }
+  char *save = L->p, *t;
+  size_t n;
+  if ((t = ltok(L, &n)) && name_is(t, n, w)) return 1;
+  L->p = save;
   return 0;
 }
 
-static int read_legacy(vr_t *r, hv_mesh *m) {
-  lg_t L = {r, r->buf};
-  char *nl = strchr(r->buf, '\n');
-  double v;
-  size_t np = 0, nc = 0, i, k;
+static int lcount(lg_t *L, size_t *v, const char *what) {
+  size_t n;
+  char tmp[48], *t = ltok(L, &n);
+  int k;
+  if (!t) return vfail(L->r, L->e, "unexpected end of file: expected %s", what);
+  k = parse_count(t, n, v);
+  if (k == 0) return vfail(L->r, t, "expected %s (a whole number >= 0), found '%s'", what, show(tmp, t, n));
+  if (k < 0) return vfail(L->r, t, "%s %s is too large", what, show(tmp, t, n));
+  return 0;
+}
+
+static int lint(lg_t *L, int64_t *v, const char *what) {
+  size_t n;
+  char tmp[48], *t = ltok(L, &n);
+  if (!t) return vfail(L->r, L->e, "unexpected end of file: expected %s", what);
+  if (!parse_i64(t, n, v)) return vfail(L->r, t, "expected %s (a whole number), found '%s'", what, show(tmp, t, n));
+  return 0;
+}
+
+static int lreal(lg_t *L, double *v, const char *what) {
+  size_t n;
+  char tmp[48], *t = ltok(L, &n);
+  int k;
+  if (!t) return vfail(L->r, L->e, "unexpected end of file: expected %s", what);
+  k = parse_real(t, n, v);
+  if (k == 0) return vfail(L->r, t, "expected %s, found '%s'", what, show(tmp, t, n));
+  if (k < 0) return vfail(L->r, t, "%s '%s' is beyond the range of a double", what, show(tmp, t, n));
+  return 0;
+}
+
+/* count numbers of at least 2 bytes each (digit and separator) must fit in what is left */
+static int lfits(lg_t *L, const char *at, size_t count, const char *what) {
+  size_t need;
+  if (hv__mul_ovf(count, 2, &need) || need > (size_t)(L->e - L->p) + 1)
+    return vfail(L->r, at, "%s: the file is too short for %zu numbers", what, count);
+  return 0;
+}
+
+static int read_legacy(vr_t *r, hv_mesh *m, char *start) {
+  lg_t L = {r, start, r->buf + r->len};
+  char *nl = memchr(start, '\n', (size_t)(L.e - start)), *kw, *t;
+  size_t np = 0, nc = 0, size = 0, i, k, n, tn;
   int64_t *conn = NULL, *off = NULL, *typ = NULL;
-  if (!nl || !(nl = strchr(nl + 1, '\n'))) return vfail(r, NULL, "truncated header");
+  char *cells_at = NULL, *types_at = NULL, tmp[48];
+  where_t w;
+  if (!nl || !(nl = memchr(nl + 1, '\n', (size_t)(L.e - nl - 1)))) return vfail(r, NULL, "truncated header");
   L.p = nl + 1; /* past the version line and the title */
-  if (!lword(&L, "ASCII")) return vfail(r, L.p, "only ASCII legacy VTK files are read (found %.10s)", L.p);
+  if (!lword(&L, "ASCII")) return vfail(r, L.p, "only ASCII legacy VTK files are read (found %s)", show(tmp, L.p, strcspn(L.p, "\r\n")));
   if (!lword(&L, "DATASET") || !lword(&L, "UNSTRUCTURED_GRID")) return vfail(r, L.p, "expected DATASET UNSTRUCTURED_GRID");
-  while (ltok(&L)) {
-    if (lword(&L, "POINTS")) {
-      if (lnum(&L, &v, "the number of points")) break;
-      np = (size_t)v;
-      if (np > r->len) { vfail(r, L.p, "implausible number of points"); break; }
-      ltok(&L); while (L.p < r->buf + r->len && !strchr(" \t\r\n", *L.p)) L.p++; /* the data type */
+  while ((kw = ltok(&L, &n))) {
+    if (name_is(kw, n, "POINTS")) {
+      if (m->xyz) { vfail(r, kw, "a second POINTS section"); break; }
+      if (lcount(&L, &np, "the number of points")) break;
+      if (!(t = ltok(&L, &tn)) || !((*t >= 'a' && *t <= 'z') || (*t >= 'A' && *t <= 'Z'))) {
+        vfail(r, t ? t : L.e, "POINTS %zu: expected the data type (float, double, ...)", np); break;
+      }
+      if (hv__mul_ovf(np, 3, &k)) { vfail(r, kw, "POINTS %zu: too many points", np); break; }
+      if (lfits(&L, kw, k, "POINTS")) break;
+      if (!(m->xyz = alloc_array(k, sizeof(double)))) { r->rc = HV_ENOMEM; break; }
       m->nnodes = np;
-      m->xyz = malloc(sizeof(double) * 3 * (np + 1));
-      if (!m->xyz) { r->rc = HV_ENOMEM; break; }
-      for (i = 0; i < 3 * np; i++) if (lnum(&L, &m->xyz[i], "a coordinate")) break;
-    } else if (lword(&L, "CELLS")) {
-      double a, b;
-      if (lnum(&L, &a, "the number of cells") || lnum(&L, &b, "the size of the cell list")) break;
-      if (lword(&L, "OFFSETS")) { vfail(r, L.p, "the VTK 5.1 legacy layout (OFFSETS/CONNECTIVITY) is not supported; use .vtu"); break; }
-      nc = (size_t)a;
-      if (nc > r->len || b > (double)r->len) { vfail(r, L.p, "implausible cell counts"); break; }
-      conn = malloc(sizeof(int64_t) * ((size_t)b + 1)); off = malloc(sizeof(int64_t) * (nc + 1));
-      if (!conn || !off) { r->rc = HV_ENOMEM; break; }
+      for (i = 0; i < k; i++) if (lreal(&L, &m->xyz[i], "a coordinate")) break;
+    } else if (name_is(kw, n, "CELLS")) {
       size_t pos = 0;
+      if (conn) { vfail(r, kw, "a second CELLS section"); break; }
+      if (lcount(&L, &nc, "the number of cells") || lcount(&L, &size, "the size of the cell list")) break;
+      if (lword(&L, "OFFSETS")) { vfail(r, L.p, "the VTK 5.1 legacy layout (OFFSETS/CONNECTIVITY) is not supported; use .vtu"); break; }
+      if (nc > size) { vfail(r, kw, "CELLS %zu %zu: a list of %zu cells holds at least %zu numbers", nc, size, nc, nc); break; }
+      if (lfits(&L, kw, size, "CELLS")) break;
+      conn = alloc_array(size - nc, sizeof(int64_t)); off = alloc_array(nc, sizeof(int64_t));
+      if (!conn || !off) { r->rc = HV_ENOMEM; break; }
+      cells_at = L.p;
       for (i = 0; i < nc && !r->rc; i++) {
-        double n;
-        if (lnum(&L, &n, "a cell size")) break;
-        if (n < 0 || pos + (size_t)n + i + 1 > (size_t)b) { vfail(r, L.p, "cell %zu overflows the cell list", i + 1); break; }
-        for (k = 0; k < (size_t)n; k++) { double id; if (lnum(&L, &id, "a point id")) break; conn[pos++] = (int64_t)id; }
+        int64_t cnt;
+        char *at = L.p;
+        if (lint(&L, &cnt, "a cell size")) break;
+        /* this cell takes 1 + cnt numbers, the nc - i - 1 after it at least 1 each,
+         * of the size - pos - i left (pos + nc <= size holds) */
+        if (cnt < 0 || (uint64_t)cnt > size - nc - pos) {
+          vfail(r, skip_tokens(at, L.e, 0), "cell %zu: %lld points overflow the cell list of CELLS %zu %zu", i + 1, (long long)cnt, nc, size);
+          break;
+        }
+        for (k = 0; k < (size_t)cnt; k++) if (lint(&L, &conn[pos++], "a point id")) break;
         off[i] = (int64_t)pos;
       }
-    } else if (lword(&L, "CELL_TYPES")) {
-      double n;
-      if (lnum(&L, &n, "the number of cell types")) break;
-      if ((size_t)n != nc) { vfail(r, L.p, "CELL_TYPES %zu differs from CELLS %zu", (size_t)n, nc); break; }
-      typ = malloc(sizeof(int64_t) * (nc + 1));
-      if (!typ) { r->rc = HV_ENOMEM; break; }
-      for (i = 0; i < nc; i++) { double t; if (lnum(&L, &t, "a cell type")) break; typ[i] = (int64_t)t; }
+      if (!r->rc && pos + nc != size) vfail(r, kw, "CELLS %zu %zu: the cells hold %zu numbers, not %zu", nc, size, pos + nc, size);
+    } else if (name_is(kw, n, "CELL_TYPES")) {
+      size_t nt;
+      if (typ) { vfail(r, kw, "a second CELL_TYPES section"); break; }
+      if (!conn) { vfail(r, kw, "CELL_TYPES before CELLS"); break; }
+      if (lcount(&L, &nt, "the number of cell types")) break;
+      if (nt != nc) { vfail(r, kw, "CELL_TYPES %zu differs from CELLS %zu", nt, nc); break; }
+      if (lfits(&L, kw, nc, "CELL_TYPES")) break;
+      if (!(typ = alloc_array(nc, sizeof(int64_t)))) { r->rc = HV_ENOMEM; break; }
+      types_at = L.p;
+      for (i = 0; i < nc; i++) if (lint(&L, &typ[i], "a cell type")) break;
     } else {
+      L.p = kw;
       break; /* POINT_DATA, CELL_DATA, ...: not needed */
     }
     if (r->rc) break;
   }
   if (!r->rc && (!m->xyz || !conn || !typ)) vfail(r, L.p, "needs POINTS, CELLS and CELL_TYPES");
-  if (!r->rc) build_cells(r, m, conn, off, typ, nc, NULL, L.p);
+  w.types = w.off = w.conn = w.hod = NULL;
+  w.lcells = cells_at; w.ltypes = types_at; w.end = L.e;
+  if (!r->rc) build_cells(r, m, conn, size - nc, off, typ, nc, NULL, &w);
   free(conn); free(off); free(typ);
   return r->rc;
 }
@@ -398,13 +902,17 @@ int hv_read_vtk(const char *path, hv_mesh *m, char *err, size_t errlen) {
 
 int hv__read_vtk_buf(const char *path, char *buf, size_t len, hv_mesh *m, char *err, size_t errlen) {
   vr_t r;
+  size_t i = 0;
   memset(m, 0, sizeof *m);
   memset(&r, 0, sizeof r);
   r.path = path; r.err = err; r.errlen = errlen;
   if (err && errlen) err[0] = 0;
   r.buf = buf; r.len = len;
-  if (!strncmp(r.buf, "# vtk DataFile", 14)) read_legacy(&r, m);
-  else if (strstr(r.buf, "<VTKFile")) read_vtu(&r, m);
+  /* as hv_detect_format: a byte-order mark and blank lines may come first */
+  if (len >= 3 && !memcmp(buf, "\xEF\xBB\xBF", 3)) i = 3;
+  while (i < len && is_ws(buf[i])) i++;
+  if (len - i >= 14 && !memcmp(buf + i, "# vtk DataFile", 14)) read_legacy(&r, m, buf + i);
+  else if (find(buf, buf + len, "<VTKFile")) read_vtu(&r, m);
   else vfail(&r, NULL, "neither a legacy VTK file nor a VTK XML file");
   if (r.rc) { hv_mesh_free(m); return r.rc; }
   finish(m);

@@ -59,11 +59,18 @@ if [ -d "$REAL" ]; then
     check_vtk "$REAL/$f" "$v" "$i"
   done < tests/data/vtk/real_expected.txt
 fi
-for spec in "vtk-truncated.vtu:10:" "vtk-compressed.vtu:2:" "vtk-bad-point.vtu:45:"; do
-  f=${spec%%:*}
-  "$HV" "tests/data/bad/$f" > /dev/null 2> "$T/err"; rc=$?
-  if [ $rc = 3 ] && grep -q "$spec" "$T/err"; then ok; else ko "bad VTK $f: exit $rc, $(cat "$T/err")"; fi
-done
+# hostile VTK files (tests/data/bad/vtk_errors.txt, below) again in 2 GB of
+# address space: claimed counts never size an allocation (skipped where the
+# tool cannot start so, as under ASan)
+if (ulimit -v 2000000 && "$HV" --version) > /dev/null 2>&1; then
+  while IFS='	' read -r f want; do
+    case "$f" in "#"*|"") continue;; esac
+    (ulimit -v 2000000; timeout 60 "$HV" "tests/data/bad/$f") > /dev/null 2> "$T/err"; rc=$?
+    if [ $rc = 3 ] && grep -qF -- "$want" "$T/err"; then ok; else ko "bad VTK $f in 2 GB: exit $rc, $(head -c 300 "$T/err")"; fi
+  done < tests/data/bad/vtk_errors.txt
+else
+  echo "note: $HV does not start under ulimit -v, VTK memory bounds not checked"
+fi
 
 # MFEM NURBS meshes: every span valid (cross-checked in tests/test_nurbs.c by
 # Cox-de Boor sampling), rows named patch:i:j[:k]
