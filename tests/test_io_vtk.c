@@ -1,0 +1,185 @@
+/* The VTK reader: argument checks; files that must be read (compressor
+ * attribute over ascii data, UInt64 headers, base64 in two streams, NaN,
+ * Lagrange counts of orders hovalid skips); linear time on many DataArrays;
+ * every prefix and random edits of good files read or refused with
+ * "file:line: message" (run under ASan + UBSan by make SAN=1 test).
+ * The hostile files themselves are in tests/data/bad/vtk_errors.txt. */
+#define _POSIX_C_SOURCE 200809L
+#include "testutil.h"
+#include <time.h>
+
+#define D "tests/data/"
+
+static void same_mesh(const hv_mesh *a, const hv_mesh *b) {
+  size_t i;
+  assert_int_equal(a->nnodes, b->nnodes);
+  assert_int_equal(a->nelem, b->nelem);
+  assert_int_equal(a->dim, b->dim);
+  assert_int_equal(a->conn_ptr[a->nelem], b->conn_ptr[b->nelem]);
+  assert_true(!memcmp(a->xyz, b->xyz, sizeof(double) * 3 * a->nnodes));
+  assert_true(!memcmp(a->gmsh_type, b->gmsh_type, sizeof(int) * a->nelem));
+  assert_true(!memcmp(a->conn_ptr, b->conn_ptr, sizeof(size_t) * (a->nelem + 1)));
+  assert_true(!memcmp(a->conn, b->conn, sizeof(size_t) * a->conn_ptr[a->nelem]));
+  for (i = 0; i < a->nelem; i++) assert_int_equal(a->tag[i], b->tag[i]);
+}
+
+static void read_ok(const char *path, hv_mesh *m) {
+  char err[256];
+  int rc = hv_read_vtk(path, m, err, sizeof err);
+  if (rc) print_error("%s\n", err);
+  assert_int_equal(rc, 0);
+}
+
+static void test_args(void **s) {
+  hv_mesh m;
+  char err[128];
+  (void)s;
+  assert_int_equal(hv_read_vtk(NULL, &m, err, sizeof err), HV_EINVAL);
+  assert_int_equal(hv_read_vtk(D "bad/ok-vtk-legacy-tet.vtk", NULL, err, sizeof err), HV_EINVAL);
+  assert_int_equal(hv_read_vtk(D "bad/vtk-tet5.vtu", &m, NULL, 0), HV_EFORMAT);
+  assert_int_equal(hv_read_vtk(D "bad/vtk-tet5.vtu", &m, err, 0), HV_EFORMAT);
+  assert_int_equal(hv_read_vtk(D "bad/vtk-tet5.vtu", &m, err, 8), HV_EFORMAT); /* cut, still terminated */
+  assert_int_equal(strlen(err), 7);
+  assert_int_equal(hv_read_vtk(D "bad/ok-vtk-legacy-tet.vtk", &m, NULL, 0), 0);
+  assert_int_equal(m.nelem, 1);
+  assert_int_equal(m.gmsh_type[0], 4);
+  hv_mesh_free(&m);
+}
+
+/* the same mesh as the file it was made from (tools/make_bad_vtk.py) */
+static void test_same_as_source(void **s) {
+  static const char *pairs[][2] = {
+    {D "vtk/lagrange-tet-p2-ascii.vtu", D "bad/ok-vtk-ascii-compressor.vtu"},
+    {D "vtk/lagrange-tet-p2-bin.vtu", D "bad/ok-vtk-uint64.vtu"},
+    {D "vtk/lagrange-tet-p2-bin.vtu", D "bad/ok-vtk-b64-two-streams.vtu"}};
+  size_t i;
+  (void)s;
+  for (i = 0; i < sizeof pairs / sizeof pairs[0]; i++) {
+    hv_mesh a, b;
+    read_ok(pairs[i][0], &a);
+    read_ok(pairs[i][1], &b);
+    same_mesh(&a, &b);
+    hv_mesh_free(&a); hv_mesh_free(&b);
+  }
+}
+
+/* NaN coordinates are read; the element is undecided (non-finite), never valid */
+static void test_nan(void **s) {
+  hv_mesh m;
+  hv_context *ctx;
+  hv_result r;
+  (void)s;
+  read_ok(D "bad/ok-vtk-nan.vtu", &m);
+  assert_true(isnan(m.xyz[3]));
+  assert_int_equal(hv_context_new(&ctx), 0);
+  assert_int_equal(hv_certify_mesh(ctx, &m, NULL, 1, &r), 0);
+  assert_int_equal(r.verdict, HV_UNDECIDED);
+  assert_int_equal(r.status, HV_ST_NONFINITE);
+  hv_context_free(ctx);
+  hv_mesh_free(&m);
+}
+
+/* 21-point (order 5) and 7-point Lagrange triangles: valid counts of orders
+ * hovalid does not certify, kept as skipped VTK cells */
+static void test_skipped_orders(void **s) {
+  hv_mesh m;
+  (void)s;
+  read_ok(D "bad/ok-vtk-lagrange-skipped.vtu", &m);
+  assert_int_equal(m.nelem, 2);
+  assert_int_equal(m.gmsh_type[0], -69);
+  assert_int_equal(m.gmsh_type[1], -69);
+  assert_int_equal(m.conn_ptr[1], 21);
+  assert_int_equal(m.conn_ptr[2], 28);
+  hv_mesh_free(&m);
+}
+
+static double now(void) {
+  struct timespec t;
+  timespec_get(&t, TIME_UTC);
+  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+static const char *ONE_TET =
+  "<VTKFile type=\"UnstructuredGrid\">\n<UnstructuredGrid>\n<Piece NumberOfPoints=\"4\" NumberOfCells=\"1\">\n"
+  "<PointData RationalWeights=\"W\">\n%s<DataArray type=\"Float64\" Name=\"W\">1 1 1 1</DataArray>\n</PointData>\n"
+  "<Points><DataArray type=\"Float64\" NumberOfComponents=\"3\">0 0 0 1 0 0 0 1 0 0 0 1</DataArray></Points>\n"
+  "<Cells>\n%s<DataArray type=\"Int32\" Name=\"connectivity\">0 1 2 3</DataArray>\n"
+  "<DataArray type=\"Int32\" Name=\"offsets\">4</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\">10</DataArray>\n"
+  "</Cells>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
+
+/* Many unnamed DataArrays before the named ones took quadratic time (each
+ * attribute search ran to the end of the file): 128 000 took over 20 s. */
+static void test_many_arrays_linear(void **s) {
+  const char *one = "<DataArray type=\"Int32\" format=\"ascii\">0</DataArray>\n";
+  size_t k = 200000, l1 = strlen(one), i, n;
+  char *arrays = malloc(k * l1 + 1), *buf;
+  hv_mesh m;
+  char err[256];
+  double t0;
+  int rc;
+  (void)s;
+  assert_non_null(arrays);
+  for (i = 0; i < k; i++) memcpy(arrays + i * l1, one, l1);
+  arrays[k * l1] = 0;
+  n = strlen(ONE_TET) + 2 * k * l1;
+  buf = malloc(n + 1);
+  assert_non_null(buf);
+  snprintf(buf, n + 1, ONE_TET, arrays, arrays);
+  t0 = now();
+  rc = hv__read_vtk_buf("many.vtu", buf, strlen(buf), &m, err, sizeof err);
+  if (rc) print_error("%s\n", err);
+  assert_int_equal(rc, 0);
+  assert_int_equal(m.nelem, 1);
+  assert_non_null(m.weights);
+  assert_true(now() - t0 < 5.0); /* about 0.1 s (1 s under ASan); quadratic: minutes */
+  hv_mesh_free(&m);
+  free(buf); free(arrays);
+}
+
+/* every prefix (from a stride on) and random one-byte edits of a good file:
+ * read, or refused as "name:line: ..." with HV_EFORMAT; nothing else */
+static void check_edits(const char *path, size_t stride, int nedit) {
+  char *src, *buf, err[256];
+  size_t len, n, i;
+  hv_mesh m;
+  static const char edits[] = "<>/=\"' \n0-9e.A+x\0";
+  assert_int_equal(hv__load_file(path, &src, &len, err, sizeof err), 0);
+  buf = malloc(len + 1);
+  assert_non_null(buf);
+  for (n = 0; n < len; n += n < 512 ? 1 : stride) {
+    int rc;
+    memcpy(buf, src, n); buf[n] = 0;
+    rc = hv__read_vtk_buf("x", buf, n, &m, err, sizeof err);
+    if (rc) { assert_int_equal(rc, HV_EFORMAT); assert_true(!strncmp(err, "x:", 2)); }
+    hv_mesh_free(&m);
+  }
+  for (i = 0; i < (size_t)nedit; i++) {
+    int rc;
+    memcpy(buf, src, len + 1);
+    buf[rng_u64() % len] = edits[rng_u64() % (sizeof edits - 1)];
+    rc = hv__read_vtk_buf("x", buf, len, &m, err, sizeof err);
+    if (rc) { assert_int_equal(rc, HV_EFORMAT); assert_true(!strncmp(err, "x:", 2)); }
+    hv_mesh_free(&m);
+  }
+  free(buf); free(src);
+}
+
+static void test_prefixes_and_edits(void **s) {
+  (void)s;
+  check_edits(D "bad/ok-vtk-legacy-tet.vtk", 1, 2000);
+  check_edits(D "vtk/lagrange-tet-p2-bin.vtu", 97, 2000);
+  check_edits(D "vtk/bezier-tri-p2-ascii.vtu", 97, 2000);
+  check_edits(D "vtk/bezier-wedge-p2-bin-rational.vtu", 97, 2000);
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+    cmocka_unit_test(test_args),
+    cmocka_unit_test(test_same_as_source),
+    cmocka_unit_test(test_nan),
+    cmocka_unit_test(test_skipped_orders),
+    cmocka_unit_test(test_many_arrays_linear),
+    cmocka_unit_test(test_prefixes_and_edits),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}
