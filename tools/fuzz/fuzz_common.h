@@ -75,7 +75,7 @@ static inline void fuzz_check_result(const hv_result *r, int shape, const char *
     FUZZ_CHECK(s == HV_ST_TANGLED || s == HV_ST_REVERSED || s == HV_ST_COLLAPSED || s == HV_ST_DEGENERATE,
                "%s: invalid with status %d", what, s);
   if (v == HV_UNDECIDED)
-    FUZZ_CHECK(s == HV_ST_BUDGET || s == HV_ST_INEXACT || s == HV_ST_NONFINITE || s == HV_ST_BADWEIGHT,
+    FUZZ_CHECK(s == HV_ST_BUDGET || s == HV_ST_DEPTH || s == HV_ST_INEXACT || s == HV_ST_NONFINITE || s == HV_ST_BADWEIGHT,
                "%s: undecided with status %d", what, s);
   FUZZ_CHECK(!isnan(r->jmin_lower) && !isnan(r->jmin_upper), "%s: NaN bound [%g, %g]", what,
              r->jmin_lower, r->jmin_upper);
