@@ -168,28 +168,45 @@ typedef struct {
   const double *knots[3];/* per direction: ncp + degree + 1 non-decreasing values,
                             clamped (first and last repeated degree + 1 times);
                             interior multiplicity at most degree (C^0) */
-  const double *xyz;     /* dim doubles per control point */
-  const double *weights; /* NULL, or one weight > 0 per control point */
+  const double *xyz;     /* dim doubles per control point: the point x, or
+                            when homogeneous is 1 its weighted form w x */
+  const double *weights; /* NULL, or one weight w > 0 per control point */
+  int homogeneous;       /* 0: xyz holds Cartesian points x; 1: xyz holds w x
+                            (MFEM's 'controlpoints'; weights required).  The
+                            patch is the same map either way; with 1 nothing is
+                            divided, so exactly the given numbers are certified */
 } hv_patch;
 
-/* Check a patch.  Returns 0, or HV_EINVAL with a sentence in err (may be NULL)
- * naming what is wrong: knot vector not non-decreasing, wrong knot count,
- * unclamped ends, a weight <= 0 or not finite, a non-finite coordinate. */
+/* Check a patch.
+ * [in]  p       the patch
+ * [out] err     NULL, or a buffer of errlen bytes for a sentence naming what is
+ *               wrong: knot vector not non-decreasing, wrong knot count,
+ *               unclamped ends, a weight <= 0 or not finite, a non-finite
+ *               coordinate, homogeneous without weights or not 0/1, sizes
+ *               whose arrays could not exist (more than 2^28 control points
+ *               after Bezier extraction)
+ * Returns 0, or HV_EINVAL (also for p == NULL). */
 int hv_patch_check(const hv_patch *p, char *err, size_t errlen);
 
 /* Number of non-empty knot spans per direction (zero-length spans do not
- * count); *total = their product.  Returns 0 or HV_EINVAL. */
+ * count).
+ * [in]  p      the patch
+ * [out] nspan  spans per direction (1 beyond dim)
+ * [out] total  NULL, or their product
+ * Returns 0, HV_EINVAL (p or nspan NULL, or p fails hv_patch_check) or HV_ENOMEM. */
 int hv_patch_spans(const hv_patch *p, int nspan[3], size_t *total);
 
 /* Certify every non-empty span (Bezier extraction in homogeneous coordinates,
  * then the element procedure on each rational Bezier box).
+ * [in]  ws     a workspace; [in] p the patch; [in] opt options, or NULL
  * [out] res    caller array of `total` results (hv_patch_spans), span (i, j, k)
  *              at i + nspan[0] (j + nspan[1] k); witness_ref holds the patch
  *              parameters (u, v, w) of the witness
  * [out] worst  NULL, or the patch verdict: the worst span's
  * For B-splines the bounds are those of J; for NURBS those of
  * S = det[dX/du, dX/dv, (dX/dw,) X] with X = (w x, w) (the sign of J).
- * Returns 0 or a negative HV_E... code (HV_EINVAL for a bad patch). */
+ * Returns 0 or a negative HV_E... code (HV_EINVAL for a bad patch, or ws or
+ * res NULL). */
 int hv_certify_patch(hv_workspace *ws, const hv_patch *p, const hv_options *opt,
                      hv_result *res, int *worst);
 
@@ -197,8 +214,10 @@ int hv_certify_patch(hv_workspace *ws, const hv_patch *p, const hv_options *opt,
  * for any thread count).
  * [in]  off     npatch + 1 offsets: patch i's spans go to res[off[i] .. off[i+1])
  *               (off[i+1] - off[i] = its hv_patch_spans() total)
+ * [in]  ctx, patches (npatch >= 0 of them), opt (NULL: defaults), nthreads (0: OpenMP's default)
  * [out] res     caller array of off[npatch] results
- * Returns 0 or the first negative HV_E... code met. */
+ * Returns 0, HV_EINVAL (ctx NULL, npatch < 0, or patches, off or res NULL
+ * while npatch > 0) or the first negative HV_E... code met. */
 int hv_certify_patches(const hv_context *ctx, const hv_patch *patches, int npatch,
                        const hv_options *opt, int nthreads, const size_t *off, hv_result *res);
 
@@ -211,8 +230,13 @@ typedef struct {
 
 /* Read an MFEM NURBS mesh ("MFEM NURBS mesh v1.0"): the 'patches' form and
  * the topology form (elements, edges, knotvectors, weights, FiniteElementSpace).
- * [out] m: free with hv_nurbs_mesh_free().  [out] err: "file:line: message".
- * Returns 0, HV_EIO, HV_EFORMAT or HV_ENOMEM. */
+ * Patches keep the file's numbers: 'controlpoints' (w x, w) as homogeneous
+ * points (homogeneous = 1), 'controlpoints_cartesian' (x, w) and the topology
+ * form's degrees of freedom (MFEM keeps those Cartesian) as Cartesian ones.
+ * [in]  path  a file, or "-" for standard input
+ * [out] m     free with hv_nurbs_mesh_free() (zeroed on failure)
+ * [out] err   NULL, or a buffer of errlen bytes: "file:line: message"
+ * Returns 0, HV_EINVAL (path or m NULL), HV_EIO, HV_EFORMAT or HV_ENOMEM. */
 int hv_read_mfem_nurbs(const char *path, hv_nurbs_mesh *m, char *err, size_t errlen);
 void hv_nurbs_mesh_free(hv_nurbs_mesh *m);
 

@@ -124,7 +124,7 @@ static int read_kv(mr_t *r, kv_t *kv) {
 }
 
 /* one patch appended to the mesh (takes ownership of knots and points) */
-static int add_patch(mr_t *r, hv_nurbs_mesh *m, int dim, kv_t *kv, double *xyz, double *w) {
+static int add_patch(mr_t *r, hv_nurbs_mesh *m, int dim, kv_t *kv, double *xyz, double *w, int homog) {
   hv_patch *p;
   int d;
   char msg[200];
@@ -135,7 +135,7 @@ static int add_patch(mr_t *r, hv_nurbs_mesh *m, int dim, kv_t *kv, double *xyz, 
   memset(p, 0, sizeof *p);
   p->dim = dim;
   for (d = 0; d < dim; d++) { p->degree[d] = kv[d].order; p->ncp[d] = kv[d].ncp; p->knots[d] = kv[d].k; }
-  p->xyz = xyz; p->weights = w;
+  p->xyz = xyz; p->weights = w; p->homogeneous = homog;
   if (hv_patch_check(p, msg, sizeof msg)) return mfail(r, "patch %d: %s", m->npatch, msg);
   return 0;
 }
@@ -171,9 +171,9 @@ static int read_patches(mr_t *r, hv_nurbs_mesh *m, int dim) {
         for (d = 0; d < nkv; d++) free(kv[d].k);
         return mfail(r, "control point %ld: weight %g is not > 0", i, wi);
       }
-      if (!cart) for (c = 0; c < dim; c++) x[i * dim + c] /= w[i]; /* homogeneous -> Cartesian */
     }
-    if (add_patch(r, m, dim, kv, x, w)) return r->rc;
+    /* homogeneous points stay as given: dividing by w would round them */
+    if (add_patch(r, m, dim, kv, x, w, !cart)) return r->rc;
   }
   if (!m->npatch) return mfail(r, "'patches' holds no patch");
   return 0;
@@ -301,7 +301,7 @@ static int read_topology(mr_t *r, hv_nurbs_mesh *m, int dim, long nel, long *ev,
       w[i] = wdof[dof[i]];
     }
     free(dof); dof = NULL;
-    if (add_patch(r, m, dim, kv, x, w)) { free(eoff); return r->rc; }
+    if (add_patch(r, m, dim, kv, x, w, 0)) { free(eoff); return r->rc; }
     continue;
   bad:
     for (d = 0; d < 3; d++) free(kv[d].k);

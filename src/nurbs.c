@@ -22,37 +22,64 @@ static int fail(char *err, size_t n, const char *msg, int d, int i) {
   return HV_EINVAL;
 }
 
+/* Sizes: at most 2^28 control points before and after the Bezier extraction
+ * (k <= 4 doubles each: the grids' int indices stay below 2^30). */
+#define MAXCP (1 << 28)
+
 int hv_patch_check(const hv_patch *p, char *err, size_t errlen) {
-  int d, i, np = 1;
+  int d;
+  size_t i, np = 1, nx = 1;
   if (err && errlen) err[0] = 0;
   if (!p || (p->dim != 2 && p->dim != 3)) return fail(err, errlen, "patch dimension must be 2 or 3%.0d%.0d", 0, 0);
   if (!p->xyz) return fail(err, errlen, "no control points%.0d%.0d", 0, 0);
+  if (p->homogeneous != 0 && p->homogeneous != 1) return fail(err, errlen, "homogeneous must be 0 or 1%.0d%.0d", 0, 0);
+  if (p->homogeneous && !p->weights) return fail(err, errlen, "homogeneous control points need weights%.0d%.0d", 0, 0);
   for (d = 0; d < p->dim; d++) {
-    int deg = p->degree[d], n = p->ncp[d], nk = n + deg + 1, mult = 1, nonempty = 0;
+    int deg = p->degree[d], n = p->ncp[d], nk, mult = 1, nonempty = 0, j;
     const double *k = p->knots[d];
     if (deg < 1 || deg > 4) return fail(err, errlen, "direction %d: degree %d is not in 1..4", d, deg);
     if (n <= deg) return fail(err, errlen, "direction %d: %d control points are too few for the degree", d, n);
+    if (n > MAXCP) return fail(err, errlen, "direction %d: %d control points are too many (at most 2^28)", d, n);
     if (!k) return fail(err, errlen, "direction %d: no knot vector%.0d", d, 0);
-    for (i = 0; i < nk; i++) if (!isfinite(k[i])) return fail(err, errlen, "direction %d: knot %d is not finite", d, i);
-    for (i = 1; i < nk; i++) {
-      if (k[i] < k[i - 1]) return fail(err, errlen, "direction %d: knot vector is not non-decreasing at knot %d", d, i);
-      if (k[i] == k[i - 1]) mult++; else { nonempty++; mult = 1; }
-      if (i > deg && i < nk - deg - 1 && k[i] == k[i - 1] && mult > deg && k[i] != k[nk - 1])
-        return fail(err, errlen, "direction %d: interior knot %d has multiplicity above the degree", d, i);
+    nk = n + deg + 1;
+    for (j = 0; j < nk; j++) if (!isfinite(k[j])) return fail(err, errlen, "direction %d: knot %d is not finite", d, j);
+    for (j = 1; j < nk; j++) {
+      if (k[j] < k[j - 1]) return fail(err, errlen, "direction %d: knot vector is not non-decreasing at knot %d", d, j);
+      if (k[j] == k[j - 1]) mult++; else { nonempty++; mult = 1; }
+      if (j > deg && j < nk - deg - 1 && k[j] == k[j - 1] && mult > deg && k[j] != k[nk - 1])
+        return fail(err, errlen, "direction %d: interior knot %d has multiplicity above the degree", d, j);
     }
-    for (i = 1; i <= deg; i++)
-      if (k[i] != k[0] || k[nk - 1 - i] != k[nk - 1])
+    for (j = 1; j <= deg; j++)
+      if (k[j] != k[0] || k[nk - 1 - j] != k[nk - 1])
         return fail(err, errlen, "direction %d: knot vector is not clamped (end knots repeated degree + 1 times)%.0d", d, 0);
     if (!nonempty) return fail(err, errlen, "direction %d: every knot span is empty%.0d", d, 0);
-    np *= n;
+    /* extracted points along d: nonempty spans of deg + 1 points sharing ends */
+    if (hv__mul_ovf(np, (size_t)n, &np) || np > MAXCP ||
+        hv__mul_ovf(nx, (size_t)nonempty * (size_t)deg + 1, &nx) || nx > MAXCP)
+      return fail(err, errlen, "too many control points (more than 2^28 before or after Bezier extraction)%.0d%.0d", 0, 0);
   }
-  for (i = 0; i < np * p->dim; i++)
-    if (!isfinite(p->xyz[i])) return fail(err, errlen, "control point %d: coordinate %d is not finite", i / p->dim, i % p->dim);
+  for (i = 0; i < np * (size_t)p->dim; i++)
+    if (!isfinite(p->xyz[i])) return fail(err, errlen, "control point %d: coordinate %d is not finite", (int)(i / (size_t)p->dim), (int)(i % (size_t)p->dim));
   if (p->weights)
     for (i = 0; i < np; i++)
       if (!isfinite(p->weights[i]) || !(p->weights[i] > 0))
-        return fail(err, errlen, "control point %d: weight is <= 0 or not finite%.0d", i, 0);
+        return fail(err, errlen, "control point %d: weight is <= 0 or not finite%.0d", (int)i, 0);
   return 0;
+}
+
+/* The translation point x0 of the extraction (conditioning only: S is
+ * unchanged by any translation, which maps (X, w) to (X - x0 w, w) with
+ * determinant 1, so a rounded x0 loses nothing): the first control point. */
+static void patch_origin(const hv_patch *p, double *x0) {
+  int c, d;
+  size_t i, np = 1;
+  double wmax = 0;
+  for (c = 0; c < 3; c++) x0[c] = c >= p->dim ? 0 : p->homogeneous ? p->xyz[c] / p->weights[0] : p->xyz[c];
+  if (!p->homogeneous) return;
+  /* homogeneous: x0 w must not overflow (a tiny w_0 can make x0 huge) */
+  for (d = 0; d < p->dim; d++) np *= (size_t)p->ncp[d];
+  for (i = 0; i < np; i++) if (p->weights[i] > wmax) wmax = p->weights[i];
+  for (c = 0; c < p->dim; c++) if (!(fabs(x0[c]) <= 0x1p1000 / wmax)) x0[c] = 0;
 }
 
 /* distinct knot values of direction d: out[0..ns] (ns spans) */
@@ -66,7 +93,7 @@ static int distinct(const hv_patch *p, int d, double *out) {
 int hv_patch_spans(const hv_patch *p, int nspan[3], size_t *total) {
   int d;
   size_t t = 1;
-  if (hv_patch_check(p, NULL, 0)) return HV_EINVAL;
+  if (!nspan || hv_patch_check(p, NULL, 0)) return HV_EINVAL;
   for (d = 0; d < 3; d++) nspan[d] = 1;
   for (d = 0; d < p->dim; d++) {
     double *v = malloc(sizeof(double) * (size_t)(p->ncp[d] + p->degree[d] + 1));
@@ -171,27 +198,39 @@ static void grid_free(grid_t *g) {
   for (d = 0; d < 3; d++) free(g->knots[d]);
 }
 
-/* homogeneous grid Q = (w (x - x0), w) (or x - x0), then full extraction */
+/* homogeneous grid H = (w (x - x0), w), (X - x0 w, w) for homogeneous input
+ * X = w x, or x - x0 for B-splines; then full extraction */
 static int extract_d(const hv_patch *p, grid_t *g) {
   int d, i, c, np = 1, rc;
+  double x0[3];
   memset(g, 0, sizeof *g);
   g->dim = p->dim; g->k = p->dim + (p->weights ? 1 : 0);
   for (d = 0; d < 3; d++) { g->n[d] = d < p->dim ? p->ncp[d] : 1; g->deg[d] = d < p->dim ? p->degree[d] : 0; np *= g->n[d]; }
   g->H = malloc(sizeof(double) * (size_t)np * g->k);
   if (!g->H) return HV_ENOMEM;
-  double M[4] = {0, 0, 0, 0};
+  patch_origin(p, x0);
+  double M[4] = {0, 0, 0, 0}, A[3] = {0, 0, 0};
   for (i = 0; i < np; i++) {
     double w = p->weights ? p->weights[i] : 1;
     for (c = 0; c < p->dim; c++) {
-      double v = p->xyz[i * p->dim + c] - p->xyz[c];
-      if (!(fabs(v) <= DBL_MAX)) return HV_EINVAL;
-      g->H[(size_t)i * g->k + c] = p->weights ? w * v : v;
+      double v, a = 0;
+      if (p->homogeneous) { a = x0[c] * w; v = p->xyz[(size_t)i * p->dim + c] - a; }
+      else { v = p->xyz[(size_t)i * p->dim + c] - x0[c]; if (p->weights) v *= w; }
+      if (!(fabs(v) <= DBL_MAX) || !(fabs(a) <= DBL_MAX)) return HV_EINVAL;
+      g->H[(size_t)i * g->k + c] = v;
+      if (fabs(a) > A[c]) A[c] = fabs(a);
     }
     if (p->weights) g->H[(size_t)i * g->k + p->dim] = w;
     for (c = 0; c < g->k; c++) if (fabs(g->H[(size_t)i * g->k + c]) > M[c]) M[c] = fabs(g->H[(size_t)i * g->k + c]);
   }
-  /* the translation and the product by w: two roundings, relative */
-  for (c = 0; c < g->k; c++) g->E[c] = c < p->dim ? hv__up(3 * UNIT * M[c]) : 0;
+  /* Cartesian: the translation and the product by w, two relative roundings
+   * (3u M).  Homogeneous: a = fl(x0 w) errs by u |x0 w| <= 2u |a|, and
+   * h = fl(X - a) by u |X - a| <= 2u |h|: 2u (M + A).  Either way 2^-1073
+   * more for an underflowing product or difference (absolute 2^-1075 each). */
+  for (c = 0; c < g->k; c++)
+    g->E[c] = c >= p->dim ? 0
+              : p->homogeneous ? hv__up(hv__up(hv__up(2 * UNIT * M[c]) + hv__up(2 * UNIT * A[c])) + 0x1p-1073)
+                               : hv__up(hv__up(3 * UNIT * M[c]) + 0x1p-1073);
   for (d = 0; d < p->dim; d++) {
     int nk = p->ncp[d] + p->degree[d] + 1;
     g->knots[d] = malloc(sizeof(double) * (size_t)nk);
@@ -229,12 +268,22 @@ static int extract_q(const hv_patch *p, qgrid_t *g) {
   mpq_init(t); mpq_init(al); mpq_init(om);
   g->H = malloc(sizeof(mpq_t) * (size_t)np * g->k);
   for (i = 0; i < np * g->k; i++) mpq_init(g->H[i]);
+  /* the same grid as extract_d, exactly: from the given doubles, with the
+   * same x0 (X - x0 w for homogeneous input, (x - x0) w for Cartesian) */
+  double x0[3];
+  patch_origin(p, x0);
   for (i = 0; i < np; i++) {
     for (c = 0; c < p->dim; c++) {
-      mpq_set_d(g->H[i * g->k + c], p->xyz[i * p->dim + c]);
-      mpq_set_d(t, p->xyz[c]);
-      mpq_sub(g->H[i * g->k + c], g->H[i * g->k + c], t);
-      if (p->weights) { mpq_set_d(t, p->weights[i]); mpq_mul(g->H[i * g->k + c], g->H[i * g->k + c], t); }
+      mpq_ptr h = g->H[i * g->k + c];
+      mpq_set_d(h, p->xyz[(size_t)i * p->dim + c]);
+      if (p->homogeneous) {
+        mpq_set_d(t, x0[c]); mpq_set_d(al, p->weights[i]); mpq_mul(t, t, al);
+        mpq_sub(h, h, t);
+      } else {
+        mpq_set_d(t, x0[c]);
+        mpq_sub(h, h, t);
+        if (p->weights) { mpq_set_d(t, p->weights[i]); mpq_mul(h, h, t); }
+      }
     }
     if (p->weights) mpq_set_d(g->H[i * g->k + p->dim], p->weights[i]);
   }
@@ -428,7 +477,7 @@ int hv_certify_patch(hv_workspace *ws, const hv_patch *p, const hv_options *opt,
         hv_result *r = &res[s0 + nspan[0] * (s1 + nspan[1] * s2)];
         int k = g.k, shift = 0, sc[4] = {0, 0, 0, 0};
         double delta[4], err, scale, m[4] = {0, 0, 0, 0};
-        for (c = 0; c < p->dim; c++) sp.x0[c] = p->xyz[c];
+        patch_origin(p, sp.x0);
         memset(&src, 0, sizeof src);
 #ifdef HV_HAVE_GMP
         src.exact_net = span_exact;
@@ -491,7 +540,7 @@ int hv__patch_eval(const hv_patch *p, const double *uvw, double *xyz) {
   memset(&sp, 0, sizeof sp);
   sp.p = p; sp.g = &g;
   memcpy(sp.span, span, sizeof span);
-  for (d = 0; d < p->dim; d++) sp.x0[d] = p->xyz[d];
+  patch_origin(p, sp.x0);
   hv__netsrc src;
   memset(&src, 0, sizeof src);
   src.data = &sp;
@@ -511,10 +560,12 @@ int hv__patch_span_net(const hv_patch *p, const int *span, double *Q) {
   for (d = p->dim; d < 3; d++) g.deg[d] = 0;
   for (d = 0; d < p->dim; d++) ncp *= g.deg[d] + 1;
   int sp[3] = {span[0], span[1], p->dim == 3 ? span[2] : 0};
+  double x0[3];
+  patch_origin(p, x0);
   for (t = 0; t < ncp; t++) {
     size_t o = span_point(g.n, g.deg, sp, t);
     double w = g.k > p->dim ? g.H[o * g.k + p->dim] : 1;
-    for (c = 0; c < g.k; c++) Q[t * g.k + c] = g.H[o * g.k + c] + (c < p->dim ? w * p->xyz[c] : 0);
+    for (c = 0; c < g.k; c++) Q[t * g.k + c] = g.H[o * g.k + c] + (c < p->dim ? w * x0[c] : 0);
   }
   grid_free(&g);
   return 0;

@@ -89,7 +89,7 @@ static void test_extraction_keeps_geometry(void **s) {
 static void test_seed_curve(void **s) {
   double U0[9] = {0, 0, 0, 1, 2, 5, 9, 9, 9}, U1[4] = {0, 0, 1, 1}, x[24];
   double P[6][2] = {{0, 0}, {1, 2}, {3, 3}, {6, 1}, {8, 4}, {11, 0}};
-  hv_patch p = {2, {2, 1, 0}, {6, 2, 0}, {U0, U1, NULL}, x, NULL};
+  hv_patch p = {2, {2, 1, 0}, {6, 2, 0}, {U0, U1, NULL}, x, NULL, 0};
   int i, c;
   (void)s;
   for (i = 0; i < 6; i++) for (c = 0; c < 2; c++) { x[2 * i + c] = P[i][c]; x[12 + 2 * i + c] = P[i][c] + (c ? 1 : 0); }
@@ -112,7 +112,7 @@ static void test_seed_curve(void **s) {
  * Q_i2 = (P_i1 + P_i2)/2 (i = 0, 1), Q_22 = (P_11 + P_12 + P_21 + P_22)/4 */
 static void test_seed_uniform_patch(void **s) {
   double U[9] = {0, 0, 0, 1, 2, 3, 4, 4, 4}, x[36 * 2], Q[9 * 2];
-  hv_patch p = {2, {2, 2, 0}, {6, 6, 0}, {U, U, NULL}, x, NULL};
+  hv_patch p = {2, {2, 2, 0}, {6, 6, 0}, {U, U, NULL}, x, NULL, 0};
   int i, j, c, span[3] = {0, 0, 0};
   (void)s;
   for (i = 0; i < 72; i++) x[i] = rng_sym();
@@ -142,7 +142,7 @@ static double det3h(const double *a, const double *b, const double *c) {
  * gives N4_00 = N5_00 and N4_10 = (5 N5_10 - N5_00) / 4. */
 static void test_seed_closed_form(void **s) {
   double U[9] = {0, 0, 0, 1, 2, 3, 4, 4, 4}, x[36 * 2], w[36], Q[9 * 3];
-  hv_patch p = {2, {2, 2, 0}, {6, 6, 0}, {U, U, NULL}, x, w};
+  hv_patch p = {2, {2, 2, 0}, {6, 6, 0}, {U, U, NULL}, x, w, 0};
   int i, rep, span[3] = {1, 2, 0};
   (void)s;
   for (rep = 0; rep < 10; rep++) {
@@ -184,7 +184,7 @@ static void annulus(double *x, double *w, double r0, double r1, int pinch) {
 
 static void test_annulus(void **s) {
   double U0[4] = {0, 0, 1, 1}, U1[6] = {0, 0, 0, 1, 1, 1}, x[12], w[6];
-  hv_patch p = {2, {1, 2, 0}, {2, 3, 0}, {U0, U1, NULL}, x, w};
+  hv_patch p = {2, {1, 2, 0}, {2, 3, 0}, {U0, U1, NULL}, x, w, 0};
   hv_result r;
   int worst;
   (void)s;
@@ -209,7 +209,7 @@ static void test_annulus(void **s) {
 static void test_full_annulus(void **s) {
   double U0[4] = {0, 0, 1, 1}, U1[12] = {0, 0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 4}, x[2 * 2 * 9], w[18];
   static const double dir[9][2] = {{1, 0}, {1, 1}, {0, 1}, {-1, 1}, {-1, 0}, {-1, -1}, {0, -1}, {1, -1}, {1, 0}};
-  hv_patch p = {2, {1, 2, 0}, {2, 9, 0}, {U0, U1, NULL}, x, w};
+  hv_patch p = {2, {1, 2, 0}, {2, 9, 0}, {U0, U1, NULL}, x, w, 0};
   hv_result r[4];
   int i, j, worst, ns[3];
   size_t tot;
@@ -236,7 +236,7 @@ static void test_full_annulus(void **s) {
  * across its neighbours: invalid, the witness inside the spans next to it */
 static void test_fold(void **s) {
   double U[7] = {0, 0, 0, 1, 2, 2, 2}, x[2 * 16], w[16];
-  hv_patch p = {2, {2, 2, 0}, {4, 4, 0}, {U, U, NULL}, x, NULL};
+  hv_patch p = {2, {2, 2, 0}, {4, 4, 0}, {U, U, NULL}, x, NULL, 0};
   hv_result r[4];
   int i, j, worst;
   (void)s;
@@ -271,7 +271,7 @@ static void test_fold(void **s) {
 
 static void test_bad_patches(void **s) {
   double U[7] = {0, 0, 0, 1, 2, 2, 2}, V[7], x[32], w[16];
-  hv_patch p = {2, {2, 2, 0}, {4, 4, 0}, {U, V, NULL}, x, w};
+  hv_patch p = {2, {2, 2, 0}, {4, 4, 0}, {U, V, NULL}, x, w, 0};
   char err[200];
   int i;
   (void)s;
@@ -295,6 +295,196 @@ static void test_bad_patches(void **s) {
   assert_non_null(strstr(err, "degree"));
   hv_result r;
   assert_int_equal(hv_certify_patch(ws, &p, NULL, &r, NULL), HV_EINVAL);
+}
+
+/* ---- homogeneous control points (MFEM's 'controlpoints': w x, w y, w) -------- */
+#ifdef HV_HAVE_GMP
+/* Bernstein B_i^p(t) and its derivative, exactly */
+static void bern_q(mpq_t out, int p, int i, const mpq_t t, int deriv) {
+  mpq_t a, b, omt;
+  int k;
+  if (deriv) {
+    mpq_init(a);
+    mpq_set_ui(out, 0, 1);
+    if (i >= 1) { bern_q(a, p - 1, i - 1, t, 0); mpq_add(out, out, a); }
+    if (i <= p - 1) { bern_q(a, p - 1, i, t, 0); mpq_sub(out, out, a); }
+    mpq_set_ui(a, (unsigned long)p, 1); mpq_mul(out, out, a);
+    mpq_clear(a);
+    return;
+  }
+  mpq_init(a); mpq_init(b); mpq_init(omt);
+  mpq_set_ui(omt, 1, 1); mpq_sub(omt, omt, t);
+  mpq_set_ui(out, 1, 1);
+  for (k = 0; k < i; k++) mpq_mul(out, out, t);
+  for (k = 0; k < p - i; k++) mpq_mul(out, out, omt);
+  unsigned long bc = 1;
+  for (k = 1; k <= i; k++) bc = bc * (unsigned long)(p - i + k) / (unsigned long)k;
+  mpq_set_ui(a, bc, 1); mpq_mul(out, out, a);
+  mpq_clear(a); mpq_clear(b); mpq_clear(omt);
+}
+
+/* sign of S = det[dX/du, dX/dv, X] at (u, v) of a one-span 2D patch (knots
+ * [0, 1]), X = (w x, w y, w) built exactly from the patch's doubles: no
+ * extraction, no hovalid code */
+static int sign_S(const hv_patch *p, double u, double v) {
+  int i, j, c, q, n0 = p->ncp[0], n1 = p->ncp[1];
+  mpq_t t[2], B[2][2], h, f, S, m[3][3];
+  mpq_init(t[0]); mpq_init(t[1]); mpq_init(h); mpq_init(f); mpq_init(S);
+  for (i = 0; i < 2; i++) for (j = 0; j < 2; j++) mpq_init(B[i][j]);
+  for (i = 0; i < 3; i++) for (j = 0; j < 3; j++) { mpq_init(m[i][j]); mpq_set_ui(m[i][j], 0, 1); }
+  mpq_set_d(t[0], u); mpq_set_d(t[1], v);
+  for (j = 0; j < n1; j++)
+    for (i = 0; i < n0; i++) {
+      int id = i + n0 * j;
+      for (q = 0; q < 3; q++) { /* row q: d/du, d/dv, value */
+        bern_q(B[0][0], n0 - 1, i, t[0], q == 0);
+        bern_q(B[0][1], n1 - 1, j, t[1], q == 1);
+        mpq_mul(f, B[0][0], B[0][1]);
+        for (c = 0; c < 3; c++) {
+          mpq_set_d(h, c < 2 ? p->xyz[2 * id + c] : p->weights[id]);
+          if (c < 2 && !p->homogeneous) { mpq_set_d(B[1][0], p->weights[id]); mpq_mul(h, h, B[1][0]); }
+          mpq_mul(h, h, f);
+          mpq_add(m[q][c], m[q][c], h);
+        }
+      }
+    }
+  mpq_set_ui(S, 0, 1);
+  for (c = 0; c < 3; c++) { /* cofactor expansion along row 0 */
+    mpq_mul(h, m[1][(c + 1) % 3], m[2][(c + 2) % 3]);
+    mpq_mul(f, m[1][(c + 2) % 3], m[2][(c + 1) % 3]);
+    mpq_sub(h, h, f);
+    mpq_mul(h, h, m[0][c]);
+    mpq_add(S, S, h);
+  }
+  int sg = mpq_sgn(S);
+  mpq_clear(t[0]); mpq_clear(t[1]); mpq_clear(h); mpq_clear(f); mpq_clear(S);
+  for (i = 0; i < 2; i++) for (j = 0; j < 2; j++) mpq_clear(B[i][j]);
+  for (i = 0; i < 3; i++) for (j = 0; j < 3; j++) mpq_clear(m[i][j]);
+  return sg;
+}
+#endif
+
+static int certify1(const hv_patch *p, int exact, hv_result *r) {
+  hv_options o;
+  int worst;
+  hv_options_default(&o);
+  o.exact = exact;
+  assert_int_equal(hv_certify_patch(ws, p, &o, r, &worst), 0);
+  assert_int_equal(worst, r->verdict);
+  return r->verdict;
+}
+
+/* The degree 1x1 patch (0,0,1), (1,3,3), (-3,-9,3), (-3,1,1) in homogeneous
+ * form: P00, P10 = (1/3, 1) and P01 = (-1, -3) lie on y = 3x, so J(0,0) = 0
+ * exactly.  Dividing by w first (fl(1/3)) made it "valid" with exact = 1.
+ * One ulp more on w y of P10 makes J(0,0) > 0: valid. */
+static double U01[4] = {0, 0, 1, 1};
+static double collinear_x[8] = {0, 0, 1, 3, -3, -9, -3, 1}, collinear_w[4] = {1, 3, 3, 1};
+
+static void test_homogeneous_collinear(void **s) {
+  double x[8];
+  hv_patch p = {2, {1, 1, 0}, {2, 2, 0}, {U01, U01, NULL}, x, collinear_w, 1};
+  hv_result r;
+  int m;
+  (void)s;
+  if (!hv_have_gmp()) { print_message("no GMP: exact verdicts not checked\n"); return; }
+  memcpy(x, collinear_x, sizeof x);
+  assert_int_equal(hv_patch_check(&p, NULL, 0), 0);
+  for (m = 0; m < 2; m++) {
+    assert_int_equal(certify1(&p, m ? HV_EXACT_ALWAYS : HV_EXACT_AUTO, &r), HV_INVALID);
+    assert_true(r.status == HV_ST_DEGENERATE || r.status == HV_ST_TANGLED);
+    assert_int_equal(r.exact, 1);
+    assert_true(r.witness_ref[0] == 0 && r.witness_ref[1] == 0);
+    assert_true(r.jmin_upper <= 0);
+#ifdef HV_HAVE_GMP
+    assert_int_equal(sign_S(&p, 0, 0), 0);
+#endif
+  }
+  /* the float path alone cannot decide it: never a verdict */
+  assert_int_equal(certify1(&p, HV_EXACT_NEVER, &r), HV_UNDECIDED);
+  x[3] = nextafter(3, 4);
+  for (m = 0; m < 3; m++) {
+    int v = certify1(&p, m == 0 ? HV_EXACT_AUTO : m == 1 ? HV_EXACT_ALWAYS : HV_EXACT_NEVER, &r);
+    if (m < 2) assert_int_equal(v, HV_VALID);
+    else assert_true(v == HV_VALID || v == HV_UNDECIDED);
+  }
+#ifdef HV_HAVE_GMP
+  assert_int_equal(sign_S(&p, 0, 0), 1);
+#endif
+  /* homogeneous without weights, or a flag other than 0/1: refused */
+  p.weights = NULL;
+  assert_int_equal(hv_patch_check(&p, NULL, 0), HV_EINVAL);
+  p.weights = collinear_w; p.homogeneous = 2;
+  assert_int_equal(hv_patch_check(&p, NULL, 0), HV_EINVAL);
+}
+
+/* Random one-span patches of degree 1x1 and 2x2 given in homogeneous form with
+ * weights that are not powers of two (X / w inexact), a third of them with
+ * P00, P10, P01 exactly collinear (J(0,0) = 0); plus the same patches in
+ * Cartesian form with x = X / w rounded, which must be certified as given
+ * (w x computed exactly).  The float path must never contradict the exact
+ * one; invalid verdicts have S <= 0 exactly at their witness; valid ones have
+ * S > 0 exactly on a grid. */
+static void test_homogeneous_random(void **s) {
+  int rep, ninv = 0, nval = 0, ndeg = 0;
+  (void)s;
+  if (!hv_have_gmp()) { print_message("no GMP: exact verdicts not checked\n"); return; }
+  for (rep = 0; rep < 300; rep++) {
+    static const double ws_[] = {3, 5, 7, 0.3, 1.7, 11, 0.9};
+    double U[6] = {0, 0, 0, 1, 1, 1}, x[18], w[9], xc[18];
+    int deg = 1 + rep % 2, n = deg + 1, i, j, c, degenerate = rep % 3 == 0;
+    hv_patch p = {2, {deg, deg, 0}, {n, n, 0}, {deg == 1 ? U01 : U, deg == 1 ? U01 : U, NULL}, x, w, 1};
+    double tx = (double)(int)(rng_u64() % 5) - 2, ty = (double)(int)(rng_u64() % 5) - 2;
+    for (j = 0; j < n; j++)
+      for (i = 0; i < n; i++) {
+        int id = i + n * j;
+        w[id] = ws_[rng_u64() % 7] * (1 + 0.25 * (double)(rng_u64() % 4));
+        /* a unit grid, a random shear, noise of about one cell: some fold */
+        double px = i / (double)deg + 0.6 * rng_sym() + 0.3 * j, py = j / (double)deg + 0.6 * rng_sym();
+        x[2 * id] = w[id] * px; x[2 * id + 1] = w[id] * py;
+      }
+    if (degenerate) {
+      /* X00 = w00 (tx, ty); X10 - w10 (tx, ty) and X01 - w01 (tx, ty) opposite
+       * multiples of one integer vector: exact in doubles, collinear exactly */
+      double a = (double)(1 + rng_u64() % 3), b = (double)(int)(rng_u64() % 7) - 3, k1 = 1 + (double)(rng_u64() % 3), k2 = 1 + (double)(rng_u64() % 3);
+      w[1] = 3; w[n] = 5; w[0] = 1;
+      x[0] = tx; x[1] = ty;
+      x[2] = 3 * tx + k1 * a; x[3] = 3 * ty + k1 * b;
+      x[2 * n] = 5 * tx - k2 * a; x[2 * n + 1] = 5 * ty - k2 * b;
+    }
+    for (i = 0; i < n * n; i++) for (c = 0; c < 2; c++) xc[2 * i + c] = x[2 * i + c] / w[i];
+    int form;
+    for (form = 0; form < 2; form++) {
+      hv_patch q = p;
+      hv_result ra, rb, rc_;
+      if (form) { q.xyz = xc; q.homogeneous = 0; }
+      int ve = certify1(&q, HV_EXACT_ALWAYS, &ra), va = certify1(&q, HV_EXACT_AUTO, &rb), vn = certify1(&q, HV_EXACT_NEVER, &rc_);
+      if (va != ve || (vn != ve && vn != HV_UNDECIDED)) {
+        print_error("rep %d form %d: exact %d, auto %d, never %d\n", rep, form, ve, va, vn); fail();
+      }
+      assert_true(ve != HV_UNDECIDED);
+#ifdef HV_HAVE_GMP
+      if (ve == HV_INVALID) {
+        ninv++;
+        if (sign_S(&q, ra.witness_ref[0], ra.witness_ref[1]) > 0) { print_error("rep %d: S > 0 at the witness\n", rep); fail(); }
+        if (sign_S(&q, rb.witness_ref[0], rb.witness_ref[1]) > 0) { print_error("rep %d: S > 0 at the witness (auto)\n", rep); fail(); }
+      } else {
+        int a, b;
+        nval++;
+        for (a = 0; a <= 8; a++)
+          for (b = 0; b <= 8; b++)
+            if (sign_S(&q, a / 8.0, b / 8.0) <= 0) { print_error("rep %d: valid, S <= 0 at (%d/8, %d/8)\n", rep, a, b); fail(); }
+      }
+      if (degenerate && !form) {
+        ndeg++;
+        assert_int_equal(sign_S(&q, 0, 0), 0);
+        assert_int_equal(ve, HV_INVALID);
+      }
+#endif
+    }
+  }
+  print_message("%d invalid, %d valid (%d exactly degenerate)\n", ninv, nval, ndeg);
+  assert_true(ninv > 50 && nval > 50);
 }
 
 /* ---- MFEM NURBS files ------------------------------------------------------- */
@@ -437,6 +627,8 @@ int main(void) {
     cmocka_unit_test(test_full_annulus),
     cmocka_unit_test(test_fold),
     cmocka_unit_test(test_bad_patches),
+    cmocka_unit_test(test_homogeneous_collinear),
+    cmocka_unit_test(test_homogeneous_random),
     cmocka_unit_test(test_mfem_files),
     cmocka_unit_test(test_mfem_bad),
   };
