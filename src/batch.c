@@ -199,7 +199,7 @@ int hv_certify_mesh(const hv_context *ctx, const hv_mesh *m, const hv_options *o
 int hv_certify_patches(const hv_context *ctx, const hv_patch *patches, int npatch,
                        const hv_options *opt, int nthreads, const size_t *off, hv_result *res) {
   int err = 0, i;
-  if (!ctx || (npatch && (!patches || !off || !res))) return HV_EINVAL;
+  if (!ctx || npatch < 0 || (npatch && (!patches || !off || !res))) return HV_EINVAL;
   nthreads = thread_count(nthreads);
 #pragma omp parallel num_threads(nthreads) reduction(min : err)
   {

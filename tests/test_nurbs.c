@@ -377,17 +377,20 @@ static int certify1(const hv_patch *p, int exact, hv_result *r) {
 /* The degree 1x1 patch (0,0,1), (1,3,3), (-3,-9,3), (-3,1,1) in homogeneous
  * form: P00, P10 = (1/3, 1) and P01 = (-1, -3) lie on y = 3x, so J(0,0) = 0
  * exactly.  Dividing by w first (fl(1/3)) made it "valid" with exact = 1.
- * One ulp more on w y of P10 makes J(0,0) > 0: valid. */
+ * One ulp more on w y of P10 makes J(0,0) > 0: valid.  With weights 5 and 7
+ * for P10 and P01 the same move made it "invalid" (fl(1/5) rounds up). */
 static double U01[4] = {0, 0, 1, 1};
 static double collinear_x[8] = {0, 0, 1, 3, -3, -9, -3, 1}, collinear_w[4] = {1, 3, 3, 1};
 
 static void test_homogeneous_collinear(void **s) {
-  double x[8];
+  double x[8], w57[4] = {1, 5, 7, 1};
   hv_patch p = {2, {1, 1, 0}, {2, 2, 0}, {U01, U01, NULL}, x, collinear_w, 1};
   hv_result r;
-  int m;
+  int m, pass;
   (void)s;
   if (!hv_have_gmp()) { print_message("no GMP: exact verdicts not checked\n"); return; }
+  for (pass = 0; pass < 2; pass++) {
+  p.weights = pass ? w57 : collinear_w;
   memcpy(x, collinear_x, sizeof x);
   assert_int_equal(hv_patch_check(&p, NULL, 0), 0);
   for (m = 0; m < 2; m++) {
@@ -411,6 +414,7 @@ static void test_homogeneous_collinear(void **s) {
 #ifdef HV_HAVE_GMP
   assert_int_equal(sign_S(&p, 0, 0), 1);
 #endif
+  }
   /* homogeneous without weights, or a flag other than 0/1: refused */
   p.weights = NULL;
   assert_int_equal(hv_patch_check(&p, NULL, 0), HV_EINVAL);
@@ -485,6 +489,68 @@ static void test_homogeneous_random(void **s) {
   }
   print_message("%d invalid, %d valid (%d exactly degenerate)\n", ninv, nval, ndeg);
   assert_true(ninv > 50 && nval > 50);
+}
+
+/* A weight of 1e-300 (and a subnormal one) among weights of 1: the exact
+ * path's integers span 3000 bits, fz underflows; the bounds were "[inf, inf]
+ * (proved)".  Now valid (exactly) with bounds that hold: lower <= upper. */
+static void test_tiny_weight(void **s) {
+  double U[6] = {0, 0, 0, 1, 1, 1}, x[18], w[9];
+  hv_patch p = {2, {2, 2, 0}, {3, 3, 0}, {U, U, NULL}, x, w, 0};
+  int i, m, t;
+  (void)s;
+  for (i = 0; i < 9; i++) { x[2 * i] = (i % 3) / 2.0; x[2 * i + 1] = (i / 3) / 2.0; w[i] = 1; }
+  for (t = 0; t < 2; t++) {
+    w[4] = t ? 0x1p-1070 : 1e-300;
+    for (m = 0; m < 3; m++) {
+      hv_result r;
+      int v = certify1(&p, m == 0 ? HV_EXACT_AUTO : m == 1 ? HV_EXACT_ALWAYS : HV_EXACT_NEVER, &r);
+      if (m == 1 && !hv_have_gmp()) continue;
+      assert_true(v == HV_VALID || (m == 2 && v == HV_UNDECIDED));
+      if (!(r.jmin_lower <= r.jmin_upper) || r.jmin_lower == INFINITY || r.jmin_upper == -INFINITY ||
+          (v == HV_VALID && !(r.jmin_lower >= 0))) {
+        print_error("weight %g, mode %d: bounds [%g, %g]\n", w[4], m, r.jmin_lower, r.jmin_upper); fail();
+      }
+    }
+  }
+}
+
+/* Library arguments: sizes whose arrays cannot exist, NULL, negative counts */
+static void test_patch_arguments(void **s) {
+  int n = 100000, i, ns[3];
+  double *U = malloc(sizeof(double) * (size_t)(n + 2)), x[8] = {0, 0, 1, 0, 0, 1, 1, 1}, w[4] = {1, 1, 1, 1};
+  hv_patch p = {2, {1, 1, 0}, {n, n, 0}, {U, U, NULL}, x, w, 0};
+  char err[200];
+  size_t tot, off[2] = {0, 1};
+  hv_result r;
+  (void)s;
+  /* 10^5 x 10^5 control points: 10^10 (an int overflowed, then xyz was read
+   * far beyond its end); refused before any coordinate is read */
+  for (i = 0; i < n + 2; i++) U[i] = i < 2 ? 0 : i >= n ? n - 1 : i - 1;
+  assert_int_equal(hv_patch_check(&p, err, sizeof err), HV_EINVAL);
+  assert_non_null(strstr(err, "too many control points"));
+  p.ncp[0] = p.ncp[1] = 0x7ffffff0; /* and counts near INT_MAX */
+  assert_int_equal(hv_patch_check(&p, err, sizeof err), HV_EINVAL);
+  free(U);
+  p.ncp[0] = p.ncp[1] = 2; p.knots[0] = p.knots[1] = U01;
+  assert_int_equal(hv_patch_check(&p, NULL, 0), 0);
+  assert_int_equal(hv_patch_check(NULL, err, sizeof err), HV_EINVAL);
+  assert_int_equal(hv_patch_spans(NULL, ns, &tot), HV_EINVAL);
+  assert_int_equal(hv_patch_spans(&p, NULL, &tot), HV_EINVAL);
+  assert_int_equal(hv_patch_spans(&p, ns, NULL), 0);
+  assert_int_equal(hv_certify_patch(NULL, &p, NULL, &r, NULL), HV_EINVAL);
+  assert_int_equal(hv_certify_patch(ws, NULL, NULL, &r, NULL), HV_EINVAL);
+  assert_int_equal(hv_certify_patch(ws, &p, NULL, NULL, NULL), HV_EINVAL);
+  assert_int_equal(hv_certify_patches(ctx, &p, -1, NULL, 1, off, &r), HV_EINVAL);
+  assert_int_equal(hv_certify_patches(NULL, &p, 1, NULL, 1, off, &r), HV_EINVAL);
+  assert_int_equal(hv_certify_patches(ctx, NULL, 1, NULL, 1, off, &r), HV_EINVAL);
+  assert_int_equal(hv_certify_patches(ctx, &p, 0, NULL, 1, NULL, NULL), 0);
+  assert_int_equal(hv_certify_patches(ctx, &p, 1, NULL, 1, off, &r), 0);
+  assert_int_equal(r.verdict, HV_VALID);
+  hv_nurbs_mesh m;
+  assert_int_equal(hv_read_mfem_nurbs("tests/data/mfem-homog-ulp.mesh", NULL, err, sizeof err), HV_EINVAL);
+  assert_int_equal(hv_read_mfem_nurbs(NULL, &m, err, sizeof err), HV_EINVAL);
+  assert_int_equal(m.npatch, 0);
 }
 
 /* ---- MFEM NURBS files ------------------------------------------------------- */
@@ -609,6 +675,33 @@ static void expect_mfem_error(const char *file, int line, const char *needle) {
   if (strncmp(err, want, strlen(want)) || !strstr(err, needle)) { print_error("got '%s'\n", err); fail(); }
 }
 
+/* the collinear patch and its one-ulp neighbour as MFEM files
+ * (tools/make_bad_mfem.py): read as given (homogeneous), same verdicts; the
+ * CRLF copy reads the same */
+static void test_mfem_homogeneous(void **s) {
+  static const char *f[3] = {"tests/data/mfem-homog-collinear.mesh", "tests/data/mfem-homog-ulp.mesh",
+                             "tests/data/mfem-homog-ulp-crlf.mesh"};
+  int i, m;
+  (void)s;
+  for (i = 0; i < 3; i++) {
+    hv_nurbs_mesh nm;
+    char err[300];
+    hv_result r;
+    if (hv_read_mfem_nurbs(f[i], &nm, err, sizeof err)) { print_error("%s\n", err); fail(); }
+    assert_int_equal(nm.npatch, 1);
+    assert_int_equal(nm.patch[0].homogeneous, 1);
+    assert_true(nm.patch[0].xyz[3] == (i ? nextafter(3, 4) : 3)); /* w y of P10 as written */
+    if (hv_have_gmp())
+      for (m = 0; m < 2; m++) {
+        int v = certify1(&nm.patch[0], m ? HV_EXACT_ALWAYS : HV_EXACT_AUTO, &r);
+        assert_int_equal(v, i ? HV_VALID : HV_INVALID);
+        if (!i) assert_true(r.witness_ref[0] == 0 && r.witness_ref[1] == 0 &&
+                            (r.status == HV_ST_DEGENERATE || r.status == HV_ST_TANGLED));
+      }
+    hv_nurbs_mesh_free(&nm);
+  }
+}
+
 static void test_mfem_bad(void **s) {
   (void)s;
   expect_mfem_error("tests/data/bad/mfem-bad-knots.mesh", 34, "non-decreasing");
@@ -629,7 +722,10 @@ int main(void) {
     cmocka_unit_test(test_bad_patches),
     cmocka_unit_test(test_homogeneous_collinear),
     cmocka_unit_test(test_homogeneous_random),
+    cmocka_unit_test(test_tiny_weight),
+    cmocka_unit_test(test_patch_arguments),
     cmocka_unit_test(test_mfem_files),
+    cmocka_unit_test(test_mfem_homogeneous),
     cmocka_unit_test(test_mfem_bad),
   };
   return cmocka_run_group_tests(tests, setup, teardown);

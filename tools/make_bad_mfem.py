@@ -1,0 +1,232 @@
+#!/usr/bin/env python3
+"""MFEM NURBS test files of hovalid's MFEM reader (Python standard library only).
+
+  python3 tools/make_bad_mfem.py            writes the small files into tests/data
+                                            (homogeneous patches) and tests/data/bad
+                                            (hostile files, listed in mfem_errors.txt)
+  python3 tools/make_bad_mfem.py --grid N OUT
+                                            an N x N topology-form grid of biquadratic
+                                            elements (N = 50: about 390 KB; the reader
+                                            used to take O(elements^2) time on it)
+  python3 tools/make_bad_mfem.py --long N OUT
+                                            one patch of N - 2 spans (extraction used to be
+                                            quadratic: N = 20000, 490 KB, took 19 s)
+  python3 tools/make_bad_mfem.py --big DIR  a hostile file too large to commit (600 KB of
+                                            knots claiming 10^15 control points)
+"""
+import os
+import sys
+
+HEAD = "MFEM NURBS mesh v1.0\n"
+
+
+def patch_file(kvs, points, kind="controlpoints", dim=2):
+    """a 'patches' form file with one patch: kvs = [(order, ncp, knots)], points = rows"""
+    out = [HEAD, "\ndimension\n%d\n" % dim]
+    if dim == 2:
+        out.append("\nelements\n1\n1 3 0 1 2 3\n\nboundary\n0\n\nedges\n4\n0 0 1\n0 3 2\n1 0 3\n1 1 2\n\nvertices\n4\n")
+    else:
+        out.append("\nelements\n1\n1 5 0 1 2 3 4 5 6 7\n\nboundary\n0\n\nvertices\n8\n")
+    out.append("\npatches\n\nknotvectors\n%d\n" % len(kvs))
+    for o, n, k in kvs:
+        out.append("%d %d %s\n" % (o, n, " ".join(k)))
+    out.append("\ndimension\n%d\n\n%s\n" % (dim, kind))
+    out.extend(" ".join(r) + "\n" for r in points)
+    return "".join(out)
+
+
+def grid(n, m, deg=2, weight=None, bad=None):
+    """topology form: n x m elements of degree deg on [0, n] x [0, m], one span each.
+    weight(i, j) gives the weight of dof at grid position (i, j) (units of 1/deg)."""
+    V = lambda i, j: i + (n + 1) * j
+    elems = [(V(i, j), V(i + 1, j), V(i + 1, j + 1), V(i, j + 1)) for j in range(m) for i in range(n)]
+    edges = []  # (kv, a, b): u-edges use kv 0, v-edges kv 1
+    for j in range(m + 1):
+        for i in range(n):
+            edges.append((0, V(i, j), V(i + 1, j)))
+    for j in range(m):
+        for i in range(n + 1):
+            edges.append((1, V(i, j), V(i, j + 1)))
+    # dofs: vertices, then edge interiors (from the lower vertex), then element interiors
+    pos = [((k % (n + 1)) * deg, (k // (n + 1)) * deg) for k in range((n + 1) * (m + 1))]
+    for kv, a, b in edges:
+        (ax, ay), (bx, by) = pos[a], pos[b]
+        lo, hi = ((ax, ay), (bx, by)) if a < b else ((bx, by), (ax, ay))
+        for q in range(1, deg):
+            pos.append((lo[0] + (hi[0] - lo[0]) * q // deg, lo[1] + (hi[1] - lo[1]) * q // deg))
+    for j in range(m):
+        for i in range(n):
+            for b in range(1, deg):
+                for a in range(1, deg):
+                    pos.append((i * deg + a, j * deg + b))
+    knots = " ".join(["0"] * (deg + 1) + ["1"] * (deg + 1))
+    out = [HEAD, "\ndimension\n2\n\nelements\n%d\n" % len(elems)]
+    out.extend("1 3 %d %d %d %d\n" % e for e in elems)
+    out.append("\nboundary\n0\n\nedges\n%d\n" % len(edges))
+    out.extend("%d %d %d\n" % e for e in edges)
+    out.append("\nvertices\n%d\n\nknotvectors\n2\n%d %d %s\n%d %d %s\n" % ((n + 1) * (m + 1), deg, deg + 1, knots, deg, deg + 1, knots))
+    out.append("\nweights\n")
+    out.extend("%s\n" % (weight(x, y) if weight else "1") for x, y in pos)
+    out.append("\nFiniteElementSpace\nFiniteElementCollection: NURBS%d\nVDim: 2\nOrdering: 1\n\n" % deg)
+    out.extend("%g %g\n" % (x / deg, y / deg) for x, y in pos)
+    return "".join(out)
+
+
+# the degree 1x1 patch (0,0,1), (1,3,3), (-3,-9,3), (-3,1,1) in homogeneous form:
+# P00, P10 = (1/3, 1), P01 = (-1, -3) on y = 3x, J(0,0) = 0 exactly (invalid;
+# hovalid said valid after rounding 1/3).  (0,0,1), (1,3,5), (-3,-9,7), (-3,1,1)
+# is collinear too; one ulp more on w y of P10 (3 -> 3.0000000000000004) makes
+# it valid (hovalid said invalid after rounding 1/5 up)
+KV11 = [(1, 2, ["0", "0", "1", "1"])] * 2
+COLLINEAR = [["0", "0", "1"], ["1", "3", "3"], ["-3", "-9", "3"], ["-3", "1", "1"]]
+ULP = [["0", "0", "1"], ["1", repr(float.fromhex("0x1.8000000000001p+1")), "5"], ["-3", "-9", "7"], ["-3", "1", "1"]]
+
+
+def section_span(text, name):
+    """start and end of section `name` (its header line to the next blank line)"""
+    a = text.index("\n" + name + "\n") + 1
+    b = text.index("\n\n", a)
+    return a, b + 1
+
+
+def replace_section(text, name, new):
+    a, b = section_span(text, name)
+    return text[:a] + new + text[b:]
+
+
+def line_of(text, needle, nth=1):
+    pos = -1
+    for _ in range(nth):
+        pos = text.index(needle, pos + 1)
+    return text.count("\n", 0, pos) + 1
+
+
+def bad_files():
+    """(name, content, message) of every hostile file"""
+    files = []
+    ok = grid(1, 1)  # a valid biquadratic square, topology form
+    # a repeated section: the second one is an error naming its line
+    for sec in ["elements", "edges", "knotvectors", "weights", "FiniteElementSpace", "boundary", "vertices"]:
+        a, b = section_span(ok, sec)
+        t = ok + "\n" + ok[a:b]
+        files.append(("mfem-repeat-%s.mesh" % sec.lower(), t,
+                      "%d: section '%s' repeated (first at line %d)" % (line_of(t, "\n" + sec + "\n", 2) + 1, sec, line_of(t, "\n" + sec + "\n") + 1)))
+    # dimension 2, elements read with 4 vertices, then dimension 3 (used to read 8 per element)
+    t = ok.replace("\nboundary\n", "\ndimension\n3\n\nboundary\n", 1)
+    files.append(("mfem-dimension-twice.mesh", t, "%d: section 'dimension' repeated (first at line 3)" % (line_of(t, "\ndimension\n3") + 1)))
+    p = patch_file(KV11, COLLINEAR)
+    t = p + "\npatches\n" + p[p.index("knotvectors"):]
+    files.append(("mfem-repeat-patches.mesh", t, "%d: section 'patches' repeated" % (line_of(t, "\npatches\n", 2) + 1)))
+    # claimed sizes beyond the bytes left
+    kv = ["0"] * 1000 + ["1"] * 2  # order 1, 1000 control points (interior knots checked later)
+    t = patch_file([(1, 1000, kv)] * 3, [], dim=3)
+    files.append(("mfem-patch-claims.mesh", t, "%d: 1000000000 control points claimed, but the" % line_of(t, "controlpoints")))
+    t = ok.replace("elements\n1\n", "elements\n100000000\n", 1)
+    files.append(("mfem-elements-claims.mesh", t, "7: 100000000 elements claimed"))
+    t = ok.replace("edges\n4\n", "edges\n4000000000\n", 1)
+    files.append(("mfem-edges-claims.mesh", t, "%d: 4000000000 edges claimed" % (line_of(t, "\nedges\n") + 2)))
+    t = ok.replace("knotvectors\n2\n", "knotvectors\n99999\n", 1)
+    files.append(("mfem-knotvectors-claims.mesh", t, "%d: 99999 knot vectors claimed" % (line_of(t, "\nknotvectors\n") + 2)))
+    t = ok.replace("boundary\n0\n", "boundary\n123456789\n", 1)
+    files.append(("mfem-boundary-claims.mesh", t, "%d: 123456789 boundary elements claimed" % (line_of(t, "\nboundary\n") + 2)))
+    a, b = section_span(ok, "FiniteElementSpace")
+    t = ok[:a] + "FiniteElementSpace\nFiniteElementCollection: NURBS2\nVDim: 2\nOrdering: 1\n\n0 0\n"
+    files.append(("mfem-fes-truncated.mesh", t, "%d: 9 coordinates (one point per weight) claimed" % line_of(t, "Ordering: 1")))
+    # a topology element on a knot vector of 10000 control points per direction:
+    # 10^8 points were allocated (3.2 GB) before the degrees of freedom were counted
+    kvb = " ".join(["0"] * 10000 + ["1"] * 2)
+    t = replace_section(ok, "knotvectors", "knotvectors\n1\n1 10000 %s\n" % kvb)
+    t = replace_section(t, "edges", "edges\n4\n0 0 1\n0 2 3\n0 0 2\n0 1 3\n")
+    files.append(("mfem-topology-claims.mesh", t, "%d: the vertices and edges need 39996 degrees of freedom, the weights give 9" % (line_of(t, "\nedges\n") + 1)))
+    # one element repeated: every copy used to get its own 996 control points
+    n = 498
+    kvl = " ".join(["0"] * 3 + [str(q) for q in range(1, n - 2)] + [str(n - 2)] * 3)
+    t = replace_section(ok, "knotvectors", "knotvectors\n2\n2 %d %s\n1 2 0 0 1 1\n" % (n, kvl))
+    nd = 4 + 2 * (n - 2)  # vertices and the interiors of the two long edges
+    t = replace_section(t, "weights", "weights\n" + "1\n" * nd)
+    a = t.index("Ordering: 1\n\n") + len("Ordering: 1\n\n")
+    t = t[:a] + "".join("%d 0\n" % (q % 7) for q in range(nd))
+    t = replace_section(t, "elements", "elements\n30\n" + "1 3 0 1 3 2\n" * 30)
+    limit, k = 8 * nd + 4 * 30, 0
+    while 2 * n * (k + 1) <= limit:
+        k += 1
+    files.append(("mfem-repeated-element.mesh", t, "%d: element %d: the elements hold more than %d control points in all" % (line_of(t, "\nelements\n") + 3 + k, k, limit)))
+    # counts, indices and numbers out of range
+    files.append(("mfem-negative-count.mesh", ok.replace("elements\n1\n", "elements\n-1\n", 1), "7: bad element count -1"))
+    files.append(("mfem-knot-order.mesh", ok.replace("knotvectors\n2\n2 3", "knotvectors\n2\n1000000 3", 1),
+                  "%d: knot vector order 1000000: hovalid supports 1..4" % (line_of(ok, "\nknotvectors\n") + 3)))
+    t = ok.replace("edges\n4\n0 0 1\n", "edges\n4\n0 0 77\n", 1)
+    files.append(("mfem-edge-vertex.mesh", t, "%d: edge 0: vertices 0 and 77 (there are 4 vertices)" % (line_of(t, "\nedges\n") + 1)))
+    t = ok.replace("edges\n4\n0 0 1\n", "edges\n4\n0 0 99999999999999999999\n", 1)
+    files.append(("mfem-edge-overflow.mesh", t, "%d: expected a vertex index (an integer), found '99999999999999999999'" % (line_of(t, "\nedges\n") + 3)))
+    t = ok.replace("edges\n4\n0 0 1\n0 2 3\n", "edges\n4\n0 0 1\n0 1 0\n", 1)
+    files.append(("mfem-duplicate-edge.mesh", t, "%d: edge 1 joins the same vertices as edge 0" % (line_of(t, "\nedges\n") + 1)))
+    t = ok.replace("1 3 0 1 3 2\n", "1 3 0 1 3 9\n", 1)
+    files.append(("mfem-element-vertex.mesh", t, "8: element 0: vertex 9 does not exist (there are 4)"))
+    t = ok.replace("2 3 0 0 0 1 1 1\n", "2 3 0 0 0 nan 1 1\n", 1)
+    files.append(("mfem-nan-knot.mesh", t, "%d: knot 4 of 6 (order 2, 3 control points) 'nan' is not a finite number" % (line_of(ok, "\nknotvectors\n") + 3)))
+    a = ok.index("weights\n") + len("weights\n")
+    t = ok[:a] + "1e999\n" + ok[a + 2:]
+    files.append(("mfem-inf-weight.mesh", t, "%d: a weight '1e999' is not a finite number" % (line_of(ok, "weights\n") + 1)))
+    a = ok.index("Ordering: 1\n\n") + len("Ordering: 1\n\n")
+    t = ok[:a] + "inf" + ok[a + 1:]
+    files.append(("mfem-inf-coordinate.mesh", t, "%d: a control point coordinate 'inf' is not a finite number" % line_of(t, "inf 0")))
+    t = ok.replace("Ordering: 1", "Ordering: 7")
+    files.append(("mfem-ordering.mesh", t, "%d: the ordering 7 is out of range (0..1)" % line_of(t, "Ordering: 7")))
+    a, b = section_span(ok, "FiniteElementSpace")
+    files.append(("mfem-missing-section.mesh", ok[:a], "mfem-missing-section.mesh: incomplete NURBS mesh"))
+    t = ok[:ok.index("Ordering: 1\n\n") + 13 + 40]
+    files.append(("mfem-truncated.mesh", t, "%d: unexpected end of file: expected a control point coordinate" % (t.count("\n") + 1)))
+    files.append(("mfem-version.mesh", "MFEM NURBS mesh v1.1\n" + ok[len(HEAD):], "mfem-version.mesh:1: unsupported MFEM NURBS format"))
+    files.append(("mfem-nodim.mesh", HEAD + "\nboundary\n0\n", "mfem-nodim.mesh: no 'dimension' section"))
+    t = patch_file(KV11, [["0", "0", "1"], ["1", "3", "3"], ["-3", "-9", "3"], ["-3", "1", "nan"]])
+    files.append(("mfem-nan-patch-weight.mesh", t, "%d: a weight 'nan' is not a finite number" % line_of(t, "-3 1 nan")))
+    return files
+
+
+def main():
+    root = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
+    if len(sys.argv) == 4 and sys.argv[1] == "--grid":
+        n = int(sys.argv[2])
+        with open(sys.argv[3], "w") as f:
+            f.write(grid(n, n))
+        return
+    if len(sys.argv) == 4 and sys.argv[1] == "--long":
+        # one patch of n x 2 control points, degree 2 x 1, n - 2 spans (every
+        # knot inserted into the whole grid made the extraction quadratic)
+        n = int(sys.argv[2])
+        kv = ["0"] * 3 + [str(q) for q in range(1, n - 2)] + [str(n - 2)] * 3
+        pts = [[str(i), str(j), "1"] for j in range(2) for i in range(n)]
+        with open(sys.argv[3], "w") as f:
+            f.write(patch_file([(2, n, kv), (1, 2, ["0", "0", "1", "1"])], pts))
+        return
+    if len(sys.argv) == 3 and sys.argv[1] == "--big":
+        # a 3D patch of 3 x 100000 knots claiming 10^15 control points, and a
+        # topology element of 10^5 x 10^5 points (both need far more memory than
+        # the file can justify); checked under ulimit -v in tests/cli_test.sh
+        kv = ["0"] * 100000 + ["1"] * 2
+        with open(os.path.join(sys.argv[2], "mfem-big-patch.mesh"), "w") as f:
+            f.write(patch_file([(1, 100000, kv)] * 3, [], dim=3))
+        return
+    data = os.path.join(root, "tests", "data")
+    bad = os.path.join(data, "bad")
+    with open(os.path.join(data, "mfem-homog-collinear.mesh"), "w") as f:
+        f.write(patch_file(KV11, COLLINEAR))
+    with open(os.path.join(data, "mfem-homog-ulp.mesh"), "w") as f:
+        f.write(patch_file(KV11, ULP))
+    with open(os.path.join(data, "mfem-homog-ulp-crlf.mesh"), "w", newline="") as f:
+        f.write(patch_file(KV11, ULP).replace("\n", "\r\n"))
+    # a weight of 1e-300 on one control point (a valid biquadratic square)
+    with open(os.path.join(data, "mfem-tiny-weight.mesh"), "w") as f:
+        f.write(grid(1, 1, weight=lambda x, y: "1e-300" if (x, y) == (1, 1) else "1"))
+    table = ["# tests/data/bad files of the MFEM NURBS reader (tools/make_bad_mfem.py) and what their message must contain"]
+    for name, text, msg in bad_files():
+        with open(os.path.join(bad, name), "w") as f:
+            f.write(text)
+        table.append("%s\t%s" % (name, msg if msg.startswith(name) else name + ":" + msg))
+    with open(os.path.join(bad, "mfem_errors.txt"), "w") as f:
+        f.write("\n".join(table) + "\n")
+
+
+if __name__ == "__main__":
+    main()
