@@ -10,7 +10,16 @@
  * fastest).  An element direction that runs against an edge takes its points,
  * or its knot vector, reversed.  3D files whose faces carry
  * interior points are refused (their orientation rules are not implemented).
- * Every error says "file:line: message". */
+ * Numbers are kept as written: homogeneous control points are not divided by
+ * w (the patch says homogeneous); MFEM's FiniteElementSpace points are
+ * Cartesian (its Get2DPatchNets multiplies them by the weights).
+ * Hostile input: a section may appear once; a claimed count must fit in the
+ * bytes left (2 per number) before anything is allocated for it; the edges
+ * are found through a hash table and every element's interior offset by one
+ * prefix sum (linear time); the topology patches hold at most 8 points per
+ * degree of freedom plus their corners in all (a repeated element cannot
+ * multiply the memory).  Every error says "file:line: message" (or "file:
+ * message" for what no line shows, like a missing section). */
 #define _POSIX_C_SOURCE 200809L
 #include <stdio.h>
 #include <stdlib.h>
@@ -18,6 +27,8 @@
 #include <stdarg.h>
 #include <errno.h>
 #include <math.h>
+#include <limits.h>
+#include <stdint.h>
 #include "internal.h"
 
 typedef struct {
@@ -27,19 +38,37 @@ typedef struct {
   long line, tline;   /* current line; line of the last token read */
   char *err; size_t errlen;
   int rc;
+  int pcap;           /* capacity of the mesh's patch array */
 } mr_t;
 
-static int mfail(mr_t *r, const char *fmt, ...) {
+static int vfail(mr_t *r, long line, const char *fmt, va_list ap) {
   if (r->rc) return r->rc;
   if (r->err && r->errlen) {
-    va_list ap;
-    int n = snprintf(r->err, r->errlen, "%s:%ld: ", r->path, r->tline ? r->tline : r->line);
-    va_start(ap, fmt);
+    int n = line > 0 ? snprintf(r->err, r->errlen, "%s:%ld: ", r->path, line) : snprintf(r->err, r->errlen, "%s: ", r->path);
     if (n >= 0 && (size_t)n < r->errlen) vsnprintf(r->err + n, r->errlen - (size_t)n, fmt, ap);
-    va_end(ap);
   }
   return r->rc = HV_EFORMAT;
 }
+
+/* an error at the last token read */
+static int mfail(mr_t *r, const char *fmt, ...) {
+  va_list ap;
+  va_start(ap, fmt);
+  vfail(r, r->tline ? r->tline : r->line, fmt, ap);
+  va_end(ap);
+  return r->rc;
+}
+
+/* an error at a given line (0: none applies, "file: message") */
+static int lfail(mr_t *r, long line, const char *fmt, ...) {
+  va_list ap;
+  va_start(ap, fmt);
+  vfail(r, line, fmt, ap);
+  va_end(ap);
+  return r->rc;
+}
+
+static int nomem(mr_t *r) { if (!r->rc) r->rc = HV_ENOMEM; return r->rc; }
 
 /* next token, skipping white space and # comments; NUL-terminated in place */
 static char *tok(mr_t *r) {
@@ -54,28 +83,30 @@ static char *tok(mr_t *r) {
   if (r->pos >= r->len) return NULL;
   char *t = r->buf + r->pos;
   while (r->pos < r->len && !strchr(" \t\r\n#", r->buf[r->pos]) && r->buf[r->pos]) r->pos++;
-  if (r->pos < r->len && r->buf[r->pos] != '\n' && r->buf[r->pos] != '#') r->buf[r->pos++] = 0;
-  else if (r->pos < r->len && r->buf[r->pos] == '\n') { r->buf[r->pos] = 0; r->pos++; r->line++; }
+  if (r->pos < r->len && r->buf[r->pos] == '#') {
+    /* a comment right after the token: skip it, then end the token */
+    r->buf[r->pos] = 0;
+    while (r->pos < r->len && r->buf[r->pos] != '\n') r->pos++;
+  } else if (r->pos < r->len && r->buf[r->pos] == '\n') { r->buf[r->pos] = 0; r->pos++; r->line++; }
+  else if (r->pos < r->len) r->buf[r->pos++] = 0;
   return t;
 }
 
 /* peek: the next token without consuming it */
-static char *peek(mr_t *r, long *line) {
-  size_t p = r->pos; long l = r->line;
+static char *peek(mr_t *r) {
+  size_t p = r->pos;
   while (p < r->len) {
     char c = r->buf[p];
     if (c == '#') { while (p < r->len && r->buf[p] != '\n') p++; continue; }
-    if (c == '\n') l++;
-    else if (c != ' ' && c != '\t' && c != '\r' && c != 0) break;
+    if (c != ' ' && c != '\t' && c != '\r' && c != '\n' && c != 0) break;
     p++;
   }
-  if (line) *line = l;
   return p < r->len ? r->buf + p : NULL;
 }
 
 /* does the next token equal w? (not consumed) */
 static int peek_is(mr_t *r, const char *w) {
-  char *p = peek(r, NULL);
+  char *p = peek(r);
   size_t n = strlen(w);
   return p && !strncmp(p, w, n) && (p[n] == 0 || strchr(" \t\r\n#", p[n]));
 }
@@ -85,7 +116,28 @@ static int geti(mr_t *r, long *v, const char *what) {
   if (!t) return mfail(r, "unexpected end of file: expected %s", what);
   errno = 0;
   *v = strtol(t, &e, 10);
-  if (*e || errno) return mfail(r, "expected %s (an integer), found '%.40s'", what, t);
+  if (*e || e == t || errno) return mfail(r, "expected %s (an integer), found '%.40s'", what, t);
+  return 0;
+}
+
+/* an index or count in [lo, hi] */
+static int getr(mr_t *r, long *v, long lo, long hi, const char *what) {
+  if (geti(r, v, what)) return r->rc;
+  if (*v < lo || *v > hi) {
+    if (hi >= LONG_MAX / 2) return mfail(r, "%s %ld is out of range (at least %ld)", what, *v, lo);
+    return mfail(r, "%s %ld is out of range (%ld..%ld)", what, *v, lo, hi);
+  }
+  return 0;
+}
+
+/* A claimed count of n entries of `per` numbers each: every number takes at
+ * least 2 bytes (a digit and a separator), so the bytes left must hold them
+ * before anything is allocated for them. */
+static int fits(mr_t *r, long n, long per, const char *what) {
+  size_t need;
+  if (n < 0 || per < 0 || hv__mul_ovf((size_t)n, (size_t)per, &need) || hv__mul_ovf(need, 2, &need) ||
+      need > r->len - r->pos)
+    return mfail(r, "%ld %s claimed, but the %zu bytes left in the file cannot hold them", n, what, r->len - r->pos);
   return 0;
 }
 
@@ -93,6 +145,7 @@ static int getd(mr_t *r, double *v, const char *what) {
   char *t = tok(r);
   if (!t) return mfail(r, "unexpected end of file: expected %s", what);
   if (!hv__parse_double(t, strlen(t), v)) return mfail(r, "expected %s (a number), found '%.40s'", what, t);
+  if (!isfinite(*v)) return mfail(r, "%s '%.40s' is not a finite number", what, t);
   return 0;
 }
 
@@ -107,34 +160,44 @@ typedef struct { int order, ncp; double *k; } kv_t;
 
 static int read_kv(mr_t *r, kv_t *kv) {
   long o, n, i;
-  if (geti(r, &o, "a knot vector order") || geti(r, &n, "a control point count")) return r->rc;
+  if (geti(r, &o, "a knot vector order")) return r->rc;
   if (o < 1 || o > 4) return mfail(r, "knot vector order %ld: hovalid supports 1..4", o);
+  if (geti(r, &n, "a control point count")) return r->rc;
   if (n <= o || n > 100000) return mfail(r, "knot vector with %ld control points for order %ld", n, o);
+  if (fits(r, n + o + 1, 1, "knots")) return r->rc;
   kv->order = (int)o; kv->ncp = (int)n;
   kv->k = malloc(sizeof(double) * (size_t)(n + o + 1));
-  if (!kv->k) return r->rc = HV_ENOMEM;
+  if (!kv->k) return nomem(r);
   for (i = 0; i < n + o + 1; i++) {
     char what[96];
     snprintf(what, sizeof what, "knot %ld of %ld (order %ld, %ld control points)", i + 1, n + o + 1, o, n);
     if (getd(r, &kv->k[i], what)) return r->rc;
+    if (i && kv->k[i] < kv->k[i - 1]) return mfail(r, "knot vector is not non-decreasing (knot %ld)", i);
   }
-  for (i = 1; i < n + o + 1; i++)
-    if (kv->k[i] < kv->k[i - 1]) return mfail(r, "knot vector is not non-decreasing (knot %ld)", i);
   return 0;
 }
 
-/* one patch appended to the mesh (takes ownership of knots and points) */
+/* one patch appended to the mesh: takes ownership of the knots and points
+ * (freed here when it fails) */
 static int add_patch(mr_t *r, hv_nurbs_mesh *m, int dim, kv_t *kv, double *xyz, double *w, int homog) {
   hv_patch *p;
   int d;
   char msg[200];
-  hv_patch *np = realloc(m->patch, sizeof(hv_patch) * (size_t)(m->npatch + 1));
-  if (!np) return r->rc = HV_ENOMEM;
-  m->patch = np;
+  if (m->npatch == r->pcap) {
+    int cap = r->pcap ? 2 * r->pcap : 16;
+    hv_patch *np = r->pcap < (1 << 29) ? realloc(m->patch, sizeof(hv_patch) * (size_t)cap) : NULL;
+    if (!np) {
+      for (d = 0; d < 3; d++) { free(kv[d].k); kv[d].k = NULL; }
+      free(xyz); free(w);
+      return nomem(r);
+    }
+    m->patch = np; r->pcap = cap;
+  }
   p = &m->patch[m->npatch++];
   memset(p, 0, sizeof *p);
   p->dim = dim;
-  for (d = 0; d < dim; d++) { p->degree[d] = kv[d].order; p->ncp[d] = kv[d].ncp; p->knots[d] = kv[d].k; }
+  for (d = 0; d < dim; d++) { p->degree[d] = kv[d].order; p->ncp[d] = kv[d].ncp; p->knots[d] = kv[d].k; kv[d].k = NULL; }
+  for (d = dim; d < 3; d++) { free(kv[d].k); kv[d].k = NULL; }
   p->xyz = xyz; p->weights = w; p->homogeneous = homog;
   if (hv_patch_check(p, msg, sizeof msg)) return mfail(r, "patch %d: %s", m->npatch, msg);
   return 0;
@@ -142,57 +205,87 @@ static int add_patch(mr_t *r, hv_nurbs_mesh *m, int dim, kv_t *kv, double *xyz, 
 
 static int read_patches(mr_t *r, hv_nurbs_mesh *m, int dim) {
   while (peek_is(r, "knotvectors")) {
-    kv_t kv[3] = {{0}};
-    long nkv, d, sd, i, n = 1, c;
+    kv_t kv[3] = {{0, 0, NULL}, {0, 0, NULL}, {0, 0, NULL}};
+    long nkv, d, sd = 0, i, n = 1, c;
+    double *x = NULL, *w = NULL;
+    int cart = 0;
+    char *kind;
     tok(r);
     if (geti(r, &nkv, "the number of knot vectors")) return r->rc;
     if (nkv != dim) return mfail(r, "a patch of a %dD mesh needs %d knot vectors, not %ld", dim, dim, nkv);
-    for (d = 0; d < nkv && !read_kv(r, &kv[d]); d++) n *= kv[d].ncp;
-    if (!r->rc && (expect(r, "dimension") || geti(r, &sd, "the space dimension"))) {}
-    if (!r->rc && sd != dim) mfail(r, "patch space dimension %ld differs from the mesh dimension %d", sd, dim);
-    char *kind = r->rc ? NULL : tok(r);
-    if (!r->rc && (!kind || (strcmp(kind, "controlpoints") && strcmp(kind, "controlpoints_homogeneous") &&
-                             strcmp(kind, "controlpoints_cartesian"))))
+    for (d = 0; d < nkv; d++) { if (read_kv(r, &kv[d])) goto bad; n *= kv[d].ncp; } /* <= 10^15 */
+    if (expect(r, "dimension") || geti(r, &sd, "the space dimension")) goto bad;
+    if (sd != dim) { mfail(r, "patch space dimension %ld differs from the mesh dimension %d", sd, dim); goto bad; }
+    kind = tok(r);
+    if (!kind || (strcmp(kind, "controlpoints") && strcmp(kind, "controlpoints_homogeneous") &&
+                  strcmp(kind, "controlpoints_cartesian"))) {
       mfail(r, "expected 'controlpoints' or 'controlpoints_cartesian'");
-    if (r->rc) { for (d = 0; d < 3; d++) free(kv[d].k); return r->rc; }
-    int cart = !strcmp(kind, "controlpoints_cartesian");
-    double *x = malloc(sizeof(double) * (size_t)(n * dim)), *w = malloc(sizeof(double) * (size_t)n);
-    if (!x || !w) { free(x); free(w); return r->rc = HV_ENOMEM; }
+      goto bad;
+    }
+    cart = !strcmp(kind, "controlpoints_cartesian");
+    if (fits(r, n, dim + 1, "control points")) goto bad;
+    x = malloc(sizeof(double) * (size_t)(n * dim));
+    w = malloc(sizeof(double) * (size_t)n);
+    if (!x || !w) { nomem(r); goto bad; }
     for (i = 0; i < n; i++) {
-      for (c = 0; c < dim; c++) if (getd(r, &x[i * dim + c], "a control point coordinate")) break;
-      if (r->rc || getd(r, &w[i], "a weight")) {
-        free(x); free(w);
-        for (d = 0; d < nkv; d++) free(kv[d].k);
-        return r->rc;
-      }
-      if (!(w[i] > 0)) {
-        double wi = w[i];
-        free(x); free(w);
-        for (d = 0; d < nkv; d++) free(kv[d].k);
-        return mfail(r, "control point %ld: weight %g is not > 0", i, wi);
-      }
+      for (c = 0; c < dim; c++) if (getd(r, &x[i * dim + c], "a control point coordinate")) goto bad;
+      if (getd(r, &w[i], "a weight")) goto bad;
+      if (!(w[i] > 0)) { mfail(r, "control point %ld: weight %g is not > 0", i, w[i]); goto bad; }
     }
     /* homogeneous points stay as given: dividing by w would round them */
     if (add_patch(r, m, dim, kv, x, w, !cart)) return r->rc;
+    continue;
+  bad:
+    for (d = 0; d < 3; d++) free(kv[d].k);
+    free(x); free(w);
+    return r->rc;
   }
   if (!m->npatch) return mfail(r, "'patches' holds no patch");
   return 0;
 }
 
-/* topology form */
-typedef struct { int kv, v0, v1; } edge_t;
+/* ---- topology form --------------------------------------------------------- */
 
-static int find_edge(const edge_t *e, int ne, int a, int b, int *rev) {
-  int i;
-  for (i = 0; i < ne; i++) {
-    if (e[i].v0 == a && e[i].v1 == b) { *rev = 0; return i; }
-    if (e[i].v0 == b && e[i].v1 == a) { *rev = 1; return i; }
+typedef struct { long kv, v0, v1; } edge_t;
+
+/* edges by their (unordered) pair of vertices: open addressing */
+typedef struct { long *slot; size_t mask; const edge_t *e; } etab_t;
+
+static size_t ehash(long a, long b) {
+  uint64_t h = (uint64_t)a * 0x9e3779b97f4a7c15ull ^ ((uint64_t)b + 0x632be59bd9b4e019ull) * 0xbf58476d1ce4e5b9ull;
+  return (size_t)(h ^ (h >> 31));
+}
+
+/* the edge joining a and b, *rev = 1 when it runs from b to a; -1 if none */
+static long find_edge(const etab_t *t, long a, long b, int *rev) {
+  long lo = a < b ? a : b, hi = a < b ? b : a;
+  size_t h = ehash(lo, hi) & t->mask;
+  while (t->slot[h] >= 0) {
+    const edge_t *e = &t->e[t->slot[h]];
+    if ((e->v0 == lo && e->v1 == hi) || (e->v0 == hi && e->v1 == lo)) { *rev = e->v0 != a; return t->slot[h]; }
+    h = (h + 1) & t->mask;
   }
   return -1;
 }
 
-static int read_topology(mr_t *r, hv_nurbs_mesh *m, int dim, long nel, long *ev, long nedge, edge_t *edges,
-                         long nv, long nkv, kv_t *kvs, double *wdof, long ndof, double *xdof) {
+typedef struct {
+  int dim;
+  long nel, nedge, nv, nkv, ndof;
+  long *ev, *eline;   /* element vertices, the line of every element */
+  edge_t *edges;
+  long eline0;        /* line of the 'edges' header */
+  kv_t *kvs;
+  double *wdof, *xdof;
+} topo_t;
+
+/* corner c of the element (MFEM order) in the element's point grid n */
+static void corner_ijk(int c, const int *n, int *ijk) {
+  ijk[0] = (c == 1 || c == 2 || c == 5 || c == 6) ? n[0] - 1 : 0;
+  ijk[1] = (c == 2 || c == 3 || c == 6 || c == 7) ? n[1] - 1 : 0;
+  ijk[2] = c >= 4 ? n[2] - 1 : 0;
+}
+
+static int read_topology(mr_t *r, hv_nurbs_mesh *m, const topo_t *T) {
   /* local edges running along each direction, from the patch origin: (a, b) vertex slots */
   static const int e2[2][2] = {{0, 1}, {0, 3}};                  /* 2D: u along 0-1, v along 0-3 */
   static const int e3[3][2] = {{0, 1}, {0, 3}, {0, 4}};
@@ -201,75 +294,104 @@ static int read_topology(mr_t *r, hv_nurbs_mesh *m, int dim, long nel, long *ev,
   static const int sq_edges[4][3] = {{0, 0, 1}, {1, 1, 2}, {0, 3, 2}, {1, 0, 3}};
   static const int cube_edges[12][3] = {{0, 0, 1}, {1, 1, 2}, {0, 3, 2}, {1, 0, 3}, {0, 4, 5}, {1, 5, 6},
                                         {0, 7, 6}, {1, 4, 7}, {2, 0, 4}, {2, 1, 5}, {2, 2, 6}, {2, 3, 7}};
-  int nvpe = dim == 2 ? 4 : 8, necc = dim == 2 ? 4 : 12;
-  long *eoff = malloc(sizeof(long) * (size_t)(nedge + 1)), el, off;
-  long i, c;
-  if (!eoff) return r->rc = HV_ENOMEM;
-  /* offsets of the edge interiors */
-  off = nv;
+  int dim = T->dim, nvpe = dim == 2 ? 4 : 8, necc = dim == 2 ? 4 : 12, rev;
+  long nel = T->nel, nedge = T->nedge, el, i, c, off, total = 0, limit;
+  long *eoff = NULL, *base = NULL;
+  etab_t et = {NULL, 0, T->edges};
+  size_t cap = 2;
+  while (cap < 2 * (size_t)nedge + 2) cap *= 2;
+  eoff = malloc(sizeof(long) * (size_t)(nedge + 1));
+  base = malloc(sizeof(long) * (size_t)(nel + 1));
+  et.slot = malloc(sizeof(long) * cap);
+  if (!eoff || !base || !et.slot) { nomem(r); goto done; }
+  et.mask = cap - 1;
+  for (i = 0; i < (long)cap; i++) et.slot[i] = -1;
+  /* edges: knot vector, vertices, no pair twice; offsets of their interiors */
+  off = T->nv;
   for (i = 0; i < nedge; i++) {
-    if (edges[i].kv < 0 || edges[i].kv >= nkv) { free(eoff); return mfail(r, "edge %ld: knot vector %d does not exist", i, edges[i].kv); }
+    const edge_t *e = &T->edges[i];
+    if (e->kv < 0 || e->kv >= T->nkv) { lfail(r, T->eline0, "edge %ld: knot vector %ld does not exist", i, e->kv); goto done; }
+    if (e->v0 < 0 || e->v0 >= T->nv || e->v1 < 0 || e->v1 >= T->nv || e->v0 == e->v1) {
+      lfail(r, T->eline0, "edge %ld: vertices %ld and %ld (there are %ld vertices)", i, e->v0, e->v1, T->nv); goto done;
+    }
+    long j = find_edge(&et, e->v0, e->v1, &rev);
+    if (j >= 0) { lfail(r, T->eline0, "edge %ld joins the same vertices as edge %ld", i, j); goto done; }
+    size_t h = ehash(e->v0 < e->v1 ? e->v0 : e->v1, e->v0 < e->v1 ? e->v1 : e->v0) & et.mask;
+    while (et.slot[h] >= 0) h = (h + 1) & et.mask;
+    et.slot[h] = i;
     eoff[i] = off;
-    off += kvs[edges[i].kv].ncp - 2;
+    off += T->kvs[e->kv].ncp - 2;
   }
   eoff[nedge] = off;
+  if (off > T->ndof) { lfail(r, T->eline0, "the vertices and edges need %ld degrees of freedom, the weights give %ld", off, T->ndof); goto done; }
+  /* first pass: every element's grid, and the offset of its interior points
+   * (after all edges, in element order) -- one lookup per direction */
+  limit = 8 * T->ndof + (long)nvpe * nel; /* points of all patches: each degree of freedom in a few */
   for (el = 0; el < nel; el++) {
-    kv_t kv[3] = {{0}};
-    long *dof = NULL;
-    double *x = NULL, *w = NULL;
-    int d, n[3] = {1, 1, 1}, rev, a, b, ok = 1;
-    long *V = ev + el * nvpe;
+    const long *V = T->ev + el * nvpe;
+    long inner = 1, np = 1;
+    int d, n[3] = {1, 1, 1};
+    for (c = 0; c < nvpe; c++)
+      if (V[c] < 0 || V[c] >= T->nv) { lfail(r, T->eline[el], "element %ld: vertex %ld does not exist (there are %ld)", el, V[c], T->nv); goto done; }
     for (d = 0; d < dim; d++) {
-      a = dim == 2 ? e2[d][0] : e3[d][0]; b = dim == 2 ? e2[d][1] : e3[d][1];
-      int ei = find_edge(edges, (int)nedge, (int)V[a], (int)V[b], &rev);
-      if (ei < 0) { mfail(r, "element %ld: no edge joins vertices %ld and %ld", el, V[a], V[b]); goto bad; }
-      kv_t *src = &kvs[edges[ei].kv];
-      kv[d].order = src->order; kv[d].ncp = src->ncp;
-      kv[d].k = malloc(sizeof(double) * (size_t)(src->ncp + src->order + 1));
-      if (!kv[d].k) { r->rc = HV_ENOMEM; goto bad; }
+      int a = dim == 2 ? e2[d][0] : e3[d][0], b = dim == 2 ? e2[d][1] : e3[d][1];
+      long ei = find_edge(&et, V[a], V[b], &rev);
+      if (ei < 0) { lfail(r, T->eline[el], "element %ld: no edge joins vertices %ld and %ld", el, V[a], V[b]); goto done; }
+      n[d] = T->kvs[T->edges[ei].kv].ncp;
+      inner *= n[d] - 2; np *= n[d];
+    }
+    if (dim == 3)
+      for (d = 0; d < 3; d++)
+        if (n[(d + 1) % 3] > 2 && n[(d + 2) % 3] > 2) {
+          lfail(r, T->eline[el], "element %ld: 3D faces with interior control points are not supported in the topology form (use the 'patches' form)", el);
+          goto done;
+        }
+    base[el] = off;
+    off += inner;  /* <= ndof + 10^10: no overflow */
+    if (off > T->ndof) { lfail(r, T->eline[el], "element %ld: its interior points go beyond the %ld degrees of freedom given", el, T->ndof); goto done; }
+    total += np;
+    if (total > limit) { lfail(r, T->eline[el], "element %ld: the elements hold more than %ld control points in all, 8 per degree of freedom (repeated elements?)", el, limit); goto done; }
+  }
+  base[nel] = off;
+  /* second pass: the patches */
+  for (el = 0; el < nel && !r->rc; el++) {
+    kv_t kv[3] = {{0, 0, NULL}, {0, 0, NULL}, {0, 0, NULL}};
+    long *dof = NULL, np, q2 = 0;
+    double *x = NULL, *w = NULL;
+    int d, n[3] = {1, 1, 1}, ijk[3];
+    const long *V = T->ev + el * nvpe;
+    for (d = 0; d < dim; d++) {
+      int a = dim == 2 ? e2[d][0] : e3[d][0], b = dim == 2 ? e2[d][1] : e3[d][1];
+      long ei = find_edge(&et, V[a], V[b], &rev);
+      const kv_t *src = &T->kvs[T->edges[ei].kv];
       int nk = src->ncp + src->order + 1, q;
+      kv[d].order = src->order; kv[d].ncp = src->ncp;
+      kv[d].k = malloc(sizeof(double) * (size_t)nk);
+      if (!kv[d].k) { nomem(r); goto bad; }
       for (q = 0; q < nk; q++) /* reversed edge: the knot vector read backwards */
         kv[d].k[q] = rev ? src->k[0] + src->k[nk - 1] - src->k[nk - 1 - q] : src->k[q];
       n[d] = src->ncp;
     }
-    if (dim == 3) for (d = 0; d < 3; d++) {
-      int other = (n[(d + 1) % 3] > 2) && (n[(d + 2) % 3] > 2);
-      if (other) ok = 0;
-    }
-    if (!ok) {
-      for (d = 0; d < dim; d++) free(kv[d].k);
-      free(eoff);
-      return mfail(r, "element %ld: 3D faces with interior control points are not supported in the topology form (use the 'patches' form)", el);
-    }
-    long np = (long)n[0] * n[1] * n[2];
+    np = (long)n[0] * n[1] * n[2];
     dof = malloc(sizeof(long) * (size_t)np);
     x = malloc(sizeof(double) * (size_t)(np * dim)); w = malloc(sizeof(double) * (size_t)np);
-    if (!dof || !x || !w) { r->rc = HV_ENOMEM; goto bad; }
+    if (!dof || !x || !w) { nomem(r); goto bad; }
     for (i = 0; i < np; i++) dof[i] = -1;
 #define PI(i, j, k) ((i) + (long)n[0] * ((j) + (long)n[1] * (k)))
-    /* corners */
-    for (c = 0; c < nvpe; c++) {
-      int ci = (c == 1 || c == 2 || c == 5 || c == 6) ? n[0] - 1 : 0;
-      int cj = (c == 2 || c == 3 || c == 6 || c == 7) ? n[1] - 1 : 0;
-      int ck = c >= 4 ? n[2] - 1 : 0;
-      dof[PI(ci, cj, ck)] = V[c];
-    }
-    /* edges */
+    for (c = 0; c < nvpe; c++) { corner_ijk((int)c, n, ijk); dof[PI(ijk[0], ijk[1], ijk[2])] = V[c]; }
     for (c = 0; c < necc; c++) {
       const int *E = dim == 2 ? sq_edges[c] : cube_edges[c];
       int dd = E[0], ca = E[1], cb = E[2], q;
-      int ei = find_edge(edges, (int)nedge, (int)V[ca], (int)V[cb], &rev);
-      if (ei < 0) { mfail(r, "element %ld: no edge joins vertices %ld and %ld", el, V[ca], V[cb]); goto bad; }
+      long ei = find_edge(&et, V[ca], V[cb], &rev);
+      if (ei < 0) { lfail(r, T->eline[el], "element %ld: no edge joins vertices %ld and %ld", el, V[ca], V[cb]); goto bad; }
       int len = n[dd] - 2;
       if (eoff[ei + 1] - eoff[ei] != len) {
-        mfail(r, "element %ld: edge %d has %ld interior points, the element needs %d", el, ei, eoff[ei + 1] - eoff[ei], len);
+        lfail(r, T->eline[el], "element %ld: edge %ld has %ld interior points, the element needs %d", el, ei, eoff[ei + 1] - eoff[ei], len);
         goto bad;
       }
-      int ci = (ca == 1 || ca == 2 || ca == 5 || ca == 6) ? n[0] - 1 : 0;
-      int cj = (ca == 2 || ca == 3 || ca == 6 || ca == 7) ? n[1] - 1 : 0;
-      int ck = ca >= 4 ? n[2] - 1 : 0;
+      corner_ijk(ca, n, ijk);
       for (q = 1; q <= len; q++) {
-        int ii = ci, jj = cj, kk = ck;
+        int ii = ijk[0], jj = ijk[1], kk = ijk[2];
         if (dd == 0) ii = q; else if (dd == 1) jj = q; else kk = q;
         /* MFEM numbers an edge's interior from its lower vertex to its higher one */
         dof[PI(ii, jj, kk)] = eoff[ei] + (V[ca] > V[cb] ? len - q : q - 1);
@@ -277,92 +399,96 @@ static int read_topology(mr_t *r, hv_nurbs_mesh *m, int dim, long nel, long *ev,
     }
 #undef PI
     /* interiors: after all edges (2D) -- in 3D faces have none here */
-    long inner = 1;
-    for (d = 0; d < dim; d++) inner *= n[d] - 2;
-    long base = off;
-    for (i = 0; i < el; i++) {
-      /* interiors of earlier elements: recomputed from their edges' sizes */
-      long *V2 = ev + i * nvpe, s = 1;
-      int dd;
-      for (dd = 0; dd < dim; dd++) {
-        int a2 = dim == 2 ? e2[dd][0] : e3[dd][0], b2 = dim == 2 ? e2[dd][1] : e3[dd][1], rv;
-        int ei = find_edge(edges, (int)nedge, (int)V2[a2], (int)V2[b2], &rv);
-        if (ei < 0) { mfail(r, "element %ld: no edge joins vertices %ld and %ld", i, V2[a2], V2[b2]); goto bad; }
-        s *= kvs[edges[ei].kv].ncp - 2;
-      }
-      base += s;
-    }
-    long q2 = 0;
-    for (i = 0; i < np; i++) if (dof[i] < 0) dof[i] = base + q2++;
-    if (q2 != inner) { mfail(r, "element %ld: inconsistent interior count", el); goto bad; }
+    for (i = 0; i < np; i++) if (dof[i] < 0) dof[i] = base[el] + q2++;
+    if (q2 != base[el + 1] - base[el]) { lfail(r, T->eline[el], "element %ld: inconsistent interior count", el); goto bad; }
     for (i = 0; i < np; i++) {
-      if (dof[i] < 0 || dof[i] >= ndof) { mfail(r, "element %ld: degree of freedom %ld beyond the %ld given", el, dof[i], ndof); goto bad; }
-      for (c = 0; c < dim; c++) x[i * dim + c] = xdof[dof[i] * dim + c];
-      w[i] = wdof[dof[i]];
+      if (dof[i] < 0 || dof[i] >= T->ndof) { lfail(r, T->eline[el], "element %ld: degree of freedom %ld beyond the %ld given", el, dof[i], T->ndof); goto bad; }
+      for (c = 0; c < dim; c++) x[i * dim + c] = T->xdof[dof[i] * dim + c];
+      w[i] = T->wdof[dof[i]];
     }
-    free(dof); dof = NULL;
-    if (add_patch(r, m, dim, kv, x, w, 0)) { free(eoff); return r->rc; }
+    free(dof);
+    r->tline = T->eline[el];
+    add_patch(r, m, dim, kv, x, w, 0); /* Cartesian: MFEM's Nodes are x, not w x */
     continue;
   bad:
     for (d = 0; d < 3; d++) free(kv[d].k);
-    free(dof); free(x); free(w); free(eoff);
-    return r->rc;
+    free(dof); free(x); free(w);
   }
-  free(eoff);
-  return 0;
+done:
+  free(eoff); free(base); free(et.slot);
+  return r->rc;
 }
 
 int hv_read_mfem_nurbs(const char *path, hv_nurbs_mesh *m, char *err, size_t errlen) {
   char *buf;
   size_t len;
   int e;
+  if (err && errlen) err[0] = 0;
   if (!m) return HV_EINVAL;
   memset(m, 0, sizeof *m);
-  if (err && errlen) err[0] = 0;
+  if (!path) return HV_EINVAL;
   if ((e = hv__load_file(path, &buf, &len, err, errlen))) return e;
   e = hv__read_mfem_nurbs_buf(path, buf, len, m, err, errlen);
   free(buf);
   return e;
 }
 
+/* sections that may appear once */
+static const char *const SECTIONS[] = {"dimension", "elements", "boundary", "edges", "vertices",
+                                       "patches", "knotvectors", "weights", "FiniteElementSpace"};
+#define NSECT ((int)(sizeof SECTIONS / sizeof SECTIONS[0]))
+
 int hv__read_mfem_nurbs_buf(const char *path, char *buf, size_t len, hv_nurbs_mesh *m, char *err,
                             size_t errlen) {
   mr_t r;
-  long dim = 0, nel = 0, nedge = 0, nv = 0, nkv = 0, ndof = 0, i, c;
-  long *ev = NULL;
-  edge_t *edges = NULL;
-  kv_t *kvs = NULL;
-  double *wdof = NULL, *xdof = NULL;
-  int have_patches = 0;
+  topo_t T;
+  long dim = 0, i, c, seen[NSECT];
+  int have_patches = 0, s;
   memset(m, 0, sizeof *m);
   memset(&r, 0, sizeof r);
+  memset(&T, 0, sizeof T);
+  for (s = 0; s < NSECT; s++) seen[s] = 0;
   r.path = path; r.err = err; r.errlen = errlen; r.line = 1;
   if (err && errlen) err[0] = 0;
   r.buf = buf; r.len = len;
-  if (strncmp(r.buf, "MFEM NURBS mesh v1.0", 20)) { mfail(&r, "not an MFEM NURBS mesh (first line must be 'MFEM NURBS mesh v1.0')"); goto done; }
+  if (len < 20 || strncmp(r.buf, "MFEM NURBS mesh v1.0", 20) || !strchr(" \t\r\n#", r.buf[20])) {
+    if (!strncmp(r.buf, "MFEM NURBS", 10)) lfail(&r, 1, "unsupported MFEM NURBS format (hovalid reads 'MFEM NURBS mesh v1.0')");
+    else lfail(&r, 1, "not an MFEM NURBS mesh (first line must be 'MFEM NURBS mesh v1.0')");
+    goto done;
+  }
   r.pos = 20;
   while (!r.rc) {
     char *t = tok(&r);
     if (!t) break;
+    for (s = 0; s < NSECT && strcmp(t, SECTIONS[s]); s++) {}
+    if (s < NSECT) {
+      if (seen[s]) { mfail(&r, "section '%s' repeated (first at line %ld)", t, seen[s]); break; }
+      seen[s] = r.tline;
+    }
     if (!strcmp(t, "dimension")) {
       if (geti(&r, &dim, "the dimension")) break;
       if (dim != 2 && dim != 3) { mfail(&r, "dimension %ld: hovalid reads 2D and 3D NURBS meshes", dim); break; }
+      T.dim = (int)dim;
     } else if (!strcmp(t, "elements")) {
       long k, a, g, nvpe;
       if (!dim) { mfail(&r, "'elements' before 'dimension'"); break; }
-      if (geti(&r, &nel, "the number of elements")) break;
-      if (nel < 0 || nel > (long)r.len) { mfail(&r, "bad element count %ld", nel); break; }
       nvpe = dim == 2 ? 4 : 8;
-      ev = malloc(sizeof(long) * (size_t)(nel * nvpe + 1));
-      if (!ev) { r.rc = HV_ENOMEM; break; }
-      for (i = 0; i < nel && !r.rc; i++) {
-        if (geti(&r, &a, "an element attribute") || geti(&r, &g, "an element geometry")) break;
+      if (geti(&r, &T.nel, "the number of elements")) break;
+      if (T.nel < 0 || fits(&r, T.nel, nvpe + 2, "elements")) { mfail(&r, "bad element count %ld", T.nel); break; }
+      T.ev = malloc(sizeof(long) * (size_t)(T.nel * nvpe + 1));
+      T.eline = malloc(sizeof(long) * (size_t)(T.nel + 1));
+      if (!T.ev || !T.eline) { nomem(&r); break; }
+      for (i = 0; i < T.nel && !r.rc; i++) {
+        if (geti(&r, &a, "an element attribute")) break;
+        T.eline[i] = r.tline;
+        if (geti(&r, &g, "an element geometry")) break;
         if (g != (dim == 2 ? 3 : 5)) { mfail(&r, "element %ld: geometry %ld is not a %s", i, g, dim == 2 ? "square (3)" : "cube (5)"); break; }
-        for (k = 0; k < nvpe; k++) if (geti(&r, &ev[i * nvpe + k], "a vertex index")) break;
+        for (k = 0; k < nvpe; k++) if (getr(&r, &T.ev[i * nvpe + k], 0, LONG_MAX / 2, "a vertex index")) break;
       }
     } else if (!strcmp(t, "boundary")) {
       long nb, k, a, g;
       if (geti(&r, &nb, "the number of boundary elements")) break;
+      if (nb < 0 || fits(&r, nb, 4, "boundary elements")) { mfail(&r, "bad boundary element count %ld", nb); break; }
       for (i = 0; i < nb && !r.rc; i++) {
         if (geti(&r, &a, "an attribute") || geti(&r, &g, "a geometry")) break;
         long nvb = g == 1 ? 2 : g == 3 ? 4 : -1;
@@ -370,62 +496,72 @@ int hv__read_mfem_nurbs_buf(const char *path, char *buf, size_t len, hv_nurbs_me
         for (k = 0; k < nvb; k++) if (geti(&r, &a, "a vertex index")) break;
       }
     } else if (!strcmp(t, "edges")) {
-      if (geti(&r, &nedge, "the number of edges")) break;
-      if (nedge < 0 || nedge > (long)r.len) { mfail(&r, "bad edge count %ld", nedge); break; }
-      edges = malloc(sizeof(edge_t) * (size_t)(nedge + 1));
-      if (!edges) { r.rc = HV_ENOMEM; break; }
-      for (i = 0; i < nedge && !r.rc; i++) {
-        long a, b, k;
-        if (geti(&r, &k, "a knot vector index") || geti(&r, &a, "a vertex index") || geti(&r, &b, "a vertex index")) break;
-        edges[i].kv = (int)k; edges[i].v0 = (int)a; edges[i].v1 = (int)b;
+      T.eline0 = r.tline;
+      if (geti(&r, &T.nedge, "the number of edges")) break;
+      if (T.nedge < 0 || fits(&r, T.nedge, 3, "edges")) { mfail(&r, "bad edge count %ld", T.nedge); break; }
+      T.edges = malloc(sizeof(edge_t) * (size_t)(T.nedge + 1));
+      if (!T.edges) { nomem(&r); break; }
+      for (i = 0; i < T.nedge && !r.rc; i++) {
+        edge_t *e = &T.edges[i];
+        if (getr(&r, &e->kv, 0, LONG_MAX / 2, "a knot vector index") || getr(&r, &e->v0, 0, LONG_MAX / 2, "a vertex index") ||
+            getr(&r, &e->v1, 0, LONG_MAX / 2, "a vertex index")) break;
       }
     } else if (!strcmp(t, "vertices")) {
-      if (geti(&r, &nv, "the number of vertices")) break;
-      /* vertices carry no coordinates in NURBS meshes (the control points do) */
-      char *p = peek(&r, NULL);
+      /* vertices carry no coordinates in NURBS meshes (the control points do);
+       * each is a degree of freedom with a weight: at most one per 2 bytes */
+      if (getr(&r, &T.nv, 0, (long)(len / 2), "the number of vertices")) break;
+      char *p = peek(&r);
       if (p && ((*p >= '0' && *p <= '9') || *p == '-' || *p == '.')) { mfail(&r, "vertex coordinates in a NURBS mesh are not expected"); break; }
     } else if (!strcmp(t, "patches")) {
       if (!dim) { mfail(&r, "'patches' before 'dimension'"); break; }
       have_patches = 1;
       read_patches(&r, m, (int)dim);
     } else if (!strcmp(t, "knotvectors")) {
-      if (geti(&r, &nkv, "the number of knot vectors")) break;
-      if (nkv < 1 || nkv > 100000) { mfail(&r, "bad knot vector count %ld", nkv); break; }
-      kvs = calloc((size_t)nkv, sizeof(kv_t));
-      if (!kvs) { r.rc = HV_ENOMEM; break; }
-      for (i = 0; i < nkv && !r.rc; i++) read_kv(&r, &kvs[i]);
+      if (geti(&r, &T.nkv, "the number of knot vectors")) break;
+      /* a knot vector takes at least 6 numbers (order, count, 4 knots) */
+      if (T.nkv < 1 || T.nkv > 100000 || fits(&r, T.nkv, 6, "knot vectors")) { mfail(&r, "bad knot vector count %ld", T.nkv); break; }
+      T.kvs = calloc((size_t)T.nkv, sizeof(kv_t));
+      if (!T.kvs) { nomem(&r); break; }
+      for (i = 0; i < T.nkv && !r.rc; i++) read_kv(&r, &T.kvs[i]);
     } else if (!strcmp(t, "weights")) {
       long cap = 1024;
-      wdof = malloc(sizeof(double) * (size_t)cap);
-      ndof = 0;
+      T.wdof = malloc(sizeof(double) * (size_t)cap);
+      if (!T.wdof) { nomem(&r); break; }
+      T.ndof = 0;
       while (!r.rc) {
-        char *p = peek(&r, NULL);
+        char *p = peek(&r);
         if (!p || !((*p >= '0' && *p <= '9') || *p == '.' || *p == '-' || *p == '+')) break;
-        if (ndof == cap) { cap *= 2; double *nw = realloc(wdof, sizeof(double) * (size_t)cap); if (!nw) { r.rc = HV_ENOMEM; break; } wdof = nw; }
-        if (getd(&r, &wdof[ndof], "a weight")) break;
-        if (!(wdof[ndof] > 0)) { mfail(&r, "weight %ld is %g, not > 0", ndof, wdof[ndof]); break; }
-        ndof++;
+        if (T.ndof == cap) { /* grows with the numbers read: at most twice what the file holds */
+          double *nw = realloc(T.wdof, sizeof(double) * (size_t)cap * 2);
+          if (!nw) { nomem(&r); break; }
+          T.wdof = nw; cap *= 2;
+        }
+        if (getd(&r, &T.wdof[T.ndof], "a weight")) break;
+        if (!(T.wdof[T.ndof] > 0)) { mfail(&r, "weight %ld is %g, not > 0", T.ndof, T.wdof[T.ndof]); break; }
+        T.ndof++;
       }
     } else if (!strcmp(t, "FiniteElementSpace")) {
-      long vdim = 0, ord = 1;
+      long vdim = 0, ord = -1;
       char *k;
       while ((k = tok(&r)) && strcmp(k, "Ordering:")) {
         if (!strcmp(k, "VDim:")) { if (geti(&r, &vdim, "VDim")) break; }
         else if (!strcmp(k, "FiniteElementCollection:")) tok(&r);
+        else { mfail(&r, "unexpected '%.40s' in FiniteElementSpace", k); break; }
       }
       if (r.rc) break;
       if (!k) { mfail(&r, "FiniteElementSpace without 'Ordering:'"); break; }
-      if (geti(&r, &ord, "the ordering")) break;
+      if (getr(&r, &ord, 0, 1, "the ordering")) break;
       if (vdim != dim) { mfail(&r, "VDim %ld differs from the dimension %ld", vdim, dim); break; }
-      if (!wdof) { mfail(&r, "FiniteElementSpace before 'weights'"); break; }
-      xdof = malloc(sizeof(double) * (size_t)(ndof * dim + 1));
-      if (!xdof) { r.rc = HV_ENOMEM; break; }
-      for (i = 0; i < ndof && !r.rc; i++)
+      if (!T.wdof) { mfail(&r, "FiniteElementSpace before 'weights'"); break; }
+      if (fits(&r, T.ndof, dim, "coordinates (one point per weight)")) break;
+      T.xdof = malloc(sizeof(double) * (size_t)(T.ndof * dim + 1));
+      if (!T.xdof) { nomem(&r); break; }
+      for (i = 0; i < T.ndof && !r.rc; i++)
         for (c = 0; c < dim && !r.rc; c++) {
           double v;
           if (getd(&r, &v, "a control point coordinate")) break;
-          if (ord == 1) xdof[i * dim + c] = v;           /* by vdim: x y per point */
-          else xdof[((i * dim + c) % ndof) * dim + (i * dim + c) / ndof] = v; /* by nodes: all x, then all y */
+          if (ord == 1) T.xdof[i * dim + c] = v;           /* by vdim: x y per point */
+          else T.xdof[((i * dim + c) % T.ndof) * dim + (i * dim + c) / T.ndof] = v; /* by nodes: all x, then all y */
         }
     } else if (!strcmp(t, "mesh_elements") || !strcmp(t, "mesh_edges")) {
       mfail(&r, "section '%s' is not supported", t);
@@ -433,13 +569,15 @@ int hv__read_mfem_nurbs_buf(const char *path, char *buf, size_t len, hv_nurbs_me
       mfail(&r, "unknown section '%.40s'", t);
     }
   }
+  if (!r.rc && !dim) lfail(&r, 0, "no 'dimension' section");
   if (!r.rc && !have_patches) {
-    if (!ev || !edges || !kvs || !wdof || !xdof) mfail(&r, "incomplete NURBS mesh: needs elements, edges, knotvectors, weights and FiniteElementSpace");
-    else read_topology(&r, m, (int)dim, nel, ev, nedge, edges, nv, nkv, kvs, wdof, ndof, xdof);
+    if (!T.ev || !T.edges || !T.kvs || !T.wdof || !T.xdof || !seen[4])
+      lfail(&r, 0, "incomplete NURBS mesh: the topology form needs elements, edges, vertices, knotvectors, weights and FiniteElementSpace (or a 'patches' section)");
+    else read_topology(&r, m, &T);
   }
 done:
-  free(ev); free(edges); free(wdof); free(xdof);
-  if (kvs) { for (i = 0; i < nkv; i++) free(kvs[i].k); free(kvs); }
+  free(T.ev); free(T.eline); free(T.edges); free(T.wdof); free(T.xdof);
+  if (T.kvs) { for (i = 0; i < T.nkv; i++) free(T.kvs[i].k); free(T.kvs); }
   if (r.rc) { hv_nurbs_mesh_free(m); return r.rc; }
   m->dim = (int)dim;
   return 0;

@@ -86,6 +86,47 @@ if [ $rc = 3 ] && grep -q "mfem-bad-knots.mesh:34: " "$T/err"; then ok; else ko 
 
 # the same verdicts whatever the arithmetic mode and the thread count
 gmp=1; "$HV" --version | grep -q "no GMP" && gmp=0
+
+# MFEM NURBS (tools/make_bad_mfem.py): homogeneous control points are
+# certified as written: the collinear patch has J(0,0) = 0 (invalid), one ulp
+# more is valid (without GMP: never the wrong verdict); CRLF reads the same; a
+# weight of 1e-300 gives no impossible bound; reading and extraction in linear
+# time (before: 67 s and 19 s); hostile sizes end with file:line under ulimit -v
+for spec in "mfem-homog-collinear.mesh 0 1" "mfem-homog-ulp.mesh 1 0" "mfem-homog-ulp-crlf.mesh 1 0"; do
+  set -- $spec
+  for mode in auto always; do
+    [ $gmp = 0 ] && [ $mode = always ] && continue
+    "$HV" --json --exact=$mode "tests/data/$1" > "$T/h.json"
+    gv=$(field valid "$T/h.json"); gi=$(field invalid "$T/h.json")
+    if [ $gmp = 1 ] && [ "$gv $gi" = "$2 $3" ]; then ok
+    elif [ $gmp = 0 ] && { [ "$3" = 0 ] || [ "$gv" = 0 ]; } && { [ "$2" = 0 ] || [ "$gi" = 0 ]; }; then ok
+    else ko "$1 --exact=$mode: valid $gv invalid $gi, expected $2 $3"; fi
+  done
+done
+for mode in auto always never; do
+  [ $gmp = 0 ] && [ $mode = always ] && continue
+  "$HV" --exact=$mode tests/data/mfem-tiny-weight.mesh > "$T/tw" 2>&1; rc=$?
+  if [ $rc = 0 ] && ! grep -q "in \[inf" "$T/tw"; then ok; else ko "1e-300 weight --exact=$mode: exit $rc, $(grep global "$T/tw")"; fi
+done
+if command -v python3 > /dev/null; then
+  python3 tools/make_bad_mfem.py --grid 65 "$T/grid.mesh"
+  timeout 10 "$HV" --json "$T/grid.mesh" > "$T/g.json"; rc=$?
+  if [ $rc = 0 ] && [ "$(field valid "$T/g.json")" = 4225 ]; then ok; else ko "65 x 65 topology grid: exit $rc (timeout 10 s)"; fi
+  python3 tools/make_bad_mfem.py --long 20000 "$T/long.mesh"
+  timeout 10 "$HV" --json "$T/long.mesh" > "$T/l.json"; rc=$?
+  if [ $rc = 0 ] && [ "$(field valid "$T/l.json")" = 19998 ]; then ok; else ko "patch of 19998 spans: exit $rc (timeout 10 s)"; fi
+  if ldd "$HV" 2>/dev/null | grep -q libasan; then :; else # ASan reserves more than any ulimit -v
+    python3 tools/make_bad_mfem.py --big "$T"
+    for spec in "mfem-big-patch.mesh:27: 1000000000000000 control points claimed" $(cut -f1 tests/data/bad/mfem_errors.txt | grep -v "^#"); do
+      f=${spec%%:*}; [ -f "$T/$f" ] && path="$T/$f" || path="tests/data/bad/$f"
+      want=${spec#*:}; [ "$want" = "$spec" ] && want=$(grep "^$f	" tests/data/bad/mfem_errors.txt | cut -f2 | sed "s/^$f://")
+      (ulimit -v 2000000; "$HV" "$path" > /dev/null 2> "$T/err"); rc=$?
+      if [ $rc = 3 ] && grep -qF -- "$f:$want" "$T/err"; then ok; else ko "$f under ulimit -v 2000000: exit $rc, $(head -c 300 "$T/err")"; fi
+    done
+  fi
+else
+  echo "note: python3 not found, MFEM timing and memory checks skipped"
+fi
 for f in tests/data/box-tet10-perturbed.msh tests/data/disk-tri10-perturbed.msh tests/data/cube-hex27-perturbed.msh; do
   "$HV" -j 1 --elements="$T/a.csv" "$f" > /dev/null
   "$HV" -j 2 --elements="$T/b.csv" "$f" > /dev/null
