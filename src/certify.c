@@ -580,8 +580,7 @@ static int exact_net(hv_workspace *ws, const hv__plan *pl, int lagrange, const d
   if ((rc = grow_zbuf(ws, ZTMP + zw + 2 * (size_t)pl->jsp.n))) return rc;
   mpz_t *Z = ws->zbuf + ZTMP, *ZN = Z + zw;
   if (src) {
-    if ((rc = src->exact_net(src, pl, ZN, Z, zw, fz))) return rc;
-    *fze = 0;
+    if ((rc = src->exact_net(src, pl, ZN, Z, zw, fz, fze))) return rc;
   } else {
     hv__jacobian_z(pl, lagrange, xyz, w, ZN, Z, &zexp);
     /* J_true = N' / L * scale0 * 2^zexp; fz is within a relative 3u, and the

@@ -234,12 +234,14 @@ void hv__sufficient4(const hv__plan *pl, const double *N4, const double *err4, d
                      const int *use, int *done, hv_result *res);
 
 /* A net that does not come from nodes (a NURBS span): how to get its exact
- * integer net (N' with J_true = N' * fz, fz > 0 known within a relative 3u;
- * returns 0 or a negative code) and the physical point of a reference point. */
+ * integer net (N' with J_true = N' * fz * 2^fze, fz > 0 a normal double known
+ * within a relative 3u, the power of two apart since it may be far outside the
+ * doubles; returns 0 or a negative code) and the physical point of a
+ * reference point. */
 typedef struct hv__netsrc {
 #ifdef HV_HAVE_GMP
   int (*exact_net)(const struct hv__netsrc *src, const hv__plan *pl, mpz_t *N, mpz_t *work,
-                   size_t nwork, double *fz);
+                   size_t nwork, double *fz, int *fze);
 #endif
   void (*point)(const struct hv__netsrc *src, const double *ref, double *xyz);
   const void *data;

@@ -351,13 +351,12 @@ typedef struct {
   int span[3];
   const double *B;  /* the span's float net, tensor order */
 #ifdef HV_HAVE_GMP
-  double fz;        /* the exact net's factor (span_exact), 0 before */
 #endif
 } span_t;
 
 #ifdef HV_HAVE_GMP
 static int span_exact(const hv__netsrc *src, const hv__plan *pl, mpz_t *N, mpz_t *work, size_t nwork,
-                      double *fz) {
+                      double *fz, int *fze) {
   span_t *sp = (span_t *)src->data;
   int k = pl->k, c, t, ncp = pl->cp.n, rc;
   mpz_t *Q = work, den, tmp;
@@ -383,8 +382,8 @@ static int span_exact(const hv__netsrc *src, const hv__plan *pl, mpz_t *N, mpz_t
   /* J_true = N' dscale / (L prod den): one truncation (u) and one division (u) */
   long e;
   double m = mpz_get_d_2exp(&e, prod);
-  *fz = ldexp(pl->dscale / m, (int)-e);
-  sp->fz = *fz;
+  *fz = pl->dscale / m; /* m in [1/2, 1): a normal double */
+  *fze = (int)-e;
   mpz_clear(den); mpz_clear(tmp); mpz_clear(prod);
   return 0;
 }
@@ -436,11 +435,7 @@ int hv_certify_patch(hv_workspace *ws, const hv_patch *p, const hv_options *opt,
   for (s2 = 0; s2 < nspan[2]; s2++)
     for (s1 = 0; s1 < nspan[1]; s1++)
       for (s0 = 0; s0 < nspan[0]; s0++) {
-        span_t sp = {&g, {s0, s1, s2}, B
-#ifdef HV_HAVE_GMP
-                     , 0
-#endif
-        };
+        span_t sp = {&g, {s0, s1, s2}, B};
         hv__netsrc src;
         hv_result *r = &res[s0 + nspan[0] * (s1 + nspan[1] * s2)];
         int k = g.k, shift = 0, sc[4] = {0, 0, 0, 0};
@@ -468,17 +463,6 @@ int hv_certify_patch(hv_workspace *ws, const hv_patch *p, const hv_options *opt,
         hv__net_d(pl, Q, delta, N, &err, work);
         scale = ldexp(pl->dscale, -shift);
         if ((rc = hv__certify_net(ws, pl, 0, NULL, NULL, &src, opt, N, err, scale, r))) goto done;
-#ifdef HV_HAVE_GMP
-        /* A net spanning more than the double range (a weight of 1e-300 next
-         * to weights of 1 makes integers of 3000 bits): fz underflows and the
-         * net's own bounds overflow, so the exact path's bounds mean nothing
-         * (certify.c turned them into [inf, inf]).  Its verdict is still exact
-         * (signs of integers): keep it, with the bounds that it proves. */
-        if (r->exact && (!(sp.fz > 0x1p-900 && sp.fz < 0x1p900) || !(r->jmin_lower <= r->jmin_upper))) {
-          r->jmin_lower = r->verdict == HV_VALID ? 0 : -INFINITY;
-          r->jmin_upper = r->verdict == HV_INVALID ? 0 : INFINITY;
-        }
-#endif
         if (r->verdict == HV_INVALID) /* span reference -> patch parameters */
           for (d = 0; d < p->dim; d++) {
             double a = g.sval[d][sp.span[d]], b = g.sval[d][sp.span[d] + 1];
