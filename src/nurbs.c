@@ -350,8 +350,6 @@ typedef struct {
   const grid_t *g;
   int span[3];
   const double *B;  /* the span's float net, tensor order */
-#ifdef HV_HAVE_GMP
-#endif
 } span_t;
 
 #ifdef HV_HAVE_GMP
