@@ -292,22 +292,31 @@ static void physical_point(const hv_workspace *ws, const hv__plan *pl, int lagra
   for (c = 0; c < 3; c++) out[c] = c < n ? num[c] / den : 0;
 }
 
-/* A value <= a * f, where f > 0 is known within a relative 5u (f^ = f (1 + t),
- * |t| <= 5u).  For a > 0, r = fl(fl(a f^) (1 - 8u)) <= a f (1 + 5u)(1 + u)^2 (1 - 8u)
- * < a f: the margin 8u covers f's error and both roundings (1 - 8u is exact);
- * symmetrically for a < 0 with 1 + 8u.  The relative model fails near
- * underflow, so a tiny result is replaced by a safe one: 0 when a >= 0 (the
- * product is >= 0), -2^-999 when a < 0 (|a f| < 2^-1000 (1 + 9u) + 2^-1073). */
-static double mul_down(double a, double f) {
-  double r;
+/* A value <= a * f * 2^fe, where f > 0 is known within a relative 5u (f^ =
+ * f (1 + t), |t| <= 5u) and the power of two is exact.  With a = am 2^ea and
+ * f = fm 2^ef exactly (frexp, am and fm in [1/2, 1)), r = fl(fl(am fm)
+ * (1 - 8u)) <= am fm (1 + 5u)(1 + u)^2 (1 - 8u) < am fm for a > 0: the margin
+ * 8u covers f's error and both roundings (1 - 8u is exact), the product stays
+ * normal, and the power of two 2^(ea + ef + fe) is exact while the result is
+ * normal; symmetrically for a < 0 with 1 + 8u.  Outside the normal range a safe
+ * value replaces it: above DBL_MAX, DBL_MAX when a >= 0 (below the true value)
+ * and -inf when a < 0; below 2^-1000, 0 when a >= 0 (the product is >= 0) and
+ * -2^-999 when a < 0 (|a f| < 2^-1000 (1 + 9u)).  Bounds of elements of any
+ * size so stay meaningful wherever J is a double. */
+static double mul_down(double a, double f, int fe) {
+  int ea, ef;
   if (a != a || a == -INFINITY || a == INFINITY) return a;
-  if (!(f > 0x1p-900 && f < 0x1p900)) return a >= 0 ? 0 : -INFINITY; /* nothing finer is claimed */
-  r = a >= 0 ? a * f * (1 - 8 * U) : a * f * (1 + 8 * U);
-  if (!(fabs(r) <= DBL_MAX)) return a >= 0 ? DBL_MAX : -INFINITY;  /* overflow */
-  if (!(fabs(r) >= 0x1p-1000)) return a >= 0 ? 0 : -0x1p-999;
+  if (!(f > 0 && f <= DBL_MAX)) return a >= 0 ? 0 : -INFINITY; /* nothing finer is claimed */
+  if (a == 0) return 0;
+  double am = frexp(a, &ea), fm = frexp(f, &ef);
+  double r = a > 0 ? am * fm * (1 - 8 * U) : am * fm * (1 + 8 * U);
+  long E = (long)ea + ef + fe;
+  r = ldexp(r, (int)(E < -4000 ? -4000 : E > 4000 ? 4000 : E));
+  if (!(fabs(r) <= DBL_MAX)) return a > 0 ? DBL_MAX : -INFINITY;  /* overflow */
+  if (!(fabs(r) >= 0x1p-1000)) return a > 0 ? 0 : -0x1p-999;
   return r;
 }
-static double mul_up(double a, double f) { return -mul_down(-a, f); }
+static double mul_up(double a, double f, int fe) { return -mul_down(-a, f, fe); }
 
 /* ---- the loops ------------------------------------------------------------------ */
 
@@ -674,7 +683,7 @@ static inline void valid_by_test(hv_result *res, double lo, double up) {
 
 /* hv__sufficient once the minimum mn of the coefficients is known */
 static inline int sufficient_min(const hv__plan *pl, double mn, const double *N, int stride, double err,
-                                 double scale, hv_result *res) {
+                                 double scale, int sexp, hv_result *res) {
   double lo = hv__down(mn - err), cm, up;
   int ci;
   if (!(lo > 0)) return 0;
@@ -682,13 +691,13 @@ static inline int sufficient_min(const hv__plan *pl, double mn, const double *N,
   cm = N[(size_t)pl->corner[0] * stride];
   for (ci = 1; ci < pl->ncorner; ci++) if (N[(size_t)pl->corner[ci] * stride] < cm) cm = N[(size_t)pl->corner[ci] * stride];
   up = hv__up(cm + err);
-  valid_by_test(res, mul_down(lo, scale), mul_up(up, scale));
+  valid_by_test(res, mul_down(lo, scale, sexp), mul_up(up, scale, sexp));
   return 1;
 }
 
 int hv__sufficient(const hv__plan *pl, const double *N, int stride, double err, double scale,
-                   hv_result *res) {
-  return sufficient_min(pl, min_d(N, pl->jsp.n, stride), N, stride, err, scale, res);
+                   int sexp, hv_result *res) {
+  return sufficient_min(pl, min_d(N, pl->jsp.n, stride), N, stride, err, scale, sexp, res);
 }
 
 /* The sufficient test of four lanes in the common range, where every step of
@@ -745,7 +754,7 @@ void hv__sufficient4(const hv__plan *pl, const double *N4, const double *err4, d
     if (ok[l] && scale_ok) {
       valid_by_test(&res[l], lo[l], up[l]);
       done[l] = 1;
-    } else done[l] = hv__sufficient(pl, N4 + l, 4, err4[l], scale, &res[l]);
+    } else done[l] = hv__sufficient(pl, N4 + l, 4, err4[l], scale, 0, &res[l]);
   }
 }
 
@@ -763,6 +772,7 @@ int hv_control_coefficients(hv_workspace *ws, const hv_elemtype *t, const double
                             const double *w, double *coef, int *ncoef, double *err) {
   const hv__plan *pl;
   double scale;
+  int sexp;
   int rc = check_args(ws, t, xyz, w, &pl);
   if (rc) return rc;
   if (!ncoef || (coef && !err)) return HV_EINVAL;
@@ -770,7 +780,7 @@ int hv_control_coefficients(hv_workspace *ws, const hv_elemtype *t, const double
   if (*ncoef < pl->jsp.n) return HV_EINVAL;
   *ncoef = pl->jsp.n;
   if ((rc = grow_buf(ws, hv__jacobian_work(pl) + 8))) return rc;
-  rc = hv__jacobian_d(pl, t->basis == HV_LAGRANGE, xyz, w, coef, err, &scale, ws->buf);
+  rc = hv__jacobian_d(pl, t->basis == HV_LAGRANGE, xyz, w, coef, err, &scale, &sexp, ws->buf);
   return rc > 0 ? HV_EINVAL : rc;
 }
 
@@ -788,21 +798,22 @@ int hv__certify_plan(hv_workspace *ws, const hv__plan *pl, int lagrange, const d
                      const double *w, const hv_options *opt_in, hv_result *res) {
   int rc, st;
   double err, scale, *N;
+  int sexp;
   if ((rc = grow_buf(ws, hv__jacobian_work(pl) + 2 * (size_t)pl->jsp.n))) return rc;
   N = ws->buf + hv__jacobian_work(pl);
-  st = hv__jacobian_d(pl, lagrange, xyz, w, N, &err, &scale, ws->buf);
+  st = hv__jacobian_d(pl, lagrange, xyz, w, N, &err, &scale, &sexp, ws->buf);
   if (st > 0) {
     memset(res, 0, sizeof *res);
     res->jmin_lower = -INFINITY; res->jmin_upper = INFINITY;
     res->verdict = HV_UNDECIDED; res->status = st;
     return 0;
   }
-  return hv__certify_net(ws, pl, lagrange, xyz, w, NULL, opt_in, N, err, scale, res);
+  return hv__certify_net(ws, pl, lagrange, xyz, w, NULL, opt_in, N, err, scale, sexp, res);
 }
 
 int hv__certify_net(hv_workspace *ws, const hv__plan *pl, int lagrange, const double *xyz,
                     const double *w, const hv__netsrc *src, const hv_options *opt_in,
-                    const double *Nin, double err, double scale, hv_result *res) {
+                    const double *Nin, double err, double scale, int sexp, hv_result *res) {
   hv_options opt;
   loop_t L;
   int rc, nj, out;
@@ -813,7 +824,7 @@ int hv__certify_net(hv_workspace *ws, const hv__plan *pl, int lagrange, const do
   if (opt.exact == HV_EXACT_ALWAYS) return HV_ENOGMP;
   opt.exact = HV_EXACT_NEVER;
 #endif
-  if (opt.exact != HV_EXACT_ALWAYS && hv__sufficient(pl, Nin, 1, err, scale, res)) return 0;
+  if (opt.exact != HV_EXACT_ALWAYS && hv__sufficient(pl, Nin, 1, err, scale, sexp, res)) return 0;
   memset(res, 0, sizeof *res);
   res->jmin_lower = -INFINITY; res->jmin_upper = INFINITY;
   nj = pl->jsp.n;
@@ -830,8 +841,8 @@ int hv__certify_net(hv_workspace *ws, const hv__plan *pl, int lagrange, const do
   }
   if (out != LOOP_ESCALATE) {
     res->subdomains = L.count;
-    res->jmin_lower = mul_down(L.lower, scale);
-    res->jmin_upper = mul_up(L.upper, scale);
+    res->jmin_lower = mul_down(L.lower, scale, sexp);
+    res->jmin_upper = mul_up(L.upper, scale, sexp);
     if (out == LOOP_VALID) { res->verdict = HV_VALID; res->status = HV_ST_OK; }
     else if (out == LOOP_UNDECIDED) {
       res->verdict = HV_UNDECIDED; res->status = undecided_status(&L);

@@ -158,12 +158,12 @@ void hv__plan_free(hv__plan *pl);
 
 /* jacobian.c: the float pipeline.
  * [in] xyz (Lagrange nodes or control points), weights (NULL or rational)
- * [out] N (jsp.n), *err (uniform proved bound), *scale (J_true = N * scale, up to
- * the rounding noted in certify.c), Pc (control points, normalized, cp order,
- * k components, for evaluation of the physical witness).
+ * [out] N (jsp.n), *err (uniform proved bound), *scale and *sexp (J_true =
+ * N * scale * 2^sexp, scale a normal double known within the rounding noted in
+ * certify.c; the power of two apart, it may be outside the doubles).
  * Returns 0, or HV_ST_NONFINITE / HV_ST_BADWEIGHT as a positive status. */
 int hv__jacobian_d(const hv__plan *pl, int lagrange, const double *xyz, const double *w,
-                   double *N, double *err, double *scale, double *work);
+                   double *N, double *err, double *scale, int *sexp, double *work);
 size_t hv__jacobian_work(const hv__plan *pl);
 /* The common case of hv__jacobian_d (Lagrange nodes, a generated kernel, no
  * power of two needed) for four elements of one type in lanes
@@ -226,7 +226,7 @@ int hv__certify_plan(hv_workspace *ws, const hv__plan *pl, int lagrange, const d
  * every coefficient exceeds err, fills res (valid) exactly as hv__certify_net
  * would and returns 1; else returns 0 and leaves res alone. */
 int hv__sufficient(const hv__plan *pl, const double *N, int stride, double err, double scale,
-                   hv_result *res);
+                   int sexp, hv_result *res);
 /* hv__sufficient for four nets in lanes (coefficient i of lane l at N4[4 i + l],
  * its bound err4[l]): lanes with use[l] = 0 are left alone; done[l] = the
  * return value of hv__sufficient for lane l (res[l] filled when 1). */
@@ -251,7 +251,7 @@ typedef struct hv__netsrc {
  * element is xyz/w (lagrange: its basis), or src when src is not NULL. */
 int hv__certify_net(hv_workspace *ws, const hv__plan *pl, int lagrange, const double *xyz,
                     const double *w, const hv__netsrc *src, const hv_options *opt,
-                    const double *N, double err, double scale, hv_result *res);
+                    const double *N, double err, double scale, int sexp, hv_result *res);
 
 /* io_file.c: an input file into a fresh buffer (*buf, *len bytes, NUL after
  * them; free() it).  "-" reads standard input; a non-regular file is refused

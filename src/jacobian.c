@@ -255,11 +255,14 @@ int hv__net_d(const hv__plan *pl, const double *Q, const double *delta, double *
 }
 
 static void jacobian_post(const hv__plan *pl, int lagrange, int rational, const double *Q,
-                       const double *xmax, int shift, double *err, double *scale) {
+                       const double *xmax, int shift, double *err, double *scale, int *sexp) {
   double qmax[4], delta[4];
   input_bounds(pl, Q, xmax, lagrange, rational, qmax, delta);
   *err = bound(pl, qmax, delta);
-  *scale = shift ? ldexp(hv__scale0(pl, lagrange), -shift) : hv__scale0(pl, lagrange);
+  /* the power of two apart: 2^-shift alone leaves the doubles for elements
+   * of size 1e-100 or 1e100 */
+  *scale = hv__scale0(pl, lagrange);
+  *sexp = -shift;
 }
 
 /* Step 1 of the common case: X = x - x_0 and the per-component maxima, when no
@@ -376,8 +379,9 @@ static int fast_lagrange3(const hv__plan *pl, const double *xyz, double *N, doub
                           double *X, double *Q) { return fast_lagrange(pl, xyz, N, err, scale, X, Q, 3); }
 
 int hv__jacobian_d(const hv__plan *pl, int lagrange, const double *xyz, const double *w,
-                   double *N, double *err, double *scale, double *work) {
+                   double *N, double *err, double *scale, int *sexp, double *work) {
   int shift, st;
+  *sexp = 0;
   double xmax[3], *X = work, *Q = X + (size_t)pl->nnodes * 4;
   double *p = Q + (size_t)pl->cp.n * 4;
   if (lagrange && !w && pl->kernel &&
@@ -390,6 +394,6 @@ int hv__jacobian_d(const hv__plan *pl, int lagrange, const double *xyz, const do
   }
   products_d(pl, Q, N, p);
 bounds:
-  jacobian_post(pl, lagrange, w != NULL, Q, xmax, shift, err, scale);
+  jacobian_post(pl, lagrange, w != NULL, Q, xmax, shift, err, scale, sexp);
   return 0;
 }

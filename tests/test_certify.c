@@ -2,6 +2,7 @@
  * near-degenerate cases, statuses. */
 #include "testutil.h"
 #include <fenv.h>
+#include <float.h>
 
 static hv_context *ctx;
 static hv_workspace *ws;
@@ -436,11 +437,11 @@ static void test_nan_coefficient(void **s) {
       N[i] = 1;
       for (l = 0; l < 4; l++) N4[4 * i + l] = 1;
     }
-    assert_int_equal(hv__sufficient(pl, N, 1, 1e-12, 1, r), 1); /* the control: valid */
+    assert_int_equal(hv__sufficient(pl, N, 1, 1e-12, 1, 0, r), 1); /* the control: valid */
     for (i = 0; i < nj; i += nj / 3 + 1) {
       double bad = i % 2 ? NAN : INFINITY;
       N[i] = bad;
-      assert_int_equal(hv__sufficient(pl, N, 1, 1e-12, 1, r), 0);
+      assert_int_equal(hv__sufficient(pl, N, 1, 1e-12, 1, 0, r), 0);
       N[i] = 1;
       N4[4 * i + 2] = bad;
       hv__sufficient4(pl, N4, err4, 1, use, done, r);
@@ -470,6 +471,42 @@ static void test_tiny_weights(void **s) {
       assert_true(r.jmin_lower >= 0 && r.jmin_lower <= r.jmin_upper);
       if (r.exact) assert_true(r.jmin_upper < INFINITY);
     }
+}
+
+/* Bounds mean something at any scale where J is a double: an element scaled
+ * by 2^k has J scaled by 2^(n k) exactly; the bounds follow (they were [0, inf]
+ * beyond a 2^900 factor).  Where J leaves the doubles they saturate at 0 and
+ * 2^-999, or DBL_MAX and inf, never a wrong side. */
+static void test_bounds_any_scale(void **s) {
+  static const hv_elemtype types[] = {{HV_TET, 2, 0}, {HV_TRI, 3, 0}, {HV_HEX, 2, 0}};
+  int ti, ki, i, tries;
+  (void)s;
+  for (ti = 0; ti < 3; ti++) {
+    const hv_elemtype *t = &types[ti];
+    int nn = hv_type_nnodes(t), n = hv_shape_dim(t->shape);
+    double x[64 * 3], y[64 * 3];
+    hv_result r0;
+    tries = 0;
+    do { make_element(t, 0.05, x); r0 = run(t, x, NULL, HV_EXACT_AUTO); assert_true(++tries < 1000); }
+    while (r0.verdict != HV_VALID);
+    static const int ks[] = {-320, -200, 200, 320, -400, 400};
+    for (ki = 0; ki < 6; ki++) {
+      int k = ks[ki], m;
+      for (i = 0; i < nn * n; i++) y[i] = ldexp(x[i], k);
+      for (m = 0; m < 2; m++) {
+        hv_result r = run(t, y, NULL, m);
+        assert_int_equal(r.verdict, HV_VALID);
+        double lo = ldexp(r0.jmin_lower, n * k), hi = ldexp(r0.jmin_upper, n * k);
+        assert_true(r.jmin_lower <= r.jmin_upper && r.jmin_lower >= 0);
+        if (lo >= 0x1p-990 && hi <= 0x1p1000) { /* J a double: the same bounds, scaled */
+          assert_close(r.jmin_lower / lo, 1, 1e-9);
+          assert_close(r.jmin_upper / hi, 1, 1e-9);
+        } else if (lo < 0x1p-990) {
+          assert_true(r.jmin_upper <= 0x1p-999 || r.jmin_upper <= ldexp(hi, 1));
+        } else assert_true(r.jmin_lower >= 0x1p1000 || r.jmin_lower == DBL_MAX);
+      }
+    }
+  }
 }
 
 /* Every public function checks its arguments: NULL outputs and objects,
@@ -671,6 +708,7 @@ int main(void) {
     cmocka_unit_test(test_statuses),
     cmocka_unit_test(test_status_proved),
     cmocka_unit_test(test_arguments),
+    cmocka_unit_test(test_bounds_any_scale),
     cmocka_unit_test(test_tiny_weights),
     cmocka_unit_test(test_nan_coefficient),
     cmocka_unit_test(test_depth_status),

@@ -16,7 +16,9 @@ static void coefs(const hv_elemtype *t, int lagrange, const double *xyz, const d
   const hv__plan *pl = hv__plan_find(ctx, t, w != NULL);
   double *work = malloc(sizeof(double) * hv__jacobian_work(pl));
   assert_non_null(pl);
-  assert_int_equal(hv__jacobian_d(pl, lagrange, xyz, w, N, err, scale, work), 0);
+  int sexp;
+  assert_int_equal(hv__jacobian_d(pl, lagrange, xyz, w, N, err, scale, &sexp, work), 0);
+  *scale = ldexp(*scale, sexp); /* the tests' elements are of moderate size */
   free(work);
   *plo = pl;
 }
@@ -394,10 +396,11 @@ static void test_kernels_equal_generic(void **s) {
       double *w1 = malloc(sizeof(double) * hv__jacobian_work(&pl)), *w2 = malloc(sizeof(double) * hv__jacobian_work(&pl));
       int c;
       make_element(t, rep % 2 ? 0.3 : 0.01, xyz);
-      assert_int_equal(hv__jacobian_d(hv__plan_find(ctx, t, 0), 1, xyz, NULL, N1, &e1, &s1, w1), 0);
-      assert_int_equal(hv__jacobian_d(&pl, 1, xyz, NULL, N2, &e2, &s2, w2), 0);
+      int x1, x2;
+      assert_int_equal(hv__jacobian_d(hv__plan_find(ctx, t, 0), 1, xyz, NULL, N1, &e1, &s1, &x1, w1), 0);
+      assert_int_equal(hv__jacobian_d(&pl, 1, xyz, NULL, N2, &e2, &s2, &x2, w2), 0);
       for (c = 0; c < pl.jsp.n; c++) assert_true(N1[c] == N2[c]);
-      assert_true(e1 == e2 && s1 == s2);
+      assert_true(e1 == e2 && s1 == s2 && x1 == x2);
       free(w1); free(w2);
     }
   }
