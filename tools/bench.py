@@ -3,7 +3,7 @@
 
 Generates (once, cached in build/bench/) reproducible perturbed meshes of about
 2e5 elements with the gmsh Python package: P2 tets, P3 tets, P2 triangles, Q2
-hexes.  High-order nodes are moved by a seeded random fraction of the local
+hexes, and invalid-heavy P3 tets (p3tet_bad).  High-order nodes are moved by a seeded random fraction of the local
 element size, so that some elements are invalid and some need subdivision.
 Times, on one thread and certification only:
   * hovalid (certify_seconds of --json, -j 1), best of --hv-repeat runs;
@@ -37,6 +37,9 @@ CASES = {  # name: (dim, order, builder, target count, perturbation fraction)
     "p3tet": (3, 3, "box", 2e5, 0.03),
     "p2tri": (2, 2, "square", 2e5, 0.12),
     "q2hex": (3, 2, "hexbox", 2e5, 0.08),
+    # invalid-heavy: P3 tets whose high-order nodes move by 10 % of the local
+    # size (about 58 % invalid): the speed of finding the negative
+    "p3tet_bad": (3, 3, "box", 2e5, 0.10),
 }
 
 

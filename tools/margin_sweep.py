@@ -27,7 +27,7 @@ What it builds (Python standard library only, deterministic: seeded):
   The relative margin of the doubles as written, J(xi*) / Jscale (exact, an upper bound of the
   min), is recorded per element; exact_ref decides the doubles as written, always.
 Then runs hovalid --elements on the files at default options, with --exact=never, and with
---max-depth=60 --budget=1000000 (hovalid caps the depth at 60), and prints family/order x
+--max-depth=1000 --budget=1000000, and prints family/order x
 margin -> undecided % and the number of disagreements (must be 0): a decided verdict that is
 not exact_ref's, a jmin_lower above J(xi*) (a value of J), an invalid witness where J > 0
 (evaluated exactly).  Undecided is never a disagreement.
@@ -702,7 +702,7 @@ def main():
 
     # hovalid
     runs = {"default": [], "never": ["--exact=never"],
-            "deep": ["--max-depth=60", "--budget=1000000"]}
+            "deep": ["--max-depth=1000", "--budget=1000000"]}
     files = {}
     for dim in (2, 3):
         sub = [e for e in elems if X.DIM[X.TYPES[e["type"]][0]] == dim]
@@ -766,7 +766,7 @@ def pct(k, n):
 def report(elems, runs, a, times, t_gen, t_ref, bad, log):
     log("")
     log("undecided % per type and relative margin (both signs, all copies); "
-        "columns: default / --exact=never / --max-depth=60 --budget=1000000")
+        "columns: default / --exact=never / --max-depth=1000 --budget=1000000")
     hdr = "%-8s %4s" % ("type", "n") + "".join("  %-19s" % ("%g" % m) for m in MARGINS) + \
         "  disagree  minimum at (bases: vertex/edge/face/interior)"
     log(hdr)
@@ -826,7 +826,7 @@ def report(elems, runs, a, times, t_gen, t_ref, bad, log):
     for e in elems:
         if e["deep"] == "undecided":
             groups.setdefault((e["type"], e["seed"], e["margin"], e["sign"]), []).append(e)
-    log("undecided at --max-depth=60 --budget=1000000: %d elements (%d base x margin x sign; "
+    log("undecided at --max-depth=1000 --budget=1000000: %d elements (%d base x margin x sign; "
         "copies listed; sub-domains of hovalid, of exact_ref)"
         % (sum(len(v) for v in groups.values()), len(groups)))
     for k, v in groups.items():
