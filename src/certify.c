@@ -338,6 +338,8 @@ typedef struct {
   int out_of_budget;  /* ended undecided because the budget ran out */
   int pos;            /* a corner with J > 0 proved was seen */
   int strict;         /* the witness has J < 0 proved (not just <= 0) */
+  int strict_only;    /* in: only J < 0 is a witness (the classification's loop on -J
+                         looks for a point where J > 0: a zero of J is not one) */
 } loop_t;
 
 /* min and max |.| of a net; NaN (never > 0) when a coefficient is not finite
@@ -348,6 +350,75 @@ static double net_min(const double *c, int n, double *amax) {
   for (i = 0; i < n; i++) { if (c[i] < m) m = c[i]; if (fabs(c[i]) > a) a = fabs(c[i]); z += c[i]; }
   *amax = a;
   return m + (z - z);
+}
+
+/* J at one point of the reference element, from the float net c of the whole
+ * element (true coefficients within err), proved <= 0 or not.  The point: per
+ * factor, the barycentric coordinates of the domain point alpha/d of the least
+ * coefficient rounded to quarters (their sum kept at 1): dyadic, so the
+ * witness is exact.  The basis values there come from the plan's probe
+ * tables: B_t = prod_f tab_f, each table entry within d_f + m_f + 2 roundings
+ * of multinom prod (q/4)^a, the product over factors nf - 1 more, so
+ * |B^_t - B_t| <= gamma_mB B_t with mB = sum_f (d_f + m_f + 2) + nf; the
+ * products B c and the recursive sum of nj terms add nj + 1, so with
+ * K = mB + nj + 2, |v^ - sum_t B_t c^_t| <= gamma_K sum |B^_t c^_t| (1 + 2
+ * gamma_K), bounded through S^, that sum computed (itself within gamma_nj);
+ * and |sum_t B_t c^_t - J| <= err sum_t B_t = err (the B_t are >= 0 and sum
+ * to 1).  Underflow: each of the < 2^13 operations errs by at most 2^-1074
+ * absolutely, covered by 2^-1000.  Returns 1, with L->witness and
+ * L->strict, when v^ + bound <= 0. */
+static int probe(loop_t *L, const node_t *nd, const double *c, double err) {
+  const hv__plan *pl = L->pl;
+  const hv_context *ctx = L->ws->ctx;
+  const hv__space *sp = &pl->jsp;
+  static const double one = 1;
+  const double *T[3] = {&one, &one, &one};
+  int t, f, k, w, tmin = 0, d = 0, n[3] = {1, 1, 1}, st[3] = {0, 0, 0}, mB = sp->nf;
+  double xi[3] = {0, 0, 0};
+  int a[HV__MAXF][4];
+  for (t = 1; t < L->nj; t++) if (c[t] < c[tmin]) tmin = t;
+  hv__space_alpha(ctx, sp, tmin, a);
+  for (f = 0; f < sp->nf; f++) {
+    const hv__simplex *sq = &ctx->simp[sp->fdim[f]][4];
+    int m = sp->fdim[f], deg = sp->fdeg[f], s = 0, big = 1, q[4] = {0, 0, 0, 0}, key = 0;
+    for (k = 1; k <= m; k++) {
+      q[k] = deg ? (4 * a[f][k] + deg / 2) / deg : 0; /* the nearest quarter */
+      s += q[k];
+      if (q[k] > q[big]) big = k;
+    }
+    if (s > 4) { q[big] -= s - 4; s = 4; }
+    q[0] = 4 - s;
+    for (k = m; k >= 1; k--) key = key * 5 + q[k];
+    T[f] = pl->probe_tab[f] + (size_t)sq->rank[key] * ctx->simp[m][deg].n;
+    n[f] = ctx->simp[m][deg].n; st[f] = sp->stride[f];
+    /* the point in reference coordinates: sum_v (q_v / 4) vertex_v, exact (the
+     * vertices of a piece at depth <= 8 are multiples of 2^-8 in [0, 1]: the
+     * products and the sum of four need at most 12 bits) */
+    for (k = 1; k <= m; k++) {
+      double x = 0;
+      for (w = 0; w <= m; w++) x += q[w] * 0.25 * nd->vtx[f][w][k - 1];
+      xi[d++] = x;
+    }
+    mB += deg + m + 2;
+  }
+  double v = 0, S = 0;
+  int l0, l1, l2;
+  for (l0 = 0; l0 < n[0]; l0++)
+    for (l1 = 0; l1 < n[1]; l1++)
+      for (l2 = 0; l2 < n[2]; l2++) {
+        double B = T[0][l0] * T[1][l1] * T[2][l2], ct = c[l0 * st[0] + l1 * st[1] + l2 * st[2]];
+        v += B * ct;
+        S += B * fabs(ct);
+      }
+  int K = mB + L->nj + 2;
+  double g = hv__up(K * U / (1 - K * U)); /* K u < 2^-40 */
+  double bound = hv__up(hv__up(err + hv__up(hv__up(g * S) * (1 + 4 * g))) + 0x1p-1000);
+  double hi = hv__up(v + bound);
+  if (!(hi <= 0) || (L->strict_only && !(hi < 0))) return 0;
+  memcpy(L->witness, xi, sizeof xi);
+  L->strict = hi < 0;
+  if (hi < L->upper) L->upper = hi; /* a value of J at a point: min J <= it */
+  return 1;
 }
 
 /* Float loop on the net N (nj doubles, uniform error bound err).
@@ -383,12 +454,24 @@ static int loop_d(loop_t *L, const double *N, double err, int allow_escalate) {
       double v = c[pl->corner[ci]], e = cur->err;
       double hi = hv__up(v + e), lo = hv__down(v - e);
       if (hi < L->upper) L->upper = hi;
-      if (hi <= 0 && neg < 0) { neg = ci; L->strict = hi < 0; }
+      if (hi <= 0 && neg < 0 && (hi < 0 || !L->strict_only)) { neg = ci; L->strict = hi < 0; }
       if (lo > 0) L->pos = 1;
-      if (!(lo > 0) && !(hi <= 0)) amb = 1; /* sign of J at this corner unknown */
+      if (!(lo > 0) && !(L->strict_only ? hi < 0 : hi <= 0)) amb = 1; /* sign of J at this corner unknown */
     }
     if (neg >= 0) {
       corner_point(pl, cur, neg, L->witness);
+      L->lower = cur->lower;
+      return LOOP_INVALID;
+    }
+    /* Look for the negative first: J at the dyadic point nearest to the domain
+     * point of the least coefficient (most invalid elements are negative
+     * there), before splitting the element.  On the whole element only:
+     * probing every piece of the first levels found witnesses sooner (5.9
+     * instead of 9.5 pieces per invalid P3 tet that needs them) but cost more
+     * on the valid elements that need subdivision than it saved (callgrind,
+     * 2e4 invalid-heavy P3 tets: 408 M instructions at the root only, 468 M
+     * to depth 8, 438 M without probing). */
+    if (cur->depth == 0 && cur->lower < 0 && probe(L, cur, c, cur->err)) {
       L->lower = cur->lower;
       return LOOP_INVALID;
     }
@@ -522,7 +605,7 @@ static int loop_z(loop_t *L, mpz_t *N) {
       mpz_ptr v = c[pl->corner[ci]];
       double up = zup(v, cur->shift - L->fze, L->fz);
       if (up < L->upper) L->upper = up;
-      if (mpz_sgn(v) <= 0 && neg < 0) { neg = ci; L->strict = mpz_sgn(v) < 0; }
+      if (mpz_sgn(v) <= 0 && neg < 0 && (mpz_sgn(v) < 0 || !L->strict_only)) { neg = ci; L->strict = mpz_sgn(v) < 0; }
       if (mpz_sgn(v) > 0) L->pos = 1;
     }
     if (neg >= 0) {
@@ -609,6 +692,7 @@ static int classify_z(loop_t *L, mpz_t *ZN, const hv_options *opt) {
   mpz_t *M = ZN + L->nj;
   for (i = 0; i < L->nj; i++) mpz_neg(M[i], ZN[i]);
   loop_t K = *L;
+  K.strict_only = 1;
   o2 = loop_z(&K, M);
   if (o2 < 0) return o2;
   if (o2 == LOOP_VALID) return HV_ST_REVERSED;
@@ -619,12 +703,15 @@ static int classify_z(loop_t *L, mpz_t *ZN, const hv_options *opt) {
 #endif
 
 /* The status of an invalid element, proved like a verdict: tangled when J > 0
- * was proved at a corner during the search (L->pos) or is proved at a corner
- * of the loop on -J (one where -J < 0); reversed when that loop proves -J > 0
- * everywhere; degenerate otherwise (J = 0 at the point found, or the budget).
- * In auto mode any sign that loop cannot decide in double -- and a corner of
- * -J found <= 0 but not < 0 -- is decided in exact arithmetic, so that the
- * status does not depend on the arithmetic mode (auto = always). */
+ * was proved at a point during the search (L->pos) or is proved at a point by
+ * the loop on -J, which looks for -J < 0 only (strict_only: a zero of J is no
+ * evidence, and stopping there hid points where J > 0 -- a prism with a
+ * collapsed face, J = 0 on it, < 0 at the other vertices and > 0 between:
+ * degenerate in exact arithmetic, tangled in double); reversed when that loop
+ * proves -J > 0 everywhere; degenerate otherwise (J <= 0 everywhere it looked,
+ * within the budget).  In auto mode a sign that loop cannot decide in double
+ * is decided in exact arithmetic, so that the status does not depend on the
+ * arithmetic mode (auto = always) but where a budget runs out. */
 static int classify_d(loop_t *L, const double *N, double err, const hv_options *opt, int lagrange,
                       const double *xyz, const double *w, const hv__netsrc *src) {
   int i, o2;
@@ -632,12 +719,13 @@ static int classify_d(loop_t *L, const double *N, double err, const hv_options *
   double *M = L->ws->buf + hv__jacobian_work(L->pl) + L->nj;
   for (i = 0; i < L->nj; i++) M[i] = -N[i];
   loop_t K = *L;
+  K.strict_only = 1;
   o2 = loop_d(&K, M, err, opt->exact == HV_EXACT_AUTO);
   if (o2 < 0) return o2;
   if (o2 == LOOP_VALID) return HV_ST_REVERSED;
   if (o2 == LOOP_INVALID && K.strict) return HV_ST_TANGLED;
 #ifdef HV_HAVE_GMP
-  if (opt->exact == HV_EXACT_AUTO && (o2 == LOOP_ESCALATE || o2 == LOOP_INVALID)) {
+  if (opt->exact == HV_EXACT_AUTO && o2 == LOOP_ESCALATE) {
     mpz_t *ZN;
     double fz;
     int fze, rc = exact_net(L->ws, L->pl, lagrange, xyz, w, src, &ZN, &fz, &fze);

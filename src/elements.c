@@ -272,6 +272,21 @@ static int plan_build_deg(const hv_context *ctx, hv__plan *pl, int shape, const 
     }
     pl->corner[i] = hv__space_rank(ctx, &pl->jsp, a);
   }
+  /* probe tables: per factor, multinom(a) prod_k (q_k / 4)^a_k at every
+   * quarter-lattice point q (each entry within d + m + 2 roundings: the
+   * powers of q_k / 4 and their product; see probe() in certify.c) */
+  for (f = 0; f < nf; f++) {
+    const hv__simplex *sq = &ctx->simp[pl->jsp.fdim[f]][4], *sd = &ctx->simp[pl->jsp.fdim[f]][pl->jsp.fdeg[f]];
+    int p, l, k;
+    pl->probe_tab[f] = malloc(sizeof(double) * (size_t)sq->n * (size_t)sd->n);
+    if (!pl->probe_tab[f]) return HV_ENOMEM;
+    for (p = 0; p < sq->n; p++)
+      for (l = 0; l < sd->n; l++) {
+        double b = sd->multinom[l];
+        for (k = 0; k <= sd->m; k++) b *= hv__ipow(sq->alpha[4 * p + k] * 0.25, sd->alpha[4 * l + k]);
+        pl->probe_tab[f][(size_t)p * sd->n + l] = b;
+      }
+  }
   /* splits: every edge of every factor */
   pl->nsplit = 0;
   for (f = 0; f < nf; f++) pl->nsplit += fdim[f] * (fdim[f] + 1) / 2;
@@ -362,6 +377,7 @@ static void plan_free(hv__plan *pl) {
   for (v = 0; v < HV__MAXK; v++) { free(pl->dplus[v]); free(pl->dminus[v]); free(pl->dwt[v]); }
   free(pl->p01.out); free(pl->p12.out); free(pl->p23.out); free(pl->p0.out);
   free(pl->jdiv); free(pl->corner); free(pl->corner_vtx);
+  for (v = 0; v < HV__MAXF; v++) free(pl->probe_tab[v]);
   for (s = 0; s < pl->nsplit && pl->split; s++) hv__lines_free(&pl->split[s]);
   free(pl->split);
 #ifdef HV_HAVE_GMP

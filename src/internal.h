@@ -99,6 +99,10 @@ typedef struct {
   hv__kernel kernel;        /* Lagrange polynomial fast path, or NULL */
   hv__kernel kernel4;       /* the same, four elements at once */
   size_t work;              /* hv__jacobian_work() */
+  /* probe tables (certify.c): per factor f of jsp, the factor's Bernstein
+   * basis at every point q/4 of the quarter lattice of its simplex (the points
+   * of ctx->simp[m][4], in their order): probe_tab[f][p * n_f + loc] */
+  double *probe_tab[HV__MAXF];
   double scale0[2];         /* dscale / den^n for Bezier [0] and Lagrange [1] input */
 #ifdef HV_HAVE_GMP
   mpz_t lcm;                /* L = lcm of C_gamma; N' = b * (L / C_gamma) is an integer */

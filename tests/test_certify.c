@@ -73,6 +73,11 @@ static void test_float_vs_exact(void **s) {
     }
     if (rn.verdict != HV_UNDECIDED && rx.verdict != HV_UNDECIDED) assert_int_equal(rn.verdict, rx.verdict);
     /* statuses are proved too: auto and always agree */
+    if (ra.verdict == HV_INVALID && rx.verdict == HV_INVALID && ra.status != rx.status) {
+      print_message("i %d %s: auto %s sub %d exact %d wit %g %g %g / always %s sub %d wit %g %g %g\n", i, hv_type_name(t),
+                    hv_status_name(ra.status), ra.subdomains, ra.exact, ra.witness_ref[0], ra.witness_ref[1], ra.witness_ref[2],
+                    hv_status_name(rx.status), rx.subdomains, rx.witness_ref[0], rx.witness_ref[1], rx.witness_ref[2]);
+    }
     if (ra.verdict == HV_INVALID && rx.verdict == HV_INVALID) assert_int_equal(ra.status, rx.status);
     agree += ra.verdict == rx.verdict;
     undec_never += rn.verdict == HV_UNDECIDED;
