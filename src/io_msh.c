@@ -43,6 +43,21 @@ static int fail(rd_t *r, const char *fmt, ...) {
   r->rc = HV_EFORMAT;
   return r->rc;
 }
+/* HV_ENOMEM, with the place in the file (the CLI prints the message) */
+static int nomem(rd_t *r, const char *what) {
+  if (r->rc) return r->rc;
+  if (r->err && r->errlen) snprintf(r->err, r->errlen, "%s:%ld: out of memory for %s", r->path, r->line, what);
+  return r->rc = HV_ENOMEM;
+}
+
+/* A claimed count of entries of at least `per` bytes each must fit in what is
+ * left of the file: no allocation is sized by a count the data cannot hold. */
+static int need(rd_t *r, size_t count, size_t per, const char *what) {
+  size_t left = r->len - r->pos, bytes;
+  if (!hv__mul_ovf(count, per, &bytes) && bytes <= left) return 0;
+  return fail(r, "%s: %zu announced, but the %zu bytes left in the file hold at most %zu", what, count, left,
+              left / per);
+}
 
 static inline void skip_ws(rd_t *r) {
   const char *b = r->buf;
@@ -56,7 +71,8 @@ static inline void skip_ws(rd_t *r) {
   r->pos = p;
 }
 
-static inline int is_sep(char c) { return c == ' ' || c == '\n' || c == '\t' || c == '\r' || c == 0; }
+/* a NUL byte is not a separator: it is part of a token, which it makes invalid */
+static inline int is_sep(char c) { return c == ' ' || c == '\n' || c == '\t' || c == '\r'; }
 
 /* next whitespace-delimited token (not NUL-terminated): returns its length */
 static inline size_t token(rd_t *r, const char **tok) {
@@ -168,20 +184,27 @@ static int parse_int(const char *t, size_t n, long long *v) {
   return 1;
 }
 
+/* the first 40 bytes of a token for a message, other bytes than printable ASCII as '?' */
 static void show(char *out, const char *t, size_t n) {
+  size_t i;
   if (n > 40) n = 40;
-  memcpy(out, t, n); out[n] = 0;
+  for (i = 0; i < n; i++) out[i] = t[i] >= 0x20 && t[i] < 0x7f ? t[i] : '?';
+  out[n] = 0;
+}
+
+/* the message for a token that is not `what` (kind: "an integer", "a number") */
+static int bad_token(rd_t *r, const char *t, size_t n, const char *what, const char *kind) {
+  char tmp[48];
+  show(tmp, t, n);
+  if (memchr(t, 0, n)) return fail(r, "a NUL byte where %s was expected, in '%s' (binary data in an ASCII file?)", what, tmp);
+  if (t[0] == '$') return fail(r, "section ended early: expected %s, found '%s' (fewer entries than announced?)", what, tmp);
+  return fail(r, "expected %s (%s), found '%s'", what, kind, tmp);
 }
 
 static int read_i64(rd_t *r, long long *v, const char *what) {
   const char *t; size_t n = token(r, &t);
-  char tmp[48];
   if (!n) return fail(r, "unexpected end of file: expected %s", what);
-  if (!parse_int(t, n, v)) {
-    show(tmp, t, n);
-    if (t[0] == '$') return fail(r, "section ended early: expected %s, found '%s' (fewer entries than announced?)", what, tmp);
-    return fail(r, "expected %s (an integer), found '%s'", what, tmp);
-  }
+  if (!parse_int(t, n, v)) return bad_token(r, t, n, what, "an integer");
   return 0;
 }
 
@@ -195,13 +218,8 @@ static int read_count(rd_t *r, size_t *v, const char *what) {
 
 static int read_f64(rd_t *r, double *v, const char *what) {
   const char *t; size_t n = token(r, &t);
-  char tmp[48];
   if (!n) return fail(r, "unexpected end of file: expected %s", what);
-  if (!hv__parse_double(t, n, v)) {
-    show(tmp, t, n);
-    if (t[0] == '$') return fail(r, "section ended early: expected %s, found '%s' (fewer entries than announced?)", what, tmp);
-    return fail(r, "expected %s (a number), found '%s'", what, tmp);
-  }
+  if (!hv__parse_double(t, n, v)) return bad_token(r, t, n, what, "a number");
   return 0;
 }
 
@@ -229,8 +247,29 @@ static int get_size(rd_t *r, size_t *v, const char *what) {
     *v = (size_t)x; return 0;
   }
   uint64_t x; if (bin_take(r, &x, 8, what)) return r->rc;
+  if (x > SIZE_MAX) return fail(r, "%s too large (%llu)", what, (unsigned long long)x);
   *v = (size_t)x; return 0;
 }
+
+/* fields of bulk binary data, in the file's byte order */
+static inline uint64_t ld_u64(const char *p, int swap) {
+  uint64_t x;
+  memcpy(&x, p, 8);
+  return swap ? __builtin_bswap64(x) : x;
+}
+static inline int32_t ld_i32(const char *p, int swap) {
+  uint32_t x;
+  memcpy(&x, p, 4);
+  return (int32_t)(swap ? __builtin_bswap32(x) : x);
+}
+static inline double ld_f64(const char *p, int swap) {
+  uint64_t x = ld_u64(p, swap);
+  double d;
+  memcpy(&d, &x, 8);
+  return d;
+}
+/* bulk binary loops run on every thread when they are this long */
+#define HV__BIN_PAR 50000
 static int get_f64(rd_t *r, double *v, const char *what) {
   if (!r->binary) return read_f64(r, v, what);
   return bin_take(r, v, 8, what);
@@ -278,13 +317,20 @@ typedef struct {
   size_t *ntag;            /* per node: its tag */
   long *eline;             /* per element: its line in the file (for errors) */
   size_t cap_e, cap_c;
+  long nodes_line;         /* the line of $Nodes (for duplicate tags) */
+  int have_nodes;
 } build_t;
 
-static int add_elem(rd_t *r, build_t *b, int type, long long tag, const size_t *nodes, int nn) {
+/* room for ne more elements and nc more node references; the callers have
+ * checked that the file holds them (need()), so the sizes are bounded by its size */
+static int reserve(rd_t *r, build_t *b, size_t ne, size_t nc) {
   hv_mesh *m = b->m;
-  int i;
-  if (m->nelem + 1 > b->cap_e) {
+  size_t want, off = m->nelem ? m->conn_ptr[m->nelem] : 0, bytes;
+  if (hv__add_ovf(m->nelem, ne, &want)) return nomem(r, "the elements");
+  if (want > b->cap_e) {
     size_t c = b->cap_e ? 2 * b->cap_e : 1024;
+    if (c < want) c = want;
+    if (hv__array_ovf(c + 1, sizeof(size_t), 0, &bytes)) return nomem(r, "the elements");
     int *t = realloc(m->gmsh_type, sizeof(int) * c);
     if (t) m->gmsh_type = t;
     int64_t *g = realloc(m->tag, sizeof(int64_t) * c);
@@ -293,24 +339,30 @@ static int add_elem(rd_t *r, build_t *b, int type, long long tag, const size_t *
     if (p) m->conn_ptr = p;
     long *l = realloc(b->eline, sizeof(long) * c);
     if (l) b->eline = l;
-    if (!t || !g || !p || !l) { r->rc = HV_ENOMEM; return HV_ENOMEM; }
+    if (!t || !g || !p || !l) return nomem(r, "the elements");
     b->cap_e = c;
     if (m->nelem == 0) m->conn_ptr[0] = 0;
   }
-  size_t off = m->conn_ptr[m->nelem];
-  if (off + (size_t)nn > b->cap_c) {
+  if (hv__add_ovf(off, nc, &want)) return nomem(r, "the element nodes");
+  if (want > b->cap_c) {
     size_t c = b->cap_c ? 2 * b->cap_c : 8192;
-    while (c < off + (size_t)nn) c *= 2;
-    size_t *cn = realloc(m->conn, sizeof(size_t) * c);
-    if (!cn) { r->rc = HV_ENOMEM; return HV_ENOMEM; }
+    if (c < want) c = want;
+    if (hv__array_ovf(c, sizeof(size_t), 0, &bytes)) return nomem(r, "the element nodes");
+    size_t *cn = realloc(m->conn, bytes);
+    if (!cn) return nomem(r, "the element nodes");
     m->conn = cn; b->cap_c = c;
   }
-  for (i = 0; i < nn; i++) m->conn[off + (size_t)i] = nodes[i]; /* tags for now */
+  return 0;
+}
+
+/* the element after the reserved room, its nn node tags already at m->conn[conn_ptr[nelem]..] */
+static void add_elem(rd_t *r, build_t *b, int type, long long tag, int nn) {
+  hv_mesh *m = b->m;
   b->eline[m->nelem] = r->line;
   m->gmsh_type[m->nelem] = type;
   m->tag[m->nelem] = tag;
-  m->conn_ptr[++m->nelem] = off + (size_t)nn;
-  return 0;
+  m->conn_ptr[m->nelem + 1] = m->conn_ptr[m->nelem] + (size_t)nn;
+  m->nelem++;
 }
 
 /* a Gmsh element type this reader knows (*nn: its node count), as read_elements
@@ -528,7 +580,7 @@ static int cut(rd_t *r, segs_t *S, size_t count, seg_t proto) {
     if (S->n == S->cap) {
       size_t c = S->cap ? 2 * S->cap : 64;
       seg_t *v = realloc(S->v, sizeof *v * c);
-      if (!v) { r->rc = HV_ENOMEM; return 0; }
+      if (!v) { nomem(r, "the segments"); return 0; }
       S->v = v; S->cap = c;
     }
     S->v[S->n++] = s;
@@ -585,7 +637,9 @@ static int parse_seg(seg_t *s, build_t *b, const char *e, int pass) {
       if (!elem22_head(&p, e, &t, &type, &nn, &ntags)) return 1;
       if (pass == 0) {
         const char *q = memchr(p, '\n', (size_t)(e - p));
-        if (!q) return 1;
+        /* ntags + nn more fields of 2 bytes at least: else the conn array
+         * would be sized by claims (the token parser grows it as it reads) */
+        if (!q || (size_t)(q - p) < 2 * ((size_t)ntags + (size_t)nn)) return 1;
         c += (size_t)nn; p = q + 1;
         continue;
       }
@@ -670,22 +724,27 @@ static int fast_elements(rd_t *r, build_t *b, size_t nb, size_t ne) {
   for (i = 0; ok && r->version == 41 && i < nb && total < ne; i++) {
     long long h[4]; /* entity dimension, entity tag, type, count */
     int nn = 0;
+    const char *s;
     ok = ln_header(r, h, 4) && h[3] >= 0 && (size_t)h[3] <= ne - total && /* the type is checked per element: */
          (!h[3] || (known_type(h[2], &nn) && nn <= 128));
     if (!ok) break;
     proto.kind = SG_ELEM41; proto.aux = (int)h[2]; proto.nn = nn;
     proto.first = total; proto.cbase = nconn;
-    ok = cut(r, &S, (size_t)h[3], proto);
+    s = r->buf + r->pos;
+    ok = cut(r, &S, (size_t)h[3], proto) &&
+         /* 1 + nn fields of 2 bytes at least a line: else conn would be sized by the claim */
+         (size_t)(r->buf + r->pos - s) / (2 * (1 + (size_t)nn)) >= (size_t)h[3];
     total += (size_t)h[3]; nconn += (size_t)h[3] * (size_t)nn;
   }
   ok = ok && total == ne;
   if (ok) {
+    /* ne lines and nconn node fields of at least 2 bytes each are there (cut, the checks above) */
     m->gmsh_type = malloc(sizeof(int) * (ne ? ne : 1));
     m->tag = malloc(sizeof(int64_t) * (ne ? ne : 1));
     m->conn_ptr = malloc(sizeof(size_t) * (ne + 1));
     m->conn = malloc(sizeof(size_t) * (nconn ? nconn : 1));
     b->eline = malloc(sizeof(long) * (ne ? ne : 1));
-    if (!m->gmsh_type || !m->tag || !m->conn_ptr || !m->conn || !b->eline) { r->rc = HV_ENOMEM; ok = 0; }
+    if (!m->gmsh_type || !m->tag || !m->conn_ptr || !m->conn || !b->eline) { nomem(r, "the elements"); ok = 0; }
     hv__hint_huge(m->conn, sizeof(size_t) * nconn);
     hv__hint_huge(m->conn_ptr, sizeof(size_t) * (ne + 1));
   }
@@ -726,18 +785,18 @@ static int read_entities_bin(rd_t *r) {
   size_t cnt[4], i, k, n;
   int d;
   for (d = 0; d < 4; d++) if (get_size(r, &cnt[d], "an entity count")) return r->rc;
+  /* the fewest bytes of an entity: tag, bounding box, 0 physical tags (and 0 bounding entities) */
+  for (d = 0; d < 4; d++) if (need(r, cnt[d], d ? 4 + 48 + 8 + 8 : 4 + 24 + 8, "entities")) return r->rc;
   for (d = 0; d < 4; d++)
     for (i = 0; i < cnt[d]; i++) {
       long long tag; double x;
       if (get_int(r, &tag, "an entity tag")) return r->rc;
       for (k = 0; k < (d == 0 ? 3u : 6u); k++) if (get_f64(r, &x, "an entity bounding box")) return r->rc;
-      if (get_size(r, &n, "a physical tag count")) return r->rc;
-      if (n > r->len) return fail(r, "implausible physical tag count %zu", n);
-      for (k = 0; k < n; k++) if (get_int(r, &tag, "a physical tag")) return r->rc;
+      if (get_size(r, &n, "a physical tag count") || need(r, n, 4, "physical tags")) return r->rc;
+      r->pos += 4 * n;
       if (d > 0) {
-        if (get_size(r, &n, "a bounding entity count")) return r->rc;
-        if (n > r->len) return fail(r, "implausible bounding entity count %zu", n);
-        for (k = 0; k < n; k++) if (get_int(r, &tag, "a bounding entity")) return r->rc;
+        if (get_size(r, &n, "a bounding entity count") || need(r, n, 4, "bounding entities")) return r->rc;
+        r->pos += 4 * n;
       }
     }
   end_line(r);
@@ -746,32 +805,81 @@ static int read_entities_bin(rd_t *r) {
 
 static int grow_nodes(rd_t *r, build_t *b, size_t n) {
   hv_mesh *m = b->m;
-  double *x = realloc(m->xyz, sizeof(double) * 3 * (n ? n : 1));
-  size_t *t = realloc(b->ntag, sizeof(size_t) * (n ? n : 1));
+  size_t bx, bt;
+  if (hv__array_ovf(n ? n : 1, 3 * sizeof(double), 0, &bx) || hv__array_ovf(n ? n : 1, sizeof(size_t), 0, &bt))
+    return nomem(r, "the nodes");
+  double *x = realloc(m->xyz, bx);
+  size_t *t = realloc(b->ntag, bt);
   if (x) m->xyz = x;
   if (t) b->ntag = t;
-  if (!x || !t) { r->rc = HV_ENOMEM; return HV_ENOMEM; }
-  hv__hint_huge(x, sizeof(double) * 3 * n);
-  hv__hint_huge(t, sizeof(size_t) * n);
+  if (!x || !t) return nomem(r, "the nodes");
+  hv__hint_huge(x, bx);
+  hv__hint_huge(t, bt);
+  return 0;
+}
+
+/* a binary 4.1 node block after its header: cnt tags, then cnt records of x, y,
+ * z and npar parametric coordinates, into nodes first.. */
+static int bin_nodes41(rd_t *r, build_t *b, size_t first, size_t cnt, int npar) {
+  hv_mesh *m = b->m;
+  size_t rec = 8 * (3 + (size_t)npar);
+  long long j, n = (long long)cnt;
+  if (need(r, cnt, 8 + rec, "nodes in the block")) return r->rc;
+  const char *tg = r->buf + r->pos, *xs = tg + 8 * cnt;
+  int sw = r->swap;
+#pragma omp parallel for schedule(static) if (n > HV__BIN_PAR)
+  for (j = 0; j < n; j++) {
+    const char *p = xs + rec * (size_t)j;
+    double *x = m->xyz + 3 * (first + (size_t)j);
+    b->ntag[first + (size_t)j] = (size_t)ld_u64(tg + 8 * (size_t)j, sw);
+    x[0] = ld_f64(p, sw); x[1] = ld_f64(p + 8, sw); x[2] = ld_f64(p + 16, sw);
+  }
+  r->pos += cnt * (8 + rec);
+  return 0;
+}
+
+/* binary 2.2 nodes: nn records of a 4-byte number and x, y, z */
+static int bin_nodes22(rd_t *r, build_t *b, size_t nn) {
+  hv_mesh *m = b->m;
+  long long j, n = (long long)nn, bad = n;
+  const char *s = r->buf + r->pos;
+  int sw = r->swap;
+  if (need(r, nn, 28, "nodes")) return r->rc;
+#pragma omp parallel for schedule(static) reduction(min : bad) if (n > HV__BIN_PAR)
+  for (j = 0; j < n; j++) {
+    const char *p = s + 28 * (size_t)j;
+    double *x = m->xyz + 3 * (size_t)j;
+    int32_t t = ld_i32(p, sw);
+    if (t < 0 && j < bad) bad = j;
+    b->ntag[j] = (size_t)(uint32_t)t;
+    x[0] = ld_f64(p + 4, sw); x[1] = ld_f64(p + 12, sw); x[2] = ld_f64(p + 20, sw);
+  }
+  if (bad < n) return fail(r, "negative node number %d", (int)ld_i32(s + 28 * (size_t)bad, sw));
+  r->pos += 28 * nn;
   return 0;
 }
 
 static int read_nodes(rd_t *r, build_t *b) {
   hv_mesh *m = b->m;
   size_t nb = 1, nn, i, j, total = 0, lo, hi;
-  if (m->nnodes) return fail(r, "a second $Nodes section");
+  if (b->have_nodes++) return fail(r, "a second $Nodes section");
   if (r->version == 41) {
     if (get_size(r, &nb, "the number of node blocks") || get_size(r, &nn, "the number of nodes") ||
         get_size(r, &lo, "the minimum node tag") || get_size(r, &hi, "the maximum node tag")) return r->rc;
-  } else {
-    if (read_count(r, &nn, "the number of nodes")) return r->rc;
-    if (r->binary) end_line(r);
-  }
-  if (nn > r->len) return fail(r, "implausible number of nodes %zu for a file of %zu bytes", nn, r->len);
+  } else if (read_count(r, &nn, "the number of nodes")) return r->rc;
+  /* the fewest bytes of a node: a tag and 3 coordinates (ASCII: 2 bytes a
+   * number, with its separator), and of a 4.1 block header */
+  if (need(r, nn, r->binary ? (r->version == 41 ? 32 : 28) : 8, "nodes")) return r->rc;
+  if (r->version == 41 && need(r, nb, r->binary ? 20 : 8, "node blocks")) return r->rc;
+  if (r->version == 22 && r->binary) end_line(r);
   if (grow_nodes(r, b, nn)) return r->rc;
   if (!r->binary && r->seg) {
     if (fast_nodes(r, b, nb, nn)) { m->nnodes = nn; r->nfast++; return expect(r, "$EndNodes"); }
     if (r->rc) return r->rc;
+  }
+  if (r->binary && r->version == 22) {
+    if (bin_nodes22(r, b, nn)) return r->rc;
+    total = nn; nb = 0;
   }
   for (i = 0; i < nb; i++) {
     size_t cnt = nn;
@@ -780,7 +888,12 @@ static int read_nodes(rd_t *r, build_t *b) {
       if (get_int(r, &edim, "an entity dimension") || get_int(r, &etag, "an entity tag") ||
           get_int(r, &par, "the parametric flag") || get_size(r, &cnt, "a node count")) return r->rc;
       if (edim < 0 || edim > 3) return fail(r, "entity dimension %lld out of range", edim);
-      if (total + cnt > nn) return fail(r, "node blocks hold more nodes than the %zu announced", nn);
+      if (cnt > nn - total) return fail(r, "node blocks hold more nodes than the %zu announced", nn);
+      if (r->binary) {
+        if (bin_nodes41(r, b, total, cnt, par ? (int)edim : 0)) return r->rc;
+        total += cnt;
+        continue;
+      }
       for (j = 0; j < cnt; j++)
         if (get_size(r, &b->ntag[total + j], "a node tag")) return r->rc;
     }
@@ -807,17 +920,71 @@ static int read_nodes(rd_t *r, build_t *b) {
   return expect(r, "$EndNodes");
 }
 
+/* a binary element block after its header: cnt elements of the Gmsh type
+ * (4.1: 8-byte tag and node tags; 2.2: 4-byte number, ntags tags, node numbers) */
+static int bin_elements(rd_t *r, build_t *b, long long type, size_t cnt, size_t ntags) {
+  hv_mesh *m = b->m;
+  int nn, sw = r->swap, v41 = r->version == 41;
+  size_t per, base, e0 = m->nelem, nc;
+  long long j, n = (long long)cnt, bad = n;
+  if (!cnt) return 0;
+  if (!known_type(type, &nn)) {
+    long long tag = 0;
+    if (v41) { size_t t; if (get_size(r, &t, "an element tag")) return r->rc; tag = (long long)t; }
+    else if (get_int(r, &tag, "an element number")) return r->rc;
+    return fail(r, "unknown element type %lld (element %lld)", type, tag);
+  }
+  if (nn > 128) return fail(r, "element type %lld has too many nodes", type);
+  if (v41) per = 8 * (1 + (size_t)nn);
+  else if (hv__add_ovf(ntags, 1 + (size_t)nn, &per) || hv__mul_ovf(per, 4, &per)) per = SIZE_MAX;
+  if (need(r, cnt, per, "elements in the block")) return r->rc;
+  nc = cnt * (size_t)nn; /* no overflow: cnt * per fits */
+  if (reserve(r, b, cnt, nc)) return r->rc;
+  base = m->conn_ptr[e0];
+  const char *s = r->buf + r->pos;
+  long line = r->line;
+#pragma omp parallel for schedule(static) reduction(min : bad) if (n > HV__BIN_PAR)
+  for (j = 0; j < n; j++) {
+    const char *p = s + per * (size_t)j;
+    size_t e = e0 + (size_t)j, *cn = m->conn + base + (size_t)j * (size_t)nn;
+    int k;
+    if (v41) {
+      m->tag[e] = (int64_t)ld_u64(p, sw);
+      for (k = 0; k < nn; k++) cn[k] = (size_t)ld_u64(p + 8 + 8 * (size_t)k, sw);
+    } else {
+      const char *q = p + 4 * (1 + ntags);
+      m->tag[e] = ld_i32(p, sw);
+      for (k = 0; k < nn; k++) {
+        int32_t x = ld_i32(q + 4 * (size_t)k, sw);
+        if (x < 0 && j < bad) bad = j;
+        cn[k] = (size_t)(uint32_t)x;
+      }
+    }
+    m->gmsh_type[e] = (int)type;
+    m->conn_ptr[e + 1] = base + ((size_t)j + 1) * (size_t)nn;
+    b->eline[e] = line;
+  }
+  if (bad < n) {
+    const char *q = s + per * (size_t)bad + 4 * (1 + ntags);
+    while (ld_i32(q, sw) >= 0) q += 4;
+    return fail(r, "negative node number %d", (int)ld_i32(q, sw));
+  }
+  m->nelem += cnt;
+  r->pos += cnt * per;
+  return 0;
+}
+
 static int read_elements(rd_t *r, build_t *b) {
+  hv_mesh *m = b->m;
   size_t nb = 1, ne, i, j, total = 0, lo, hi;
-  size_t nodes[128];
   if (r->version == 41) {
     if (get_size(r, &nb, "the number of element blocks") || get_size(r, &ne, "the number of elements") ||
         get_size(r, &lo, "the minimum element tag") || get_size(r, &hi, "the maximum element tag")) return r->rc;
-  } else {
-    if (read_count(r, &ne, "the number of elements")) return r->rc;
-    if (r->binary) end_line(r);
-  }
-  if (ne > r->len) return fail(r, "implausible number of elements %zu", ne);
+  } else if (read_count(r, &ne, "the number of elements")) return r->rc;
+  /* the fewest bytes of an element (of a type without nodes): its tag; 2.2
+   * ASCII: number, type, tag count */
+  if (need(r, ne, r->binary ? (r->version == 41 ? 8 : 4) : (r->version == 41 ? 2 : 6), "elements")) return r->rc;
+  if (r->version == 22 && r->binary) end_line(r);
   if (!r->binary && r->seg) {
     if (fast_elements(r, b, nb, ne)) { r->nfast++; return expect(r, "$EndElements"); }
     if (r->rc) return r->rc;
@@ -835,17 +1002,20 @@ static int read_elements(rd_t *r, build_t *b) {
           get_size(r, &nt, "a tag count")) return r->rc;
       cnt = c2; ntags = (long long)nt;
     }
-    if (total + cnt > ne) return fail(r, "element blocks hold more elements than the %zu announced", ne);
+    if (cnt > ne - total) return fail(r, "element blocks hold more elements than the %zu announced", ne);
+    if (r->binary) {
+      if (bin_elements(r, b, type, cnt, (size_t)ntags)) return r->rc;
+      total += cnt;
+      continue;
+    }
     for (j = 0; j < cnt; j++) {
       long long tag, k;
       int nn;
+      size_t *cn;
       if (r->version == 41) {
         size_t t;
         if (get_size(r, &t, "an element tag")) return r->rc;
         tag = (long long)t;
-      } else if (r->binary) {
-        if (get_int(r, &tag, "an element number")) return r->rc;
-        for (k = 0; k < ntags; k++) { long long x; if (get_int(r, &x, "an element tag")) return r->rc; }
       } else {
         if (read_i64(r, &tag, "an element number") || read_i64(r, &type, "an element type") ||
             read_i64(r, &ntags, "a tag count")) return r->rc;
@@ -855,14 +1025,10 @@ static int read_elements(rd_t *r, build_t *b) {
       if (!known_type(type, &nn))
         return fail(r, "unknown element type %lld (element %lld)", type, tag);
       if (nn > 128) return fail(r, "element type %lld has too many nodes", type);
-      for (k = 0; k < nn; k++) {
-        if (r->version == 22 && r->binary) {
-          long long x = 0; if (get_int(r, &x, "a node number")) return r->rc;
-          if (x < 0) return fail(r, "negative node number %lld", x);
-          nodes[k] = (size_t)x;
-        } else if (get_size(r, &nodes[k], "a node tag")) return r->rc;
-      }
-      if (add_elem(r, b, (int)type, tag, nodes, nn)) return r->rc;
+      if (reserve(r, b, 1, (size_t)nn)) return r->rc;
+      cn = m->conn + m->conn_ptr[m->nelem];
+      for (k = 0; k < nn; k++) if (get_size(r, &cn[k], "a node tag")) return r->rc;
+      add_elem(r, b, (int)type, tag, nn);
     }
     total += cnt;
   }
@@ -877,14 +1043,19 @@ static int resolve(rd_t *r, build_t *b) {
   hv_mesh *m = b->m;
   size_t i, n = m->nnodes, maxtag = 0;
   for (i = 0; i < n; i++) if (b->ntag[i] > maxtag) maxtag = b->ntag[i];
-  if (maxtag <= 4 * n + 1000000) {
+  if (maxtag <= 4 * n + 65536) { /* at most 4 entries a node (and 512 KiB) */
     size_t *dense = malloc(sizeof(size_t) * (maxtag + 1)), none = (size_t)-1;
     long long e, ne = (long long)m->nelem, bad = ne;
-    if (!dense) return r->rc = HV_ENOMEM;
+    if (!dense) return nomem(r, "the node tags");
     hv__hint_huge(dense, sizeof(size_t) * (maxtag + 1));
     memset(dense, 0xff, sizeof(size_t) * (maxtag + 1)); /* every entry none */
     for (i = 0; i < n; i++) {
-      if (dense[b->ntag[i]] != none) { size_t t = b->ntag[i]; free(dense); return fail(r, "node tag %zu defined twice", t); }
+      if (dense[b->ntag[i]] != none) {
+        size_t t = b->ntag[i];
+        free(dense);
+        r->line = b->nodes_line;
+        return fail(r, "node tag %zu defined twice in $Nodes", t);
+      }
       dense[b->ntag[i]] = i;
     }
     /* in parallel: an element with an undefined node is left as it is, and
@@ -907,11 +1078,16 @@ static int resolve(rd_t *r, build_t *b) {
     return 0;
   }
   tagmap_t *map = malloc(sizeof(tagmap_t) * (n ? n : 1));
-  if (!map) return r->rc = HV_ENOMEM;
+  if (!map) return nomem(r, "the node tags");
   for (i = 0; i < n; i++) { map[i].tag = b->ntag[i]; map[i].idx = i; }
   qsort(map, n, sizeof *map, cmp_tag);
   for (i = 1; i < n; i++)
-    if (map[i].tag == map[i - 1].tag) { size_t t = map[i].tag; free(map); return fail(r, "node tag %zu defined twice", t); }
+    if (map[i].tag == map[i - 1].tag) {
+      size_t t = map[i].tag;
+      free(map);
+      r->line = b->nodes_line;
+      return fail(r, "node tag %zu defined twice in $Nodes", t);
+    }
   for (i = 0; i < m->nelem; i++) {
     size_t k;
     for (k = m->conn_ptr[i]; k < m->conn_ptr[i + 1]; k++) {
@@ -964,13 +1140,17 @@ int hv__read_msh_buf(const char *path, char *buf, size_t len, hv_mesh *m, char *
   while (!r.rc) {
     const char *t; size_t n = token(&r, &t);
     char name[64];
+    long hline;
     if (!n) break;
-    if (t[0] != '$' || n > 60) { show(name, t, n); fail(&r, "expected a section header ($Name), found '%s'", name); break; }
+    if (t[0] != '$' || n > 60 || memchr(t, 0, n)) {
+      show(name, t, n); fail(&r, "expected a section header ($Name), found '%s'", name); break;
+    }
     memcpy(name, t + 1, n - 1); name[n - 1] = 0;
+    hline = r.line;
     if (r.binary && r.version == 41) end_line(&r); /* binary data starts on the next line */
     if (!have_format && strcmp(name, "MeshFormat")) { fail(&r, "the file must start with $MeshFormat"); break; }
     if (!strcmp(name, "MeshFormat")) { if (have_format++) fail(&r, "a second $MeshFormat"); else read_format(&r); }
-    else if (!strcmp(name, "Nodes")) { have_nodes = 1; read_nodes(&r, &b); }
+    else if (!strcmp(name, "Nodes")) { have_nodes = 1; b.nodes_line = hline; read_nodes(&r, &b); }
     else if (!strcmp(name, "Elements")) { if (have_elems++) fail(&r, "a second $Elements section"); else read_elements(&r, &b); }
     else if (!strcmp(name, "Entities") && r.binary) read_entities_bin(&r);
     else if (!strcmp(name, "PartitionedEntities")) fail(&r, "partitioned meshes ($PartitionedEntities) are not supported");
@@ -994,7 +1174,10 @@ int hv__read_msh_buf(const char *path, char *buf, size_t len, hv_mesh *m, char *
   }
   m->planar = m->dim == 2;
   for (i = 1; i < m->nnodes && m->planar; i++) if (m->xyz[3 * i + 2] != m->xyz[2]) m->planar = 0;
-  if (!m->conn_ptr) { m->conn_ptr = calloc(1, sizeof(size_t)); if (!m->conn_ptr) return HV_ENOMEM; }
+  if (!m->conn_ptr) {
+    m->conn_ptr = calloc(1, sizeof(size_t));
+    if (!m->conn_ptr) { nomem(&r, "the elements"); hv_mesh_free(m); return HV_ENOMEM; }
+  }
   return 0;
 }
 

@@ -159,6 +159,26 @@ for tab in tests/data/bad/*_errors.txt; do
   done < "$tab"
 done
 
+# .msh claims the data cannot hold, in 2-16 MB files made here: file:line and
+# exit 3 in a 2 GB address space, not "out of memory" (they asked for 2.1-2.2 GB:
+# 120-node elements on empty lines, on lines of blanks, on lines of 3 fields).
+# Not for ASan builds, whose shadow memory needs more address space.
+if ! grep -q __asan_init "$HV" 2>/dev/null; then
+  H='$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n1 4 1 4\n3 1 0 4\n1\n2\n3\n4\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n$EndNodes\n'
+  H="$H"'$Elements\n1 2200000 1 2200000\n3 1 72 2200000\n'
+  { printf "$H"; head -c 2200000 /dev/zero | tr '\0' '\n'; printf '$EndElements\n'; } > "$T/m1.msh"
+  { printf "$H"; yes '  ' | head -n 2200000; printf '$EndElements\n'; } > "$T/m2.msh"
+  { printf '$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n4\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0 0 1\n$EndNodes\n'
+    printf '$Elements\n2300000\n'; yes '1 72 0' | head -n 2300000; printf '$EndElements\n'; } > "$T/m3.msh"
+  for spec in "m1.msh:17: elements: 2200000 announced" "m2.msh:2200019: section ended early" \
+              "m3.msh:2300013: section ended early"; do
+    f=${spec%%:*}
+    (ulimit -v 2000000; timeout 60 "$HV" "$T/$f" > "$T/out" 2> "$T/err"); rc=$?
+    if [ $rc = 3 ] && grep -qF "$spec" "$T/err" && [ ! -s "$T/out" ]; then ok; else ko "memory bound $f: exit $rc, $(head -c 200 "$T/err")"; fi
+  done
+  rm -f "$T"/m?.msh
+fi
+
 # output errors are errors: a full disk on stdout or on the CSV exits 3
 if [ -w /dev/full ]; then
   "$HV" tests/data/box-tet10-v41-bin.msh > /dev/full 2> "$T/err"; rc=$?

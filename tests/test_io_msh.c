@@ -2,6 +2,9 @@
  * malformed file gets HV_EFORMAT and "file:line: message" with the right line;
  * the parallel ASCII path reads and refuses exactly what the token parser does. */
 #include "testutil.h"
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 #define D "tests/data/"
 
@@ -78,7 +81,7 @@ static void test_malformed(void **s) {
   char err[256];
   (void)s;
   expect_error(D "bad/nonnumeric.msh", 9, "found 'abc'");
-  expect_error(D "bad/truncated.msh", 9, "unexpected end of file");
+  expect_error(D "bad/truncated.msh", 5, "nodes: 4 announced, but the 25 bytes left in the file hold at most 3");
   expect_error(D "bad/unknown-node.msh", 13, "node 99");
   expect_error(D "bad/unknown-type.msh", 13, "unknown element type 999");
   expect_error(D "bad/wrong-count.msh", 10, "fewer entries");
@@ -444,6 +447,270 @@ static void test_fast_path_mutations(void **s) {
   remove(tmp);
 }
 
+/* ---- hostile input (tools/make_bad_msh.py writes the files and the table) ---- */
+
+/* every line of tests/data/bad/msh_errors.txt: HV_EFORMAT and the message
+ * given there (with its file:line), by the token parser and the parallel path
+ * alike, with err NULL too (no crash), and under ASan/UBSan in `make SAN=1 test` */
+static void test_hostile_table(void **s) {
+  FILE *f = fopen(D "bad/msh_errors.txt", "r");
+  char line[1024];
+  int n = 0;
+  (void)s;
+  assert_non_null(f);
+  while (fgets(line, sizeof line, f)) {
+    char path[1100], *tab = strchr(line, '\t'), err[512];
+    hv_mesh m;
+    if (line[0] == '#' || !tab) continue;
+    *tab = 0;
+    tab[strcspn(tab + 1, "\n") + 1] = 0;
+    snprintf(path, sizeof path, D "bad/%s", line);
+    assert_int_equal(hv_read_msh(path, &m, err, sizeof err), HV_EFORMAT);
+    if (!strstr(err, tab + 1)) { print_error("%s: got '%s', wanted '%s'\n", path, err, tab + 1); fail(); }
+    both_ways(path, 1);
+    both_ways(path, 3);
+    both_ways(path, HV__MSH_SEG);
+    assert_int_equal(hv_read_msh(path, &m, NULL, 0), HV_EFORMAT);
+    assert_int_equal(hv_read_msh(path, &m, err, 0), HV_EFORMAT);
+    n++;
+  }
+  fclose(f);
+  assert_true(n >= 39);
+}
+
+static void put32(char **p, int32_t v);
+static void put64(char **p, uint64_t v);
+static void putd(char **p, double v);
+
+/* the reader on bytes in memory (no file: thousands of cases stay fast) */
+static int read_bytes(const char *b, size_t n, hv_mesh *m, char *err, size_t errlen) {
+  char *c = malloc(n + 1);
+  int rc;
+  assert_non_null(c);
+  memcpy(c, b, n); c[n] = 0;
+  rc = hv__read_msh_buf("mem.msh", c, n, m, err, errlen, HV__MSH_SEG, NULL);
+  free(c);
+  return rc;
+}
+
+/* every prefix of the small binary files fails with
+ * "file:line: message"; a change to any byte of their first 300 fails or
+ * reads (ASan and UBSan check the rest in `make SAN=1 test`) */
+static void test_truncated_binary_small(void **s) {
+  static const char *f[] = {D "bad/ok-v41b-sparse-tags.msh", D "box-tet10-v22-bin.msh", D "box-tet10-v41-bin.msh"};
+  size_t i, n, cut;
+  (void)s;
+  for (i = 0; i < sizeof f / sizeof *f; i++) {
+    char *b = slurp(f[i], &n), err[512];
+    hv_mesh m;
+    assert_int_equal(read_bytes(b, n, &m, err, sizeof err), 0);
+    hv_mesh_free(&m);
+    for (cut = 0; cut + 1 < n; cut += n > 4000 ? 7 : 1) { /* n - 1: all but the last newline */
+      assert_int_equal(read_bytes(b, cut, &m, err, sizeof err), HV_EFORMAT);
+      assert_true(strncmp(err, "mem.msh:", 8) == 0);
+    }
+    for (cut = 0; cut < n && cut < 300; cut++) { /* the headers: counts, types, the first tags */
+      int k;
+      for (k = 0; k < 3; k++) {
+        char o = b[cut];
+        int rc;
+        b[cut] = k == 0 ? (char)0xff : k == 1 ? (char)0x7f : (char)(o ^ 0x40);
+        rc = read_bytes(b, n, &m, err, sizeof err);
+        b[cut] = o;
+        assert_true(rc == 0 || rc == HV_EFORMAT);
+        if (!rc) hv_mesh_free(&m);
+      }
+    }
+    free(b);
+  }
+}
+
+/* a second binary node block of 2^64 - 1 nodes followed by 160 kB of data:
+ * total + count wrapped to 0 and the reader wrote the data past its arrays
+ * (SIGSEGV in the release build); now refused at the block */
+static void test_node_block_wrap(void **s) {
+  size_t cap = 200000, n, i;
+  char *b = malloc(cap), *p = b, err[512];
+  hv_mesh m;
+  (void)s;
+  assert_non_null(b);
+  p += sprintf(p, "$MeshFormat\n4.1 1 8\n");
+  put32(&p, 1);
+  p += sprintf(p, "\n$EndMeshFormat\n$Nodes\n");
+  put64(&p, 2); put64(&p, 4); put64(&p, 1); put64(&p, 4);
+  put32(&p, 3); put32(&p, 1); put32(&p, 0); put64(&p, 1); put64(&p, 1); putd(&p, 0); putd(&p, 0); putd(&p, 0);
+  put32(&p, 3); put32(&p, 1); put32(&p, 0); put64(&p, UINT64_MAX);
+  for (i = 0; i < 20000; i++) put64(&p, i + 2);
+  p += sprintf(p, "\n$EndNodes\n");
+  n = (size_t)(p - b);
+  assert_int_equal(read_bytes(b, n, &m, err, sizeof err), HV_EFORMAT);
+  if (!strstr(err, "mem.msh:6: node blocks hold more nodes than the 4 announced")) { print_error("%s\n", err); fail(); }
+  free(b);
+}
+
+/* node tags up to 2^64 - 1 are mapped by sorting, not by a table of that size */
+static void test_sparse_tags(void **s) {
+  hv_mesh m;
+  char err[512];
+  (void)s;
+  assert_int_equal(hv_read_msh(D "bad/ok-v41b-sparse-tags.msh", &m, err, sizeof err), 0);
+  assert_int_equal(m.nnodes, 4); assert_int_equal(m.nelem, 1);
+  assert_int_equal(m.conn[0], 0); assert_int_equal(m.conn[1], 1); assert_int_equal(m.conn[2], 2);
+  assert_int_equal(m.conn[3], 3);
+  hv_mesh_free(&m);
+}
+
+/* the arguments: no mesh is HV_EINVAL; err may be NULL or of length 0 */
+static void test_arguments(void **s) {
+  hv_mesh m;
+  char err[64] = "x";
+  (void)s;
+  assert_int_equal(hv_read_msh(D "bad/ok-v22.msh", NULL, err, sizeof err), HV_EINVAL);
+  assert_int_equal(hv_read_msh(NULL, &m, err, sizeof err), HV_EINVAL);
+  assert_int_equal(hv_read_msh(D "bad/ok-v22.msh", &m, NULL, 0), 0);
+  hv_mesh_free(&m);
+  assert_int_equal(hv_read_msh(D "bad/nonnumeric.msh", &m, NULL, 0), HV_EFORMAT);
+  assert_int_equal(hv_read_msh(D "bad/nonnumeric.msh", &m, err, 1), HV_EFORMAT);
+  assert_int_equal(err[0], 0);
+  assert_int_equal(hv_read_msh(D "bad/nonnumeric.msh", &m, err, sizeof err), HV_EFORMAT); /* truncated message */
+  assert_int_equal(strlen(err), sizeof err - 1);
+}
+
+/* sections in other orders: $Elements before $Nodes reads the same mesh;
+ * no elements and no nodes is an empty mesh */
+static void test_section_order(void **s) {
+  const char *tmp = "build/order.msh";
+  static const char *nodes = "$Nodes\n4\n1 0 0 0\n2 1 0 0\n3 0 1 0\n7 0 0 1\n$EndNodes\n",
+                    *elems = "$Elements\n2\n1 4 2 0 1 1 2 3 7\n2 2 2 0 1 1 2 3\n$EndElements\n";
+  char buf[512], err[512];
+  hv_mesh a, b;
+  int n;
+  (void)s;
+  n = snprintf(buf, sizeof buf, "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Comments\n$Nodes\n$EndComments\n%s%s", elems, nodes);
+  spit(tmp, buf, (size_t)n);
+  assert_int_equal(hv_read_msh(tmp, &a, err, sizeof err), 0);
+  assert_int_equal(hv_read_msh(D "bad/ok-v22.msh", &b, err, sizeof err), 0);
+  identical(&a, &b);
+  hv_mesh_free(&a); hv_mesh_free(&b);
+  assert_int_equal(both_ways(tmp, 1), 2);
+  n = snprintf(buf, sizeof buf, "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n0 0 0 0\n$EndNodes\n$Elements\n0 0 0 0\n$EndElements\n");
+  spit(tmp, buf, (size_t)n);
+  assert_int_equal(hv_read_msh(tmp, &a, err, sizeof err), 0);
+  assert_int_equal(a.nnodes, 0); assert_int_equal(a.nelem, 0); assert_non_null(a.conn_ptr);
+  hv_mesh_free(&a);
+  assert_int_equal(both_ways(tmp, 1), 2);
+  remove(tmp);
+}
+
+/* binary 4.1 and 2.2 files large enough for the parallel bulk loops (tet10
+ * elements on a lattice of nodes, tags shuffled): the same mesh on 1 and 2
+ * threads, the same as the ASCII file of the same data, and the same message
+ * for a bad node number found by either thread */
+static void put32(char **p, int32_t v) { memcpy(*p, &v, 4); *p += 4; }
+static void put64(char **p, uint64_t v) { memcpy(*p, &v, 8); *p += 8; }
+static void putd(char **p, double v) { memcpy(*p, &v, 8); *p += 8; }
+static size_t make_big(char *b, int version, int binary, size_t nn, size_t ne, long bad) {
+  char *p = b;
+  size_t i, k;
+  p += sprintf(p, "$MeshFormat\n%s %d 8\n", version == 41 ? "4.1" : "2.2", binary);
+  if (binary) { put32(&p, 1); *p++ = '\n'; }
+  p += sprintf(p, "$EndMeshFormat\n$Nodes\n");
+  if (version == 41) {
+    if (binary) { put64(&p, 2); put64(&p, nn); put64(&p, 1); put64(&p, 3 * nn); }
+    else p += sprintf(p, "2 %zu 1 %zu\n", nn, 3 * nn);
+  } else p += sprintf(p, "%zu\n", nn);
+  for (k = 0; k < 2; k++) {
+    size_t a = k ? nn / 3 : 0, z = k ? nn : nn / 3;
+    if (version == 41) {
+      if (binary) { put32(&p, 3); put32(&p, 1); put32(&p, 0); put64(&p, z - a); }
+      else p += sprintf(p, "3 1 0 %zu\n", z - a);
+      for (i = a; i < z; i++) {
+        if (binary) put64(&p, 3 * (nn - i));
+        else p += sprintf(p, "%zu\n", 3 * (nn - i));
+      }
+    }
+    for (i = a; i < z; i++) {
+      double x = (double)(i % 97) * 0.25, y = (double)((i / 97) % 89) * 0.5, zz = (double)i * 0x1p-20;
+      if (version == 22 && binary) { put32(&p, (int32_t)(3 * (nn - i))); putd(&p, x); putd(&p, y); putd(&p, zz); }
+      else if (version == 22) p += sprintf(p, "%zu %.17g %.17g %.17g\n", 3 * (nn - i), x, y, zz);
+      else if (binary) { putd(&p, x); putd(&p, y); putd(&p, zz); }
+      else p += sprintf(p, "%.17g %.17g %.17g\n", x, y, zz);
+    }
+  }
+  if (binary) *p++ = '\n';
+  p += sprintf(p, "$EndNodes\n$Elements\n");
+  if (version == 41) {
+    if (binary) { put64(&p, 1); put64(&p, ne); put64(&p, 1); put64(&p, ne); put32(&p, 3); put32(&p, 1); put32(&p, 11); put64(&p, ne); }
+    else p += sprintf(p, "1 %zu 1 %zu\n3 1 11 %zu\n", ne, ne, ne);
+  } else {
+    p += sprintf(p, "%zu\n", ne);
+    if (binary) { put32(&p, 11); put32(&p, (int32_t)ne); put32(&p, 2); }
+  }
+  for (i = 0; i < ne; i++) {
+    if (version == 22 && !binary) p += sprintf(p, "%zu 11 2 0 1", i + 1);
+    else if (version == 22) { put32(&p, (int32_t)(i + 1)); put32(&p, 0); put32(&p, 1); }
+    else if (binary) put64(&p, i + 1);
+    else p += sprintf(p, "%zu", i + 1);
+    for (k = 0; k < 10; k++) {
+      size_t t = 3 * (nn - (i * 7 + k * 13) % nn);
+      long v = (long)i == bad && k == 5 ? -4 : (long)t;
+      if (binary && version == 22) put32(&p, (int32_t)v);
+      else if (binary) put64(&p, (uint64_t)v);
+      else p += sprintf(p, " %ld", v);
+    }
+    if (!binary) *p++ = '\n';
+  }
+  if (binary) *p++ = '\n';
+  p += sprintf(p, "$EndElements\n");
+  return (size_t)(p - b);
+}
+
+static void read_threads(const char *path, int nt, hv_mesh *m, int want, const char *msg) {
+  char err[512];
+  int rc;
+#ifdef _OPENMP
+  omp_set_num_threads(nt);
+#else
+  (void)nt;
+#endif
+  rc = hv_read_msh(path, m, err, sizeof err);
+#ifdef _OPENMP
+  omp_set_num_threads(omp_get_num_procs());
+#endif
+  if (rc != want || (msg && !strstr(err, msg))) { print_error("%s on %d threads: %d '%s'\n", path, nt, rc, err); fail(); }
+}
+
+static void test_binary_threads(void **s) {
+  const char *tmp = "build/bigbin.msh", *tmpa = "build/bigascii.msh";
+  size_t nn = 120000, ne = 90000, n;
+  char *b = malloc(200 << 20);
+  int v, t;
+  (void)s;
+  assert_non_null(b);
+  for (v = 0; v < 2; v++) {
+    int version = v ? 41 : 22;
+    hv_mesh m[3], ma;
+    n = make_big(b, version, 1, nn, ne, -1);
+    spit(tmp, b, n);
+    n = make_big(b, version, 0, nn, ne, -1);
+    spit(tmpa, b, n);
+    for (t = 0; t < 2; t++) read_threads(tmp, t + 1, &m[t], 0, NULL);
+    read_threads(tmpa, 2, &ma, 0, NULL);
+    assert_int_equal(m[0].nnodes, nn); assert_int_equal(m[0].nelem, ne);
+    assert_int_equal(m[0].conn[0], 0); /* tag 3 nn, the first node */
+    identical(&m[0], &m[1]);
+    identical(&m[0], &ma);
+    hv_mesh_free(&m[0]); hv_mesh_free(&m[1]); hv_mesh_free(&ma);
+    if (v == 0) { /* a negative node number in the second half: reported by whichever thread finds it */
+      n = make_big(b, version, 1, nn, ne, 70000);
+      spit(tmp, b, n);
+      for (t = 0; t < 2; t++) read_threads(tmp, t + 1, &m[2], HV_EFORMAT, "negative node number -4");
+    }
+  }
+  free(b);
+  remove(tmp); remove(tmpa);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(test_parse_double),
@@ -457,6 +724,13 @@ int main(void) {
     cmocka_unit_test(test_fast_path_numbers),
     cmocka_unit_test(test_large_undefined_node),
     cmocka_unit_test(test_fast_path_mutations),
+    cmocka_unit_test(test_hostile_table),
+    cmocka_unit_test(test_truncated_binary_small),
+    cmocka_unit_test(test_node_block_wrap),
+    cmocka_unit_test(test_sparse_tags),
+    cmocka_unit_test(test_arguments),
+    cmocka_unit_test(test_section_order),
+    cmocka_unit_test(test_binary_threads),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -1,0 +1,242 @@
+#!/usr/bin/env python3
+"""Write the hostile and malformed Gmsh .msh files of tests/data/bad/ (Python
+standard library only) and the table tests/data/bad/msh_errors.txt of what
+the reader must say about each: FILE<TAB>text the message must contain.
+
+Run from the repository root:  python3 tools/make_bad_msh.py
+Each file is small; the large inputs of the memory tests are generated at run
+time by tests/cli_test.sh and tests/test_io_msh.c.  Files that must read
+(ok-*.msh) get no line in the table.
+"""
+import os
+import struct
+
+OUT = "tests/data/bad"
+TABLE = os.path.join(OUT, "msh_errors.txt")
+M64 = 2**64 - 1
+
+
+class Bin:
+    """binary fields of one byte order ('<' or '>')"""
+
+    def __init__(self, order="<"):
+        self.o = order
+
+    def i32(self, *v):
+        return struct.pack(self.o + "%di" % len(v), *v)
+
+    def u64(self, *v):
+        return struct.pack(self.o + "%dQ" % len(v), *v)
+
+    def f64(self, *v):
+        return struct.pack(self.o + "%dd" % len(v), *v)
+
+
+def head41(b, binary=1):
+    s = b"$MeshFormat\n4.1 %d 8\n" % binary
+    if binary:
+        s += b.i32(1) + b"\n"
+    return s + b"$EndMeshFormat\n"
+
+
+def head22(b, binary=1):
+    s = b"$MeshFormat\n2.2 %d 8\n" % binary
+    if binary:
+        s += b.i32(1) + b"\n"
+    return s + b"$EndMeshFormat\n"
+
+
+TET = [(0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1)]
+
+
+def nodes41(b, blocks, nn=None, lo=1, hi=None):
+    """blocks: (dim, tag, parametric, tags, coords (flat), count or None)"""
+    total = sum(len(t) for _, _, _, t, _, _ in blocks)
+    s = b"$Nodes\n" + b.u64(len(blocks), total if nn is None else nn, lo, hi if hi is not None else total)
+    for d, tag, par, tags, xyz, cnt in blocks:
+        s += b.i32(d, tag, par) + b.u64(len(tags) if cnt is None else cnt) + b.u64(*tags) + b.f64(*xyz)
+    return s + b"\n$EndNodes\n"
+
+
+def elems41(b, blocks, ne=None):
+    """blocks: (dim, tag, type, [(tag, nodes...)], count or None)"""
+    total = sum(len(e) for _, _, _, e, _ in blocks)
+    s = b"$Elements\n" + b.u64(len(blocks), total if ne is None else ne, 1, max(total, 1))
+    for d, tag, typ, els, cnt in blocks:
+        s += b.i32(d, tag, typ) + b.u64(len(els) if cnt is None else cnt)
+        for e in els:
+            s += b.u64(*e)
+    return s + b"\n$EndElements\n"
+
+
+def tet_nodes41(b, **kw):
+    return nodes41(b, [(3, 1, 0, [1, 2, 3, 4], [c for p in TET for c in p], None)], **kw)
+
+
+def tet_elems41(b, **kw):
+    return elems41(b, [(3, 1, 4, [(1, 1, 2, 3, 4)], None)], **kw)
+
+
+def ascii41(nodes, elems):
+    return ("$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n%s$EndNodes\n$Elements\n%s$EndElements\n"
+            % (nodes, elems)).encode()
+
+
+def ascii22(body):
+    return ("$MeshFormat\n2.2 0 8\n$EndMeshFormat\n" + body).encode()
+
+
+N22 = "$Nodes\n4\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0 0 1\n$EndNodes\n"
+N41 = "1 4 1 4\n3 1 0 4\n1\n2\n3\n4\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n"
+
+
+def tet41(b, nodes_kw=None, elems_kw=None):
+    return head41(b) + tet_nodes41(b, **(nodes_kw or {})) + tet_elems41(b, **(elems_kw or {}))
+
+
+def v22b_nodes(b, recs, n=None):
+    s = b"$Nodes\n%d\n" % (len(recs) if n is None else n)
+    for t, x, y, z in recs:
+        s += b.i32(t) + b.f64(x, y, z)
+    return s + b"\n$EndNodes\n"
+
+
+def v22b_elems(b, typ, els, ntags=0, cnt=None, ne=None):
+    """one block: els = [(number, [tags], [nodes])]"""
+    s = b"$Elements\n%d\n" % (len(els) if ne is None else ne)
+    s += b.i32(typ, len(els) if cnt is None else cnt, ntags)
+    for num, tags, nodes in els:
+        s += b.i32(num, *tags) + b.i32(*nodes)
+    return s + b"\n$EndElements\n"
+
+
+TET22 = [(1, 0, 0, 0), (2, 1, 0, 0), (3, 0, 1, 0), (4, 0, 0, 1)]
+
+
+def hex_nodes(n):
+    """n^3 equispaced nodes of [0,1]^3 in any order (the elements are skipped)"""
+    return [(i / (n - 1), j / (n - 1), k / (n - 1)) for k in range(n) for j in range(n) for i in range(n)]
+
+
+def cases():
+    """(file name, bytes, expected message or None when the file must read)"""
+    le, be = Bin("<"), Bin(">")
+    xyz = [c for p in TET for c in p]
+    c = []
+
+    def bad(name, data, msg, line):
+        c.append((name, data, "%s:%d: %s" % (name, line, msg)))
+
+    # ---- binary 4.1: counts against the data, and wrapping sums ----
+    # a second node block of 2^64 - 1 nodes: total + count wrapped, heap overflow
+    # (4096 more bytes of tags: the write went that far past the arrays)
+    bad("v41b-node-block-wrap.msh",
+        head41(le) + nodes41(le, [(3, 1, 0, [1], [0, 0, 0], None),
+                                  (3, 1, 0, [2, 3, 4] + [5] * 512, xyz[3:], M64)], nn=4) + tet_elems41(le),
+        "node blocks hold more nodes than the 4 announced", 6)
+    bad("v41b-nodes-huge.msh", tet41(le, {"nn": 10**12}), "nodes: 1000000000000 announced, but the", 6)
+    bad("v41b-nodes-max.msh", tet41(le, {"nn": M64}), "nodes: 18446744073709551615 announced", 6)
+    bad("v41b-node-blocks-max.msh",
+        head41(le) + b"$Nodes\n" + le.u64(M64, 4, 1, 4) + le.i32(3, 1, 0) + le.u64(4, 1, 2, 3, 4) + le.f64(*xyz)
+        + b"\n$EndNodes\n" + tet_elems41(le), "node blocks: 18446744073709551615 announced", 6)
+    # parametric: 3 more coordinates a node, which the block lacks
+    bad("v41b-node-block-short.msh", head41(le) + nodes41(le, [(3, 1, 1, [1, 2, 3, 4], xyz, None)]),
+        "nodes in the block: 4 announced, but", 6)
+    bad("v41b-elems-max.msh", tet41(le, elems_kw={"ne": M64}), "elements: 18446744073709551615 announced", 9)
+    bad("v41b-elem-block-wrap.msh",
+        head41(le) + tet_nodes41(le) + elems41(le, [(3, 1, 4, [(1, 1, 2, 3, 4)], None),
+                                                   (3, 1, 4, [(2, 1, 2, 3, 4)] * 40, M64)], ne=2),
+        "element blocks hold more elements than the 2 announced", 9)
+    bad("v41b-elem-block-short.msh",
+        head41(le) + tet_nodes41(le) + elems41(le, [(3, 1, 4, [(1, 1, 2, 3, 4)] * 3, 10)], ne=10),
+        "elements in the block: 10 announced, but", 9)
+    # 10^17 entities, 2^64 - 1 physical tags
+    ent = b"$Entities\n" + le.u64(10**17, 0, 0, 0) + b"\n$EndEntities\n"
+    bad("v41b-entities-huge.msh", head41(le) + ent + tet_nodes41(le) + tet_elems41(le),
+        "entities: 100000000000000000 announced", 6)
+    ent = b"$Entities\n" + le.u64(1, 0, 0, 0) + le.i32(1) + le.f64(0, 0, 0) + le.u64(M64) + b"\n$EndEntities\n"
+    bad("v41b-physical-max.msh", head41(le) + ent + tet_nodes41(le) + tet_elems41(le),
+        "physical tags: 18446744073709551615 announced", 6)
+    bad("v41b-entity-dim.msh", head41(le) + nodes41(le, [(7, 1, 0, [1, 2, 3, 4], xyz, None)]) + tet_elems41(le),
+        "entity dimension 7 out of range", 6)
+    bad("v41b-unknown-type.msh", head41(le) + tet_nodes41(le) + elems41(le, [(3, 1, 999, [(1, 1, 2, 3, 4)], None)]),
+        "unknown element type 999 (element 1)", 9)
+    bad("v41b-unknown-node.msh", head41(le) + tet_nodes41(le) + elems41(le, [(3, 1, 4, [(1, 1, 2, 3, 99)], None)]),
+        "element 1 refers to node 99, which is not defined", 9)
+    bad("v41b-duplicate-node.msh", head41(le) + nodes41(le, [(3, 1, 0, [1, 2, 2, 4], xyz, None)]) + tet_elems41(le),
+        "node tag 2 defined twice in $Nodes", 5)
+    bad("v41b-big-endian-huge.msh", tet41(be, {"nn": 10**15}), "nodes: 1000000000000000 announced", 6)
+    bad("v41b-bad-marker.msh", tet41(le).replace(le.i32(1) + b"\n", le.i32(2) + b"\n", 1),
+        "bad endianness marker in binary file", 3)
+    bad("v41b-cut-header.msh", (head41(le) + b"$Nodes\n" + le.u64(1, 4))[:-3],
+        "unexpected end of file in binary data: expected the number of nodes", 6)
+
+    # ---- binary 2.2 ----
+    bad("v22b-nodes-huge.msh", head22(le) + v22b_nodes(le, TET22, n=10**9), "nodes: 1000000000 announced", 6)
+    bad("v22b-negative-node.msh", head22(le) + v22b_nodes(le, TET22[:3] + [(-5, 0, 0, 1)])
+        + v22b_elems(le, 4, [(1, [], [1, 2, 3, 4])]), "negative node number -5", 7)
+    bad("v22b-tags-huge.msh", head22(le) + v22b_nodes(le, TET22) + v22b_elems(le, 4, [(1, [], [1, 2, 3, 4])],
+                                                                          ntags=2**31 - 1),
+        "elements in the block: 1 announced", 11)
+    bad("v22b-element-negative-node.msh", head22(le) + v22b_nodes(le, TET22)
+        + v22b_elems(le, 4, [(1, [0], [1, 2, 3, 4]), (2, [0], [1, 2, -3, 4])], ntags=1),
+        "negative node number -3", 11)
+    bad("v22b-negative-count.msh", head22(le) + v22b_nodes(le, TET22)
+        + v22b_elems(le, 4, [(1, [], [1, 2, 3, 4])], cnt=-1), "an element count must not be negative (-1)", 11)
+    bad("v22b-elems-huge.msh", head22(le) + v22b_nodes(le, TET22) + b"$Elements\n2000000000\n" + le.i32(4, 1, 0),
+        "elements: 2000000000 announced", 10)
+
+    # ---- ASCII ----
+    # elements of 120 nodes (tetrahedra of order 7) on blank lines: the parallel
+    # path sized its node array by the claim (960 bytes per line of 3 bytes)
+    bad("a41-blank-elements.msh", ascii41(N41, "1 500 1 500\n3 1 72 500\n" + "  \n" * 500),
+        "section ended early: expected an element tag, found '$EndElements'", 519)
+    # the same in 2.2: lines claiming 120 nodes and holding none
+    bad("a22-short-elements.msh", ascii22(N22 + "$Elements\n400\n" + "1 72 0\n" * 400 + "$EndElements\n"),
+        "section ended early: expected a node tag, found '$EndElements'", 413)
+    bad("a22-nodes-huge.msh", ascii22("$Nodes\n1000000000000\n1 0 0 0\n$EndNodes\n"),
+        "nodes: 1000000000000 announced, but the 19 bytes left in the file hold at most 2", 5)
+    bad("a41-node-blocks-huge.msh", ascii41("1000000000000 4 1 4\n" + N41.split("\n", 1)[1], "1 1 1 1\n3 1 4 1\n1 1 2 3 4\n"),
+        "node blocks: 1000000000000 announced", 5)
+    bad("a22-elems-huge.msh", ascii22(N22 + "$Elements\n999999999999\n1 4 0 1 2 3 4\n$EndElements\n"),
+        "elements: 999999999999 announced", 12)
+    bad("a22-negative-count.msh", ascii22("$Nodes\n-4\n" + N22.split("\n", 2)[2]), "the number of nodes must not be negative (-4)", 5)
+    bad("a41-negative-block.msh", ascii41("1 4 1 4\n3 1 0 -1\n", "0 0 0 0\n"), "a node count must not be negative (-1)", 6)
+    bad("a22-negative-node.msh", ascii22(N22 + "$Elements\n1\n1 4 0 1 2 3 -7\n$EndElements\n"),
+        "a node tag must not be negative (-7)", 13)
+    bad("a22-duplicate-node.msh", ascii22(N22.replace("4 0 0 1", "2 0 0 1") + "$Elements\n1\n1 4 0 1 2 3 2\n$EndElements\n"),
+        "node tag 2 defined twice in $Nodes", 4)
+    bad("a22-second-nodes.msh", ascii22("$Nodes\n0\n$EndNodes\n" + N22 + "$Elements\n1\n1 4 0 1 2 3 4\n$EndElements\n"),
+        "a second $Nodes section", 7)
+    bad("a41-zero-blocks.msh", ascii41("0 4 1 4\n", "0 0 0 0\n"), "node blocks hold 0 nodes, 4 announced", 5)
+    bad("a22-zero-nodes.msh", ascii22("$Nodes\n0\n$EndNodes\n$Elements\n1\n1 4 0 1 2 3 4\n$EndElements\n"),
+        "element 1 refers to node 1, which is not defined", 9)
+    bad("a22-nul-number.msh", ascii22(N22.replace("3 0 1 0", "3 0 1\0.5 0") + "$Elements\n0\n$EndElements\n"),
+        "a NUL byte where a coordinate was expected, in '1?.5'", 8)
+    bad("a22-nul-header.msh", ascii22(N22.replace("$Nodes", "$Nodes\0x") + "$Elements\n0\n$EndElements\n"),
+        "expected a section header ($Name), found '$Nodes?x'", 4)
+    bad("a22-long-token.msh", ascii22(N22 + "$Elements\n1\n1 4 0 1 2 3 " + "4" * 5000 + "\n$EndElements\n"),
+        "expected a node tag (an integer), found '4444", 13)
+
+    # sparse and huge node tags (a sorted map, not a table of 10^18 entries)
+    c.append(("ok-v41b-sparse-tags.msh", head41(le) + nodes41(le, [(3, 1, 0, [1, 10**18, 2**63, M64], xyz, None)])
+              + elems41(le, [(3, 1, 4, [(1, 1, 10**18, 2**63, M64)], None)]), None))
+    return c
+
+
+def main():
+    os.makedirs(OUT, exist_ok=True)
+    rows = ["# tests/data/bad files of the .msh reader and what their message must contain",
+            "# (files of tools/make_bad_msh.py, which writes this table, and bad-section.msh)",
+            "bad-section.msh\tbad-section.msh:10: expected $EndNodes"]
+    for name, data, want in cases():
+        with open(os.path.join(OUT, name), "wb") as f:
+            f.write(data)
+        if want is not None:
+            rows.append("%s\t%s" % (name, want))
+    with open(TABLE, "w") as f:
+        f.write("\n".join(rows) + "\n")
+
+
+if __name__ == "__main__":
+    main()
