@@ -596,7 +596,7 @@ static int cut(rd_t *r, segs_t *S, size_t count, seg_t proto) {
 static inline int elem22_head(const char **pp, const char *e, long long *tag, int *type, int *nn, long long *ntags) {
   long long t;
   if (!ln_int(pp, e, tag) || !ln_int(pp, e, &t) || !ln_int(pp, e, ntags)) return 0;
-  if (*ntags < 0 || *ntags > 1000 || !known_type(t, nn) || *nn > 128) return 0;
+  if (*ntags < 0 || *ntags > 1000 || !known_type(t, nn)) return 0;
   *type = (int)t;
   return 1;
 }
@@ -726,7 +726,7 @@ static int fast_elements(rd_t *r, build_t *b, size_t nb, size_t ne) {
     int nn = 0;
     const char *s;
     ok = ln_header(r, h, 4) && h[3] >= 0 && (size_t)h[3] <= ne - total && /* the type is checked per element: */
-         (!h[3] || (known_type(h[2], &nn) && nn <= 128));
+         (!h[3] || known_type(h[2], &nn));
     if (!ok) break;
     proto.kind = SG_ELEM41; proto.aux = (int)h[2]; proto.nn = nn;
     proto.first = total; proto.cbase = nconn;
@@ -934,7 +934,6 @@ static int bin_elements(rd_t *r, build_t *b, long long type, size_t cnt, size_t 
     else if (get_int(r, &tag, "an element number")) return r->rc;
     return fail(r, "unknown element type %lld (element %lld)", type, tag);
   }
-  if (nn > 128) return fail(r, "element type %lld has too many nodes", type);
   if (v41) per = 8 * (1 + (size_t)nn);
   else if (hv__add_ovf(ntags, 1 + (size_t)nn, &per) || hv__mul_ovf(per, 4, &per)) per = SIZE_MAX;
   if (need(r, cnt, per, "elements in the block")) return r->rc;
@@ -1024,7 +1023,8 @@ static int read_elements(rd_t *r, build_t *b) {
       }
       if (!known_type(type, &nn))
         return fail(r, "unknown element type %lld (element %lld)", type, tag);
-      if (nn > 128) return fail(r, "element type %lld has too many nodes", type);
+      /* any node count (up to Gmsh's 1000): types this tool does not
+       * certify are kept and skipped; room for one element is bounded */
       if (reserve(r, b, 1, (size_t)nn)) return r->rc;
       cn = m->conn + m->conn_ptr[m->nelem];
       for (k = 0; k < nn; k++) if (get_size(r, &cn[k], "a node tag")) return r->rc;

@@ -159,6 +159,18 @@ for tab in tests/data/bad/*_errors.txt; do
   done < "$tab"
 done
 
+# Gmsh types of more than 128 nodes (hexahedra of 125, 216, 1000) beside tets:
+# read, skipped and counted by type (tools/make_bad_msh.py): file valid skipped n1000
+for spec in "sk-v22-big-types.msh 1 3 1" "sk-v22b-big-types.msh 1 2 1" "sk-v41b-big-types.msh 2 3 2" \
+            "sk-v41b-big-types-be.msh 2 3 2"; do
+  set -- $spec
+  check_counts "tests/data/bad/$1" "$2" 0 "$3"
+  "$HV" --json "tests/data/bad/$1" > "$T/sk.json"
+  if grep -q "\"98\": {\"name\": \"Hexahedron 1000\", \"lower_dimension\": 0, \"unsupported\": $4," "$T/sk.json" &&
+     grep -q '"93": {"name": "Hexahedron 125", "lower_dimension": 0, "unsupported": 1,' "$T/sk.json"; then ok
+  else ko "$1: skipped_types $(grep -o '"skipped_types": {[^]]*' "$T/sk.json" | head -c 300)"; fi
+done
+
 # .msh claims the data cannot hold, in 2-16 MB files made here: file:line and
 # exit 3 in a 2 GB address space, not "out of memory" (they asked for 2.1-2.2 GB:
 # 120-node elements on empty lines, on lines of blanks, on lines of 3 fields).

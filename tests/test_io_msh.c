@@ -493,11 +493,12 @@ static int read_bytes(const char *b, size_t n, hv_mesh *m, char *err, size_t err
   return rc;
 }
 
-/* every prefix of the small binary files fails with
+/* every prefix of the small binary files (little- and big-endian) fails with
  * "file:line: message"; a change to any byte of their first 300 fails or
  * reads (ASan and UBSan check the rest in `make SAN=1 test`) */
 static void test_truncated_binary_small(void **s) {
-  static const char *f[] = {D "bad/ok-v41b-sparse-tags.msh", D "box-tet10-v22-bin.msh", D "box-tet10-v41-bin.msh"};
+  static const char *f[] = {D "bad/sk-v41b-big-types.msh", D "bad/sk-v41b-big-types-be.msh", D "bad/sk-v22b-big-types.msh",
+                            D "bad/ok-v41b-sparse-tags.msh", D "box-tet10-v22-bin.msh"};
   size_t i, n, cut;
   (void)s;
   for (i = 0; i < sizeof f / sizeof *f; i++) {
@@ -546,6 +547,45 @@ static void test_node_block_wrap(void **s) {
   assert_int_equal(read_bytes(b, n, &m, err, sizeof err), HV_EFORMAT);
   if (!strstr(err, "mem.msh:6: node blocks hold more nodes than the 4 announced")) { print_error("%s\n", err); fail(); }
   free(b);
+}
+
+/* elements of more than 128 nodes (Gmsh hexahedra of 125, 216 and 1000 nodes)
+ * are kept with their nodes and skipped as unsupported, in all encodings */
+static void test_big_types(void **s) {
+  static const char *f[] = {D "bad/sk-v41b-big-types.msh", D "bad/sk-v41b-big-types-be.msh"};
+  hv_mesh m, m2;
+  char err[512];
+  size_t i;
+  (void)s;
+  assert_int_equal(hv_read_msh(D "bad/sk-v22-big-types.msh", &m, err, sizeof err), 0);
+  assert_int_equal(m.nelem, 4); assert_int_equal(m.nnodes, 1004); assert_int_equal(m.dim, 3);
+  assert_int_equal(m.gmsh_type[1], 93); assert_int_equal(m.gmsh_type[2], 98); assert_int_equal(m.gmsh_type[3], 94);
+  assert_int_equal(m.conn_ptr[2] - m.conn_ptr[1], 125);
+  assert_int_equal(m.conn_ptr[3] - m.conn_ptr[2], 1000);
+  assert_int_equal(m.conn_ptr[4] - m.conn_ptr[3], 216);
+  assert_int_equal(m.conn[m.conn_ptr[2] + 999], 1003);
+  assert_int_equal(hv_mesh_skip_reason(&m, 0), 0);
+  for (i = 1; i < 4; i++) assert_int_equal(hv_mesh_skip_reason(&m, i), HV_SKIP_UNSUPPORTED);
+  assert_int_equal(hv_read_msh(D "bad/sk-v22b-big-types.msh", &m2, err, sizeof err), 0);
+  assert_int_equal(m2.nelem, 3);
+  assert_int_equal(m2.gmsh_type[1], 98); assert_int_equal(m2.gmsh_type[2], 93);
+  assert_true(memcmp(m.conn + m.conn_ptr[2], m2.conn + m2.conn_ptr[1], 1000 * sizeof(size_t)) == 0);
+  assert_true(memcmp(m.xyz, m2.xyz, 3 * 1004 * sizeof(double)) == 0);
+  hv_mesh_free(&m2);
+  hv_mesh_free(&m);
+  for (i = 0; i < 2; i++) {
+    hv_mesh *p = i ? &m2 : &m;
+    assert_int_equal(hv_read_msh(f[i], p, err, sizeof err), 0);
+    assert_int_equal(p->nelem, 5);
+    assert_int_equal(p->gmsh_type[2], 98); assert_int_equal(p->gmsh_type[3], 98);
+    assert_int_equal(p->tag[3], 5);
+    assert_int_equal(p->conn_ptr[4] - p->conn_ptr[3], 1000);
+    assert_true(p->xyz[3 * 3 + 2] == 1.0 && p->xyz[3 * 1003] == 1.0);
+  }
+  identical(&m, &m2); /* little- and big-endian */
+  hv_mesh_free(&m); hv_mesh_free(&m2);
+  both_ways(D "bad/sk-v22-big-types.msh", 1);
+  assert_int_equal(both_ways(D "bad/sk-v22-big-types.msh", HV__MSH_SEG), 2);
 }
 
 /* node tags up to 2^64 - 1 are mapped by sorting, not by a table of that size */
@@ -727,6 +767,7 @@ int main(void) {
     cmocka_unit_test(test_hostile_table),
     cmocka_unit_test(test_truncated_binary_small),
     cmocka_unit_test(test_node_block_wrap),
+    cmocka_unit_test(test_big_types),
     cmocka_unit_test(test_sparse_tags),
     cmocka_unit_test(test_arguments),
     cmocka_unit_test(test_section_order),

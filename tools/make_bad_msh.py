@@ -6,7 +6,7 @@ the reader must say about each: FILE<TAB>text the message must contain.
 Run from the repository root:  python3 tools/make_bad_msh.py
 Each file is small; the large inputs of the memory tests are generated at run
 time by tests/cli_test.sh and tests/test_io_msh.c.  Files that must read
-(ok-*.msh) get no line in the table.
+(sk-*.msh: supported elements beside skipped ones) get no line in the table.
 """
 import os
 import struct
@@ -218,6 +218,24 @@ def cases():
     bad("a22-long-token.msh", ascii22(N22 + "$Elements\n1\n1 4 0 1 2 3 " + "4" * 5000 + "\n$EndElements\n"),
         "expected a node tag (an integer), found '4444", 13)
 
+    # ---- files that read: types of more than 128 nodes are kept and skipped ----
+    h = hex_nodes(10)  # 1000 nodes
+    body = "$Nodes\n%d\n" % (4 + len(h)) + "".join("%d 0 0 0\n" % t for t in (1, 2, 3)) + "4 0 0 1\n"
+    body += "".join("%d %.17g %.17g %.17g\n" % (i + 5, x, y, z) for i, (x, y, z) in enumerate(h)) + "$EndNodes\n"
+    body = body.replace("2 0 0 0", "2 1 0 0", 1).replace("3 0 0 0", "3 0 1 0", 1)
+    els = ["1 4 0 1 2 3 4", "2 93 0 " + " ".join(str(i + 5) for i in range(125)),
+           "3 98 0 " + " ".join(str(i + 5) for i in range(1000)), "4 94 0 " + " ".join(str(i + 5) for i in range(216))]
+    c.append(("sk-v22-big-types.msh", ascii22(body + "$Elements\n4\n" + "\n".join(els) + "\n$EndElements\n"), None))
+    tags = list(range(1, 5 + len(h)))
+    coords = xyz + [v for p in h for v in p]
+    for name, bo in (("sk-v41b-big-types.msh", le), ("sk-v41b-big-types-be.msh", be)):
+        c.append((name, head41(bo) + nodes41(bo, [(3, 1, 0, tags, coords, None)])
+                  + elems41(bo, [(3, 1, 4, [(1, 1, 2, 3, 4)], None), (3, 1, 93, [(2,) + tuple(range(5, 130))], None),
+                                 (3, 1, 98, [(3,) + tuple(range(5, 1005)), (5,) + tuple(range(5, 1005))], None),
+                                 (3, 1, 4, [(4, 1, 2, 3, 4)], None)]), None))
+    c.append(("sk-v22b-big-types.msh", head22(le) + v22b_nodes(le, TET22 + [(i + 5, x, y, z) for i, (x, y, z) in enumerate(h)])
+              + b"$Elements\n3\n" + le.i32(4, 1, 1, 1, 7, 1, 2, 3, 4) + le.i32(98, 1, 1, 2, 7, *range(5, 1005))
+              + le.i32(93, 1, 0, 3, *range(5, 130)) + b"\n$EndElements\n", None))
     # sparse and huge node tags (a sorted map, not a table of 10^18 entries)
     c.append(("ok-v41b-sparse-tags.msh", head41(le) + nodes41(le, [(3, 1, 0, [1, 10**18, 2**63, M64], xyz, None)])
               + elems41(le, [(3, 1, 4, [(1, 1, 10**18, 2**63, M64)], None)]), None))
