@@ -344,7 +344,7 @@ static int reserve(rd_t *r, build_t *b, size_t ne, size_t nc) {
     if (m->nelem == 0) m->conn_ptr[0] = 0;
   }
   if (hv__add_ovf(off, nc, &want)) return nomem(r, "the element nodes");
-  if (want > b->cap_c) {
+  if (want > b->cap_c || !m->conn) { /* never NULL: conn + offset is taken for types of 0 nodes too */
     size_t c = b->cap_c ? 2 * b->cap_c : 8192;
     if (c < want) c = want;
     if (hv__array_ovf(c, sizeof(size_t), 0, &bytes)) return nomem(r, "the element nodes");
@@ -608,7 +608,7 @@ static int parse_seg(seg_t *s, build_t *b, const char *e, int pass) {
   size_t i, j = s->first, c = s->cbase;
   int k;
   for (i = 0; i < s->count; i++, j++) {
-    double *x = m->xyz + 3 * j;
+    double *x = s->kind <= SG_XYZ ? m->xyz + 3 * j : NULL; /* elements may come before nodes: xyz NULL */
     long long t, ntags;
     int type, nn;
     switch (s->kind) {

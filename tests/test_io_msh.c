@@ -639,6 +639,17 @@ static void test_section_order(void **s) {
   assert_int_equal(a.nnodes, 0); assert_int_equal(a.nelem, 0); assert_non_null(a.conn_ptr);
   hv_mesh_free(&a);
   assert_int_equal(both_ways(tmp, 1), 2);
+  /* elements before nodes, of a type without nodes (133), no node at all: the
+   * parallel path took xyz + 3 j of a NULL xyz, the token parser conn + 0 of a
+   * NULL conn (UB that clang's -fsanitize=undefined reports) */
+  n = snprintf(buf, sizeof buf, "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Elements\n2\n1 133 0\n2 133 0\n$EndElements\n"
+               "$Nodes\n0\n$EndNodes\n");
+  spit(tmp, buf, (size_t)n);
+  assert_int_equal(both_ways(tmp, 1), 2);
+  assert_int_equal(hv__read_msh(tmp, &a, err, sizeof err, 0, NULL), 0);
+  assert_int_equal(a.nelem, 2); assert_int_equal(a.conn_ptr[2], 0); assert_non_null(a.conn);
+  assert_int_equal(hv_mesh_skip_reason(&a, 1), HV_SKIP_UNSUPPORTED);
+  hv_mesh_free(&a);
   remove(tmp);
 }
 
