@@ -464,7 +464,10 @@ int hv_certify_patch(hv_workspace *ws, const hv_patch *p, const hv_options *opt,
         if (r->verdict == HV_INVALID) /* span reference -> patch parameters */
           for (d = 0; d < p->dim; d++) {
             double a = g.sval[d][sp.span[d]], b = g.sval[d][sp.span[d] + 1];
-            r->witness_ref[d] = a + (b - a) * r->witness_ref[d];
+            /* rounded (the exact witness is the dyadic point of the span's
+             * reference box), and kept inside the span: a + (b - a) t can
+             * round past b (fuzzing found 0.9 + 1 ulp for t = 1) */
+            r->witness_ref[d] = fmin(fmax(a + (b - a) * r->witness_ref[d], a), b);
           }
         if (worst && (r->verdict == HV_INVALID || (r->verdict == HV_UNDECIDED && *worst == HV_VALID)))
           *worst = r->verdict;
