@@ -32,12 +32,12 @@ ifeq ($(SAN),1)
 endif
 
 LIBSRC = src/bernstein.c src/elements.c src/jacobian.c src/exact.c src/certify.c \
-         src/batch.c src/io_msh.c src/error.c src/tables_gen.c src/kernels_gen.c src/nurbs.c src/io_mfem.c src/io_vtk.c src/vtk_gen.c src/io_file.c
+         src/batch.c src/io_msh.c src/error.c src/tables_gen.c src/kernels_gen.c src/nurbs.c src/io_mfem.c src/io_vtk.c src/vtk_gen.c src/io_file.c src/splits_gen.c
 LIBOBJ = $(LIBSRC:src/%.c=$(B)/obj/%.o)
 TESTS  = test_bernstein test_jacobian test_certify test_io_msh test_nurbs test_io_vtk
 TESTBIN = $(TESTS:%=$(B)/tests/%)
 
-.PHONY: all test check-deps demo bench install clean sanitize kernels fuzz fuzz-long fuzz-build fuzz-corpus
+.PHONY: all test check-deps demo bench install clean sanitize kernels splits fuzz fuzz-long fuzz-build fuzz-corpus
 all: $(B)/hovalid $(B)/libhovalid.a
 
 $(B)/obj/%.o: src/%.c include/hovalid.h src/internal.h src/tables.h
@@ -78,6 +78,13 @@ demo: check-deps all
 kernels: $(B)/libhovalid.a
 	$(CC) $(CFLAGS) tools/gen_kernels.c -o $(B)/gen_kernels $(B)/libhovalid.a $(LDFLAGS) $(LDLIBS)
 	$(B)/gen_kernels > src/kernels_gen.c.new && mv src/kernels_gen.c.new src/kernels_gen.c
+
+# Regenerate the straight-line splits (needs only the compiler); the generator
+# links the library, so it is built with an empty splits_gen.c's worth of
+# lookups first time round (any existing file works: it only adds speed).
+splits: $(B)/libhovalid.a
+	$(CC) $(CFLAGS) tools/gen_splits.c -o $(B)/gen_splits $(B)/libhovalid.a $(LDFLAGS) $(LDLIBS)
+	$(B)/gen_splits > src/splits_gen.c.new && mv src/splits_gen.c.new src/splits_gen.c
 
 # Mutation fuzzing of the readers under ASan + UBSan (about 10 s with the build; not part of test).
 fuzz:

@@ -36,6 +36,7 @@ int hv__fpenv_check(void) {
 
 typedef struct {
   double lower;                   /* proved lower bound of the net (for ordering) */
+  double amax;                    /* float: max |coefficient| of the net */
   double err;                     /* float: bound on |coef - exact| */
   int shift;                      /* exact: coefficients are 2^shift times the net */
   int depth;
@@ -344,12 +345,22 @@ typedef struct {
 
 /* min and max |.| of a net; NaN (never > 0) when a coefficient is not finite
  * (see min_d) */
-static double net_min(const double *c, int n, double *amax) {
-  double m = INFINITY, a = 0, z = 0;
+static double net_min(const double *restrict c, int n, double *amax) {
+  /* two independent chains of each (min and max are exact: any order gives
+   * the same values; the sum only tests finiteness), branch-free */
+  double m0 = INFINITY, m1 = INFINITY, a0 = 0, a1 = 0, z0 = 0, z1 = 0;
   int i;
-  for (i = 0; i < n; i++) { if (c[i] < m) m = c[i]; if (fabs(c[i]) > a) a = fabs(c[i]); z += c[i]; }
-  *amax = a;
-  return m + (z - z);
+  for (i = 0; i + 2 <= n; i += 2) {
+    double x = c[i], y = c[i + 1], ax = fabs(x), ay = fabs(y);
+    /* accumulator first: one minsd / maxsd each, no register copies */
+    m0 = m0 < x ? m0 : x; m1 = m1 < y ? m1 : y;
+    a0 = a0 > ax ? a0 : ax; a1 = a1 > ay ? a1 : ay;
+    z0 += x; z1 += y;
+  }
+  if (i < n) { double x = c[i]; m0 = x < m0 ? x : m0; a0 = fabs(x) > a0 ? fabs(x) : a0; z0 += x; }
+  *amax = a1 > a0 ? a1 : a0;
+  double z = z0 + z1;
+  return (m1 < m0 ? m1 : m0) + (z - z);
 }
 
 /* J at one point of the reference element, from the float net c of the whole
@@ -438,6 +449,7 @@ static int loop_d(loop_t *L, const double *N, double err, int allow_escalate) {
   root_geometry(pl, &nd[0]);
   nd[0].err = err; nd[0].depth = 0;
   nd[0].lower = hv__down(net_min(N, nj, &amax) - err);
+  nd[0].amax = amax;
   nslot = 1;
   hp.h = ws->heap; hp.n = 0; hp.nd = nd;
   heap_push(&hp, 0);
@@ -480,7 +492,7 @@ static int loop_d(loop_t *L, const double *N, double err, int allow_escalate) {
       if (L->stuck) { L->lower = L->stuck_lower; return LOOP_UNDECIDED; }
       L->lower = cur->lower; return LOOP_VALID;
     }
-    (void)net_min(c, nj, &amax);
+    amax = cur->amax;
     /* double cannot go on: a corner sign within the error, or precision lost */
     if (amb || cur->err > amax * 0x1p-26) {
       if (allow_escalate) return LOOP_ESCALATE;
@@ -516,9 +528,8 @@ static int loop_d(loop_t *L, const double *N, double err, int allow_escalate) {
     int deg = pl->jsp.fdeg[pl->split[sp].f];
     double e2 = hv__up(hv__up(cur->err + hv__up((deg + 1) * U * amax)) + 0x1p-1000);
     nd[ls].err = nd[rs].err = e2;
-    double a1, a2;
-    nd[ls].lower = hv__down(net_min(lc, nj, &a1) - e2);
-    nd[rs].lower = hv__down(net_min(rcf, nj, &a2) - e2);
+    nd[ls].lower = hv__down(net_min(lc, nj, &nd[ls].amax) - e2);
+    nd[rs].lower = hv__down(net_min(rcf, nj, &nd[rs].amax) - e2);
     /* slot s is free again */
     ws->freel[nfree++] = s;
     heap_push(&hp, ls);
@@ -902,6 +913,12 @@ int hv__certify_plan(hv_workspace *ws, const hv__plan *pl, int lagrange, const d
 int hv__certify_net(hv_workspace *ws, const hv__plan *pl, int lagrange, const double *xyz,
                     const double *w, const hv__netsrc *src, const hv_options *opt_in,
                     const double *Nin, double err, double scale, int sexp, hv_result *res) {
+  return hv__certify_net_after(ws, pl, lagrange, xyz, w, src, opt_in, Nin, err, scale, sexp, 0, res);
+}
+
+int hv__certify_net_after(hv_workspace *ws, const hv__plan *pl, int lagrange, const double *xyz,
+                          const double *w, const hv__netsrc *src, const hv_options *opt_in,
+                          const double *Nin, double err, double scale, int sexp, int tested, hv_result *res) {
   hv_options opt;
   loop_t L;
   int rc, nj, out;
@@ -912,7 +929,7 @@ int hv__certify_net(hv_workspace *ws, const hv__plan *pl, int lagrange, const do
   if (opt.exact == HV_EXACT_ALWAYS) return HV_ENOGMP;
   opt.exact = HV_EXACT_NEVER;
 #endif
-  if (opt.exact != HV_EXACT_ALWAYS && hv__sufficient(pl, Nin, 1, err, scale, sexp, res)) return 0;
+  if (opt.exact != HV_EXACT_ALWAYS && !tested && hv__sufficient(pl, Nin, 1, err, scale, sexp, res)) return 0;
   memset(res, 0, sizeof *res);
   res->jmin_lower = -INFINITY; res->jmin_upper = INFINITY;
   nj = pl->jsp.n;

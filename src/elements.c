@@ -298,6 +298,9 @@ static int plan_build_deg(const hv_context *ctx, hv__plan *pl, int shape, const 
       for (a = 0; a <= fdim[f]; a++)
         for (b = a + 1; b <= fdim[f]; b++)
           if ((rc = hv__lines_build(ctx, &pl->jsp, f, a, b, &pl->split[s++]))) return rc;
+    /* generated splits for the polynomial nets of common types (splits_gen.c
+     * is made from these very lines by tools/gen_splits.c) */
+    for (s = 0; s < pl->nsplit && !rational && gt; s++) pl->split[s].kern = hv__split_kernel_for(gt->gmsh, s);
   }
   pl->work = hv__jacobian_work(pl);
   /* Error constants of the float pipeline (derivation in jacobian.c). */

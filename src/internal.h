@@ -46,11 +46,17 @@ typedef struct {
 /* The lines along which one edge split runs: for factor f and edge (i, j) of
  * that factor, every set of coefficients with all other indices fixed and
  * a_i + a_j = s, listed from the i end (a_i = s) to the j end. */
+/* A generated straight-line split (splits_gen.c): the same doubles as the
+ * table-driven hv__split_d on the same lines. */
+typedef void (*hv__split_kernel)(const double *restrict in, double *restrict left, double *restrict right);
+hv__split_kernel hv__split_kernel_for(int gmsh_type, int split);
+
 typedef struct {
   int f, vi, vj;          /* factor and edge */
   int nlines;
   int *off;               /* nlines + 1 offsets into idx */
   int *idx;               /* flat indices */
+  hv__split_kernel kern;  /* NULL, or the generated split of these lines */
 } hv__lines;
 
 /* A bilinear product table A x B -> C: out[i * nb + j] = flat index in C. */
@@ -256,6 +262,11 @@ typedef struct hv__netsrc {
 int hv__certify_net(hv_workspace *ws, const hv__plan *pl, int lagrange, const double *xyz,
                     const double *w, const hv__netsrc *src, const hv_options *opt,
                     const double *N, double err, double scale, int sexp, hv_result *res);
+/* the same when the caller already ran the sufficient test on this net and it
+ * failed (tested = 1: it is not run again) */
+int hv__certify_net_after(hv_workspace *ws, const hv__plan *pl, int lagrange, const double *xyz,
+                          const double *w, const hv__netsrc *src, const hv_options *opt,
+                          const double *N, double err, double scale, int sexp, int tested, hv_result *res);
 
 /* io_file.c: an input file into a fresh buffer (*buf, *len bytes, NUL after
  * them; free() it).  "-" reads standard input; a non-regular file is refused

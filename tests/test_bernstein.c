@@ -145,6 +145,34 @@ static void test_split_exact(void **s) {
   }
 }
 
+/* The generated straight-line splits (splits_gen.c) give, bit for bit, what the
+ * table-driven split gives on the same lines, for every split of every plan
+ * that has them, on random nets (signs, magnitudes from 2^-40 to 2^40). */
+static void test_split_kernels(void **s) {
+  int ip, sp, rep, i, nk = 0;
+  (void)s;
+  for (ip = 0; ip < ctx->nplan; ip++) {
+    const hv__plan *pl = &ctx->plan[ip];
+    for (sp = 0; sp < pl->nsplit; sp++) {
+      hv__lines l = pl->split[sp];
+      if (!l.kern) continue;
+      nk++;
+      int n = pl->jsp.n;
+      double *in = malloc(sizeof(double) * n * 5), *a = in + n, *b = a + n, *c = b + n, *d = c + n;
+      for (rep = 0; rep < 20; rep++) {
+        for (i = 0; i < n; i++) in[i] = ldexp(rng_sym(), (int)(rng_u64() % 81) - 40);
+        hv__split_d(&l, in, a, b);       /* the kernel */
+        hv__lines g = l;
+        g.kern = NULL;
+        hv__split_d(&g, in, c, d);       /* the tables */
+        for (i = 0; i < n; i++) { assert_true(memcmp(&a[i], &c[i], 8) == 0); assert_true(memcmp(&b[i], &d[i], 8) == 0); }
+      }
+      free(in);
+    }
+  }
+  assert_true(nk >= 30); /* 12 types, their splits */
+}
+
 /* corner coefficients are the values at the vertices */
 static void test_corners(void **s) {
   int ip, ci;
@@ -170,6 +198,7 @@ int main(void) {
     cmocka_unit_test(test_product_rule),
     cmocka_unit_test(test_split_exact),
     cmocka_unit_test(test_corners),
+    cmocka_unit_test(test_split_kernels),
   };
   return cmocka_run_group_tests(tests, setup, teardown);
 }
