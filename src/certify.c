@@ -37,6 +37,7 @@ int hv__fpenv_check(void) {
 typedef struct {
   double lower;                   /* proved lower bound of the net (for ordering) */
   double amax;                    /* float: max |coefficient| of the net */
+  double jlo;                     /* exact: a proved lower bound of J on the piece (units of J) */
   double err;                     /* float: bound on |coef - exact| */
   int shift;                      /* exact: coefficients are 2^shift times the net */
   int depth;
@@ -432,6 +433,12 @@ static int probe(loop_t *L, const node_t *nd, const double *c, double err) {
   return 1;
 }
 
+/* The float loop's heap key is the piece's proved lower bound itself, so the
+ * first piece popped with a positive key proves all the others positive; a
+ * NaN bound (a coefficient NaN or infinite) would break the heap's order, so
+ * it becomes -inf: a true lower bound, popped first. */
+static inline double dkey(double lower) { return lower == lower ? lower : -INFINITY; }
+
 /* Float loop on the net N (nj doubles, uniform error bound err).
  * allow_escalate: return LOOP_ESCALATE when a needed sign is beyond double. */
 static int loop_d(loop_t *L, const double *N, double err, int allow_escalate) {
@@ -448,7 +455,7 @@ static int loop_d(loop_t *L, const double *N, double err, int allow_escalate) {
   memcpy(ws->pool, N, sizeof(double) * nj);
   root_geometry(pl, &nd[0]);
   nd[0].err = err; nd[0].depth = 0;
-  nd[0].lower = hv__down(net_min(N, nj, &amax) - err);
+  nd[0].lower = dkey(hv__down(net_min(N, nj, &amax) - err));
   nd[0].amax = amax;
   nslot = 1;
   hp.h = ws->heap; hp.n = 0; hp.nd = nd;
@@ -528,8 +535,8 @@ static int loop_d(loop_t *L, const double *N, double err, int allow_escalate) {
     int deg = pl->jsp.fdeg[pl->split[sp].f];
     double e2 = hv__up(hv__up(cur->err + hv__up((deg + 1) * U * amax)) + 0x1p-1000);
     nd[ls].err = nd[rs].err = e2;
-    nd[ls].lower = hv__down(net_min(lc, nj, &nd[ls].amax) - e2);
-    nd[rs].lower = hv__down(net_min(rcf, nj, &nd[rs].amax) - e2);
+    nd[ls].lower = dkey(hv__down(net_min(lc, nj, &nd[ls].amax) - e2));
+    nd[rs].lower = dkey(hv__down(net_min(rcf, nj, &nd[rs].amax) - e2));
     /* slot s is free again */
     ws->freel[nfree++] = s;
     heap_push(&hp, ls);
@@ -545,15 +552,6 @@ static int loop_d(loop_t *L, const double *N, double err, int allow_escalate) {
  * exponents are added apart: c = d 2^e with d truncated toward zero
  * (mpz_get_d_2exp: |d| in [1/2, 1), relative error below 2^-52 = 2u), fz =
  * fm 2^fe exactly (frexp). */
-
-/* approximate value, for ordering only */
-static double zval(mpz_t c, long shift, double fz) {
-  long e;
-  int fe;
-  double d = mpz_get_d_2exp(&e, c), fm = frexp(fz, &fe);
-  long E = e - shift + fe;
-  return ldexp(d * fm, (int)(E < -4000 ? -4000 : E > 4000 ? 4000 : E));
-}
 
 /* a double <= c 2^-shift fz (dir < 0) or >= it (dir > 0), proved.  For c > 0
  * going down: d fm (1 - 12u) rounded twice is at most c' fz (1 + 3u)(1 + u)^2
@@ -578,6 +576,18 @@ static double zbound(mpz_t c, long shift, double fz, int dir) {
   return r;
 }
 static double zdown(mpz_t c, long shift, double fz) { return zbound(c, shift, fz, -1); }
+
+/* The exact loop's heap key of a piece: a value increasing with c 2^-shift
+ * that never underflows or overflows (log2 of the magnitude, offset by 2^30
+ * apart from zero: |log2| stays far below 2^29 for any net hovalid makes).
+ * Only the order of the search depends on it; no decision does. */
+static double zkey(mpz_t c, long shift) {
+  long e;
+  int sg = mpz_sgn(c);
+  if (!sg) return 0;
+  double d = fabs(mpz_get_d_2exp(&e, c)), l = log2(d) + (double)(e - shift);
+  return sg > 0 ? 0x1p30 + l : -0x1p30 - l;
+}
 static double zup(mpz_t c, long shift, double fz) { return zbound(c, shift, fz, 1); }
 
 static int zmin(mpz_t *c, int n) {
@@ -586,12 +596,26 @@ static int zmin(mpz_t *c, int n) {
   return m;
 }
 
-/* Exact loop on the integer net N. */
+/* the least proved lower bound over the pieces still queued, and x */
+static double heap_jlo(const heap_t *hp, double x) {
+  int i;
+  for (i = 0; i < hp->n; i++) if (hp->nd[hp->h[i]].jlo < x) x = hp->nd[hp->h[i]].jlo;
+  return x;
+}
+
+/* Exact loop on the integer net N.  Unlike the float loop, whose keys are the
+ * proved lower bounds themselves (so the first piece popped with a positive
+ * key proves every other), the keys here only order the search (zkey): a
+ * piece popped with every coefficient > 0 is proved positive and set aside,
+ * and the element is valid when no piece is left.  (With keys in units of J,
+ * which underflowed for tiny elements, a positive piece popped first once
+ * ended the search as valid while another piece held a negative value.) */
 static int loop_z(loop_t *L, mpz_t *N) {
   const hv__plan *pl = L->pl;
   hv_workspace *ws = L->ws;
   int nj = L->nj, nfree = 0, nslot, rc, i;
   heap_t hp;
+  double pos_lower = INFINITY; /* the least lower bound of the pieces proved positive */
   L->upper = INFINITY; L->count = 0; L->inexact = 0; L->pos = 0; L->strict = 0;
   L->stuck = 0; L->stuck_lower = INFINITY; L->out_of_budget = 0;
   double root2 = root_len2(pl), len2;
@@ -600,12 +624,18 @@ static int loop_z(loop_t *L, mpz_t *N) {
   for (i = 0; i < nj; i++) mpz_set(ws->zpool[i], N[i]);
   root_geometry(pl, &nd[0]);
   nd[0].shift = 0; nd[0].depth = 0; nd[0].err = 0;
-  nd[0].lower = zval(N[zmin(N, nj)], -L->fze, L->fz);
+  i = zmin(N, nj);
+  nd[0].lower = zkey(N[i], 0);
+  nd[0].jlo = zdown(N[i], -L->fze, L->fz);
   nslot = 1;
   hp.h = ws->heap; hp.n = 0; hp.nd = nd;
   heap_push(&hp, 0);
   while (1) {
-    if (!hp.n) { L->lower = L->stuck_lower; return LOOP_UNDECIDED; }
+    if (!hp.n) {
+      if (L->stuck) { L->lower = fmin(L->stuck_lower, pos_lower); return LOOP_UNDECIDED; }
+      L->lower = pos_lower;
+      return LOOP_VALID;
+    }
     int s = heap_pop(&hp), ci;
     node_t *cur = &nd[s];
     mpz_t *c = ws->zpool + (size_t)s * nj;
@@ -621,23 +651,23 @@ static int loop_z(loop_t *L, mpz_t *N) {
     }
     if (neg >= 0) {
       corner_point(pl, cur, neg, L->witness);
-      L->lower = zdown(c[m], cur->shift - L->fze, L->fz);
+      L->lower = heap_jlo(&hp, fmin(fmin(cur->jlo, pos_lower), L->stuck_lower));
       return LOOP_INVALID;
     }
-    if (mpz_sgn(c[m]) > 0) {
-      if (L->stuck) { L->lower = L->stuck_lower; return LOOP_UNDECIDED; }
-      L->lower = zdown(c[m], cur->shift - L->fze, L->fz); return LOOP_VALID;
+    if (mpz_sgn(c[m]) > 0) { /* proved positive: set aside */
+      if (cur->jlo < pos_lower) pos_lower = cur->jlo;
+      ws->freel[nfree++] = s;
+      continue;
     }
     if (L->count >= L->opt->max_subdomains) {
-      L->lower = fmin(zdown(c[m], cur->shift - L->fze, L->fz), L->stuck_lower);
+      L->lower = heap_jlo(&hp, fmin(fmin(cur->jlo, pos_lower), L->stuck_lower));
       L->out_of_budget = 1;
       return LOOP_UNDECIDED;
     }
     int sp = choose_split(pl, cur, &len2), ls, rs;
     if (!can_split(pl, cur, sp, len2, root2, L->opt->max_depth)) {
-      double lo = zdown(c[m], cur->shift - L->fze, L->fz);
       L->stuck++;
-      if (lo < L->stuck_lower) L->stuck_lower = lo;
+      if (cur->jlo < L->stuck_lower) L->stuck_lower = cur->jlo;
       ws->freel[nfree++] = s;
       continue;
     }
@@ -653,8 +683,11 @@ static int loop_z(loop_t *L, mpz_t *N) {
     nd[ls].shift = nd[rs].shift = cur->shift + deg;
     nd[ls].err = nd[rs].err = 0;
     mpz_t *lc = ws->zpool + (size_t)ls * nj, *rz = ws->zpool + (size_t)rs * nj;
-    nd[ls].lower = zval(lc[zmin(lc, nj)], nd[ls].shift - L->fze, L->fz);
-    nd[rs].lower = zval(rz[zmin(rz, nj)], nd[rs].shift - L->fze, L->fz);
+    int ml = zmin(lc, nj), mr = zmin(rz, nj);
+    nd[ls].lower = zkey(lc[ml], nd[ls].shift);
+    nd[rs].lower = zkey(rz[mr], nd[rs].shift);
+    nd[ls].jlo = zdown(lc[ml], nd[ls].shift - L->fze, L->fz);
+    nd[rs].jlo = zdown(rz[mr], nd[rs].shift - L->fze, L->fz);
     ws->freel[nfree++] = s;
     heap_push(&hp, ls);
     heap_push(&hp, rs);

@@ -514,6 +514,36 @@ static void test_bounds_any_scale(void **s) {
   }
 }
 
+/* Verdicts do not depend on the scale, in exact arithmetic too: elements
+ * scaled so that J is about 2^-1150 (below the doubles: the exact loop's ordering keys once
+ * underflowed to 0, a positive piece was popped first and a tangled element
+ * was called valid -- found by fuzz_certify) and 2^300. */
+static void test_exact_any_scale(void **s) {
+  static const hv_elemtype types[] = {{HV_TET, 2, 0}, {HV_TRI, 3, 0}, {HV_HEX, 2, 0}, {HV_TET, 4, 1}, {HV_PRISM, 2, 0}};
+  int ti, rep, i, ninv = 0, nsub = 0;
+  (void)s;
+  for (ti = 0; ti < 5; ti++) {
+    const hv_elemtype *t = &types[ti];
+    int nn = hv_type_nnodes(t), n = hv_shape_dim(t->shape);
+    for (rep = 0; rep < 40; rep++) {
+      double x[64 * 3], y[64 * 3];
+      make_element(t, 0.15, x);
+      hv_result r0 = run(t, x, NULL, HV_EXACT_ALWAYS);
+      if (r0.verdict == HV_UNDECIDED) continue;
+      ninv += r0.verdict == HV_INVALID; nsub += r0.subdomains > 1;
+      int ks[2] = {-1150 / n, 300}, k; /* J about 2^-1150: below the doubles */
+      for (k = 0; k < 2; k++) {
+        for (i = 0; i < nn * n; i++) y[i] = ldexp(x[i], ks[k]);
+        hv_result ra = run(t, y, NULL, HV_EXACT_AUTO), rx = run(t, y, NULL, HV_EXACT_ALWAYS);
+        assert_int_equal(rx.verdict, r0.verdict);
+        if (ra.verdict != HV_UNDECIDED) assert_int_equal(ra.verdict, r0.verdict);
+        assert_true(rx.jmin_lower <= rx.jmin_upper);
+      }
+    }
+  }
+  assert_true(ninv > 20 && nsub > 20);
+}
+
 /* Every public function checks its arguments: NULL outputs and objects,
  * out-of-range counts give HV_EINVAL, never a crash; a rounding mode other
  * than nearest gives HV_EFPENV (every error bound assumes it). */
@@ -713,6 +743,7 @@ int main(void) {
     cmocka_unit_test(test_statuses),
     cmocka_unit_test(test_status_proved),
     cmocka_unit_test(test_arguments),
+    cmocka_unit_test(test_exact_any_scale),
     cmocka_unit_test(test_bounds_any_scale),
     cmocka_unit_test(test_tiny_weights),
     cmocka_unit_test(test_nan_coefficient),
