@@ -61,7 +61,7 @@ size_t hv__jacobian_work(const hv__plan *pl) {
 /* Steps 1-2: normalized control net Q (cp order, k components per point).
  * Returns 0 or a positive status; *shift = total power of two applied to S. */
 static int control_net(const hv__plan *pl, const double *xyz, const double *w, int lagrange,
-                       double *Q, int *shift, double *X, double *xmax) {
+                       double *Q, int *shift, double *X, double *xmax, int *wlost) {
   int n = pl->n, k = pl->k, nn = pl->nnodes, i, c, j;
   int s[3] = {0, 0, 0}, t = 0;
   double xm[3] = {0, 0, 0};
@@ -99,7 +99,11 @@ static int control_net(const hv__plan *pl, const double *xyz, const double *w, i
     for (i = 0; i < nn; i++) {
       for (c = 0; c < n; c++) if (s[c]) X[i * k + c] = ldexp(X[i * k + c], s[c]);
       if (w) {
+        /* exact unless it underflows (a weight 2^1022 times smaller than the
+         * largest): then the bound's "0 for the weights" would be false, and
+         * the float path claims nothing (*wlost) */
         double wi = ldexp(w[i], t);
+        if (ldexp(wi, -t) != w[i]) *wlost = 1;
         for (c = 0; c < n; c++) X[i * k + c] *= wi;
         X[i * k + n] = wi;
       }
@@ -380,14 +384,14 @@ static int fast_lagrange3(const hv__plan *pl, const double *xyz, double *N, doub
 
 int hv__jacobian_d(const hv__plan *pl, int lagrange, const double *xyz, const double *w,
                    double *N, double *err, double *scale, int *sexp, double *work) {
-  int shift, st;
+  int shift, st, wlost = 0;
   *sexp = 0;
   double xmax[3], *X = work, *Q = X + (size_t)pl->nnodes * 4;
   double *p = Q + (size_t)pl->cp.n * 4;
   if (lagrange && !w && pl->kernel &&
       (pl->n == 2 ? fast_lagrange2(pl, xyz, N, err, scale, X, Q) : fast_lagrange3(pl, xyz, N, err, scale, X, Q)))
     return 0;
-  if ((st = control_net(pl, xyz, w, lagrange, Q, &shift, X, xmax))) return st;
+  if ((st = control_net(pl, xyz, w, lagrange, Q, &shift, X, xmax, &wlost))) return st;
   if (lagrange && pl->kernel) {
     pl->kernel(X, Q, N);
     goto bounds;
@@ -395,5 +399,6 @@ int hv__jacobian_d(const hv__plan *pl, int lagrange, const double *xyz, const do
   products_d(pl, Q, N, p);
 bounds:
   jacobian_post(pl, lagrange, w != NULL, Q, xmax, shift, err, scale, sexp);
+  if (wlost) *err = INFINITY; /* no sign is claimed in double: the exact path decides */
   return 0;
 }

@@ -476,6 +476,12 @@ static void test_tiny_weights(void **s) {
       assert_true(r.jmin_lower >= 0 && r.jmin_lower <= r.jmin_upper);
       if (r.exact) assert_true(r.jmin_upper < INFINITY);
     }
+  /* a weight that underflows when the largest is scaled to [1, 2): double
+   * claims nothing (the float net would be that of another element) */
+  double wu[6] = {0x1p40, 1, 1, 0x1.0000000000001p-1000, 1, 1};
+  hv_result rn = run(&t, x, wu, HV_EXACT_NEVER), ra = run(&t, x, wu, HV_EXACT_AUTO);
+  assert_int_equal(rn.verdict, HV_UNDECIDED); assert_int_equal(rn.status, HV_ST_INEXACT);
+  assert_int_equal(ra.exact, 1);
 }
 
 /* Bounds mean something at any scale where J is a double: an element scaled

@@ -17,6 +17,7 @@ of the -j 1 runs and of the -j 2 runs).
 The machine is shared: the best of many short runs is the estimate least
 disturbed by other load.
 Usage: python3 tools/bench.py [--hovalid build/hovalid] [--repeat 3] [--hv-repeat 15] [--only p2tet,...]
+                              [--baseline OTHER/hovalid]
 """
 import argparse
 import json
@@ -132,6 +133,9 @@ def main():
     ap.add_argument("--repeat", type=int, default=3, help="Gmsh timings: best of this many")
     ap.add_argument("--hv-repeat", type=int, default=15, help="hovalid runs per thread count (best taken; as many -j 1 / -j 2 pairs)")
     ap.add_argument("--only", default=",".join(CASES))
+    ap.add_argument("--baseline", default=None,
+                    help="another hovalid binary (e.g. a build of the previous commit): its one-thread "
+                         "runs are interleaved with the -j 1 runs and its speed and the ratio printed")
     a = ap.parse_args()
     gmsh.initialize()
     gmsh.option.setNumber("General.Verbosity", 1)
@@ -148,9 +152,12 @@ def main():
         # hovalid runs are short (tens of ms of certification): many of them,
         # one and two threads interleaved, so that both see the same machine
         runs = {1: [], 2: []}
+        base = []
         for _ in range(a.hv_repeat):
             for th in (1, 2):
                 runs[th].append(hv_run(a.hovalid, path, th))
+            if a.baseline:
+                base.append(hv_run(a.baseline, path, 1))
         r1 = min(runs[1], key=lambda d: d["certify_seconds"])
         r2 = min(runs[2], key=lambda d: d["certify_seconds"])
         # speed-up per pair of consecutive -j 1 / -j 2 runs (same machine state),
@@ -161,6 +168,12 @@ def main():
         tread1 = min(d["read_seconds"] for d in runs[1])
         tread2 = min(d["read_seconds"] for d in runs[2])
         mb = os.path.getsize(path) / 1e6
+        if base:
+            b1 = min(d["certify_seconds"] for d in base)
+            binv = min(base, key=lambda d: d["certify_seconds"])["invalid"]
+            print("%s: baseline %.3g el/s (invalid %d), this build %.3g el/s (invalid %d): %.2fx"
+                  % (name, n / b1, binv, n / r1["certify_seconds"], r1["invalid"], b1 / r1["certify_seconds"]),
+                  file=sys.stderr)
         rows.append((name, n, r1["invalid"], r1["undecided"], r1["subdivided"], r1["exact"], ginv,
                      n / r1["certify_seconds"], n / tg, tg / r1["certify_seconds"],
                      med, r1["certify_seconds"] / r2["certify_seconds"], mb / tread1, mb / tread2))
