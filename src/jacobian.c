@@ -21,7 +21,9 @@
  *     rowmax |A| Xmax_c (one rounding in the translation, an m-term sum;
  *     conv_gamma); Bezier, gamma_1 Xmax_c (the translation); rational,
  *     2 gamma_2 Qmax_c for the spatial components (translation, product by w)
- *     and 0 for the weights (exact powers of two).
+ *     and 0 for the weights (scaled by a power of two: exact unless a weight
+ *     underflows, which control_net detects, and then err = inf: nothing is
+ *     claimed in double).
  * (b) Rounding in steps 3-5.  Every N_g is a polynomial in the Q_j[c],
  *     multilinear with one factor of every component c (the determinant is
  *     multilinear in rows), and the circuit computes it with +, -, x only.
