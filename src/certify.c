@@ -526,7 +526,10 @@ static int loop_d(loop_t *L, const double *N, double err, int allow_escalate) {
     nd = ws->nodes; hp.nd = nd; hp.h = ws->heap; cur = &nd[s];
     c = ws->pool + (size_t)s * nj;
     double *lc = ws->pool + (size_t)ls * nj, *rcf = ws->pool + (size_t)rs * nj;
-    hv__split_d(&pl->split[sp], c, lc, rcf);
+    double st[4] = {0, 0, 0, 0};
+    const hv__lines *spl = &pl->split[sp];
+    if (spl->kern) spl->kern(c, lc, rcf, st); /* the children's minima and maxima come with it */
+    else hv__split_d(spl, c, lc, rcf);
     child_geometry(pl, cur, sp, &nd[ls], &nd[rs]);
     /* Error of a split: each output is s <= deg levels of fl((a+b)/2) on values
      * of magnitude <= amax (convex combinations), each level adding at most
@@ -535,8 +538,10 @@ static int loop_d(loop_t *L, const double *N, double err, int allow_escalate) {
     int deg = pl->jsp.fdeg[pl->split[sp].f];
     double e2 = hv__up(hv__up(cur->err + hv__up((deg + 1) * U * amax)) + 0x1p-1000);
     nd[ls].err = nd[rs].err = e2;
-    nd[ls].lower = dkey(hv__down(net_min(lc, nj, &nd[ls].amax) - e2));
-    nd[rs].lower = dkey(hv__down(net_min(rcf, nj, &nd[rs].amax) - e2));
+    double ml = spl->kern ? st[0] : net_min(lc, nj, &st[1]), mr = spl->kern ? st[2] : net_min(rcf, nj, &st[3]);
+    nd[ls].amax = st[1]; nd[rs].amax = st[3];
+    nd[ls].lower = dkey(hv__down(ml - e2));
+    nd[rs].lower = dkey(hv__down(mr - e2));
     /* slot s is free again */
     ws->freel[nfree++] = s;
     heap_push(&hp, ls);

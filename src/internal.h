@@ -47,8 +47,10 @@ typedef struct {
  * that factor, every set of coefficients with all other indices fixed and
  * a_i + a_j = s, listed from the i end (a_i = s) to the j end. */
 /* A generated straight-line split (splits_gen.c): the same doubles as the
- * table-driven hv__split_d on the same lines. */
-typedef void (*hv__split_kernel)(const double *restrict in, double *restrict left, double *restrict right);
+ * table-driven hv__split_d on the same lines, and in st[0..3] the min (NaN
+ * when a value is not finite) and the max |value| of left, then of right. */
+typedef void (*hv__split_kernel)(const double *restrict in, double *restrict left, double *restrict right,
+                                 double *restrict st);
 hv__split_kernel hv__split_kernel_for(int gmsh_type, int split);
 
 typedef struct {

@@ -166,6 +166,17 @@ static void test_split_kernels(void **s) {
         g.kern = NULL;
         hv__split_d(&g, in, c, d);       /* the tables */
         for (i = 0; i < n; i++) { assert_true(memcmp(&a[i], &c[i], 8) == 0); assert_true(memcmp(&b[i], &d[i], 8) == 0); }
+        /* and the children's min and max |value| it returns are theirs */
+        double st[4], ml = INFINITY, al = 0, mr = INFINITY, ar = 0;
+        l.kern(in, a, b, st);
+        for (i = 0; i < n; i++) {
+          ml = fmin(ml, a[i]); al = fmax(al, fabs(a[i]));
+          mr = fmin(mr, b[i]); ar = fmax(ar, fabs(b[i]));
+        }
+        assert_true(st[0] == ml && st[1] == al && st[2] == mr && st[3] == ar);
+        in[rep % n] = rep % 2 ? NAN : INFINITY; /* a value that is not finite: the min is NaN */
+        l.kern(in, a, b, st);
+        assert_true(isnan(st[0]) || isnan(st[2]));
       }
       free(in);
     }
