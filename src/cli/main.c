@@ -176,9 +176,29 @@ static int parse_int(const char *s, int *v, int lo, int hi) {
 }
 
 
+/* OpenMP threads that wait by spinning (libgomp's default for a while after
+ * each parallel region) fight any other process for the cores: on a 2-core
+ * machine with one busy process, -j 2 certified 200 000 P2 triangles 9 times
+ * slower than -j 1 (0.225 s against 0.026 s, one region per block of
+ * results), and as fast as -j 1 with OMP_WAIT_POLICY=PASSIVE (0.026 s).  The
+ * runtime reads the policy when it is loaded, before main, so the tool
+ * restarts itself once with the variable set, unless the user set it or
+ * GOMP_SPINCOUNT (then theirs holds).  Nothing else changes: results do not
+ * depend on the policy. */
+static void passive_wait(char **argv) {
+#if defined(_OPENMP) && defined(__linux__)
+  if (getenv("OMP_WAIT_POLICY") || getenv("GOMP_SPINCOUNT")) return;
+  if (setenv("OMP_WAIT_POLICY", "PASSIVE", 0)) return;
+  execv("/proc/self/exe", argv); /* returns only on failure: go on as we are */
+#else
+  (void)argv;
+#endif
+}
+
 int main(int argc, char **argv) {
   hv_options opt;
   int json = 0, nthreads = 0, i, nfiles = 0, rc;
+  passive_wait(argv);
   const char *csv = NULL;
   char **files = argv; /* file arguments are compacted in place: no allocation */
   hv_options_default(&opt);
