@@ -183,14 +183,16 @@ static int parse_int(const char *s, int *v, int lo, int hi) {
  * results), and as fast as -j 1 with OMP_WAIT_POLICY=PASSIVE (0.026 s).  The
  * runtime reads the policy when it is loaded, before main, so the tool
  * restarts itself once with the variable set, unless the user set it or
- * GOMP_SPINCOUNT (then theirs holds), or it runs under valgrind (which sets
- * VALGRIND_LAUNCHER: a restarted child would run outside the tool).  Nothing
- * else changes: results do not depend on the policy. */
+ * GOMP_SPINCOUNT (then theirs holds), or it runs under valgrind (its
+ * preloaded vgpreload library is in LD_PRELOAD: a restarted child would run
+ * outside the tool).  Nothing else changes: results do not depend on the
+ * policy. */
 static void passive_wait(char **argv) {
 #if defined(_OPENMP) && defined(__linux__)
   char self[4096];
   ssize_t n;
-  if (getenv("OMP_WAIT_POLICY") || getenv("GOMP_SPINCOUNT") || getenv("VALGRIND_LAUNCHER")) return;
+  const char *pre = getenv("LD_PRELOAD");
+  if (getenv("OMP_WAIT_POLICY") || getenv("GOMP_SPINCOUNT") || (pre && strstr(pre, "vgpreload"))) return;
   n = readlink("/proc/self/exe", self, sizeof self - 1);
   if (n <= 0 || (size_t)n >= sizeof self - 1) return;
   self[n] = 0;
