@@ -123,6 +123,8 @@ void hv_options_default(hv_options *opt);
 typedef struct {
   int verdict;           /* hv_verdict */
   int status;            /* hv_status */
+  /* bounds of J, or for rational elements and NURBS spans of the sign polynomial
+   * S = det[dX/dxi..., X] (the sign of J, not its size) */
   double jmin_lower;     /* proved: min J >= jmin_lower (-inf when nothing is proved) */
   double jmin_upper;     /* proved: min J <= jmin_upper (J at a point; +inf when none) */
   double witness_ref[3]; /* invalid: reference coordinates (exact dyadic) where J <= 0 */

@@ -403,8 +403,9 @@ static int probe(loop_t *L, const node_t *nd, const double *c, double err) {
     for (k = m; k >= 1; k--) key = key * 5 + q[k];
     T[f] = pl->probe_tab[f] + (size_t)sq->rank[key] * ctx->simp[m][deg].n;
     n[f] = ctx->simp[m][deg].n; st[f] = sp->stride[f];
-    /* the point in reference coordinates: sum_v (q_v / 4) vertex_v, exact (the
-     * vertices of a piece at depth <= 8 are multiples of 2^-8 in [0, 1]: the
+    /* the point in reference coordinates: sum_v (q_v / 4) vertex_v, exact
+     * (only the whole element is probed, whose vertices are 0 and 1; a piece
+     * at depth <= 8 would still be exact: multiples of 2^-8 in [0, 1], the
      * products and the sum of four need at most 12 bits) */
     for (k = 1; k <= m; k++) {
       double x = 0;
@@ -479,7 +480,8 @@ static int loop_d(loop_t *L, const double *N, double err, int allow_escalate) {
     }
     if (neg >= 0) {
       corner_point(pl, cur, neg, L->witness);
-      L->lower = cur->lower;
+      /* the least bound left: this piece's (the least queued) and the stuck ones' */
+      L->lower = fmin(cur->lower, L->stuck_lower);
       return LOOP_INVALID;
     }
     /* Look for the negative first: J at the dyadic point nearest to the domain
@@ -491,7 +493,7 @@ static int loop_d(loop_t *L, const double *N, double err, int allow_escalate) {
      * 2e4 invalid-heavy P3 tets: 408 M instructions at the root only, 468 M
      * to depth 8, 438 M without probing). */
     if (cur->depth == 0 && cur->lower < 0 && probe(L, cur, c, cur->err)) {
-      L->lower = cur->lower;
+      L->lower = fmin(cur->lower, L->stuck_lower);
       return LOOP_INVALID;
     }
     /* best first: every piece left is positive too (the stuck ones are not) */

@@ -456,7 +456,9 @@ int hv_certify_patch(hv_workspace *ws, const hv_patch *p, const hv_options *opt,
           shift += sc[c];
           delta[c] = ldexp(E[c], sc[c]);
         }
-        if (shift || sc[k - 1])
+        int any = 0;
+        for (c = 0; c < k; c++) any |= sc[c] != 0;
+        if (any) /* (the total shift can be 0 while some component is scaled) */
           for (i = 0; i < pl->cp.n * k; i++) Q[i] = ldexp(Q[i], sc[i % k]);
         hv__net_d(pl, Q, delta, N, &err, work);
         scale = pl->dscale; /* times 2^-shift, kept apart */

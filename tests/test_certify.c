@@ -392,6 +392,24 @@ static void test_depth_status(void **s) {
   assert_int_equal(r.verdict, HV_UNDECIDED); assert_int_equal(r.status, HV_ST_DEPTH);
   r = run_opt(&tl, xb, 1, -1, HV_EXACT_AUTO);
   assert_int_equal(r.status, HV_ST_BUDGET);
+  /* a witness found after a piece was set aside: the lower bound includes the
+   * set-aside piece (it was the witness piece's own; found by review: -0.124
+   * reported, J(11/64, 1) = -0.245) */
+  {
+    hv_elemtype tq = {HV_QUAD, 2, HV_LAGRANGE};
+    static const double xq[18] = {-0.07933263863881139, -0.18835645493117575, 1.1474479237899886, 0.17962418914460274,
+                                  1.0118541980442797, 1.5256050986835072, -0.47200874318116226, 1.1808175516534207,
+                                  0.54913859556011702, -0.14696055851057957, 0.93416797501231286, 0.91530138417680806,
+                                  0.15555551745823831, 1.0134385863851163, -0.10879677089976239, 0.53291900066162623,
+                                  0.68314943115372451, 0.72631071686981818};
+    const double pt[3] = {11.0 / 64, 1, 0};
+    int m;
+    for (m = 0; m < 3; m++) {
+      r = run_opt(&tq, xq, 0, 1, m);
+      assert_int_equal(r.verdict, HV_INVALID);
+      assert_true(r.jmin_lower <= direct_jac(&tq, xq, pt));
+    }
+  }
   /* options out of range are argument errors, not silently clamped */
   hv_options o;
   hv_options_default(&o); o.exact = 42;
