@@ -75,9 +75,14 @@ static void fmt_g(char *b, size_t n, double x) {
 }
 
 #define NTYPE 256
-/* elements certified per block (results through one reused buffer of this size) */
+/* elements certified per block (results through one reused buffer of this
+ * size: 21 MB, allocated and touched before reading).  Every block is one
+ * OpenMP region whose end waits for every thread: with passive waiting (see
+ * passive_wait) each region costs a wake-up, and a descheduled thread on a busy
+ * machine delays it, so few large blocks (16 384 made -j 2 only 1.33x faster
+ * than -j 1 on 2e5 P2 triangles with passive waiting; 262 144: 1.89x). */
 #ifndef HV_CLI_BLOCK
-#define HV_CLI_BLOCK 16384
+#define HV_CLI_BLOCK 262144
 #endif
 typedef struct {
   long long n[4];            /* per verdict */
