@@ -76,13 +76,15 @@ static void fmt_g(char *b, size_t n, double x) {
 
 #define NTYPE 256
 /* elements certified per block (results through one reused buffer of this
- * size: 21 MB, allocated and touched before reading).  Every block is one
+ * size, 5 MB, allocated and touched before reading).  Every block is one
  * OpenMP region whose end waits for every thread: with passive waiting (see
  * passive_wait) each region costs a wake-up, and a descheduled thread on a busy
- * machine delays it, so few large blocks (16 384 made -j 2 only 1.33x faster
- * than -j 1 on 2e5 P2 triangles with passive waiting; 262 144: 1.89x). */
+ * machine delays it, so fewer blocks are better -- but the results should stay
+ * in the cache: 2e5 P2 triangles, one thread, 9.1 ms with blocks of 16 384,
+ * 8.9 ms with 65 536, 10.1 ms with 262 144; two threads with passive waiting
+ * 1.33x, 1.66x and 1.89x faster than one. */
 #ifndef HV_CLI_BLOCK
-#define HV_CLI_BLOCK 262144
+#define HV_CLI_BLOCK 65536
 #endif
 typedef struct {
   long long n[4];            /* per verdict */
