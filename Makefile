@@ -7,28 +7,32 @@ GMP     ?= 1
 OPENMP  ?= 1
 SAN     ?= 0
 OPT     ?= -O2
-# -ffp-contract=off: the error bounds assume no fused multiply-add and no fast-math options.
+# Your CFLAGS / LDFLAGS (make CFLAGS=...) come first; the project's own flags
+# (HVC / HVL) follow them and cannot be dropped by them: -std=c11 and
+# -ffp-contract=off (GNU modes fuse multiply-adds, and the error bounds assume
+# none) and -fno-fast-math (it reassociates and flushes subnormals).
 CFLAGS  ?= $(OPT) -g
-CFLAGS  += -std=c11 -Wall -Wextra -ffp-contract=off -Iinclude -Isrc
+HVC     = -std=c11 -Wall -Wextra -ffp-contract=off -fno-fast-math -Iinclude -Isrc
+HVL     =
 LDLIBS  = -lm
 B       = build
 ifeq ($(GMP),1)
-  CFLAGS += -DHV_HAVE_GMP
+  HVC += -DHV_HAVE_GMP
   LDLIBS += -lgmp
 endif
 ifeq ($(OPENMP),1)
-  CFLAGS += -fopenmp
-  LDFLAGS += -fopenmp
+  HVC += -fopenmp
+  HVL += -fopenmp
 else
-  CFLAGS += -Wno-unknown-pragmas
+  HVC += -Wno-unknown-pragmas
 endif
 ifdef CLI_BLOCK
-  CFLAGS += -DHV_CLI_BLOCK=$(CLI_BLOCK)
+  HVC += -DHV_CLI_BLOCK=$(CLI_BLOCK)
 endif
 ifeq ($(SAN),1)
   B = build-san
-  CFLAGS += -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
-  LDFLAGS += -fsanitize=address,undefined
+  HVC += -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+  HVL += -fsanitize=address,undefined
 endif
 
 LIBSRC = src/bernstein.c src/elements.c src/jacobian.c src/exact.c src/certify.c \
@@ -42,18 +46,18 @@ all: $(B)/hovalid $(B)/libhovalid.a
 
 $(B)/obj/%.o: src/%.c include/hovalid.h src/internal.h src/tables.h
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS) -c $< -o $@
+	$(CC) $(CFLAGS) $(HVC) -c $< -o $@
 
 $(B)/libhovalid.a: $(LIBOBJ)
 	rm -f $@
 	ar rcs $@ $^
 
 $(B)/hovalid: src/cli/main.c $(B)/libhovalid.a
-	$(CC) $(CFLAGS) $< -o $@ $(B)/libhovalid.a $(LDFLAGS) $(LDLIBS)
+	$(CC) $(CFLAGS) $(HVC) $< -o $@ $(B)/libhovalid.a $(LDFLAGS) $(HVL) $(LDLIBS)
 
 $(B)/tests/%: tests/%.c tests/testutil.h $(B)/libhovalid.a
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS) $< -o $@ $(B)/libhovalid.a $(LDFLAGS) $(LDLIBS) -lcmocka
+	$(CC) $(CFLAGS) $(HVC) $< -o $@ $(B)/libhovalid.a $(LDFLAGS) $(HVL) $(LDLIBS) -lcmocka
 
 # Installs the build dependencies when they are missing (as root, with apt-get).
 check-deps:
@@ -67,6 +71,7 @@ test: check-deps
 	@$(MAKE) -s GMP=0 CLI_BLOCK=5 B=$(B)-nogmp $(B)-nogmp/hovalid > /dev/null
 	@sh tests/cli_test.sh $(B)-nogmp/hovalid
 	@sh tests/install_test.sh
+	@sh tests/build_test.sh
 
 sanitize:
 	$(MAKE) SAN=1 test
@@ -76,20 +81,20 @@ demo: check-deps all
 
 # Regenerate the straight-line kernels from the plans (needs only the compiler).
 kernels: $(B)/libhovalid.a
-	$(CC) $(CFLAGS) tools/gen_kernels.c -o $(B)/gen_kernels $(B)/libhovalid.a $(LDFLAGS) $(LDLIBS)
+	$(CC) $(CFLAGS) $(HVC) tools/gen_kernels.c -o $(B)/gen_kernels $(B)/libhovalid.a $(LDFLAGS) $(HVL) $(LDLIBS)
 	$(B)/gen_kernels > src/kernels_gen.c.new && mv src/kernels_gen.c.new src/kernels_gen.c
 
 # Regenerate the straight-line splits (needs only the compiler); the generator
 # links the library, so it is built with an empty splits_gen.c's worth of
 # lookups first time round (any existing file works: it only adds speed).
 splits: $(B)/libhovalid.a
-	$(CC) $(CFLAGS) tools/gen_splits.c -o $(B)/gen_splits $(B)/libhovalid.a $(LDFLAGS) $(LDLIBS)
+	$(CC) $(CFLAGS) $(HVC) tools/gen_splits.c -o $(B)/gen_splits $(B)/libhovalid.a $(LDFLAGS) $(HVL) $(LDLIBS)
 	$(B)/gen_splits > src/splits_gen.c.new && mv src/splits_gen.c.new src/splits_gen.c
 
 # Mutation fuzzing of the readers under ASan + UBSan (about 10 s with the build; not part of test).
 fuzz:
 	$(MAKE) SAN=1 build-san/libhovalid.a
-	$(CC) -std=c11 -g -fsanitize=address,undefined -fno-sanitize-recover=undefined -Iinclude tools/fuzz_readers.c \
+	$(CC) -std=c11 -g -ffp-contract=off -fno-fast-math -fsanitize=address,undefined -fno-sanitize-recover=undefined -Iinclude tools/fuzz_readers.c \
 	  -o build-san/fuzz_readers build-san/libhovalid.a -fopenmp -lgmp -lm
 	mkdir -p build && build-san/fuzz_readers 500 tests/data/bad/ok-v22.msh tests/data/bad/ok-v41.msh \
 	  tests/data/box-tet10-v41-bin.msh tests/data/box-tet10-v22-bin.msh \
@@ -108,7 +113,7 @@ FUZZ_CC ?= clang
 FUZZ_ARGS ?=
 FUZZ_HARNESSES = msh vtk mfem detect certify
 FUZZ_FLAGS = -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer \
-  -std=c11 -Wall -Wextra -Wno-unknown-pragmas -ffp-contract=off -Iinclude -Isrc -DHV_HAVE_GMP
+  -std=c11 -Wall -Wextra -Wno-unknown-pragmas -ffp-contract=off -fno-fast-math -Iinclude -Isrc -DHV_HAVE_GMP
 FUZZ_OBJ = $(LIBSRC:src/%.c=build-fuzz/obj/%.o)
 .SECONDARY: $(FUZZ_OBJ)
 build-fuzz/obj/%.o: src/%.c include/hovalid.h src/internal.h src/tables.h
@@ -142,7 +147,7 @@ install: all
 	install -m 644 include/hovalid.h $(DESTDIR)$(PREFIX)/include/
 	install -m 644 $(B)/libhovalid.a $(DESTDIR)$(PREFIX)/lib/
 	install -m 755 $(B)/hovalid $(DESTDIR)$(PREFIX)/bin/
-	sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@LIBS@|$(LDLIBS) $(LDFLAGS)|' tools/hovalid.pc.in > $(DESTDIR)$(PREFIX)/lib/pkgconfig/hovalid.pc
+	sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@LIBS@|$(LDLIBS) $(LDFLAGS) $(HVL)|' tools/hovalid.pc.in > $(DESTDIR)$(PREFIX)/lib/pkgconfig/hovalid.pc
 
 clean:
 	rm -rf build build-san build-nogmp build-san-nogmp build-fuzz
