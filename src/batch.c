@@ -144,8 +144,7 @@ static int certify4(hv_workspace *ws, const hv__plan *pl, const hv_mesh *m, long
     for (i = 0; i < nn * pl->n; i++) xyz[i] = G[4 * i + l]; /* its nodes, already gathered */
     for (i = 0; i < nj; i++) N[i] = N4[4 * i + l];
     /* the sufficient test failed on this net already (use[l]): not again */
-    if ((rc = hv__certify_net_after(ws, pl, 1, xyz, NULL, NULL, opt, N, err4[l], pl->scale0[1], 0, use[l], &r[l])))
-      return rc;
+    if ((rc = hv__certify_net(ws, pl, 1, xyz, NULL, NULL, opt, N, err4[l], pl->scale0[1], 0, use[l], &r[l]))) return rc;
   }
   return 0;
 }

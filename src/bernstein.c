@@ -147,7 +147,6 @@ void hv__lines_free(hv__lines *l) { free(l->off); free(l->idx); l->off = l->idx 
 void hv__split_d(const hv__lines *l, const double *in, double *left, double *right) {
   int q, r, i;
   double c[HV__MAXDEG * 4 + 2];
-  if (l->kern) { double st[4]; l->kern(in, left, right, st); return; }
   for (q = 0; q < l->nlines; q++) {
     const int *ix = l->idx + l->off[q];
     int len = l->off[q + 1] - l->off[q];

@@ -584,6 +584,8 @@ static double zbound(mpz_t c, long shift, double fz, int dir) {
 }
 static double zdown(mpz_t c, long shift, double fz) { return zbound(c, shift, fz, -1); }
 
+static double zup(mpz_t c, long shift, double fz) { return zbound(c, shift, fz, 1); }
+
 /* The exact loop's heap key of a piece: a value increasing with c 2^-shift
  * that never underflows or overflows (log2 of the magnitude, offset by 2^30
  * apart from zero: |log2| stays far below 2^29 for any net hovalid makes).
@@ -595,7 +597,6 @@ static double zkey(mpz_t c, long shift) {
   double d = fabs(mpz_get_d_2exp(&e, c)), l = log2(d) + (double)(e - shift);
   return sg > 0 ? 0x1p30 + l : -0x1p30 - l;
 }
-static double zup(mpz_t c, long shift, double fz) { return zbound(c, shift, fz, 1); }
 
 static int zmin(mpz_t *c, int n) {
   int i, m = 0;
@@ -947,18 +948,12 @@ int hv__certify_plan(hv_workspace *ws, const hv__plan *pl, int lagrange, const d
     res->verdict = HV_UNDECIDED; res->status = st;
     return 0;
   }
-  return hv__certify_net(ws, pl, lagrange, xyz, w, NULL, opt_in, N, err, scale, sexp, res);
+  return hv__certify_net(ws, pl, lagrange, xyz, w, NULL, opt_in, N, err, scale, sexp, 0, res);
 }
 
 int hv__certify_net(hv_workspace *ws, const hv__plan *pl, int lagrange, const double *xyz,
                     const double *w, const hv__netsrc *src, const hv_options *opt_in,
-                    const double *Nin, double err, double scale, int sexp, hv_result *res) {
-  return hv__certify_net_after(ws, pl, lagrange, xyz, w, src, opt_in, Nin, err, scale, sexp, 0, res);
-}
-
-int hv__certify_net_after(hv_workspace *ws, const hv__plan *pl, int lagrange, const double *xyz,
-                          const double *w, const hv__netsrc *src, const hv_options *opt_in,
-                          const double *Nin, double err, double scale, int sexp, int tested, hv_result *res) {
+                    const double *Nin, double err, double scale, int sexp, int tested, hv_result *res) {
   hv_options opt;
   loop_t L;
   int rc, nj, out;

@@ -152,8 +152,9 @@ int hv__prod_build(const hv_context *ctx, const hv__space *a, const hv__space *b
 int hv__lines_build(const hv_context *ctx, const hv__space *sp, int f, int vi, int vj,
                     hv__lines *l);
 void hv__lines_free(hv__lines *l);
-/* de Casteljau at t = 1/2 along every line: in -> left (near vi), right (near vj).
- * Returns max |in| (used by the error bound). */
+/* de Casteljau at t = 1/2 along every line: in -> left (near vi), right (near
+ * vj), from the line tables (certify.c's float loop calls l->kern instead
+ * when the lines have a generated kernel: the same doubles). */
 void hv__split_d(const hv__lines *l, const double *in, double *left, double *right);
 /* Evaluate a Bernstein polynomial of space sp (true coefficients) at a point
  * given per factor in barycentric coordinates lam[f][0..m]. */
@@ -259,16 +260,13 @@ typedef struct hv__netsrc {
   const void *data;
 } hv__netsrc;
 
-/* The same once the float net is known: N (jsp.n doubles), err, scale; the
- * element is xyz/w (lagrange: its basis), or src when src is not NULL. */
+/* The same once the float net is known: N (jsp.n doubles), err, scale and
+ * sexp; the element is xyz/w (lagrange: its basis), or src when src is not
+ * NULL.  tested = 1: the caller already ran the sufficient test on this net
+ * and it failed (it is not run again). */
 int hv__certify_net(hv_workspace *ws, const hv__plan *pl, int lagrange, const double *xyz,
                     const double *w, const hv__netsrc *src, const hv_options *opt,
-                    const double *N, double err, double scale, int sexp, hv_result *res);
-/* the same when the caller already ran the sufficient test on this net and it
- * failed (tested = 1: it is not run again) */
-int hv__certify_net_after(hv_workspace *ws, const hv__plan *pl, int lagrange, const double *xyz,
-                          const double *w, const hv__netsrc *src, const hv_options *opt,
-                          const double *N, double err, double scale, int sexp, int tested, hv_result *res);
+                    const double *N, double err, double scale, int sexp, int tested, hv_result *res);
 
 /* io_file.c: an input file into a fresh buffer (*buf, *len bytes, NUL after
  * them; free() it).  "-" reads standard input; a non-regular file is refused

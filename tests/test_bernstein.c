@@ -161,14 +161,11 @@ static void test_split_kernels(void **s) {
       double *in = malloc(sizeof(double) * n * 5), *a = in + n, *b = a + n, *c = b + n, *d = c + n;
       for (rep = 0; rep < 20; rep++) {
         for (i = 0; i < n; i++) in[i] = ldexp(rng_sym(), (int)(rng_u64() % 81) - 40);
-        hv__split_d(&l, in, a, b);       /* the kernel */
-        hv__lines g = l;
-        g.kern = NULL;
-        hv__split_d(&g, in, c, d);       /* the tables */
+        double st[4], ml = INFINITY, al = 0, mr = INFINITY, ar = 0;
+        l.kern(in, a, b, st);            /* the kernel */
+        hv__split_d(&l, in, c, d);       /* the tables */
         for (i = 0; i < n; i++) { assert_true(memcmp(&a[i], &c[i], 8) == 0); assert_true(memcmp(&b[i], &d[i], 8) == 0); }
         /* and the children's min and max |value| it returns are theirs */
-        double st[4], ml = INFINITY, al = 0, mr = INFINITY, ar = 0;
-        l.kern(in, a, b, st);
         for (i = 0; i < n; i++) {
           ml = fmin(ml, a[i]); al = fmax(al, fabs(a[i]));
           mr = fmin(mr, b[i]); ar = fmax(ar, fabs(b[i]));
