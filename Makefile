@@ -30,7 +30,7 @@ ifeq ($(CGNS),1)
 endif
 ifeq ($(EXODUS),1)
   HVC += -DHV_HAVE_EXODUS
-  LDLIBS += -ldl -pthread # libexoIIv2c is loaded when needed (src/io_exodus.c)
+  LDLIBS += -ldl -pthread # libexoIIv2c is loaded when needed (src/io/exodus.c)
 endif
 ifeq ($(OPENMP),1)
   HVC += -fopenmp
@@ -47,8 +47,12 @@ ifeq ($(SAN),1)
   HVL += -fsanitize=address,undefined
 endif
 
+# the engine in src/, the readers in src/io/ (one file per format; src/io/detect.c
+# tells formats apart and holds the format -> reader table)
 LIBSRC = src/bernstein.c src/elements.c src/jacobian.c src/exact.c src/certify.c \
-         src/batch.c src/io_msh.c src/error.c src/tables_gen.c src/kernels_gen.c src/nurbs.c src/io_mfem.c src/io_mfem_mesh.c src/io_vtk.c src/vtk_gen.c src/io_file.c src/splits_gen.c src/io_cgns.c src/io_exodus.c
+         src/batch.c src/error.c src/tables_gen.c src/kernels_gen.c src/nurbs.c src/splits_gen.c \
+         src/io/load.c src/io/detect.c src/io/msh.c src/io/vtk.c src/io/vtk_gen.c \
+         src/io/mfem_nurbs.c src/io/mfem_mesh.c src/io/cgns.c src/io/exodus.c
 LIBOBJ = $(LIBSRC:src/%.c=$(B)/obj/%.o)
 TESTS  = test_bernstein test_jacobian test_certify test_io_msh test_nurbs test_io_vtk test_families test_io_mfem_mesh test_fmt
 ifeq ($(CGNS),1)

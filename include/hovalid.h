@@ -296,7 +296,8 @@ void hv_nurbs_mesh_free(hv_nurbs_mesh *m);
 typedef enum {
   HV_FMT_UNKNOWN = 0, HV_FMT_MSH = 1, HV_FMT_VTK_LEGACY = 2, HV_FMT_VTK_XML = 3,
   HV_FMT_MFEM_NURBS = 4, HV_FMT_MFEM = 5, HV_FMT_NETCDF = 6, HV_FMT_HDF5 = 7,
-  HV_FMT_GZIP = 8, HV_FMT_ZIP = 9, HV_FMT_MEDIT = 10, HV_FMT_XML = 11
+  HV_FMT_GZIP = 8, HV_FMT_ZIP = 9, HV_FMT_MEDIT = 10, HV_FMT_XML = 11,
+  HV_FMT_ADF = 12 /* CGNS files of the older ADF kind */
 } hv_format;
 /* What a file looks like from its first bytes.
  * [in]  head, n  the file's first n bytes (512 are plenty; fewer at its end)

@@ -227,7 +227,7 @@ int hv__net_z(const hv__plan *pl, mpz_t *Q, mpz_t *N, mpz_t *work);
 void hv__split_z(const hv__lines *l, mpz_t *in, mpz_t *left, mpz_t *right, int deg, mpz_t *tmp);
 #endif
 
-/* vtk_gen.c: VTK cell types (tools/gen_vtk_tables.py) */
+/* io/vtk_gen.c: VTK cell types (tools/gen_vtk_tables.py) */
 typedef struct {
   int vtk, npts;            /* VTK cell type and its number of points (0: any, skipped) */
   int gmsh;                 /* the Gmsh type of the same element */
@@ -242,7 +242,7 @@ int hv__patch_eval(const hv_patch *p, const double *uvw, double *xyz);
 /* the homogeneous Bezier net of one span, tensor order (for tests) */
 int hv__patch_span_net(const hv_patch *p, const int *span, double *Q);
 
-/* io_msh.c: decimal -> double, the same result as strtod (t need not be
+/* io/msh.c: decimal -> double, the same result as strtod (t need not be
  * NUL-terminated at n, but a separator or NUL must follow); 0 if not a number */
 int hv__parse_double(const char *t, size_t n, double *v);
 /* hv_read_msh() with the parallel ASCII path's segment size in lines (0: the
@@ -297,7 +297,7 @@ int hv__certify_net(hv_workspace *ws, const hv__plan *pl, int lagrange, const do
                     const double *N, double err, double scale, int sexp, const double *tested,
                     hv_result *res);
 
-/* io_file.c: an input file into a fresh buffer (*buf, *len bytes, NUL after
+/* io/load.c: an input file into a fresh buffer (*buf, *len bytes, NUL after
  * them; free() it).  "-" reads standard input; a non-regular file is refused
  * without blocking.  Returns 0, HV_EIO (message "path: ..." in err) or
  * HV_ENOMEM. */
@@ -317,14 +317,14 @@ int hv__read_vtk_buf(const char *path, char *buf, size_t len, hv_mesh *m, char *
 int hv__read_mfem_mesh_buf(const char *path, char *buf, size_t len, hv_mesh *m, char *err, size_t errlen);
 int hv__read_mfem_nurbs_buf(const char *path, char *buf, size_t len, hv_nurbs_mesh *m, char *err,
                             size_t errlen);
-/* io_cgns.c: an HDF5 file already loaded (the CGNS library then opens it by
+/* io/cgns.c: an HDF5 file already loaded (the CGNS library then opens it by
  * name; "-" through a temporary file).  HV_EUNSUPPORTED with err empty: not
  * a CGNS file (no CGNSLibraryVersion node); with err set: built without CGNS. */
 int hv__read_cgns_buf(const char *path, char *buf, size_t len, hv_mesh *m, char *err, size_t errlen);
 /* the Gmsh twin of a CGNS element type: returns its node count (0: none),
  * *gmsh_type, and *perm: perm[k] is the Gmsh node of CGNS node k */
 int hv__cgns_map(int cgns_type, int *gmsh_type, const unsigned char **perm);
-/* io_exodus.c: an Exodus file (the library opens path; buf, len: its bytes,
+/* io/exodus.c: an Exodus file (the library opens path; buf, len: its bytes,
  * for the size bound and for standard input).  HV_EUNSUPPORTED with err empty:
  * a netCDF/HDF5 file that is not Exodus. */
 int hv__read_exodus(const char *path, char *buf, size_t len, hv_mesh *m, char *err, size_t errlen);

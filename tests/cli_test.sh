@@ -397,7 +397,7 @@ if ! grep -q __asan_init "$HV" 2>/dev/null; then
   rm -f "$T"/m?.msh
 fi
 
-# MFEM meshes (src/io_mfem_mesh.c; tests/data/mfem made by MFEM itself, see
+# MFEM meshes (src/io/mfem_mesh.c; tests/data/mfem made by MFEM itself, see
 # tests/test_io_mfem_mesh.c): read, not refused as another format; summary,
 # skipped counts and CSV (tags are MFEM's 0-based element numbers)
 printf 'MFEM mesh v1.0\nrest\n' > "$T/m.mesh"

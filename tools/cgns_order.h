@@ -12,7 +12,7 @@
  * HEXA_64 faces F1 and F5 and volume, TETRA_20, PENTA_18, PYRA_14, QUAD_16).
  *
  * Used by tools/make_cgns_testdata.c (to write .msh geometry in CGNS order)
- * and tests/test_io_cgns.c (to check src/io_cgns.c's tables), not by the
+ * and tests/test_io_cgns.c (to check src/io/cgns.c's tables), not by the
  * library: its tables are written out (make_cgns_testdata --tables). */
 #ifndef CGNS_ORDER_H
 #define CGNS_ORDER_H

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Generate src/vtk_gen.c: VTK cell types -> Gmsh types and node permutations.
+"""Generate src/io/vtk_gen.c: VTK cell types -> Gmsh types and node permutations.
 
 Needs the vtk Python package (pip install vtk): VTK itself is the authority on
 its point orderings (GetParametricCoords).  For every supported VTK cell type
@@ -7,7 +7,7 @@ and order, perm[k] is the Gmsh node index of VTK point k (same reference
 element up to the map [-1,1] -> [0,1] that gen_tables.py applies), so that a
 VTK cell becomes the Gmsh element of the same shape and order; Bezier cells keep
 their control points in the same positions (hovalid's HV_BEZIER convention).
-Usage: python3 tools/gen_vtk_tables.py > src/vtk_gen.c
+Usage: python3 tools/gen_vtk_tables.py > src/io/vtk_gen.c
 """
 import vtk
 import gmsh

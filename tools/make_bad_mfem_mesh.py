@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Hostile and broken MFEM meshes ("MFEM mesh v1.x", not NURBS) for hovalid's
-reader src/io_mfem_mesh.c (Python standard library only).
+reader src/io/mfem_mesh.c (Python standard library only).
 
   python3 tools/make_bad_mfem_mesh.py      writes tests/data/bad/mm-*.mesh and
                                            tests/data/bad/mfem_mesh_errors.txt

@@ -4,7 +4,7 @@
  * must get the same verdict from both files; small .msh + .cgns pairs for
  * the cubic types no committed .msh has; a MIXED section, two zones, a
  * structured zone and the types hovalid skips.  `make cgns-testdata` runs
- * it; `make_cgns_testdata --tables` prints src/io_cgns.c's permutations.
+ * it; `make_cgns_testdata --tables` prints src/io/cgns.c's permutations.
  *
  *   make_cgns_testdata OUTDIR BADDIR   (run from the top directory: reads tests/data/ .msh files)
  *

@@ -103,7 +103,7 @@ static inline void fuzz_certify_mesh(const hv_mesh *m) {
   for (e = 0; e < m->nelem; e++) {
     int nn;
     FUZZ_CHECK(m->conn_ptr[e + 1] >= m->conn_ptr[e], "conn_ptr decreases at %zu", e);
-    /* skipped cells may have any count (VTK vertices, poly-lines: io_vtk.c keeps them) */
+    /* skipped cells may have any count (VTK vertices, poly-lines: io/vtk.c keeps them) */
     if (!hv_mesh_skip_reason(m, e) && !hv_gmsh_type_info(m->gmsh_type[e], NULL, &nn, NULL))
       FUZZ_CHECK(m->conn_ptr[e + 1] - m->conn_ptr[e] == (size_t)nn, "element %zu (type %d): %zu nodes, not %d",
                  e, m->gmsh_type[e], m->conn_ptr[e + 1] - m->conn_ptr[e], nn);

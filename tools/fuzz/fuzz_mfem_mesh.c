@@ -1,4 +1,4 @@
-/* libFuzzer harness: the MFEM mesh reader ("MFEM mesh v1.x", src/io_mfem_mesh.c)
+/* libFuzzer harness: the MFEM mesh reader ("MFEM mesh v1.x", src/io/mfem_mesh.c)
  * on a memory buffer, then the mesh certified.  Besides the common checks:
  * tags are 0-based element numbers and every node of a certified element is
  * a degree of freedom the file gave. */

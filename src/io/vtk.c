@@ -1,7 +1,7 @@
 /* Reader of VTK unstructured grids: XML .vtu (ascii or inline base64 binary
  * DataArrays, no compression) and legacy ASCII .vtk.  Cells are translated to
  * the Gmsh element of the same shape and order with the permutations of
- * vtk_gen.c, so the rest of hovalid sees a Gmsh-ordered mesh.
+ * io/vtk_gen.c, so the rest of hovalid sees a Gmsh-ordered mesh.
  *
  * Hostile input: the XML is read in one pass over its tags (each checked:
  * quoted attributes, closed tags, matching end tags), which notes where the
