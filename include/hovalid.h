@@ -102,6 +102,15 @@ int hv_gmsh_type_info(int gmsh_type, int *dim, int *nnodes, const char **name);
 /* The lattice point of node i of a type: alpha[k] in 0..order such that the node
  * sits at xi_k = alpha[k] / order on the reference element.  Returns 0 or HV_EINVAL. */
 int hv_type_node_lattice(const hv_elemtype *type, int i, int alpha[3]);
+/* The renumbering that mirrors an element of a Gmsh type (xi_1 <-> xi_2 on the
+ * reference element): new_conn[i] = conn[perm[i]] gives the element whose
+ * Jacobian takes the same values with the other sign, so a "reversed" element
+ * (J < 0 everywhere) becomes valid with the same min J bounds; the same perm
+ * applies to Bezier control points and rational weights.  It is an involution.
+ * [in]  gmsh_type  a type hovalid certifies (hv_type_from_gmsh succeeds)
+ * [out] perm       caller array of cap >= the type's node count
+ * Returns the node count, HV_EINVAL (perm NULL, cap too small) or HV_EUNSUPPORTED. */
+int hv_mirror_perm(int gmsh_type, int *perm, int cap);
 
 /* Verdicts and statuses. */
 typedef enum { HV_VALID = 0, HV_INVALID = 1, HV_UNDECIDED = 2, HV_SKIPPED = 3 } hv_verdict;

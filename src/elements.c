@@ -91,6 +91,36 @@ int hv_type_node_lattice(const hv_elemtype *t, int i, int alpha[3]) {
   return 0;
 }
 
+int hv_mirror_perm(int gmsh_type, int *perm, int cap) {
+  const hv__gmsh_type *g = hv__gmsh_find(gmsh_type);
+  int i, j, k, d;
+  if (!perm) return HV_EINVAL;
+  if (!g || !g->shape || !g->lattice) return HV_EUNSUPPORTED;
+  if (cap < g->nnodes) return HV_EINVAL;
+  d = g->dim;
+  /* The mirror xi -> S xi swaps the first two reference coordinates.  Every
+   * reference element of hovalid (the unit triangle, square, corner
+   * tetrahedron, cube, prism u,v >= 0, u + v <= 1, and the corner pyramid
+   * with its apex above (0,0)) is symmetric under it, and S maps the nodes'
+   * lattice onto itself, so it permutes nodes: new node i is the old node at
+   * S(lattice of i).  x o S has Jacobian det(Dx(S xi)) det S = -J(S xi): the
+   * same values with the other sign.  The Bernstein net (Bezier control
+   * points, rational weights) sits on the same lattice and is permuted the
+   * same way. */
+  for (i = 0; i < g->nnodes; i++) {
+    const signed char *a = g->lattice + (size_t)d * i;
+    for (j = 0; j < g->nnodes; j++) {
+      const signed char *b = g->lattice + (size_t)d * j;
+      if (b[0] != a[1] || b[1] != a[0]) continue;
+      for (k = 2; k < d && b[k] == a[k]; k++) ;
+      if (k == d) break;
+    }
+    if (j == g->nnodes) return HV_EUNSUPPORTED; /* not reached: the tables are checked by test_families */
+    perm[i] = j;
+  }
+  return g->nnodes;
+}
+
 /* Factor structure of a shape: nf factors, their dimensions; the parametric
  * directions xi_1..xi_n as (factor, coordinate 1..m). */
 static int shape_factors(int shape, int *fdim, int dirf[3], int dirc[3]) {

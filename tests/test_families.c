@@ -465,6 +465,75 @@ static void test_invariance(void **s) {
   }
 }
 
+/* ---- mirroring (hv_mirror_perm, for --fix-reversed) ---- */
+
+/* For every Gmsh type hovalid certifies, Lagrange and Bezier (rational too):
+ * the permutation is an involution; the mirrored element has J(xi) =
+ * -J_orig(S xi) (S swaps xi_1, xi_2), checked pointwise for the complete
+ * Lagrange types; a valid element mirrored is reversed and back again; an
+ * element reflected in space (x -> -x: reversed everywhere) and then
+ * mirrored is valid again with min J bounds that bracket the same minimum as
+ * the original's. */
+static void test_mirror(void **s) {
+  int g, ntypes = 0, nflip = 0;
+  (void)s;
+  for (g = 1; g < 141; g++) {
+    hv_elemtype t;
+    int perm[128], nn, n, i, k, b;
+    if (hv_type_from_gmsh(g, &t)) continue;
+    nn = hv_type_nnodes(&t); n = hv_shape_dim(t.shape);
+    assert_int_equal(hv_mirror_perm(g, perm, 128), nn);
+    assert_int_equal(hv_mirror_perm(g, perm, nn - 1), HV_EINVAL);
+    assert_int_equal(hv_mirror_perm(g, NULL, 128), HV_EINVAL);
+    ntypes++;
+    for (i = 0; i < nn; i++) { assert_true(perm[i] >= 0 && perm[i] < nn); assert_int_equal(perm[perm[i]], i); }
+    for (b = 0; b < 3; b++) { /* Lagrange, Bezier, rational Bezier */
+      hv_elemtype tb = t;
+      int rep;
+      if (b && (t.basis == HV_SERENDIPITY || t.shape == HV_PYRAMID)) break; /* Lagrange nodes only */
+      if (b) tb.basis = HV_BEZIER;
+      for (rep = 0; rep < 4; rep++) {
+        double x[128 * 3], m[128 * 3], rf[128 * 3], w[128], wm[128];
+        hv_result r0, rm, rr;
+        make_element(&t, 0.01 + 0.02 * rep, x);
+        for (i = 0; i < nn; i++) { w[i] = 0.5 + rng_unit(); }
+        for (i = 0; i < nn; i++) {
+          wm[i] = w[perm[i]];
+          for (k = 0; k < n; k++) { m[i * n + k] = x[perm[i] * n + k]; rf[i * n + k] = k ? m[i * n + k] : -m[i * n + k]; }
+        }
+        const double *W = b == 2 ? w : NULL, *WM = b == 2 ? wm : NULL;
+        assert_int_equal(hv_certify(ws, &tb, x, W, NULL, &r0), 0);
+        assert_int_equal(hv_certify(ws, &tb, m, WM, NULL, &rm), 0);
+        assert_int_equal(hv_certify(ws, &tb, rf, WM, NULL, &rr), 0);
+        if (r0.status == HV_ST_OK) assert_int_equal(rm.status, HV_ST_REVERSED);
+        if (r0.status == HV_ST_REVERSED) assert_int_equal(rm.status, HV_ST_OK);
+        nflip += r0.status == HV_ST_OK || r0.status == HV_ST_REVERSED;
+        /* the mirror of the reflection has the original's J values: same verdict,
+         * and both [lower, upper] contain the same min J */
+        assert_int_equal(rr.verdict, r0.verdict);
+        assert_int_equal(rr.status, r0.status);
+        if (r0.verdict != HV_UNDECIDED) {
+          assert_true(rr.jmin_lower <= r0.jmin_upper * (1 + 1e-12) + 1e-300);
+          assert_true(r0.jmin_lower <= rr.jmin_upper * (1 + 1e-12) + 1e-300);
+        }
+        if (b == 0 && t.basis == HV_LAGRANGE && t.shape != HV_PYRAMID) { /* pointwise, from the interpolant */
+          int q;
+          for (q = 0; q < 5; q++) {
+            double xi[3] = {0, 0, 0}, sx[3];
+            random_point(t.shape, xi);
+            sx[0] = xi[1]; sx[1] = xi[0]; sx[2] = xi[2];
+            double jm = direct_jac(&t, m, xi), jo = direct_jac(&t, x, sx);
+            assert_close(jm, -jo, 1e-9);
+          }
+        }
+      }
+    }
+  }
+  assert_int_equal(hv_mirror_perm(15, (int[1]){0}, 1), HV_EUNSUPPORTED); /* a point */
+  assert_true(ntypes >= 24); /* every family: tri/quad/tet/hex/prism/pyramid, serendipity */
+  assert_true(nflip > 100);
+}
+
 /* ---- surfaces ---- */
 
 static const hv_elemtype SURF[] = {
@@ -662,6 +731,7 @@ int main(void) {
     cmocka_unit_test(test_linear_pyramid_is_its_base),
     cmocka_unit_test(test_serendipity_is_complete),
     cmocka_unit_test(test_invariance),
+    cmocka_unit_test(test_mirror),
     cmocka_unit_test(test_surface_embedded),
     cmocka_unit_test(test_surface_verdicts),
     cmocka_unit_test(test_surface_scaled),
