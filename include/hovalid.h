@@ -408,9 +408,10 @@ const char *hv_cgns_skip_name(int gmsh_type);
  * skipped with gmsh_type = -(HV_EXODUS_TYPE0 + k) (hv_exodus_type_name), as
  * are shells, beams and other lower-dimensional blocks.  Element ids: the
  * element number map, else 1-based positions.  A node count no element of the
- * block's topology has, an unknown topology, a node index out of range, a
- * coordinate not finite, counts that disagree or that the file's size cannot
- * hold are errors "file: element block i (id n): message".
+ * block's topology has, an unknown topology, a node index out of range,
+ * counts that disagree or that the file's size cannot hold are errors
+ * "file: element block i (id n): message"; not finite coordinates are kept
+ * (their elements certify as HV_ST_NONFINITE, as with every reader).
  * Same contract as hv_read_msh() (also HV_EUNSUPPORTED: not an Exodus file). */
 int hv_read_exodus(const char *path, hv_mesh *mesh, char *err, size_t errlen);
 #define HV_EXODUS_TYPE0 2000 /* apart from CGNS (1000..1100) and MFEM (< 1000) */

@@ -143,6 +143,11 @@ if [ $exo = 1 ]; then
   if [ "$(sed -n '2p;17p' "$T/x.csv" | cut -d, -f1-2 | tr '\n' ' ')" = "1000,hex27 1126,hex20 " ]; then ok; else ko "mixed-blocks.e ids: $(sed -n '2p;17p' "$T/x.csv")"; fi
   "$HV" --json - < tests/data/exodus/cube-hex27.e > "$T/x.json"; rc=$?
   if [ $rc = 1 ] && [ "$(field valid "$T/x.json")" = 3 ] && [ -z "$(ls "${TMPDIR:-/tmp}" | grep hovalid-exo-)" ]; then ok; else ko "Exodus on stdin: exit $rc"; fi
+  # NaN / infinite coordinates: the elements on them undecided (nonfinite), the others certified
+  for f in ok-exo-nan.e ok-exo-inf.e; do
+    "$HV" --json "tests/data/bad/$f" > "$T/n.json"; rc=$?
+    if [ $rc = 2 ] && [ "$(field nonfinite "$T/n.json")" = 1 ] && [ "$(field valid "$T/n.json")" = 1 ]; then ok; else ko "$f: exit $rc, $(head -c 300 "$T/n.json")"; fi
+  done
   if (ulimit -v 2000000 && "$HV" --version) > /dev/null 2>&1; then
     for f in exo-huge-nodes.e exo-huge-elems.e; do
       (ulimit -v 2000000; timeout 60 "$HV" "tests/data/bad/$f") > /dev/null 2> "$T/err"; rc=$?

@@ -133,10 +133,10 @@ def main():
         ("exo-npe-digits.e", exodus(topo="HEX27", npe=8), "exo-npe-digits.e: %s: topology 'HEX27' with 8 nodes per element" % B),
         ("exo-npe-none.e", exodus(topo="TETRA", npe=7),
          "exo-npe-none.e: %s: 7 nodes per element, but no Exodus TETRA element has that many" % B),
-        ("exo-nan.e", exodus(nodes=NODES[:5] + [(math.nan, 0.0, 0.0)] + NODES[6:]),
-         "exo-nan.e: node 6: coordinate (nan, 0, 0) is not a finite number"),
-        ("exo-inf.e", exodus(nodes=NODES[:2] + [(0.0, 0.0, math.inf)] + NODES[3:]),
-         "exo-inf.e: node 3: coordinate (0, 0, inf) is not a finite number"),
+        # not finite coordinates are coordinates, as in every format: the elements
+        # on them are undecided (nonfinite), not a file error
+        ("ok-exo-nan.e", exodus(nodes=NODES[:5] + [(math.nan, 0.0, 0.0)] + NODES[6:]), None),
+        ("ok-exo-inf.e", exodus(nodes=NODES[:2] + [(0.0, 0.0, math.inf)] + NODES[3:]), None),
         ("exo-node-zero.e", exodus(conn=[0] + list(range(2, 17))),
          "exo-node-zero.e: %s: element 1: node 0 out of range 1..12" % B),
         ("exo-node-big.e", exodus(conn=list(range(1, 16)) + [13]),

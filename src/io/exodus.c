@@ -14,7 +14,8 @@
  * temporary file first.  Hostile input: every count the file claims is
  * checked against the file's size before anything is allocated for it (a
  * netCDF classic file stores every value uncompressed: count * bytes <= size),
- * node indices against the node count, coordinates for finiteness, each
+ * node indices against the node count (not finite coordinates are kept: their
+ * elements are undecided, nonfinite, as in every format), each
  * block's node count against its topology. */
 #define _POSIX_C_SOURCE 200809L
 #include <stdio.h>
@@ -383,12 +384,9 @@ static int read_exodus(xr_t *r, const char *file, size_t cap, hv_mesh *m) {
   if (nn && ex_get_coord(exoid, x, y, par.num_dim == 3 ? z : NULL) < 0) {
     xfail(r, HV_EFORMAT, "cannot read the node coordinates: %s", nc_word(exerrval)); goto out;
   }
-  for (i = 0; i < nn; i++) {
-    if (!isfinite(x[i]) || !isfinite(y[i]) || !isfinite(z[i])) {
-      xfail(r, HV_EFORMAT, "node %zu: coordinate (%g, %g, %g) is not a finite number", i + 1, x[i], y[i], z[i]); goto out;
-    }
-    m->xyz[3 * i] = x[i]; m->xyz[3 * i + 1] = y[i]; m->xyz[3 * i + 2] = z[i];
-  }
+  /* NaN and infinite coordinates are kept, as every reader does: the elements
+   * on them get the status nonfinite (undecided), the others their verdict */
+  for (i = 0; i < nn; i++) { m->xyz[3 * i] = x[i]; m->xyz[3 * i + 1] = y[i]; m->xyz[3 * i + 2] = z[i]; }
   if (nb && ex_get_ids(exoid, EX_ELEM_BLOCK, ids) < 0) {
     xfail(r, HV_EFORMAT, "cannot read the element block ids: %s", nc_word(exerrval)); goto out;
   }
