@@ -154,13 +154,25 @@ FUZZ_ARGS ?=
 FUZZ_HARNESSES = msh vtk mfem mfem_mesh detect certify
 FUZZ_FLAGS = -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer \
   -std=c11 -Wall -Wextra -Wno-unknown-pragmas -ffp-contract=off -fno-fast-math -Iinclude -Isrc -DHV_HAVE_GMP
+FUZZ_LIBS = -lgmp -lm
+# the readers built on libraries (their harnesses write each input to a temporary file)
+ifeq ($(CGNS),1)
+  FUZZ_HARNESSES += cgns
+  FUZZ_FLAGS += -DHV_HAVE_CGNS
+  FUZZ_LIBS += -lcgns
+endif
+ifeq ($(EXODUS),1)
+  FUZZ_HARNESSES += exodus
+  FUZZ_FLAGS += -DHV_HAVE_EXODUS
+  FUZZ_LIBS += -ldl -pthread
+endif
 FUZZ_OBJ = $(LIBSRC:src/%.c=build-fuzz/obj/%.o)
 .SECONDARY: $(FUZZ_OBJ)
 build-fuzz/obj/%.o: src/%.c include/hovalid.h src/internal.h src/tables.h
 	@mkdir -p $(dir $@)
 	$(FUZZ_CC) $(FUZZ_FLAGS) -c $< -o $@
 build-fuzz/fuzz_%: tools/fuzz/fuzz_%.c tools/fuzz/fuzz_common.h $(FUZZ_OBJ)
-	$(FUZZ_CC) $(FUZZ_FLAGS) $< $(FUZZ_OBJ) -o $@ -lgmp -lm
+	$(FUZZ_CC) $(FUZZ_FLAGS) $< $(FUZZ_OBJ) -o $@ $(FUZZ_LIBS)
 fuzz-build: $(FUZZ_HARNESSES:%=build-fuzz/fuzz_%)
 # Regenerate the seeds (tools/fuzz/make_corpus.py) and merge them into the committed corpus.
 fuzz-corpus: fuzz-build

@@ -149,7 +149,7 @@ if [ $exo = 1 ]; then
     if [ $rc = 2 ] && [ "$(field nonfinite "$T/n.json")" = 1 ] && [ "$(field valid "$T/n.json")" = 1 ]; then ok; else ko "$f: exit $rc, $(head -c 300 "$T/n.json")"; fi
   done
   if (ulimit -v 2000000 && "$HV" --version) > /dev/null 2>&1; then
-    for f in exo-huge-nodes.e exo-huge-elems.e; do
+    for f in exo-huge-nodes.e exo-huge-elems.e exo-name-length.e exo-attr-length.e; do
       (ulimit -v 2000000; timeout 60 "$HV" "tests/data/bad/$f") > /dev/null 2> "$T/err"; rc=$?
       if [ $rc = 3 ] && grep -qF "$(grep "^$f	" tests/data/bad/exodus_errors.txt | cut -f2)" "$T/err"; then ok; else ko "$f under ulimit -v: exit $rc, $(head -c 200 "$T/err")"; fi
     done

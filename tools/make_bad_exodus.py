@@ -124,7 +124,7 @@ def main():
         ("exo-truncated-coords.e", exodus(coords_last=True)[:-40],
          "exo-truncated-coords.e: truncated or inconsistent: its netCDF header places data up to byte %d, the file has %d bytes"
          % (len(ok), len(ok) - 40)),
-        ("exo-truncated-header.e", ok[:300], "exo-truncated-header.e: this looks like a netCDF file, but the Exodus library cannot open it"),
+        ("exo-truncated-header.e", ok[:300], "exo-truncated-header.e: this looks like a netCDF file, but its header is malformed (a length or count beyond the end of the file)"),
         ("exo-num-elem.e", exodus(num_elem=3, idmap=False), "exo-num-elem.e: the element blocks hold 2 elements, num_elem says 3"),
         ("exo-block-count.e", exodus(nelb=2, num_elem=1, conn=list(range(1, 17)), idmap=False),
          "exo-block-count.e: %s: 2 elements, but the file has 1 in all and 0 before this block" % B),
@@ -151,6 +151,15 @@ def main():
     # counts no file of this size could hold, in a few hundred bytes: 2^31 - 1 nodes (their
     # coordinates placed beyond the end), 2^31 - 1 elements that no variable stores
     big = 2 ** 31 - 1
+    # a first dimension name 1.8 GB long in a 1.4 kB file: libnetcdf allocates
+    # what the header says before it reads (found by tools/fuzz/fuzz_exodus.c)
+    files.append(("exo-name-length.e", ok[:16] + struct.pack(">I", 0x6E000000) + ok[20:],
+                  "exo-name-length.e: this looks like a netCDF file, but its header is malformed (a length or count beyond the end of the file)"))
+    # an attribute of 2^31 - 256 characters announced in a small file
+    att = cdf([("x", 3)], [("title", NC_CHAR, "abc")], [("v", ["x"], NC_INT, [], [1, 2, 3])])
+    k = att.index(b"title") + 8 + 4
+    files.append(("exo-attr-length.e", att[:k] + struct.pack(">I", 0x7FFFFF00) + att[k + 4:],
+                  "exo-attr-length.e: this looks like a netCDF file, but its header is malformed (a length or count beyond the end of the file)"))
     files.append(("exo-huge-nodes.e", exodus(num_nodes=big),
                   "exo-huge-nodes.e: truncated or inconsistent: its netCDF header places data up to byte"))
     files.append(("exo-huge-elems.e", exodus(num_elem=big, idmap=False),

@@ -31,7 +31,14 @@ const char *hv_cgns_skip_name(int gmsh_type) {
   return c >= 0 && c < 57 ? cgns_names[c] : NULL;
 }
 
-#if defined(HV_HAVE_CGNS) && defined(__SANITIZE_ADDRESS__)
+#if defined(__SANITIZE_ADDRESS__) /* GCC */
+#define HV__ASAN 1
+#elif defined(__has_feature) /* clang (the fuzz harnesses) */
+#if __has_feature(address_sanitizer)
+#define HV__ASAN 1
+#endif
+#endif
+#if defined(HV_HAVE_CGNS) && defined(HV__ASAN)
 /* LeakSanitizer (make SAN=1): the CGNS library 3.4 leaks what it allocated
  * for a zone's coordinates when cg_open fails on them (cgi_read_zcoor's
  * error path, e.g. tests/data/bad/cgns-vertices-short.cgns).  Its frames have

@@ -255,11 +255,15 @@ static const char *nc_word(int e) {
   }
 }
 
-/* The netCDF library reads a truncated classic file's missing values as
- * zeros (or fill values) without a word: its header says where every
- * variable's data lies, so the file must reach the end of each.  A bounded
- * walk over the header (CDF-1, CDF-2 64-bit offsets, CDF-5 64-bit counts).
- * Returns 0 or fails (a header the walk cannot follow is left to the library). */
+/* The netCDF library trusts a classic file's header: a truncated file's
+ * missing values read as zeros (or fill values) without a word, and a name or
+ * attribute length of 2^31 is allocated before anything checks it against
+ * the file (a 1.4 kB file made libnetcdf allocate 3.7 GB: found by
+ * tools/fuzz/fuzz_exodus.c).  So hovalid walks the header first (CDF-1, CDF-2
+ * 64-bit offsets, CDF-5 64-bit counts), every length bounded by the bytes
+ * left, and refuses a header it cannot follow to its end, and a file shorter
+ * than the end of any variable's data.  Memory: the dimension lengths, at
+ * most one per 8 header bytes. */
 typedef struct { const unsigned char *p, *e; int v; int bad; } cdf_t;
 static uint64_t cdf_u(cdf_t *c, int n8) { /* a big-endian 4- or 8-byte count */
   uint64_t x = 0;
@@ -272,47 +276,55 @@ static uint64_t cdf_u(cdf_t *c, int n8) { /* a big-endian 4- or 8-byte count */
 static void cdf_skip(cdf_t *c, uint64_t n) {
   if ((uint64_t)(c->e - c->p) < n) { c->bad = 1; c->p = c->e; } else c->p += n;
 }
-static void cdf_name(cdf_t *c) { uint64_t n = cdf_u(c, c->v == 5); cdf_skip(c, n + (-n & 3)); }
+static void cdf_name(cdf_t *c) {
+  uint64_t n = cdf_u(c, c->v == 5);
+  if (n > (uint64_t)(c->e - c->p)) { c->bad = 1; c->p = c->e; return; }
+  cdf_skip(c, n + (-n & 3));
+}
+/* a list's tag and count: ABSENT (0, 0) or tag `want` with a count whose
+ * entries (at least `per` bytes each) fit in the bytes left */
+static uint64_t cdf_list(cdf_t *c, uint64_t want, uint64_t per) {
+  uint64_t tag = cdf_u(c, 0), n = cdf_u(c, c->v == 5);
+  if (c->bad || (tag != want && !(tag == 0 && n == 0)) || n > (uint64_t)(c->e - c->p) / per) { c->bad = 1; return 0; }
+  return n;
+}
+static const int cdf_size[] = {0, 1, 1, 2, 4, 4, 8, 1, 2, 4, 8, 8}; /* by nc_type */
 static void cdf_atts(cdf_t *c) {
-  uint64_t tag = cdf_u(c, 0), n = cdf_u(c, c->v == 5), i;
-  static const int sz[] = {0, 1, 1, 2, 4, 4, 8, 1, 2, 4, 8, 8};
-  (void)tag;
+  uint64_t n = cdf_list(c, 0x0C /* NC_ATTRIBUTE */, 12), i;
   for (i = 0; i < n && !c->bad; i++) {
     uint64_t t, k;
     cdf_name(c);
     t = cdf_u(c, 0); k = cdf_u(c, c->v == 5);
-    if (t < 1 || t > 11 || k > (uint64_t)(c->e - c->p)) { c->bad = 1; return; }
-    k *= (uint64_t)sz[t];
+    if (c->bad || t < 1 || t > 11 || k > (uint64_t)(c->e - c->p)) { c->bad = 1; return; }
+    k *= (uint64_t)cdf_size[t];
     cdf_skip(c, k + (-k & 3));
   }
 }
-static int check_extent(xr_t *r, const char *buf, size_t len) {
-  cdf_t c = {(const unsigned char *)buf + 4, (const unsigned char *)buf + len, buf[3], 0};
-  uint64_t numrecs, ndims, nvars, i, j, dl[1024], need = 0, recdim = UINT64_MAX;
-  static const int sz[] = {0, 1, 1, 2, 4, 4, 8, 1, 2, 4, 8, 8};
-  if (c.v != 1 && c.v != 2 && c.v != 5) return 0;
+static int check_header(xr_t *r, const char *buf, size_t len) {
+  cdf_t c = {(const unsigned char *)buf + 4, (const unsigned char *)buf + len, len > 3 ? buf[3] : 0, 0};
+  uint64_t numrecs, ndims, nvars, i, j, *dl = NULL, need = 0, recdim = UINT64_MAX;
+  const char *why = NULL;
+  if (len < 4 || (c.v != 1 && c.v != 2 && c.v != 5)) return 0; /* not classic: the library says what it is */
   numrecs = cdf_u(&c, c.v == 5);
   if (numrecs == (c.v == 5 ? UINT64_MAX : 0xFFFFFFFFu)) numrecs = 0; /* streaming: unknown */
-  cdf_u(&c, 0);
-  ndims = cdf_u(&c, c.v == 5);
-  if (ndims > 1024) return 0;
+  ndims = cdf_list(&c, 0x0A /* NC_DIMENSION */, 8);
+  if (!c.bad && !(dl = malloc(ndims * sizeof *dl + 1))) return xfail(r, HV_ENOMEM, "out of memory for %llu dimensions", (unsigned long long)ndims);
   for (i = 0; i < ndims && !c.bad; i++) {
     cdf_name(&c);
     dl[i] = cdf_u(&c, c.v == 5);
-    if (!dl[i]) recdim = i;
+    if (!dl[i]) { if (recdim != UINT64_MAX) why = "two unlimited dimensions"; recdim = i; }
   }
   cdf_atts(&c);
-  cdf_u(&c, 0);
-  nvars = cdf_u(&c, c.v == 5);
-  for (i = 0; i < nvars && !c.bad; i++) {
+  nvars = cdf_list(&c, 0x0B /* NC_VARIABLE */, 16);
+  for (i = 0; i < nvars && !c.bad && !why; i++) {
     uint64_t nd, t, begin, n = 1, d0 = UINT64_MAX, d;
     int ovf = 0;
     cdf_name(&c);
     nd = cdf_u(&c, c.v == 5);
-    if (nd > (uint64_t)(c.e - c.p)) return 0;
+    if (nd > (uint64_t)(c.e - c.p) / 4) { c.bad = 1; break; }
     for (j = 0; j < nd && !c.bad; j++) {
       d = cdf_u(&c, c.v == 5);
-      if (d >= ndims) return 0;
+      if (d >= ndims) { why = "a variable on a dimension that does not exist"; break; }
       if (j == 0) d0 = d;
       if (d != recdim) ovf |= __builtin_mul_overflow(n, dl[d], &n);
     }
@@ -320,12 +332,17 @@ static int check_extent(xr_t *r, const char *buf, size_t len) {
     t = cdf_u(&c, 0);
     cdf_u(&c, c.v == 5); /* vsize (capped in CDF-1): recomputed */
     begin = cdf_u(&c, c.v != 1);
-    if (c.bad || t < 1 || t > 11) return 0;
-    ovf |= __builtin_mul_overflow(n, (uint64_t)sz[t], &n);
+    if (c.bad || why) break;
+    if (t < 1 || t > 11) { why = "a variable of an unknown type"; break; }
+    ovf |= __builtin_mul_overflow(n, (uint64_t)cdf_size[t], &n);
     if (d0 == recdim && recdim != UINT64_MAX) ovf |= __builtin_mul_overflow(n, numrecs, &n); /* a lower bound */
     if (n && (ovf || __builtin_add_overflow(begin, n, &n))) n = UINT64_MAX; /* n: the end of its data */
     if (n > need) need = n;
   }
+  free(dl);
+  if (c.bad || why)
+    return xfail(r, HV_EFORMAT, "this looks like a netCDF file, but its header is malformed (%s)",
+                 why ? why : "a length or count beyond the end of the file");
   if (need > len)
     return xfail(r, HV_EFORMAT, "truncated or inconsistent: its netCDF header places data up to byte %llu, the "
                  "file has %zu bytes", (unsigned long long)need, len);
@@ -466,7 +483,7 @@ int hv__read_exodus(const char *path, char *buf, size_t len, hv_mesh *m, char *e
   if (err && errlen) err[0] = 0;
   if (r.hdf5) return HV_EUNSUPPORTED;
   cap = len; /* netCDF classic stores every value as it is */
-  if (check_extent(&r, buf, len)) return r.rc;
+  if (check_header(&r, buf, len)) return r.rc;
   if (!strcmp(path, "-")) { /* the library reads files by name */
     const char *td = getenv("TMPDIR");
     int fd;

@@ -8,7 +8,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   if (!b) abort();
   if (size) memcpy(b, data, size);
   int f = hv_detect_format(b, size, &name);
-  FUZZ_CHECK(f >= HV_FMT_UNKNOWN && f <= HV_FMT_XML, "format %d", f);
+  FUZZ_CHECK(f >= HV_FMT_UNKNOWN && f <= HV_FMT_ADF, "format %d", f);
   if (name) FUZZ_CHECK(strlen(name) < 200, "name");
   FUZZ_CHECK(hv_detect_format(b, size, NULL) == f, "name = NULL changes the answer");
   free(b);

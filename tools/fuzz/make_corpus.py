@@ -298,7 +298,7 @@ def main():
     if len(sys.argv) != 2:
         sys.exit(__doc__)
     out = sys.argv[1]
-    dirs = {h: os.path.join(out, h) for h in ("msh", "vtk", "mfem", "detect", "certify")}
+    dirs = {h: os.path.join(out, h) for h in ("msh", "vtk", "mfem", "detect", "certify", "exodus", "cgns")}
     for d in dirs.values():
         shutil.rmtree(d, ignore_errors=True)
         os.makedirs(d)
@@ -307,8 +307,8 @@ def main():
         with open(os.path.join(dirs[h], name), "wb") as f:
             f.write(data)
 
-    def copy(h, path):
-        if os.path.getsize(path) <= MAXSIZE:
+    def copy(h, path, maxsize=MAXSIZE):
+        if os.path.getsize(path) <= maxsize:
             shutil.copy(path, os.path.join(dirs[h], os.path.basename(path)))
 
     data = os.path.join(ROOT, "tests", "data")
@@ -319,6 +319,13 @@ def main():
             if h:
                 copy(h, p)
                 copy("detect", p) if os.path.getsize(p) <= 1024 else None
+    # files of the library readers (written by libexodusii / libcgns: HDF5 files
+    # are never small, so these seeds may be larger)
+    for d in (os.path.join(data, "exodus"), os.path.join(data, "cgns"), os.path.join(data, "bad")):
+        for f in sorted(os.listdir(d)):
+            h = {".e": "exodus", ".cgns": "cgns"}.get(os.path.splitext(f)[1])
+            if h:
+                copy(h, os.path.join(d, f), 65536)
     for name, m in (("gen3d", mesh3d()), ("gen2d", mesh2d())):
         for b in (0, 1):
             put("msh", "%s-v22-%s.msh" % (name, "bin" if b else "ascii"), msh22(m, b))
