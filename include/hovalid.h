@@ -70,9 +70,18 @@ typedef enum {
   HV_SERENDIPITY = 2 /* the nodes of the serendipity element of that shape and order
                       (order 2: 8-node quad, 20-node hex, 15-node prism, 13-node
                       pyramid), Gmsh order */,
-  HV_NODES_OTHER = 3 /* (hv_mesh.basis only) interpolation nodes in Gmsh order but not at the
-                      equispaced points (MFEM's Gauss-Lobatto nodes of order >= 3, open
-                      bases): read and kept, skipped by hv_certify_mesh (HV_SKIP_NODES) */
+  HV_NODES_OTHER = 3, /* (hv_mesh.basis only) interpolation nodes in Gmsh order but not at
+                      the equispaced points, and not HV_GAUSS_LOBATTO's (MFEM's open bases,
+                      closed Gauss-Legendre...): read and kept, skipped by hv_certify_mesh
+                      (HV_SKIP_NODES) */
+  HV_GAUSS_LOBATTO = 4 /* Lagrange nodes in Gmsh order at MFEM's Gauss-Lobatto points (its H1_
+                      default): the node of lattice index alpha (barycentric for simplices)
+                      at x_d = g[alpha_d] / sum_k g[alpha_k] (simplices) or x_d = g[alpha_d]
+                      (boxes), g the p + 1 Gauss-Lobatto points of [0, 1].  Orders 3 and 4 of
+                      triangles and tetrahedra, order 3 of quadrilaterals and hexahedra.  Their
+                      Bezier conversion is irrational: decided in floating point with proved
+                      bounds (exact arithmetic does not apply, whatever hv_options.exact says;
+                      res->exact is 0), undecided HV_ST_INEXACT where that cannot decide */
 } hv_basis;
 
 /* An element type: shape, polynomial order, basis. */

@@ -25,7 +25,10 @@ int hv_mesh_skip_reason(const hv_mesh *m, size_t e) {
   int k;
   if (!m || e >= m->nelem) return HV_EINVAL;
   k = type_skip_reason(m, m->gmsh_type[e]);
-  return !k && m->basis && m->basis[e] == HV_NODES_OTHER ? HV_SKIP_NODES : k;
+  if (!k && m->basis && (m->basis[e] == HV_NODES_OTHER ||
+                         (m->basis[e] == HV_GAUSS_LOBATTO && !hv__gl_find(m->gmsh_type[e]))))
+    return HV_SKIP_NODES;
+  return k;
 }
 
 /* the number of threads to use: n, or OpenMP's default when n <= 0 (1 without OpenMP) */
@@ -41,6 +44,7 @@ static int thread_count(int n) {
 static const hv__plan *elem_plan(const hv_mesh *m, const hv__plan *const *plan_of, long long e) {
   int gt = m->gmsh_type[e];
   if (m->basis && m->basis[e] == HV_NODES_OTHER) return NULL; /* nodes hovalid cannot take exactly */
+  if (m->basis && m->basis[e] == HV_GAUSS_LOBATTO && !hv__gl_find(gt)) return NULL; /* no table */
   return gt >= 0 && gt < HV__NGMSH ? plan_of[gt] : NULL;
 }
 
@@ -93,6 +97,7 @@ static int certify1(hv_workspace *ws, const hv__plan *pl, const hv_mesh *m, long
    * nodes are not the control points of their net): Lagrange only */
   if (m->basis && m->basis[e] == HV_BEZIER && pl->ncp != pl->nnodes) return HV_EINVAL;
   gather(m, pl, e, xyz);
+  if (m->basis && m->basis[e] == HV_GAUSS_LOBATTO) return hv__certify_gl(ws, pl, xyz, opt, r);
   if (m->basis && m->basis[e] == HV_BEZIER && pl->surface) return hv__certify_plan(ws, pl, 0, xyz, NULL, opt, r);
   if (m->basis && m->basis[e] == HV_BEZIER) {
     /* a Bezier net (VTK Bezier cells), rational when the mesh has weights */

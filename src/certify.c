@@ -989,10 +989,12 @@ void hv__sufficient4(const hv__plan *pl, const double *N4, const double *err4, d
 static int check_args(hv_workspace *ws, const hv_elemtype *t, const double *xyz,
                       const double *w, const hv__plan **pl) {
   if (!ws || !t || !xyz) return HV_EINVAL;
-  if (t->basis != HV_LAGRANGE && t->basis != HV_BEZIER && t->basis != HV_SERENDIPITY) return HV_EINVAL;
+  if (t->basis != HV_LAGRANGE && t->basis != HV_BEZIER && t->basis != HV_SERENDIPITY &&
+      t->basis != HV_GAUSS_LOBATTO)
+    return HV_EINVAL;
   if (w && t->basis != HV_BEZIER) return HV_EINVAL;
   *pl = hv__plan_find(ws->ctx, t, w != NULL);
-  if (!*pl) return HV_EUNSUPPORTED;
+  if (!*pl || (t->basis == HV_GAUSS_LOBATTO && !hv__gl_find((*pl)->gt->gmsh))) return HV_EUNSUPPORTED;
   return 0;
 }
 
@@ -1004,6 +1006,7 @@ int hv_control_coefficients(hv_workspace *ws, const hv_elemtype *t, const double
   int rc = check_args(ws, t, xyz, w, &pl);
   if (rc) return rc;
   if (!ncoef || (coef && !err)) return HV_EINVAL;
+  if (t->basis == HV_GAUSS_LOBATTO) return HV_EUNSUPPORTED; /* a float net of its own: hv_certify */
   if (!coef) { *ncoef = pl->jsp.n; return 0; }
   if (*ncoef < pl->jsp.n) return HV_EINVAL;
   *ncoef = pl->jsp.n;
@@ -1019,6 +1022,7 @@ int hv_certify(hv_workspace *ws, const hv_elemtype *t, const double *xyz,
   if (rc) return rc;
   if (!res) return HV_EINVAL;
   if ((rc = hv__fpenv_check())) return rc;
+  if (t->basis == HV_GAUSS_LOBATTO) return hv__certify_gl(ws, pl, xyz, opt_in, res);
   return hv__certify_plan(ws, pl, t->basis != HV_BEZIER, xyz, w, opt_in, res);
 }
 
@@ -1027,11 +1031,41 @@ int hv_certify_surface(hv_workspace *ws, const hv_elemtype *t, const double *xyz
   const hv__plan *pl;
   int rc;
   if (!ws || !t || !xyz || !res) return HV_EINVAL;
-  if (t->basis != HV_LAGRANGE && t->basis != HV_BEZIER && t->basis != HV_SERENDIPITY) return HV_EINVAL;
+  if (t->basis != HV_LAGRANGE && t->basis != HV_BEZIER && t->basis != HV_SERENDIPITY &&
+      t->basis != HV_GAUSS_LOBATTO)
+    return HV_EINVAL;
   if (hv_shape_dim(t->shape) != 2) return HV_EINVAL;
   if (!(pl = hv__plan_find_surface(ws->ctx, t))) return HV_EUNSUPPORTED;
+  if (t->basis == HV_GAUSS_LOBATTO && !hv__gl_find(pl->gt->gmsh)) return HV_EUNSUPPORTED;
   if ((rc = hv__fpenv_check())) return rc;
+  if (t->basis == HV_GAUSS_LOBATTO) return hv__certify_gl(ws, pl, xyz, opt, res);
   return hv__certify_plan(ws, pl, t->basis != HV_BEZIER, xyz, NULL, opt, res);
+}
+
+/* Gauss-Lobatto nodes (gl.c): the float net with its proved delta, then the
+ * loop in floating point only (no exact net exists) */
+int hv__certify_gl(hv_workspace *ws, const hv__plan *pl, const double *xyz, const hv_options *opt_in,
+                   hv_result *res) {
+  const hv__gl_type *g = hv__gl_find(pl->gt->gmsh);
+  double Q[(HV__GL_MAXN + 1) * 3], xb[HV__GL_MAXN * 3], delta[3], err, *N;
+  hv_options opt;
+  int rc, st, shift;
+  if (!g) return HV_EUNSUPPORTED;
+  if (opt_in) opt = *opt_in; else hv_options_default(&opt);
+  if (hv__options_check(&opt)) return HV_EINVAL;
+  opt.exact = HV_EXACT_NEVER;
+  if ((rc = grow_buf(ws, hv__jacobian_work(pl) + 2 * (size_t)pl->jsp.n))) return rc;
+  N = ws->buf + hv__jacobian_work(pl);
+  st = hv__gl_net(pl, g, xyz, Q, delta, &shift, xb);
+  if (st < 0) return st;
+  if (st > 0) {
+    memset(res, 0, sizeof *res);
+    res->jmin_lower = -INFINITY; res->jmin_upper = INFINITY;
+    res->verdict = HV_UNDECIDED; res->status = st;
+    return 0;
+  }
+  hv__net_d(pl, Q, delta, N, &err, ws->buf);
+  return hv__certify_net(ws, pl, 0, xb, NULL, NULL, &opt, N, err, hv__scale0(pl, 0), -shift, NULL, res);
 }
 
 int hv__certify_plan(hv_workspace *ws, const hv__plan *pl, int lagrange, const double *xyz,

@@ -227,6 +227,27 @@ int hv__net_z(const hv__plan *pl, mpz_t *Q, mpz_t *N, mpz_t *work);
 void hv__split_z(const hv__lines *l, mpz_t *in, mpz_t *left, mpz_t *right, int deg, mpz_t *tmp);
 #endif
 
+/* gl.c / gl_gen.c (tools/gen_gl_tables.py): MFEM Gauss-Lobatto nodes */
+#define HV__GL_MAXN 64
+typedef struct {
+  int gmsh, nnodes, maxnz; /* Gmsh type; non-zeros of the fullest row of C */
+  double lsum;             /* max_i sum_j |C_ij|, rounded up */
+  const double *C;         /* nnodes x nnodes, row i: control point of node i's lattice */
+} hv__gl_type;
+extern const hv__gl_type hv__gl_types[];
+extern const int hv__gl_ntypes;
+const hv__gl_type *hv__gl_find(int gmsh_type); /* NULL: no such table */
+/* The float control net of a Gauss-Lobatto element (xyz: pl->k coordinates per
+ * node): Q (cp order, plus the n0 row of a surface) for the coordinates times
+ * 2^s, each component within delta[c] of the exact net, *shift = k s; xb: the
+ * Bezier control points in node order (approximate, for physical points).
+ * Returns 0, HV_ST_NONFINITE or HV_EINVAL. */
+int hv__gl_net(const hv__plan *pl, const hv__gl_type *g, const double *xyz, double *Q, double *delta,
+               int *shift, double *xb);
+/* hv_certify for such an element (plan of the Lagrange type of the same shape) */
+int hv__certify_gl(hv_workspace *ws, const hv__plan *pl, const double *xyz, const hv_options *opt,
+                   hv_result *res);
+
 /* io/vtk_gen.c: VTK cell types (tools/gen_vtk_tables.py) */
 typedef struct {
   int vtk, npts;            /* VTK cell type and its number of points (0: any, skipped) */

@@ -321,7 +321,7 @@ int hv__net_d(const hv__plan *pl, const double *Q, const double *delta, double *
     for (i = 0; i < pl->cp.n; i++) if (fabs(Q[i * k + c]) > m) m = fabs(Q[i * k + c]);
     qmax[c] = m;
   }
-  *err = bound(pl, qmax, delta);
+  *err = pl->surface ? bound_surface(pl, qmax, delta, Q + (size_t)pl->cp.n * k) : bound(pl, qmax, delta);
   return 0;
 }
 

@@ -408,7 +408,7 @@ fi
 printf 'MFEM mesh v1.0\nrest\n' > "$T/m.mesh"
 "$HV" "$T/m.mesh" > /dev/null 2> "$T/err"; rc=$?
 if [ $rc = 3 ] && grep -q "m.mesh:2: expected 'dimension', found 'rest'" "$T/err"; then ok; else ko "MFEM mesh header: exit $rc, $(cat "$T/err")"; fi
-for spec in "hex-p2-bad.mesh 5 3 0" "tet-p3-cubic.mesh 6 0 0" "quad-periodic-l2.mesh 9 0 0" "tri-p3-gl.mesh 0 0 8" \
+for spec in "hex-p2-bad.mesh 5 3 0" "tet-p3-cubic.mesh 6 0 0" "quad-periodic-l2.mesh 9 0 0" "tri-p3-gl.mesh 8 0 0" "tri-p4-gl-bad.mesh 11 7 0" "quad-p3-cgl.mesh 0 0 4" \
             "mixed-3d-p2.mesh 9 0 0" "tri-straight.mesh 17 1 0"; do
   set -- $spec
   check_counts "tests/data/mfem/$1" "$2" "$3" "$4"
@@ -417,8 +417,11 @@ done
 if [ $rc = 1 ] && grep -q "tri6     (gmsh  9): 10 valid, 8 invalid, 0 undecided" "$T/out" &&
    [ "$(sed -n 2p "$T/m.csv" | cut -d, -f1-3)" = "0,tri6,invalid" ] && [ "$(tail -1 "$T/m.csv" | cut -d, -f1)" = 17 ]; then ok
 else ko "MFEM summary/CSV: exit $rc, $(head -c 300 "$T/out") / $(head -3 "$T/m.csv")"; fi
-"$HV" tests/data/mfem/tri-p3-gl.mesh > "$T/out"
-if grep -q "skipped Triangle 10 (gmsh 21): 8 (nodes not at equispaced points" "$T/out"; then ok; else ko "MFEM GL P3: $(cat "$T/out")"; fi
+"$HV" tests/data/mfem/quad-p3-cgl.mesh > "$T/out"
+if grep -q "skipped Quadrilateral 16 (gmsh 36): 4 (nodes not at equispaced points" "$T/out"; then ok; else ko "MFEM closed GL P3: $(cat "$T/out")"; fi
+# Gauss-Lobatto nodes: certified in floating point only (never exact), also with --exact=always
+"$HV" --exact=always --json tests/data/mfem/tet-p4-gl.mesh > "$T/g.json"; rc=$?
+if [ $rc = 0 ] && [ "$(field valid "$T/g.json")" = 6 ] && [ "$(field exact "$T/g.json")" = 0 ]; then ok; else ko "MFEM GL P4 tets: exit $rc, $(head -c 300 "$T/g.json")"; fi
 # hostile MFEM meshes again in 2 GB of address space, and a large straight
 # mesh (180 000 triangles, 5 MB) read and certified in bounded time and memory
 if command -v python3 > /dev/null 2>&1 && ! grep -q __asan_init "$HV" 2>/dev/null; then

@@ -125,6 +125,21 @@ static long check_positions(const hv_mesh *m, const expect_t *x) {
           b = bern(shape, p, al, ref);
           for (c = 0; c < 3; c++) v[c] += b * m->xyz[3 * cn[i] + c];
         }
+      } else if (basis == HV_GAUSS_LOBATTO) {
+        /* through hovalid's own conversion (src/gl_gen.c): control point i =
+         * sum_j C_ij node_j, then the Bernstein sum at the lattice point:
+         * MFEM's map there, to rounding */
+        const hv__gl_type *g = hv__gl_find(m->gmsh_type[e]);
+        int j;
+        assert_non_null(g);
+        for (i = 0; i < n; i++) {
+          double b, q[3] = {0, 0, 0};
+          hv_type_node_lattice(&t, i, al);
+          b = bern(shape, p, al, ref);
+          for (j = 0; j < n; j++)
+            for (c = 0; c < 3; c++) q[c] += g->C[(size_t)i * n + j] * m->xyz[3 * cn[j] + c];
+          for (c = 0; c < 3; c++) v[c] += b * q[c];
+        }
       } else {
         if (basis == HV_NODES_OTHER && !vert) continue; /* only the vertices are at lattice points */
         for (c = 0; c < 3; c++) v[c] = m->xyz[3 * cn[node] + c];
@@ -169,7 +184,9 @@ static const struct { const char *name; int certified, invalid, skipped; } CASES
    * verdict is compared; invalid: how many MFEM's own maps make invalid */
   {"tri-straight", 18, 1, 0}, {"quad-straight", 9, 0, 0}, {"hex-straight", 8, 0, 0}, {"prism-straight", 16, 0, 0},
   {"tri-p2-o0", 18, 0, 0}, {"tri-p2-o1", 18, 0, 0}, {"tri-p3-u", 18, 0, 0}, {"tri-p4-pos", 8, 0, 0},
-  {"tri-p3-gl", 8, 0, 8},
+  {"tri-p3-gl", 8, 0, 0}, {"tri-p4-gl", 8, 0, 0}, {"quad-p3-gl", 4, 0, 0}, {"tet-p3-gl", 6, 0, 0},
+  {"tet-p4-gl", 6, 0, 0}, {"hex-p3-gl", 1, 0, 0}, {"quad-p3-gl-bad", 9, -1, 0}, {"tet-p3-gl-bad", 6, -1, 0},
+  {"tri-p4-gl-bad", 18, -1, 0}, {"quad-p3-cgl", 4, 0, 4},
   {"quad-p2", 9, 0, 0}, {"quad-p3-u", 9, 0, 0}, {"quad-p3-cubic", 4, 0, 0}, {"quad-p2-pos", 9, 0, 0},
   {"quad-l2-p2", 9, 0, 0}, {"quad-l2-p3-pos", 4, 0, 0}, {"mixed-2d-p2", 12, 0, 0}, {"quad-periodic-l2", 9, 0, 0},
   {"tet-p2", 48, 0, 0}, {"tet-p3-u", 6, 0, 0}, {"tet-p3-cubic", 6, 0, 0}, {"tet-p4-pos", 6, 0, 0},

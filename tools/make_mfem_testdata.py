@@ -270,6 +270,17 @@ def main():
         ("tet-p2-bad", [4], 1, "H1_3D_P2", B, 0.3),
         ("hex-p2-bad", [5], 2, "H1_3D_P2", V, 0.3),
         ("prism-p2-bad", [6], 2, "H1_3D_P2", V, 0.3),
+        # Gauss-Lobatto nodes of order 3 and 4 (MFEM's H1_ default): HV_GAUSS_LOBATTO
+        ("tri-p4-gl", [2], 2, "H1_2D_P4", B, 0),
+        ("quad-p3-gl", [3], 2, "H1_2D_P3", V, 0),
+        ("tet-p3-gl", [4], 1, "H1_3D_P3", V, 0),
+        ("tet-p4-gl", [4], 1, "H1_3D_P4", B, 0),
+        ("hex-p3-gl", [5], 1, "H1_3D_P3", V, 0),
+        ("quad-p3-gl-bad", [3], 3, "H1_2D_P3", V, 0.3),
+        ("tet-p3-gl-bad", [4], 1, "H1_3D_P3", B, 0.3),
+        ("tri-p4-gl-bad", [2], 3, "H1_2D_P4", V, 0.3),
+        # closed Gauss-Legendre nodes of order 3: no conversion, kept and skipped
+        ("quad-p3-cgl", [3], 2, "H1@c_2D_P3", V, 0),
     ]
     for name, geoms, n, fec, ordering, bad in cases:
         # the -o0 / -o1 pair: the same mesh in both Orderings

@@ -589,7 +589,7 @@ int main(int argc, char **argv) {
     for (g = 0; g < NTYPE; g++) {
       static const char *why[5] = {"", "lower dimension than the mesh", "type not supported",
                                    "rational 2D elements not in a z = const plane",
-                                   "nodes not at equispaced points, e.g. MFEM's GaussLobatto nodes of order >= 3: not certified yet"};
+                                   "nodes not at equispaced points and not at a Gauss-Lobatto table's (MFEM's open or closed Gauss-Legendre bases): not certified"};
       int k;
       const char *nm = "?"; hv_gmsh_type_info(g, NULL, NULL, &nm);
       for (k = 1; k < 5; k++)

@@ -26,11 +26,13 @@
  * (HV_BEZIER); equispaced bases (H1@U, L2_T4, the legacy collections) and the
  * Gauss-Lobatto (H1_, L2_T1) and closed Gauss-Legendre (H1@c, L2_T7) bases of
  * order <= 2 (whose points are the equispaced ones) are Lagrange nodes,
- * certified exactly as written.  Other bases put the nodes elsewhere
- * (Gauss-Lobatto of order >= 3 at irrational points, open bases inside the
- * element): those elements are read and kept with basis HV_NODES_OTHER, and
- * skipped (no exact conversion exists; a rounded one is not certified as if
- * exact).  Orders and shapes hovalid lacks keep their Gmsh type (nodes then in
+ * certified exactly as written.  Gauss-Lobatto bases (H1_, L2_T1) of order
+ * >= 3 put the nodes at irrational points: HV_GAUSS_LOBATTO for the types
+ * src/gl.c has tables of (certified in floating point with proved bounds, no
+ * exact path), HV_NODES_OTHER for the others.  Other bases put the nodes
+ * elsewhere (open bases inside the element, closed Gauss-Legendre): read and
+ * kept with basis HV_NODES_OTHER, and skipped (no exact conversion exists; a
+ * rounded one is not certified as if exact).  Orders and shapes hovalid lacks keep their Gmsh type (nodes then in
  * lexicographic lattice order), or a negative type when Gmsh has none (MFEM's
  * H1 pyramids of order >= 2, whose interior dofs are no lattice points).
  *
@@ -353,7 +355,7 @@ static size_t hash_get(hash_t *h, uint64_t k0, uint64_t k1, int *isnew) {
 /* ---- the finite element collection ---------------------------------------- */
 
 enum { FAM_H1 = 1, FAM_L2 = 2 };
-enum { POS_EQUI = 0, POS_BERN = 1, POS_OTHER = 2 };
+enum { POS_EQUI = 0, POS_BERN = 1, POS_OTHER = 2, POS_GL = 3 };
 typedef struct {
   int fam, order, dim, pos;
   int cubic; /* legacy "Cubic": its hexahedron's interior order */
@@ -393,6 +395,7 @@ static int parse_fec(lx_t *r, const char *t, size_t n, int dim, fec_t *f) {
   if (b == 2) f->pos = POS_BERN;
   else if (b == 4) f->pos = POS_EQUI;
   else if ((b == 1 || b == 7) && p <= 2) f->pos = POS_EQUI;
+  else if (b == 1) f->pos = POS_GL;
   else f->pos = POS_OTHER;
   return 0;
 }
@@ -830,7 +833,9 @@ int hv__read_mfem_mesh_buf(const char *path, char *buf, size_t len, hv_mesh *m, 
     if (fec.pos != POS_EQUI) {
       m->basis = malloc(sizeof(int) * (T.ne + 1));
       if (!m->basis) { nomem(r); goto fail; }
-      for (e = 0; e < T.ne; e++) m->basis[e] = fec.pos == POS_BERN ? HV_BEZIER : HV_NODES_OTHER;
+      for (e = 0; e < T.ne; e++)
+        m->basis[e] = fec.pos == POS_BERN ? HV_BEZIER
+                      : fec.pos == POS_GL && hv__gl_find(m->gmsh_type[e]) ? HV_GAUSS_LOBATTO : HV_NODES_OTHER;
     }
   }
 

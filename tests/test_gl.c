@@ -1,0 +1,169 @@
+/* Elements at MFEM's Gauss-Lobatto nodes (HV_GAUSS_LOBATTO, src/gl.c): an
+ * equispaced Lagrange element E defines a polynomial map; its values at the
+ * Gauss-Lobatto node positions (MFEM's formula, computed here in double from
+ * the closed forms of the points) define the same map up to rounding.  The
+ * Gauss-Lobatto element must then get E's verdict with min J bounds that
+ * bracket the same minimum (within the rounding of the nodes), invalid ones a
+ * witness where E's J <= 0 (up to that rounding), and never "valid" for an
+ * element whose J vanishes at a vertex. */
+#include "testutil.h"
+
+static hv_context *ctx;
+static hv_workspace *ws;
+static int setup(void **s) { (void)s; return hv_context_new(&ctx) || hv_workspace_new(ctx, &ws); }
+static int teardown(void **s) { (void)s; hv_workspace_free(ws); hv_context_free(ctx); return 0; }
+
+static const hv_elemtype GLT[] = {{HV_TRI, 3, 0}, {HV_TRI, 4, 0}, {HV_TET, 3, 0},
+                                  {HV_TET, 4, 0}, {HV_QUAD, 3, 0}, {HV_HEX, 3, 0}};
+#define NGL ((int)(sizeof GLT / sizeof GLT[0]))
+
+/* the Gauss-Lobatto points of [0, 1] (closed forms) */
+static void gl_points(int p, double *g) {
+  if (p == 3) { double r = 1 / sqrt(5.0); g[0] = 0; g[1] = (1 - r) / 2; g[2] = (1 + r) / 2; g[3] = 1; }
+  else { double r = sqrt(3.0 / 7.0); g[0] = 0; g[1] = (1 - r) / 2; g[2] = 0.5; g[3] = (1 + r) / 2; g[4] = 1; }
+}
+
+/* MFEM's position of node i (fem/fe/fe_h1.cpp) */
+static void gl_node(const hv_elemtype *t, int i, double *x) {
+  int al[3], d, n = hv_shape_dim(t->shape), p = t->order;
+  double g[5], w = 0;
+  gl_points(p, g);
+  hv_type_node_lattice(t, i, al);
+  x[0] = x[1] = x[2] = 0;
+  if (t->shape == HV_QUAD || t->shape == HV_HEX) { for (d = 0; d < n; d++) x[d] = g[al[d]]; return; }
+  int rest = p;
+  for (d = 0; d < n; d++) { w += g[al[d]]; rest -= al[d]; }
+  w += g[rest];
+  for (d = 0; d < n; d++) x[d] = g[al[d]] / w;
+}
+
+/* G: E's map sampled at the Gauss-Lobatto nodes (n coordinates per node; a
+ * surface when n3: E's third coordinate a function of the first two) */
+static void sample(const hv_elemtype *t, const double *E, double *G) {
+  int nn = hv_type_nnodes(t), n = hv_shape_dim(t->shape), i, c;
+  for (i = 0; i < nn; i++) {
+    double xi[3], x[3];
+    gl_node(t, i, xi);
+    direct_pos(t, E, xi, x);
+    for (c = 0; c < n; c++) G[i * n + c] = x[c];
+  }
+}
+
+static void test_same_map(void **s) {
+  int ti, rep, nv = 0, ni = 0, nu = 0;
+  (void)s;
+  for (ti = 0; ti < NGL; ti++) {
+    hv_elemtype t = GLT[ti], tg = t;
+    int n = hv_shape_dim(t.shape), nn = hv_type_nnodes(&t);
+    tg.basis = HV_GAUSS_LOBATTO;
+    assert_int_equal(hv_type_nnodes(&tg), nn);
+    for (rep = 0; rep < 16; rep++) {
+      double E[64 * 3], G[64 * 3];
+      hv_result re, rg, ra;
+      hv_options o;
+      make_element(&t, 0.002 + 0.003 * rep, E);
+      if (rep & 1) for (int i = 0; i < nn; i++) E[i * n] = -E[i * n]; /* both orientations */
+      sample(&t, E, G);
+      assert_int_equal(hv_certify(ws, &t, E, NULL, NULL, &re), 0);
+      assert_int_equal(hv_certify(ws, &tg, G, NULL, NULL, &rg), 0);
+      assert_int_equal(rg.exact, 0);
+      hv_options_default(&o); o.exact = HV_EXACT_ALWAYS; /* no exact net: the same float answer */
+      assert_int_equal(hv_certify(ws, &tg, G, NULL, &o, &ra), 0);
+      assert_int_equal(ra.verdict, rg.verdict);
+      assert_int_equal(ra.status, rg.status);
+      if (rg.verdict == HV_UNDECIDED) { assert_int_equal(rg.status, HV_ST_INEXACT); nu++; continue; }
+      assert_int_equal(rg.verdict, re.verdict);
+      /* both brackets contain min J (of two maps within rounding of each other) */
+      double tol = 1e-9 * (fabs(re.jmin_lower) + fabs(re.jmin_upper) + 1e-300);
+      assert_true(rg.jmin_lower <= re.jmin_upper + tol && re.jmin_lower <= rg.jmin_upper + tol);
+      if (getenv("GLDEBUG")) print_message("type %d rep %d: %s %s\n", ti, rep, hv_verdict_name(rg.verdict), hv_status_name(rg.status));
+      if (rg.verdict == HV_VALID) { nv++; assert_true(rg.jmin_lower > 0); }
+      else {
+        double x[3];
+        ni++;
+        assert_true(rg.jmin_upper <= 0);
+        assert_true(direct_jac(&t, E, rg.witness_ref) <= tol);
+        direct_pos(&t, E, rg.witness_ref, x);
+        for (int c = 0; c < n; c++) assert_close(rg.witness_xyz[c], x[c], 1e-9);
+      }
+    }
+  }
+  print_message("valid %d, invalid %d, undecided %d\n", nv, ni, nu);
+  assert_true(nv > 20 && ni > 20);
+}
+
+/* the map of a valid E with one vertex's neighbours pulled onto it so that J
+ * vanishes there: never valid, whatever the rounding */
+static void test_never_valid_at_zero(void **s) {
+  int ti;
+  (void)s;
+  for (ti = 0; ti < NGL; ti++) {
+    hv_elemtype t = GLT[ti], tg = t;
+    int n = hv_shape_dim(t.shape), nn = hv_type_nnodes(&t), i, c;
+    double E[64 * 3], G[64 * 3];
+    hv_result re, rg;
+    tg.basis = HV_GAUSS_LOBATTO;
+    for (i = 0; i < nn; i++) { /* the straight reference element, vertex 1 moved onto vertex 0 */
+      int al[3];
+      hv_type_node_lattice(&t, i, al);
+      for (c = 0; c < n; c++) E[i * n + c] = al[c] / (double)t.order;
+    }
+    for (c = 0; c < n; c++) E[1 * n + c] = E[c];
+    sample(&t, E, G);
+    assert_int_equal(hv_certify(ws, &t, E, NULL, NULL, &re), 0);
+    assert_int_equal(hv_certify(ws, &tg, G, NULL, NULL, &rg), 0);
+    assert_int_not_equal(re.verdict, HV_VALID);
+    assert_int_not_equal(rg.verdict, HV_VALID);
+  }
+}
+
+/* surfaces: a curved quad / triangle in 3D, and NaN input */
+static void test_surface_and_bad(void **s) {
+  int ti, rep;
+  (void)s;
+  for (ti = 0; ti < NGL; ti++) {
+    hv_elemtype t = GLT[ti], tg = t;
+    int nn = hv_type_nnodes(&t), i;
+    if (hv_shape_dim(t.shape) != 2) continue;
+    tg.basis = HV_GAUSS_LOBATTO;
+    for (rep = 0; rep < 6; rep++) {
+      double E[64 * 2], E3[64 * 3], G[64 * 3];
+      hv_result re, rg;
+      make_element(&t, 0.02 + 0.05 * rep, E);
+      for (i = 0; i < nn; i++) { /* lifted onto z = 0.3 x^2 - 0.2 y^2: the map stays a polynomial of its space? no: */
+        E3[3 * i] = E[2 * i]; E3[3 * i + 1] = E[2 * i + 1]; E3[3 * i + 2] = 0.25 * E[2 * i] + 0.1 * E[2 * i + 1];
+      }
+      /* a plane z = a x + b y: the lifted map is E's, plus z linear in it */
+      for (i = 0; i < nn; i++) {
+        double xi[3], x[3];
+        gl_node(&t, i, xi);
+        direct_pos(&t, E, xi, x);
+        G[3 * i] = x[0]; G[3 * i + 1] = x[1]; G[3 * i + 2] = 0.25 * x[0] + 0.1 * x[1];
+      }
+      assert_int_equal(hv_certify_surface(ws, &t, E3, NULL, &re), 0);
+      assert_int_equal(hv_certify_surface(ws, &tg, G, NULL, &rg), 0);
+      if (rg.verdict != HV_UNDECIDED) assert_int_equal(rg.verdict, re.verdict);
+      else assert_int_equal(rg.status, HV_ST_INEXACT);
+    }
+  }
+  { /* NaN: non-finite; weights: refused; no such table: unsupported */
+    hv_elemtype tg = {HV_TRI, 3, HV_GAUSS_LOBATTO}, t2 = {HV_TRI, 2, HV_GAUSS_LOBATTO};
+    double G[20] = {0}, w[10] = {1, 1, 1, 1, 1, 1, 1, 1, 1, 1};
+    hv_result r;
+    G[5] = NAN;
+    assert_int_equal(hv_certify(ws, &tg, G, NULL, NULL, &r), 0);
+    assert_int_equal(r.status, HV_ST_NONFINITE);
+    assert_int_equal(hv_certify(ws, &tg, G, w, NULL, &r), HV_EINVAL);
+    assert_int_equal(hv_certify(ws, &t2, G, NULL, NULL, &r), HV_EUNSUPPORTED);
+    assert_int_equal(hv_type_nnodes(&t2), HV_EUNSUPPORTED);
+  }
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+    cmocka_unit_test(test_same_map),
+    cmocka_unit_test(test_never_valid_at_zero),
+    cmocka_unit_test(test_surface_and_bad),
+  };
+  return cmocka_run_group_tests(tests, setup, teardown);
+}
