@@ -41,10 +41,16 @@ static int thread_count(int n) {
 #endif
 }
 
-static const hv__plan *elem_plan(const hv_mesh *m, const hv__plan *const *plan_of, long long e) {
+/* an element with a basis array: nodes hovalid cannot take (HV_NODES_OTHER, or
+ * Gauss-Lobatto nodes of a type without a table)?  Kept out of line: the
+ * common mesh has no basis array and elem_plan stays small enough to inline */
+__attribute__((noinline, cold)) static int basis_refused(const hv_mesh *m, long long e) {
+  return m->basis[e] == HV_NODES_OTHER || (m->basis[e] == HV_GAUSS_LOBATTO && !hv__gl_find(m->gmsh_type[e]));
+}
+
+static inline const hv__plan *elem_plan(const hv_mesh *m, const hv__plan *const *plan_of, long long e) {
   int gt = m->gmsh_type[e];
-  if (m->basis && m->basis[e] == HV_NODES_OTHER) return NULL; /* nodes hovalid cannot take exactly */
-  if (m->basis && m->basis[e] == HV_GAUSS_LOBATTO && !hv__gl_find(gt)) return NULL; /* no table */
+  if (m->basis && basis_refused(m, e)) return NULL;
   return gt >= 0 && gt < HV__NGMSH ? plan_of[gt] : NULL;
 }
 
