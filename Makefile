@@ -64,15 +64,30 @@ endif
 TESTBIN = $(TESTS:%=$(B)/tests/%)
 
 .PHONY: all test cgns-testdata check-deps demo bench install clean sanitize kernels splits fmt-tables fuzz fuzz-long fuzz-build fuzz-corpus
-all: $(B)/hovalid $(B)/libhovalid.a
+all: $(B)/hovalid $(B)/libhovalid.a $(B)/libhovalid.so
 
+# One set of objects for both libraries: position-independent (as Debian's
+# default PIE code already is: callgrind counts the same instructions), and
+# -fno-semantic-interposition keeps the library's calls to its own public
+# functions direct in the shared one.
+space := $(empty) $(empty)
+VERSION = $(shell sed -n 's/^\#define HV_VERSION "\(.*\)"/\1/p' include/hovalid.h)
+SOMAJOR = $(firstword $(subst ., ,$(VERSION)))
+LIBPIC  = -fPIC -fno-semantic-interposition
 $(B)/obj/%.o: src/%.c include/hovalid.h src/internal.h src/tables.h
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS) $(HVC) -c $< -o $@
+	$(CC) $(CFLAGS) $(HVC) $(LIBPIC) -c $< -o $@
 
 $(B)/libhovalid.a: $(LIBOBJ)
 	rm -f $@
 	ar rcs $@ $^
+
+# the shared library: soname libhovalid.so.<major>, only hv_* exported (tools/hovalid.map)
+$(B)/libhovalid.so: $(LIBOBJ) tools/hovalid.map
+	$(CC) $(CFLAGS) -shared -Wl,-soname,libhovalid.so.$(SOMAJOR) -Wl,--version-script=tools/hovalid.map \
+	  -o $(B)/libhovalid.so.$(VERSION) $(LIBOBJ) $(LDFLAGS) $(HVL) $(LDLIBS)
+	ln -sf libhovalid.so.$(VERSION) $(B)/libhovalid.so.$(SOMAJOR)
+	ln -sf libhovalid.so.$(SOMAJOR) $@
 
 CLISRC = src/cli/main.c src/cli/fmt.c
 CLIHDR = src/cli/fmt.h src/cli/fmt_tables.h
@@ -195,9 +210,17 @@ bench: all
 	python3 tools/bench.py --hovalid $(B)/hovalid
 
 install: all
-	install -d $(DESTDIR)$(PREFIX)/include $(DESTDIR)$(PREFIX)/lib $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/lib/pkgconfig
+	install -d $(DESTDIR)$(PREFIX)/include $(DESTDIR)$(PREFIX)/lib $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/lib/pkgconfig \
+	  $(DESTDIR)$(PREFIX)/lib/cmake/hovalid
 	install -m 644 include/hovalid.h $(DESTDIR)$(PREFIX)/include/
 	install -m 644 $(B)/libhovalid.a $(DESTDIR)$(PREFIX)/lib/
+	install -m 755 $(B)/libhovalid.so.$(VERSION) $(DESTDIR)$(PREFIX)/lib/
+	ln -sf libhovalid.so.$(VERSION) $(DESTDIR)$(PREFIX)/lib/libhovalid.so.$(SOMAJOR)
+	ln -sf libhovalid.so.$(SOMAJOR) $(DESTDIR)$(PREFIX)/lib/libhovalid.so
+	for f in hovalid-config hovalid-config-version; do \
+	  sed -e 's|@VERSION@|$(VERSION)|g' -e 's|@SOMAJOR@|$(SOMAJOR)|g' \
+	      -e 's|@LIBS@|$(subst $(space),;,$(strip $(LDLIBS) $(LDFLAGS) $(HVL)))|' \
+	      tools/$$f.cmake.in > $(DESTDIR)$(PREFIX)/lib/cmake/hovalid/$$f.cmake; done
 	install -m 755 $(B)/hovalid $(DESTDIR)$(PREFIX)/bin/
 	sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@LIBS@|$(LDLIBS) $(LDFLAGS) $(HVL)|' tools/hovalid.pc.in > $(DESTDIR)$(PREFIX)/lib/pkgconfig/hovalid.pc
 
