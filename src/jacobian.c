@@ -142,6 +142,56 @@ static int control_net(const hv__plan *pl, const double *xyz, const double *w, i
   return 0;
 }
 
+/* When the vertex normal is 0 (a triangle's vertices, or a quad's diagonals,
+ * on one line) while the element itself may be a fine curved patch, n0 is the
+ * Newell normal of the polygon of its boundary nodes (control points), taken
+ * in order around the reference element's boundary: sum over the polygon of
+ * (y_i x y_(i+1)), y = (x - x_0) 2^-e with one power of two that brings the
+ * largest |y| into [1/2, 1) (no overflow; an underflow only changes which
+ * vector it is).  That is twice the polygon's vector area, and the element's
+ * own vector area (1/2 of the integral of x x dx along its boundary curve) in
+ * the limit: the natural "average normal".  Any n0 the float and exact paths
+ * share is sound (it is exact data to both); this one is 0 only when every
+ * boundary node lies on one line.  Returns 0 (n0 set) */
+static int boundary_normal(const hv__plan *pl, const double *xyz, double n0[3]) {
+  const hv__gmsh_type *g = pl->gt;
+  int p = g->order, nb = 0, s, t, i, j, c, e = 0, idx[4 * 16];
+  double m = 0, y[4 * 16][3];
+  /* the boundary lattice points, in order: triangles (t,0), (p-t,t), (0,p-t);
+   * quadrilaterals (t,0), (p,t), (p-t,p), (0,p-t), t = 0..p-1 */
+  int sides = pl->shape == HV_TRI ? 3 : 4;
+  for (s = 0; s < sides; s++)
+    for (t = 0; t < p; t++) {
+      int a, b;
+      if (pl->shape == HV_TRI) { int A[3] = {t, p - t, 0}, Bv[3] = {0, t, p - t}; a = A[s]; b = Bv[s]; }
+      else { int A[4] = {t, p, p - t, 0}, Bv[4] = {0, t, p, p - t}; a = A[s]; b = Bv[s]; }
+      for (j = 0; j < g->nnodes; j++)
+        if (g->lattice[2 * j] == a && g->lattice[2 * j + 1] == b) break;
+      if (j == g->nnodes || nb == 4 * 16) return 0; /* not reached: every boundary lattice point is a node */
+      idx[nb++] = j;
+    }
+  for (i = 0; i < nb; i++)
+    for (c = 0; c < 3; c++) {
+      y[i][c] = xyz[3 * idx[i] + c] - xyz[c];
+      if (fabs(y[i][c]) > m) m = fabs(y[i][c]);
+    }
+  if (!(m > 0) || !(m <= DBL_MAX)) return 0; /* all on x_0 (n0 stays 0), or not finite (checked before) */
+  frexp(m, &e);
+  for (i = 0; i < nb; i++) for (c = 0; c < 3; c++) y[i][c] = ldexp(y[i][c], -e);
+  for (c = 0; c < 3; c++) n0[c] = 0;
+  for (i = 0; i < nb; i++) {
+    const double *a = y[i], *b = y[(i + 1) % nb];
+    n0[0] += a[1] * b[2] - a[2] * b[1];
+    n0[1] += a[2] * b[0] - a[0] * b[2];
+    n0[2] += a[0] * b[1] - a[1] * b[0];
+  }
+  /* the largest component into [1/2, 1): exact, and keeps n . n0's products
+   * clear of underflow as the vertex normal's power of two does */
+  m = fmax(fabs(n0[0]), fmax(fabs(n0[1]), fabs(n0[2])));
+  if (m > 0) { frexp(m, &e); for (c = 0; c < 3; c++) n0[c] = ldexp(n0[c], -e); }
+  return 0;
+}
+
 int hv__surface_normal(const hv__plan *pl, const double *xyz, double n0[3]) {
   const double *a = xyz, *b, *c0, *d;
   double e[3], f[3], v[3];
@@ -171,6 +221,7 @@ int hv__surface_normal(const hv__plan *pl, const double *xyz, double n0[3]) {
     }
   }
   for (i = 0; i < 3; i++) n0[i] = v[i] == 0 ? 0 : ldexp(v[i], safe ? E[i] : E[i] - emax);
+  if (n0[0] == 0 && n0[1] == 0 && n0[2] == 0) return boundary_normal(pl, xyz, n0);
   return 0;
 }
 

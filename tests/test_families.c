@@ -667,6 +667,62 @@ static void test_surface_verdicts(void **s) {
   assert_true(nv > 10 && ni > 10);
 }
 
+/* A curved triangle whose three vertices lie on one line (C = (0,0) between
+ * A = (-1,0) and B = (1,0), the edge AB a half-circle-like arc over them, CA
+ * and CB bulging into it: a valid P2 map, tangents at C at 90 degrees) on the
+ * graph z = 0.2 y^2 (the vertices stay collinear in 3D).  The vertex normal is
+ * 0; the element is no "collapsed" one: n0 falls back to the Newell normal
+ * of the boundary nodes and the element certifies valid, P2 to P4 (the same
+ * map at their nodes); n . n0 > 0 checked exactly at sample points.  A P1
+ * triangle on those vertices is collapsed indeed. */
+static void test_surface_collinear_vertices(void **s) {
+  static const double X[6][2] = {{0, 0}, {1, 0}, {-1, 0}, {0.5, 0.25}, {0, 1}, {-0.5, 0.25}};
+  int p, i, c, q;
+  (void)s;
+  for (p = 1; p <= 4; p++) {
+    hv_elemtype t = {HV_TRI, p, HV_LAGRANGE}, t2 = {HV_TRI, 2, HV_LAGRANGE};
+    const hv__plan *pl = hv__plan_find_surface(ctx, &t);
+    int nn = hv_type_nnodes(&t);
+    double x2[12], x[64 * 3], n0[3];
+    hv_result r, ra;
+    hv_options o;
+    for (i = 0; i < 6; i++) { x2[2 * i] = X[i][0]; x2[2 * i + 1] = X[i][1]; }
+    for (i = 0; i < nn; i++) {
+      int al[3];
+      double xi[3], y[3];
+      hv_type_node_lattice(&t, i, al);
+      xi[0] = al[0] / (double)p; xi[1] = al[1] / (double)p; xi[2] = 0;
+      if (p == 1) { y[0] = X[i][0]; y[1] = X[i][1]; } else direct_pos(&t2, x2, xi, y);
+      x[3 * i] = y[0]; x[3 * i + 1] = y[1]; x[3 * i + 2] = 0.2 * y[1] * y[1];
+    }
+    assert_int_equal(hv__surface_normal(pl, x, n0), 0);
+    assert_int_equal(hv_certify_surface(ws, &t, x, NULL, &r), 0);
+    hv_options_default(&o); o.exact = HV_EXACT_ALWAYS;
+    assert_int_equal(hv_certify_surface(ws, &t, x, &o, &ra), 0);
+    assert_int_equal(r.verdict, ra.verdict);
+    assert_int_equal(r.status, ra.status);
+    if (p == 1) {
+      assert_true(n0[0] == 0 && n0[1] == 0 && n0[2] == 0);
+      assert_int_equal(r.status, HV_ST_COLLAPSED);
+      continue;
+    }
+    assert_true(n0[2] > 0); /* the patch faces +z on average */
+    assert_int_equal(r.verdict, HV_VALID);
+    for (q = 0; q < 20; q++) {
+      mpq_t w[3], sv;
+      double xi[3];
+      random_point(HV_TRI, xi);
+      for (c = 0; c < 3; c++) { mpq_init(w[c]); mpq_set_d(w[c], xi[c]); }
+      mpq_init(sv);
+      surface_s_q(&t, x, (const mpq_t *)w, n0, sv);
+      assert_true(mpq_sgn(sv) > 0);
+      assert_true(mpq_get_d(sv) >= r.jmin_lower);
+      for (c = 0; c < 3; c++) mpq_clear(w[c]);
+      mpq_clear(sv);
+    }
+  }
+}
+
 /* A surface element scaled by 2^k (exact) keeps its verdict and status: the
  * vertex normal must neither underflow (2^-570, about 1e-172: n0 was 0 and the
  * valid element "collapsed") nor overflow (2^520, about 1e156: "non-finite") */
@@ -734,6 +790,7 @@ int main(void) {
     cmocka_unit_test(test_mirror),
     cmocka_unit_test(test_surface_embedded),
     cmocka_unit_test(test_surface_verdicts),
+    cmocka_unit_test(test_surface_collinear_vertices),
     cmocka_unit_test(test_surface_scaled),
   };
   return cmocka_run_group_tests(tests, setup, teardown);
