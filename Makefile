@@ -1,5 +1,5 @@
 # hovalid -- see README.md.  `make` builds build/hovalid and build/libhovalid.a.
-# Options: GMP=0 (no exact arithmetic), CGNS=0 (no CGNS reader), EXODUS=0 (no Exodus II
+# Options: GMP=0 (no exact arithmetic), CGNS=0 (no CGNS reader), ZLIB=0 (no compressed .vtu), EXODUS=0 (no Exodus II
 # reader; default 1 when /usr/include/exodusII.h exists, Debian's libexodusii-dev), OPENMP=0,
 # SAN=1 (ASan + UBSan), PREFIX=/usr/local,
 # CLI_BLOCK=n (elements per result block of the command-line tool; tests use a tiny one)
@@ -7,6 +7,7 @@ CC      ?= cc
 PREFIX  ?= /usr/local
 GMP     ?= 1
 CGNS    ?= 1
+ZLIB    ?= 1
 EXODUS  ?= $(if $(wildcard /usr/include/exodusII.h),1,0)
 OPENMP  ?= 1
 SAN     ?= 0
@@ -27,6 +28,10 @@ endif
 ifeq ($(CGNS),1)
   HVC += -DHV_HAVE_CGNS
   LDLIBS += -lcgns
+endif
+ifeq ($(ZLIB),1)
+  HVC += -DHV_HAVE_ZLIB
+  LDLIBS += -lz
 endif
 ifeq ($(EXODUS),1)
   HVC += -DHV_HAVE_EXODUS
@@ -97,7 +102,7 @@ cgns-testdata: $(B)/libhovalid.a
 
 # Installs the build dependencies when they are missing (as root, with apt-get).
 check-deps:
-	@CGNS=$(CGNS) sh tools/deps.sh
+	@CGNS=$(CGNS) ZLIB=$(ZLIB) sh tools/deps.sh
 
 test: check-deps
 	$(MAKE) all $(TESTBIN)
@@ -153,14 +158,14 @@ FUZZ_CC ?= clang
 FUZZ_ARGS ?=
 FUZZ_HARNESSES = msh vtk mfem mfem_mesh detect certify
 FUZZ_FLAGS = -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer \
-  -std=c11 -Wall -Wextra -Wno-unknown-pragmas -ffp-contract=off -fno-fast-math -Iinclude -Isrc -DHV_HAVE_GMP
+  -std=c11 -Wall -Wextra -Wno-unknown-pragmas -ffp-contract=off -fno-fast-math -Iinclude -Isrc -DHV_HAVE_GMP -DHV_HAVE_ZLIB
 FUZZ_OBJ = $(LIBSRC:src/%.c=build-fuzz/obj/%.o)
 .SECONDARY: $(FUZZ_OBJ)
 build-fuzz/obj/%.o: src/%.c include/hovalid.h src/internal.h src/tables.h
 	@mkdir -p $(dir $@)
 	$(FUZZ_CC) $(FUZZ_FLAGS) -c $< -o $@
 build-fuzz/fuzz_%: tools/fuzz/fuzz_%.c tools/fuzz/fuzz_common.h $(FUZZ_OBJ)
-	$(FUZZ_CC) $(FUZZ_FLAGS) $< $(FUZZ_OBJ) -o $@ -lgmp -lm
+	$(FUZZ_CC) $(FUZZ_FLAGS) $< $(FUZZ_OBJ) -o $@ -lgmp -lz -lm
 fuzz-build: $(FUZZ_HARNESSES:%=build-fuzz/fuzz_%)
 # Regenerate the seeds (tools/fuzz/make_corpus.py) and merge them into the committed corpus.
 fuzz-corpus: fuzz-build

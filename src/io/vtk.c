@@ -1,5 +1,6 @@
-/* Reader of VTK unstructured grids: XML .vtu (ascii or inline base64 binary
- * DataArrays, no compression) and legacy ASCII .vtk.  Cells are translated to
+/* Reader of VTK unstructured grids: XML .vtu (ascii, inline base64 binary or
+ * appended raw/base64 DataArrays; uncompressed or vtkZLibDataCompressor) and
+ * legacy ASCII .vtk.  Cells are translated to
  * the Gmsh element of the same shape and order with the permutations of
  * io/vtk_gen.c, so the rest of hovalid sees a Gmsh-ordered mesh.
  *
@@ -8,7 +9,10 @@
  * DataArrays the mesh needs are; every count the file claims is then compared
  * with the values really present (tokens counted, base64 decoded) before
  * anything is allocated for it, so time is linear in the file size and memory
- * bounded by it.  Every error is "file:line: message". */
+ * bounded by it.  A compressed array must declare exactly the bytes the
+ * counts need, and no block more than deflate's 1032:1 from compressed bytes
+ * present in the file, before its buffer is allocated.  Every error is
+ * "file:line: message". */
 #define _POSIX_C_SOURCE 200809L
 #include <stdio.h>
 #include <stdlib.h>
@@ -17,6 +21,9 @@
 #include <stdint.h>
 #include <math.h>
 #include "internal.h"
+#ifdef HV_HAVE_ZLIB
+#include <zlib.h>
+#endif
 
 typedef struct {
   const char *path;
@@ -195,6 +202,8 @@ static const char *xarr_value(const xarr_t *x, size_t i);
 typedef struct {
   const xarr_t *types, *off, *conn, *hod;  /* XML */
   const char *lcells, *ltypes, *end;       /* legacy: the first number of the CELLS and CELL_TYPES lists */
+  const char *loff, *lconn;                /* legacy, VTK 5.1 layout: the first number of OFFSETS and CONNECTIVITY */
+  const char *bcells, *btypes;             /* legacy binary: the CELLS and CELL_TYPES keywords */
 } where_t;
 
 static const char *skip_tokens(const char *p, const char *e, size_t k) {
@@ -207,6 +216,10 @@ static const char *skip_tokens(const char *p, const char *e, size_t k) {
 
 /* cell c; W_POINT: its point j, number i of the connectivity */
 static const char *where(const where_t *w, int what, size_t c, size_t i, size_t j) {
+  if (w->bcells) return what == W_TYPE ? w->btypes : w->bcells;
+  if (w->loff)
+    return what == W_TYPE ? skip_tokens(w->ltypes, w->end, c) : what == W_POINT ? skip_tokens(w->lconn, w->end, i)
+                                                              : skip_tokens(w->loff, w->end, c + 1);
   if (w->lcells) {
     const char *p = w->lcells;
     size_t k;
@@ -346,7 +359,9 @@ typedef struct {
   const char *vtkfile, *va, *vae;     /* <VTKFile and its attributes */
   const char *piece, *pa, *pae;
   const char *sec[S_N], *sa[S_N], *sae[S_N];
-  const char *appended;
+  const char *appended, *apa, *apae;  /* <AppendedData and its attributes */
+  const char *app, *appe;             /* its data: after the '_', to the end of the file (raw) or the next '<' */
+  int app_b64;                        /* encoding="base64" */
   const char *wname, *hname;          /* the RationalWeights and HigherOrderDegrees arrays' names */
   size_t wlen, hlen;
   xarr_t points, conn, off, types, hod, weights;
@@ -470,7 +485,13 @@ static int scan_xml(vr_t *r, xdoc_t *d) {
     empty = *q == '/';
     p = q + (empty ? 2 : 1);
     parent = depth ? st[depth - 1].kind : -1;
-    if (name_is(nm, nl, "AppendedData")) { d->appended = t; return 0; } /* raw bytes may follow: stop */
+    if (name_is(nm, nl, "AppendedData")) { /* raw bytes may follow: the tags end here */
+      d->appended = t; d->apa = a; d->apae = q;
+      if (!empty) d->app = memchr(p, '_', (size_t)(e - p));
+      if (d->app) d->app++;
+      d->appe = e;
+      return 0;
+    }
     if (parent < 0 && !d->vtkfile) {
       if (!name_is(nm, nl, "VTKFile")) return vfail(r, t, "the root element is <%s>, not <VTKFile>", show(tmp, nm, nl));
       d->vtkfile = t; d->va = a; d->vae = q; kind = K_VTKFILE;
@@ -606,6 +627,215 @@ static const char *xarr_value(const xarr_t *x, size_t i) {
   return skip_tokens(x->body, x->bend, i);
 }
 
+/* ---- binary arrays: inline base64, appended raw or base64, zlib blocks ------- */
+
+/* The bytes of a binary array from its start (header, then data): inline
+ * base64 decoded whole; appended raw bytes where they are in the file;
+ * appended base64 decoded on demand only as far as asked, so that what is
+ * decoded is bounded both by the request and by the text present. */
+typedef struct {
+  const unsigned char *p; size_t n; /* the bytes known (all there are, or at least what was asked) */
+  const char *b, *be;               /* appended base64: the text from the array's offset */
+  unsigned char *own;               /* decoded bytes, freed by the caller */
+} bsrc_t;
+
+/* base64 of [p, e) until *n >= need bytes or the end: whole groups, '='
+ * closing a group that more groups may follow (VTK encodes a header and its
+ * data apart), white space between the characters */
+static int b64_prefix(vr_t *r, const char *p, const char *e, size_t need, unsigned char **out, size_t *n) {
+  size_t cap = (size_t)(e - p) / 4 * 3 + 3, k = 0;
+  unsigned v = 0;
+  int ng = 0, pad = 0;
+  unsigned char *o;
+  if (need < cap - 3) cap = need + 3;
+  if (!(o = malloc(cap))) return r->rc = HV_ENOMEM;
+  for (; p < e && k < need; p++) {
+    int c = (unsigned char)*p, x;
+    if (is_ws((char)c)) continue;
+    if (c == '=') {
+      if (ng < 2) { free(o); return vfail(r, p, "base64 padding '=' at the start of a group of 4"); }
+      pad++;
+    } else {
+      if ((x = b64val(c)) < 0) { free(o); return vfail(r, p, "byte 0x%02x is not base64", (unsigned)c); }
+      if (pad) { free(o); return vfail(r, p, "base64 data after the padding '=' of its group"); }
+      v = (v << 6) | (unsigned)x;
+    }
+    if (++ng == 4) {
+      v <<= 6 * pad;
+      o[k++] = (unsigned char)(v >> 16);
+      if (pad < 2) o[k++] = (unsigned char)(v >> 8);
+      if (pad < 1) o[k++] = (unsigned char)v;
+      ng = pad = 0; v = 0;
+    }
+  }
+  *out = o; *n = k;
+  return 0;
+}
+
+/* at least need bytes in s->p, if the array has them (s->n tells) */
+static int bsrc_need(vr_t *r, bsrc_t *s, size_t need) {
+  if (!s->b || (s->own && s->n >= need)) return 0;
+  free(s->own); s->own = NULL; s->p = NULL; s->n = 0;
+  if (b64_prefix(r, s->b, s->be, need, &s->own, &s->n)) return r->rc;
+  s->p = s->own;
+  return 0;
+}
+
+/* word i of a header of hb-byte words (the byte order is the host's: LittleEndian) */
+static uint64_t hword(const unsigned char *p, size_t hb, size_t i) {
+  if (hb == 8) { uint64_t v; memcpy(&v, p + 8 * i, 8); return v; }
+  uint32_t v;
+  memcpy(&v, p + 4 * i, 4);
+  return v;
+}
+
+#ifdef HV_HAVE_ZLIB
+/* Deflate gives at most 1032 bytes per compressed byte (258-byte matches in
+ * 2-bit codes): a block claiming more is a lie, refused before allocating. */
+#define ZLIB_MAX_RATIO 1032
+
+/* The zlib-compressed array of s (header: nblocks, block size, last block
+ * size, then the compressed size of each block) into a new buffer of exactly
+ * want bytes, which the header must declare (the Piece's counts: the bound on
+ * what a decompression may give), each block checked against 1032:1 and
+ * present in the file before anything is allocated. */
+static int inflate_blocks(vr_t *r, const xarr_t *x, bsrc_t *s, size_t hb, const char *what, size_t n, size_t want,
+                          int vsize, unsigned char **out) {
+  uint64_t nb, bs, ls, total, sum = 0;
+  size_t hsz, i, upos = 0, cpos;
+  unsigned char *o;
+  z_stream z;
+  if (bsrc_need(r, s, 3 * hb)) return r->rc;
+  if (s->n < 3 * hb) return vfail(r, x->tag, "compressed %s DataArray without its %zu-byte header", what, 3 * hb);
+  nb = hword(s->p, hb, 0); bs = hword(s->p, hb, 1); ls = hword(s->p, hb, 2);
+  if (nb > SIZE_MAX / hb - 3 || bsrc_need(r, s, hsz = (3 + (size_t)nb) * hb)) {
+    if (r->rc) return r->rc;
+    hsz = SIZE_MAX;
+  }
+  if (s->n < hsz)
+    return vfail(r, x->tag, "compressed %s DataArray: its header of %llu blocks is cut short (%zu bytes follow)", what,
+                 (unsigned long long)nb, s->n);
+  if (nb && (bs == 0 || ls > bs || bs > 0xffffffffu))
+    return vfail(r, x->tag, "compressed %s DataArray: block size %llu, last block %llu", what, (unsigned long long)bs,
+                 (unsigned long long)ls);
+  total = !nb ? 0 : nb - 1 > (UINT64_MAX - bs) / bs ? UINT64_MAX : (nb - 1) * bs + (ls ? ls : bs);
+  if (total != want || want == SIZE_MAX)
+    return vfail(r, x->tag, "compressed %s DataArray: its header declares %llu bytes uncompressed, %zu values of %d bytes expected",
+                 what, (unsigned long long)total, n, vsize);
+  for (i = 0; i < (size_t)nb; i++) {
+    uint64_t c = hword(s->p, hb, 3 + i), u = i + 1 == (size_t)nb && ls ? ls : bs;
+    if (c > 0xffffffffu || u > c * ZLIB_MAX_RATIO)
+      return vfail(r, x->tag, "compressed %s DataArray: block %zu claims %llu bytes from %llu compressed (zlib gives at most %d:1)",
+                   what, i + 1, (unsigned long long)u, (unsigned long long)c, ZLIB_MAX_RATIO);
+    sum += c; /* < 2^32 blocks of < 2^32 each: no wrap */
+  }
+  if (sum > SIZE_MAX - hsz || bsrc_need(r, s, hsz + (size_t)sum)) {
+    if (r->rc) return r->rc;
+    sum = UINT64_MAX;
+  }
+  if (s->n - hsz < sum)
+    return vfail(r, x->tag, "compressed %s DataArray: its blocks take %llu bytes, %zu follow", what, (unsigned long long)sum, s->n - hsz);
+  if (!(o = malloc(want + 1))) return r->rc = HV_ENOMEM;
+  memset(&z, 0, sizeof z);
+  if (inflateInit(&z) != Z_OK) { free(o); return r->rc = HV_ENOMEM; }
+  for (i = 0, cpos = hsz; i < (size_t)nb; i++) {
+    uint64_t c = hword(s->p, hb, 3 + i), u = i + 1 == (size_t)nb && ls ? ls : bs;
+    int zr;
+    inflateReset(&z);
+    z.next_in = (Bytef *)(uintptr_t)(s->p + cpos); z.avail_in = (uInt)c;
+    z.next_out = o + upos; z.avail_out = (uInt)u;
+    zr = inflate(&z, Z_FINISH);
+    if (zr == Z_MEM_ERROR) { r->rc = HV_ENOMEM; break; }
+    if (zr == Z_STREAM_END && z.avail_out) {
+      vfail(r, x->tag, "compressed %s DataArray: block %zu inflates to %llu bytes, %llu declared", what, i + 1,
+            (unsigned long long)(u - z.avail_out), (unsigned long long)u);
+      break;
+    }
+    if (zr != Z_STREAM_END && !z.avail_out) {
+      vfail(r, x->tag, "compressed %s DataArray: block %zu inflates to more than its declared %llu bytes", what, i + 1,
+            (unsigned long long)u);
+      break;
+    }
+    if (zr != Z_STREAM_END) {
+      vfail(r, x->tag, "compressed %s DataArray: block %zu is not a complete zlib stream (%s)", what, i + 1,
+            z.msg ? z.msg : "it ends first");
+      break;
+    }
+    upos += (size_t)u; cpos += (size_t)c;
+  }
+  inflateEnd(&z);
+  if (r->rc) { free(o); return r->rc; }
+  *out = o;
+  return 0;
+}
+#endif
+
+/* The want bytes of n values of vsize bytes of binary or appended array x (fmt):
+ * *vals, valid until *tofree is freed.  Every header is checked against the
+ * bytes that follow it in the file before anything is read or allocated. */
+static int binary_values(vr_t *r, const xdoc_t *d, const xarr_t *x, const char *fmt, const char *what, size_t n,
+                         int vsize, const unsigned char **vals, void **tofree) {
+  bsrc_t s;
+  size_t hb = (size_t)d->hb, want;
+  uint64_t len;
+  char tmp[48];
+  memset(&s, 0, sizeof s);
+  if (hv__mul_ovf(n, (size_t)vsize, &want)) want = SIZE_MAX; /* no header can match it: refused below */
+  if (d->compressed && strcmp(d->compressor, "vtkZLibDataCompressor"))
+    return vfail(r, d->vtkfile, "compressor %s is not supported (vtkZLibDataCompressor is)", d->compressor);
+#ifndef HV_HAVE_ZLIB
+  if (d->compressed)
+    return vfail(r, d->vtkfile, "compressed data (%s), and this hovalid was built without zlib (make ZLIB=0)", d->compressor);
+#endif
+  if (fmt[0] == 'b') {
+    unsigned char *raw = NULL;
+    size_t nb = 0;
+    if (x->body && b64(r, x->body, x->bend, &raw, &nb)) return r->rc;
+    s.own = raw; s.p = raw; s.n = nb;
+  } else {
+    const char *o;
+    size_t ol, off, have;
+    int k;
+    if (!d->appended) return vfail(r, x->tag, "appended %s DataArray, and the file has no <AppendedData>", what);
+    if (!d->app) return vfail(r, d->appended, "<AppendedData> without the '_' that starts its data");
+    have = (size_t)(d->appe - d->app);
+    if (!xattr(x->attrs, x->aend, "offset", &o, &ol)) return vfail(r, x->tag, "appended %s DataArray without offset", what);
+    if (!(k = parse_count(o, ol, &off))) return vfail(r, x->tag, "appended %s DataArray: offset=\"%s\" is not a whole number", what, show(tmp, o, ol));
+    if (k < 0 || off > have)
+      return vfail(r, x->tag, "appended %s DataArray: offset %s is past the end of the appended data (%zu %s)", what,
+                   show(tmp, o, ol), have, d->app_b64 ? "base64 characters" : "bytes");
+    if (d->app_b64) { s.b = d->app + off; s.be = d->appe; }
+    else { s.p = (const unsigned char *)d->app + off; s.n = have - off; }
+  }
+  if (d->compressed) {
+#ifdef HV_HAVE_ZLIB
+    unsigned char *o = NULL;
+    int rc = inflate_blocks(r, x, &s, hb, what, n, want, vsize, &o);
+    free(s.own);
+    if (rc) return rc;
+    *vals = o; *tofree = o;
+    return 0;
+#endif
+  }
+  if (bsrc_need(r, &s, hb)) goto fail;
+  if (s.n < hb) { vfail(r, x->tag, "%s %s DataArray without its %zu-byte header", fmt, what, hb); goto fail; }
+  len = hword(s.p, hb, 0);
+  if (bsrc_need(r, &s, len > SIZE_MAX - hb ? SIZE_MAX : hb + (size_t)len)) goto fail;
+  if (len > s.n - hb) {
+    vfail(r, x->tag, "%s %s DataArray: its header announces %llu bytes, %zu follow", fmt, what, (unsigned long long)len, s.n - hb);
+    goto fail;
+  }
+  if (len != want) {
+    vfail(r, x->tag, "%s %s DataArray holds %llu values, %zu expected", fmt, what, (unsigned long long)(len / (uint64_t)vsize), n);
+    goto fail;
+  }
+  *vals = s.p + hb; *tofree = s.own;
+  return 0;
+fail:
+  free(s.own);
+  return r->rc;
+}
+
 /* The n values of DataArray x (what: its role, for messages), as doubles (*od)
  * or as integers (*oi: whole numbers within int64).  The count present must be
  * n; what is allocated is bounded by the size of the array's text. */
@@ -645,37 +875,22 @@ static int get_array(vr_t *r, const xdoc_t *d, const xarr_t *x, const char *what
         if (k < 0) { free(out); return vfail(r, s, "%s: '%s' is beyond the range of a double", what, show(tmp, s, (size_t)(p - s))); }
       }
     }
-  } else if (!strcmp(fmt, "binary")) {
-    unsigned char *raw = NULL;
-    size_t nb = 0, hb = (size_t)d->hb, want;
-    uint64_t len = 0;
-    if (d->compressed) /* the header's compressor applies to binary arrays only */
-      return vfail(r, d->vtkfile, "compressed .vtu files (%s) are not supported: write them uncompressed", d->compressor);
-    if (x->body && b64(r, x->body, x->bend, &raw, &nb)) return r->rc;
-    if (nb < hb) { free(raw); return vfail(r, x->tag, "binary %s DataArray without its %zu-byte header", what, hb); }
-    if (hb == 8) memcpy(&len, raw, 8);
-    else { uint32_t l32; memcpy(&l32, raw, 4); len = l32; }
-    if (len > nb - hb) {
-      free(raw);
-      return vfail(r, x->tag, "binary %s DataArray: its header announces %llu bytes, %zu follow", what, (unsigned long long)len, nb - hb);
-    }
-    if (hv__mul_ovf(n, (size_t)vt.size, &want) || len != want) {
-      free(raw);
-      return vfail(r, x->tag, "binary %s DataArray holds %llu values, %zu expected", what,
-                   (unsigned long long)(len / (uint64_t)vt.size), n);
-    }
-    if (!(out = alloc_array(n, 8))) { free(raw); return r->rc = HV_ENOMEM; }
+  } else if (!strcmp(fmt, "binary") || !strcmp(fmt, "appended")) {
+    const unsigned char *vals = NULL;
+    void *tofree = NULL;
+    if (binary_values(r, d, x, fmt, what, n, vt.size, &vals, &tofree)) return r->rc;
+    if (!(out = alloc_array(n, 8))) { free(tofree); return r->rc = HV_ENOMEM; }
     for (i = 0; i < n; i++) {
-      const unsigned char *q = raw + hb + i * (size_t)vt.size;
+      const unsigned char *q = vals + i * (size_t)vt.size;
       if (!oi) ((double *)out)[i] = get_num(q, vt);
       else if (!get_int(q, vt, &((int64_t *)out)[i])) {
-        free(raw); free(out);
+        free(tofree); free(out);
         return vfail(r, x->tag, "%s: value %zu is not an integer within 64 bits", what, i + 1);
       }
     }
-    free(raw);
+    free(tofree);
   } else {
-    return vfail(r, x->tag, "DataArray format '%s' is not supported (ascii and inline binary are)", fmt);
+    return vfail(r, x->tag, "DataArray format '%s' is not supported (ascii, binary and appended are)", fmt);
   }
   if (od) *od = out; else *oi = out;
   return 0;
@@ -704,7 +919,16 @@ static int read_vtu(vr_t *r, hv_mesh *m) {
   memset(&d, 0, sizeof d);
   if (scan_xml(r, &d)) return r->rc;
   if (!d.vtkfile) return vfail(r, NULL, "no <VTKFile> element");
-  if (d.appended) return vfail(r, d.appended, "appended data is not supported: write DataArrays inline (ascii or binary)");
+  if (d.appended) {
+    if (xattr_str(d.apa, d.apae, "encoding", v, sizeof v) && strcmp(v, "raw")) {
+      if (strcmp(v, "base64")) return vfail(r, d.appended, "AppendedData encoding '%s' is not supported (raw or base64)", v);
+      d.app_b64 = 1;
+    }
+    if (d.app_b64 && d.app) { /* base64 text ends at the first '<' (of </AppendedData>) */
+      const char *lt = memchr(d.app, '<', (size_t)(d.appe - d.app));
+      if (lt) d.appe = lt;
+    }
+  }
   if (xattr_str(d.va, d.vae, "type", v, sizeof v) && strcmp(v, "UnstructuredGrid"))
     return vfail(r, d.vtkfile, "VTKFile type '%s': only UnstructuredGrid is read", v);
   if (xattr_str(d.va, d.vae, "compressor", d.compressor, sizeof d.compressor) && d.compressor[0]) d.compressed = 1;
@@ -743,7 +967,8 @@ static int read_vtu(vr_t *r, hv_mesh *m) {
     if (hv__mul_ovf(nc, 3, &n3)) { vfail(r, d.piece, "NumberOfCells=\"%zu\" is too large", nc); goto out; }
     if (get_array(r, &d, &d.hod, "HigherOrderDegrees", n3, NULL, &hod)) goto out;
   }
-  w.types = &d.types; w.off = &d.off; w.conn = &d.conn; w.hod = &d.hod; w.lcells = w.ltypes = w.end = NULL;
+  memset(&w, 0, sizeof w);
+  w.types = &d.types; w.off = &d.off; w.conn = &d.conn; w.hod = &d.hod;
   if (build_cells(r, m, conn, total, off, typ, nc, hod, &w)) goto out;
   if (d.wname) {
     if (!d.weights.tag) { vfail(r, d.sec[S_PDATA], "no point DataArray named '%s' (RationalWeights)", show(v, d.wname, d.wlen)); goto out; }
@@ -823,6 +1048,7 @@ static int read_legacy(vr_t *r, hv_mesh *m, char *start) {
   int64_t *conn = NULL, *off = NULL, *typ = NULL;
   char *cells_at = NULL, *types_at = NULL, tmp[48];
   where_t w;
+  memset(&w, 0, sizeof w);
   if (!nl || !(nl = memchr(nl + 1, '\n', (size_t)(L.e - nl - 1)))) return vfail(r, NULL, "truncated header");
   L.p = nl + 1; /* past the version line and the title */
   if (!lword(&L, "ASCII")) return vfail(r, L.p, "only ASCII legacy VTK files are read (found %s)", show(tmp, L.p, strcspn(L.p, "\r\n")));
