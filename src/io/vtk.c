@@ -1,6 +1,7 @@
 /* Reader of VTK unstructured grids: XML .vtu (ascii, inline base64 binary or
  * appended raw/base64 DataArrays; uncompressed or vtkZLibDataCompressor) and
- * legacy ASCII .vtk.  Cells are translated to
+ * legacy .vtk (ASCII or big-endian BINARY; CELLS in the old layout or VTK
+ * 5.1's OFFSETS/CONNECTIVITY).  Cells are translated to
  * the Gmsh element of the same shape and order with the permutations of
  * io/vtk_gen.c, so the rest of hovalid sees a Gmsh-ordered mesh.
  *
@@ -980,9 +981,9 @@ out:
   return r->rc;
 }
 
-/* ---- legacy ASCII ------------------------------------------------------------ */
+/* ---- legacy (ASCII and BINARY) -------------------------------------------------- */
 
-typedef struct { vr_t *r; char *p, *e; } lg_t;
+typedef struct { vr_t *r; char *p, *e; int bin; } lg_t;
 
 /* the next token: *n bytes at the result, or NULL at the end of the file */
 static char *ltok(lg_t *L, size_t *n) {
@@ -1033,82 +1034,199 @@ static int lreal(lg_t *L, double *v, const char *what) {
   return 0;
 }
 
-/* count numbers of at least 2 bytes each (digit and separator) must fit in what is left */
-static int lfits(lg_t *L, const char *at, size_t count, const char *what) {
+/* ASCII: count numbers of at least 2 bytes each (digit and separator) must
+ * fit in what is left.  BINARY: the data starts on the line after the
+ * keyword's, count values of size bytes each, all in the file. */
+static int lfits(lg_t *L, const char *at, size_t count, int size, const char *what) {
   size_t need;
-  if (hv__mul_ovf(count, 2, &need) || need > (size_t)(L->e - L->p) + 1)
-    return vfail(L->r, at, "%s: the file is too short for %zu numbers", what, count);
+  if (!L->bin) {
+    if (hv__mul_ovf(count, 2, &need) || need > (size_t)(L->e - L->p) + 1)
+      return vfail(L->r, at, "%s: the file is too short for %zu numbers", what, count);
+    return 0;
+  }
+  while (L->p < L->e && (*L->p == ' ' || *L->p == '\t' || *L->p == '\r')) L->p++;
+  if (L->p >= L->e || *L->p != '\n') return vfail(L->r, L->p, "%s: binary data must start on the line after its keyword", what);
+  L->p++;
+  if (hv__mul_ovf(count, (size_t)size, &need) || need > (size_t)(L->e - L->p))
+    return vfail(L->r, at, "%s: the file is too short for %zu binary values of %d bytes (%zu bytes left)", what, count, size,
+                 (size_t)(L->e - L->p));
   return 0;
 }
 
+/* the next big-endian binary value (lfits checked that it is there) */
+static uint64_t lbe(lg_t *L, int size) {
+  uint64_t v = 0;
+  int i;
+  for (i = 0; i < size; i++) v = v << 8 | (unsigned char)*L->p++;
+  return v;
+}
+static int64_t lbe_int(lg_t *L, int size) {
+  uint64_t v = lbe(L, size);
+  return size == 4 ? (int64_t)(int32_t)(uint32_t)v : (int64_t)v;
+}
+
+/* the size of a binary value of the legacy type name t (4 or 8), 0 if not
+ * one of those read: float and double (reals), int, vtktypeint32 and vtktypeint64 */
+static int ltype(const char *t, size_t n, int real) {
+  if (real) return name_is(t, n, "float") ? 4 : name_is(t, n, "double") ? 8 : 0;
+  return name_is(t, n, "int") || name_is(t, n, "vtktypeint32") ? 4 : name_is(t, n, "vtktypeint64") ? 8 : 0;
+}
+
+/* count integers (ASCII tokens or binary values of size bytes) into v */
+static int lints(lg_t *L, int64_t *v, size_t count, int size, const char *what) {
+  size_t i;
+  for (i = 0; i < count; i++) {
+    if (L->bin) v[i] = lbe_int(L, size);
+    else if (lint(L, &v[i], what)) return L->r->rc;
+  }
+  return 0;
+}
+
+/* the type word of a section: in a binary file, one whose values are read */
+static int ltypeword(lg_t *L, const char *kw, int real, int *size) { /* kw: the section, for messages */
+  size_t tn;
+  char tmp[48], *t = ltok(L, &tn);
+  if (!t || !((*t >= 'a' && *t <= 'z') || (*t >= 'A' && *t <= 'Z')))
+    return vfail(L->r, t ? t : L->e, "%s: expected the data type (%s)", kw, real ? "float, double, ..." : "vtktypeint64, ...");
+  *size = ltype(t, tn, real);
+  if (L->bin && !*size)
+    return vfail(L->r, t, "%s: binary data of type %s is not read (%s)", kw, show(tmp, t, tn),
+                 real ? "float or double" : "int, vtktypeint32 or vtktypeint64");
+  return 0;
+}
+
+/* The VTK 5.1 layout of CELLS noff nconn: OFFSETS type, noff offsets from 0
+ * to nconn, CONNECTIVITY type, nconn point ids.  *off gets the end of each of
+ * the noff - 1 cells. */
+static int lcells51(lg_t *L, const char *kw, size_t noff, size_t nconn, int64_t **off, int64_t **conn, where_t *w) {
+  vr_t *r = L->r;
+  int size;
+  size_t i, nc = noff ? noff - 1 : 0;
+  int64_t *o;
+  const char *at;
+  if (ltypeword(L, "OFFSETS", 0, &size) || lfits(L, kw, noff, size, "OFFSETS")) return r->rc;
+  if (!(o = *off = alloc_array(noff, sizeof(int64_t)))) return r->rc = HV_ENOMEM;
+  w->loff = skip_tokens(L->p, L->e, 0);
+  if (lints(L, o, noff, size, "an offset")) return r->rc;
+  at = skip_tokens(L->p, L->e, 0);
+  if (!lword(L, "CONNECTIVITY")) return vfail(r, at, "CELLS %zu %zu: expected CONNECTIVITY after the offsets", noff, nconn);
+  if (ltypeword(L, "CONNECTIVITY", 0, &size) || lfits(L, kw, nconn, size, "CONNECTIVITY")) return r->rc;
+  if (!(*conn = alloc_array(nconn, sizeof(int64_t)))) return r->rc = HV_ENOMEM;
+  w->lconn = skip_tokens(L->p, L->e, 0);
+  if (lints(L, *conn, nconn, size, "a point id")) return r->rc;
+  if (L->bin) w->loff = w->lconn = NULL;
+  if (noff && o[0] != 0) return vfail(r, L->bin ? kw : w->loff, "CELLS: the first offset is %lld, not 0", (long long)o[0]);
+  for (i = 1; i < noff; i++)
+    if (o[i] < o[i - 1])
+      return vfail(r, L->bin ? kw : skip_tokens(w->loff, L->e, i), "cell %zu: offset %lld is below the one before (%lld)", i,
+                   (long long)o[i], (long long)o[i - 1]);
+  if ((noff ? (uint64_t)o[nc] : 0) != nconn)
+    return vfail(r, kw, "CELLS %zu %zu: the offsets end at %lld, not at the %zu point ids", noff, nconn,
+                 (long long)(noff ? o[nc] : 0), nconn);
+  if (nc) memmove(o, o + 1, nc * sizeof *o);
+  return 0;
+}
+
+/* METADATA (VTK 9 writes it after an array, in text even in a binary file):
+ * up to and including the first empty line */
+static void lskip_metadata(lg_t *L) {
+  char *nl = memchr(L->p, '\n', (size_t)(L->e - L->p));
+  while (nl) {
+    char *s = nl + 1, *q = s;
+    while (q < L->e && (*q == ' ' || *q == '\t' || *q == '\r')) q++;
+    if (q >= L->e) { L->p = L->e; return; }
+    if (*q == '\n') { L->p = q + 1; return; }
+    nl = memchr(s, '\n', (size_t)(L->e - s));
+  }
+  L->p = L->e;
+}
+
 static int read_legacy(vr_t *r, hv_mesh *m, char *start) {
-  lg_t L = {r, start, r->buf + r->len};
-  char *nl = memchr(start, '\n', (size_t)(L.e - start)), *kw, *t;
-  size_t np = 0, nc = 0, size = 0, i, k, n, tn;
+  lg_t L = {r, start, r->buf + r->len, 0};
+  char *nl = memchr(start, '\n', (size_t)(L.e - start)), *kw;
+  size_t np = 0, nc = 0, size = 0, nconn = 0, i, k, n;
   int64_t *conn = NULL, *off = NULL, *typ = NULL;
-  char *cells_at = NULL, *types_at = NULL, tmp[48];
+  char *types_at = NULL, tmp[48];
   where_t w;
   memset(&w, 0, sizeof w);
   if (!nl || !(nl = memchr(nl + 1, '\n', (size_t)(L.e - nl - 1)))) return vfail(r, NULL, "truncated header");
   L.p = nl + 1; /* past the version line and the title */
-  if (!lword(&L, "ASCII")) return vfail(r, L.p, "only ASCII legacy VTK files are read (found %s)", show(tmp, L.p, strcspn(L.p, "\r\n")));
+  if (lword(&L, "BINARY")) L.bin = 1;
+  else if (!lword(&L, "ASCII"))
+    return vfail(r, L.p, "expected ASCII or BINARY, found '%s'", show(tmp, L.p, strcspn(L.p, "\r\n")));
   if (!lword(&L, "DATASET") || !lword(&L, "UNSTRUCTURED_GRID")) return vfail(r, L.p, "expected DATASET UNSTRUCTURED_GRID");
   while ((kw = ltok(&L, &n))) {
     if (name_is(kw, n, "POINTS")) {
+      int vs;
       if (m->xyz) { vfail(r, kw, "a second POINTS section"); break; }
       if (lcount(&L, &np, "the number of points")) break;
-      if (!(t = ltok(&L, &tn)) || !((*t >= 'a' && *t <= 'z') || (*t >= 'A' && *t <= 'Z'))) {
-        vfail(r, t ? t : L.e, "POINTS %zu: expected the data type (float, double, ...)", np); break;
-      }
+      snprintf(tmp, sizeof tmp, "POINTS %zu", np);
+      if (ltypeword(&L, tmp, 1, &vs)) break;
       if (hv__mul_ovf(np, 3, &k)) { vfail(r, kw, "POINTS %zu: too many points", np); break; }
-      if (lfits(&L, kw, k, "POINTS")) break;
+      if (lfits(&L, kw, k, vs, "POINTS")) break;
       if (!(m->xyz = alloc_array(k, sizeof(double)))) { r->rc = HV_ENOMEM; break; }
       m->nnodes = np;
-      for (i = 0; i < k; i++) if (lreal(&L, &m->xyz[i], "a coordinate")) break;
+      for (i = 0; i < k; i++) {
+        if (!L.bin) { if (lreal(&L, &m->xyz[i], "a coordinate")) break; }
+        else if (vs == 8) { uint64_t u = lbe(&L, 8); memcpy(&m->xyz[i], &u, 8); }
+        else { uint32_t u = (uint32_t)lbe(&L, 4); float f; memcpy(&f, &u, 4); m->xyz[i] = f; }
+      }
     } else if (name_is(kw, n, "CELLS")) {
       size_t pos = 0;
       if (conn) { vfail(r, kw, "a second CELLS section"); break; }
       if (lcount(&L, &nc, "the number of cells") || lcount(&L, &size, "the size of the cell list")) break;
-      if (lword(&L, "OFFSETS")) { vfail(r, L.p, "the VTK 5.1 legacy layout (OFFSETS/CONNECTIVITY) is not supported; use .vtu"); break; }
+      if (lword(&L, "OFFSETS")) { /* VTK 5.1: nc is the number of offsets, size that of the point ids */
+        if (lcells51(&L, kw, nc, size, &off, &conn, &w)) break;
+        nconn = size;
+        nc = nc ? nc - 1 : 0;
+        if (L.bin) w.bcells = kw;
+        continue;
+      }
       if (nc > size) { vfail(r, kw, "CELLS %zu %zu: a list of %zu cells holds at least %zu numbers", nc, size, nc, nc); break; }
-      if (lfits(&L, kw, size, "CELLS")) break;
+      if (lfits(&L, kw, size, 4, "CELLS")) break;
       conn = alloc_array(size - nc, sizeof(int64_t)); off = alloc_array(nc, sizeof(int64_t));
       if (!conn || !off) { r->rc = HV_ENOMEM; break; }
-      cells_at = L.p;
+      if (L.bin) w.bcells = kw; else w.lcells = L.p;
       for (i = 0; i < nc && !r->rc; i++) {
         int64_t cnt;
         char *at = L.p;
-        if (lint(&L, &cnt, "a cell size")) break;
+        if (L.bin) cnt = lbe_int(&L, 4);
+        else if (lint(&L, &cnt, "a cell size")) break;
         /* this cell takes 1 + cnt numbers, the nc - i - 1 after it at least 1 each,
          * of the size - pos - i left (pos + nc <= size holds) */
         if (cnt < 0 || (uint64_t)cnt > size - nc - pos) {
-          vfail(r, skip_tokens(at, L.e, 0), "cell %zu: %lld points overflow the cell list of CELLS %zu %zu", i + 1, (long long)cnt, nc, size);
+          vfail(r, L.bin ? kw : skip_tokens(at, L.e, 0), "cell %zu: %lld points overflow the cell list of CELLS %zu %zu", i + 1,
+                (long long)cnt, nc, size);
           break;
         }
-        for (k = 0; k < (size_t)cnt; k++) if (lint(&L, &conn[pos++], "a point id")) break;
+        if (lints(&L, conn + pos, (size_t)cnt, 4, "a point id")) break;
+        pos += (size_t)cnt;
         off[i] = (int64_t)pos;
       }
       if (!r->rc && pos + nc != size) vfail(r, kw, "CELLS %zu %zu: the cells hold %zu numbers, not %zu", nc, size, pos + nc, size);
+      nconn = size - nc;
     } else if (name_is(kw, n, "CELL_TYPES")) {
       size_t nt;
       if (typ) { vfail(r, kw, "a second CELL_TYPES section"); break; }
       if (!conn) { vfail(r, kw, "CELL_TYPES before CELLS"); break; }
       if (lcount(&L, &nt, "the number of cell types")) break;
       if (nt != nc) { vfail(r, kw, "CELL_TYPES %zu differs from CELLS %zu", nt, nc); break; }
-      if (lfits(&L, kw, nc, "CELL_TYPES")) break;
+      if (lfits(&L, kw, nc, 4, "CELL_TYPES")) break;
       if (!(typ = alloc_array(nc, sizeof(int64_t)))) { r->rc = HV_ENOMEM; break; }
       types_at = L.p;
-      for (i = 0; i < nc; i++) if (lint(&L, &typ[i], "a cell type")) break;
+      if (L.bin) w.btypes = kw; else w.ltypes = types_at;
+      if (lints(&L, typ, nc, 4, "a cell type")) break;
+    } else if (name_is(kw, n, "METADATA")) {
+      lskip_metadata(&L);
     } else {
       L.p = kw;
-      break; /* POINT_DATA, CELL_DATA, ...: not needed */
+      break; /* POINT_DATA, CELL_DATA, FIELD...: not needed, not read */
     }
     if (r->rc) break;
   }
   if (!r->rc && (!m->xyz || !conn || !typ)) vfail(r, L.p, "needs POINTS, CELLS and CELL_TYPES");
-  w.types = w.off = w.conn = w.hod = NULL;
-  w.lcells = cells_at; w.ltypes = types_at; w.end = L.e;
-  if (!r->rc) build_cells(r, m, conn, size - nc, off, typ, nc, NULL, &w);
+  w.end = L.e;
+  if (!r->rc) build_cells(r, m, conn, nconn, off, typ, nc, NULL, &w);
   free(conn); free(off); free(typ);
   return r->rc;
 }
