@@ -346,8 +346,9 @@ int hv_mesh_skip_reason(const hv_mesh *mesh, size_t e); /* HV_EINVAL: e >= nelem
 int hv_read_msh(const char *path, hv_mesh *mesh, char *err, size_t errlen);
 void hv_mesh_free(hv_mesh *mesh);
 
-/* Read a VTK unstructured grid: XML .vtu (DataArrays ascii or inline base64
- * binary, uncompressed) or legacy ASCII .vtk.  Lagrange cells (69-73), Bezier
+/* Read a VTK unstructured grid: XML .vtu (DataArrays ascii, inline base64
+ * binary or appended raw/base64, uncompressed or zlib-compressed when built
+ * with zlib) or legacy .vtk (ASCII or BINARY).  Lagrange cells (69-73), Bezier
  * cells (76-80, with the point array named by the RationalWeights attribute as
  * weights) and the classic linear and quadratic cells become the Gmsh element
  * of the same shape and order (gmsh_type; nodes in Gmsh order); element ids are

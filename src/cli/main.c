@@ -24,7 +24,7 @@ static const char *usage =
   "\n"
   "Input, recognised by content (FILE '-' is standard input): Gmsh .msh files\n"
   "(MSH 2.2 and 4.1, ASCII and binary); VTK unstructured grids\n"
-  "(.vtu XML, ascii or inline binary; legacy ASCII .vtk) with Lagrange, Bezier (rational\n"
+  "(.vtu XML: ascii, binary, appended, zlib; legacy .vtk, ASCII and BINARY) with Lagrange, Bezier (rational\n"
   "with RationalWeights) and quadratic cells; MFEM meshes (v1.0-v1.3, straight and curved:\n"
   "H1, H1Pos, L2 and legacy nodes; ids are MFEM's 0-based element numbers); MFEM NURBS\n"
   "meshes (every knot span of every patch is certified; CSV rows patch:i:j[:k]); Exodus II\n"
