@@ -108,8 +108,8 @@ test: check-deps
 	$(MAKE) all $(TESTBIN)
 	@set -e; for t in $(TESTBIN); do echo "== $$t"; $$t; done
 	@sh tests/cli_test.sh $(B)/hovalid
-	@echo "== without GMP, CGNS and Exodus (make GMP=0 CGNS=0 EXODUS=0), results in blocks of 5 elements: the CLI tests again"
-	@$(MAKE) -s GMP=0 CGNS=0 EXODUS=0 CLI_BLOCK=5 B=$(B)-nogmp $(B)-nogmp/hovalid > /dev/null
+	@echo "== without GMP, CGNS, Exodus and zlib (make GMP=0 CGNS=0 EXODUS=0 ZLIB=0), results in blocks of 5 elements: the CLI tests again"
+	@$(MAKE) -s GMP=0 CGNS=0 EXODUS=0 ZLIB=0 CLI_BLOCK=5 B=$(B)-nogmp $(B)-nogmp/hovalid > /dev/null
 	@sh tests/cli_test.sh $(B)-nogmp/hovalid
 	@sh tests/install_test.sh
 	@sh tests/build_test.sh

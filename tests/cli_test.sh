@@ -57,7 +57,15 @@ fi
 # VTK files (tools/make_vtk_testdata.py): expected counts from VTK's own shape
 # functions (EvaluateLocation, sampled J), Lagrange, Bezier, rational Bezier,
 # ascii and inline binary; then the legacy .vtk files of ../shared/data/real
+# A build without zlib (make ZLIB=0) says so for the compressed ones.
+zlib=1; "$HV" tests/data/vtk/enc-zlib-lagrange-tet-p2-bin.vtu 2>&1 | grep -q "built without zlib" && zlib=0
 check_vtk() { # file valid invalid
+  if [ $zlib = 0 ] && grep -q 'compressor="vtkZLibDataCompressor"' "$1"; then
+    "$HV" "$1" > "$T/v.out" 2> "$T/v.err"; rc=$?
+    if [ $rc = 3 ] && grep -q "built without zlib (make ZLIB=0)" "$T/v.err" && [ ! -s "$T/v.out" ]; then ok
+    else ko "$1 without zlib: exit $rc, $(head -c 300 "$T/v.err")"; fi
+    return
+  fi
   "$HV" --json "$1" > "$T/v.json"; rc=$?
   gv=$(field valid "$T/v.json"); gi=$(field invalid "$T/v.json")
   want=0; [ "$3" -gt 0 ] && want=1
@@ -67,6 +75,11 @@ while read -r f v i; do
   case "$f" in "#"*|"") continue;; esac
   check_vtk "tests/data/vtk/$f" "$v" "$i"
 done < tests/data/vtk/expected.txt
+# the same cells written by VTK compressed, appended, as legacy binary (tools/make_vtk_variants.py)
+while read -r f v i; do
+  case "$f" in "#"*|"") continue;; esac
+  check_vtk "tests/data/vtk/$f" "$v" "$i"
+done < tests/data/vtk/variants_expected.txt
 if [ -d "$REAL" ]; then
   while read -r f v i; do
     case "$f" in "#"*|"") continue;; esac
@@ -88,6 +101,7 @@ if (ulimit -v 2000000 && "$HV" --version) > /dev/null 2>&1; then
   while IFS='	' read -r f want; do
     case "$f" in "#"*|"") continue;; esac
     (ulimit -v 2000000; timeout 60 "$HV" "tests/data/bad/$f") > /dev/null 2> "$T/err"; rc=$?
+    case "$zlib:$f" in 0:*zlib*) want="built without zlib";; esac
     if [ $rc = 3 ] && grep -qF -- "$want" "$T/err"; then ok; else ko "bad VTK $f in 2 GB: exit $rc, $(head -c 300 "$T/err")"; fi
   done < tests/data/bad/vtk_errors.txt
 else
@@ -360,6 +374,7 @@ for tab in tests/data/bad/*_errors.txt; do
     # without CGNS support, the CGNS files all say so (or, cut before the CGNS
     # root, that they are HDF5 files)
     case "$cgns:$tab" in 0:*cgns_errors.txt) grep -q "built without CGNS support\|looks like an HDF5 file" "$T/err" && want="$f: ";; esac
+    case "$zlib:$tab:$f" in 0:*vtk_errors.txt:*zlib*) want="built without zlib";; esac
     if [ $rc = 3 ] && grep -qF -- "$want" "$T/err" && [ ! -s "$T/out" ] && [ ! -e "$T/bad.csv" ]; then ok
     else ko "bad input $f: exit $rc, stderr '$(head -c 300 "$T/err")', expected '$want'$([ -e "$T/bad.csv" ] && echo ', CSV written')"; fi
   done < "$tab"

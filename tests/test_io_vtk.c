@@ -63,6 +63,90 @@ static void test_same_as_source(void **s) {
   }
 }
 
+/* the same mesh down to weights and bases (coordinates: within rel, 0 for
+ * bit for bit), and the same verdict for every element */
+static void same_mesh_and_verdicts(const hv_mesh *a, const hv_mesh *b, double rel) {
+  hv_context *ctx;
+  hv_result *ra, *rb;
+  size_t i;
+  if (rel > 0) {
+    hv_mesh c = *b;
+    for (i = 0; i < 3 * a->nnodes; i++) assert_close(b->xyz[i], a->xyz[i], rel);
+    c.xyz = a->xyz;
+    same_mesh(a, &c);
+  } else {
+    same_mesh(a, b);
+  }
+  assert_int_equal(a->planar, b->planar);
+  assert_int_equal(!a->weights, !b->weights);
+  if (a->weights) assert_true(!memcmp(a->weights, b->weights, sizeof(double) * a->nnodes));
+  assert_int_equal(!a->basis, !b->basis);
+  if (a->basis) assert_true(!memcmp(a->basis, b->basis, sizeof(int) * a->nelem));
+  ra = calloc(a->nelem + 1, sizeof *ra); rb = calloc(a->nelem + 1, sizeof *rb);
+  assert_non_null(ra); assert_non_null(rb);
+  assert_int_equal(hv_context_new(&ctx), 0);
+  assert_int_equal(hv_certify_mesh(ctx, a, NULL, 1, ra), 0);
+  assert_int_equal(hv_certify_mesh(ctx, b, NULL, 1, rb), 0);
+  for (i = 0; i < a->nelem; i++) {
+    assert_int_equal(ra[i].verdict, rb[i].verdict);
+    assert_int_equal(ra[i].status, rb[i].status);
+  }
+  hv_context_free(ctx);
+  free(ra); free(rb);
+}
+
+/* Every file of tests/data/vtk/variants_pairs.txt (tools/make_vtk_variants.py:
+ * VTK's writers, zlib-compressed inline, appended raw and base64, UInt64
+ * headers, legacy binary in both layouts, legacy ASCII in the 5.1 layout)
+ * reads to the mesh of the uncompressed file it was written from. */
+static void test_variants(void **s) {
+  FILE *f = fopen(D "vtk/variants_pairs.txt", "r");
+  char line[512], a[256], b[256];
+  int n = 0;
+  (void)s;
+  assert_non_null(f);
+  while (fgets(line, sizeof line, f)) {
+    char pa[300], pb[300];
+    hv_mesh ma, mb;
+    if (line[0] == '#' || sscanf(line, "%255s %255s", a, b) != 2) continue;
+#ifndef HV_HAVE_ZLIB
+    if (strstr(b, "zlib")) continue;
+#endif
+    snprintf(pa, sizeof pa, D "vtk/%s", a); snprintf(pb, sizeof pb, D "vtk/%s", b);
+    read_ok(pa, &ma);
+    read_ok(pb, &mb);
+    /* VTK's legacy ASCII writer prints 11 significant digits */
+    same_mesh_and_verdicts(&ma, &mb, strstr(b, "legacy-ascii") ? 1e-9 : 0);
+    hv_mesh_free(&ma); hv_mesh_free(&mb);
+    n++;
+  }
+  fclose(f);
+  assert_true(n >= 30);
+}
+
+/* the one tetrahedron of tools/make_bad_vtk.py in other encodings: appended
+ * arrays whose offsets go back, base64 zlib appended, legacy binary with
+ * float points, METADATA and CELL_DATA after the cells */
+static void test_one_tet_encodings(void **s) {
+  static const char *files[] = {
+    D "bad/ok-vtk-app-backwards.vtu",
+#ifdef HV_HAVE_ZLIB
+    D "bad/ok-vtk-app-b64-zlib-u64.vtu",
+#endif
+    D "bad/ok-vtk-legacy-bin-tail.vtk", D "bad/ok-vtk-legacy-bin-meta.vtk", D "bad/ok-vtk-legacy42-bin-float.vtk"};
+  hv_mesh ref;
+  size_t i;
+  (void)s;
+  read_ok(D "bad/ok-vtk-legacy-tet.vtk", &ref);
+  for (i = 0; i < sizeof files / sizeof files[0]; i++) {
+    hv_mesh m;
+    read_ok(files[i], &m);
+    same_mesh_and_verdicts(&ref, &m, 0);
+    hv_mesh_free(&m);
+  }
+  hv_mesh_free(&ref);
+}
+
 /* NaN coordinates are read; the element is undecided (non-finite), never valid */
 static void test_nan(void **s) {
   hv_mesh m;
@@ -170,12 +254,26 @@ static void test_prefixes_and_edits(void **s) {
   check_edits(D "vtk/lagrange-tet-p2-bin.vtu", 97, 2000);
   check_edits(D "vtk/bezier-tri-p2-ascii.vtu", 97, 2000);
   check_edits(D "vtk/bezier-wedge-p2-bin-rational.vtu", 97, 2000);
+  check_edits(D "vtk/enc-app-raw-lagrange-tet-p2-bin.vtu", 97, 2000);
+  check_edits(D "vtk/enc-app-b64-bezier-tri-p3-bin-rational.vtu", 97, 2000);
+  check_edits(D "vtk/enc-legacy-bin-lagrange-tet-p2-bin.vtk", 13, 2000);
+  check_edits(D "vtk/enc-legacy42-bin-pair-wedge18.vtk", 13, 2000);
+  check_edits(D "vtk/enc-legacy-ascii-lagrange-tet-p2-bin.vtk", 13, 2000);
+  check_edits(D "bad/ok-vtk-legacy-bin-meta.vtk", 1, 2000);
+#ifdef HV_HAVE_ZLIB
+  check_edits(D "vtk/enc-zlib-lagrange-hex-p2-bin.vtu", 97, 2000);
+  check_edits(D "vtk/enc-app-raw-zlib-lagrange-tet-p2-bin.vtu", 97, 2000);
+  check_edits(D "vtk/enc-app-b64-zlib-bezier-wedge-p2-bin-rational.vtu", 97, 2000);
+  check_edits(D "bad/ok-vtk-app-b64-zlib-u64.vtu", 1, 2000);
+#endif
 }
 
 int main(void) {
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(test_args),
     cmocka_unit_test(test_same_as_source),
+    cmocka_unit_test(test_variants),
+    cmocka_unit_test(test_one_tet_encodings),
     cmocka_unit_test(test_nan),
     cmocka_unit_test(test_skipped_orders),
     cmocka_unit_test(test_many_arrays_linear),

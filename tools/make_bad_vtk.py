@@ -14,6 +14,7 @@ import base64
 import os
 import re
 import struct
+import zlib
 
 OUT = "tests/data/bad"
 SRC = "tests/data/vtk"
@@ -80,7 +81,7 @@ cases = []  # (file, text, position of the defect, message)
 
 def case(name, text, at, msg):
     """at: an index into text, or a string whose first occurrence is the defect"""
-    if isinstance(at, str):
+    if isinstance(at, (str, bytes)):
         assert at in text, (name, at)
         at = text.index(at)
     cases.append((name, text, at, msg))
@@ -166,7 +167,9 @@ def xml_cases():
     case("vtk-header-type.vtu", sub(x, 'header_type="UInt32"', 'header_type="UInt16"'), "<VTKFile",
          "header_type 'UInt16' is not supported (UInt32 or UInt64)")
     case("vtk-appended-format.vtu", sub(x, 'format="ascii">\n          0 0 0 1 0 0 0 1 0 0 0 1', 'format="appended" offset="0">'),
-         '<DataArray type="Float64" Name="Points"', "DataArray format 'appended' is not supported")
+         '<DataArray type="Float64" Name="Points"', "appended Points DataArray, and the file has no <AppendedData>")
+    case("vtk-format-other.vtu", sub(x, 'format="ascii">\n          0 0 0 1 0 0 0 1 0 0 0 1', 'format="hex">'),
+         '<DataArray type="Float64" Name="Points"', "DataArray format 'hex' is not supported (ascii, binary and appended are)")
     # XML structure
     case("vtk-only-vtkfile.vtu", "<VTKFile", 0, "tag <VTKFile is not closed")
     case("vtk-unclosed-tag.vtu", sub(x, "<Points>", "<Points"), "<DataArray type=\"Float64\"", "unexpected '<' in a tag")
@@ -193,10 +196,143 @@ def xml_cases():
     p0, p1 = x.index("    <Piece"), x.index("  </UnstructuredGrid>")
     case("vtk-two-pieces.vtu", x[:p1] + x[p0:p1] + x[p1:], p1 + 1, "several pieces are not supported")
     case("vtk-no-cells.vtu", x[:x.index("      <Cells>")] + x[x.index("    </Piece>"):], "<Piece", "no <Cells>")
-    # a compressor in the header with a binary array: still refused
+    # a compressor in the header over uncompressed binary arrays: their
+    # headers read as compression headers do not fit
     src = open(os.path.join(SRC, "lagrange-tet-p2-bin.vtu")).read()
-    case("vtk-compressed-binary.vtu", sub(src, 'type="UnstructuredGrid"', 'type="UnstructuredGrid" compressor="vtkZLibDataCompressor"'),
-         "<VTKFile", "compressed .vtu files (vtkZLibDataCompressor) are not supported: write them uncompressed")
+    case("vtk-zlib-uncompressed.vtu", sub(src, 'type="UnstructuredGrid"', 'type="UnstructuredGrid" compressor="vtkZLibDataCompressor"'),
+         '<DataArray type="Float64" Name="Points"', "compressed Points DataArray: its header of 1920 blocks is cut short (1924 bytes follow)")
+    for comp in ("vtkLZ4DataCompressor", "vtkLZMADataCompressor"):
+        case("vtk-compressor-%s.vtu" % comp[3:7].lower(), sub(src, 'type="UnstructuredGrid"', 'type="UnstructuredGrid" compressor="%s"' % comp),
+             "<VTKFile", "compressor %s is not supported (vtkZLibDataCompressor is)" % comp)
+
+
+def zblocks(data, hdr="<I", block=32768, nblocks=None, usizes=None, csizes=None, streams=None):
+    """VTK's compressed array: nblocks, block size, last block size, the
+    compressed sizes (each field replaceable by a lie), then the blocks"""
+    parts = [data[i:i + block] for i in range(0, len(data), block)] or []
+    if streams is None:
+        streams = [zlib.compress(q) for q in parts]
+    nb = len(streams) if nblocks is None else nblocks
+    last = len(parts[-1]) if parts and len(parts[-1]) != block else 0
+    bs, ls = (block, last) if usizes is None else usizes
+    cs = [len(q) for q in streams] if csizes is None else csizes
+    w = hdr[1]
+    return struct.pack("<%d%s" % (3 + len(cs), w), nb, bs, ls, *cs), b"".join(streams)
+
+
+ZXML = XML.replace('header_type="UInt32"', 'header_type="UInt32" compressor="vtkZLibDataCompressor"')
+ARRAYS = [("Points", "Float64", struct.pack("<12d", *POINTS)), ("connectivity", "Int64", struct.pack("<4q", 0, 1, 2, 3)),
+          ("offsets", "Int64", struct.pack("<q", 4)), ("types", "UInt8", b"\x0a")]
+ASCII = {"Points": "0 0 0 1 0 0 0 1 0 0 0 1", "connectivity": "0 1 2 3", "offsets": "4", "types": "10"}
+
+
+def zinline(lie=None, **kw):
+    """the one-tetrahedron file, every array zlib-compressed inline; lie: the
+    array that gets the keywords of zblocks"""
+    t = ZXML
+    for name, typ, data in ARRAYS:
+        h, z = zblocks(data, **(kw if name == lie else {}))
+        enc = base64.b64encode(h).decode() + base64.b64encode(z).decode()
+        t = sub(t, 'Name="%s"%s format="ascii">\n          %s' % (name, ' NumberOfComponents="3"' if name == "Points" else "", ASCII[name]),
+                'Name="%s"%s format="binary">\n          %s' % (name, ' NumberOfComponents="3"' if name == "Points" else "", enc))
+    return t
+
+
+def appended(encoding="raw", compressed=False, hdr="<I", order=None, offsets=None, cut=0, mangle=None):
+    """the one-tetrahedron file with appended arrays (in the given order of
+    ARRAYS' indices in the data; offsets: lies by name); bytes"""
+    t = XML if not compressed else ZXML
+    if hdr == "<Q":
+        t = sub(t, 'header_type="UInt32"', 'header_type="UInt64"')
+    blobs = {}
+    for name, typ, data in ARRAYS:
+        if compressed:
+            h, z = zblocks(data, hdr=hdr)
+        else:
+            h, z = struct.pack(hdr, len(data)), data
+        if mangle and name in mangle:
+            h, z = mangle[name](h, z)
+        blobs[name] = (base64.b64encode(h) + base64.b64encode(z)) if encoding == "base64" else h + z
+    body, offs = b"", {}
+    for i in (order or range(len(ARRAYS))):
+        name = ARRAYS[i][0]
+        offs[name] = len(body)
+        body += blobs[name]
+    for name, typ, data in ARRAYS:
+        off = (offsets or {}).get(name, offs[name])
+        t = sub(t, 'Name="%s"%s format="ascii">\n          %s\n        </DataArray>' % (name, ' NumberOfComponents="3"' if name == "Points" else "", ASCII[name]),
+                'Name="%s"%s format="appended" offset="%s"/>' % (name, ' NumberOfComponents="3"' if name == "Points" else "", off))
+    head = t[:t.index("</VTKFile>")].encode()
+    data = head + b'  <AppendedData encoding="%s">\n   _' % encoding.encode() + body + b"\n  </AppendedData>\n</VTKFile>\n"
+    return data[:len(data) - cut] if cut else data
+
+
+def zlib_cases():
+    pts = '<DataArray type="Float64" Name="Points"'
+    t = zinline()
+    assert "compressor" in t
+    case("vtk-zlib-corrupt.vtu", zinline("Points", streams=[b"\x00" + zlib.compress(ARRAYS[0][2])[1:]]), pts,
+         "compressed Points DataArray: block 1 is not a complete zlib stream (incorrect header check)")
+    z = zlib.compress(ARRAYS[0][2])
+    case("vtk-zlib-corrupt-data.vtu", zinline("Points", streams=[z[:2] + bytes([z[2] ^ 0xff]) + z[3:]]), pts,
+         "compressed Points DataArray: block 1 is not a complete zlib stream")
+    case("vtk-zlib-cut-stream.vtu", zinline("Points", streams=[z[:-6]]), pts,
+         "compressed Points DataArray: block 1 is not a complete zlib stream (it ends first)")
+    # sizes in the header that lie
+    case("vtk-zlib-declares-more.vtu", zinline("Points", usizes=(4000000000, 0)), pts,
+         "compressed Points DataArray: its header declares 4000000000 bytes uncompressed, 12 values of 8 bytes expected")
+    case("vtk-zlib-declares-less.vtu", zinline("Points", usizes=(32768, 48)), pts,
+         "compressed Points DataArray: its header declares 48 bytes uncompressed, 12 values of 8 bytes expected")
+    case("vtk-zlib-last-block.vtu", zinline("Points", usizes=(64, 96)), pts, "compressed Points DataArray: block size 64, last block 96")
+    case("vtk-zlib-nblocks-huge.vtu", zinline("Points", nblocks=2 ** 32 - 1), pts,
+         "compressed Points DataArray: its header of 4294967295 blocks is cut short (34 bytes follow)")
+    case("vtk-zlib-csize-long.vtu", zinline("Points", csizes=[5000]), pts,
+         "compressed Points DataArray: its blocks take 5000 bytes, %d follow" % len(z))
+    case("vtk-zlib-inflates-more.vtu", zinline("Points", streams=[zlib.compress(ARRAYS[0][2] * 2)]), pts,
+         "compressed Points DataArray: block 1 inflates to more than its declared 96 bytes")
+    case("vtk-zlib-inflates-less.vtu", zinline("Points", streams=[zlib.compress(ARRAYS[0][2][:50])]), pts,
+         "compressed Points DataArray: block 1 inflates to 50 bytes, 96 declared")
+    h, z = zblocks(ARRAYS[0][2])
+    case("vtk-zlib-no-header.vtu", sub(zinline(), base64.b64encode(h).decode() + base64.b64encode(z).decode(), "AQAAAAAAAAA="), pts,
+         "compressed Points DataArray without its 12-byte header")
+    # a decompression bomb: 10^8 points (2.4 GB of coordinates) declared, one
+    # block claiming all of them from 100 compressed bytes; then the same
+    # size in blocks whose compressed sizes really are there but which
+    # zlib could not inflate that far
+    big = sub(zinline("Points", usizes=(2400000000, 0), csizes=[100], streams=[zlib.compress(b"\0" * 1000)[:8] * 13]),
+              'NumberOfPoints="4"', 'NumberOfPoints="100000000"')
+    case("vtk-zlib-bomb.vtu", big, pts,
+         "compressed Points DataArray: block 1 claims 2400000000 bytes from 100 compressed (zlib gives at most 1032:1)")
+    # appended data
+    app = appended()
+    p0 = pts.encode()
+    case("vtk-app-offset-past.vtu", appended(offsets={"Points": 100000}), p0,
+         "appended Points DataArray: offset 100000 is past the end of the appended data (%d bytes)" % (len(app) - app.index(b"   _") - 4))
+    case("vtk-app-offset-huge.vtu", appended(offsets={"types": "99999999999999999999999"}), b'Name="types"',
+         "appended types DataArray: offset 99999999999999999999999 is past the end of the appended data")
+    case("vtk-app-offset-word.vtu", appended(offsets={"types": "ten"}), b'Name="types"',
+         'appended types DataArray: offset="ten" is not a whole number')
+    case("vtk-app-no-offset.vtu", re.sub(b'(Name="offsets" format="appended") offset="[0-9]+"', b"\\1", app),
+         b'Name="offsets"', "appended offsets DataArray without offset")
+    case("vtk-app-encoding.vtu", app.replace(b'encoding="raw"', b'encoding="zip"'), b"<AppendedData",
+         "AppendedData encoding 'zip' is not supported (raw or base64)")
+    case("vtk-app-no-mark.vtu", app.replace(b"   _", b"    "), b"<AppendedData", "<AppendedData> without the '_' that starts its data")
+    # the last array cut short by the end of the file (types last: its 1 byte)
+    case("vtk-app-truncated.vtu", appended(order=[1, 2, 3, 0], cut=60), p0,
+         "appended Points DataArray: its header announces 96 bytes, 66 follow")
+    case("vtk-app-b64-truncated.vtu", appended("base64", order=[1, 2, 3, 0], cut=80), p0,
+         "appended Points DataArray: its header announces 96 bytes, 57 follow")
+    t = appended("base64")
+    i = t.index(b"   _") + 6
+    case("vtk-app-b64-badchar.vtu", t[:i] + b"!" + t[i + 1:], i, "byte 0x21 is not base64")
+    case("vtk-app-header-huge.vtu", appended(hdr="<Q", mangle={"Points": lambda h, z: (struct.pack("<Q", 2 ** 64 - 1), z)}), p0,
+         "appended Points DataArray: its header announces 18446744073709551615 bytes")
+    case("vtk-app-zlib-truncated.vtu", appended(compressed=True, order=[1, 2, 3, 0], cut=35), p0,
+         "compressed Points DataArray: its blocks take")
+    case("vtk-app-b64-zlib-truncated.vtu", appended("base64", compressed=True, order=[1, 2, 3, 0], cut=38), p0,
+         "compressed Points DataArray: its blocks take")
+    case("vtk-app-zlib-corrupt.vtu", appended(compressed=True, mangle={"connectivity": lambda h, z: (h, b"\x78\x9c\xff" + z[3:])}),
+         b'Name="connectivity"', "compressed connectivity DataArray: block 1 is not a complete zlib stream")
 
 
 def legacy_cases():
@@ -239,7 +375,71 @@ def legacy_cases():
     case("vtk-legacy-truncated.vtk", v[:v.index("0 1 0")], "POINTS", "POINTS: the file is too short for 12 numbers")
     case("vtk-legacy-end.vtk", sub(v, "\n10\n", "\n"), len(sub(v, "\n10\n", "\n")), "unexpected end of file: expected a cell type")
     case("vtk-legacy-no-cells.vtk", v[:v.index("CELLS")], len(v[:v.index("CELLS")]), "needs POINTS, CELLS and CELL_TYPES")
-    case("vtk-legacy-binary.vtk", sub(v, "ASCII", "BINARY"), "BINARY", "only ASCII legacy VTK files are read")
+    case("vtk-legacy-binary.vtk", sub(v, "ASCII", "BINARY"), "POINTS", "POINTS: the file is too short for 12 binary values of 8 bytes")
+    case("vtk-legacy-encoding.vtk", sub(v, "ASCII", "EBCDIC"), "EBCDIC", "expected ASCII or BINARY, found 'EBCDIC'")
+    # the VTK 5.1 ASCII layout
+    v51 = sub(v, "CELLS 1 5\n4 0 1 2 3\n", "CELLS 2 4\nOFFSETS vtktypeint64\n0 4\nCONNECTIVITY vtktypeint64\n0 1 2 3\n")
+    case("vtk-legacy51-first-offset.vtk", sub(v51, "\n0 4\n", "\n1 4\n"), "1 4\n", "CELLS: the first offset is 1, not 0")
+    case("vtk-legacy51-offset-end.vtk", sub(v51, "\n0 4\n", "\n0 3\n"), "CELLS", "CELLS 2 4: the offsets end at 3, not at the 4 point ids")
+    t = sub(sub(sub(v51, "CELLS 2 4", "CELLS 3 4"), "\n0 4\n", "\n0 4 2\n"), "CELL_TYPES 1\n10", "CELL_TYPES 2\n10 10")
+    case("vtk-legacy51-decrease.vtk", t, " 2\nCONN", "cell 2: offset 2 is below the one before (4)")
+    case("vtk-legacy51-no-conn.vtk", sub(v51, "CONNECTIVITY", "CONNECTIONS"), "CONNECTIONS", "CELLS 2 4: expected CONNECTIVITY after the offsets")
+    case("vtk-legacy51-huge.vtk", sub(v51, "CELLS 2 4", "CELLS 1000000000000 4"), "CELLS", "OFFSETS: the file is too short for 1000000000000 numbers")
+    case("vtk-legacy51-id-range.vtk", sub(v51, "\n0 1 2 3\n", "\n0 1 2 7\n"), "7\n", "cell 1 refers to point 7, the file has 4 points")
+    case("vtk-legacy51-types.vtk", sub(v51, "CELL_TYPES 1", "CELL_TYPES 2"), "CELL_TYPES", "CELL_TYPES 2 differs from CELLS 1")
+
+
+def be(fmt, *vals):
+    return struct.pack(">" + fmt, *vals)
+
+
+def legacy_bin(version=51, npts=4, ptype="double", pts=None, cells=None, types=None, tail=b"", cut=0):
+    """the one-tetrahedron legacy BINARY file (big-endian), bytes"""
+    pfmt = {"double": "d", "float": "f"}.get(ptype, "d")
+    out = b"# vtk DataFile Version %s\none tetrahedron\nBINARY\nDATASET UNSTRUCTURED_GRID\n" % (b"5.1" if version == 51 else b"4.2")
+    out += b"POINTS %d %s\n" % (npts, ptype.encode()) + (pts if pts is not None else be("12" + pfmt, *POINTS)) + b"\n"
+    if cells is not None:
+        out += cells
+    elif version == 51:
+        out += b"CELLS 2 4\nOFFSETS vtktypeint64\n" + be("2q", 0, 4) + b"\nCONNECTIVITY vtktypeint64\n" + be("4q", 0, 1, 2, 3) + b"\n"
+    else:
+        out += b"CELLS 1 5\n" + be("5i", 4, 0, 1, 2, 3) + b"\n"
+    out += types if types is not None else b"CELL_TYPES 1\n" + be("i", 10) + b"\n"
+    out += tail
+    return out[:len(out) - cut] if cut else out
+
+
+def legacy_bin_cases():
+    case("vtk-legacy-bin-truncated.vtk", legacy_bin(cut=3), b"CELL_TYPES",
+         "CELL_TYPES: the file is too short for 1 binary values of 4 bytes (2 bytes left)")
+    case("vtk-legacy-bin-points-cut.vtk", legacy_bin()[:150], b"POINTS",
+         "POINTS: the file is too short for 12 binary values of 8 bytes (58 bytes left)")
+    case("vtk-legacy-bin-huge-points.vtk", legacy_bin(npts=10 ** 12), b"POINTS",
+         "POINTS: the file is too short for 3000000000000 binary values of 8 bytes")
+    case("vtk-legacy-bin-int-points.vtk", legacy_bin(ptype="int", pts=be("12i", *POINTS)), b" int",
+         "POINTS 4: binary data of type int is not read (float or double)")
+    case("vtk-legacy-bin-same-line.vtk", legacy_bin().replace(b"double\n", b"double "), b"POINTS",
+         "POINTS: binary data must start on the line after its keyword")
+    case("vtk-legacy-bin-huge-cells.vtk", legacy_bin(cells=b"CELLS 1000000000000 4\nOFFSETS vtktypeint64\n" + be("2q", 0, 4)), b"CELLS",
+         "OFFSETS: the file is too short for 1000000000000 binary values of 8 bytes")
+    case("vtk-legacy-bin-huge-conn.vtk", legacy_bin(cells=b"CELLS 2 1000000000000\nOFFSETS vtktypeint64\n" + be("2q", 0, 4) +
+                                                   b"\nCONNECTIVITY vtktypeint64\n" + be("4q", 0, 1, 2, 3) + b"\n"), b"CELLS",
+         "CONNECTIVITY: the file is too short for 1000000000000 binary values of 8 bytes")
+    case("vtk-legacy-bin-offsets-type.vtk", legacy_bin(cells=b"CELLS 2 4\nOFFSETS vtktypeuint8\n\x00\x04\n"), b"vtktypeuint8",
+         "OFFSETS: binary data of type vtktypeuint8 is not read (int, vtktypeint32 or vtktypeint64)")
+    case("vtk-legacy-bin-offset-end.vtk", legacy_bin(cells=b"CELLS 2 4\nOFFSETS vtktypeint64\n" + be("2q", 0, 2 ** 62) +
+                                                    b"\nCONNECTIVITY vtktypeint64\n" + be("4q", 0, 1, 2, 3) + b"\n"), b"CELLS",
+         "CELLS 2 4: the offsets end at 4611686018427387904, not at the 4 point ids")
+    case("vtk-legacy-bin-old-count.vtk", legacy_bin(42, cells=b"CELLS 1 5\n" + be("5i", 2 ** 31 - 1, 0, 1, 2, 3) + b"\n"), b"CELLS",
+         "cell 1: 2147483647 points overflow the cell list of CELLS 1 5")
+    case("vtk-legacy-bin-old-neg.vtk", legacy_bin(42, cells=b"CELLS 1 5\n" + be("5i", -1, 0, 1, 2, 3) + b"\n"), b"CELLS",
+         "cell 1: -1 points overflow the cell list of CELLS 1 5")
+    case("vtk-legacy-bin-id-range.vtk", legacy_bin(42, cells=b"CELLS 1 5\n" + be("5i", 4, 0, 1, 2, 99) + b"\n"), b"CELLS",
+         "cell 1 refers to point 99, the file has 4 points")
+    case("vtk-legacy-bin-type.vtk", legacy_bin(types=b"CELL_TYPES 1\n" + be("i", -7) + b"\n"), b"CELL_TYPES",
+         "cell 1: cell type -7 is outside VTK's 0..255")
+    case("vtk-legacy-bin-tet5.vtk", legacy_bin(42, cells=b"CELLS 1 6\n" + be("6i", 5, 0, 1, 2, 3, 0) + b"\n"), b"CELLS",
+         "cell 1: VTK_TETRA needs 4 points, has 5")
 
 
 def rebinary64(text):
@@ -270,25 +470,35 @@ def ok_files():
                 "\n          4\n", "\n          21 28\n"), "\n          10\n", "\n          69 69\n")
     out["ok-vtk-lagrange-skipped.vtu"] = t
     out["ok-vtk-legacy-tet.vtk"] = "\n" + LEGACY  # a blank line first, as hv_detect_format allows
+    # appended arrays in another order than their DataArrays (offsets that go back)
+    out["ok-vtk-app-backwards.vtu"] = appended(order=[3, 2, 1, 0])
+    out["ok-vtk-app-b64-zlib-u64.vtu"] = appended("base64", compressed=True, hdr="<Q", order=[2, 0, 3, 1])
+    # the legacy binary file with the data VTK writes after the cells: skipped
+    meta = b"METADATA\nINFORMATION 0\n\n"
+    out["ok-vtk-legacy-bin-tail.vtk"] = legacy_bin(tail=b"CELL_DATA 1\nSCALARS s float 1\nLOOKUP_TABLE default\n" + be("f", 1.5) + b"\n")
+    out["ok-vtk-legacy-bin-meta.vtk"] = legacy_bin(pts=be("12d", *POINTS) + b"\n" + meta)
+    out["ok-vtk-legacy42-bin-float.vtk"] = legacy_bin(42, ptype="float", pts=be("12f", *POINTS))
     return out
 
 
 def line_of(text, at):
-    return text[:at].count("\n") + 1
+    return text[:at].count(b"\n" if isinstance(text, bytes) else "\n") + 1
 
 
 def main():
     xml_cases()
+    zlib_cases()
     legacy_cases()
+    legacy_bin_cases()
     rows = []
     for name, text, at, msg in cases:
-        with open(os.path.join(OUT, name), "w") as f:
+        with open(os.path.join(OUT, name), "wb" if isinstance(text, bytes) else "w") as f:
             f.write(text)
         rows.append("%s\t%s:%d: %s" % (name, name, line_of(text, at), msg))
     rows.append("vtk-truncated.vtu\tvtk-truncated.vtu:10: <DataArray> is not closed")
     rows.append("vtk-bad-point.vtu\tvtk-bad-point.vtu:47: cell 1 refers to point 9999, the file has 48 points")
     for name, text in ok_files().items():
-        with open(os.path.join(OUT, name), "w") as f:
+        with open(os.path.join(OUT, name), "wb" if isinstance(text, bytes) else "w") as f:
             f.write(text)
     with open(os.path.join(OUT, "vtk_errors.txt"), "w") as f:
         f.write("# tests/data/bad VTK files (tools/make_bad_vtk.py) and what their message must contain\n")
