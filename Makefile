@@ -1,5 +1,5 @@
 # hovalid -- see README.md.  `make` builds build/hovalid and build/libhovalid.a.
-# Options: GMP=0 (no exact arithmetic), CGNS=0 (no CGNS reader), EXODUS=0 (no Exodus II
+# Options: GMP=0 (no exact arithmetic), CGNS=0 (no CGNS reader), ZLIB=0 (no compressed .vtu), EXODUS=0 (no Exodus II
 # reader; default 1 when /usr/include/exodusII.h exists, Debian's libexodusii-dev), OPENMP=0,
 # SAN=1 (ASan + UBSan), PREFIX=/usr/local,
 # CLI_BLOCK=n (elements per result block of the command-line tool; tests use a tiny one)
@@ -7,6 +7,7 @@ CC      ?= cc
 PREFIX  ?= /usr/local
 GMP     ?= 1
 CGNS    ?= 1
+ZLIB    ?= 1
 EXODUS  ?= $(if $(wildcard /usr/include/exodusII.h),1,0)
 OPENMP  ?= 1
 SAN     ?= 0
@@ -27,6 +28,10 @@ endif
 ifeq ($(CGNS),1)
   HVC += -DHV_HAVE_CGNS
   LDLIBS += -lcgns
+endif
+ifeq ($(ZLIB),1)
+  HVC += -DHV_HAVE_ZLIB
+  LDLIBS += -lz
 endif
 ifeq ($(EXODUS),1)
   HVC += -DHV_HAVE_EXODUS
@@ -112,14 +117,14 @@ cgns-testdata: $(B)/libhovalid.a
 
 # Installs the build dependencies when they are missing (as root, with apt-get).
 check-deps:
-	@CGNS=$(CGNS) sh tools/deps.sh
+	@CGNS=$(CGNS) ZLIB=$(ZLIB) sh tools/deps.sh
 
 test: check-deps
 	$(MAKE) all $(TESTBIN)
 	@set -e; for t in $(TESTBIN); do echo "== $$t"; $$t; done
 	@sh tests/cli_test.sh $(B)/hovalid
-	@echo "== without GMP, CGNS and Exodus (make GMP=0 CGNS=0 EXODUS=0), results in blocks of 5 elements: the CLI tests again"
-	@$(MAKE) -s GMP=0 CGNS=0 EXODUS=0 CLI_BLOCK=5 B=$(B)-nogmp $(B)-nogmp/hovalid > /dev/null
+	@echo "== without GMP, CGNS, Exodus and zlib (make GMP=0 CGNS=0 EXODUS=0 ZLIB=0), results in blocks of 5 elements: the CLI tests again"
+	@$(MAKE) -s GMP=0 CGNS=0 EXODUS=0 ZLIB=0 CLI_BLOCK=5 B=$(B)-nogmp $(B)-nogmp/hovalid > /dev/null
 	@sh tests/cli_test.sh $(B)-nogmp/hovalid
 	@sh tests/install_test.sh
 	@sh tests/build_test.sh
@@ -168,8 +173,8 @@ FUZZ_CC ?= clang
 FUZZ_ARGS ?=
 FUZZ_HARNESSES = msh vtk mfem mfem_mesh detect certify
 FUZZ_FLAGS = -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer \
-  -std=c11 -Wall -Wextra -Wno-unknown-pragmas -ffp-contract=off -fno-fast-math -Iinclude -Isrc -DHV_HAVE_GMP
-FUZZ_LIBS = -lgmp -lm
+  -std=c11 -Wall -Wextra -Wno-unknown-pragmas -ffp-contract=off -fno-fast-math -Iinclude -Isrc -DHV_HAVE_GMP -DHV_HAVE_ZLIB
+FUZZ_LIBS = -lgmp -lz -lm
 # the readers built on libraries (their harnesses write each input to a temporary file)
 ifeq ($(CGNS),1)
   FUZZ_HARNESSES += cgns

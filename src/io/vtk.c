@@ -1,5 +1,7 @@
-/* Reader of VTK unstructured grids: XML .vtu (ascii or inline base64 binary
- * DataArrays, no compression) and legacy ASCII .vtk.  Cells are translated to
+/* Reader of VTK unstructured grids: XML .vtu (ascii, inline base64 binary or
+ * appended raw/base64 DataArrays; uncompressed or vtkZLibDataCompressor) and
+ * legacy .vtk (ASCII or big-endian BINARY; CELLS in the old layout or VTK
+ * 5.1's OFFSETS/CONNECTIVITY).  Cells are translated to
  * the Gmsh element of the same shape and order with the permutations of
  * io/vtk_gen.c, so the rest of hovalid sees a Gmsh-ordered mesh.
  *
@@ -8,7 +10,10 @@
  * DataArrays the mesh needs are; every count the file claims is then compared
  * with the values really present (tokens counted, base64 decoded) before
  * anything is allocated for it, so time is linear in the file size and memory
- * bounded by it.  Every error is "file:line: message". */
+ * bounded by it.  A compressed array must declare exactly the bytes the
+ * counts need, and no block more than deflate's 1032:1 from compressed bytes
+ * present in the file, before its buffer is allocated.  Every error is
+ * "file:line: message". */
 #define _POSIX_C_SOURCE 200809L
 #include <stdio.h>
 #include <stdlib.h>
@@ -17,6 +22,9 @@
 #include <stdint.h>
 #include <math.h>
 #include "internal.h"
+#ifdef HV_HAVE_ZLIB
+#include <zlib.h>
+#endif
 
 typedef struct {
   const char *path;
@@ -195,6 +203,8 @@ static const char *xarr_value(const xarr_t *x, size_t i);
 typedef struct {
   const xarr_t *types, *off, *conn, *hod;  /* XML */
   const char *lcells, *ltypes, *end;       /* legacy: the first number of the CELLS and CELL_TYPES lists */
+  const char *loff, *lconn;                /* legacy, VTK 5.1 layout: the first number of OFFSETS and CONNECTIVITY */
+  const char *bcells, *btypes;             /* legacy binary: the CELLS and CELL_TYPES keywords */
 } where_t;
 
 static const char *skip_tokens(const char *p, const char *e, size_t k) {
@@ -207,6 +217,10 @@ static const char *skip_tokens(const char *p, const char *e, size_t k) {
 
 /* cell c; W_POINT: its point j, number i of the connectivity */
 static const char *where(const where_t *w, int what, size_t c, size_t i, size_t j) {
+  if (w->bcells) return what == W_TYPE ? w->btypes : w->bcells;
+  if (w->loff)
+    return what == W_TYPE ? skip_tokens(w->ltypes, w->end, c) : what == W_POINT ? skip_tokens(w->lconn, w->end, i)
+                                                              : skip_tokens(w->loff, w->end, c + 1);
   if (w->lcells) {
     const char *p = w->lcells;
     size_t k;
@@ -346,7 +360,9 @@ typedef struct {
   const char *vtkfile, *va, *vae;     /* <VTKFile and its attributes */
   const char *piece, *pa, *pae;
   const char *sec[S_N], *sa[S_N], *sae[S_N];
-  const char *appended;
+  const char *appended, *apa, *apae;  /* <AppendedData and its attributes */
+  const char *app, *appe;             /* its data: after the '_', to the end of the file (raw) or the next '<' */
+  int app_b64;                        /* encoding="base64" */
   const char *wname, *hname;          /* the RationalWeights and HigherOrderDegrees arrays' names */
   size_t wlen, hlen;
   xarr_t points, conn, off, types, hod, weights;
@@ -470,7 +486,13 @@ static int scan_xml(vr_t *r, xdoc_t *d) {
     empty = *q == '/';
     p = q + (empty ? 2 : 1);
     parent = depth ? st[depth - 1].kind : -1;
-    if (name_is(nm, nl, "AppendedData")) { d->appended = t; return 0; } /* raw bytes may follow: stop */
+    if (name_is(nm, nl, "AppendedData")) { /* raw bytes may follow: the tags end here */
+      d->appended = t; d->apa = a; d->apae = q;
+      if (!empty) d->app = memchr(p, '_', (size_t)(e - p));
+      if (d->app) d->app++;
+      d->appe = e;
+      return 0;
+    }
     if (parent < 0 && !d->vtkfile) {
       if (!name_is(nm, nl, "VTKFile")) return vfail(r, t, "the root element is <%s>, not <VTKFile>", show(tmp, nm, nl));
       d->vtkfile = t; d->va = a; d->vae = q; kind = K_VTKFILE;
@@ -606,6 +628,215 @@ static const char *xarr_value(const xarr_t *x, size_t i) {
   return skip_tokens(x->body, x->bend, i);
 }
 
+/* ---- binary arrays: inline base64, appended raw or base64, zlib blocks ------- */
+
+/* The bytes of a binary array from its start (header, then data): inline
+ * base64 decoded whole; appended raw bytes where they are in the file;
+ * appended base64 decoded on demand only as far as asked, so that what is
+ * decoded is bounded both by the request and by the text present. */
+typedef struct {
+  const unsigned char *p; size_t n; /* the bytes known (all there are, or at least what was asked) */
+  const char *b, *be;               /* appended base64: the text from the array's offset */
+  unsigned char *own;               /* decoded bytes, freed by the caller */
+} bsrc_t;
+
+/* base64 of [p, e) until *n >= need bytes or the end: whole groups, '='
+ * closing a group that more groups may follow (VTK encodes a header and its
+ * data apart), white space between the characters */
+static int b64_prefix(vr_t *r, const char *p, const char *e, size_t need, unsigned char **out, size_t *n) {
+  size_t cap = (size_t)(e - p) / 4 * 3 + 3, k = 0;
+  unsigned v = 0;
+  int ng = 0, pad = 0;
+  unsigned char *o;
+  if (need < cap - 3) cap = need + 3;
+  if (!(o = malloc(cap))) return r->rc = HV_ENOMEM;
+  for (; p < e && k < need; p++) {
+    int c = (unsigned char)*p, x;
+    if (is_ws((char)c)) continue;
+    if (c == '=') {
+      if (ng < 2) { free(o); return vfail(r, p, "base64 padding '=' at the start of a group of 4"); }
+      pad++;
+    } else {
+      if ((x = b64val(c)) < 0) { free(o); return vfail(r, p, "byte 0x%02x is not base64", (unsigned)c); }
+      if (pad) { free(o); return vfail(r, p, "base64 data after the padding '=' of its group"); }
+      v = (v << 6) | (unsigned)x;
+    }
+    if (++ng == 4) {
+      v <<= 6 * pad;
+      o[k++] = (unsigned char)(v >> 16);
+      if (pad < 2) o[k++] = (unsigned char)(v >> 8);
+      if (pad < 1) o[k++] = (unsigned char)v;
+      ng = pad = 0; v = 0;
+    }
+  }
+  *out = o; *n = k;
+  return 0;
+}
+
+/* at least need bytes in s->p, if the array has them (s->n tells) */
+static int bsrc_need(vr_t *r, bsrc_t *s, size_t need) {
+  if (!s->b || (s->own && s->n >= need)) return 0;
+  free(s->own); s->own = NULL; s->p = NULL; s->n = 0;
+  if (b64_prefix(r, s->b, s->be, need, &s->own, &s->n)) return r->rc;
+  s->p = s->own;
+  return 0;
+}
+
+/* word i of a header of hb-byte words (the byte order is the host's: LittleEndian) */
+static uint64_t hword(const unsigned char *p, size_t hb, size_t i) {
+  if (hb == 8) { uint64_t v; memcpy(&v, p + 8 * i, 8); return v; }
+  uint32_t v;
+  memcpy(&v, p + 4 * i, 4);
+  return v;
+}
+
+#ifdef HV_HAVE_ZLIB
+/* Deflate gives at most 1032 bytes per compressed byte (258-byte matches in
+ * 2-bit codes): a block claiming more is a lie, refused before allocating. */
+#define ZLIB_MAX_RATIO 1032
+
+/* The zlib-compressed array of s (header: nblocks, block size, last block
+ * size, then the compressed size of each block) into a new buffer of exactly
+ * want bytes, which the header must declare (the Piece's counts: the bound on
+ * what a decompression may give), each block checked against 1032:1 and
+ * present in the file before anything is allocated. */
+static int inflate_blocks(vr_t *r, const xarr_t *x, bsrc_t *s, size_t hb, const char *what, size_t n, size_t want,
+                          int vsize, unsigned char **out) {
+  uint64_t nb, bs, ls, total, sum = 0;
+  size_t hsz, i, upos = 0, cpos;
+  unsigned char *o;
+  z_stream z;
+  if (bsrc_need(r, s, 3 * hb)) return r->rc;
+  if (s->n < 3 * hb) return vfail(r, x->tag, "compressed %s DataArray without its %zu-byte header", what, 3 * hb);
+  nb = hword(s->p, hb, 0); bs = hword(s->p, hb, 1); ls = hword(s->p, hb, 2);
+  if (nb > SIZE_MAX / hb - 3 || bsrc_need(r, s, hsz = (3 + (size_t)nb) * hb)) {
+    if (r->rc) return r->rc;
+    hsz = SIZE_MAX;
+  }
+  if (s->n < hsz)
+    return vfail(r, x->tag, "compressed %s DataArray: its header of %llu blocks is cut short (%zu bytes follow)", what,
+                 (unsigned long long)nb, s->n);
+  if (nb && (bs == 0 || ls > bs || bs > 0xffffffffu))
+    return vfail(r, x->tag, "compressed %s DataArray: block size %llu, last block %llu", what, (unsigned long long)bs,
+                 (unsigned long long)ls);
+  total = !nb ? 0 : nb - 1 > (UINT64_MAX - bs) / bs ? UINT64_MAX : (nb - 1) * bs + (ls ? ls : bs);
+  if (total != want || want == SIZE_MAX)
+    return vfail(r, x->tag, "compressed %s DataArray: its header declares %llu bytes uncompressed, %zu values of %d bytes expected",
+                 what, (unsigned long long)total, n, vsize);
+  for (i = 0; i < (size_t)nb; i++) {
+    uint64_t c = hword(s->p, hb, 3 + i), u = i + 1 == (size_t)nb && ls ? ls : bs;
+    if (c > 0xffffffffu || u > c * ZLIB_MAX_RATIO)
+      return vfail(r, x->tag, "compressed %s DataArray: block %zu claims %llu bytes from %llu compressed (zlib gives at most %d:1)",
+                   what, i + 1, (unsigned long long)u, (unsigned long long)c, ZLIB_MAX_RATIO);
+    sum += c; /* < 2^32 blocks of < 2^32 each: no wrap */
+  }
+  if (sum > SIZE_MAX - hsz || bsrc_need(r, s, hsz + (size_t)sum)) {
+    if (r->rc) return r->rc;
+    sum = UINT64_MAX;
+  }
+  if (s->n - hsz < sum)
+    return vfail(r, x->tag, "compressed %s DataArray: its blocks take %llu bytes, %zu follow", what, (unsigned long long)sum, s->n - hsz);
+  if (!(o = malloc(want + 1))) return r->rc = HV_ENOMEM;
+  memset(&z, 0, sizeof z);
+  if (inflateInit(&z) != Z_OK) { free(o); return r->rc = HV_ENOMEM; }
+  for (i = 0, cpos = hsz; i < (size_t)nb; i++) {
+    uint64_t c = hword(s->p, hb, 3 + i), u = i + 1 == (size_t)nb && ls ? ls : bs;
+    int zr;
+    inflateReset(&z);
+    z.next_in = (Bytef *)(uintptr_t)(s->p + cpos); z.avail_in = (uInt)c;
+    z.next_out = o + upos; z.avail_out = (uInt)u;
+    zr = inflate(&z, Z_FINISH);
+    if (zr == Z_MEM_ERROR) { r->rc = HV_ENOMEM; break; }
+    if (zr == Z_STREAM_END && z.avail_out) {
+      vfail(r, x->tag, "compressed %s DataArray: block %zu inflates to %llu bytes, %llu declared", what, i + 1,
+            (unsigned long long)(u - z.avail_out), (unsigned long long)u);
+      break;
+    }
+    if (zr != Z_STREAM_END && !z.avail_out) {
+      vfail(r, x->tag, "compressed %s DataArray: block %zu inflates to more than its declared %llu bytes", what, i + 1,
+            (unsigned long long)u);
+      break;
+    }
+    if (zr != Z_STREAM_END) {
+      vfail(r, x->tag, "compressed %s DataArray: block %zu is not a complete zlib stream (%s)", what, i + 1,
+            z.msg ? z.msg : "it ends first");
+      break;
+    }
+    upos += (size_t)u; cpos += (size_t)c;
+  }
+  inflateEnd(&z);
+  if (r->rc) { free(o); return r->rc; }
+  *out = o;
+  return 0;
+}
+#endif
+
+/* The want bytes of n values of vsize bytes of binary or appended array x (fmt):
+ * *vals, valid until *tofree is freed.  Every header is checked against the
+ * bytes that follow it in the file before anything is read or allocated. */
+static int binary_values(vr_t *r, const xdoc_t *d, const xarr_t *x, const char *fmt, const char *what, size_t n,
+                         int vsize, const unsigned char **vals, void **tofree) {
+  bsrc_t s;
+  size_t hb = (size_t)d->hb, want;
+  uint64_t len;
+  char tmp[48];
+  memset(&s, 0, sizeof s);
+  if (hv__mul_ovf(n, (size_t)vsize, &want)) want = SIZE_MAX; /* no header can match it: refused below */
+  if (d->compressed && strcmp(d->compressor, "vtkZLibDataCompressor"))
+    return vfail(r, d->vtkfile, "compressor %s is not supported (vtkZLibDataCompressor is)", d->compressor);
+#ifndef HV_HAVE_ZLIB
+  if (d->compressed)
+    return vfail(r, d->vtkfile, "compressed data (%s), and this hovalid was built without zlib (make ZLIB=0)", d->compressor);
+#endif
+  if (fmt[0] == 'b') {
+    unsigned char *raw = NULL;
+    size_t nb = 0;
+    if (x->body && b64(r, x->body, x->bend, &raw, &nb)) return r->rc;
+    s.own = raw; s.p = raw; s.n = nb;
+  } else {
+    const char *o;
+    size_t ol, off, have;
+    int k;
+    if (!d->appended) return vfail(r, x->tag, "appended %s DataArray, and the file has no <AppendedData>", what);
+    if (!d->app) return vfail(r, d->appended, "<AppendedData> without the '_' that starts its data");
+    have = (size_t)(d->appe - d->app);
+    if (!xattr(x->attrs, x->aend, "offset", &o, &ol)) return vfail(r, x->tag, "appended %s DataArray without offset", what);
+    if (!(k = parse_count(o, ol, &off))) return vfail(r, x->tag, "appended %s DataArray: offset=\"%s\" is not a whole number", what, show(tmp, o, ol));
+    if (k < 0 || off > have)
+      return vfail(r, x->tag, "appended %s DataArray: offset %s is past the end of the appended data (%zu %s)", what,
+                   show(tmp, o, ol), have, d->app_b64 ? "base64 characters" : "bytes");
+    if (d->app_b64) { s.b = d->app + off; s.be = d->appe; }
+    else { s.p = (const unsigned char *)d->app + off; s.n = have - off; }
+  }
+  if (d->compressed) {
+#ifdef HV_HAVE_ZLIB
+    unsigned char *o = NULL;
+    int rc = inflate_blocks(r, x, &s, hb, what, n, want, vsize, &o);
+    free(s.own);
+    if (rc) return rc;
+    *vals = o; *tofree = o;
+    return 0;
+#endif
+  }
+  if (bsrc_need(r, &s, hb)) goto fail;
+  if (s.n < hb) { vfail(r, x->tag, "%s %s DataArray without its %zu-byte header", fmt, what, hb); goto fail; }
+  len = hword(s.p, hb, 0);
+  if (bsrc_need(r, &s, len > SIZE_MAX - hb ? SIZE_MAX : hb + (size_t)len)) goto fail;
+  if (len > s.n - hb) {
+    vfail(r, x->tag, "%s %s DataArray: its header announces %llu bytes, %zu follow", fmt, what, (unsigned long long)len, s.n - hb);
+    goto fail;
+  }
+  if (len != want) {
+    vfail(r, x->tag, "%s %s DataArray holds %llu values, %zu expected", fmt, what, (unsigned long long)(len / (uint64_t)vsize), n);
+    goto fail;
+  }
+  *vals = s.p + hb; *tofree = s.own;
+  return 0;
+fail:
+  free(s.own);
+  return r->rc;
+}
+
 /* The n values of DataArray x (what: its role, for messages), as doubles (*od)
  * or as integers (*oi: whole numbers within int64).  The count present must be
  * n; what is allocated is bounded by the size of the array's text. */
@@ -645,37 +876,22 @@ static int get_array(vr_t *r, const xdoc_t *d, const xarr_t *x, const char *what
         if (k < 0) { free(out); return vfail(r, s, "%s: '%s' is beyond the range of a double", what, show(tmp, s, (size_t)(p - s))); }
       }
     }
-  } else if (!strcmp(fmt, "binary")) {
-    unsigned char *raw = NULL;
-    size_t nb = 0, hb = (size_t)d->hb, want;
-    uint64_t len = 0;
-    if (d->compressed) /* the header's compressor applies to binary arrays only */
-      return vfail(r, d->vtkfile, "compressed .vtu files (%s) are not supported: write them uncompressed", d->compressor);
-    if (x->body && b64(r, x->body, x->bend, &raw, &nb)) return r->rc;
-    if (nb < hb) { free(raw); return vfail(r, x->tag, "binary %s DataArray without its %zu-byte header", what, hb); }
-    if (hb == 8) memcpy(&len, raw, 8);
-    else { uint32_t l32; memcpy(&l32, raw, 4); len = l32; }
-    if (len > nb - hb) {
-      free(raw);
-      return vfail(r, x->tag, "binary %s DataArray: its header announces %llu bytes, %zu follow", what, (unsigned long long)len, nb - hb);
-    }
-    if (hv__mul_ovf(n, (size_t)vt.size, &want) || len != want) {
-      free(raw);
-      return vfail(r, x->tag, "binary %s DataArray holds %llu values, %zu expected", what,
-                   (unsigned long long)(len / (uint64_t)vt.size), n);
-    }
-    if (!(out = alloc_array(n, 8))) { free(raw); return r->rc = HV_ENOMEM; }
+  } else if (!strcmp(fmt, "binary") || !strcmp(fmt, "appended")) {
+    const unsigned char *vals = NULL;
+    void *tofree = NULL;
+    if (binary_values(r, d, x, fmt, what, n, vt.size, &vals, &tofree)) return r->rc;
+    if (!(out = alloc_array(n, 8))) { free(tofree); return r->rc = HV_ENOMEM; }
     for (i = 0; i < n; i++) {
-      const unsigned char *q = raw + hb + i * (size_t)vt.size;
+      const unsigned char *q = vals + i * (size_t)vt.size;
       if (!oi) ((double *)out)[i] = get_num(q, vt);
       else if (!get_int(q, vt, &((int64_t *)out)[i])) {
-        free(raw); free(out);
+        free(tofree); free(out);
         return vfail(r, x->tag, "%s: value %zu is not an integer within 64 bits", what, i + 1);
       }
     }
-    free(raw);
+    free(tofree);
   } else {
-    return vfail(r, x->tag, "DataArray format '%s' is not supported (ascii and inline binary are)", fmt);
+    return vfail(r, x->tag, "DataArray format '%s' is not supported (ascii, binary and appended are)", fmt);
   }
   if (od) *od = out; else *oi = out;
   return 0;
@@ -704,7 +920,16 @@ static int read_vtu(vr_t *r, hv_mesh *m) {
   memset(&d, 0, sizeof d);
   if (scan_xml(r, &d)) return r->rc;
   if (!d.vtkfile) return vfail(r, NULL, "no <VTKFile> element");
-  if (d.appended) return vfail(r, d.appended, "appended data is not supported: write DataArrays inline (ascii or binary)");
+  if (d.appended) {
+    if (xattr_str(d.apa, d.apae, "encoding", v, sizeof v) && strcmp(v, "raw")) {
+      if (strcmp(v, "base64")) return vfail(r, d.appended, "AppendedData encoding '%s' is not supported (raw or base64)", v);
+      d.app_b64 = 1;
+    }
+    if (d.app_b64 && d.app) { /* base64 text ends at the first '<' (of </AppendedData>) */
+      const char *lt = memchr(d.app, '<', (size_t)(d.appe - d.app));
+      if (lt) d.appe = lt;
+    }
+  }
   if (xattr_str(d.va, d.vae, "type", v, sizeof v) && strcmp(v, "UnstructuredGrid"))
     return vfail(r, d.vtkfile, "VTKFile type '%s': only UnstructuredGrid is read", v);
   if (xattr_str(d.va, d.vae, "compressor", d.compressor, sizeof d.compressor) && d.compressor[0]) d.compressed = 1;
@@ -743,7 +968,8 @@ static int read_vtu(vr_t *r, hv_mesh *m) {
     if (hv__mul_ovf(nc, 3, &n3)) { vfail(r, d.piece, "NumberOfCells=\"%zu\" is too large", nc); goto out; }
     if (get_array(r, &d, &d.hod, "HigherOrderDegrees", n3, NULL, &hod)) goto out;
   }
-  w.types = &d.types; w.off = &d.off; w.conn = &d.conn; w.hod = &d.hod; w.lcells = w.ltypes = w.end = NULL;
+  memset(&w, 0, sizeof w);
+  w.types = &d.types; w.off = &d.off; w.conn = &d.conn; w.hod = &d.hod;
   if (build_cells(r, m, conn, total, off, typ, nc, hod, &w)) goto out;
   if (d.wname) {
     if (!d.weights.tag) { vfail(r, d.sec[S_PDATA], "no point DataArray named '%s' (RationalWeights)", show(v, d.wname, d.wlen)); goto out; }
@@ -755,9 +981,9 @@ out:
   return r->rc;
 }
 
-/* ---- legacy ASCII ------------------------------------------------------------ */
+/* ---- legacy (ASCII and BINARY) -------------------------------------------------- */
 
-typedef struct { vr_t *r; char *p, *e; } lg_t;
+typedef struct { vr_t *r; char *p, *e; int bin; } lg_t;
 
 /* the next token: *n bytes at the result, or NULL at the end of the file */
 static char *ltok(lg_t *L, size_t *n) {
@@ -808,81 +1034,199 @@ static int lreal(lg_t *L, double *v, const char *what) {
   return 0;
 }
 
-/* count numbers of at least 2 bytes each (digit and separator) must fit in what is left */
-static int lfits(lg_t *L, const char *at, size_t count, const char *what) {
+/* ASCII: count numbers of at least 2 bytes each (digit and separator) must
+ * fit in what is left.  BINARY: the data starts on the line after the
+ * keyword's, count values of size bytes each, all in the file. */
+static int lfits(lg_t *L, const char *at, size_t count, int size, const char *what) {
   size_t need;
-  if (hv__mul_ovf(count, 2, &need) || need > (size_t)(L->e - L->p) + 1)
-    return vfail(L->r, at, "%s: the file is too short for %zu numbers", what, count);
+  if (!L->bin) {
+    if (hv__mul_ovf(count, 2, &need) || need > (size_t)(L->e - L->p) + 1)
+      return vfail(L->r, at, "%s: the file is too short for %zu numbers", what, count);
+    return 0;
+  }
+  while (L->p < L->e && (*L->p == ' ' || *L->p == '\t' || *L->p == '\r')) L->p++;
+  if (L->p >= L->e || *L->p != '\n') return vfail(L->r, L->p, "%s: binary data must start on the line after its keyword", what);
+  L->p++;
+  if (hv__mul_ovf(count, (size_t)size, &need) || need > (size_t)(L->e - L->p))
+    return vfail(L->r, at, "%s: the file is too short for %zu binary values of %d bytes (%zu bytes left)", what, count, size,
+                 (size_t)(L->e - L->p));
   return 0;
 }
 
+/* the next big-endian binary value (lfits checked that it is there) */
+static uint64_t lbe(lg_t *L, int size) {
+  uint64_t v = 0;
+  int i;
+  for (i = 0; i < size; i++) v = v << 8 | (unsigned char)*L->p++;
+  return v;
+}
+static int64_t lbe_int(lg_t *L, int size) {
+  uint64_t v = lbe(L, size);
+  return size == 4 ? (int64_t)(int32_t)(uint32_t)v : (int64_t)v;
+}
+
+/* the size of a binary value of the legacy type name t (4 or 8), 0 if not
+ * one of those read: float and double (reals), int, vtktypeint32 and vtktypeint64 */
+static int ltype(const char *t, size_t n, int real) {
+  if (real) return name_is(t, n, "float") ? 4 : name_is(t, n, "double") ? 8 : 0;
+  return name_is(t, n, "int") || name_is(t, n, "vtktypeint32") ? 4 : name_is(t, n, "vtktypeint64") ? 8 : 0;
+}
+
+/* count integers (ASCII tokens or binary values of size bytes) into v */
+static int lints(lg_t *L, int64_t *v, size_t count, int size, const char *what) {
+  size_t i;
+  for (i = 0; i < count; i++) {
+    if (L->bin) v[i] = lbe_int(L, size);
+    else if (lint(L, &v[i], what)) return L->r->rc;
+  }
+  return 0;
+}
+
+/* the type word of a section: in a binary file, one whose values are read */
+static int ltypeword(lg_t *L, const char *kw, int real, int *size) { /* kw: the section, for messages */
+  size_t tn;
+  char tmp[48], *t = ltok(L, &tn);
+  if (!t || !((*t >= 'a' && *t <= 'z') || (*t >= 'A' && *t <= 'Z')))
+    return vfail(L->r, t ? t : L->e, "%s: expected the data type (%s)", kw, real ? "float, double, ..." : "vtktypeint64, ...");
+  *size = ltype(t, tn, real);
+  if (L->bin && !*size)
+    return vfail(L->r, t, "%s: binary data of type %s is not read (%s)", kw, show(tmp, t, tn),
+                 real ? "float or double" : "int, vtktypeint32 or vtktypeint64");
+  return 0;
+}
+
+/* The VTK 5.1 layout of CELLS noff nconn: OFFSETS type, noff offsets from 0
+ * to nconn, CONNECTIVITY type, nconn point ids.  *off gets the end of each of
+ * the noff - 1 cells. */
+static int lcells51(lg_t *L, const char *kw, size_t noff, size_t nconn, int64_t **off, int64_t **conn, where_t *w) {
+  vr_t *r = L->r;
+  int size;
+  size_t i, nc = noff ? noff - 1 : 0;
+  int64_t *o;
+  const char *at;
+  if (ltypeword(L, "OFFSETS", 0, &size) || lfits(L, kw, noff, size, "OFFSETS")) return r->rc;
+  if (!(o = *off = alloc_array(noff, sizeof(int64_t)))) return r->rc = HV_ENOMEM;
+  w->loff = skip_tokens(L->p, L->e, 0);
+  if (lints(L, o, noff, size, "an offset")) return r->rc;
+  at = skip_tokens(L->p, L->e, 0);
+  if (!lword(L, "CONNECTIVITY")) return vfail(r, at, "CELLS %zu %zu: expected CONNECTIVITY after the offsets", noff, nconn);
+  if (ltypeword(L, "CONNECTIVITY", 0, &size) || lfits(L, kw, nconn, size, "CONNECTIVITY")) return r->rc;
+  if (!(*conn = alloc_array(nconn, sizeof(int64_t)))) return r->rc = HV_ENOMEM;
+  w->lconn = skip_tokens(L->p, L->e, 0);
+  if (lints(L, *conn, nconn, size, "a point id")) return r->rc;
+  if (L->bin) w->loff = w->lconn = NULL;
+  if (noff && o[0] != 0) return vfail(r, L->bin ? kw : w->loff, "CELLS: the first offset is %lld, not 0", (long long)o[0]);
+  for (i = 1; i < noff; i++)
+    if (o[i] < o[i - 1])
+      return vfail(r, L->bin ? kw : skip_tokens(w->loff, L->e, i), "cell %zu: offset %lld is below the one before (%lld)", i,
+                   (long long)o[i], (long long)o[i - 1]);
+  if ((noff ? (uint64_t)o[nc] : 0) != nconn)
+    return vfail(r, kw, "CELLS %zu %zu: the offsets end at %lld, not at the %zu point ids", noff, nconn,
+                 (long long)(noff ? o[nc] : 0), nconn);
+  if (nc) memmove(o, o + 1, nc * sizeof *o);
+  return 0;
+}
+
+/* METADATA (VTK 9 writes it after an array, in text even in a binary file):
+ * up to and including the first empty line */
+static void lskip_metadata(lg_t *L) {
+  char *nl = memchr(L->p, '\n', (size_t)(L->e - L->p));
+  while (nl) {
+    char *s = nl + 1, *q = s;
+    while (q < L->e && (*q == ' ' || *q == '\t' || *q == '\r')) q++;
+    if (q >= L->e) { L->p = L->e; return; }
+    if (*q == '\n') { L->p = q + 1; return; }
+    nl = memchr(s, '\n', (size_t)(L->e - s));
+  }
+  L->p = L->e;
+}
+
 static int read_legacy(vr_t *r, hv_mesh *m, char *start) {
-  lg_t L = {r, start, r->buf + r->len};
-  char *nl = memchr(start, '\n', (size_t)(L.e - start)), *kw, *t;
-  size_t np = 0, nc = 0, size = 0, i, k, n, tn;
+  lg_t L = {r, start, r->buf + r->len, 0};
+  char *nl = memchr(start, '\n', (size_t)(L.e - start)), *kw;
+  size_t np = 0, nc = 0, size = 0, nconn = 0, i, k, n;
   int64_t *conn = NULL, *off = NULL, *typ = NULL;
-  char *cells_at = NULL, *types_at = NULL, tmp[48];
+  char *types_at = NULL, tmp[48];
   where_t w;
+  memset(&w, 0, sizeof w);
   if (!nl || !(nl = memchr(nl + 1, '\n', (size_t)(L.e - nl - 1)))) return vfail(r, NULL, "truncated header");
   L.p = nl + 1; /* past the version line and the title */
-  if (!lword(&L, "ASCII")) return vfail(r, L.p, "only ASCII legacy VTK files are read (found %s)", show(tmp, L.p, strcspn(L.p, "\r\n")));
+  if (lword(&L, "BINARY")) L.bin = 1;
+  else if (!lword(&L, "ASCII"))
+    return vfail(r, L.p, "expected ASCII or BINARY, found '%s'", show(tmp, L.p, strcspn(L.p, "\r\n")));
   if (!lword(&L, "DATASET") || !lword(&L, "UNSTRUCTURED_GRID")) return vfail(r, L.p, "expected DATASET UNSTRUCTURED_GRID");
   while ((kw = ltok(&L, &n))) {
     if (name_is(kw, n, "POINTS")) {
+      int vs;
       if (m->xyz) { vfail(r, kw, "a second POINTS section"); break; }
       if (lcount(&L, &np, "the number of points")) break;
-      if (!(t = ltok(&L, &tn)) || !((*t >= 'a' && *t <= 'z') || (*t >= 'A' && *t <= 'Z'))) {
-        vfail(r, t ? t : L.e, "POINTS %zu: expected the data type (float, double, ...)", np); break;
-      }
+      snprintf(tmp, sizeof tmp, "POINTS %zu", np);
+      if (ltypeword(&L, tmp, 1, &vs)) break;
       if (hv__mul_ovf(np, 3, &k)) { vfail(r, kw, "POINTS %zu: too many points", np); break; }
-      if (lfits(&L, kw, k, "POINTS")) break;
+      if (lfits(&L, kw, k, vs, "POINTS")) break;
       if (!(m->xyz = alloc_array(k, sizeof(double)))) { r->rc = HV_ENOMEM; break; }
       m->nnodes = np;
-      for (i = 0; i < k; i++) if (lreal(&L, &m->xyz[i], "a coordinate")) break;
+      for (i = 0; i < k; i++) {
+        if (!L.bin) { if (lreal(&L, &m->xyz[i], "a coordinate")) break; }
+        else if (vs == 8) { uint64_t u = lbe(&L, 8); memcpy(&m->xyz[i], &u, 8); }
+        else { uint32_t u = (uint32_t)lbe(&L, 4); float f; memcpy(&f, &u, 4); m->xyz[i] = f; }
+      }
     } else if (name_is(kw, n, "CELLS")) {
       size_t pos = 0;
       if (conn) { vfail(r, kw, "a second CELLS section"); break; }
       if (lcount(&L, &nc, "the number of cells") || lcount(&L, &size, "the size of the cell list")) break;
-      if (lword(&L, "OFFSETS")) { vfail(r, L.p, "the VTK 5.1 legacy layout (OFFSETS/CONNECTIVITY) is not supported; use .vtu"); break; }
+      if (lword(&L, "OFFSETS")) { /* VTK 5.1: nc is the number of offsets, size that of the point ids */
+        if (lcells51(&L, kw, nc, size, &off, &conn, &w)) break;
+        nconn = size;
+        nc = nc ? nc - 1 : 0;
+        if (L.bin) w.bcells = kw;
+        continue;
+      }
       if (nc > size) { vfail(r, kw, "CELLS %zu %zu: a list of %zu cells holds at least %zu numbers", nc, size, nc, nc); break; }
-      if (lfits(&L, kw, size, "CELLS")) break;
+      if (lfits(&L, kw, size, 4, "CELLS")) break;
       conn = alloc_array(size - nc, sizeof(int64_t)); off = alloc_array(nc, sizeof(int64_t));
       if (!conn || !off) { r->rc = HV_ENOMEM; break; }
-      cells_at = L.p;
+      if (L.bin) w.bcells = kw; else w.lcells = L.p;
       for (i = 0; i < nc && !r->rc; i++) {
         int64_t cnt;
         char *at = L.p;
-        if (lint(&L, &cnt, "a cell size")) break;
+        if (L.bin) cnt = lbe_int(&L, 4);
+        else if (lint(&L, &cnt, "a cell size")) break;
         /* this cell takes 1 + cnt numbers, the nc - i - 1 after it at least 1 each,
          * of the size - pos - i left (pos + nc <= size holds) */
         if (cnt < 0 || (uint64_t)cnt > size - nc - pos) {
-          vfail(r, skip_tokens(at, L.e, 0), "cell %zu: %lld points overflow the cell list of CELLS %zu %zu", i + 1, (long long)cnt, nc, size);
+          vfail(r, L.bin ? kw : skip_tokens(at, L.e, 0), "cell %zu: %lld points overflow the cell list of CELLS %zu %zu", i + 1,
+                (long long)cnt, nc, size);
           break;
         }
-        for (k = 0; k < (size_t)cnt; k++) if (lint(&L, &conn[pos++], "a point id")) break;
+        if (lints(&L, conn + pos, (size_t)cnt, 4, "a point id")) break;
+        pos += (size_t)cnt;
         off[i] = (int64_t)pos;
       }
       if (!r->rc && pos + nc != size) vfail(r, kw, "CELLS %zu %zu: the cells hold %zu numbers, not %zu", nc, size, pos + nc, size);
+      nconn = size - nc;
     } else if (name_is(kw, n, "CELL_TYPES")) {
       size_t nt;
       if (typ) { vfail(r, kw, "a second CELL_TYPES section"); break; }
       if (!conn) { vfail(r, kw, "CELL_TYPES before CELLS"); break; }
       if (lcount(&L, &nt, "the number of cell types")) break;
       if (nt != nc) { vfail(r, kw, "CELL_TYPES %zu differs from CELLS %zu", nt, nc); break; }
-      if (lfits(&L, kw, nc, "CELL_TYPES")) break;
+      if (lfits(&L, kw, nc, 4, "CELL_TYPES")) break;
       if (!(typ = alloc_array(nc, sizeof(int64_t)))) { r->rc = HV_ENOMEM; break; }
       types_at = L.p;
-      for (i = 0; i < nc; i++) if (lint(&L, &typ[i], "a cell type")) break;
+      if (L.bin) w.btypes = kw; else w.ltypes = types_at;
+      if (lints(&L, typ, nc, 4, "a cell type")) break;
+    } else if (name_is(kw, n, "METADATA")) {
+      lskip_metadata(&L);
     } else {
       L.p = kw;
-      break; /* POINT_DATA, CELL_DATA, ...: not needed */
+      break; /* POINT_DATA, CELL_DATA, FIELD...: not needed, not read */
     }
     if (r->rc) break;
   }
   if (!r->rc && (!m->xyz || !conn || !typ)) vfail(r, L.p, "needs POINTS, CELLS and CELL_TYPES");
-  w.types = w.off = w.conn = w.hod = NULL;
-  w.lcells = cells_at; w.ltypes = types_at; w.end = L.e;
-  if (!r->rc) build_cells(r, m, conn, size - nc, off, typ, nc, NULL, &w);
+  w.end = L.e;
+  if (!r->rc) build_cells(r, m, conn, nconn, off, typ, nc, NULL, &w);
   free(conn); free(off); free(typ);
   return r->rc;
 }
