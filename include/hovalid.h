@@ -413,6 +413,28 @@ const char *hv_exodus_type_name(int gmsh_type, int *lower);
 /* 1 when this build reads Exodus II files (make EXODUS=1). */
 int hv_have_exodus(void);
 
+/* Read a Medit / Gamma Mesh Format file (libMeshb's format, read without
+ * libMeshb): ASCII .mesh or binary .meshb, versions 1 to 4, either byte order.
+ * Vertices, Edges, Triangles, Quadrilaterals, Tetrahedra, Pyramids, Prisms,
+ * Hexahedra and the high-order keywords (TrianglesP2-P4, QuadrilateralsQ2-Q3,
+ * TetrahedraP2-P4, PrismsP2, HexahedraQ2-Q3) become the Gmsh element of the
+ * same shape and order (nodes in Gmsh order: through the file's ...Ordering
+ * keyword when it has one, else the order Gmsh reads and writes); BezierBasis 1
+ * gives basis HV_BEZIER.  Keywords without a known node order
+ * (QuadrilateralsQ3, HexahedraQ2/Q3 without their Ordering) and kinds hovalid
+ * does not certify (P2-P4 pyramids, P3-P4 prisms, Q4) are kept and skipped with
+ * gmsh_type -(HV_MEDIT_TYPE0 + keyword code) (hv_medit_type_name names them).
+ * Element ids: the 1-based position of the element among all element keywords
+ * of the file, in file order.  Same contract as hv_read_msh() ("file:line:
+ * message" for ASCII files, "file: message" naming the keyword and its byte
+ * offset for binary ones). */
+int hv_read_medit(const char *path, hv_mesh *mesh, char *err, size_t errlen);
+#define HV_MEDIT_TYPE0 3000 /* apart from CGNS (1000..1100) and Exodus (2000..) */
+/* [in] gmsh_type  an hv_mesh element type.  Returns the Medit keyword of a
+ * kept but skipped Medit element ("HexahedraQ2"), or NULL when gmsh_type is
+ * not one. */
+const char *hv_medit_type_name(int gmsh_type);
+
 /* Read any mesh file hovalid reads, chosen by its content (hv_detect_format).
  * [in]  path    a file, or "-" for standard input
  * [out] mesh    filled (free with hv_mesh_free) for .msh, VTK, MFEM and CGNS files

@@ -328,6 +328,9 @@ int hv__cgns_map(int cgns_type, int *gmsh_type, const unsigned char **perm);
  * for the size bound and for standard input).  HV_EUNSUPPORTED with err empty:
  * a netCDF/HDF5 file that is not Exodus. */
 int hv__read_exodus(const char *path, char *buf, size_t len, hv_mesh *m, char *err, size_t errlen);
+/* io/medit.c: hv_read_medit() on a loaded file (HV_EUNSUPPORTED with err
+ * empty: not a Medit file) */
+int hv__read_medit_buf(const char *path, char *buf, size_t len, hv_mesh *m, char *err, size_t errlen);
 /* ask for transparent huge pages on a large fresh buffer (advice only) */
 void hv__hint_huge(void *p, size_t n);
 

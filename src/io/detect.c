@@ -54,7 +54,7 @@ int hv_detect_format(const char *head, size_t n, const char **name) {
 }
 
 /* the formats hovalid reads, for messages about the others */
-#define READS "hovalid reads Gmsh .msh (MSH 2.2 and 4.1), VTK unstructured grids (.vtu, legacy .vtk), MFEM meshes, MFEM NURBS meshes, CGNS and Exodus II files"
+#define READS "hovalid reads Gmsh .msh (MSH 2.2 and 4.1), VTK unstructured grids (.vtu, legacy .vtk), MFEM meshes, MFEM NURBS meshes, CGNS, Exodus II and Medit files"
 
 static int rd_msh(const char *path, char *buf, size_t len, hv_mesh *m, char *err, size_t errlen) {
   return hv__read_msh_buf(path, buf, len, m, err, errlen, HV__MSH_SEG, NULL);
@@ -77,6 +77,7 @@ static const struct {
   {HV_FMT_NETCDF, hv__read_exodus, NULL}, /* Exodus II (Debian's Exodus 6.02 reads no netCDF-4/HDF5) */
   {HV_FMT_HDF5, hv__read_cgns_buf, NULL}, /* CGNS when its root says so */
   {HV_FMT_ADF, hv__read_cgns_buf, NULL},  /* CGNS's older ADF files */
+  {HV_FMT_MEDIT, hv__read_medit_buf, NULL},
 };
 
 int hv_read_mesh(const char *path, hv_mesh *mesh, hv_nurbs_mesh *nurbs, int *format, char *err, size_t errlen) {
