@@ -304,7 +304,7 @@ mkfifo "$T/fifo" 2>/dev/null && {
 "$HV" "$T" > /dev/null 2> "$T/err"; rc=$?
 if [ $rc = 3 ] && grep -q "a directory" "$T/err"; then ok; else ko "directory: exit $rc, $(cat "$T/err")"; fi
 for spec in "CDF\001:a netCDF file" "\211HDF\r\n\032\n:an HDF5 file" \
-            "\037\213:a gzip" "MeshVersionFormatted 2:a Medit .mesh file" "<?xml version=\"1.0\"?><Other/>:an XML file"; do
+            "\037\213:a gzip" "<?xml version=\"1.0\"?><Other/>:an XML file"; do
   printf "${spec%%:*}\nrest\n" > "$T/other"
   "$HV" "$T/other" > /dev/null 2> "$T/err"; rc=$?
   if [ $rc = 3 ] && grep -q "other: this looks like ${spec#*:}" "$T/err"; then ok; else ko "format '${spec#*:}': exit $rc, $(cat "$T/err")"; fi
@@ -346,6 +346,39 @@ else
   if [ $rc = 3 ] && grep -q "hex64.cgns: a CGNS file, but hovalid was built without CGNS support" "$T/err" && [ ! -s "$T/out" ]; then ok
   else ko "CGNS file without CGNS support: exit $rc, $(cat "$T/err")"; fi
 fi
+
+# Medit (tests/data/medit/, tools/make_medit_testdata.py): the counts of the
+# .msh files they were written from, every version, both byte orders, the
+# files' own Ordering keywords; skipped keywords by name; ids by position; the
+# hostile files (tests/data/bad/medit_errors.txt, below) again in 2 GB of
+# address space; HOHQMesh/HORSES3D .mesh files (../shared, skipped when absent)
+# are not Medit files and are named so.
+for f in tests/data/medit/box-tet10-*; do check_counts "$f" 54 130 192; done
+for spec in "cube-hex27-v2.mesh 3 5 48" "cube-hex27-v4-le.meshb 3 5 48" "disk-tri10-v2.mesh 30 34 16" \
+            "disk-tri10-ordering-v3-le.meshb 30 34 16" "disk-tri10-bezier.mesh 64 0 16" "slab-prism18-v3-be.meshb 7 21 68" \
+            "slab-prism18-ordering.mesh 7 21 68" "square-quad9-ordering-v3-le.meshb 7 14 16" "square-quad9-v2.mesh 7 14 16"; do
+  set -- $spec
+  check_counts "tests/data/medit/$1" "$2" "$3" "$4"
+done
+printf 'MeshVersionFormatted 2\nDimension 3\nVertices\n27\n' > "$T/hq.mesh"
+for i in $(seq 0 26); do echo "$((i % 3)) $((i / 3 % 3)) $((i / 9)) 0" >> "$T/hq.mesh"; done
+printf "Tetrahedra\n1\n1 2 4 10 0\nHexahedraQ2\n1\n$(seq -s ' ' 1 27) 0\nTetrahedra\n1\n1 4 2 10 0\nEnd\n" >> "$T/hq.mesh"
+"$HV" --elements="$T/hq.csv" "$T/hq.mesh" > "$T/hq.out"; rc=$?
+if [ $rc = 1 ] && grep -q "skipped Medit HexahedraQ2: 1 (no node order known" "$T/hq.out" && [ "$(cut -d, -f1 "$T/hq.csv" | tail -n +2 | tr '\n' ' ')" = "1 3 " ]; then ok
+else ko "Medit HexahedraQ2 without Ordering: exit $rc, $(cat "$T/hq.out"), ids $(cut -d, -f1 "$T/hq.csv" | tr '\n' ' ')"; fi
+"$HV" --json "$T/hq.mesh" | grep -q '"skipped_medit_types": {"HexahedraQ2": 1}' && ok || ko "Medit skipped types in --json"
+if (ulimit -v 2000000 && "$HV" --version) > /dev/null 2>&1; then
+  while IFS='	' read -r f want; do
+    case "$f" in "#"*|"") continue;; esac
+    (ulimit -v 2000000; timeout 60 "$HV" "tests/data/bad/$f") > /dev/null 2> "$T/err"; rc=$?
+    if [ $rc = 3 ] && grep -qF -- "$want" "$T/err"; then ok; else ko "bad Medit $f in 2 GB: exit $rc, $(head -c 300 "$T/err")"; fi
+  done < tests/data/bad/medit_errors.txt
+fi
+for f in ../shared/corpus/hohqmesh/RotatedEllipseWithSubregions.mesh ../shared/corpus/horses3d/BoxAroundCircle3D_extended_pol3.mesh; do
+  [ -f "$f" ] || continue
+  "$HV" "$f" > "$T/out" 2> "$T/err"; rc=$?
+  if [ $rc = 3 ] && grep -q "this looks like a file of unknown format" "$T/err" && [ ! -s "$T/out" ]; then ok; else ko "$f: exit $rc, $(head -c 200 "$T/err")"; fi
+done
 
 # hostile and broken inputs: tests/data/bad/*_errors.txt list, one per line,
 # "FILE<TAB>text the message must contain"; each must end with that message on

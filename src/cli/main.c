@@ -107,6 +107,7 @@ typedef struct {
   long long skip_vtk[NTYPE]; /* VTK cell types without a Gmsh twin */
   long long skip_mfem[8][33]; /* MFEM elements without a Gmsh type: [geometry][order] (hv_read_mfem) */
   long long skip_cgns[NTYPE]; /* CGNS element types without a Gmsh twin, structured zones */
+  long long skip_medit[256]; /* Medit keywords without a known node order or certified twin, by code */
   int nexo, exo_type[64];    /* Exodus topologies without a Gmsh twin (hv_exodus_type_name) */
   long long exo_n[64];
   double jlo, jhi;
@@ -447,6 +448,11 @@ int main(int argc, char **argv) {
           S->skip_cgns[(-m.gmsh_type[e] - HV_CGNS_SKIP_BASE) % NTYPE]++;
           continue;
         }
+        if (r->verdict == HV_SKIPPED && hv_medit_type_name(m.gmsh_type[e])) { /* a Medit keyword's (before Exodus's range) */
+          S->n[HV_SKIPPED]++;
+          S->skip_medit[(-m.gmsh_type[e] - HV_MEDIT_TYPE0) & 255]++;
+          continue;
+        }
         if (r->verdict == HV_SKIPPED && m.gmsh_type[e] <= -HV_EXODUS_TYPE0) { /* an Exodus block's */
           int k;
           for (k = 0; k < S->nexo && S->exo_type[k] != m.gmsh_type[e]; k++) {}
@@ -561,6 +567,13 @@ int main(int argc, char **argv) {
       printf("%s\"%s\": %lld", first ? "" : ", ", hv_cgns_skip_name(-HV_CGNS_SKIP_BASE - g), S->skip_cgns[g]);
       first = 0;
     }
+    printf("}, \"skipped_medit_types\": {");
+    first = 1;
+    for (g = 0; g < 256; g++) {
+      if (!S->skip_medit[g]) continue;
+      printf("%s\"%s\": %lld", first ? "" : ", ", hv_medit_type_name(-HV_MEDIT_TYPE0 - g), S->skip_medit[g]);
+      first = 0;
+    }
     printf("}, \"skipped_exodus_types\": {");
     for (g = 0; g < S->nexo; g++) {
       int low;
@@ -608,6 +621,10 @@ int main(int argc, char **argv) {
       if (S->skip_cgns[g])
         printf("  skipped CGNS %s: %lld (%s)\n", hv_cgns_skip_name(-HV_CGNS_SKIP_BASE - g), S->skip_cgns[g],
                g == HV_CGNS_STRUCTURED ? "structured zones are not read" : "type not supported");
+    for (g = 0; g < 256; g++)
+      if (S->skip_medit[g])
+        printf("  skipped Medit %s: %lld (no node order known without its Ordering keyword, or no element hovalid certifies)\n",
+               hv_medit_type_name(-HV_MEDIT_TYPE0 - g), S->skip_medit[g]);
     for (g = 0; g < S->nexo; g++) {
       int low;
       const char *nm = hv_exodus_type_name(S->exo_type[g], &low);
