@@ -82,7 +82,7 @@ def main():
     bad("medit-count-2e63.mesh", ascii(count="9223372036854775808"), "a count 9223372036854775808 is out of range", 16)
     bad("medit-count-neg.mesh", ascii(count="-1"), "a count -1 is out of range", 16)
     bad("medit-count-short.mesh", ascii().replace("Vertices\n10\n", "Vertices\n9\n"),
-        "expected a keyword, found '0' (more lines than the count before it?)", 14)
+        "expected a keyword after Vertices, found '0' (more lines than its count, or more numbers per line than its 4?)", 14)
     bad("medit-count-long.mesh", ascii(count="2"), "TetrahedraP2 2: expected a vertex index, found 'Triangles'", 18)
     bad("medit-node-zero.mesh", ascii(tet=[0] + TET[1:]), "TetrahedraP2 1: vertex index 0 is out of range (1..10)", 17)
     bad("medit-node-big.mesh", ascii(tet=TET[:9] + [11]), "TetrahedraP2 1: vertex index 11 is out of range (1..10)", 17)

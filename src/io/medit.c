@@ -206,6 +206,7 @@ typedef struct {
   size_t ne, ecap, nconn, ccap;
   int *type; int64_t *tag; size_t *ptr; size_t *conn;
   block_t *blk; size_t nblk, bcap;
+  unsigned char sorted[NKW]; int nsorted; /* keyword codes by name (ASCII), "Reserved" left out */
   unsigned char ord[NKIND][MAXNN]; /* from the ...Ordering keywords */
   int have_ord[NKIND];
 } rd_t;
@@ -376,10 +377,23 @@ static int getcount(rd_t *r, long long *c, size_t per, const char *kw) {
 }
 
 static int isname(const char *t) { return (t[0] >= 'A' && t[0] <= 'Z') || (t[0] >= 'a' && t[0] <= 'z'); }
-static int lookup(const char *t, size_t n) {
-  int k;
-  for (k = 1; k < NKW; k++)
-    if (strlen(kwtab[k].name) == n && !memcmp(kwtab[k].name, t, n) && strcmp(kwtab[k].name, "Reserved")) return k;
+/* names by (length, bytes), for a binary search: a file of short words costs
+ * a few comparisons per word, not one per keyword of the table */
+static int kwcmp(const char *a, size_t na, const char *b, size_t nb) {
+  if (na != nb) return na < nb ? -1 : 1;
+  return memcmp(a, b, na);
+}
+static int bysize(const void *x, const void *y) {
+  const char *a = kwtab[*(const unsigned char *)x].name, *b = kwtab[*(const unsigned char *)y].name;
+  return kwcmp(a, strlen(a), b, strlen(b));
+}
+static int lookup(const rd_t *r, const char *t, size_t n) {
+  int lo = 0, hi = r->nsorted - 1;
+  while (lo <= hi) {
+    int mid = (lo + hi) / 2, k = r->sorted[mid], c = kwcmp(kwtab[k].name, strlen(kwtab[k].name), t, n);
+    if (!c) return k;
+    if (c < 0) lo = mid + 1; else hi = mid - 1;
+  }
   return -1;
 }
 
@@ -476,15 +490,22 @@ static int a_ordering(rd_t *r, int k) {
 static int read_ascii(rd_t *r) {
   const char *t; size_t n;
   long long v;
-  int code, k;
+  int code, k, last = 0;
   r->line = 1;
+  for (k = 1; k < NKW; k++) if (strcmp(kwtab[k].name, "Reserved")) r->sorted[r->nsorted++] = (unsigned char)k;
+  qsort(r->sorted, (size_t)r->nsorted, 1, bysize);
   if (!next(r, &t, &n) || n != 20 || memcmp(t, "MeshVersionFormatted", 20)) return lfail(r, r->tline, "expected MeshVersionFormatted");
   if (geti(r, &v, INT64_MIN + 1, INT64_MAX, "the version")) return r->rc;
   if (v < 1 || v > 4) return lfail(r, r->tline, "unknown Medit version %lld (hovalid reads 1 to 4)", v);
   r->ver = (int)v;
   while (next(r, &t, &n)) {
-    if (!isname(t)) return lfail(r, r->tline, "expected a keyword, found '%.*s' (more lines than the count before it?)", SHOW(t, n));
-    code = lookup(t, n);
+    if (!isname(t)) {
+      if (last > 0) /* e.g. Gmsh 4.15 writes 9-node quadrilaterals as "Quadrilaterals" */
+        return lfail(r, r->tline, "expected a keyword after %s, found '%.*s' (more lines than its count, or more numbers per line than its %ld?)",
+                     kwtab[last].name, SHOW(t, n), layout_size(kwtab[last].fmt, r->dim));
+      return lfail(r, r->tline, "expected a keyword, found '%.*s'", SHOW(t, n));
+    }
+    code = lookup(r, t, n);
     if (code < 0) { /* not in libMeshb's table: its numbers up to the next name */
       size_t save; long sl;
       while (1) {
@@ -495,6 +516,7 @@ static int read_ascii(rd_t *r) {
       continue;
     }
     if (code == K_END) return 0;
+    last = layout_size(kwtab[code].fmt, 3) > 0 ? code : 0;
     if (code == K_DIMENSION) {
       if (r->dim) return lfail(r, r->tline, "a second Dimension keyword");
       if (geti(r, &v, INT64_MIN + 1, INT64_MAX, "the dimension")) return r->rc;
