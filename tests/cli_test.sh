@@ -360,6 +360,13 @@ for spec in "cube-hex27-v2.mesh 3 5 48" "cube-hex27-v4-le.meshb 3 5 48" "disk-tr
   set -- $spec
   check_counts "tests/data/medit/$1" "$2" "$3" "$4"
 done
+# written by Gmsh's and meshio's Medit writers (tools/medit_real_writers.py): the .msh's counts
+while read -r f v i; do
+  case "$f" in "#"*|"") continue;; esac
+  "$HV" --json "tests/data/medit/real/$f" > "$T/r.json"
+  if [ "$(field valid "$T/r.json") $(field invalid "$T/r.json") $(field undecided "$T/r.json")" = "$v $i 0" ]; then ok
+  else ko "medit/real/$f: valid $(field valid "$T/r.json") invalid $(field invalid "$T/r.json"), expected $v $i"; fi
+done < tests/data/medit/real/expected.txt
 printf 'MeshVersionFormatted 2\nDimension 3\nVertices\n27\n' > "$T/hq.mesh"
 for i in $(seq 0 26); do echo "$((i % 3)) $((i / 3 % 3)) $((i / 9)) 0" >> "$T/hq.mesh"; done
 printf "Tetrahedra\n1\n1 2 4 10 0\nHexahedraQ2\n1\n$(seq -s ' ' 1 27) 0\nTetrahedra\n1\n1 4 2 10 0\nEnd\n" >> "$T/hq.mesh"
