@@ -379,6 +379,11 @@ for spec in "cube-hex27-v2.mesh 3 5 48" "cube-hex27-v4-le.meshb 3 5 48" "disk-tr
   set -- $spec
   check_counts "tests/data/medit/$1" "$2" "$3" "$4"
 done
+# nan / inf coordinates in Medit files: values, their element undecided (non-finite)
+for f in ok-medit-nan.mesh ok-medit-b-nan.meshb ok-medit-b-inf-v1.meshb; do
+  "$HV" --json "tests/data/bad/$f" > "$T/n.json"; rc=$?
+  if [ $rc = 2 ] && [ "$(field nonfinite "$T/n.json")" = 1 ]; then ok; else ko "$f: exit $rc, $(head -c 300 "$T/n.json")"; fi
+done
 # written by Gmsh's and meshio's Medit writers (tools/medit_real_writers.py): the .msh's counts
 while read -r f v i; do
   case "$f" in "#"*|"") continue;; esac

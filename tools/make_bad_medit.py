@@ -41,6 +41,12 @@ def bad(name, text, want, line=None):
     TABLE.append((name, ("%s:%d: " % (name, line) if line else "%s: " % name) + want))
 
 
+def ok(name, text):
+    """a file that must be read: its non-finite coordinates are values"""
+    with open(os.path.join(OUT, name), "wb") as f:
+        f.write(text.encode() if isinstance(text, str) else text)
+
+
 def binary(ver=3, big=False, dim=3, first=3, xyz=None, tet=None, count=None, ordering=None, end=True, nexts=None):
     """keywords as libMeshb writes them; nexts: {keyword index: forced next position}"""
     e = ">" if big else "<"
@@ -89,8 +95,9 @@ def main():
     bad("medit-node-2e63.mesh", ascii(tet=TET[:9] + [2 ** 63]),
         "TetrahedraP2 1: expected a vertex index, found '9223372036854775808'", 17)
     x = ["%r %r %r 0" % p for p in XYZ]
-    bad("medit-nan.mesh", ascii(xyz=x[:3] + ["0 nan 1 0"] + x[4:]), "vertex 4: coordinate 'nan' is not finite", 8)
-    bad("medit-inf.mesh", ascii(xyz=x[:3] + ["0 1e999 1 0"] + x[4:]), "vertex 4: coordinate '1e999' is not finite", 8)
+    # nan is a value (ok-medit-nan.mesh: its elements undecided); 1e999 is beyond a double
+    ok("ok-medit-nan.mesh", ascii(xyz=x[:3] + ["0 nan 1 0"] + x[4:]))
+    bad("medit-inf.mesh", ascii(xyz=x[:3] + ["0 1e999 1 0"] + x[4:]), "vertex 4: coordinate '1e999' is beyond the range of a double", 8)
     bad("medit-version-5.mesh", ascii(ver=5), "unknown Medit version 5 (hovalid reads 1 to 4)", 1)
     bad("medit-version-word.mesh", ascii(ver="two"), "expected the version (an integer), found 'two'", 1)
     bad("medit-no-dimension.mesh", ascii(dim=""), "Vertices before Dimension", 2)
@@ -128,8 +135,8 @@ def main():
     bad("medit-b-node-zero.meshb", binary(tet=[0] + TET[1:]), "TetrahedraP2 at byte 320: element 1: vertex index 0 is out of range (1..10)")
     bad("medit-b-node-big-v4-be.meshb", binary(ver=4, big=True, tet=TET[:9] + [2 ** 62]),
         "TetrahedraP2 at byte 364: element 1: vertex index 4611686018427387904 is out of range (1..10)")
-    bad("medit-b-nan.meshb", binary(xyz=XYZ[:3] + [(0, float("nan"), 1)] + XYZ[4:]), "Vertices at byte 24: vertex 4: coordinate nan is not finite")
-    bad("medit-b-inf-v1.meshb", binary(ver=1, xyz=XYZ[:3] + [(0, float("inf"), 1)] + XYZ[4:]), "Vertices at byte 20: vertex 4: coordinate inf is not finite")
+    ok("ok-medit-b-nan.meshb", binary(xyz=XYZ[:3] + [(0, float("nan"), 1)] + XYZ[4:]))
+    ok("ok-medit-b-inf-v1.meshb", binary(ver=1, xyz=XYZ[:3] + [(0, float("inf"), 1)] + XYZ[4:]))
     bad("medit-b-first-vertices.meshb", binary(first=4), "the first keyword is Vertices (code 4), not Dimension")
     bad("medit-b-dimension-1.meshb", binary(dim=1), "Dimension must be 2 or 3, found 1")
     bad("medit-b-ordering-repeat.meshb", binary(ordering=ORD[:9] + [ORD[1]]),

@@ -44,8 +44,9 @@
  * Hostile input: counts must fit in the bytes left (ASCII: 2 bytes per
  * number; binary: the line size) before anything is allocated; node indices
  * are checked against the vertex count (Vertices must come before the
- * elements, as libMeshb and Gmsh write them); a coordinate that is not finite
- * is an error; binary next-keyword positions must go forward and stay in the
+ * elements, as libMeshb and Gmsh write them); nan and inf coordinates are
+ * values (their elements undecided, non-finite), a decimal beyond the range
+ * an error; binary next-keyword positions must go forward and stay in the
  * file (no loop); a file must end with End (both kinds: a cut file is an
  * error, not a smaller mesh).  ASCII keywords of libMeshb's table that hovalid does not
  * read are skipped by their layout (line count times numbers per line), those
@@ -350,20 +351,20 @@ static int geti(rd_t *r, long long *v, long long lo, long long hi, const char *w
 static int getd(rd_t *r, double *v, const char *what, size_t k) {
   const char *t; size_t n;
   if (!next(r, &t, &n)) return lfail(r, r->tline, "unexpected end of file: expected %s", what);
-  if (!hv__parse_double(t, n, v)) {
-    char low[8] = {0};
-    size_t i;
-    for (i = 0; i < n && i < 7; i++) low[i] = (char)(t[i] | 0x20);
-    if (strstr(low, "nan") || strstr(low, "inf"))
-      return lfail(r, r->tline, "vertex %zu: coordinate '%.*s' is not finite", k, SHOW(t, n));
-    return lfail(r, r->tline, "expected %s (a number), found '%.*s'", what, SHOW(t, n));
-  }
+  if (!hv__parse_double(t, n, v)) return lfail(r, r->tline, "expected %s (a number), found '%.*s'", what, SHOW(t, n));
   if (r->ver == 1 && n < 64) { /* version 1 holds float32 reals: libMeshb reads them with "%f" */
     char tb[64];
     memcpy(tb, t, n); tb[n] = 0;
     *v = strtof(tb, NULL);
   }
-  if (!isfinite(*v)) return lfail(r, r->tline, "vertex %zu: coordinate '%.*s' is not finite", k, SHOW(t, n));
+  /* the words nan and inf are values, as in the other readers (their elements
+   * are undecided, non-finite); a decimal beyond the range is an error */
+  if (!isfinite(*v)) {
+    size_t i = (n && (t[0] == '-' || t[0] == '+')) ? 1 : 0;
+    if (!(i < n && ((t[i] | 0x20) == 'n' || (t[i] | 0x20) == 'i')))
+      return lfail(r, r->tline, "vertex %zu: coordinate '%.*s' is beyond the range of a %s", k, SHOW(t, n),
+                   r->ver == 1 ? "float (version 1)" : "double");
+  }
   return 0;
 }
 /* a line count of a keyword: numbers per line, 2 bytes each at least */
@@ -607,7 +608,6 @@ static int b_keyword(rd_t *r, int code, size_t p, size_t q, size_t lim) {
     for (i = 0; i < c; i++, q += lb)
       for (j = 0; j < r->dim; j++) {
         double x = get_r(r, q + (size_t)j * (size_t)r->rsz, r->rsz);
-        if (!isfinite(x)) return lfail(r, 0, "Vertices at byte %zu: vertex %zu: coordinate %g is not finite", p, i + 1, x);
         r->xyz[3 * i + (size_t)j] = x;
       }
     return 0;
