@@ -324,7 +324,9 @@ typedef enum {
  * Returns an hv_format.  The readers are hv_read_msh (HV_FMT_MSH),
  * hv_read_vtk (HV_FMT_VTK_LEGACY, HV_FMT_VTK_XML), hv_read_mfem_nurbs
  * (HV_FMT_MFEM_NURBS), hv_read_mfem (HV_FMT_MFEM), hv_read_cgns (HV_FMT_HDF5
- * with a CGNS root); every reader takes "-" as standard input and refuses
+ * with a CGNS root, HV_FMT_ADF), hv_read_exodus (HV_FMT_NETCDF), hv_read_medit
+ * (HV_FMT_MEDIT); hv_read_mesh picks one of them by this answer (the table of
+ * src/io/detect.c).  Every reader takes "-" as standard input and refuses
  * a FIFO or other non-regular file without blocking. */
 int hv_detect_format(const char *head, size_t n, const char **name);
 

@@ -16,7 +16,7 @@
  * Input layout (all bytes optional; missing ones read as 0):
  *  [0] element: shape and order (orders one past the supported ones too)
  *  [1] bits 0-1: 0 Lagrange, 1 Bezier, 2 rational Bezier, 3 Lagrange with
- *      weights (must be HV_EINVAL); bits 2-4: coordinate mode (below);
+ *      weights (must be HV_EINVAL; then the nodes as Gauss-Lobatto ones); bits 2-4: coordinate mode (below);
  *      bit 5: classify off; bits 6-7: weight mode
  *  [2] scale exponent (int8 * 8), [3] translation (bit 7 on: +-2^(bits 0-5))
  *  [4] power-of-two exponent for (e) (int8 % 61)
@@ -146,7 +146,25 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   const double *wp = rational ? w : NULL;
 
   int rc = run(&t, x, wp, HV_EXACT_AUTO, classify, &ra);
-  if (kind == 3) { FUZZ_CHECK(rc == HV_EINVAL, "Lagrange with weights: %d", rc); return 0; }
+  if (kind == 3) {
+    FUZZ_CHECK(rc == HV_EINVAL, "Lagrange with weights: %d", rc);
+    /* the same nodes as Gauss-Lobatto nodes, where a table exists: (b)-(d),
+     * every exact mode the same answer (floating point only), mirror (e), (f) */
+    hv_elemtype tg = t;
+    tg.basis = HV_GAUSS_LOBATTO;
+    if (hv_type_nnodes(&tg) != nn) return 0;
+    FUZZ_CHECK(run(&tg, x, NULL, HV_EXACT_AUTO, classify, &ra) == 0, "Gauss-Lobatto");
+    fuzz_check_result(&ra, t.shape, "Gauss-Lobatto");
+    FUZZ_CHECK(ra.exact == 0, "Gauss-Lobatto used GMP");
+    FUZZ_CHECK(run(&tg, x, NULL, HV_EXACT_ALWAYS, classify, &rz) == 0, "Gauss-Lobatto always");
+    FUZZ_CHECK(!memcmp(&ra, &rz, sizeof ra), "Gauss-Lobatto: exact=always changed the answer");
+    memcpy(xs, x, sizeof(double) * dim * nn);
+    for (i = 0; i < nn; i++) xs[dim * i] = -xs[dim * i];
+    FUZZ_CHECK(run(&tg, xs, NULL, HV_EXACT_AUTO, classify, &r2) == 0, "Gauss-Lobatto mirror");
+    fuzz_check_result(&r2, t.shape, "Gauss-Lobatto mirror");
+    FUZZ_CHECK(!(ra.verdict == HV_VALID && r2.verdict == HV_VALID), "a Gauss-Lobatto element and its mirror image both valid");
+    return 0;
+  }
   FUZZ_CHECK(rc == 0, "hv_certify: %s", hv_strerror(rc));
   fuzz_check_result(&ra, t.shape, "auto");
   FUZZ_CHECK(run(&t, x, wp, HV_EXACT_NEVER, classify, &rn) == 0, "exact=never failed");
