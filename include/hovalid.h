@@ -357,6 +357,19 @@ void hv_mesh_free(hv_mesh *mesh);
  * Same contract as hv_read_msh(). */
 int hv_read_vtk(const char *path, hv_mesh *mesh, char *err, size_t errlen);
 
+/* A VTK cell type as hv_read_vtk() reads it: for callers holding cells in VTK
+ * node order (meshio, pyvista) that want a Gmsh-ordered hv_mesh.
+ * [in]  vtk_type   VTK cell type number (e.g. 24 quadratic tetra, 71 Lagrange tetra,
+ *                  78 Bezier tetra)
+ * [in]  npts       its number of points
+ * [out] gmsh_type  NULL, or the Gmsh type of the same element
+ * [out] basis      NULL, or its hv_basis (HV_BEZIER for VTK's Bezier cells 76-80)
+ * [out] perm       NULL, or a caller array of npts ints: VTK point k is Gmsh node
+ *                  perm[k] (gmsh_conn[perm[k]] = vtk_conn[k])
+ * Returns 0, HV_EINVAL (npts < 1) or HV_EUNSUPPORTED (a cell, or a point count,
+ * that hv_read_vtk() keeps but skips or refuses). */
+int hv_vtk_cell_type(int vtk_type, int npts, int *gmsh_type, int *basis, int *perm);
+
 /* Read an MFEM mesh ("MFEM mesh v1.0" to v1.3; not NURBS, not non-conforming):
  * straight meshes (vertices) and curved ones (a 'nodes' GridFunction of an H1_,
  * H1@U_, H1@c_, H1Pos_, L2_T<b>_, Linear, Quadratic or Cubic collection, either

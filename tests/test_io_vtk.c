@@ -164,6 +164,40 @@ static void check_edits(const char *path, size_t stride, int nedit) {
   free(buf); free(src);
 }
 
+/* hv_vtk_cell_type: the reader's table, public (the Python package's node_order="vtk") */
+static void test_vtk_cell_type(void **s) {
+  int g = -1, b = -1, perm[64], k, t, n, seen[64];
+  (void)s;
+  assert_int_equal(hv_vtk_cell_type(24, 10, &g, &b, perm), 0); /* quadratic tetra: 8 and 9 swap */
+  assert_int_equal(g, 11);
+  assert_int_equal(b, HV_LAGRANGE);
+  for (k = 0; k < 10; k++) assert_int_equal(perm[k], k == 8 ? 9 : k == 9 ? 8 : k);
+  assert_int_equal(hv_vtk_cell_type(78, 10, &g, &b, NULL), 0); /* Bezier tetra */
+  assert_int_equal(g, 11);
+  assert_int_equal(b, HV_BEZIER);
+  assert_int_equal(hv_vtk_cell_type(29, 27, &g, NULL, perm), 0); /* triquadratic hex */
+  assert_int_equal(g, 12);
+  assert_int_equal(perm[8], 8); assert_int_equal(perm[9], 11); assert_int_equal(perm[26], 26);
+  assert_int_equal(hv_vtk_cell_type(14, 5, &g, NULL, NULL), 0);
+  assert_int_equal(g, 7);
+  assert_int_equal(hv_vtk_cell_type(24, 0, &g, &b, perm), HV_EINVAL);
+  assert_int_equal(hv_vtk_cell_type(24, 11, &g, &b, perm), HV_EUNSUPPORTED);
+  assert_int_equal(hv_vtk_cell_type(71, 1000, NULL, NULL, NULL), HV_EUNSUPPORTED);
+  assert_int_equal(hv_vtk_cell_type(3, 2, &g, &b, perm), HV_EUNSUPPORTED); /* a line: skipped */
+  assert_int_equal(hv_vtk_cell_type(999, 4, &g, &b, perm), HV_EUNSUPPORTED);
+  /* every type the table has gives a permutation of 0..npts-1 and its Gmsh type's count */
+  for (t = 1; t <= 81; t++)
+    for (n = 1; n <= 64; n++) {
+      int nn = 0;
+      if (hv_vtk_cell_type(t, n, &g, &b, perm)) continue;
+      assert_int_equal(hv_gmsh_type_info(g, NULL, &nn, NULL), 0);
+      assert_int_equal(nn, n);
+      memset(seen, 0, sizeof seen);
+      for (k = 0; k < n; k++) { assert_true(perm[k] >= 0 && perm[k] < n); seen[perm[k]]++; }
+      for (k = 0; k < n; k++) assert_int_equal(seen[k], 1);
+    }
+}
+
 static void test_prefixes_and_edits(void **s) {
   (void)s;
   check_edits(D "bad/ok-vtk-legacy-tet.vtk", 1, 2000);
@@ -180,6 +214,7 @@ int main(void) {
     cmocka_unit_test(test_skipped_orders),
     cmocka_unit_test(test_many_arrays_linear),
     cmocka_unit_test(test_prefixes_and_edits),
+    cmocka_unit_test(test_vtk_cell_type),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

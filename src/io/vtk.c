@@ -887,6 +887,18 @@ static int read_legacy(vr_t *r, hv_mesh *m, char *start) {
   return r->rc;
 }
 
+int hv_vtk_cell_type(int vtk_type, int npts, int *gmsh_type, int *basis, int *perm) {
+  const hv__vtk_type *vt;
+  int k;
+  if (npts < 1) return HV_EINVAL;
+  vt = npts <= 255 ? vtk_find(vtk_type, npts) : NULL;
+  if (!vt || !vt->npts) return HV_EUNSUPPORTED; /* no table: the reader skips these */
+  if (gmsh_type) *gmsh_type = vt->gmsh;
+  if (basis) *basis = vt->basis;
+  if (perm) for (k = 0; k < npts; k++) perm[k] = vt->perm[k];
+  return 0;
+}
+
 int hv_read_vtk(const char *path, hv_mesh *m, char *err, size_t errlen) {
   return hv__read_file(path, m, err, errlen, hv__read_vtk_buf, NULL);
 }
