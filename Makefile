@@ -63,7 +63,7 @@ ifeq ($(EXODUS),1)
 endif
 TESTBIN = $(TESTS:%=$(B)/tests/%)
 
-.PHONY: all test cgns-testdata check-deps demo bench install clean sanitize kernels splits fmt-tables fuzz fuzz-long fuzz-build fuzz-corpus
+.PHONY: all test test-python cgns-testdata check-deps demo bench install clean sanitize kernels splits fmt-tables fuzz fuzz-long fuzz-build fuzz-corpus
 all: $(B)/hovalid $(B)/libhovalid.a
 
 $(B)/obj/%.o: src/%.c include/hovalid.h src/internal.h src/tables.h
@@ -108,6 +108,16 @@ test: check-deps
 	@sh tests/cli_test.sh $(B)-nogmp/hovalid
 	@sh tests/install_test.sh
 	@sh tests/build_test.sh
+
+# The Python package (python/): a venv with numpy, meshio, pytest (and gmsh when pip can
+# install it), the package built from this checkout, its tests.  PyPI packages: not in test.
+PYTHON ?= python3
+test-python:
+	$(PYTHON) -m venv $(B)/venv-python
+	$(B)/venv-python/bin/pip install -q numpy meshio pytest
+	$(B)/venv-python/bin/pip install -q gmsh || echo "note: gmsh not installed: its tests are skipped"
+	$(B)/venv-python/bin/pip install -q ./python
+	$(B)/venv-python/bin/python -m pytest -q python/tests
 
 sanitize:
 	$(MAKE) SAN=1 test

@@ -1,0 +1,80 @@
+"""Builds hovalid._core (the CPython extension over include/hovalid.h) and the
+command-line tool hovalid/bin/hovalid from this repository's C sources, with
+the project's own flags: -std=c11 -ffp-contract=off -fno-fast-math (the
+library's error bounds assume no fused or reassociated arithmetic and refuses a
+fast-math build), OpenMP, and the system's GMP (Debian libgmp-dev; a build
+without it is refused, since undecided results would replace exact ones).
+CGNS and Exodus II follow the Makefile: used when their Debian headers exist
+(HOVALID_CGNS=0 / HOVALID_EXODUS=0 turn them off)."""
+import glob
+import os
+import shutil
+
+from setuptools import Extension, setup
+from setuptools.command.build_ext import build_ext
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+if not os.path.isfile(os.path.join(ROOT, "include", "hovalid.h")):
+    raise SystemExit("hovalid: build from the repository checkout (pip install ./python): "
+                     "the C sources are in ../src and ../include")
+
+FLAGS = ["-std=c11", "-ffp-contract=off", "-fno-fast-math", "-fopenmp", "-O2", "-Wall", "-Wextra"]
+LIBSRC = sorted(glob.glob(os.path.join(ROOT, "src", "*.c")) + glob.glob(os.path.join(ROOT, "src", "io", "*.c")))
+CLISRC = sorted(glob.glob(os.path.join(ROOT, "src", "cli", "*.c")))
+HEADERS = sorted(glob.glob(os.path.join(ROOT, "include", "*.h")) + glob.glob(os.path.join(ROOT, "src", "**", "*.h"),
+                                                                              recursive=True))
+
+
+def has_header(name):
+    dirs = ["/usr/include", "/usr/local/include"] + glob.glob("/usr/include/*-linux-gnu*")  # Debian multiarch
+    dirs += [d for d in os.environ.get("CPATH", "").split(os.pathsep) if d]
+    return any(os.path.isfile(os.path.join(d, name)) for d in dirs)
+
+
+def env_on(var, default):
+    return os.environ.get(var, "1" if default else "0") not in ("0", "", "no")
+
+
+if not has_header("gmp.h"):
+    raise SystemExit("hovalid: gmp.h not found: install GMP (Debian: apt-get install libgmp-dev)")
+MACROS = [("HV_HAVE_GMP", None)]
+LIBS = ["gmp", "m"]
+if env_on("HOVALID_CGNS", has_header("cgnslib.h")):
+    MACROS.append(("HV_HAVE_CGNS", None))
+    LIBS.append("cgns")
+if env_on("HOVALID_EXODUS", has_header("exodusII.h")):
+    MACROS.append(("HV_HAVE_EXODUS", None))
+    LIBS += ["dl", "pthread"]  # libexoIIv2c is loaded when needed (src/io/exodus.c)
+
+
+class BuildExt(build_ext):
+    """The library's objects once, linked into the extension and the CLI."""
+
+    def build_extensions(self):
+        cc = self.compiler
+        tmp = os.path.join(self.build_temp, "hvlib")
+        incs = [os.path.join(ROOT, "include"), os.path.join(ROOT, "src")]
+        lib_objs = cc.compile(LIBSRC, output_dir=tmp, macros=MACROS, include_dirs=incs, extra_postargs=FLAGS)
+        for ext in self.extensions:
+            ext.extra_objects = lib_objs
+        super().build_extensions()
+        # the command-line tool beside the extension (python -m hovalid runs it)
+        cli_objs = cc.compile(CLISRC, output_dir=tmp, macros=MACROS,
+                              include_dirs=incs + [os.path.join(ROOT, "src", "cli")], extra_postargs=FLAGS)
+        pkgdir = os.path.dirname(self.get_ext_fullpath("hovalid._core"))
+        bindir = os.path.join(pkgdir, "bin")
+        os.makedirs(bindir, exist_ok=True)
+        exe = os.path.join(self.build_temp, "hovalid-cli")
+        cc.link_executable(cli_objs + lib_objs, "hovalid-cli", output_dir=self.build_temp,
+                           libraries=LIBS, extra_postargs=["-fopenmp"])
+        shutil.copy2(exe, os.path.join(bindir, "hovalid"))
+
+
+setup(
+    # depends: the extension is rebuilt when any library source or header changed
+    ext_modules=[Extension("hovalid._core", sources=["hovalid/_core.c"], depends=LIBSRC + CLISRC + HEADERS,
+                           include_dirs=[os.path.join(ROOT, "include")], define_macros=MACROS,
+                           libraries=LIBS, extra_compile_args=FLAGS, extra_link_args=["-fopenmp"])],
+    cmdclass={"build_ext": BuildExt},
+)
