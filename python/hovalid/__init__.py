@@ -13,6 +13,8 @@ Entry points: :func:`certify` (numpy arrays), :func:`read` / :func:`certify_file
 :func:`certify_gmsh_model` (the mesh in the ``gmsh`` module's current model).
 ``python -m hovalid FILE...`` runs the command-line tool.
 """
+from __future__ import annotations
+
 import os as _os
 
 # OpenMP threads that spin while they wait fight every other process for the
@@ -20,9 +22,10 @@ import os as _os
 # loaded, i.e. on the import below.  A value the user set is kept.
 _os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
 
-from typing import Any, Dict, Iterable, Optional, Sequence, Tuple, Union  # noqa: E402
+from typing import Any, Dict, Optional, Tuple, Union  # noqa: E402
 
 import numpy as np  # noqa: E402
+from numpy.typing import ArrayLike  # noqa: E402
 
 from . import _core  # noqa: E402
 
@@ -40,6 +43,7 @@ _BASIS = {"lagrange": 0, "bezier": 1, "serendipity": 2}
 _FORMATS = {0: "unknown", 1: "msh", 2: "vtk", 3: "vtu", 4: "mfem-nurbs", 5: "mfem", 6: "netcdf",
             7: "hdf5", 8: "gzip", 9: "zip", 10: "medit", 11: "xml", 12: "adf"}
 _EIO, _EFORMAT, _ENOMEM, _EUNSUPPORTED = -4, -5, -2, -3
+_Path = Union[str, bytes, "_os.PathLike[str]"]
 
 
 class FormatError(ValueError):
@@ -305,10 +309,16 @@ class Mesh:
     patches : list of dict, for MFEM NURBS meshes (then the element arrays are empty)
     """
 
-    def __init__(self, points, gmsh_type, tag, conn_ptr, conn, basis=None, weights=None,
+    def __init__(self, points: ArrayLike, gmsh_type: ArrayLike, tag: ArrayLike, conn_ptr: ArrayLike,
+                 conn: ArrayLike, basis: Optional[ArrayLike] = None, weights: Optional[ArrayLike] = None,
                  dim: Optional[int] = None, planar: Optional[bool] = None, format: str = "arrays",
                  path: Optional[str] = None):
-        self.points = np.ascontiguousarray(points, dtype=np.float64).reshape(-1, 3)
+        p = np.asarray(points, dtype=np.float64)
+        if p.ndim == 2 and p.shape[1] == 2:
+            p = np.concatenate([p, np.zeros((len(p), 1))], axis=1)
+        if p.ndim != 2 or p.shape[1] != 3:
+            raise ValueError(f"points: shape (n, 2) or (n, 3) needed, not {p.shape}")
+        self.points = np.ascontiguousarray(p)
         self.gmsh_type = np.ascontiguousarray(gmsh_type, dtype=np.int32)
         self.tag = np.ascontiguousarray(tag, dtype=np.int64)
         self.conn_ptr = np.ascontiguousarray(conn_ptr, dtype=np.int64)
@@ -460,7 +470,8 @@ def certify_mesh(mesh: Mesh, *, threads: int = 0, exact: Union[str, bool] = "aut
     return r
 
 
-def certify(points, cells, cell_type: Union[int, str], *, basis: str = "lagrange", weights=None,
+def certify(points: ArrayLike, cells: ArrayLike, cell_type: Union[int, str], *, basis: str = "lagrange",
+            weights: Optional[ArrayLike] = None,
             order: Optional[int] = None, node_order: str = "gmsh", threads: int = 0,
             exact: Union[str, bool] = "auto", budget: int = 4096, max_depth: int = 50,
             classify: bool = True) -> Results:
@@ -564,7 +575,7 @@ def certify(points, cells, cell_type: Union[int, str], *, basis: str = "lagrange
     return certify_mesh(m, threads=threads, exact=exact, budget=budget, max_depth=max_depth, classify=classify)
 
 
-def read(path: Union[str, "os.PathLike[str]"]) -> Mesh:
+def read(path: _Path) -> Mesh:
     """Read any mesh file hovalid reads, chosen by its content: Gmsh .msh (2.2,
     4.1), VTK (.vtu, legacy .vtk), MFEM meshes and MFEM NURBS meshes, CGNS and
     Exodus II (when built with them).  Nodes are put in Gmsh order.
@@ -600,12 +611,12 @@ def read(path: Union[str, "os.PathLike[str]"]) -> Mesh:
                 format=fmt, path=spath)
 
 
-def certify_file(path, **options) -> Results:
+def certify_file(path: _Path, **options: Any) -> Results:
     """:func:`read` then :func:`certify_mesh` (options as :func:`certify`): the CLI's results."""
     return certify_mesh(read(path), **options)
 
 
-def from_meshio(mesh, *, node_order: str = "vtk", weights=None) -> Mesh:
+def from_meshio(mesh: Any, *, node_order: str = "vtk", weights: Optional[ArrayLike] = None) -> Mesh:
     """A :class:`Mesh` from a ``meshio.Mesh``.
 
     meshio holds cells in VTK node order (its "tetra10", "hexahedron27" are
@@ -676,12 +687,13 @@ def from_meshio(mesh, *, node_order: str = "vtk", weights=None) -> Mesh:
     return _build(p, blocks, weights=w, tags=np.arange(1, first + 1, dtype=np.int64))
 
 
-def certify_meshio(mesh, *, node_order: str = "vtk", weights=None, **options) -> Results:
+def certify_meshio(mesh: Any, *, node_order: str = "vtk", weights: Optional[ArrayLike] = None,
+                   **options: Any) -> Results:
     """:func:`from_meshio` then :func:`certify_mesh` (options as :func:`certify`)."""
     return certify_mesh(from_meshio(mesh, node_order=node_order, weights=weights), **options)
 
 
-def certify_gmsh_model(dim: int = -1, **options) -> Results:
+def certify_gmsh_model(dim: int = -1, **options: Any) -> Results:
     """Certify the mesh of the ``gmsh`` module's current model, from its arrays
     (getNodes, getElements: Gmsh's node order), without a file.
 

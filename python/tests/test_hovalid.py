@@ -71,12 +71,23 @@ def same_results(a, b):
         assert np.array_equal(x, y, equal_nan=True), k
 
 
+# the real meshes other tools wrote (read-only, beside the checkout; skipped when absent)
+REAL = os.path.join(ROOT, "..", "shared", "data", "real")
+REAL_FILES = sorted(os.path.join("..", "shared", "data", "real", f) for f in os.listdir(REAL)) \
+    if os.path.isdir(REAL) else []
+
+
+@pytest.mark.parametrize("rel", REAL_FILES)
+def test_real_same_as_cli_csv(rel, tmp_path):
+    test_same_as_cli_csv(rel, tmp_path, path=rel)
+
+
 @pytest.mark.parametrize("rel", FILES)
-def test_same_as_cli_csv(rel, tmp_path):
+def test_same_as_cli_csv(rel, tmp_path, path=None):
     """certify_file gives the CLI's --elements rows, bit for bit (the CSV has the shortest
     round-trip digits), and the CLI's --json counts; a file the CLI refuses raises
     FormatError with its message."""
-    path = os.path.join("tests", "data", rel)
+    path = path or os.path.join("tests", "data", rel)
     csv = tmp_path / "out.csv"
     p = run_cli("--json", f"--elements={csv}", path)
     if p.returncode == 3:
