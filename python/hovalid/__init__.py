@@ -386,7 +386,7 @@ def _check_cells(cells, nnodes: int, npts: int, label: str) -> np.ndarray:
             e = int(np.flatnonzero(bad.any(axis=1))[0])
             k = int(c[e][bad[e]][0])
             raise ValueError(f"{label}: element {e}: node index {k} out of range 0..{nnodes - 1}")
-    return c.astype(np.int64)
+    return c.astype(np.int64, copy=False)  # int64 arrays are used as they are (not written to)
 
 
 def _check_finite(points: np.ndarray, cells: np.ndarray, label: str, first: int = 0) -> None:
@@ -403,7 +403,8 @@ def _build(points: np.ndarray, blocks, weights=None, tags=None) -> Mesh:
     """A Mesh from (gmsh_type, (n, k) int64 connectivity in Gmsh order, basis or None) blocks."""
     if blocks:
         gt = np.concatenate([np.full(len(c), g, np.int32) for g, c, _ in blocks])
-        conn = np.concatenate([c.reshape(-1) for _, c, _ in blocks])
+        conn = np.concatenate([c.reshape(-1) for _, c, _ in blocks]) if len(blocks) > 1 \
+            else np.ascontiguousarray(blocks[0][1]).reshape(-1)  # one block: no copy
         counts = np.concatenate([np.full(len(c), c.shape[1], np.int64) for _, c, _ in blocks])
     else:
         gt, conn, counts = np.zeros(0, np.int32), np.zeros(0, np.int64), np.zeros(0, np.int64)

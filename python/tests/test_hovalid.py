@@ -205,7 +205,10 @@ def test_bezier_and_weights():
 def test_bad_arrays():
     pts = np.array([[0, 0], [1, 0], [0, 1], [1, 1]], float)
     good = np.array([[0, 1, 2], [1, 3, 2]])
+    keep_p, keep_c = pts.copy(), good.copy()
     assert hovalid.certify(pts, good, "triangle").all_valid
+    assert hovalid.certify(pts, good, "triangle", node_order="vtk").all_valid
+    assert np.array_equal(pts, keep_p) and np.array_equal(good, keep_c)  # the caller's arrays are not written
     with pytest.raises(ValueError, match=r"element 1: node index 4 out of range"):
         hovalid.certify(pts, [[0, 1, 2], [1, 4, 2]], "triangle")
     with pytest.raises(ValueError, match=r"element 1: node index -1"):
