@@ -4,8 +4,8 @@ the project's own flags: -std=c11 -ffp-contract=off -fno-fast-math (the
 library's error bounds assume no fused or reassociated arithmetic and refuses a
 fast-math build), OpenMP, and the system's GMP (Debian libgmp-dev; a build
 without it is refused, since undecided results would replace exact ones).
-CGNS and Exodus II follow the Makefile: used when their Debian headers exist
-(HOVALID_CGNS=0 / HOVALID_EXODUS=0 turn them off)."""
+CGNS, Exodus II and zlib follow the Makefile: used when their Debian headers
+exist (HOVALID_CGNS=0 / HOVALID_EXODUS=0 / HOVALID_ZLIB=0 turn them off)."""
 import glob
 import os
 import shutil
@@ -43,6 +43,9 @@ LIBS = ["gmp", "m"]
 if env_on("HOVALID_CGNS", has_header("cgnslib.h")):
     MACROS.append(("HV_HAVE_CGNS", None))
     LIBS.append("cgns")
+if env_on("HOVALID_ZLIB", has_header("zlib.h")):
+    MACROS.append(("HV_HAVE_ZLIB", None))  # compressed .vtu (src/io/vtk.c)
+    LIBS.append("z")
 if env_on("HOVALID_EXODUS", has_header("exodusII.h")):
     MACROS.append(("HV_HAVE_EXODUS", None))
     LIBS += ["dl", "pthread"]  # libexoIIv2c is loaded when needed (src/io/exodus.c)

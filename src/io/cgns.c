@@ -44,9 +44,10 @@ const char *hv_cgns_skip_name(int gmsh_type) {
  * error path, e.g. tests/data/bad/cgns-vertices-short.cgns).  Its frames have
  * no frame pointers, so the fast unwinder sees only its allocator: the
  * suppression names cgi_malloc, which covers the library's own allocations
- * and nothing of hovalid's. */
+ * and nothing of hovalid's; likewise HDF5's own leaks on some damaged files
+ * (found by tools/fuzz/fuzz_cgns.c: 56 bytes malloc'd inside libhdf5). */
 const char *__lsan_default_suppressions(void);
-const char *__lsan_default_suppressions(void) { return "leak:cgi_malloc\n"; }
+const char *__lsan_default_suppressions(void) { return "leak:cgi_malloc\nleak:libhdf5\n"; }
 #endif
 
 /* does the buffer look like a CGNS file (its root's CGNSLibraryVersion node)? */

@@ -548,41 +548,6 @@ static int b64val(int c) {
   return -1;
 }
 
-/* Strict base64 of [p, e) into a new buffer of *n bytes: white space between
- * the characters, '=' only as the padding of a group of 4, which may be
- * followed by more groups (a header encoded apart from its data). */
-static int b64(vr_t *r, const char *p, const char *e, unsigned char **out, size_t *n) {
-  unsigned char *o = malloc((size_t)(e - p) / 4 * 3 + 3);
-  const char *g = p; /* the group's start */
-  size_t k = 0;
-  unsigned v = 0;
-  int ng = 0, pad = 0;
-  if (!o) return r->rc = HV_ENOMEM;
-  for (; p < e; p++) {
-    int c = (unsigned char)*p, x;
-    if (is_ws((char)c)) continue;
-    if (!ng) g = p;
-    if (c == '=') {
-      if (ng < 2) { free(o); return vfail(r, p, "base64 padding '=' at the start of a group of 4"); }
-      pad++;
-    } else {
-      if ((x = b64val(c)) < 0) { free(o); return vfail(r, p, "byte 0x%02x is not base64", (unsigned)c); }
-      if (pad) { free(o); return vfail(r, p, "base64 data after the padding '=' of its group"); }
-      v = (v << 6) | (unsigned)x;
-    }
-    if (++ng == 4) {
-      v <<= 6 * pad;
-      o[k++] = (unsigned char)(v >> 16);
-      if (pad < 2) o[k++] = (unsigned char)(v >> 8);
-      if (pad < 1) o[k++] = (unsigned char)v;
-      ng = pad = 0; v = 0;
-    }
-  }
-  if (ng) { free(o); return vfail(r, g, "base64 data ends inside a group of 4 characters"); }
-  *out = o; *n = k;
-  return 0;
-}
-
 typedef struct { int kind, size; } vtype_t; /* kind: 0 int, 1 uint, 2 float */
 
 static int vtype(const char *s, vtype_t *t) {
@@ -640,11 +605,14 @@ typedef struct {
   unsigned char *own;               /* decoded bytes, freed by the caller */
 } bsrc_t;
 
-/* base64 of [p, e) until *n >= need bytes or the end: whole groups, '='
- * closing a group that more groups may follow (VTK encodes a header and its
- * data apart), white space between the characters */
-static int b64_prefix(vr_t *r, const char *p, const char *e, size_t need, unsigned char **out, size_t *n) {
+/* Strict base64 of [p, e) into a new buffer of *n bytes, until *n >= need or
+ * the end: white space between the characters, '=' only as the padding of a
+ * group of 4, which more groups may follow (VTK encodes a header and its data
+ * apart).  need = SIZE_MAX: all of it, which must end on a whole group (an
+ * appended array's prefix is cut where it is, its caller checks the size). */
+static int b64_dec(vr_t *r, const char *p, const char *e, size_t need, unsigned char **out, size_t *n) {
   size_t cap = (size_t)(e - p) / 4 * 3 + 3, k = 0;
+  const char *g = p; /* the group's start */
   unsigned v = 0;
   int ng = 0, pad = 0;
   unsigned char *o;
@@ -653,6 +621,7 @@ static int b64_prefix(vr_t *r, const char *p, const char *e, size_t need, unsign
   for (; p < e && k < need; p++) {
     int c = (unsigned char)*p, x;
     if (is_ws((char)c)) continue;
+    if (!ng) g = p;
     if (c == '=') {
       if (ng < 2) { free(o); return vfail(r, p, "base64 padding '=' at the start of a group of 4"); }
       pad++;
@@ -669,6 +638,7 @@ static int b64_prefix(vr_t *r, const char *p, const char *e, size_t need, unsign
       ng = pad = 0; v = 0;
     }
   }
+  if (need == SIZE_MAX && ng) { free(o); return vfail(r, g, "base64 data ends inside a group of 4 characters"); }
   *out = o; *n = k;
   return 0;
 }
@@ -677,7 +647,7 @@ static int b64_prefix(vr_t *r, const char *p, const char *e, size_t need, unsign
 static int bsrc_need(vr_t *r, bsrc_t *s, size_t need) {
   if (!s->b || (s->own && s->n >= need)) return 0;
   free(s->own); s->own = NULL; s->p = NULL; s->n = 0;
-  if (b64_prefix(r, s->b, s->be, need, &s->own, &s->n)) return r->rc;
+  if (b64_dec(r, s->b, s->be, need, &s->own, &s->n)) return r->rc;
   s->p = s->own;
   return 0;
 }
@@ -791,7 +761,7 @@ static int binary_values(vr_t *r, const xdoc_t *d, const xarr_t *x, const char *
   if (fmt[0] == 'b') {
     unsigned char *raw = NULL;
     size_t nb = 0;
-    if (x->body && b64(r, x->body, x->bend, &raw, &nb)) return r->rc;
+    if (x->body && b64_dec(r, x->body, x->bend, SIZE_MAX, &raw, &nb)) return r->rc;
     s.own = raw; s.p = raw; s.n = nb;
   } else {
     const char *o;

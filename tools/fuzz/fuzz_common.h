@@ -9,6 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <math.h>
+#include <unistd.h> /* getpid */
 #include "internal.h"
 
 #define FUZZ_CHECK(cond, ...)                                       \
@@ -127,6 +128,33 @@ static inline void fuzz_certify_mesh(const hv_mesh *m) {
       fuzz_check_result(&res[e], shape, "mesh element");
     }
   free(res);
+}
+
+/* the harnesses of readers built on libraries that open files by name
+ * (Exodus, CGNS): each input through one temporary file per process, the
+ * reader's contract checked, then what it read certified */
+typedef int (*fuzz_file_reader)(const char *path, char *buf, size_t len, hv_mesh *m, char *err, size_t errlen);
+static inline void fuzz_through_file(const uint8_t *data, size_t size, const char *ext, fuzz_file_reader rd) {
+  static char path[64];
+  hv_mesh m;
+  char err[512];
+  if (!path[0]) snprintf(path, sizeof path, "/tmp/hv-fuzz-%ld%s", (long)getpid(), ext);
+  FILE *f = fopen(path, "wb");
+  if (!f) abort();
+  if (size && fwrite(data, 1, size, f) != size) abort();
+  fclose(f);
+  char *b = fuzz_buf(data, size);
+  memset(&m, 0, sizeof m);
+  int rc = rd(path, b, size, &m, err, sizeof err);
+  free(b);
+  FUZZ_CHECK(rc == 0 || rc == HV_EFORMAT || rc == HV_ENOMEM || rc == HV_EUNSUPPORTED, "return code %d", rc);
+  if (rc) {
+    FUZZ_CHECK(!err[0] || !strncmp(err, path, strlen(path)), "message without the file name: '%s'", err);
+    hv_mesh_free(&m);
+    return;
+  }
+  fuzz_certify_mesh(&m);
+  hv_mesh_free(&m);
 }
 
 #endif
