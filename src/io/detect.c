@@ -48,13 +48,13 @@ int hv_detect_format(const char *head, size_t n, const char **name) {
   else if (n >= 8 && ((!memcmp(head, "\x01\0\0\0", 4)) || !memcmp(head, "\0\0\0\x01", 4)))
     { f = HV_FMT_MEDIT; nm = "a binary Medit .meshb file (or another binary file)"; }
   else if (n > 16 && !memcmp(head + 4, "ADF Database", 12)) { f = HV_FMT_ADF; nm = "a CGNS file (ADF)"; }
-  else if (starts(b, m, "$NOD") || starts(b, m, "$ENDNOD")) { f = HV_FMT_UNKNOWN; nm = "a Gmsh MSH 1 file (hovalid reads MSH 2.2 and 4.1)"; }
+  else if (starts(b, m, "$NOD") || starts(b, m, "$ENDNOD")) { f = HV_FMT_UNKNOWN; nm = "a Gmsh MSH 1 file (hovalid reads MSH 2.2, 4.0 and 4.1; Gmsh converts it: gmsh FILE -save -format msh41)"; }
   if (name) *name = nm;
   return f;
 }
 
 /* the formats hovalid reads, for messages about the others */
-#define READS "hovalid reads Gmsh .msh (MSH 2.2 and 4.1), VTK unstructured grids (.vtu, legacy .vtk), MFEM meshes, MFEM NURBS meshes, CGNS and Exodus II files"
+#define READS "hovalid reads Gmsh .msh (MSH 2.2, 4.0 and 4.1), VTK unstructured grids (.vtu, legacy .vtk), MFEM meshes, MFEM NURBS meshes, CGNS and Exodus II files"
 
 static int rd_msh(const char *path, char *buf, size_t len, hv_mesh *m, char *err, size_t errlen) {
   return hv__read_msh_buf(path, buf, len, m, err, errlen, HV__MSH_SEG, NULL);

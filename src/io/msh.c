@@ -1,4 +1,4 @@
-/* Reader of Gmsh .msh files: MSH 2.2 and 4.1, ASCII and binary.
+/* Reader of Gmsh .msh files: MSH 2.2, 4.0 and 4.1, ASCII and binary.
  * The whole file is read into memory and parsed with a cursor that counts
  * lines, so that every error says "file:line: message"; the $Nodes and
  * $Elements of an ASCII file go first to a parallel path (below) that falls
@@ -24,7 +24,7 @@ typedef struct {
   char *buf;
   size_t len, pos;
   long line;
-  int binary, swap, version; /* version: 22 or 41 */
+  int binary, swap, version; /* version: 22, 40 or 41 */
   size_t seg;      /* lines per segment of the parallel ASCII path; 0: token parser only */
   int nfast;       /* sections read by that path */
   char *err; size_t errlen;
@@ -371,6 +371,11 @@ static int known_type(long long type, int *nn) {
   return type == (int)type && !hv_gmsh_type_info((int)type, NULL, nn, NULL);
 }
 
+/* the parametric coordinates of a 4.0 node in a block of that flag and entity
+ * dimension: Gmsh 4.0 writes u on curves and u v on surfaces, and none on
+ * points and volumes (its reader reads them so); 4.1 writes dim of them */
+static int npar40(long long par, long long dim) { return par && (dim == 1 || dim == 2) ? (int)dim : 0; }
+
 /* ---- The parallel path for ASCII $Nodes and $Elements ----
  * Gmsh writes one entry per line: a node ("tag x y z" in 2.2; a tag, or
  * "x y z", in 4.1) or an element ("tag n1 .. nn"; 2.2: "num type ntags tags..
@@ -406,6 +411,7 @@ typedef struct {
   int kind;
   int aux;        /* SG_XYZ: parametric coordinates per line; SG_ELEM41: the Gmsh type */
   int nn;         /* SG_ELEM41: nodes per element */
+  int lo;         /* SG_NODE22: the lowest valid node tag (4.0: 1) */
 } seg_t;
 
 typedef struct { seg_t *v; size_t n, cap; } segs_t;
@@ -612,9 +618,10 @@ static int parse_seg(seg_t *s, build_t *b, const char *e, int pass) {
     long long t, ntags;
     int type, nn;
     switch (s->kind) {
-    case SG_NODE22:
-      if (!ln_int(&p, e, &t) || t < 0 || !ln_f64(&p, e, &x[0]) || !ln_f64(&p, e, &x[1]) || !ln_f64(&p, e, &x[2]))
+    case SG_NODE22: /* also 4.0's "tag x y z [u [v]]" */
+      if (!ln_int(&p, e, &t) || t < s->lo || !ln_f64(&p, e, &x[0]) || !ln_f64(&p, e, &x[1]) || !ln_f64(&p, e, &x[2]))
         return 1;
+      for (k = 0; k < s->aux; k++) { double u; if (!ln_f64(&p, e, &u)) return 1; }
       b->ntag[j] = (size_t)t;
       break;
     case SG_TAG:
@@ -683,11 +690,20 @@ static int fast_nodes(rd_t *r, build_t *b, size_t nb, size_t nn) {
   seg_t proto = {0};
   int ok = end_header(r);
   if (ok && r->version == 22) { proto.kind = SG_NODE22; ok = cut(r, &S, nn, proto); total = nn; }
-  for (i = 0; ok && r->version == 41 && i < nb; i++) {
-    long long h[4]; /* entity dimension, entity tag, parametric, count */
-    ok = ln_header(r, h, 4) && h[0] >= 0 && h[0] <= 3 && h[3] >= 0 && (size_t)h[3] <= nn - total;
+  for (i = 0; ok && r->version >= 40 && i < nb; i++) {
+    long long h[4]; /* entity dimension, entity tag (4.0: tag, dimension), parametric, count */
+    long long d;
+    ok = ln_header(r, h, 4);
+    d = r->version == 41 ? h[0] : h[1];
+    ok = ok && d >= 0 && d <= 3 && h[3] >= 0 && (size_t)h[3] <= nn - total;
     if (!ok) break;
     proto.first = total;
+    if (r->version == 40) { /* one line a node */
+      proto.kind = SG_NODE22; proto.aux = npar40(h[2], d); proto.lo = 1;
+      ok = cut(r, &S, (size_t)h[3], proto);
+      total += (size_t)h[3];
+      continue;
+    }
     proto.kind = SG_TAG; proto.aux = 0;
     ok = cut(r, &S, (size_t)h[3], proto);
     proto.kind = SG_XYZ; proto.aux = h[2] ? (int)h[0] : 0;
@@ -721,8 +737,8 @@ static int fast_elements(rd_t *r, build_t *b, size_t nb, size_t ne) {
     for (i = 0; ok && i < S.n; i++) { size_t c = S.v[i].cbase; S.v[i].cbase = nconn; nconn += c; }
     total = ne;
   }
-  for (i = 0; ok && r->version == 41 && i < nb && total < ne; i++) {
-    long long h[4]; /* entity dimension, entity tag, type, count */
+  for (i = 0; ok && r->version >= 40 && i < nb && total < ne; i++) {
+    long long h[4]; /* entity dimension, entity tag (4.0: tag, dimension), type, count */
     int nn = 0;
     const char *s;
     ok = ln_header(r, h, 4) && h[3] >= 0 && (size_t)h[3] <= ne - total && /* the type is checked per element: */
@@ -762,8 +778,10 @@ static int read_format(rd_t *r) {
   double v; long long ft, ds;
   if (read_f64(r, &v, "the format version")) return r->rc;
   if (v >= 2.0 && v < 3.0) r->version = 22;
+  else if (v >= 4.0 && v < 4.1) r->version = 40;
   else if (v >= 4.1 && v < 5.0) r->version = 41;
-  else return fail(r, "MSH version %g is not supported (2.2 and 4.1 are)", v);
+  else return fail(r, "MSH version %g is not supported (hovalid reads 2.2, 4.0 and 4.1; Gmsh converts others:"
+                   " gmsh FILE -save -format msh41)", v);
   if (read_i64(r, &ft, "the file type") || read_i64(r, &ds, "the data size")) return r->rc;
   if (ft != 0 && ft != 1) return fail(r, "file type must be 0 (ASCII) or 1 (binary), not %lld", ft);
   if (ds != 8) return fail(r, "data size must be 8, not %lld", ds);
@@ -785,13 +803,15 @@ static int read_entities_bin(rd_t *r) {
   size_t cnt[4], i, k, n;
   int d;
   for (d = 0; d < 4; d++) if (get_size(r, &cnt[d], "an entity count")) return r->rc;
+  /* 4.1 gives a point entity its coordinates, 4.0 a bounding box like the others */
+  size_t pbox = r->version == 41 ? 3 : 6;
   /* the fewest bytes of an entity: tag, bounding box, 0 physical tags (and 0 bounding entities) */
-  for (d = 0; d < 4; d++) if (need(r, cnt[d], d ? 4 + 48 + 8 + 8 : 4 + 24 + 8, "entities")) return r->rc;
+  for (d = 0; d < 4; d++) if (need(r, cnt[d], d ? 4 + 48 + 8 + 8 : 4 + 8 * pbox + 8, "entities")) return r->rc;
   for (d = 0; d < 4; d++)
     for (i = 0; i < cnt[d]; i++) {
       long long tag; double x;
       if (get_int(r, &tag, "an entity tag")) return r->rc;
-      for (k = 0; k < (d == 0 ? 3u : 6u); k++) if (get_f64(r, &x, "an entity bounding box")) return r->rc;
+      for (k = 0; k < (d == 0 ? pbox : 6u); k++) if (get_f64(r, &x, "an entity bounding box")) return r->rc;
       if (get_size(r, &n, "a physical tag count") || need(r, n, 4, "physical tags")) return r->rc;
       r->pos += 4 * n;
       if (d > 0) {
@@ -838,24 +858,31 @@ static int bin_nodes41(rd_t *r, build_t *b, size_t first, size_t cnt, int npar) 
   return 0;
 }
 
-/* binary 2.2 nodes: nn records of a 4-byte number and x, y, z */
-static int bin_nodes22(rd_t *r, build_t *b, size_t nn) {
+/* binary 2.2 and 4.0 nodes: cnt records of a 4-byte tag, x, y, z and npar
+ * parametric coordinates (4.0), into nodes first..; tags below lo (2.2: 0,
+ * 4.0: 1, as Gmsh numbers them) are refused */
+static int bin_nodes_i32(rd_t *r, build_t *b, size_t first, size_t cnt, int npar, int32_t lo) {
   hv_mesh *m = b->m;
-  long long j, n = (long long)nn, bad = n;
+  size_t rec = 4 + 8 * (3 + (size_t)npar);
+  long long j, n = (long long)cnt, bad = n;
   const char *s = r->buf + r->pos;
   int sw = r->swap;
-  if (need(r, nn, 28, "nodes")) return r->rc;
+  if (need(r, cnt, rec, r->version == 22 ? "nodes" : "nodes in the block")) return r->rc;
 #pragma omp parallel for schedule(static) reduction(min : bad) if (n > HV__BIN_PAR)
   for (j = 0; j < n; j++) {
-    const char *p = s + 28 * (size_t)j;
-    double *x = m->xyz + 3 * (size_t)j;
+    const char *p = s + rec * (size_t)j;
+    double *x = m->xyz + 3 * (first + (size_t)j);
     int32_t t = ld_i32(p, sw);
-    if (t < 0 && j < bad) bad = j;
-    b->ntag[j] = (size_t)(uint32_t)t;
+    if (t < lo && j < bad) bad = j;
+    b->ntag[first + (size_t)j] = (size_t)(uint32_t)t;
     x[0] = ld_f64(p + 4, sw); x[1] = ld_f64(p + 12, sw); x[2] = ld_f64(p + 20, sw);
   }
-  if (bad < n) return fail(r, "negative node number %d", (int)ld_i32(s + 28 * (size_t)bad, sw));
-  r->pos += 28 * nn;
+  if (bad < n) {
+    int32_t t = ld_i32(s + rec * (size_t)bad, sw);
+    if (t < 0) return fail(r, "negative node %s %d", r->version == 22 ? "number" : "tag", (int)t);
+    return fail(r, "node tag 0 (Gmsh's node tags start at 1)");
+  }
+  r->pos += rec * cnt;
   return 0;
 }
 
@@ -866,11 +893,13 @@ static int read_nodes(rd_t *r, build_t *b) {
   if (r->version == 41) {
     if (get_size(r, &nb, "the number of node blocks") || get_size(r, &nn, "the number of nodes") ||
         get_size(r, &lo, "the minimum node tag") || get_size(r, &hi, "the maximum node tag")) return r->rc;
+  } else if (r->version == 40) {
+    if (get_size(r, &nb, "the number of node blocks") || get_size(r, &nn, "the number of nodes")) return r->rc;
   } else if (read_count(r, &nn, "the number of nodes")) return r->rc;
   /* the fewest bytes of a node: a tag and 3 coordinates (ASCII: 2 bytes a
-   * number, with its separator), and of a 4.1 block header */
+   * number, with its separator), and of a 4.x block header */
   if (need(r, nn, r->binary ? (r->version == 41 ? 32 : 28) : 8, "nodes")) return r->rc;
-  if (r->version == 41 && need(r, nb, r->binary ? 20 : 8, "node blocks")) return r->rc;
+  if (r->version >= 40 && need(r, nb, r->binary ? 20 : 8, "node blocks")) return r->rc;
   if (r->version == 22 && r->binary) end_line(r);
   if (grow_nodes(r, b, nn)) return r->rc;
   if (!r->binary && r->seg) {
@@ -878,39 +907,52 @@ static int read_nodes(rd_t *r, build_t *b) {
     if (r->rc) return r->rc;
   }
   if (r->binary && r->version == 22) {
-    if (bin_nodes22(r, b, nn)) return r->rc;
+    if (bin_nodes_i32(r, b, 0, nn, 0, 0)) return r->rc;
     total = nn; nb = 0;
   }
   for (i = 0; i < nb; i++) {
     size_t cnt = nn;
     long long edim = 0, etag, par = 0;
+    int npar = 0;
     if (r->version == 41) {
       if (get_int(r, &edim, "an entity dimension") || get_int(r, &etag, "an entity tag") ||
           get_int(r, &par, "the parametric flag") || get_size(r, &cnt, "a node count")) return r->rc;
+    } else if (r->version == 40) {
+      if (get_int(r, &etag, "an entity tag") || get_int(r, &edim, "an entity dimension") ||
+          get_int(r, &par, "the parametric flag") || get_size(r, &cnt, "a node count")) return r->rc;
+    }
+    if (r->version >= 40) {
       if (edim < 0 || edim > 3) return fail(r, "entity dimension %lld out of range", edim);
       if (cnt > nn - total) return fail(r, "node blocks hold more nodes than the %zu announced", nn);
-      if (r->binary) {
-        if (bin_nodes41(r, b, total, cnt, par ? (int)edim : 0)) return r->rc;
-        total += cnt;
-        continue;
-      }
+      npar = r->version == 41 ? (par ? (int)edim : 0) : npar40(par, edim);
+    }
+    if (r->binary) {
+      if (r->version == 41 ? bin_nodes41(r, b, total, cnt, npar) : bin_nodes_i32(r, b, total, cnt, npar, 1))
+        return r->rc;
+      total += cnt;
+      continue;
+    }
+    if (r->version == 41)
       for (j = 0; j < cnt; j++)
         if (get_size(r, &b->ntag[total + j], "a node tag")) return r->rc;
-    }
     for (j = 0; j < cnt; j++) {
       double *x = m->xyz + 3 * (total + j);
+      int k;
       if (r->version == 22) {
         long long t;
         if (get_int(r, &t, "a node number")) return r->rc;
         if (t < 0) return fail(r, "negative node number %lld", t);
         b->ntag[total + j] = (size_t)t;
+      } else if (r->version == 40) {
+        long long t;
+        if (get_int(r, &t, "a node tag")) return r->rc;
+        if (t < 0) return fail(r, "negative node tag %lld", t);
+        if (t == 0) return fail(r, "node tag 0 (Gmsh's node tags start at 1)");
+        b->ntag[total + j] = (size_t)t;
       }
       if (get_f64(r, &x[0], "a coordinate") || get_f64(r, &x[1], "a coordinate") ||
           get_f64(r, &x[2], "a coordinate")) return r->rc;
-      if (par) {
-        long long k; double u;
-        for (k = 0; k < edim; k++) if (get_f64(r, &u, "a parametric coordinate")) return r->rc;
-      }
+      for (k = 0; k < npar; k++) { double u; if (get_f64(r, &u, "a parametric coordinate")) return r->rc; }
     }
     total += cnt;
   }
@@ -921,7 +963,8 @@ static int read_nodes(rd_t *r, build_t *b) {
 }
 
 /* a binary element block after its header: cnt elements of the Gmsh type
- * (4.1: 8-byte tag and node tags; 2.2: 4-byte number, ntags tags, node numbers) */
+ * (4.1: 8-byte tag and node tags; 2.2: 4-byte number, ntags tags, node
+ * numbers; 4.0: 4-byte tag and node tags, i.e. 2.2's with ntags 0) */
 static int bin_elements(rd_t *r, build_t *b, long long type, size_t cnt, size_t ntags) {
   hv_mesh *m = b->m;
   int nn, sw = r->swap, v41 = r->version == 41;
@@ -979,10 +1022,12 @@ static int read_elements(rd_t *r, build_t *b) {
   if (r->version == 41) {
     if (get_size(r, &nb, "the number of element blocks") || get_size(r, &ne, "the number of elements") ||
         get_size(r, &lo, "the minimum element tag") || get_size(r, &hi, "the maximum element tag")) return r->rc;
+  } else if (r->version == 40) {
+    if (get_size(r, &nb, "the number of element blocks") || get_size(r, &ne, "the number of elements")) return r->rc;
   } else if (read_count(r, &ne, "the number of elements")) return r->rc;
   /* the fewest bytes of an element (of a type without nodes): its tag; 2.2
    * ASCII: number, type, tag count */
-  if (need(r, ne, r->binary ? (r->version == 41 ? 8 : 4) : (r->version == 41 ? 2 : 6), "elements")) return r->rc;
+  if (need(r, ne, r->binary ? (r->version == 41 ? 8 : 4) : (r->version >= 40 ? 2 : 6), "elements")) return r->rc;
   if (r->version == 22 && r->binary) end_line(r);
   if (!r->binary && r->seg) {
     if (fast_elements(r, b, nb, ne)) { r->nfast++; return expect(r, "$EndElements"); }
@@ -994,6 +1039,9 @@ static int read_elements(rd_t *r, build_t *b) {
     size_t cnt = 1;
     if (r->version == 41) {
       if (get_int(r, &edim, "an entity dimension") || get_int(r, &etag, "an entity tag") ||
+          get_int(r, &type, "an element type") || get_size(r, &cnt, "an element count")) return r->rc;
+    } else if (r->version == 40) {
+      if (get_int(r, &etag, "an entity tag") || get_int(r, &edim, "an entity dimension") ||
           get_int(r, &type, "an element type") || get_size(r, &cnt, "an element count")) return r->rc;
     } else if (r->binary) {
       size_t c2, nt;
@@ -1011,7 +1059,7 @@ static int read_elements(rd_t *r, build_t *b) {
       long long tag, k;
       int nn;
       size_t *cn;
-      if (r->version == 41) {
+      if (r->version >= 40) {
         size_t t;
         if (get_size(r, &t, "an element tag")) return r->rc;
         tag = (long long)t;
@@ -1147,7 +1195,7 @@ int hv__read_msh_buf(const char *path, char *buf, size_t len, hv_mesh *m, char *
     }
     memcpy(name, t + 1, n - 1); name[n - 1] = 0;
     hline = r.line;
-    if (r.binary && r.version == 41) end_line(&r); /* binary data starts on the next line */
+    if (r.binary && r.version >= 40) end_line(&r); /* binary data starts on the next line */
     if (!have_format && strcmp(name, "MeshFormat")) { fail(&r, "the file must start with $MeshFormat"); break; }
     if (!strcmp(name, "MeshFormat")) { if (have_format++) fail(&r, "a second $MeshFormat"); else read_format(&r); }
     else if (!strcmp(name, "Nodes")) { have_nodes = 1; b.nodes_line = hline; read_nodes(&r, &b); }
