@@ -48,7 +48,7 @@ int hv_detect_format(const char *head, size_t n, const char **name) {
   else if (n >= 8 && ((!memcmp(head, "\x01\0\0\0", 4)) || !memcmp(head, "\0\0\0\x01", 4)))
     { f = HV_FMT_MEDIT; nm = "a binary Medit .meshb file (or another binary file)"; }
   else if (n > 16 && !memcmp(head + 4, "ADF Database", 12)) { f = HV_FMT_ADF; nm = "a CGNS file (ADF)"; }
-  else if (starts(b, m, "$NOD") || starts(b, m, "$ENDNOD")) { f = HV_FMT_UNKNOWN; nm = "a Gmsh MSH 1 file (hovalid reads MSH 2.2, 4.0 and 4.1; Gmsh converts it: gmsh FILE -save -format msh41)"; }
+  else if (starts(b, m, "$NOD") || starts(b, m, "$ENDNOD")) { f = HV_FMT_UNKNOWN; nm = "a Gmsh MSH 1 file (Gmsh converts it: gmsh FILE -save -format msh41)"; }
   if (name) *name = nm;
   return f;
 }

@@ -1196,6 +1196,11 @@ int hv__read_msh_buf(const char *path, char *buf, size_t len, hv_mesh *m, char *
     memcpy(name, t + 1, n - 1); name[n - 1] = 0;
     hline = r.line;
     if (r.binary && r.version >= 40) end_line(&r); /* binary data starts on the next line */
+    if (!have_format && (!strcmp(name, "NOD") || !strcmp(name, "ENDNOD"))) {
+      fail(&r, "a Gmsh MSH 1 file ($%s): not supported (hovalid reads MSH 2.2, 4.0 and 4.1; Gmsh converts it:"
+           " gmsh FILE -save -format msh41)", name);
+      break;
+    }
     if (!have_format && strcmp(name, "MeshFormat")) { fail(&r, "the file must start with $MeshFormat"); break; }
     if (!strcmp(name, "MeshFormat")) { if (have_format++) fail(&r, "a second $MeshFormat"); else read_format(&r); }
     else if (!strcmp(name, "Nodes")) { have_nodes = 1; b.nodes_line = hline; read_nodes(&r, &b); }
