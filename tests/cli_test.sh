@@ -54,6 +54,31 @@ else
   echo "note: $CORPUS not found, corpus meshes not checked"
 fi
 
+# MSH 4.0 (tools/make_msh40_testdata.py: Gmsh's 4.0 ASCII, our 4.0 binary in
+# Gmsh 4.0's layout, Gmsh's 4.1 twin): counts by Gmsh's own method, and every
+# element's verdict and status the same in the three files and on 1 and 2 threads
+while read -r f v i s; do
+  case "$f" in "#"*|"") continue;; esac
+  check_counts "tests/data/msh40/$f" "$v" "$i" "$s"
+done < tests/data/msh40/expected.txt
+for f in tests/data/msh40/*-v41.msh; do
+  "$HV" --elements="$T/t41.csv" "$f" > /dev/null
+  for g in "${f%-v41.msh}-v40.msh" "${f%-v41.msh}-v40-bin.msh"; do
+    "$HV" -j 1 --elements="$T/t40.csv" "$g" > /dev/null; "$HV" -j 2 --elements="$T/t40j.csv" "$g" > /dev/null
+    if [ "$(cut -d, -f1-3,7 "$T/t41.csv")" = "$(cut -d, -f1-3,7 "$T/t40.csv")" ] && cmp -s "$T/t40.csv" "$T/t40j.csv" &&
+       [ "$(wc -l < "$T/t40.csv")" -gt 5 ]; then ok; else ko "$g: verdicts differ from $f's or between -j 1 and -j 2"; fi
+  done
+done
+# MSH 1 and MSH 3: refused, saying which versions are read and how to convert
+printf '$NOD\n1\n1 0 0 0\n$ENDNOD\n$ELM\n0\n$ENDELM\n' > "$T/v1.msh"
+printf '$MeshFormat\n3 0 8\n$EndMeshFormat\n' > "$T/v3.msh"
+for spec in "v1.msh: this looks like a Gmsh MSH 1 file (Gmsh converts it: gmsh FILE -save -format msh41)" \
+            "v3.msh:2: MSH version 3 is not supported (hovalid reads 2.2, 4.0 and 4.1;"; do
+  "$HV" "$T/${spec%%:*}" > "$T/out" 2> "$T/err"; rc=$?
+  if [ $rc = 3 ] && grep -qF -- "$spec" "$T/err" && grep -q "4.0 and 4.1" "$T/err" && [ ! -s "$T/out" ]; then ok
+  else ko "${spec%%:*}: exit $rc, $(cat "$T/err")"; fi
+done
+
 # VTK files (tools/make_vtk_testdata.py): expected counts from VTK's own shape
 # functions (EvaluateLocation, sampled J), Lagrange, Bezier, rational Bezier,
 # ascii and inline binary; then the legacy .vtk files of ../shared/data/real
@@ -388,8 +413,13 @@ if ! grep -q __asan_init "$HV" 2>/dev/null; then
   { printf "$H"; yes '  ' | head -n 2200000; printf '$EndElements\n'; } > "$T/m2.msh"
   { printf '$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n4\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0 0 1\n$EndNodes\n'
     printf '$Elements\n2300000\n'; yes '1 72 0' | head -n 2300000; printf '$EndElements\n'; } > "$T/m3.msh"
+  H='$MeshFormat\n4 0 8\n$EndMeshFormat\n$Nodes\n1 4\n1 3 0 4\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0 0 1\n$EndNodes\n'
+  H="$H"'$Elements\n1 2200000\n1 3 72 2200000\n'
+  { printf "$H"; head -c 2200000 /dev/zero | tr '\0' '\n'; printf '$EndElements\n'; } > "$T/m4.msh" # MSH 4.0
+  { printf "$H"; yes '  ' | head -n 2200000; printf '$EndElements\n'; } > "$T/m5.msh"
   for spec in "m1.msh:17: elements: 2200000 announced" "m2.msh:2200019: section ended early" \
-              "m3.msh:2300013: section ended early"; do
+              "m3.msh:2300013: section ended early" "m4.msh:13: elements: 2200000 announced" \
+              "m5.msh:2200015: section ended early"; do
     f=${spec%%:*}
     (ulimit -v 2000000; timeout 60 "$HV" "$T/$f" > "$T/out" 2> "$T/err"); rc=$?
     if [ $rc = 3 ] && grep -qF "$spec" "$T/err" && [ ! -s "$T/out" ]; then ok; else ko "memory bound $f: exit $rc, $(head -c 200 "$T/err")"; fi

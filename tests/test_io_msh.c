@@ -44,6 +44,52 @@ static void test_four_encodings(void **s) {
   for (i = 0; i < 4; i++) hv_mesh_free(&m[i]);
 }
 
+static void identical(const hv_mesh *a, const hv_mesh *b);
+
+/* MSH 4.0 (tools/make_msh40_testdata.py): Gmsh's 4.0 ASCII and our 4.0
+ * binary of each mesh read to the mesh of Gmsh's 4.1 twin (types, tags,
+ * connectivity, coordinates), bit for bit where the digits are the same */
+static void test_v40_twins(void **s) {
+  static const char *name[] = {"box-tet4", "box-tet10", "box-tet20", "disk-tri10", "cube-hex27", "slab-prism18"};
+  size_t i;
+  (void)s;
+  for (i = 0; i < sizeof name / sizeof *name; i++) {
+    static const char *suf[] = {"-v41.msh", "-v40.msh", "-v40-bin.msh", "-v40-bin-be.msh"};
+    hv_mesh m[4];
+    char path[4][128], err[256];
+    int k, nk = i == 1 ? 4 : 3; /* box-tet10 has a big-endian file too */
+    for (k = 0; k < nk; k++) {
+      int rc;
+      snprintf(path[k], sizeof path[k], D "msh40/%s%s", name[i], suf[k]);
+      rc = hv_read_msh(path[k], &m[k], err, sizeof err);
+      if (rc) print_error("%s\n", err);
+      assert_int_equal(rc, 0);
+    }
+    assert_true(m[0].nelem > 20);
+    assert_int_equal(m[0].dim, i == 3 ? 2 : 3);
+    identical(&m[0], &m[1]); /* Gmsh prints the same digits in 4.0 and 4.1 */
+    same_mesh(&m[0], &m[2]);
+    if (nk == 4) identical(&m[2], &m[3]);
+    for (k = 0; k < nk; k++) hv_mesh_free(&m[k]);
+  }
+}
+
+/* the 4.0 and 4.1 files of one mesh that Nektar++ keeps (../shared/corpus, when present) */
+static void test_v40_corpus_twin(void **s) {
+  const char *a = "../shared/corpus/nektar/v4.0_cube_prism.msh", *b = "../shared/corpus/nektar/v4.1_cube_prism.msh";
+  hv_mesh m[2];
+  char err[256];
+  FILE *f = fopen(a, "rb");
+  (void)s;
+  if (!f) { print_message("note: %s not found, not checked\n", a); return; }
+  fclose(f);
+  assert_int_equal(hv_read_msh(a, &m[0], err, sizeof err), 0);
+  assert_int_equal(hv_read_msh(b, &m[1], err, sizeof err), 0);
+  assert_int_equal(m[0].nnodes, 125); assert_int_equal(m[0].nelem, 48);
+  same_mesh(&m[0], &m[1]);
+  hv_mesh_free(&m[0]); hv_mesh_free(&m[1]);
+}
+
 static void test_small_files(void **s) {
   hv_mesh m;
   char err[256];
@@ -87,7 +133,15 @@ static void test_malformed(void **s) {
   expect_error(D "bad/wrong-count.msh", 10, "fewer entries");
   expect_error(D "bad/bad-section.msh", 10, "$EndNodes");
   expect_error(D "bad/empty.msh", 1, "no $MeshFormat");
-  expect_error(D "bad/bad-version.msh", 2, "not supported");
+  expect_error(D "bad/bad-version.msh", 2, "MSH version 3 is not supported (hovalid reads 2.2, 4.0 and 4.1;");
+  { /* MSH 1 has no $MeshFormat: named, not "the file must start with $MeshFormat" */
+    FILE *g = fopen("build/v1.msh", "wb");
+    assert_non_null(g);
+    fputs("$NOD\n1\n1 0 0 0\n$ENDNOD\n$ELM\n0\n$ENDELM\n", g);
+    fclose(g);
+    expect_error("build/v1.msh", 1, "a Gmsh MSH 1 file ($NOD): not supported (hovalid reads MSH 2.2, 4.0 and 4.1;");
+    remove("build/v1.msh");
+  }
   expect_error(D "bad/v41-block-count.msh", 10, "more nodes");
   expect_error(D "bad/v41-unknown-node.msh", 23, "node 8");
   assert_int_equal(hv_read_msh(D "bad/no-such-file.msh", &m, err, sizeof err), HV_EIO);
@@ -223,12 +277,14 @@ static int both_ways(const char *path, size_t seg) {
 static void test_fast_path_files(void **s) {
   static const char *ascii[] = {D "box-tet10-perturbed.msh", D "box-tet10-v22-ascii.msh", D "box-tet10-v41-ascii.msh",
                                 D "disk-tri10-perturbed.msh", D "slab-prism18-perturbed.msh", D "bad/ok-v22.msh", D "bad/ok-v41.msh",
-                                D "bad/reversed-v22.msh", D "bad/nonfinite.msh"};
+                                D "bad/reversed-v22.msh", D "bad/nonfinite.msh", D "msh40/box-tet10-v40.msh",
+                                D "msh40/disk-tri10-v40.msh", D "msh40/slab-prism18-v40.msh"};
   static const char *other[] = {D "box-tet10-v22-bin.msh", D "box-tet10-v41-bin.msh", D "cube-hex27-perturbed.msh",
                                 D "square-quad9-perturbed.msh", D "bad/bad-section.msh",
                                 D "bad/bad-version.msh", D "bad/empty.msh", D "bad/nonnumeric.msh", D "bad/truncated.msh",
                                 D "bad/unknown-node.msh", D "bad/unknown-type.msh", D "bad/v41-block-count.msh",
-                                D "bad/v41-unknown-node.msh", D "bad/wrong-count.msh"};
+                                D "bad/v41-unknown-node.msh", D "bad/wrong-count.msh", D "msh40/box-tet10-v40-bin.msh",
+                                D "msh40/box-tet10-v40-bin-be.msh"};
   static const size_t segs[] = {1, 3, HV__MSH_SEG};
   size_t i, k;
   (void)s;
@@ -409,16 +465,16 @@ static void test_large_undefined_node(void **s) {
   remove(tmp);
 }
 
-/* every prefix, and thousands of random edits, of the two ASCII files: the
+/* every prefix, and thousands of random edits, of ASCII 2.2, 4.1 and 4.0 files: the
  * parallel path reads what the token parser reads and fails with its message */
 static void test_fast_path_mutations(void **s) {
-  static const char *src[] = {D "box-tet10-v22-ascii.msh", D "box-tet10-v41-ascii.msh"};
+  static const char *src[] = {D "box-tet10-v22-ascii.msh", D "box-tet10-v41-ascii.msh", D "msh40/disk-tri10-v40.msh"};
   static const char edit[] = " \n\t\r-+.e$x09";
   const char *tmp = "build/mutant.msh";
   size_t f;
   int read = 0, refused = 0, fast = 0, i;
   (void)s;
-  for (f = 0; f < 2; f++) {
+  for (f = 0; f < sizeof src / sizeof *src; f++) {
     size_t n, cut, k;
     char *b = slurp(src[f], &n), *o = malloc(n + 8);
     for (cut = 0; cut < n; cut += 13) { spit(tmp, b, cut); both_ways(tmp, 3); }
@@ -452,11 +508,10 @@ static void test_fast_path_mutations(void **s) {
 /* every line of tests/data/bad/msh_errors.txt: HV_EFORMAT and the message
  * given there (with its file:line), by the token parser and the parallel path
  * alike, with err NULL too (no crash), and under ASan/UBSan in `make SAN=1 test` */
-static void test_hostile_table(void **s) {
-  FILE *f = fopen(D "bad/msh_errors.txt", "r");
+static int hostile_table(const char *table) {
+  FILE *f = fopen(table, "r");
   char line[1024];
   int n = 0;
-  (void)s;
   assert_non_null(f);
   while (fgets(line, sizeof line, f)) {
     char path[1100], *tab = strchr(line, '\t'), err[512];
@@ -475,7 +530,12 @@ static void test_hostile_table(void **s) {
     n++;
   }
   fclose(f);
-  assert_true(n >= 39);
+  return n;
+}
+static void test_hostile_table(void **s) {
+  (void)s;
+  assert_true(hostile_table(D "bad/msh_errors.txt") >= 39);
+  assert_true(hostile_table(D "bad/msh40_errors.txt") >= 20); /* tools/make_bad_msh.py, MSH 4.0 */
 }
 
 static void put32(char **p, int32_t v);
@@ -498,7 +558,8 @@ static int read_bytes(const char *b, size_t n, hv_mesh *m, char *err, size_t err
  * reads (ASan and UBSan check the rest in `make SAN=1 test`) */
 static void test_truncated_binary_small(void **s) {
   static const char *f[] = {D "bad/sk-v41b-big-types.msh", D "bad/sk-v41b-big-types-be.msh", D "bad/sk-v22b-big-types.msh",
-                            D "bad/ok-v41b-sparse-tags.msh", D "box-tet10-v22-bin.msh"};
+                            D "bad/ok-v41b-sparse-tags.msh", D "box-tet10-v22-bin.msh", D "msh40/box-tet4-v40-bin.msh",
+                            D "msh40/cube-hex27-v40-bin.msh"};
   size_t i, n, cut;
   (void)s;
   for (i = 0; i < sizeof f / sizeof *f; i++) {
@@ -653,7 +714,7 @@ static void test_section_order(void **s) {
   remove(tmp);
 }
 
-/* binary 4.1 and 2.2 files large enough for the parallel bulk loops (tet10
+/* binary 4.1, 4.0 and 2.2 files large enough for the parallel bulk loops (tet10
  * elements on a lattice of nodes, tags shuffled): the same mesh on 1 and 2
  * threads, the same as the ASCII file of the same data, and the same message
  * for a bad node number found by either thread */
@@ -663,12 +724,15 @@ static void putd(char **p, double v) { memcpy(*p, &v, 8); *p += 8; }
 static size_t make_big(char *b, int version, int binary, size_t nn, size_t ne, long bad) {
   char *p = b;
   size_t i, k;
-  p += sprintf(p, "$MeshFormat\n%s %d 8\n", version == 41 ? "4.1" : "2.2", binary);
+  p += sprintf(p, "$MeshFormat\n%s %d 8\n", version == 41 ? "4.1" : version == 40 ? "4" : "2.2", binary);
   if (binary) { put32(&p, 1); *p++ = '\n'; }
   p += sprintf(p, "$EndMeshFormat\n$Nodes\n");
   if (version == 41) {
     if (binary) { put64(&p, 2); put64(&p, nn); put64(&p, 1); put64(&p, 3 * nn); }
     else p += sprintf(p, "2 %zu 1 %zu\n", nn, 3 * nn);
+  } else if (version == 40) {
+    if (binary) { put64(&p, 2); put64(&p, nn); }
+    else p += sprintf(p, "2 %zu\n", nn);
   } else p += sprintf(p, "%zu\n", nn);
   for (k = 0; k < 2; k++) {
     size_t a = k ? nn / 3 : 0, z = k ? nn : nn / 3;
@@ -679,11 +743,14 @@ static size_t make_big(char *b, int version, int binary, size_t nn, size_t ne, l
         if (binary) put64(&p, 3 * (nn - i));
         else p += sprintf(p, "%zu\n", 3 * (nn - i));
       }
+    } else if (version == 40) { /* tag, dimension, parametric, count */
+      if (binary) { put32(&p, 1); put32(&p, 3); put32(&p, 0); put64(&p, z - a); }
+      else p += sprintf(p, "1 3 0 %zu\n", z - a);
     }
     for (i = a; i < z; i++) {
       double x = (double)(i % 97) * 0.25, y = (double)((i / 97) % 89) * 0.5, zz = (double)i * 0x1p-20;
-      if (version == 22 && binary) { put32(&p, (int32_t)(3 * (nn - i))); putd(&p, x); putd(&p, y); putd(&p, zz); }
-      else if (version == 22) p += sprintf(p, "%zu %.17g %.17g %.17g\n", 3 * (nn - i), x, y, zz);
+      if (version != 41 && binary) { put32(&p, (int32_t)(3 * (nn - i))); putd(&p, x); putd(&p, y); putd(&p, zz); }
+      else if (version != 41) p += sprintf(p, "%zu %.17g %.17g %.17g\n", 3 * (nn - i), x, y, zz);
       else if (binary) { putd(&p, x); putd(&p, y); putd(&p, zz); }
       else p += sprintf(p, "%.17g %.17g %.17g\n", x, y, zz);
     }
@@ -693,6 +760,9 @@ static size_t make_big(char *b, int version, int binary, size_t nn, size_t ne, l
   if (version == 41) {
     if (binary) { put64(&p, 1); put64(&p, ne); put64(&p, 1); put64(&p, ne); put32(&p, 3); put32(&p, 1); put32(&p, 11); put64(&p, ne); }
     else p += sprintf(p, "1 %zu 1 %zu\n3 1 11 %zu\n", ne, ne, ne);
+  } else if (version == 40) {
+    if (binary) { put64(&p, 1); put64(&p, ne); put32(&p, 1); put32(&p, 3); put32(&p, 11); put64(&p, ne); }
+    else p += sprintf(p, "1 %zu\n1 3 11 %zu\n", ne, ne);
   } else {
     p += sprintf(p, "%zu\n", ne);
     if (binary) { put32(&p, 11); put32(&p, (int32_t)ne); put32(&p, 2); }
@@ -700,12 +770,13 @@ static size_t make_big(char *b, int version, int binary, size_t nn, size_t ne, l
   for (i = 0; i < ne; i++) {
     if (version == 22 && !binary) p += sprintf(p, "%zu 11 2 0 1", i + 1);
     else if (version == 22) { put32(&p, (int32_t)(i + 1)); put32(&p, 0); put32(&p, 1); }
+    else if (version == 40 && binary) put32(&p, (int32_t)(i + 1));
     else if (binary) put64(&p, i + 1);
     else p += sprintf(p, "%zu", i + 1);
     for (k = 0; k < 10; k++) {
       size_t t = 3 * (nn - (i * 7 + k * 13) % nn);
       long v = (long)i == bad && k == 5 ? -4 : (long)t;
-      if (binary && version == 22) put32(&p, (int32_t)v);
+      if (binary && version != 41) put32(&p, (int32_t)v);
       else if (binary) put64(&p, (uint64_t)v);
       else p += sprintf(p, " %ld", v);
     }
@@ -738,8 +809,8 @@ static void test_binary_threads(void **s) {
   int v, t;
   (void)s;
   assert_non_null(b);
-  for (v = 0; v < 2; v++) {
-    int version = v ? 41 : 22;
+  for (v = 0; v < 3; v++) {
+    int version = v == 2 ? 40 : v ? 41 : 22;
     hv_mesh m[3], ma;
     n = make_big(b, version, 1, nn, ne, -1);
     spit(tmp, b, n);
@@ -752,7 +823,7 @@ static void test_binary_threads(void **s) {
     identical(&m[0], &m[1]);
     identical(&m[0], &ma);
     hv_mesh_free(&m[0]); hv_mesh_free(&m[1]); hv_mesh_free(&ma);
-    if (v == 0) { /* a negative node number in the second half: reported by whichever thread finds it */
+    if (v != 1) { /* a negative node number in the second half: reported by whichever thread finds it */
       n = make_big(b, version, 1, nn, ne, 70000);
       spit(tmp, b, n);
       for (t = 0; t < 2; t++) read_threads(tmp, t + 1, &m[2], HV_EFORMAT, "negative node number -4");
@@ -766,6 +837,8 @@ int main(void) {
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(test_parse_double),
     cmocka_unit_test(test_four_encodings),
+    cmocka_unit_test(test_v40_twins),
+    cmocka_unit_test(test_v40_corpus_twin),
     cmocka_unit_test(test_small_files),
     cmocka_unit_test(test_malformed),
     cmocka_unit_test(test_truncated_binary),

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Write the hostile and malformed Gmsh .msh files of tests/data/bad/ (Python
-standard library only) and the table tests/data/bad/msh_errors.txt of what
-the reader must say about each: FILE<TAB>text the message must contain.
+standard library only) and the tables tests/data/bad/msh_errors.txt (MSH 2.2
+and 4.1) and tests/data/bad/msh40_errors.txt (MSH 4.0) of what the reader must
+say about each: FILE<TAB>text the message must contain.
 
 Run from the repository root:  python3 tools/make_bad_msh.py
 Each file is small; the large inputs of the memory tests are generated at run
@@ -13,6 +14,7 @@ import struct
 
 OUT = "tests/data/bad"
 TABLE = os.path.join(OUT, "msh_errors.txt")
+TABLE40 = os.path.join(OUT, "msh40_errors.txt")
 M64 = 2**64 - 1
 
 
@@ -242,6 +244,149 @@ def cases():
     return c
 
 
+# ---- MSH 4.0: the layout of Gmsh 4.0's writer (8-byte counts, 4-byte tags) ----
+
+def head40(b, binary=1, size=8):
+    s = b"$MeshFormat\n4 %d %d\n" % (binary, size)
+    if binary:
+        s += b.i32(1) + b"\n"
+    return s + b"$EndMeshFormat\n"
+
+
+def nodes40(b, blocks, nn=None, nb=None):
+    """blocks: (entity tag, dim, parametric, [(tag, x, y, z, params...)], count or None)"""
+    total = sum(len(r) for _, _, _, r, _ in blocks)
+    s = b"$Nodes\n" + b.u64(len(blocks) if nb is None else nb, total if nn is None else nn)
+    for tag, d, par, recs, cnt in blocks:
+        s += b.i32(tag, d, par) + b.u64(len(recs) if cnt is None else cnt)
+        for rec in recs:
+            s += b.i32(rec[0]) + b.f64(*rec[1:])
+    return s + b"\n$EndNodes\n"
+
+
+def elems40(b, blocks, ne=None):
+    """blocks: (entity tag, dim, type, [(tag, nodes...)], count or None)"""
+    total = sum(len(e) for _, _, _, e, _ in blocks)
+    s = b"$Elements\n" + b.u64(len(blocks), total if ne is None else ne)
+    for tag, d, typ, els, cnt in blocks:
+        s += b.i32(tag, d, typ) + b.u64(len(els) if cnt is None else cnt)
+        for e in els:
+            s += b.i32(*e)
+    return s + b"\n$EndElements\n"
+
+
+TET40 = [(i + 1,) + p for i, p in enumerate(TET)]
+
+
+def tet_nodes40(b, recs=None, **kw):
+    return nodes40(b, [(1, 3, 0, TET40 if recs is None else recs, None)], **kw)
+
+
+def tet_elems40(b, nodes=(1, 2, 3, 4), **kw):
+    return elems40(b, [(1, 3, 4, [(1,) + tuple(nodes)], None)], **kw)
+
+
+def ascii40(nodes, elems, head="4 0 8"):
+    return ("$MeshFormat\n%s\n$EndMeshFormat\n$Nodes\n%s$EndNodes\n$Elements\n%s$EndElements\n"
+            % (head, nodes, elems)).encode()
+
+
+N40 = "1 4\n1 3 0 4\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0 0 1\n"
+E40 = "1 1\n1 3 4 1\n1 1 2 3 4\n"
+
+
+def cases40():
+    """(file name, bytes, expected message) of MSH 4.0 files"""
+    le, be = Bin("<"), Bin(">")
+    c = []
+
+    def bad(name, data, msg, line):
+        c.append((name, data, "%s:%d: %s" % (name, line, msg)))
+
+    h = head40(le)
+    ok = h + tet_nodes40(le) + tet_elems40(le)
+    # counts beyond the file: refused before anything is allocated by them
+    bad("v40b-nodes-huge.msh", h + tet_nodes40(le, nn=10**12) + tet_elems40(le), "nodes: 1000000000000 announced, but the", 6)
+    bad("v40b-nodes-max.msh", h + tet_nodes40(le, nn=M64) + tet_elems40(le), "nodes: 18446744073709551615 announced", 6)
+    bad("v40b-node-blocks-huge.msh", h + tet_nodes40(le, nb=10**15) + tet_elems40(le),
+        "node blocks: 1000000000000000 announced", 6)
+    bad("v40b-big-endian-huge.msh", head40(be) + tet_nodes40(be, nn=10**15) + tet_elems40(be),
+        "nodes: 1000000000000000 announced", 6)
+    # a second block of 2^64 - 1 nodes: total + count would wrap
+    bad("v40b-node-block-wrap.msh", h + nodes40(le, [(1, 3, 0, TET40[:1], None), (1, 3, 0, TET40[1:] * 40, M64)], nn=4)
+        + tet_elems40(le), "node blocks hold more nodes than the 4 announced", 6)
+    # truncated inside a block: 4 nodes announced, 2 there
+    bad("v40b-node-block-cut.msh", (h + tet_nodes40(le))[:len(h) + 7 + 16 + 20 + 2 * 28],
+        "nodes: 4 announced, but the 76 bytes left in the file hold at most 2", 6)
+    # parametric nodes of a surface (u v each) written without them: the block overruns the file
+    bad("v40b-parametric-short.msh", (h + nodes40(le, [(1, 2, 1, TET40, None)]))[:-len(b"\n$EndNodes\n")],
+        "nodes in the block: 4 announced, but the 112 bytes left in the file hold at most 2", 6)
+    bad("v40b-node-tag-zero.msh", h + tet_nodes40(le, [(0, 0, 0, 0)] + TET40[1:]) + tet_elems40(le, (0, 2, 3, 4)),
+        "node tag 0 (Gmsh's node tags start at 1)", 6)
+    bad("v40b-node-tag-negative.msh", h + tet_nodes40(le, TET40[:2] + [(-3, 0, 1, 0), TET40[3]]) + tet_elems40(le),
+        "negative node tag -3", 6)
+    bad("v40b-duplicate-node.msh", h + tet_nodes40(le, TET40[:2] + [(2, 0, 1, 0), TET40[3]]) + tet_elems40(le, (1, 2, 2, 4)),
+        "node tag 2 defined twice in $Nodes", 5)
+    bad("v40b-entity-dim.msh", h + nodes40(le, [(1, 7, 0, TET40, None)]) + tet_elems40(le),
+        "entity dimension 7 out of range", 6)
+    bad("v40b-data-size.msh", head40(le, size=4) + tet_nodes40(le) + tet_elems40(le), "data size must be 8, not 4", 2)
+    bad("v40b-bad-marker.msh", ok.replace(le.i32(1) + b"\n", le.i32(3) + b"\n", 1), "bad endianness marker in binary file", 3)
+    bad("v40b-cut-header.msh", (h + b"$Nodes\n" + le.u64(1, 4))[:-3],
+        "unexpected end of file in binary data: expected the number of nodes", 6)
+    # elements
+    bad("v40b-elems-max.msh", h + tet_nodes40(le) + tet_elems40(le, ne=M64), "elements: 18446744073709551615 announced", 9)
+    bad("v40b-elem-block-wrap.msh", h + tet_nodes40(le) + elems40(le, [(1, 3, 4, [(1, 1, 2, 3, 4)], None),
+                                                                      (1, 3, 4, [(2, 1, 2, 3, 4)] * 40, M64)], ne=2),
+        "element blocks hold more elements than the 2 announced", 9)
+    bad("v40b-elem-block-short.msh", h + tet_nodes40(le) + elems40(le, [(1, 3, 4, [(1, 1, 2, 3, 4)] * 3, 10)], ne=10),
+        "elements in the block: 10 announced, but", 9)
+    bad("v40b-unknown-type.msh", h + tet_nodes40(le) + elems40(le, [(1, 3, 999, [(1, 1, 2, 3, 4)], None)]),
+        "unknown element type 999 (element 1)", 9)
+    bad("v40b-unknown-node.msh", h + tet_nodes40(le) + tet_elems40(le, (1, 2, 3, 99)),
+        "element 1 refers to node 99, which is not defined", 9)
+    bad("v40b-element-node-zero.msh", h + tet_nodes40(le) + tet_elems40(le, (1, 0, 3, 4)),
+        "element 1 refers to node 0, which is not defined", 9)
+    bad("v40b-element-negative-node.msh", h + tet_nodes40(le) + tet_elems40(le, (1, 2, -3, 4)), "negative node number -3", 9)
+    # a wrong point count for the type: the next block header is read from element data, and then the end
+    bad("v40b-short-element.msh", h + tet_nodes40(le) + elems40(le, [(1, 3, 11, [(1, 1, 2, 3, 4)], None)]),
+        "elements in the block: 1 announced, but the 34 bytes left in the file hold at most 0", 9)
+    # $Entities: 10^17 points; a point with 4.1's 3 coordinates (4.0 has a box of 6) reads past the section
+    ent = b"$Entities\n" + le.u64(10**17, 0, 0, 0) + b"\n$EndEntities\n"
+    bad("v40b-entities-huge.msh", h + ent + tet_nodes40(le) + tet_elems40(le), "entities: 100000000000000000 announced", 6)
+    ent = b"$Entities\n" + le.u64(1, 0, 0, 0) + le.i32(1) + le.f64(0, 0, 0) + le.u64(0) + b"\n$EndEntities\n"
+    bad("v40b-entities-41-point.msh", h + ent + tet_nodes40(le) + tet_elems40(le), "physical tags:", 6)
+
+    # written where unsigned long has 4 bytes (Gmsh 4.0 on Windows): counts of 4 bytes, refused by a count
+    u32 = lambda *v: struct.pack("<%dI" % len(v), *v)  # noqa: E731
+    win = h + b"$Nodes\n" + u32(1, 4) + le.i32(1, 3, 0) + u32(4) + b"".join(le.i32(r[0]) + le.f64(*r[1:]) for r in TET40)
+    win += b"\n$EndNodes\n$Elements\n" + u32(1, 1) + le.i32(1, 3, 4) + u32(1) + le.i32(1, 1, 2, 3, 4) + b"\n$EndElements\n"
+    bad("v40b-windows-counts.msh", win, "nodes: 12884901889 announced, but the", 6)
+
+    # ---- ASCII 4.0 ----
+    bad("a40-nodes-huge.msh", ascii40("1 1000000000000\n1 3 0 1\n1 0 0 0\n", E40),
+        "nodes: 1000000000000 announced, but the", 5)
+    bad("a40-node-blocks-huge.msh", ascii40("1000000000000 4\n" + N40.split("\n", 1)[1], E40), "node blocks: 1000000000000 announced", 5)
+    bad("a40-short-block.msh", ascii40(N40.replace("1 3 0 4", "1 3 0 5").replace("1 4", "1 5", 1), E40),
+        "section ended early: expected a node tag, found '$EndNodes'", 11)
+    bad("a40-node-tag-zero.msh", ascii40(N40.replace("1 0 0 0", "0 0 0 0"), E40.replace(" 1 2 3 4", " 0 2 3 4")),
+        "node tag 0 (Gmsh's node tags start at 1)", 7)
+    bad("a40-negative-node.msh", ascii40(N40.replace("2 1 0 0", "-2 1 0 0"), E40), "negative node tag -2", 8)
+    bad("a40-entity-dim.msh", ascii40(N40.replace("1 3 0 4", "1 5 0 4"), E40), "entity dimension 5 out of range", 6)
+    # a surface block flagged parametric whose nodes lack u v: node 1's u v are "2 1", node 2's tag "0"
+    bad("a40-parametric-short.msh", ascii40(N40.replace("1 3 0 4", "1 2 1 4"), E40),
+        "node tag 0 (Gmsh's node tags start at 1)", 8)
+    bad("a40-short-element.msh", ascii40(N40, E40.replace("1 1 2 3 4", "1 1 2 3")),
+        "section ended early: expected a node tag, found '$EndElements'", 16)
+    bad("a40-unknown-node.msh", ascii40(N40, E40.replace("1 1 2 3 4", "1 1 2 3 99")),
+        "element 1 refers to node 99, which is not defined", 15)
+    bad("a40-elems-huge.msh", ascii40(N40, "1 999999999999\n1 3 4 1\n1 1 2 3 4\n"), "elements: 999999999999 announced, but the 32 bytes left", 13)
+    bad("a40-data-size.msh", ascii40(N40, E40, "4 0 16"), "data size must be 8, not 16", 2)
+    # a 4.1 section under a 4.0 header: "1 4" of "1 4 1 4" is 1 block of 4 nodes, "1 4 3 1" its header
+    bad("a40-v41-body.msh", ascii40("1 4 1 4\n3 1 0 4\n1\n2\n3\n4\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n", E40),
+        "entity dimension 4 out of range", 6)
+    return c
+
+
 def main():
     os.makedirs(OUT, exist_ok=True)
     rows = ["# tests/data/bad files of the .msh reader and what their message must contain",
@@ -253,6 +398,14 @@ def main():
         if want is not None:
             rows.append("%s\t%s" % (name, want))
     with open(TABLE, "w") as f:
+        f.write("\n".join(rows) + "\n")
+    rows = ["# tests/data/bad files of the .msh reader in MSH 4.0 and what their message must contain",
+            "# (tools/make_bad_msh.py writes the files and this table)"]
+    for name, data, want in cases40():
+        with open(os.path.join(OUT, name), "wb") as f:
+            f.write(data)
+        rows.append("%s\t%s" % (name, want))
+    with open(TABLE40, "w") as f:
         f.write("\n".join(rows) + "\n")
 
 

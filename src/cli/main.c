@@ -23,7 +23,7 @@ static const char *usage =
   "the per-element budget runs out -- say undecided with proved bounds on min J.\n"
   "\n"
   "Input, recognised by content (FILE '-' is standard input): Gmsh .msh files\n"
-  "(MSH 2.2 and 4.1, ASCII and binary); VTK unstructured grids\n"
+  "(MSH 2.2, 4.0 and 4.1, ASCII and binary); VTK unstructured grids\n"
   "(.vtu XML, ascii or inline binary; legacy ASCII .vtk) with Lagrange, Bezier (rational\n"
   "with RationalWeights) and quadratic cells; MFEM meshes (v1.0-v1.3, straight and curved:\n"
   "H1, H1Pos, L2 and legacy nodes; ids are MFEM's 0-based element numbers); MFEM NURBS\n"
