@@ -74,8 +74,8 @@ $(B)/libhovalid.a: $(LIBOBJ)
 	rm -f $@
 	ar rcs $@ $^
 
-CLISRC = src/cli/main.c src/cli/fmt.c
-CLIHDR = src/cli/fmt.h src/cli/fmt_tables.h
+CLISRC = src/cli/main.c src/cli/options.c src/cli/run.c src/cli/report.c src/cli/fmt.c
+CLIHDR = src/cli/cli.h src/cli/fmt.h src/cli/fmt_tables.h
 $(B)/hovalid: $(CLISRC) $(CLIHDR) $(B)/libhovalid.a
 	$(CC) $(CFLAGS) $(HVC) $(CLISRC) -o $@ $(B)/libhovalid.a $(LDFLAGS) $(HVL) $(LDLIBS)
 

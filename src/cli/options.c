@@ -1,0 +1,115 @@
+/* hovalid: the command line -- options and --help. */
+#define _POSIX_C_SOURCE 200809L
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <math.h>
+#include <time.h>
+#include <errno.h>
+#include <unistd.h>
+#include <sys/stat.h>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+#include "hovalid.h"
+#include "cli.h"
+
+static const char *usage =
+  "usage: hovalid [options] FILE...\n"
+  "\n"
+  "Certify the geometric validity of curved (high-order) finite elements: for every\n"
+  "element, prove that the Jacobian determinant J is > 0 on the whole reference element\n"
+  "(valid), or exhibit a point where J <= 0 (invalid, with the witness), or -- only when\n"
+  "the per-element budget runs out -- say undecided with proved bounds on min J.\n"
+  "\n"
+  "Input, recognised by content (FILE '-' is standard input): Gmsh .msh files\n"
+  "(MSH 2.2 and 4.1, ASCII and binary); VTK unstructured grids\n"
+  "(.vtu XML, ascii or inline binary; legacy ASCII .vtk) with Lagrange, Bezier (rational\n"
+  "with RationalWeights) and quadratic cells; MFEM meshes (v1.0-v1.3, straight and curved:\n"
+  "H1, H1Pos, L2 and legacy nodes; ids are MFEM's 0-based element numbers); MFEM NURBS\n"
+  "meshes (every knot span of every patch is certified; CSV rows patch:i:j[:k]); Exodus II\n"
+  "files (through the Exodus library, when built with it); CGNS files\n"
+  "(unstructured zones, through the CGNS library; CSV rows are CGNS element numbers, zone\n"
+  "by zone).  Triangles and tets of order 1-4, quads and hexes of order 1-3, prisms of\n"
+  "order 1-2, pyramids of order 1-4, serendipity quad8, hex20, prism15, pyr13; 2D elements\n"
+  "off a z = const plane are certified as surfaces (n . n0 > 0).  Elements of lower\n"
+  "dimension than the mesh (boundary faces), unsupported types and nodes not at\n"
+  "equispaced points (MFEM Gauss-Lobatto of order >= 3) are skipped and counted by type.\n"
+  "\n"
+  "Options:\n"
+  "  --json               print a machine-readable summary (JSON) instead of text\n"
+  "  --elements=OUT.csv   write one row per certified element:\n"
+  "                       element,type,verdict,jmin_lower,jmin_upper,witness,status,subdomains,exact\n"
+  "                       (witness: reference coordinates, then ':' and the physical point;\n"
+  "                       numbers with the fewest digits that read back as the same double)\n"
+  "  -j N, --threads=N    threads for reading and certifying (default: all cores);\n"
+  "                       results do not depend on N\n"
+  "  --exact=MODE         auto (default): GMP integers only where the double-precision\n"
+  "                       filter cannot decide; always: exact for every element; never:\n"
+  "                       double only (an undecidable sign gives undecided, never a guess)\n"
+  "  --budget=N           sub-domains examined per element before undecided (default 4096)\n"
+  "  --max-depth=N        smallest piece: sub-domains 2^-N the size of the element are not\n"
+  "                       split further (default 50, at most 1000); undecided pieces are\n"
+  "                       reported as 'depth', a spent budget as 'budget'\n"
+  "  --no-classify        do not tell reversed from tangled (saves work on invalid elements)\n"
+  "  -h, --help           this help;  --version  the version\n"
+  "\n"
+  "J is d x / d xi on hovalid's reference elements: unit simplex, [0,1]^n for quads and\n"
+  "hexes, unit triangle x [0,1] for prisms (Gmsh's [-1,1] boxes give J / 2^n).\n"
+  "\n"
+  "Exit status: 0 all valid, 1 some invalid, 2 some undecided and none invalid,\n"
+  "3 bad usage, unreadable input or unwritable output (then no CSV is left).\n"
+  "\n"
+  "Example:  hovalid -j 2 --elements=report.csv mesh.msh\n";
+
+
+static int parse_int(const char *s, int *v, int lo, int hi) {
+  char *e;
+  long x = strtol(s, &e, 10);
+  if (!*s || *e || x < lo || x > hi) return -1;
+  *v = (int)x;
+  return 0;
+}
+
+int hv__cli_parse(int argc, char **argv, hv__cli_args *A) {
+  hv_options opt;
+  int json = 0, nthreads = 0, i, nfiles = 0;
+  const char *csv = NULL;
+  char **files = argv; /* file arguments are compacted in place: no allocation */
+  hv_options_default(&opt);
+  for (i = 1; i < argc; i++) {
+    const char *a = argv[i];
+    if (!strcmp(a, "-h") || !strcmp(a, "--help")) { fputs(usage, stdout); return 0; }
+    else if (!strcmp(a, "--version")) { printf("hovalid %s (%s, %s)\n", HV_VERSION, hv_have_gmp() ? "GMP" : "no GMP", hv_have_exodus() ? "Exodus" : "no Exodus"); return 0; }
+    else if (!strcmp(a, "--json")) json = 1;
+    else if (!strcmp(a, "--no-classify")) opt.classify = 0;
+    else if (!strncmp(a, "--elements=", 11)) csv = a + 11;
+    else if (!strcmp(a, "-j") && i + 1 < argc) {
+      if (parse_int(argv[++i], &nthreads, 1, 1024)) { fprintf(stderr, "hovalid: -j needs a thread count >= 1, not '%s'\n", argv[i]); return 3; }
+    } else if (!strncmp(a, "-j", 2) && a[2]) {
+      if (parse_int(a + 2, &nthreads, 1, 1024)) { fprintf(stderr, "hovalid: bad thread count '%s'\n", a + 2); return 3; }
+    } else if (!strncmp(a, "--threads=", 10)) {
+      if (parse_int(a + 10, &nthreads, 1, 1024)) { fprintf(stderr, "hovalid: bad thread count '%s'\n", a + 10); return 3; }
+    } else if (!strncmp(a, "--exact=", 8)) {
+      const char *m = a + 8;
+      if (!strcmp(m, "auto")) opt.exact = HV_EXACT_AUTO;
+      else if (!strcmp(m, "always")) opt.exact = HV_EXACT_ALWAYS;
+      else if (!strcmp(m, "never")) opt.exact = HV_EXACT_NEVER;
+      else { fprintf(stderr, "hovalid: --exact must be auto, always or never, not '%s'\n", m); return 3; }
+      if (opt.exact == HV_EXACT_ALWAYS && !hv_have_gmp()) {
+        fprintf(stderr, "hovalid: --exact=always: %s\n", hv_strerror(HV_ENOGMP)); return 3;
+      }
+    } else if (!strncmp(a, "--budget=", 9)) {
+      if (parse_int(a + 9, &opt.max_subdomains, 1, 100000000)) { fprintf(stderr, "hovalid: --budget needs a count >= 1, not '%s'\n", a + 9); return 3; }
+    } else if (!strncmp(a, "--max-depth=", 12)) {
+      if (parse_int(a + 12, &opt.max_depth, 0, 1000)) { fprintf(stderr, "hovalid: --max-depth must be 0..1000, not '%s'\n", a + 12); return 3; }
+    } else if (a[0] == '-' && a[1]) {
+      fprintf(stderr, "hovalid: unknown option '%s' (see hovalid --help)\n", a); return 3;
+    } else files[nfiles++] = argv[i];
+  }
+  if (!nfiles) { fputs("hovalid: no input file (see hovalid --help)\n", stderr); return 3; }
+
+  A->opt = opt; A->json = json; A->nthreads = nthreads; A->nfiles = nfiles;
+  A->csv = csv; A->files = files;
+  return -1;
+}

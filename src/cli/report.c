@@ -1,0 +1,158 @@
+/* hovalid: the summary of a run, as text or JSON. */
+#define _POSIX_C_SOURCE 200809L
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <math.h>
+#include <time.h>
+#include <errno.h>
+#include <unistd.h>
+#include <sys/stat.h>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+#include "hovalid.h"
+#include "cli.h"
+
+static void fmt_g(char *b, size_t n, double x) {
+  if (isinf(x)) snprintf(b, n, x > 0 ? "inf" : "-inf");
+  else snprintf(b, n, "%.17g", x);
+}
+/* MFEM's geometry numbers (Geometry::Type) */
+const char *hv__cli_mfem_geom_name(int g) {
+  static const char *nm[8] = {"point", "segment", "triangle", "square", "tetrahedron", "cube", "prism", "pyramid"};
+  return g >= 0 && g < 8 ? nm[g] : "?";
+}
+
+
+void hv__cli_report(const hv__cli_args *A, const hv__cli_stats *S) {
+  int json = A->json, nfiles = A->nfiles;
+  const char *csv = A->csv;
+  long long total = S->n[0] + S->n[1] + S->n[2] + S->n[3], cert = total - S->n[3];
+  int g;
+  char lo[40], hi[40];
+  fmt_g(lo, sizeof lo, cert ? S->jlo : NAN); fmt_g(hi, sizeof hi, cert ? S->jhi : NAN);
+  if (json) {
+    printf("{\"elements\": %lld, \"certified\": %lld, \"valid\": %lld, \"invalid\": %lld, \"undecided\": %lld, \"skipped\": %lld",
+           total, cert, S->n[0], S->n[1], S->n[2], S->n[3]);
+    printf(", \"reversed\": %lld, \"tangled\": %lld, \"collapsed\": %lld, \"degenerate\": %lld",
+           S->st[HV_ST_REVERSED], S->st[HV_ST_TANGLED], S->st[HV_ST_COLLAPSED], S->st[HV_ST_DEGENERATE]);
+    printf(", \"undecided_budget\": %lld, \"undecided_depth\": %lld, \"undecided_inexact\": %lld, \"nonfinite\": %lld",
+           S->st[HV_ST_BUDGET], S->st[HV_ST_DEPTH], S->st[HV_ST_INEXACT], S->st[HV_ST_NONFINITE]);
+    printf(", \"subdivided\": %lld, \"exact\": %lld, \"surface_elements\": %lld", S->subdivided, S->exact, S->surface);
+    if (cert) printf(", \"jmin_lower\": %s, \"jmin_upper\": %s",
+                     isinf(S->jlo) ? "null" : lo, isinf(S->jhi) ? "null" : hi);
+    printf(", \"read_seconds\": %.6f, \"certify_seconds\": %.6f, \"csv_seconds\": %.6f", S->tread, S->tcert, S->tcsv);
+    printf(", \"types\": {");
+    int first = 1;
+    for (g = 0; g < NTYPE; g++) {
+      const long long *b = S->by_type[g];
+      if (!(b[0] + b[1] + b[2])) continue;
+      hv_elemtype t; hv_type_from_gmsh(g, &t);
+      printf("%s\"%s\": {\"gmsh_type\": %d, \"valid\": %lld, \"invalid\": %lld, \"undecided\": %lld}",
+             first ? "" : ", ", hv_type_name(&t), g, b[0], b[1], b[2]);
+      first = 0;
+    }
+    for (g = 0; g < S->nkind; g++) {
+      const long long *b = S->by_kind[g];
+      printf("%s\"%s\": {\"valid\": %lld, \"invalid\": %lld, \"undecided\": %lld}", first ? "" : ", ",
+             S->kind[g], b[0], b[1], b[2]);
+      first = 0;
+    }
+    printf("}, \"skipped_types\": {");
+    first = 1;
+    for (g = 0; g < NTYPE; g++) {
+      if (!(S->skip[1][g] + S->skip[2][g] + S->skip[3][g] + S->skip[4][g])) continue;
+      const char *nm = "?"; hv_gmsh_type_info(g, NULL, NULL, &nm);
+      printf("%s\"%d\": {\"name\": \"%s\", \"lower_dimension\": %lld, \"unsupported\": %lld, \"not_planar\": %lld, \"other_nodes\": %lld}",
+             first ? "" : ", ", g, nm, S->skip[1][g], S->skip[2][g], S->skip[3][g], S->skip[4][g]);
+      first = 0;
+    }
+    printf("}, \"skipped_vtk_types\": {");
+    first = 1;
+    for (g = 0; g < NTYPE; g++) {
+      if (!S->skip_vtk[g]) continue;
+      printf("%s\"%d\": %lld", first ? "" : ", ", g, S->skip_vtk[g]);
+      first = 0;
+    }
+    printf("}, \"skipped_mfem_types\": {");
+    first = 1;
+    for (g = 0; g < 8; g++) {
+      int p;
+      for (p = 0; p <= 32; p++) {
+        if (!S->skip_mfem[g][p]) continue;
+        printf("%s\"%s order %d\": %lld", first ? "" : ", ", hv__cli_mfem_geom_name(g), p, S->skip_mfem[g][p]);
+        first = 0;
+      }
+    }
+    printf("}, \"skipped_cgns_types\": {");
+    first = 1;
+    for (g = 0; g < NTYPE; g++) {
+      if (!S->skip_cgns[g]) continue;
+      printf("%s\"%s\": %lld", first ? "" : ", ", hv_cgns_skip_name(-HV_CGNS_SKIP_BASE - g), S->skip_cgns[g]);
+      first = 0;
+    }
+    printf("}, \"skipped_exodus_types\": {");
+    for (g = 0; g < S->nexo; g++) {
+      int low;
+      const char *nm = hv_exodus_type_name(S->exo_type[g], &low);
+      printf("%s\"%s\": {\"lower_dimension\": %lld, \"unsupported\": %lld}", g ? ", " : "", nm ? nm : "?",
+             low ? S->exo_n[g] : 0, low ? 0 : S->exo_n[g]);
+    }
+    printf("}}\n");
+  } else {
+    printf("hovalid %s: %d file%s, %lld elements: %lld certified, %lld skipped\n", HV_VERSION, nfiles,
+           nfiles > 1 ? "s" : "", total, cert, S->n[3]);
+    printf("  valid      %lld\n", S->n[0]);
+    printf("  invalid    %lld (reversed %lld, tangled %lld, collapsed %lld, degenerate %lld)\n", S->n[1],
+           S->st[HV_ST_REVERSED], S->st[HV_ST_TANGLED], S->st[HV_ST_COLLAPSED], S->st[HV_ST_DEGENERATE]);
+    printf("  undecided  %lld (budget %lld, depth %lld, inexact %lld, non-finite input %lld)\n", S->n[2],
+           S->st[HV_ST_BUDGET], S->st[HV_ST_DEPTH], S->st[HV_ST_INEXACT], S->st[HV_ST_NONFINITE]);
+    for (g = 0; g < NTYPE; g++) {
+      const long long *b = S->by_type[g];
+      if (!(b[0] + b[1] + b[2])) continue;
+      hv_elemtype t; hv_type_from_gmsh(g, &t);
+      printf("  %-8s (gmsh %2d): %lld valid, %lld invalid, %lld undecided\n", hv_type_name(&t), g, b[0], b[1], b[2]);
+    }
+    for (g = 0; g < S->nkind; g++)
+      printf("  %-12s spans: %lld valid, %lld invalid, %lld undecided\n", S->kind[g], S->by_kind[g][0],
+             S->by_kind[g][1], S->by_kind[g][2]);
+    for (g = 0; g < NTYPE; g++) {
+      static const char *why[5] = {"", "lower dimension than the mesh", "type not supported",
+                                   "rational 2D elements not in a z = const plane",
+                                   "nodes not at equispaced points, e.g. MFEM's GaussLobatto nodes of order >= 3: not certified yet"};
+      int k;
+      const char *nm = "?"; hv_gmsh_type_info(g, NULL, NULL, &nm);
+      for (k = 1; k < 5; k++)
+        if (S->skip[k][g]) printf("  skipped %s (gmsh %d): %lld (%s)\n", nm, g, S->skip[k][g], why[k]);
+    }
+    for (g = 0; g < NTYPE; g++)
+      if (S->skip_vtk[g]) printf("  skipped VTK cell type %d: %lld (type not supported)\n", g, S->skip_vtk[g]);
+    for (g = 0; g < 8; g++) {
+      int p;
+      for (p = 0; p <= 32; p++)
+        if (S->skip_mfem[g][p])
+          printf("  skipped MFEM %s of order %d: %lld (no element hovalid certifies)\n", hv__cli_mfem_geom_name(g), p,
+                 S->skip_mfem[g][p]);
+    }
+    for (g = 0; g < NTYPE; g++)
+      if (S->skip_cgns[g])
+        printf("  skipped CGNS %s: %lld (%s)\n", hv_cgns_skip_name(-HV_CGNS_SKIP_BASE - g), S->skip_cgns[g],
+               g == HV_CGNS_STRUCTURED ? "structured zones are not read" : "type not supported");
+    for (g = 0; g < S->nexo; g++) {
+      int low;
+      const char *nm = hv_exodus_type_name(S->exo_type[g], &low);
+      printf("  skipped Exodus %s: %lld (%s)\n", nm ? nm : "?", S->exo_n[g],
+             low ? "lower-dimensional or not a volume/face element" : "no element hovalid certifies");
+    }
+    if (S->surface)
+      printf("  surface elements %lld: certified n . n0 > 0 (n = x_xi x x_eta, n0 the vertex normal);\n"
+             "    their bounds below are of n . n0\n", S->surface);
+    if (cert) printf("  global min J in [%s, %s] (proved)\n", lo, hi);
+    printf("  subdivided %lld, exact arithmetic %lld\n", S->subdivided, S->exact);
+    printf("  time: read %.3f s, certify %.3f s", S->tread, S->tcert);
+    if (S->tcert > 0 && cert) printf(" (%.3g elements/s)", (double)cert / S->tcert);
+    if (csv) printf(", CSV %.3f s", S->tcsv);
+    printf("\n");
+  }
+}

@@ -1,0 +1,349 @@
+/* hovalid: the run over the input files -- read, certify, tally, write the CSV. */
+#define _POSIX_C_SOURCE 200809L
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <math.h>
+#include <time.h>
+#include <errno.h>
+#include <unistd.h>
+#include <sys/stat.h>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+#include "hovalid.h"
+#include "cli.h"
+#include "fmt.h"
+
+/* the process's umask (read by setting it back): the CSV gets the mode fopen would give */
+static mode_t old_umask(void) {
+  mode_t m = umask(022);
+  umask(m);
+  return m;
+}
+
+static double now(void) {
+  struct timespec t;
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+
+/* the verdict of one certified element or span into the totals */
+static void tally(hv__cli_stats *S, const hv_result *r) {
+  S->n[r->verdict]++;
+  S->st[r->status]++;
+  if (r->jmin_lower < S->jlo) S->jlo = r->jmin_lower;
+  if (r->jmin_upper < S->jhi) S->jhi = r->jmin_upper;
+  if (r->subdomains > 1) S->subdivided++;
+  if (r->exact) S->exact++;
+}
+
+/* CSV rows: formatted with fmt.c's shortest round-trip digits into memory
+ * (no stdio per field), a block's rows in parallel chunks, written in order:
+ * the bytes do not depend on the thread count. */
+#define CSV_ROW_MAX 400   /* a row but its file column: id <= 64, type <= 24, 8 doubles, ... */
+#define CSV_CHUNKS 64     /* chunks per block (each one task) */
+typedef struct {
+  char *buf;
+  size_t len, cap;
+} chunk_t;
+
+static char *put_str(char *p, const char *s) {
+  size_t n = strlen(s);
+  memcpy(p, s, n);
+  return p + n;
+}
+
+/* room for one more row of at most need bytes (the buffer is kept for the next block) */
+static int chunk_room(chunk_t *c, size_t need) {
+  if (c->cap - c->len >= need) return 0;
+  size_t cap = c->cap < 65536 ? 65536 : c->cap;
+  while (cap - c->len < need) {
+    if (cap > SIZE_MAX / 2) return -1;
+    cap *= 2;
+  }
+  char *b = realloc(c->buf, cap);
+  if (!b) return -1;
+  c->buf = b; c->cap = cap;
+  return 0;
+}
+
+/* one row, the id already written at p: ",type,verdict,lo,hi,witness,status,subdomains,exact[,file]\n" */
+static char *csv_rest(char *p, const char *type, const hv_result *r, const char *file) {
+  int i;
+  *p++ = ','; p = put_str(p, type);
+  *p++ = ','; p = put_str(p, hv_verdict_name(r->verdict));
+  *p++ = ','; p = hv__fmt_double(p, r->jmin_lower);
+  *p++ = ','; p = hv__fmt_double(p, r->jmin_upper);
+  *p++ = ',';
+  if (r->verdict == HV_INVALID) {
+    for (i = 0; i < 3; i++) { p = hv__fmt_double(p, r->witness_ref[i]); *p++ = ' '; }
+    *p++ = ':';
+    for (i = 0; i < 3; i++) { *p++ = ' '; p = hv__fmt_double(p, r->witness_xyz[i]); }
+  }
+  *p++ = ','; p = put_str(p, hv_status_name(r->status));
+  *p++ = ','; p = hv__fmt_i64(p, r->subdomains);
+  *p++ = ','; p = hv__fmt_i64(p, r->exact);
+  if (file) { *p++ = ','; p = put_str(p, file); }
+  *p++ = '\n';
+  return p;
+}
+
+/* the rows of one block of certified mesh elements (skipped ones have none):
+ * chunks formatted in parallel, each written when the ones before it are (an
+ * ordered loop: writing overlaps formatting).  Returns 0, HV_ENOMEM, or
+ * HV_EIO when a write failed (errno says why). */
+static int csv_block(FILE *out, chunk_t *ch, const hv_mesh *m, size_t b0, size_t nb, const hv_result *res,
+                     const char *const *tname, const char *file) {
+  size_t per = (nb + CSV_CHUNKS - 1) / CSV_CHUNKS, rowmax = CSV_ROW_MAX + (file ? strlen(file) : 0);
+  int c, rc = 0, werr = 0;
+#pragma omp parallel for ordered schedule(dynamic, 1) if (nb >= 2 * CSV_CHUNKS)
+  for (c = 0; c < CSV_CHUNKS; c++) {
+    chunk_t *k = &ch[c];
+    size_t e, lo = (size_t)c * per, hi = lo + per < nb ? lo + per : nb;
+    int fail = 0;
+    k->len = 0;
+    for (e = lo; e < hi; e++) {
+      const hv_result *r = &res[e];
+      int g = m->gmsh_type[b0 + e];
+      if (r->verdict == HV_SKIPPED) continue;
+      if (chunk_room(k, rowmax)) { fail = 1; break; }
+      char *p = k->buf + k->len;
+      p = hv__fmt_i64(p, m->tag[b0 + e]);
+      if (g >= 0 && g < NTYPE) p = csv_rest(p, tname[g], r, file);
+      else {
+        hv_elemtype t = {0, 0, 0};
+        hv_type_from_gmsh(g, &t);
+        p = csv_rest(p, hv_type_name(&t), r, file);
+      }
+      k->len = (size_t)(p - k->buf);
+    }
+#pragma omp ordered
+    {
+      /* after a failure nothing more is written (the CSV is dropped anyway) */
+      if (!rc && fail) rc = HV_ENOMEM;
+      if (!rc && k->len && fwrite(k->buf, 1, k->len, out) != k->len) { rc = HV_EIO; werr = errno; }
+    }
+  }
+  if (rc == HV_EIO) errno = werr; /* errno is per thread */
+  return rc;
+}
+
+/* an MFEM NURBS file: every non-empty span of every patch is a row */
+static int run_nurbs(const char *path, hv_nurbs_mesh *pnm, hv_workspace *ws, const hv_options *opt, int nthreads,
+                     hv__cli_stats *S, FILE *out, chunk_t *ch, const char *csv, int multi) {
+  hv_nurbs_mesh nm = *pnm;
+  int rc, i;
+  /* every span of every patch, in one array; patches certified in parallel */
+  size_t *off = malloc(sizeof(size_t) * (size_t)(nm.npatch + 1));
+  hv_result *all = NULL;
+  if (!off) { hv_nurbs_mesh_free(&nm); return HV_ENOMEM; }
+  off[0] = 0;
+  for (i = 0; i < nm.npatch; i++) {
+    int ns[3];
+    size_t tot;
+    hv_patch_spans(&nm.patch[i], ns, &tot);
+    off[i + 1] = off[i] + tot;
+  }
+  all = malloc(sizeof(hv_result) * (off[nm.npatch] + 1));
+  if (!all) { free(off); hv_nurbs_mesh_free(&nm); return HV_ENOMEM; }
+  double c0 = now();
+  rc = hv_certify_patches(hv_workspace_context(ws), nm.patch, nm.npatch, opt, nthreads, off, all);
+  S->tcert += now() - c0;
+  if (rc) fprintf(stderr, "hovalid: %s: %s\n", path, hv_strerror(rc));
+  c0 = now(); /* the rows' time, their tally included (it is small) */
+  for (i = 0; i < nm.npatch && !rc; i++) {
+    const hv_patch *p = &nm.patch[i];
+    int ns[3], kd;
+    size_t tot, sidx;
+    char kname[24];
+    hv_patch_spans(p, ns, &tot);
+    const hv_result *res = all + off[i];
+    if (p->dim == 2) snprintf(kname, sizeof kname, "%s%dx%d", p->weights ? "nurbs" : "bspline", p->degree[0], p->degree[1]);
+    else snprintf(kname, sizeof kname, "%s%dx%dx%d", p->weights ? "nurbs" : "bspline", p->degree[0], p->degree[1], p->degree[2]);
+    for (kd = 0; kd < S->nkind && strcmp(S->kind[kd], kname); kd++) {}
+    if (kd == S->nkind && kd < 64) { strcpy(S->kind[kd], kname); S->nkind++; }
+    for (sidx = 0; sidx < tot; sidx++) {
+      const hv_result *r = &res[sidx];
+      tally(S, r);
+      if (kd < 64) S->by_kind[kd][r->verdict]++;
+      if (out) { /* rows one after another into one buffer, written every 1 MB */
+        int a = (int)(sidx % (size_t)ns[0]), b = (int)(sidx / (size_t)ns[0] % (size_t)ns[1]), c = (int)(sidx / ((size_t)ns[0] * ns[1]));
+        char *q;
+        if (chunk_room(ch, CSV_ROW_MAX + (multi ? strlen(path) : 0))) { rc = HV_ENOMEM; break; }
+        q = ch->buf + ch->len;
+        if (p->dim == 2) q += sprintf(q, "patch:%d:%d:%d", i + 1, a, b);
+        else q += sprintf(q, "patch:%d:%d:%d:%d", i + 1, a, b, c);
+        q = csv_rest(q, kname, r, multi ? path : NULL);
+        ch->len = (size_t)(q - ch->buf);
+        if (ch->len >= (1 << 20)) {
+          if (fwrite(ch->buf, 1, ch->len, out) != ch->len) { rc = HV_EIO; break; }
+          ch->len = 0;
+        }
+      }
+    }
+  }
+  if (out && !rc && ch->len && fwrite(ch->buf, 1, ch->len, out) != ch->len) rc = HV_EIO;
+  if (out) S->tcsv += now() - c0;
+  if (out) ch->len = 0;
+  if (rc == HV_ENOMEM) fputs("hovalid: out of memory\n", stderr);
+  else if (rc == HV_EIO) fprintf(stderr, "hovalid: cannot write %s: %s\n", csv, strerror(errno));
+  free(all); free(off);
+  hv_nurbs_mesh_free(&nm);
+  return rc;
+}
+
+int hv__cli_run(const hv__cli_args *A, hv__cli_stats *S) {
+  hv_options opt = A->opt;
+  int nthreads = A->nthreads, i, nfiles = A->nfiles, rc;
+  const char *csv = A->csv;
+  char **files = A->files;
+  hv_context *ctx = NULL;
+  hv_workspace *ws = NULL;
+  FILE *out = NULL;
+  char *tmpcsv = NULL; /* the CSV while it is written */
+  hv_result *res = NULL;  /* one block of results, reused */
+  chunk_t *ch = NULL;     /* the CSV's rows of one block */
+  const char *tname[NTYPE]; /* type names by Gmsh type */
+  int status = 3;
+  if ((rc = hv_context_new(&ctx))) { fprintf(stderr, "hovalid: %s\n", hv_strerror(rc)); goto done; }
+  if (csv) {
+    /* the CSV is written beside its destination and renamed there only when
+     * every file was read and every row written: a failed run leaves no
+     * partial CSV (and an older one stays as it was) */
+    size_t cl = strlen(csv);
+    struct stat cst;
+    if (!stat(csv, &cst) && !S_ISREG(cst.st_mode)) { /* /dev/stdout, a FIFO: written as it goes */
+      out = fopen(csv, "w");
+      if (!out) { fprintf(stderr, "hovalid: cannot write %s: %s\n", csv, strerror(errno)); goto done; }
+    } else {
+      tmpcsv = malloc(cl + 16);
+      if (!tmpcsv) { fputs("hovalid: out of memory\n", stderr); goto done; }
+      snprintf(tmpcsv, cl + 16, "%s.tmp-XXXXXX", csv);
+      int fd = mkstemp(tmpcsv);
+      if (fd < 0 || !(out = fdopen(fd, "w"))) {
+        fprintf(stderr, "hovalid: cannot write %s: %s\n", csv, strerror(errno));
+        if (fd >= 0) { close(fd); unlink(tmpcsv); }
+        free(tmpcsv); tmpcsv = NULL;
+        goto done;
+      }
+      fchmod(fd, 0666 & ~old_umask());
+    }
+    fprintf(out, "element,type,verdict,jmin_lower,jmin_upper,witness,status,subdomains,exact%s\n",
+            nfiles > 1 ? ",file" : "");
+  }
+  res = malloc(sizeof(hv_result) * HV_CLI_BLOCK);
+  if (!res || (csv && !(ch = calloc(CSV_CHUNKS, sizeof *ch)))) { fputs("hovalid: out of memory\n", stderr); goto done; }
+  for (i = 0; i < NTYPE; i++) {
+    hv_elemtype t = {0, 0, 0};
+    hv_type_from_gmsh(i, &t);
+    tname[i] = hv_type_name(&t);
+  }
+  /* Set-up, outside the certification time: fault the result buffer in and
+   * start the OpenMP threads now (they are reused by every certification) */
+  memset(res, 1, sizeof(hv_result) * HV_CLI_BLOCK); /* not 0: GCC turns malloc + zeroing into calloc, which touches nothing */
+#ifdef _OPENMP
+  if (nthreads > 0) omp_set_num_threads(nthreads); /* -j holds for reading too */
+#pragma omp parallel
+  { (void)0; }
+#endif
+  S->jlo = INFINITY; S->jhi = INFINITY;
+  if ((rc = hv_workspace_new(ctx, &ws))) { fprintf(stderr, "hovalid: %s\n", hv_strerror(rc)); goto done; }
+  for (i = 0; i < nfiles; i++) {
+    hv_mesh m;
+    hv_nurbs_mesh nm;
+    char err[512];
+    double t0 = now();
+    int fmt;
+    if ((rc = hv_read_mesh(files[i], &m, &nm, &fmt, err, sizeof err))) {
+      fprintf(stderr, "%s\n", err[0] ? err : hv_strerror(rc));
+      goto done;
+    }
+    double t1 = now();
+    S->tread += t1 - t0;
+    if (fmt == HV_FMT_MFEM_NURBS) {
+      if (run_nurbs(files[i], &nm, ws, &opt, nthreads, S, out, ch, csv, nfiles > 1)) goto done;
+      continue;
+    }
+    /* blocks of results through one reused buffer: memory stays small and
+     * the buffer stays in cache (a buffer of every result costs page faults) */
+    size_t nblk = HV_CLI_BLOCK, b0, e;
+    for (b0 = 0; b0 < m.nelem; b0 += nblk) {
+      size_t nb = m.nelem - b0 < nblk ? m.nelem - b0 : nblk;
+      t1 = now();
+      if ((rc = hv_certify_mesh_range(ctx, &m, &opt, nthreads, b0, nb, res))) {
+        fprintf(stderr, "hovalid: %s: %s\n", files[i], hv_strerror(rc));
+        hv_mesh_free(&m); goto done;
+      }
+      S->tcert += now() - t1;
+      for (e = b0; e < b0 + nb; e++) {
+        const hv_result *r = &res[e - b0];
+        int gt = m.gmsh_type[e] < NTYPE && m.gmsh_type[e] >= 0 ? m.gmsh_type[e] : 0;
+        if (r->verdict == HV_SKIPPED && hv_cgns_skip_name(m.gmsh_type[e])) { /* a CGNS type with no Gmsh twin */
+          S->n[HV_SKIPPED]++;
+          S->skip_cgns[(-m.gmsh_type[e] - HV_CGNS_SKIP_BASE) % NTYPE]++;
+          continue;
+        }
+        if (r->verdict == HV_SKIPPED && m.gmsh_type[e] <= -HV_EXODUS_TYPE0) { /* an Exodus block's */
+          int k;
+          for (k = 0; k < S->nexo && S->exo_type[k] != m.gmsh_type[e]; k++) {}
+          if (k == S->nexo && k < 64) S->exo_type[S->nexo++] = m.gmsh_type[e];
+          S->n[HV_SKIPPED]++;
+          if (k < 64) S->exo_n[k]++;
+          continue;
+        }
+        if (r->verdict == HV_SKIPPED && m.gmsh_type[e] <= -100 && m.gmsh_type[e] > -1000 &&
+            fmt == HV_FMT_MFEM) { /* -(100 g + p): MFEM geometry g, order p, no Gmsh type */
+          int c = -m.gmsh_type[e], g2 = c / 100, p = c % 100;
+          S->n[HV_SKIPPED]++;
+          S->skip_mfem[g2 < 8 ? g2 : 0][p <= 32 ? p : 0]++;
+          continue;
+        }
+        if (r->verdict == HV_SKIPPED && m.gmsh_type[e] < 0) { /* a VTK cell type with no Gmsh twin */
+          int vt = -m.gmsh_type[e];
+          S->n[HV_SKIPPED]++;
+          S->skip_vtk[vt < NTYPE ? vt : 0]++;
+          continue;
+        }
+        if (r->verdict == HV_SKIPPED) {
+          S->n[HV_SKIPPED]++;
+          { int why = hv_mesh_skip_reason(&m, e); S->skip[why >= 0 && why < 5 ? why : 0][gt]++; }
+          continue;
+        }
+        tally(S, r);
+        S->by_type[gt][r->verdict]++;
+        if (m.dim == 2 && !m.planar) S->surface++;
+      }
+      t1 = now();
+      if (out && (rc = csv_block(out, ch, &m, b0, nb, res, tname, nfiles > 1 ? files[i] : NULL))) {
+        if (rc == HV_ENOMEM) fputs("hovalid: out of memory\n", stderr);
+        else fprintf(stderr, "hovalid: cannot write %s: %s\n", csv, strerror(errno));
+        hv_mesh_free(&m); goto done;
+      }
+      if (out) S->tcsv += now() - t1;
+    }
+    hv_mesh_free(&m);
+  }
+  if (out) {
+    double tc = now();
+    FILE *o = out;
+    int bad = ferror(o);
+    out = NULL;
+    if (fclose(o) || bad) { fprintf(stderr, "hovalid: cannot write %s: %s\n", csv, strerror(errno)); goto done; }
+    if (tmpcsv && rename(tmpcsv, csv)) { fprintf(stderr, "hovalid: cannot write %s: %s\n", csv, strerror(errno)); goto done; }
+    free(tmpcsv); tmpcsv = NULL;
+    S->tcsv += now() - tc;
+  }
+  status = 0;
+done:
+  hv_workspace_free(ws);
+  if (out) fclose(out);
+  if (tmpcsv) { unlink(tmpcsv); free(tmpcsv); }
+  hv_context_free(ctx);
+  free(res);
+  if (ch)
+    for (i = 0; i < CSV_CHUNKS; i++) free(ch[i].buf);
+  free(ch);
+  return status;
+}
