@@ -146,6 +146,12 @@ typedef struct {
    * S = det[dX/dxi..., X] (the sign of J, not its size) */
   double jmin_lower;     /* proved: min J >= jmin_lower (-inf when nothing is proved) */
   double jmin_upper;     /* proved: min J <= jmin_upper (J at a point; +inf when none) */
+  double jmax_upper;     /* proved: max J <= jmax_upper: the largest control (Bernstein)
+                            coefficient of the element's net, rounded up (+inf when a
+                            coefficient is not finite, or none was computed: skipped,
+                            non-finite input, bad weight).  jmin_lower / jmax_upper, when
+                            both are positive, bounds min J / max J from below (the
+                            .vtu / .msh writers' hovalid_jmin_ratio) */
   double witness_ref[3]; /* invalid: reference coordinates (exact dyadic) where J <= 0 */
   double witness_xyz[3]; /* invalid: physical point there (rounded evaluation) */
   int subdomains;        /* sub-domains examined */

@@ -82,7 +82,7 @@ static int certify1(hv_workspace *ws, const hv__plan *pl, const hv_mesh *m, long
   if (!pl) { /* hv_mesh_skip_reason() says why */
     memset(r, 0, sizeof *r);
     r->verdict = HV_SKIPPED; r->status = HV_ST_UNSUPPORTED;
-    r->jmin_lower = -INFINITY; r->jmin_upper = INFINITY;
+    r->jmin_lower = -INFINITY; r->jmin_upper = INFINITY; r->jmax_upper = INFINITY;
     return 0;
   }
   /* a hand-built mesh whose offsets disagree with the element's type would

@@ -882,10 +882,20 @@ void hv_options_default(hv_options *o) {
 }
 
 /* the result of an element proved valid by the sufficient test */
-static inline void valid_by_test(hv_result *res, double lo, double up) {
+static inline void valid_by_test(hv_result *res, double lo, double up, double mx) {
   memset(res, 0, sizeof *res);
   res->verdict = HV_VALID; res->status = HV_ST_OK; res->subdomains = 1;
-  res->jmin_lower = lo; res->jmin_upper = up;
+  res->jmin_lower = lo; res->jmin_upper = up; res->jmax_upper = mx;
+}
+
+/* max J <= the largest coefficient (J is a convex combination of them) + err,
+ * rounded up and scaled up: +inf when a coefficient is not finite */
+static double net_max_up(const double *N, int n, int stride, double err, double scale, int sexp) {
+  double mx = -INFINITY, z = 0;
+  int i;
+  for (i = 0; i < n; i++) { double x = N[(size_t)i * stride]; mx = x > mx ? x : mx; z += x; }
+  if (!(z - z == 0) || !(mx < INFINITY)) return INFINITY;
+  return mul_up(hv__up(mx + err), scale, sexp);
 }
 
 /* hv__sufficient once the minimum mn of the coefficients is known */
@@ -898,7 +908,8 @@ static inline int sufficient_min(const hv__plan *pl, double mn, const double *N,
   cm = N[(size_t)pl->corner[0] * stride];
   for (ci = 1; ci < pl->ncorner; ci++) if (N[(size_t)pl->corner[ci] * stride] < cm) cm = N[(size_t)pl->corner[ci] * stride];
   up = hv__up(cm + err);
-  valid_by_test(res, mul_down(lo, scale, sexp), mul_up(up, scale, sexp));
+  valid_by_test(res, mul_down(lo, scale, sexp), mul_up(up, scale, sexp),
+                net_max_up(N, pl->jsp.n, stride, err, scale, sexp));
   return 1;
 }
 
@@ -922,31 +933,41 @@ int hv__sufficient(const hv__plan *pl, const double *N, int stride, double err, 
  * the slow dirty-upper state (it made the P2 tet benchmark 2.5x slower). */
 HV__WIDE static void lanes_sufficient(const double *restrict N4, int nj, const int *restrict corner, int ncorner,
                                       const double *restrict err, double scale, double *restrict lo,
-                                      double *restrict up, int *restrict ok, int *restrict maybe) {
-  double a[4], b[4], cm[4], t[4], sm[4], z[4];
-  uint64_t bt[4], bs[4];
+                                      double *restrict up, double *restrict mxo, int *restrict ok,
+                                      int *restrict maybe) {
+  double a[4], b[4], cm[4], t[4], sm[4], z[4], x[4], sx[4];
+  uint64_t bt[4], bs[4], bx[4];
   int i, l;
-  for (l = 0; l < 4; l++) { a[l] = N4[l]; b[l] = N4[l]; cm[l] = N4[4 * corner[0] + l]; z[l] = N4[l]; }
+  for (l = 0; l < 4; l++) { a[l] = N4[l]; b[l] = N4[l]; x[l] = N4[l]; cm[l] = N4[4 * corner[0] + l]; z[l] = N4[l]; }
   for (i = 1; i + 1 < nj; i += 2)
     for (l = 0; l < 4; l++) {
       a[l] = N4[4 * i + l] < a[l] ? N4[4 * i + l] : a[l];
       b[l] = N4[4 * i + 4 + l] < b[l] ? N4[4 * i + 4 + l] : b[l];
+      x[l] = N4[4 * i + l] > x[l] ? N4[4 * i + l] : x[l];
+      x[l] = N4[4 * i + 4 + l] > x[l] ? N4[4 * i + 4 + l] : x[l];
       z[l] += N4[4 * i + l] + N4[4 * i + 4 + l];
     }
   for (; i < nj; i++)
-    for (l = 0; l < 4; l++) { a[l] = N4[4 * i + l] < a[l] ? N4[4 * i + l] : a[l]; z[l] += N4[4 * i + l]; }
+    for (l = 0; l < 4; l++) {
+      a[l] = N4[4 * i + l] < a[l] ? N4[4 * i + l] : a[l];
+      x[l] = N4[4 * i + l] > x[l] ? N4[4 * i + l] : x[l];
+      z[l] += N4[4 * i + l];
+    }
   for (i = 1; i < ncorner; i++)
     for (l = 0; l < 4; l++) cm[l] = N4[4 * corner[i] + l] < cm[l] ? N4[4 * corner[i] + l] : cm[l];
   for (l = 0; l < 4; l++) {
     t[l] = (b[l] < a[l] ? b[l] : a[l]) - err[l] + (z[l] - z[l]);
     sm[l] = cm[l] + err[l];
+    sx[l] = x[l] + err[l];
   }
-  memcpy(bt, t, sizeof t); memcpy(bs, sm, sizeof sm);
-  for (l = 0; l < 4; l++) { bt[l] -= 1; bs[l] += 1; }
-  memcpy(lo, bt, sizeof bt); memcpy(up, bs, sizeof bs);
+  memcpy(bt, t, sizeof t); memcpy(bs, sm, sizeof sm); memcpy(bx, sx, sizeof sx);
+  for (l = 0; l < 4; l++) { bt[l] -= 1; bs[l] += 1; bx[l] += 1; }
+  memcpy(lo, bt, sizeof bt); memcpy(up, bs, sizeof bs); memcpy(mxo, bx, sizeof bx);
   for (l = 0; l < 4; l++) {
-    double rl = lo[l] * scale * (1 - 8 * U), ru = up[l] * scale * (1 + 8 * U);
-    ok[l] = (t[l] >= 0x1p-1000) & (t[l] <= 0x1p1000) & (rl >= 0x1p-1000) & (ru <= DBL_MAX);
+    /* rx as net_max_up gives it when in range (an infinite sx gives NaN: not ok) */
+    double rl = lo[l] * scale * (1 - 8 * U), ru = up[l] * scale * (1 + 8 * U), rx = mxo[l] * scale * (1 + 8 * U);
+    ok[l] = (t[l] >= 0x1p-1000) & (t[l] <= 0x1p1000) & (rl >= 0x1p-1000) & (ru <= DBL_MAX) & (rx <= DBL_MAX);
+    mxo[l] = rx;
     /* t = fl(min - err) (NaN with a non-finite coefficient); sufficient_min's
      * lo = hv__down(t) <= t: when t is not > 0 the test fails there too */
     maybe[l] = t[l] > 0;
@@ -974,13 +995,13 @@ HV__WIDE void hv__lanes_stats(const double *restrict N4, int nj, double *restric
 
 void hv__sufficient4(const hv__plan *pl, const double *N4, const double *err4, double scale,
                      const int *use, int *done, hv_result *res) {
-  double lo[4], up[4];
+  double lo[4], up[4], mx[4];
   int ok[4], maybe[4], l, scale_ok = scale > 0x1p-900 && scale < 0x1p900; /* mul_down's range for f */
-  lanes_sufficient(N4, pl->jsp.n, pl->corner, pl->ncorner, err4, scale, lo, up, ok, maybe);
+  lanes_sufficient(N4, pl->jsp.n, pl->corner, pl->ncorner, err4, scale, lo, up, mx, ok, maybe);
   for (l = 0; l < 4; l++) {
     if (!use[l] || !maybe[l]) { done[l] = 0; continue; } /* !maybe: fails, as hv__sufficient would */
     if (ok[l] && scale_ok) {
-      valid_by_test(&res[l], lo[l], up[l]);
+      valid_by_test(&res[l], lo[l], up[l], mx[l]);
       done[l] = 1;
     } else done[l] = hv__sufficient(pl, N4 + l, 4, err4[l], scale, 0, &res[l]);
   }
@@ -1044,7 +1065,7 @@ int hv__certify_plan(hv_workspace *ws, const hv__plan *pl, int lagrange, const d
   st = hv__jacobian_d(pl, lagrange, xyz, w, N, &err, &scale, &sexp, ws->buf);
   if (st > 0) {
     memset(res, 0, sizeof *res);
-    res->jmin_lower = -INFINITY; res->jmin_upper = INFINITY;
+    res->jmin_lower = -INFINITY; res->jmin_upper = INFINITY; res->jmax_upper = INFINITY;
     res->verdict = HV_UNDECIDED; res->status = st;
     return 0;
   }
@@ -1069,6 +1090,7 @@ int hv__certify_net(hv_workspace *ws, const hv__plan *pl, int lagrange, const do
   memset(res, 0, sizeof *res);
   res->jmin_lower = -INFINITY; res->jmin_upper = INFINITY;
   nj = pl->jsp.n;
+  res->jmax_upper = net_max_up(Nin, nj, 1, err, scale, sexp); /* the float net bounds it on either path */
   /* the slow path keeps N (and -N for classification) in the workspace */
   if ((rc = grow_buf(ws, hv__jacobian_work(pl) + 2 * (size_t)nj))) return rc;
   N = ws->buf + hv__jacobian_work(pl);

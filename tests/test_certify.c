@@ -46,6 +46,19 @@ static void check_result(const hv_elemtype *t, const double *x, const hv_result 
       assert_true(direct_jac(t, x, xi) >= r->jmin_lower - 1e-9 * (1 + fabs(r->jmin_lower)));
     }
   }
+  /* jmax_upper: a proved upper bound of J (so at least jmin_upper, J at a point) */
+  if (r->verdict != HV_SKIPPED && r->status != HV_ST_NONFINITE && r->status != HV_ST_BADWEIGHT) {
+    assert_false(isnan(r->jmax_upper));
+    if (isfinite(r->jmin_upper)) assert_true(r->jmax_upper >= r->jmin_upper);
+    if (t->basis == HV_LAGRANGE && isfinite(r->jmax_upper)) {
+      int q;
+      for (q = 0; q < 4; q++) {
+        double xi[3];
+        random_point(t->shape, xi);
+        assert_true(direct_jac(t, x, xi) <= r->jmax_upper + 1e-9 * (1 + fabs(r->jmax_upper)));
+      }
+    }
+  }
 }
 
 /* 10^4 random and adversarial elements: the float path (auto and never) never
@@ -664,6 +677,7 @@ static void test_mesh_equals_single(void **s) {
         assert_int_equal(one.verdict, r[e].verdict);
         assert_int_equal(one.status, r[e].status);
         assert_true(one.jmin_lower == r[e].jmin_lower && one.jmin_upper == r[e].jmin_upper);
+        assert_true(one.jmax_upper == r[e].jmax_upper && r[e].jmax_upper >= r[e].jmin_upper);
         assert_true(memcmp(one.witness_ref, r[e].witness_ref, sizeof one.witness_ref) == 0);
       }
     }
@@ -691,6 +705,39 @@ static void test_mesh_equals_single(void **s) {
       free(rb);
     }
     free(r);
+    hv_mesh_free(&m);
+  }
+}
+
+/* jmax_upper of straight elements (J constant): J itself, rounded up by a few
+ * ulps at most, on the sufficient test's path and on the loop's (exact=always);
+ * a flat (collapsed) one: 0 or just above; a skipped element: +inf */
+static void test_jmax_upper(void **s) {
+  hv_elemtype tri = {HV_TRI, 1, HV_LAGRANGE}, tet = {HV_TET, 1, HV_LAGRANGE};
+  double xt[6] = {0, 0, 3, 0, 0, 2}, xT[12] = {0, 0, 0, 2, 0, 0, 0, 3, 0, 0, 0, 5};
+  double flat[6] = {0, 0, 1, 1, 2, 2};
+  int ex;
+  (void)s;
+  for (ex = 0; ex <= (hv_have_gmp() ? 1 : 0); ex++) {
+    hv_result r = run(&tri, xt, NULL, ex ? HV_EXACT_ALWAYS : HV_EXACT_AUTO);
+    assert_true(r.jmax_upper >= 6 && r.jmax_upper <= 6 * (1 + 1e-12));
+    r = run(&tet, xT, NULL, ex ? HV_EXACT_ALWAYS : HV_EXACT_AUTO);
+    assert_true(r.jmax_upper >= 30 && r.jmax_upper <= 30 * (1 + 1e-12));
+    r = run(&tri, flat, NULL, ex ? HV_EXACT_ALWAYS : HV_EXACT_AUTO);
+    assert_int_equal(r.verdict, HV_INVALID);
+    assert_true(r.jmax_upper >= 0 && r.jmax_upper < 1e-12);
+  }
+  {
+    hv_mesh m;
+    char err[256];
+    size_t e;
+    assert_int_equal(hv_read_msh("tests/data/box-tet10-perturbed.msh", &m, err, sizeof err), 0);
+    hv_result *rr = malloc(sizeof(hv_result) * m.nelem);
+    assert_int_equal(hv_certify_mesh(ctx, &m, NULL, 1, rr), 0);
+    for (e = 0; e < m.nelem; e++)
+      if (rr[e].verdict == HV_SKIPPED) assert_true(rr[e].jmax_upper == INFINITY);
+      else assert_true(rr[e].jmax_upper >= rr[e].jmin_upper && rr[e].jmax_upper < INFINITY);
+    free(rr);
     hv_mesh_free(&m);
   }
 }
@@ -830,6 +877,7 @@ int main(void) {
     cmocka_unit_test(test_invariances),
     cmocka_unit_test(test_symmetries),
     cmocka_unit_test(test_float_vs_exact),
+    cmocka_unit_test(test_jmax_upper),
   };
   return cmocka_run_group_tests(tests, setup, teardown);
 }
