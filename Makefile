@@ -52,7 +52,8 @@ endif
 LIBSRC = src/bernstein.c src/elements.c src/jacobian.c src/exact.c src/certify.c \
          src/batch.c src/error.c src/tables_gen.c src/kernels_gen.c src/nurbs.c src/splits_gen.c \
          src/io/load.c src/io/detect.c src/io/msh.c src/io/vtk.c src/io/vtk_gen.c \
-         src/io/mfem_nurbs.c src/io/mfem_mesh.c src/io/cgns.c src/io/exodus.c
+         src/io/mfem_nurbs.c src/io/mfem_mesh.c src/io/cgns.c src/io/exodus.c \
+         src/io/write.c src/io/write_vtu.c src/io/write_msh.c src/io/write_pos.c
 LIBOBJ = $(LIBSRC:src/%.c=$(B)/obj/%.o)
 TESTS  = test_bernstein test_jacobian test_certify test_io_msh test_nurbs test_io_vtk test_families test_io_mfem_mesh test_fmt
 ifeq ($(CGNS),1)

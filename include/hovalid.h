@@ -432,6 +432,58 @@ int hv_have_exodus(void);
 int hv_read_mesh(const char *path, hv_mesh *mesh, hv_nurbs_mesh *nurbs, int *format, char *err,
                  size_t errlen);
 
+/* ---- Output files ----------------------------------------------------------- */
+
+/* Write a mesh with its results as a VTK XML unstructured grid (.vtu) for
+ * ParaView / VTK.  Cells in VTK's node order: the classic linear and quadratic
+ * cells where VTK has the same element, Lagrange cells (69-73) for the higher
+ * orders, Bezier cells (76-80) for basis HV_BEZIER, with the point array
+ * RationalWeights when the mesh has weights.  An element no VTK cell is (a
+ * curved pyramid -- VTK's are not Gmsh's --, nodes not at equispaced points,
+ * orders VTK's tables lack) becomes the straight cell of its corners; a type
+ * hovalid does not know, a poly-vertex of its nodes.  Per cell (CellData):
+ * hovalid_verdict (Int8: hv_verdict), hovalid_status (Int8: hv_status),
+ * hovalid_jmin_lower, hovalid_jmin_upper, hovalid_jmin_ratio (Float64:
+ * jmin_lower / jmax_upper rounded down, a proved lower bound of
+ * min J / max J when positive; NaN for skipped elements), hovalid_id (Int64:
+ * the element's tag).  DataArrays inline binary (base64, UInt64 headers).
+ * [in]  path  the file ("-": standard output); written beside itself and
+ *             renamed when complete: a failure leaves no partial file
+ * [in]  mesh  the mesh;  res: NULL (no results: skipped everywhere) or
+ *             mesh->nelem results (hv_certify_mesh)
+ * [in]  keep  NULL (every element), or per element nonzero to write it (then
+ *             only the nodes of written elements, in their order)
+ * [out] err   NULL, or a buffer of errlen bytes: "path: cannot write: why"
+ * Returns 0, HV_EINVAL (path or mesh NULL, a node index out of range),
+ * HV_EIO or HV_ENOMEM. */
+int hv_write_vtu(const char *path, const hv_mesh *mesh, const hv_result *res, const unsigned char *keep,
+                 char *err, size_t errlen);
+
+/* Write a mesh with its results as a Gmsh MSH 4.1 file: one entity per
+ * dimension, the elements with their tags (the mesh's tags when increasing
+ * and in 1..INT_MAX, else 1-based positions), and one $ElementData view per
+ * array of hv_write_vtu(), named the same.  Elements whose nodes Gmsh would
+ * read as another element (basis HV_BEZIER or HV_NODES_OTHER, order >= 2) are
+ * written as the straight element of their corners; elements of a type Gmsh
+ * lacks are left out.
+ * [in]  binary  0: ASCII, 1: binary (native byte order, size_t of 8 bytes)
+ * [in]  path, mesh, res, keep; [out] err: as hv_write_vtu()
+ * Returns 0, HV_EINVAL, HV_EIO, HV_ENOMEM, or HV_EUNSUPPORTED (more than
+ * INT_MAX elements without usable tags). */
+int hv_write_msh(const char *path, const hv_mesh *mesh, const hv_result *res, const unsigned char *keep,
+                 int binary, char *err, size_t errlen);
+
+/* Write the witness points of the invalid elements (witness_xyz; in the
+ * plane's z for a planar 2D mesh).
+ * [in]  pos   0: a .vtu of VTK vertices with CellData hovalid_id (Int64, the
+ *             element's tag) and hovalid_status (Int8); 1: a Gmsh list-based
+ *             view "hovalid_witnesses" of scalar points SP whose value is the
+ *             element's tag
+ * [in]  path, mesh; res: mesh->nelem results; [out] err: as hv_write_vtu()
+ * Returns 0, HV_EINVAL, HV_EIO or HV_ENOMEM. */
+int hv_write_witnesses(const char *path, int pos, const hv_mesh *mesh, const hv_result *res, char *err,
+                       size_t errlen);
+
 /* Certify every element of a mesh with OpenMP (identical results for any
  * thread count).  Elements whose dimension is below mesh->dim, or whose type is
  * not supported, get verdict HV_SKIPPED.  The 2D elements of a mesh that is not

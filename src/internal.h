@@ -297,6 +297,38 @@ int hv__certify_net(hv_workspace *ws, const hv__plan *pl, int lagrange, const do
                     const double *N, double err, double scale, int sexp, const double *tested,
                     hv_result *res);
 
+/* io/write.c: what the mesh writers share */
+#include <stdio.h>
+typedef struct {
+  FILE *f;
+  char *tmp;        /* the file while written (renamed to path when complete), or NULL */
+  const char *path;
+  int direct;       /* not a regular file (a FIFO, /dev/stdout): written as it goes */
+} hv__wfile;
+/* Opens path ("-": standard output) for writing through a temporary file
+ * beside it.  Returns 0, HV_EIO ("path: cannot write: why" in err), HV_ENOMEM. */
+int hv__wopen(hv__wfile *w, const char *path, char *err, size_t errlen);
+/* Closes w: with rc == 0, completes it (flush, rename); otherwise, or when
+ * that fails, removes the temporary file.  Returns rc, or HV_EIO. */
+int hv__wclose(hv__wfile *w, int rc, char *err, size_t errlen);
+/* The nodes of the elements kept (keep NULL: all): map[i] is node i's new
+ * 0-based index or SIZE_MAX (free() it); counts of nodes and elements kept. */
+int hv__wsubset(const hv_mesh *m, const unsigned char *keep, size_t **map, size_t *nnodes, size_t *nelem);
+/* the per-element arrays, named hv__warr_name[]: verdict, status, jmin_lower,
+ * jmin_upper, jmin_ratio (then the id, named hv__warr_name[HV__WNARR]) */
+#define HV__WNARR 5
+extern const char *const hv__warr_name[HV__WNARR + 1];
+void hv__wvalues(const hv_result *r, double v[HV__WNARR]);
+/* jmin_lower / jmax_upper rounded down (NaN when jmax_upper is not a positive finite bound) */
+double hv__jmin_ratio(const hv_result *r);
+/* the corner count of a Gmsh type (its first nodes) and the linear type of
+ * those corners; 0 for polygons, polyhedra, unknown types */
+int hv__wcorners(const hv__gmsh_type *g, int *linear_gmsh);
+/* the physical witness point of invalid element e (write_pos.c), and the
+ * witnesses as VTK vertices (write_vtu.c, for hv_write_witnesses) */
+void hv__witness_point(const hv_mesh *m, size_t e, const hv_result *r, double x[3]);
+int hv__write_witness_vtu(const char *path, const hv_mesh *m, const hv_result *res, char *err, size_t errlen);
+
 /* io/load.c: an input file into a fresh buffer (*buf, *len bytes, NUL after
  * them; free() it).  "-" reads standard input; a non-regular file is refused
  * without blocking.  Returns 0, HV_EIO (message "path: ..." in err) or

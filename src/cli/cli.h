@@ -37,6 +37,13 @@ typedef struct {
   int nkind;
   char kind[64][24];
   long long by_kind[64][4];
+  /* the worst elements (--list): the first `list` invalid and undecided ones, in file order */
+  struct hv__cli_worst {
+    char id[48], type[24];
+    int file, verdict, status;
+    double lo, hi, xyz[3];
+  } *winv, *wund;
+  int nwinv, nwund;
 } hv__cli_stats;
 
 /* what the command line asks for */
@@ -44,6 +51,9 @@ typedef struct {
   hv_options opt;
   int json, nthreads, nfiles;
   const char *csv; /* --elements=, or NULL */
+  const char *output, *extract, *witnesses; /* --output=, --extract=, --witnesses=, or NULL */
+  int binary;      /* --binary: .msh outputs in binary */
+  int list;        /* --list=N: worst elements in the summary */
   char **files;    /* nfiles input files (compacted in argv) */
 } hv__cli_args;
 

@@ -71,12 +71,23 @@ static int parse_int(const char *s, int *v, int lo, int hi) {
   return 0;
 }
 
+/* an output file name of option opt must end in one of two extensions */
+static int out_ext(const char *opt, const char *f, const char *x1, const char *x2) {
+  size_t n = strlen(f);
+  if (n > 4 && (!strcmp(f + n - 4, x1) || !strcmp(f + n - 4, x2))) return 0;
+  fprintf(stderr, "hovalid: %.*s needs a file name ending in %s or %s, not '%s'\n", (int)(strchr(opt, '=') - opt),
+          opt, x1, x2, f);
+  return -1;
+}
+
 int hv__cli_parse(int argc, char **argv, hv__cli_args *A) {
   hv_options opt;
   int json = 0, nthreads = 0, i, nfiles = 0;
   const char *csv = NULL;
   char **files = argv; /* file arguments are compacted in place: no allocation */
   hv_options_default(&opt);
+  memset(A, 0, sizeof *A);
+  A->list = 10;
   for (i = 1; i < argc; i++) {
     const char *a = argv[i];
     if (!strcmp(a, "-h") || !strcmp(a, "--help")) { fputs(usage, stdout); return 0; }
@@ -84,6 +95,13 @@ int hv__cli_parse(int argc, char **argv, hv__cli_args *A) {
     else if (!strcmp(a, "--json")) json = 1;
     else if (!strcmp(a, "--no-classify")) opt.classify = 0;
     else if (!strncmp(a, "--elements=", 11)) csv = a + 11;
+    else if (!strncmp(a, "--output=", 9)) { if (out_ext(a, a + 9, ".vtu", ".msh")) return 3; A->output = a + 9; }
+    else if (!strncmp(a, "--extract=", 10)) { if (out_ext(a, a + 10, ".vtu", ".msh")) return 3; A->extract = a + 10; }
+    else if (!strncmp(a, "--witnesses=", 12)) { if (out_ext(a, a + 12, ".vtu", ".pos")) return 3; A->witnesses = a + 12; }
+    else if (!strcmp(a, "--binary")) A->binary = 1;
+    else if (!strncmp(a, "--list=", 7)) {
+      if (parse_int(a + 7, &A->list, 0, 1000000)) { fprintf(stderr, "hovalid: --list needs a count >= 0, not '%s'\n", a + 7); return 3; }
+    }
     else if (!strcmp(a, "-j") && i + 1 < argc) {
       if (parse_int(argv[++i], &nthreads, 1, 1024)) { fprintf(stderr, "hovalid: -j needs a thread count >= 1, not '%s'\n", argv[i]); return 3; }
     } else if (!strncmp(a, "-j", 2) && a[2]) {
@@ -108,6 +126,10 @@ int hv__cli_parse(int argc, char **argv, hv__cli_args *A) {
     } else files[nfiles++] = argv[i];
   }
   if (!nfiles) { fputs("hovalid: no input file (see hovalid --help)\n", stderr); return 3; }
+  if (nfiles > 1 && (A->output || A->extract || A->witnesses)) {
+    fprintf(stderr, "hovalid: --output, --extract and --witnesses take one input file, not %d\n", nfiles);
+    return 3;
+  }
 
   A->opt = opt; A->json = json; A->nthreads = nthreads; A->nfiles = nfiles;
   A->csv = csv; A->files = files;

@@ -39,6 +39,47 @@ static void tally(hv__cli_stats *S, const hv_result *r) {
   if (r->exact) S->exact++;
 }
 
+/* one more invalid or undecided element for the summary's list */
+static void note_worst(hv__cli_stats *S, int list, int file, const char *id, const char *type, const hv_result *r) {
+  struct hv__cli_worst *w;
+  if (r->verdict == HV_INVALID && S->nwinv < list) w = &S->winv[S->nwinv++];
+  else if (r->verdict == HV_UNDECIDED && S->nwund < list) w = &S->wund[S->nwund++];
+  else return;
+  snprintf(w->id, sizeof w->id, "%s", id);
+  snprintf(w->type, sizeof w->type, "%s", type);
+  w->file = file; w->verdict = r->verdict; w->status = r->status;
+  w->lo = r->jmin_lower; w->hi = r->jmin_upper;
+  memcpy(w->xyz, r->witness_xyz, sizeof w->xyz);
+}
+
+/* --output, --extract, --witnesses of one mesh and its results */
+static int write_outputs(const hv__cli_args *A, const hv_mesh *m, const hv_result *all) {
+  char err[600];
+  int rc = 0;
+  unsigned char *keep = NULL;
+  size_t e;
+  if (A->output) {
+    size_t n = strlen(A->output);
+    rc = !strcmp(A->output + n - 4, ".vtu") ? hv_write_vtu(A->output, m, all, NULL, err, sizeof err)
+                                            : hv_write_msh(A->output, m, all, NULL, A->binary, err, sizeof err);
+  }
+  if (!rc && A->extract) {
+    size_t n = strlen(A->extract);
+    if (!(keep = malloc(m->nelem ? m->nelem : 1))) rc = HV_ENOMEM;
+    for (e = 0; !rc && e < m->nelem; e++) keep[e] = all[e].verdict == HV_INVALID || all[e].verdict == HV_UNDECIDED;
+    if (!rc) rc = !strcmp(A->extract + n - 4, ".vtu") ? hv_write_vtu(A->extract, m, all, keep, err, sizeof err)
+                                                      : hv_write_msh(A->extract, m, all, keep, A->binary, err, sizeof err);
+    free(keep);
+  }
+  if (!rc && A->witnesses) {
+    size_t n = strlen(A->witnesses);
+    rc = hv_write_witnesses(A->witnesses, !strcmp(A->witnesses + n - 4, ".pos"), m, all, err, sizeof err);
+  }
+  if (rc == HV_ENOMEM) fputs("hovalid: out of memory\n", stderr);
+  else if (rc) fprintf(stderr, "hovalid: %s\n", err[0] ? err : hv_strerror(rc));
+  return rc;
+}
+
 /* CSV rows: formatted with fmt.c's shortest round-trip digits into memory
  * (no stdio per field), a block's rows in parallel chunks, written in order:
  * the bytes do not depend on the thread count. */
@@ -132,7 +173,7 @@ static int csv_block(FILE *out, chunk_t *ch, const hv_mesh *m, size_t b0, size_t
 
 /* an MFEM NURBS file: every non-empty span of every patch is a row */
 static int run_nurbs(const char *path, hv_nurbs_mesh *pnm, hv_workspace *ws, const hv_options *opt, int nthreads,
-                     hv__cli_stats *S, FILE *out, chunk_t *ch, const char *csv, int multi) {
+                     hv__cli_stats *S, FILE *out, chunk_t *ch, const char *csv, int multi, int list, int file) {
   hv_nurbs_mesh nm = *pnm;
   int rc, i;
   /* every span of every patch, in one array; patches certified in parallel */
@@ -168,6 +209,13 @@ static int run_nurbs(const char *path, hv_nurbs_mesh *pnm, hv_workspace *ws, con
       const hv_result *r = &res[sidx];
       tally(S, r);
       if (kd < 64) S->by_kind[kd][r->verdict]++;
+      if (r->verdict == HV_INVALID || r->verdict == HV_UNDECIDED) {
+        int a = (int)(sidx % (size_t)ns[0]), b = (int)(sidx / (size_t)ns[0] % (size_t)ns[1]), c = (int)(sidx / ((size_t)ns[0] * ns[1]));
+        char id[48];
+        if (p->dim == 2) snprintf(id, sizeof id, "patch:%d:%d:%d", i + 1, a, b);
+        else snprintf(id, sizeof id, "patch:%d:%d:%d:%d", i + 1, a, b, c);
+        note_worst(S, list, file, id, kname, r);
+      }
       if (out) { /* rows one after another into one buffer, written every 1 MB */
         int a = (int)(sidx % (size_t)ns[0]), b = (int)(sidx / (size_t)ns[0] % (size_t)ns[1]), c = (int)(sidx / ((size_t)ns[0] * ns[1]));
         char *q;
@@ -203,7 +251,7 @@ int hv__cli_run(const hv__cli_args *A, hv__cli_stats *S) {
   hv_workspace *ws = NULL;
   FILE *out = NULL;
   char *tmpcsv = NULL; /* the CSV while it is written */
-  hv_result *res = NULL;  /* one block of results, reused */
+  hv_result *res_blk = NULL;  /* one block of results, reused */
   chunk_t *ch = NULL;     /* the CSV's rows of one block */
   const char *tname[NTYPE]; /* type names by Gmsh type */
   int status = 3;
@@ -233,8 +281,8 @@ int hv__cli_run(const hv__cli_args *A, hv__cli_stats *S) {
     fprintf(out, "element,type,verdict,jmin_lower,jmin_upper,witness,status,subdomains,exact%s\n",
             nfiles > 1 ? ",file" : "");
   }
-  res = malloc(sizeof(hv_result) * HV_CLI_BLOCK);
-  if (!res || (csv && !(ch = calloc(CSV_CHUNKS, sizeof *ch)))) { fputs("hovalid: out of memory\n", stderr); goto done; }
+  res_blk = malloc(sizeof(hv_result) * HV_CLI_BLOCK);
+  if (!res_blk || (A->list && (!(S->winv = calloc((size_t)A->list, sizeof *S->winv)) || !(S->wund = calloc((size_t)A->list, sizeof *S->wund)))) || (csv && !(ch = calloc(CSV_CHUNKS, sizeof *ch)))) { fputs("hovalid: out of memory\n", stderr); goto done; }
   for (i = 0; i < NTYPE; i++) {
     hv_elemtype t = {0, 0, 0};
     hv_type_from_gmsh(i, &t);
@@ -242,7 +290,7 @@ int hv__cli_run(const hv__cli_args *A, hv__cli_stats *S) {
   }
   /* Set-up, outside the certification time: fault the result buffer in and
    * start the OpenMP threads now (they are reused by every certification) */
-  memset(res, 1, sizeof(hv_result) * HV_CLI_BLOCK); /* not 0: GCC turns malloc + zeroing into calloc, which touches nothing */
+  memset(res_blk, 1, sizeof(hv_result) * HV_CLI_BLOCK); /* not 0: GCC turns malloc + zeroing into calloc, which touches nothing */
 #ifdef _OPENMP
   if (nthreads > 0) omp_set_num_threads(nthreads); /* -j holds for reading too */
 #pragma omp parallel
@@ -263,16 +311,27 @@ int hv__cli_run(const hv__cli_args *A, hv__cli_stats *S) {
     double t1 = now();
     S->tread += t1 - t0;
     if (fmt == HV_FMT_MFEM_NURBS) {
-      if (run_nurbs(files[i], &nm, ws, &opt, nthreads, S, out, ch, csv, nfiles > 1)) goto done;
+      if (A->output || A->extract || A->witnesses) {
+        fprintf(stderr, "hovalid: %s: --output, --extract and --witnesses do not write MFEM NURBS meshes yet\n", files[i]);
+        hv_nurbs_mesh_free(&nm); goto done;
+      }
+      if (run_nurbs(files[i], &nm, ws, &opt, nthreads, S, out, ch, csv, nfiles > 1, A->list, i)) goto done;
       continue;
     }
     /* blocks of results through one reused buffer: memory stays small and
      * the buffer stays in cache (a buffer of every result costs page faults) */
     size_t nblk = HV_CLI_BLOCK, b0, e;
+    hv_result *all = NULL; /* every result, for the output files */
+    if ((A->output || A->extract || A->witnesses) && !(all = malloc(sizeof(hv_result) * (m.nelem ? m.nelem : 1)))) {
+      fputs("hovalid: out of memory\n", stderr);
+      hv_mesh_free(&m); goto done;
+    }
     for (b0 = 0; b0 < m.nelem; b0 += nblk) {
       size_t nb = m.nelem - b0 < nblk ? m.nelem - b0 : nblk;
+      hv_result *res = all ? all + b0 : res_blk;
       t1 = now();
       if ((rc = hv_certify_mesh_range(ctx, &m, &opt, nthreads, b0, nb, res))) {
+        free(all);
         fprintf(stderr, "hovalid: %s: %s\n", files[i], hv_strerror(rc));
         hv_mesh_free(&m); goto done;
       }
@@ -313,15 +372,27 @@ int hv__cli_run(const hv__cli_args *A, hv__cli_stats *S) {
         }
         tally(S, r);
         S->by_type[gt][r->verdict]++;
+        if (r->verdict == HV_INVALID || r->verdict == HV_UNDECIDED) {
+          char id[48];
+          hv_elemtype t = {0, 0, 0};
+          hv_type_from_gmsh(m.gmsh_type[e], &t);
+          snprintf(id, sizeof id, "%lld", (long long)m.tag[e]);
+          note_worst(S, A->list, i, id, hv_type_name(&t), r);
+        }
         if (m.dim == 2 && !m.planar) S->surface++;
       }
       t1 = now();
       if (out && (rc = csv_block(out, ch, &m, b0, nb, res, tname, nfiles > 1 ? files[i] : NULL))) {
         if (rc == HV_ENOMEM) fputs("hovalid: out of memory\n", stderr);
         else fprintf(stderr, "hovalid: cannot write %s: %s\n", csv, strerror(errno));
-        hv_mesh_free(&m); goto done;
+        free(all); hv_mesh_free(&m); goto done;
       }
       if (out) S->tcsv += now() - t1;
+    }
+    if (all) {
+      rc = write_outputs(A, &m, all);
+      free(all);
+      if (rc) { hv_mesh_free(&m); goto done; }
     }
     hv_mesh_free(&m);
   }
@@ -341,7 +412,7 @@ done:
   if (out) fclose(out);
   if (tmpcsv) { unlink(tmpcsv); free(tmpcsv); }
   hv_context_free(ctx);
-  free(res);
+  free(res_blk);
   if (ch)
     for (i = 0; i < CSV_CHUNKS; i++) free(ch[i].buf);
   free(ch);

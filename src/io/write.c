@@ -1,0 +1,118 @@
+/* What the mesh writers (write_vtu.c, write_msh.c) share: a file written
+ * beside its destination and renamed there when complete, the nodes of the
+ * kept elements, and the per-element values of the results. */
+#define _POSIX_C_SOURCE 200809L
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <errno.h>
+#include <math.h>
+#include <unistd.h>
+#include <sys/stat.h>
+#include "internal.h"
+
+static void wfail(char *err, size_t errlen, const char *path, int e) {
+  if (err && errlen) snprintf(err, errlen, "%s: cannot write: %s", path, strerror(e));
+}
+
+int hv__wopen(hv__wfile *w, const char *path, char *err, size_t errlen) {
+  struct stat st;
+  size_t n = strlen(path);
+  int fd;
+  memset(w, 0, sizeof *w);
+  w->path = path;
+  if (!strcmp(path, "-")) { w->f = stdout; return 0; }
+  if (!stat(path, &st) && !S_ISREG(st.st_mode)) { /* /dev/stdout, a FIFO: written as it goes */
+    if (!(w->f = fopen(path, "wb"))) { wfail(err, errlen, path, errno); return HV_EIO; }
+    w->direct = 1;
+    return 0;
+  }
+  if (!(w->tmp = malloc(n + 16))) return HV_ENOMEM;
+  snprintf(w->tmp, n + 16, "%s.tmp-XXXXXX", path);
+  if ((fd = mkstemp(w->tmp)) < 0 || !(w->f = fdopen(fd, "wb"))) {
+    int e = errno;
+    if (fd >= 0) { close(fd); unlink(w->tmp); }
+    free(w->tmp); w->tmp = NULL;
+    wfail(err, errlen, path, e);
+    return HV_EIO;
+  }
+  { mode_t m = umask(022); umask(m); fchmod(fd, 0666 & ~m); } /* the mode fopen would give */
+  setvbuf(w->f, NULL, _IOFBF, 1 << 20);
+  return 0;
+}
+
+int hv__wclose(hv__wfile *w, int rc, char *err, size_t errlen) {
+  int e = 0;
+  if (!w->f) return rc;
+  if (w->f == stdout) {
+    if (!rc && (fflush(stdout) || ferror(stdout))) { wfail(err, errlen, w->path, errno); rc = HV_EIO; }
+    w->f = NULL;
+    return rc;
+  }
+  if (!rc && ferror(w->f)) { e = errno ? errno : EIO; rc = HV_EIO; }
+  if (fclose(w->f) && !rc) { e = errno; rc = HV_EIO; }
+  w->f = NULL;
+  if (w->tmp) {
+    if (!rc && rename(w->tmp, w->path)) { e = errno; rc = HV_EIO; }
+    if (rc) unlink(w->tmp);
+    free(w->tmp); w->tmp = NULL;
+  }
+  if (rc == HV_EIO && e) wfail(err, errlen, w->path, e);
+  return rc;
+}
+
+int hv__wsubset(const hv_mesh *m, const unsigned char *keep, size_t **map, size_t *nnodes, size_t *nelem) {
+  size_t e, i, nn = 0, ne = 0, *mp;
+  if (!(mp = malloc(sizeof(size_t) * (m->nnodes ? m->nnodes : 1)))) return HV_ENOMEM;
+  for (i = 0; i < m->nnodes; i++) mp[i] = keep ? SIZE_MAX : i;
+  for (e = 0; e < m->nelem; e++) {
+    if (keep && !keep[e]) continue;
+    ne++;
+    if (keep)
+      for (i = m->conn_ptr[e]; i < m->conn_ptr[e + 1]; i++) {
+        if (m->conn[i] >= m->nnodes) { free(mp); return HV_EINVAL; }
+        mp[m->conn[i]] = 0;
+      }
+  }
+  if (!keep) /* every node index in range: a hand-built mesh could have others */
+    for (i = 0; i < (m->nelem ? m->conn_ptr[m->nelem] : 0); i++)
+      if (m->conn[i] >= m->nnodes) { free(mp); return HV_EINVAL; }
+  if (keep) { /* numbered in the input's order */
+    for (i = 0; i < m->nnodes; i++) if (mp[i] != SIZE_MAX) mp[i] = nn++;
+  } else nn = m->nnodes;
+  *map = mp; *nnodes = nn; *nelem = ne;
+  return 0;
+}
+
+double hv__jmin_ratio(const hv_result *r) {
+  double q;
+  if (r->verdict == HV_SKIPPED || !(r->jmax_upper > 0) || r->jmax_upper == INFINITY || isnan(r->jmin_lower))
+    return NAN;
+  q = r->jmin_lower / r->jmax_upper;
+  /* rounded down: a lower bound of min J / max J when positive */
+  return q > 0 ? nextafter(q, 0) : q;
+}
+
+void hv__wvalues(const hv_result *r, double v[HV__WNARR]) {
+  v[0] = r ? r->verdict : HV_SKIPPED;
+  v[1] = r ? r->status : HV_ST_UNSUPPORTED;
+  v[2] = r ? r->jmin_lower : -INFINITY;
+  v[3] = r ? r->jmin_upper : INFINITY;
+  v[4] = r ? hv__jmin_ratio(r) : NAN;
+}
+
+const char *const hv__warr_name[HV__WNARR + 1] = {"hovalid_verdict", "hovalid_status", "hovalid_jmin_lower",
+                                                  "hovalid_jmin_upper", "hovalid_jmin_ratio", "hovalid_id"};
+
+int hv__wcorners(const hv__gmsh_type *g, int *linear_gmsh) {
+  static const struct { const char *pre; int n, gm; } sh[] = {
+    {"Triangle", 3, 2}, {"Quadrilateral", 4, 3}, {"Tetrahedron", 4, 4},
+    {"Hexahedron", 8, 5}, {"Prism", 6, 6}, {"Pyramid", 5, 7}, {"Line", 2, 1}, {"Point", 1, 15}};
+  unsigned i;
+  for (i = 0; g && i < sizeof sh / sizeof sh[0]; i++)
+    if (!strncmp(g->name, sh[i].pre, strlen(sh[i].pre)) && g->nnodes >= sh[i].n) {
+      if (linear_gmsh) *linear_gmsh = sh[i].gm;
+      return sh[i].n;
+    }
+  return 0;
+}

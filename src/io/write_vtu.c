@@ -1,0 +1,230 @@
+/* Writer of VTK XML unstructured grids (.vtu): the mesh with hovalid's
+ * per-element results as CellData.  DataArrays are inline binary (base64 of
+ * a UInt64 byte count and the values, native byte order, one line), which VTK,
+ * ParaView and hovalid's own reader read. */
+#define _POSIX_C_SOURCE 200809L
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <stdint.h>
+#include <math.h>
+#include "internal.h"
+
+enum { VTK_VERTEX = 1, VTK_POLY_VERTEX = 2, VTK_LINE = 3, VTK_LAGRANGE_CURVE = 68, VTK_BEZIER_CURVE = 75 };
+
+/* base64 of a stream of bytes, on one line (VTK's reader takes no line breaks inside) */
+typedef struct {
+  FILE *f;
+  unsigned char in[3];
+  int nin, col;
+} b64_t;
+
+static void b64_flush3(b64_t *b, int n) {
+  static const char A[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  unsigned char *s = b->in;
+  char o[4];
+  o[0] = A[s[0] >> 2];
+  o[1] = A[((s[0] & 3) << 4) | (n > 1 ? s[1] >> 4 : 0)];
+  o[2] = n > 1 ? A[((s[1] & 15) << 2) | (n > 2 ? s[2] >> 6 : 0)] : '=';
+  o[3] = n > 2 ? A[s[2] & 63] : '=';
+  fwrite(o, 1, 4, b->f);
+  b->col += 4;
+  b->nin = 0;
+}
+static void b64_put(b64_t *b, const void *p, size_t n) {
+  const unsigned char *c = p;
+  while (n--) {
+    b->in[b->nin++] = *c++;
+    if (b->nin == 3) b64_flush3(b, 3);
+  }
+}
+static void b64_end(b64_t *b) {
+  if (b->nin) { memset(b->in + b->nin, 0, 3 - (size_t)b->nin); b64_flush3(b, b->nin); }
+  if (b->col) fputc('\n', b->f);
+  b->col = 0;
+}
+
+/* the VTK cell of element e: type, point count, and VTK point k = Gmsh node
+ * perm[k] (NULL: the first np nodes in order) */
+static void vtk_cell(const hv_mesh *m, size_t e, int *vt, int *np, const unsigned char **perm) {
+  int g = m->gmsh_type[e], nn = (int)(m->conn_ptr[e + 1] - m->conn_ptr[e]);
+  int basis = m->basis ? m->basis[e] : HV_LAGRANGE, i, best = -1;
+  const hv__gmsh_type *gt = g > 0 ? hv__gmsh_find(g) : NULL;
+  *perm = NULL;
+  if (!gt || gt->nnodes != nn) { *vt = VTK_POLY_VERTEX; *np = nn; return; } /* a type hovalid does not know */
+  if (gt->dim == 0) { *vt = VTK_VERTEX; *np = 1; return; }
+  if (gt->dim == 1) { /* Gmsh's and VTK's curves: the ends, then the inner nodes in order */
+    *vt = gt->order == 1 ? VTK_LINE : basis == HV_BEZIER ? VTK_BEZIER_CURVE : VTK_LAGRANGE_CURVE;
+    *np = nn;
+    return;
+  }
+  if (basis != HV_NODES_OTHER)
+    for (i = 0; i < hv__vtk_ntypes; i++) {
+      const hv__vtk_type *v = &hv__vtk_types[i];
+      if (v->gmsh != g || v->npts != nn) continue;
+      if (basis == HV_BEZIER && gt->order > 1) { if (v->basis == HV_BEZIER) { best = i; break; } }
+      else if (v->basis != HV_BEZIER && (best < 0 || v->vtk < 68)) best = i; /* classic cells first */
+    }
+  if (best >= 0) { *vt = hv__vtk_types[best].vtk; *np = nn; *perm = hv__vtk_types[best].perm; return; }
+  /* no VTK cell is this element (VTK's curved pyramids are not Gmsh's; nodes
+   * not at equispaced points; orders VTK's tables here lack): the straight
+   * cell of its corners, never a wrong curved one */
+  {
+    int lin, nc = hv__wcorners(gt, &lin);
+    static const int vlin[16] = {0, VTK_LINE, 5, 9, 10, 12, 13, 14, 0, 0, 0, 0, 0, 0, 0, VTK_VERTEX};
+    if (!nc) { *vt = VTK_POLY_VERTEX; *np = nn; return; }
+    *vt = vlin[lin]; *np = nc;
+  }
+}
+
+static const char *endian(void) {
+  const uint16_t one = 1;
+  return *(const unsigned char *)&one ? "LittleEndian" : "BigEndian";
+}
+
+static void head(FILE *f, const char *type, const char *name, int ncomp) {
+  fprintf(f, "<DataArray type=\"%s\" Name=\"%s\"", type, name);
+  if (ncomp > 1) fprintf(f, " NumberOfComponents=\"%d\"", ncomp);
+  fprintf(f, " format=\"binary\">\n");
+}
+
+int hv_write_vtu(const char *path, const hv_mesh *m, const hv_result *res, const unsigned char *keep,
+                 char *err, size_t errlen) {
+  hv__wfile w;
+  size_t *map = NULL, nn, ne, e, i, tot = 0;
+  uint64_t nb;
+  int rc, a, vt, np;
+  const unsigned char *perm;
+  b64_t b;
+  FILE *f;
+  if (err && errlen) err[0] = 0;
+  if (!path || !m || (m->nelem && (!m->conn_ptr || !m->gmsh_type || !m->tag)) || (m->nnodes && !m->xyz))
+    return HV_EINVAL;
+  for (e = 0; e < m->nelem; e++)
+    if (m->conn_ptr[e + 1] < m->conn_ptr[e]) return HV_EINVAL;
+  if ((rc = hv__wsubset(m, keep, &map, &nn, &ne))) return rc;
+  for (e = 0; e < m->nelem; e++)
+    if (!keep || keep[e]) { vtk_cell(m, e, &vt, &np, &perm); tot += (size_t)np; }
+  if ((rc = hv__wopen(&w, path, err, errlen))) { free(map); return rc; }
+  f = w.f;
+  b.f = f; b.nin = 0; b.col = 0;
+  fprintf(f, "<?xml version=\"1.0\"?>\n<!-- written by hovalid %s -->\n"
+             "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"%s\" header_type=\"UInt64\">\n"
+             "<UnstructuredGrid>\n<Piece NumberOfPoints=\"%zu\" NumberOfCells=\"%zu\">\n",
+          HV_VERSION, endian(), nn, ne);
+  if (m->weights) {
+    fprintf(f, "<PointData RationalWeights=\"RationalWeights\">\n");
+    head(f, "Float64", "RationalWeights", 1);
+    nb = (uint64_t)nn * 8; b64_put(&b, &nb, 8);
+    for (i = 0; i < m->nnodes; i++) if (map[i] != SIZE_MAX) b64_put(&b, &m->weights[i], 8);
+    b64_end(&b);
+    fprintf(f, "</DataArray>\n</PointData>\n");
+  }
+  fprintf(f, "<CellData Scalars=\"hovalid_verdict\">\n");
+  for (a = 0; a <= HV__WNARR; a++) {
+    int sz = a < 2 ? 1 : 8;
+    head(f, a < 2 ? "Int8" : a < HV__WNARR ? "Float64" : "Int64", hv__warr_name[a], 1);
+    nb = (uint64_t)ne * (uint64_t)sz; b64_put(&b, &nb, 8);
+    for (e = 0; e < m->nelem; e++) {
+      double v[HV__WNARR];
+      if (keep && !keep[e]) continue;
+      hv__wvalues(res ? &res[e] : NULL, v);
+      if (a < 2) { int8_t c = (int8_t)v[a]; b64_put(&b, &c, 1); }
+      else if (a < HV__WNARR) b64_put(&b, &v[a], 8);
+      else { int64_t id = m->tag[e]; b64_put(&b, &id, 8); }
+    }
+    b64_end(&b);
+    fprintf(f, "</DataArray>\n");
+  }
+  fprintf(f, "</CellData>\n<Points>\n");
+  head(f, "Float64", "Points", 3);
+  nb = (uint64_t)nn * 24; b64_put(&b, &nb, 8);
+  for (i = 0; i < m->nnodes; i++) if (map[i] != SIZE_MAX) b64_put(&b, &m->xyz[3 * i], 24);
+  b64_end(&b);
+  fprintf(f, "</DataArray>\n</Points>\n<Cells>\n");
+  head(f, "Int64", "connectivity", 1);
+  nb = (uint64_t)tot * 8; b64_put(&b, &nb, 8);
+  for (e = 0; e < m->nelem; e++) {
+    const size_t *cn = m->conn + m->conn_ptr[e];
+    if (keep && !keep[e]) continue;
+    vtk_cell(m, e, &vt, &np, &perm);
+    for (a = 0; a < np; a++) { int64_t k = (int64_t)map[cn[perm ? perm[a] : a]]; b64_put(&b, &k, 8); }
+  }
+  b64_end(&b);
+  fprintf(f, "</DataArray>\n");
+  head(f, "Int64", "offsets", 1);
+  nb = (uint64_t)ne * 8; b64_put(&b, &nb, 8);
+  tot = 0;
+  for (e = 0; e < m->nelem; e++) {
+    int64_t o;
+    if (keep && !keep[e]) continue;
+    vtk_cell(m, e, &vt, &np, &perm);
+    tot += (size_t)np; o = (int64_t)tot;
+    b64_put(&b, &o, 8);
+  }
+  b64_end(&b);
+  fprintf(f, "</DataArray>\n");
+  head(f, "UInt8", "types", 1);
+  nb = (uint64_t)ne; b64_put(&b, &nb, 8);
+  for (e = 0; e < m->nelem; e++) {
+    uint8_t t;
+    if (keep && !keep[e]) continue;
+    vtk_cell(m, e, &vt, &np, &perm);
+    t = (uint8_t)vt; b64_put(&b, &t, 1);
+  }
+  b64_end(&b);
+  fprintf(f, "</DataArray>\n</Cells>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n");
+  free(map);
+  return hv__wclose(&w, 0, err, errlen);
+}
+
+int hv__write_witness_vtu(const char *path, const hv_mesh *m, const hv_result *res, char *err, size_t errlen) {
+  hv__wfile w;
+  size_t e, n = 0, k;
+  uint64_t nb;
+  int rc;
+  b64_t b;
+  FILE *f;
+  for (e = 0; e < m->nelem; e++) n += res[e].verdict == HV_INVALID;
+  if ((rc = hv__wopen(&w, path, err, errlen))) return rc;
+  f = w.f;
+  b.f = f; b.nin = 0; b.col = 0;
+  fprintf(f, "<?xml version=\"1.0\"?>\n<!-- witness points of invalid elements, written by hovalid %s -->\n"
+             "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"%s\" header_type=\"UInt64\">\n"
+             "<UnstructuredGrid>\n<Piece NumberOfPoints=\"%zu\" NumberOfCells=\"%zu\">\n<CellData>\n",
+          HV_VERSION, endian(), n, n);
+  head(f, "Int64", "hovalid_id", 1);
+  nb = (uint64_t)n * 8; b64_put(&b, &nb, 8);
+  for (e = 0; e < m->nelem; e++)
+    if (res[e].verdict == HV_INVALID) { int64_t id = m->tag[e]; b64_put(&b, &id, 8); }
+  b64_end(&b);
+  fprintf(f, "</DataArray>\n");
+  head(f, "Int8", "hovalid_status", 1);
+  nb = (uint64_t)n; b64_put(&b, &nb, 8);
+  for (e = 0; e < m->nelem; e++)
+    if (res[e].verdict == HV_INVALID) { int8_t s = (int8_t)res[e].status; b64_put(&b, &s, 1); }
+  b64_end(&b);
+  fprintf(f, "</DataArray>\n</CellData>\n<Points>\n");
+  head(f, "Float64", "Points", 3);
+  nb = (uint64_t)n * 24; b64_put(&b, &nb, 8);
+  for (e = 0; e < m->nelem; e++)
+    if (res[e].verdict == HV_INVALID) { double x[3]; hv__witness_point(m, e, &res[e], x); b64_put(&b, x, 24); }
+  b64_end(&b);
+  fprintf(f, "</DataArray>\n</Points>\n<Cells>\n");
+  head(f, "Int64", "connectivity", 1);
+  nb = (uint64_t)n * 8; b64_put(&b, &nb, 8);
+  for (k = 0; k < n; k++) { int64_t v = (int64_t)k; b64_put(&b, &v, 8); }
+  b64_end(&b);
+  fprintf(f, "</DataArray>\n");
+  head(f, "Int64", "offsets", 1);
+  b64_put(&b, &nb, 8);
+  for (k = 0; k < n; k++) { int64_t v = (int64_t)k + 1; b64_put(&b, &v, 8); }
+  b64_end(&b);
+  fprintf(f, "</DataArray>\n");
+  head(f, "UInt8", "types", 1);
+  nb = (uint64_t)n; b64_put(&b, &nb, 8);
+  for (k = 0; k < n; k++) { uint8_t t = VTK_VERTEX; b64_put(&b, &t, 1); }
+  b64_end(&b);
+  fprintf(f, "</DataArray>\n</Cells>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n");
+  return hv__wclose(&w, 0, err, errlen);
+}
