@@ -55,7 +55,7 @@ LIBSRC = src/bernstein.c src/elements.c src/jacobian.c src/exact.c src/certify.c
          src/io/mfem_nurbs.c src/io/mfem_mesh.c src/io/cgns.c src/io/exodus.c \
          src/io/write.c src/io/write_vtu.c src/io/write_msh.c src/io/write_pos.c
 LIBOBJ = $(LIBSRC:src/%.c=$(B)/obj/%.o)
-TESTS  = test_bernstein test_jacobian test_certify test_io_msh test_nurbs test_io_vtk test_families test_io_mfem_mesh test_fmt
+TESTS  = test_bernstein test_jacobian test_certify test_io_msh test_nurbs test_io_vtk test_families test_io_mfem_mesh test_fmt test_io_write
 ifeq ($(CGNS),1)
   TESTS += test_io_cgns
 endif

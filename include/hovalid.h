@@ -463,9 +463,9 @@ int hv_write_vtu(const char *path, const hv_mesh *mesh, const hv_result *res, co
  * dimension, the elements with their tags (the mesh's tags when increasing
  * and in 1..INT_MAX, else 1-based positions), and one $ElementData view per
  * array of hv_write_vtu(), named the same.  Elements whose nodes Gmsh would
- * read as another element (basis HV_BEZIER or HV_NODES_OTHER, order >= 2) are
- * written as the straight element of their corners; elements of a type Gmsh
- * lacks are left out.
+ * read as another element (basis HV_BEZIER, rational or not: .msh has no
+ * weights; HV_NODES_OTHER of order >= 2) are written as the straight element
+ * of their corners; elements of a type Gmsh lacks are left out.
  * [in]  binary  0: ASCII, 1: binary (native byte order, size_t of 8 bytes)
  * [in]  path, mesh, res, keep; [out] err: as hv_write_vtu()
  * Returns 0, HV_EINVAL, HV_EIO, HV_ENOMEM, or HV_EUNSUPPORTED (more than

@@ -448,5 +448,8 @@ echo keep > "$T/k.csv"
 "$HV" --elements="$T/k.csv" tests/data/box-tet10-v41-bin.msh tests/data/bad/truncated.msh > /dev/null 2>&1; rc=$?
 if [ $rc = 3 ] && [ "$(cat "$T/k.csv")" = keep ] && [ -z "$(ls "$T" | grep 'k.csv.tmp')" ]; then ok; else ko "later bad file: exit $rc, CSV '$(head -c 80 "$T/k.csv")'"; fi
 
+# --output, --extract, --witnesses, --list (tests/output_test.sh)
+. tests/output_test.sh
+
 echo "cli: $pass passed, $failn failed"
 [ "$failn" = 0 ]

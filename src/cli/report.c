@@ -25,6 +25,58 @@ const char *hv__cli_mfem_geom_name(int g) {
 }
 
 
+/* a JSON string: quotes, backslashes and control characters escaped */
+static void json_str(const char *t) {
+  putchar('"');
+  for (; *t; t++) {
+    unsigned char c = (unsigned char)*t;
+    if (c == '"' || c == '\\') printf("\\%c", c);
+    else if (c < 0x20) printf("\\u%04x", c);
+    else putchar(c);
+  }
+  putchar('"');
+}
+
+static void json_num(double x) {
+  char b[40];
+  if (!isfinite(x)) { fputs("null", stdout); return; }
+  fmt_g(b, sizeof b, x);
+  fputs(b, stdout);
+}
+
+/* the worst elements, invalid then undecided, at most list of them, then how many more */
+static void report_worst(const hv__cli_args *A, const hv__cli_stats *S, int json) {
+  long long more = S->n[HV_INVALID] + S->n[HV_UNDECIDED];
+  int k, shown = 0;
+  for (k = 0; k < S->nwinv + S->nwund && shown < A->list; k++, shown++) {
+    const struct hv__cli_worst *w = k < S->nwinv ? &S->winv[k] : &S->wund[k - S->nwinv];
+    char lo[40], hi[40];
+    fmt_g(lo, sizeof lo, w->lo); fmt_g(hi, sizeof hi, w->hi);
+    if (json) {
+      printf("%s{", k ? ", " : "");
+      if (A->nfiles > 1) { printf("\"file\": "); json_str(A->files[w->file]); printf(", "); }
+      printf("\"id\": "); json_str(w->id);
+      printf(", \"type\": \"%s\", \"verdict\": \"%s\", \"status\": \"%s\", \"jmin_lower\": ", w->type,
+             hv_verdict_name(w->verdict), hv_status_name(w->status));
+      json_num(w->lo); printf(", \"jmin_upper\": "); json_num(w->hi);
+      if (w->verdict == HV_INVALID) {
+        printf(", \"witness\": ["); json_num(w->xyz[0]); printf(", "); json_num(w->xyz[1]); printf(", ");
+        json_num(w->xyz[2]); printf("]");
+      }
+      printf("}");
+    } else {
+      if (!k) printf("  worst elements (invalid, then undecided, in file order):\n");
+      printf("    %s%s%s %s %s, min J in [%s, %s]", A->nfiles > 1 ? A->files[w->file] : "", A->nfiles > 1 ? ": " : "",
+             w->id, w->type, hv_status_name(w->status), lo, hi);
+      if (w->verdict == HV_INVALID) printf(", J <= 0 at (%.17g, %.17g, %.17g)", w->xyz[0], w->xyz[1], w->xyz[2]);
+      printf("\n");
+    }
+  }
+  more -= shown;
+  if (json) printf("], \"worst_more\": %lld", more);
+  else if (shown && more > 0) printf("    ... and %lld more\n", more);
+}
+
 void hv__cli_report(const hv__cli_args *A, const hv__cli_stats *S) {
   int json = A->json, nfiles = A->nfiles;
   const char *csv = A->csv;
@@ -33,7 +85,7 @@ void hv__cli_report(const hv__cli_args *A, const hv__cli_stats *S) {
   char lo[40], hi[40];
   fmt_g(lo, sizeof lo, cert ? S->jlo : NAN); fmt_g(hi, sizeof hi, cert ? S->jhi : NAN);
   if (json) {
-    printf("{\"elements\": %lld, \"certified\": %lld, \"valid\": %lld, \"invalid\": %lld, \"undecided\": %lld, \"skipped\": %lld",
+    printf("{\"schema\": \"hovalid-summary/1\", \"elements\": %lld, \"certified\": %lld, \"valid\": %lld, \"invalid\": %lld, \"undecided\": %lld, \"skipped\": %lld",
            total, cert, S->n[0], S->n[1], S->n[2], S->n[3]);
     printf(", \"reversed\": %lld, \"tangled\": %lld, \"collapsed\": %lld, \"degenerate\": %lld",
            S->st[HV_ST_REVERSED], S->st[HV_ST_TANGLED], S->st[HV_ST_COLLAPSED], S->st[HV_ST_DEGENERATE]);
@@ -99,7 +151,9 @@ void hv__cli_report(const hv__cli_args *A, const hv__cli_stats *S) {
       printf("%s\"%s\": {\"lower_dimension\": %lld, \"unsupported\": %lld}", g ? ", " : "", nm ? nm : "?",
              low ? S->exo_n[g] : 0, low ? 0 : S->exo_n[g]);
     }
-    printf("}}\n");
+    printf("}, \"worst\": [");
+    report_worst(A, S, 1);
+    printf("}\n");
   } else {
     printf("hovalid %s: %d file%s, %lld elements: %lld certified, %lld skipped\n", HV_VERSION, nfiles,
            nfiles > 1 ? "s" : "", total, cert, S->n[3]);
@@ -154,5 +208,6 @@ void hv__cli_report(const hv__cli_args *A, const hv__cli_stats *S) {
     if (S->tcert > 0 && cert) printf(" (%.3g elements/s)", (double)cert / S->tcert);
     if (csv) printf(", CSV %.3f s", S->tcsv);
     printf("\n");
+    report_worst(A, S, 0);
   }
 }

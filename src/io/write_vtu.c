@@ -62,7 +62,8 @@ static void vtk_cell(const hv_mesh *m, size_t e, int *vt, int *np, const unsigne
     for (i = 0; i < hv__vtk_ntypes; i++) {
       const hv__vtk_type *v = &hv__vtk_types[i];
       if (v->gmsh != g || v->npts != nn) continue;
-      if (basis == HV_BEZIER && gt->order > 1) { if (v->basis == HV_BEZIER) { best = i; break; } }
+      /* Bezier cells even of order 1: a rational one is not its straight cell */
+      if (basis == HV_BEZIER) { if (v->basis == HV_BEZIER) { best = i; break; } }
       else if (v->basis != HV_BEZIER && (best < 0 || v->vtk < 68)) best = i; /* classic cells first */
     }
   if (best >= 0) { *vt = hv__vtk_types[best].vtk; *np = nn; *perm = hv__vtk_types[best].perm; return; }

@@ -1,0 +1,113 @@
+# The annotated outputs (--output, --extract, --witnesses) and the worst-element
+# list (--list, --json's "worst").  Sourced by tests/cli_test.sh: uses its $HV,
+# $T, ok and ko.  Needs python3 (standard library: tests/output_check.py reads
+# the arrays); without it only the checks by hovalid itself run.
+PY=; command -v python3 > /dev/null && PY=python3
+
+# file, then 1 when re-certifying the .vtu / .msh must give the same rows
+# (0 where an element is written as the straight cell of its corners: curved
+# pyramids in .vtu, Bezier elements in .msh, MFEM Gauss-Lobatto nodes)
+while read -r f vx mx; do
+  for out in vtu msh mshb; do
+    ext=$out; bin=; exact=$vx
+    [ $out = mshb ] && { ext=msh; bin=--binary; }
+    [ $ext = msh ] && exact=$mx
+    rm -f "$T/o.csv" "$T/o.$ext" "$T/b.csv"
+    "$HV" --list=0 $bin --elements="$T/o.csv" --output="$T/o.$ext" "$f" > "$T/o.out" 2> "$T/err"; rc=$?
+    if [ $rc -le 2 ] && [ -s "$T/o.$ext" ] && [ -z "$(ls "$T" | grep 'tmp-')" ]; then ok; else ko "$f --output=.$ext $bin: exit $rc, $(head -c 300 "$T/err")"; continue; fi
+    # the same summary as without --output
+    "$HV" --list=0 "$f" 2>&1 | grep -v '^  time:' > "$T/plain.out"
+    if grep -v '^  time:' "$T/o.out" | cmp -s - "$T/plain.out"; then ok; else ko "$f --output=.$ext: the summary differs"; fi
+    if [ -n "$PY" ]; then
+      if $PY tests/output_check.py "$T/o.$ext" "$T/o.csv" > "$T/chk" 2>&1; then ok; else ko "$f .$ext $bin arrays: $(head -c 400 "$T/chk")"; fi
+    fi
+    # read back by hovalid: the same certified rows (ids: .vtu positions and
+    # .msh tags may differ from the input's ids, hovalid_id keeps them)
+    if [ "$exact" = 1 ]; then
+      "$HV" --list=0 --elements="$T/b.csv" "$T/o.$ext" > /dev/null 2> "$T/err"; rc2=$?
+      # .msh: elements in blocks by type; the ids (tags, or positions) keep the input's order
+      tail -n +2 "$T/o.csv" | sort -t, -k1,1n -s | cut -d, -f2- > "$T/o.cut"
+      tail -n +2 "$T/b.csv" | sort -t, -k1,1n -s | cut -d, -f2- > "$T/b.cut"
+      if [ $rc2 = $rc ] && cmp -s "$T/o.cut" "$T/b.cut"; then ok
+      else ko "$f: re-certified .$ext $bin differs (exit $rc2 vs $rc): $(diff "$T/o.cut" "$T/b.cut" | head -4)"; fi
+    fi
+  done
+  # --extract: the invalid and undecided elements only, their rows unchanged
+  for ext in vtu msh; do
+    rm -f "$T/x.$ext"
+    "$HV" --list=0 --elements="$T/o.csv" --extract="$T/x.$ext" "$f" > /dev/null 2> "$T/err"; rc=$?
+    grep -E ',(invalid|undecided),' "$T/o.csv" > "$T/bad.rows"
+    if [ -s "$T/bad.rows" ]; then
+      if [ $rc -le 2 ] && [ -s "$T/x.$ext" ]; then ok; else ko "$f --extract=.$ext: exit $rc, $(head -c 300 "$T/err")"; continue; fi
+      if [ -n "$PY" ]; then
+        { head -n 1 "$T/o.csv"; cat "$T/bad.rows"; } > "$T/bad.csv"
+        if $PY tests/output_check.py "$T/x.$ext" "$T/bad.csv" --subset > "$T/chk" 2>&1; then ok; else ko "$f --extract=.$ext arrays: $(head -c 400 "$T/chk")"; fi
+      fi
+      if [ "$vx" = 1 ] && [ $ext = vtu ] || [ "$mx" = 1 ] && [ $ext = msh ]; then
+        "$HV" --list=0 --elements="$T/b.csv" "$T/x.$ext" > /dev/null 2>&1
+        sort -t, -k1,1n -s "$T/bad.rows" | cut -d, -f2- > "$T/o.cut"; tail -n +2 "$T/b.csv" | sort -t, -k1,1n -s | cut -d, -f2- > "$T/b.cut"
+        if cmp -s "$T/o.cut" "$T/b.cut"; then ok; else ko "$f: re-certified extract .$ext differs"; fi
+      fi
+    fi
+  done
+  # --witnesses: one point per invalid element
+  ninv=$(grep -c ',invalid,' "$T/o.csv")
+  "$HV" --list=0 --witnesses="$T/w.pos" "$f" > /dev/null 2>&1
+  if [ "$(grep -c '^SP(' "$T/w.pos")" = "$ninv" ]; then ok; else ko "$f --witnesses=.pos: $(grep -c '^SP(' "$T/w.pos") points, $ninv invalid"; fi
+  "$HV" --list=0 --witnesses="$T/w.vtu" "$f" > /dev/null 2>&1
+  "$HV" --json "$T/w.vtu" > "$T/w.json" 2>&1
+  if [ "$(field skipped "$T/w.json")" = "$ninv" ]; then ok; else ko "$f --witnesses=.vtu: $(head -c 200 "$T/w.json")"; fi
+done <<EOF2
+tests/data/box-tet10-perturbed.msh 1 1
+tests/data/cube-hex27-perturbed.msh 1 1
+tests/data/slab-prism18-perturbed.msh 1 1
+tests/data/disk-tri10-perturbed.msh 1 1
+tests/data/square-quad9-perturbed.msh 1 1
+tests/data/quad8.msh 1 1
+tests/data/families-3d.msh 0 1
+tests/data/vtk/bezier-tri-p3-bin-rational.vtu 1 0
+tests/data/vtk/bezier-hex-p2-ascii.vtu 1 0
+tests/data/vtk/bezier-wedge-p2-bin-rational.vtu 1 0
+tests/data/vtk/lagrange-tet-p3-bin.vtu 1 1
+tests/data/vtk/lagrange-tri-p4-ascii.vtu 1 1
+tests/data/mfem/mixed-3d-p2.mesh 1 1
+tests/data/mfem/quad-p2-pos.mesh 1 0
+tests/data/mfem/hex-p3-u.mesh 0 0
+EOF2
+
+# the worst elements: 10 by default, then how many more; --list=0: none
+"$HV" tests/data/box-tet10-perturbed.msh > "$T/l.out" 2>&1
+if [ "$(grep -c '^    [0-9]* tet10 tangled, min J in \[' "$T/l.out")" = 10 ] && grep -q '^    \.\.\. and 120 more$' "$T/l.out" \
+   && grep '^    204 tet10 tangled' "$T/l.out" | grep -q 'J <= 0 at ('; then ok; else ko "--list default: $(grep -A3 worst "$T/l.out")"; fi
+"$HV" --list=0 tests/data/box-tet10-perturbed.msh > "$T/l.out" 2>&1
+if ! grep -q 'worst' "$T/l.out"; then ok; else ko "--list=0 still lists"; fi
+"$HV" --list=200 tests/data/box-tet10-perturbed.msh > "$T/l.out" 2>&1
+if [ "$(grep -c '^    [0-9]* tet10 tangled' "$T/l.out")" = 130 ] && ! grep -q 'more$' "$T/l.out"; then ok; else ko "--list=200"; fi
+"$HV" --json --list=3 tests/data/box-tet10-perturbed.msh tests/data/disk-tri10-perturbed.msh > "$T/l.json" 2>&1
+if grep -q '^{"schema": "hovalid-summary/1", ' "$T/l.json" && [ "$(grep -o '"verdict": "invalid"' "$T/l.json" | wc -l)" = 3 ] \
+   && grep -q '"file": "tests/data/box-tet10-perturbed.msh", "id": "204"' "$T/l.json" && grep -q '"worst_more": ' "$T/l.json"; then ok
+else ko "--json worst: $(grep -o '"worst.*' "$T/l.json" | head -c 400)"; fi
+if [ -n "$PY" ] && $PY -c 'import json,sys; json.load(open(sys.argv[1]))' "$T/l.json"; then ok; else [ -z "$PY" ] || ko "--json: not JSON"; fi
+"$HV" tests/data/mfem/quad-p2.mesh > "$T/l.out" 2>&1  # all valid: no list
+if ! grep -q 'worst' "$T/l.out"; then ok; else ko "a valid mesh lists worst elements"; fi
+
+# usage errors: exit 3, a message, nothing on stdout, nothing written
+for a in --output=x.txt --output=x --extract=x.pos --witnesses=x.msh --list=-1 --list=x; do
+  (HVA=$(cd "$(dirname "$HV")" && pwd)/$(basename "$HV"); D=$(pwd); cd "$T" && "$HVA" "$a" "$D/tests/data/quad8.msh") > "$T/u.out" 2> "$T/err"; rc=$?
+  if [ $rc = 3 ] && [ ! -s "$T/u.out" ] && [ -s "$T/err" ] && [ ! -e "$T/x" ] && [ ! -e "$T/x.txt" ]; then ok; else ko "$a: exit $rc, $(head -c 200 "$T/err")"; fi
+done
+"$HV" --output=x.txt tests/data/quad8.msh 2> "$T/err"
+if grep -q "^hovalid: --output needs a file name ending in .vtu or .msh, not 'x.txt'$" "$T/err"; then ok; else ko "--output=x.txt message: $(cat "$T/err")"; fi
+"$HV" --output="$T/two.vtu" tests/data/quad8.msh tests/data/quad8.msh > "$T/u.out" 2> "$T/err"; rc=$?
+if [ $rc = 3 ] && [ ! -s "$T/u.out" ] && grep -q 'take one input file, not 2' "$T/err" && [ ! -e "$T/two.vtu" ]; then ok; else ko "two files + --output: exit $rc"; fi
+if [ -f ../shared/data/real/mfem-square-disc-nurbs.mesh ]; then # the real NURBS mesh, where present
+  "$HV" --output="$T/n.vtu" --elements="$T/n.csv" ../shared/data/real/mfem-square-disc-nurbs.mesh > "$T/u.out" 2> "$T/err"; rc=$?
+  if [ $rc = 3 ] && [ ! -s "$T/u.out" ] && grep -q 'MFEM NURBS meshes' "$T/err" && [ ! -e "$T/n.vtu" ] && [ ! -e "$T/n.csv" ]; then ok; else ko "NURBS + --output: exit $rc"; fi
+fi
+# an output that cannot be written: exit 3, no summary, no CSV, nothing left
+ln -s /dev/full "$T/full.vtu" 2> /dev/null
+for o in "$T/no/dir/o.vtu" "$T/no/dir/o.msh" "$T/full.vtu"; do
+  "$HV" --elements="$T/e.csv" --output="$o" tests/data/quad8.msh > "$T/u.out" 2> "$T/err"; rc=$?
+  if [ $rc = 3 ] && [ ! -s "$T/u.out" ] && grep -q 'cannot write' "$T/err" && [ ! -e "$T/e.csv" ] && [ -z "$(ls "$T" | grep 'tmp-')" ]; then ok; else ko "--output=$o: exit $rc, $(head -c 200 "$T/err")"; fi
+done
+rm -f "$T/full.vtu"

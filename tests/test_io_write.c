@@ -1,0 +1,225 @@
+/* The mesh writers: every VTK cell hovalid writes, read back by hovalid's
+ * own readers, gives the element it was (type, basis, nodes in Gmsh order,
+ * weights); .msh (ASCII, binary) the same; subsets, bad arguments and
+ * unwritable paths. */
+#define _POSIX_C_SOURCE 200809L
+#include "testutil.h"
+#include <unistd.h>
+#include <dirent.h>
+
+static char dir[64];
+
+static int setup(void **s) {
+  (void)s;
+  snprintf(dir, sizeof dir, "/tmp/hv-write-XXXXXX");
+  return mkdtemp(dir) ? 0 : -1;
+}
+static int teardown(void **s) {
+  DIR *d = opendir(dir);
+  struct dirent *e;
+  char p[512];
+  (void)s;
+  while (d && (e = readdir(d)))
+    if (e->d_name[0] != '.') { snprintf(p, sizeof p, "%s/%s", dir, e->d_name); unlink(p); }
+  if (d) closedir(d);
+  rmdir(dir);
+  return 0;
+}
+
+/* a mesh of one element of Gmsh type g with nn distinct nodes (node i at
+ * (i, i^2 mod 7, 3i mod 11) + 0.5), basis b, weights when rational */
+static void one_element(hv_mesh *m, int g, int nn, int b, int rational) {
+  int i;
+  memset(m, 0, sizeof *m);
+  hv_gmsh_type_info(g, &m->dim, NULL, NULL);
+  m->nnodes = (size_t)nn; m->nelem = 1;
+  m->xyz = malloc(sizeof(double) * 3 * (size_t)nn);
+  m->gmsh_type = malloc(sizeof(int)); m->gmsh_type[0] = g;
+  m->tag = malloc(sizeof(int64_t)); m->tag[0] = 7;
+  m->conn_ptr = malloc(2 * sizeof(size_t)); m->conn_ptr[0] = 0; m->conn_ptr[1] = (size_t)nn;
+  m->conn = malloc(sizeof(size_t) * (size_t)nn);
+  for (i = 0; i < nn; i++) {
+    m->conn[i] = (size_t)(nn - 1 - i); /* not the identity: the writer must follow conn */
+    m->xyz[3 * i] = i + 0.5; m->xyz[3 * i + 1] = (i * i) % 7 + 0.5;
+    m->xyz[3 * i + 2] = m->dim == 2 ? 0 : (3 * i) % 11 + 0.5;
+  }
+  if (b != HV_LAGRANGE) { m->basis = malloc(sizeof(int)); m->basis[0] = b; }
+  if (rational) {
+    m->weights = malloc(sizeof(double) * (size_t)nn);
+    for (i = 0; i < nn; i++) m->weights[i] = 1 + 0.125 * i;
+  }
+}
+
+/* element 0 of a and b: the same type and the same node points in order */
+static void same_element(const hv_mesh *a, const hv_mesh *b, int nn) {
+  int i, c;
+  assert_int_equal(b->nelem, 1);
+  assert_int_equal(b->gmsh_type[0], a->gmsh_type[0]);
+  assert_int_equal((int)(b->conn_ptr[1] - b->conn_ptr[0]), nn);
+  for (i = 0; i < nn; i++)
+    for (c = 0; c < 3; c++)
+      assert_true(a->xyz[3 * a->conn[i] + c] == b->xyz[3 * b->conn[i] + c]);
+  if (a->weights) {
+    assert_non_null(b->weights);
+    for (i = 0; i < nn; i++) assert_true(a->weights[a->conn[i]] == b->weights[b->conn[i]]);
+  }
+}
+
+/* every VTK cell of the table (Lagrange, Bezier with and without weights,
+ * classic): written, read back as the same Gmsh element */
+static void test_vtu_every_cell(void **s) {
+  int i, k;
+  char path[128], err[256];
+  (void)s;
+  snprintf(path, sizeof path, "%s/one.vtu", dir);
+  for (i = 0; i < hv__vtk_ntypes; i++) {
+    const hv__vtk_type *v = &hv__vtk_types[i];
+    if (!v->npts) continue;
+    for (k = 0; k < (v->basis == HV_BEZIER ? 2 : 1); k++) {
+      hv_mesh m, r;
+      hv_result res;
+      memset(&res, 0, sizeof res);
+      one_element(&m, v->gmsh, v->npts, v->basis, k);
+      assert_int_equal(hv_write_vtu(path, &m, &res, NULL, err, sizeof err), 0);
+      assert_int_equal(hv_read_vtk(path, &r, err, sizeof err), 0);
+      same_element(&m, &r, v->npts);
+      if (v->basis == HV_BEZIER) { assert_non_null(r.basis); assert_int_equal(r.basis[0], HV_BEZIER); }
+      hv_mesh_free(&m); hv_mesh_free(&r);
+    }
+  }
+}
+
+/* .msh, ASCII and binary: every Gmsh type hovalid certifies, read back the same */
+static void test_msh_every_type(void **s) {
+  int g, bin;
+  char path[128], err[256];
+  (void)s;
+  snprintf(path, sizeof path, "%s/one.msh", dir);
+  for (g = 1; g < HV__NGMSH; g++) {
+    hv_elemtype t;
+    int nn;
+    if (hv_type_from_gmsh(g, &t) || hv_gmsh_type_info(g, NULL, &nn, NULL)) continue;
+    for (bin = 0; bin < 2; bin++) {
+      hv_mesh m, r;
+      hv_result res;
+      memset(&res, 0, sizeof res);
+      one_element(&m, g, nn, HV_LAGRANGE, 0);
+      assert_int_equal(hv_write_msh(path, &m, &res, NULL, bin, err, sizeof err), 0);
+      assert_int_equal(hv_read_msh(path, &r, err, sizeof err), 0);
+      same_element(&m, &r, nn);
+      assert_int_equal(r.tag[0], 7);
+      hv_mesh_free(&m); hv_mesh_free(&r);
+    }
+  }
+}
+
+/* what VTK or Gmsh has no cell for becomes the straight cell of its corners:
+ * a curved pyramid in .vtu, a Bezier element in .msh */
+static void test_straight_fallbacks(void **s) {
+  char path[128], err[256];
+  hv_mesh m, r;
+  hv_result res;
+  (void)s;
+  memset(&res, 0, sizeof res);
+  snprintf(path, sizeof path, "%s/pyr.vtu", dir);
+  one_element(&m, 14, 14, HV_LAGRANGE, 0);
+  assert_int_equal(hv_write_vtu(path, &m, &res, NULL, err, sizeof err), 0);
+  assert_int_equal(hv_read_vtk(path, &r, err, sizeof err), 0);
+  m.gmsh_type[0] = 7;
+  same_element(&m, &r, 5);
+  hv_mesh_free(&m); hv_mesh_free(&r);
+  snprintf(path, sizeof path, "%s/bez.msh", dir);
+  one_element(&m, 11, 10, HV_BEZIER, 0);
+  assert_int_equal(hv_write_msh(path, &m, &res, NULL, 0, err, sizeof err), 0);
+  assert_int_equal(hv_read_msh(path, &r, err, sizeof err), 0);
+  m.gmsh_type[0] = 4;
+  same_element(&m, &r, 4);
+  hv_mesh_free(&m); hv_mesh_free(&r);
+}
+
+/* keep: only the kept elements and their nodes */
+static void test_subset(void **s) {
+  char path[128], err[256];
+  hv_mesh m, r;
+  const unsigned char keep[] = {0, 1, 0, 1};
+  hv_result res[4];
+  int f;
+  (void)s;
+  memset(res, 0, sizeof res);
+  assert_int_equal(hv_read_msh("tests/data/disk-tri10-perturbed.msh", &m, err, sizeof err), 0);
+  assert_true(m.nelem >= 4);
+  hv_mesh sub = m;
+  sub.nelem = 4;
+  for (f = 0; f < 2; f++) {
+    snprintf(path, sizeof path, "%s/sub.%s", dir, f ? "msh" : "vtu");
+    assert_int_equal(f ? hv_write_msh(path, &sub, res, keep, 1, err, sizeof err)
+                       : hv_write_vtu(path, &sub, res, keep, err, sizeof err), 0);
+    assert_int_equal(f ? hv_read_msh(path, &r, err, sizeof err) : hv_read_vtk(path, &r, err, sizeof err), 0);
+    assert_int_equal(r.nelem, 2);
+    {
+      size_t want = 0, i, j, e;
+      /* the distinct nodes of elements 1 and 3 */
+      for (e = 1; e < 4; e += 2)
+        for (i = m.conn_ptr[e]; i < m.conn_ptr[e + 1]; i++) {
+          int dup = 0;
+          for (j = m.conn_ptr[1]; j < i && !dup; j++)
+            if ((j < m.conn_ptr[2] || j >= m.conn_ptr[3]) && m.conn[j] == m.conn[i]) dup = 1;
+          want += !dup;
+        }
+      assert_int_equal(r.nnodes, want);
+      for (e = 0; e < 2; e++)
+        for (i = 0; i < m.conn_ptr[2 * e + 2] - m.conn_ptr[2 * e + 1]; i++) {
+          int c;
+          for (c = 0; c < 3; c++)
+            assert_true(m.xyz[3 * m.conn[m.conn_ptr[2 * e + 1] + i] + c] == r.xyz[3 * r.conn[r.conn_ptr[e] + i] + c]);
+        }
+    }
+    hv_mesh_free(&r);
+  }
+  hv_mesh_free(&m);
+}
+
+/* bad arguments and unwritable paths: an error, nothing left behind */
+static void test_errors(void **s) {
+  char path[128], err[256];
+  hv_mesh m;
+  hv_result res;
+  DIR *d;
+  struct dirent *e;
+  int n = 0;
+  (void)s;
+  memset(&res, 0, sizeof res);
+  teardown(NULL); setup(NULL);
+  one_element(&m, 2, 3, HV_LAGRANGE, 0);
+  assert_int_equal(hv_write_vtu(NULL, &m, &res, NULL, err, sizeof err), HV_EINVAL);
+  assert_int_equal(hv_write_msh("x.msh", NULL, &res, NULL, 0, err, sizeof err), HV_EINVAL);
+  m.conn[1] = 3; /* out of range */
+  snprintf(path, sizeof path, "%s/bad.vtu", dir);
+  assert_int_equal(hv_write_vtu(path, &m, &res, NULL, err, sizeof err), HV_EINVAL);
+  assert_int_equal(hv_write_msh(path, &m, &res, NULL, 0, err, sizeof err), HV_EINVAL);
+  m.conn[1] = 1;
+  snprintf(path, sizeof path, "%s/no/such/dir.vtu", dir);
+  assert_int_equal(hv_write_vtu(path, &m, &res, NULL, err, sizeof err), HV_EIO);
+  assert_non_null(strstr(err, "cannot write"));
+  assert_int_equal(hv_write_witnesses(path, 1, &m, &res, err, sizeof err), HV_EIO);
+  if (!access("/dev/full", W_OK)) {
+    assert_int_equal(hv_write_msh("/dev/full", &m, &res, NULL, 0, err, sizeof err), HV_EIO);
+    assert_int_equal(hv_write_vtu("/dev/full", &m, &res, NULL, err, sizeof err), HV_EIO);
+  }
+  d = opendir(dir);
+  while (d && (e = readdir(d))) n += e->d_name[0] != '.';
+  if (d) closedir(d);
+  assert_int_equal(n, 0); /* no temporary file left */
+  hv_mesh_free(&m);
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+    cmocka_unit_test(test_vtu_every_cell),
+    cmocka_unit_test(test_msh_every_type),
+    cmocka_unit_test(test_straight_fallbacks),
+    cmocka_unit_test(test_subset),
+    cmocka_unit_test(test_errors),
+  };
+  return cmocka_run_group_tests(tests, setup, teardown);
+}
