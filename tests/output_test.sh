@@ -111,3 +111,17 @@ for o in "$T/no/dir/o.vtu" "$T/no/dir/o.msh" "$T/full.vtu"; do
   if [ $rc = 3 ] && [ ! -s "$T/u.out" ] && grep -q 'cannot write' "$T/err" && [ ! -e "$T/e.csv" ] && [ -z "$(ls "$T" | grep 'tmp-')" ]; then ok; else ko "--output=$o: exit $rc, $(head -c 200 "$T/err")"; fi
 done
 rm -f "$T/full.vtu"
+
+# --json: skipped types without a Gmsh number in skipped_types, by the text summary's names
+"$HV" --json tests/data/mfem/hex-pyr-p2.mesh > "$T/s.json" 2>&1
+if grep -q '"skipped_types": {[^}]*"MFEM pyramid of order 2": {"name": "MFEM pyramid of order 2", "lower_dimension": 0, "unsupported": [1-9]' "$T/s.json"; then ok; else ko "MFEM skipped_types: $(grep -o '"skipped_types.*' "$T/s.json" | head -c 300)"; fi
+if "$HV" --json tests/data/cgns/mixed.cgns > "$T/s.json" 2> /dev/null || [ $? -le 2 ]; then
+  if grep -q '"skipped_types": {.*"CGNS TRI_9": {"name": "CGNS TRI_9"' "$T/s.json"; then ok; else ko "CGNS skipped_types: $(grep -o '"skipped_types.*' "$T/s.json" | head -c 300)"; fi
+fi
+# several files: one summary each
+"$HV" --json --list=0 tests/data/box-tet10-perturbed.msh tests/data/quad8.msh > "$T/f.json" 2>&1
+if grep -q '"files": \[{"file": "tests/data/box-tet10-perturbed.msh", "elements": 384, "certified": 184, "valid": 54, "invalid": 130, "undecided": 0, "skipped": 200, "jmin_lower": ' "$T/f.json" \
+   && grep -q '}, {"file": "tests/data/quad8.msh", "elements": ' "$T/f.json" && grep -q '"worst": \[\], "worst_more": 136}$' "$T/f.json"; then ok
+else ko "--json several files: $(grep -o '"files.*' "$T/f.json" | head -c 400)"; fi
+"$HV" --json --list=0 tests/data/quad8.msh > "$T/f.json" 2>&1
+if ! grep -q '"files"' "$T/f.json"; then ok; else ko "--json one file has \"files\""; fi

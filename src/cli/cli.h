@@ -44,6 +44,11 @@ typedef struct {
     double lo, hi, xyz[3];
   } *winv, *wund;
   int nwinv, nwund;
+  /* per input file (with several): counts by verdict and the bounds of min J */
+  struct hv__cli_file {
+    long long n[4];
+    double jlo, jhi;
+  } *per_file, *cur;
 } hv__cli_stats;
 
 /* what the command line asks for */

@@ -59,7 +59,7 @@ int main(int argc, char **argv) {
       status = 3;
     }
   }
-  free(S->winv); free(S->wund);
+  free(S->winv); free(S->wund); free(S->per_file);
   free(S);
   return status;
 }

@@ -42,6 +42,16 @@ static const char *usage =
   "                       element,type,verdict,jmin_lower,jmin_upper,witness,status,subdomains,exact\n"
   "                       (witness: reference coordinates, then ':' and the physical point;\n"
   "                       numbers with the fewest digits that read back as the same double)\n"
+  "  --output=OUT.vtu|OUT.msh  write the mesh with per-element arrays hovalid_verdict,\n"
+  "                       hovalid_status, hovalid_jmin_lower, hovalid_jmin_upper,\n"
+  "                       hovalid_jmin_ratio, hovalid_id (VTK XML for ParaView, or\n"
+  "                       MSH 4.1 with one view per array for Gmsh; one input file)\n"
+  "  --binary             binary .msh outputs (default ASCII)\n"
+  "  --extract=OUT.vtu|OUT.msh  the same, only the invalid and undecided elements\n"
+  "  --witnesses=OUT.vtu|OUT.pos  the witness points of invalid elements (VTK vertices\n"
+  "                       with hovalid_id, or a Gmsh list-based view)\n"
+  "  --list=N             list the first N invalid, then undecided, elements in the\n"
+  "                       summary (id, type, status, min J bounds, witness; default 10)\n"
   "  -j N, --threads=N    threads for reading and certifying (default: all cores);\n"
   "                       results do not depend on N\n"
   "  --exact=MODE         auto (default): GMP integers only where the double-precision\n"
@@ -60,7 +70,8 @@ static const char *usage =
   "Exit status: 0 all valid, 1 some invalid, 2 some undecided and none invalid,\n"
   "3 bad usage, unreadable input or unwritable output (then no CSV is left).\n"
   "\n"
-  "Example:  hovalid -j 2 --elements=report.csv mesh.msh\n";
+  "Examples:  hovalid -j 2 --elements=report.csv mesh.msh\n"
+  "           hovalid --output=checked.vtu --extract=bad.msh mesh.msh\n";
 
 
 static int parse_int(const char *s, int *v, int lo, int hi) {

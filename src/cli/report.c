@@ -120,6 +120,38 @@ void hv__cli_report(const hv__cli_args *A, const hv__cli_stats *S) {
              first ? "" : ", ", g, nm, S->skip[1][g], S->skip[2][g], S->skip[3][g], S->skip[4][g]);
       first = 0;
     }
+    /* the skipped types without a Gmsh number, named as the text summary names them */
+    for (g = 0; g < NTYPE; g++)
+      if (S->skip_vtk[g]) {
+        printf("%s\"VTK cell type %d\": {\"name\": \"VTK cell type %d\", \"lower_dimension\": 0, \"unsupported\": %lld, "
+               "\"not_planar\": 0, \"other_nodes\": 0}", first ? "" : ", ", g, g, S->skip_vtk[g]);
+        first = 0;
+      }
+    for (g = 0; g < 8; g++) {
+      int p;
+      for (p = 0; p <= 32; p++)
+        if (S->skip_mfem[g][p]) {
+          printf("%s\"MFEM %s of order %d\": {\"name\": \"MFEM %s of order %d\", \"lower_dimension\": 0, "
+                 "\"unsupported\": %lld, \"not_planar\": 0, \"other_nodes\": 0}", first ? "" : ", ",
+                 hv__cli_mfem_geom_name(g), p, hv__cli_mfem_geom_name(g), p, S->skip_mfem[g][p]);
+          first = 0;
+        }
+    }
+    for (g = 0; g < NTYPE; g++)
+      if (S->skip_cgns[g]) {
+        const char *nm = hv_cgns_skip_name(-HV_CGNS_SKIP_BASE - g);
+        printf("%s\"CGNS %s\": {\"name\": \"CGNS %s\", \"lower_dimension\": 0, \"unsupported\": %lld, "
+               "\"not_planar\": 0, \"other_nodes\": 0}", first ? "" : ", ", nm, nm, S->skip_cgns[g]);
+        first = 0;
+      }
+    for (g = 0; g < S->nexo; g++) {
+      int low;
+      const char *nm = hv_exodus_type_name(S->exo_type[g], &low);
+      printf("%s\"Exodus %s\": {\"name\": \"Exodus %s\", \"lower_dimension\": %lld, \"unsupported\": %lld, "
+             "\"not_planar\": 0, \"other_nodes\": 0}", first ? "" : ", ", nm ? nm : "?", nm ? nm : "?",
+             low ? S->exo_n[g] : 0, low ? 0 : S->exo_n[g]);
+      first = 0;
+    }
     printf("}, \"skipped_vtk_types\": {");
     first = 1;
     for (g = 0; g < NTYPE; g++) {
@@ -151,7 +183,21 @@ void hv__cli_report(const hv__cli_args *A, const hv__cli_stats *S) {
       printf("%s\"%s\": {\"lower_dimension\": %lld, \"unsupported\": %lld}", g ? ", " : "", nm ? nm : "?",
              low ? S->exo_n[g] : 0, low ? 0 : S->exo_n[g]);
     }
-    printf("}, \"worst\": [");
+    if (S->per_file) {
+      printf("}, \"files\": [");
+      for (g = 0; g < nfiles; g++) {
+        const struct hv__cli_file *pf = &S->per_file[g];
+        long long t = pf->n[0] + pf->n[1] + pf->n[2] + pf->n[3], c = t - pf->n[3];
+        printf("%s{\"file\": ", g ? ", " : "");
+        json_str(A->files[g]);
+        printf(", \"elements\": %lld, \"certified\": %lld, \"valid\": %lld, \"invalid\": %lld, \"undecided\": %lld, "
+               "\"skipped\": %lld", t, c, pf->n[0], pf->n[1], pf->n[2], pf->n[3]);
+        if (c) { printf(", \"jmin_lower\": "); json_num(pf->jlo); printf(", \"jmin_upper\": "); json_num(pf->jhi); }
+        printf("}");
+      }
+      printf("]");
+    } else printf("}");
+    printf(", \"worst\": [");
     report_worst(A, S, 1);
     printf("}\n");
   } else {

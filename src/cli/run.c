@@ -37,6 +37,10 @@ static void tally(hv__cli_stats *S, const hv_result *r) {
   if (r->jmin_upper < S->jhi) S->jhi = r->jmin_upper;
   if (r->subdomains > 1) S->subdivided++;
   if (r->exact) S->exact++;
+  if (S->cur) {
+    if (r->jmin_lower < S->cur->jlo) S->cur->jlo = r->jmin_lower;
+    if (r->jmin_upper < S->cur->jhi) S->cur->jhi = r->jmin_upper;
+  }
 }
 
 /* one more invalid or undecided element for the summary's list */
@@ -298,10 +302,15 @@ int hv__cli_run(const hv__cli_args *A, hv__cli_stats *S) {
 #endif
   S->jlo = INFINITY; S->jhi = INFINITY;
   if ((rc = hv_workspace_new(ctx, &ws))) { fprintf(stderr, "hovalid: %s\n", hv_strerror(rc)); goto done; }
+  if (nfiles > 1 && !(S->per_file = calloc((size_t)nfiles, sizeof *S->per_file))) {
+    fputs("hovalid: out of memory\n", stderr); goto done;
+  }
   for (i = 0; i < nfiles; i++) {
     hv_mesh m;
     hv_nurbs_mesh nm;
     char err[512];
+    long long n0[4] = {S->n[0], S->n[1], S->n[2], S->n[3]};
+    if (S->per_file) { S->cur = &S->per_file[i]; S->cur->jlo = S->cur->jhi = INFINITY; }
     double t0 = now();
     int fmt;
     if ((rc = hv_read_mesh(files[i], &m, &nm, &fmt, err, sizeof err))) {
@@ -316,6 +325,7 @@ int hv__cli_run(const hv__cli_args *A, hv__cli_stats *S) {
         hv_nurbs_mesh_free(&nm); goto done;
       }
       if (run_nurbs(files[i], &nm, ws, &opt, nthreads, S, out, ch, csv, nfiles > 1, A->list, i)) goto done;
+      if (S->cur) { int k; for (k = 0; k < 4; k++) S->cur->n[k] = S->n[k] - n0[k]; }
       continue;
     }
     /* blocks of results through one reused buffer: memory stays small and
@@ -395,7 +405,9 @@ int hv__cli_run(const hv__cli_args *A, hv__cli_stats *S) {
       if (rc) { hv_mesh_free(&m); goto done; }
     }
     hv_mesh_free(&m);
+    if (S->cur) { int k; for (k = 0; k < 4; k++) S->cur->n[k] = S->n[k] - n0[k]; }
   }
+  S->cur = NULL;
   if (out) {
     double tc = now();
     FILE *o = out;
