@@ -100,15 +100,16 @@ done
 if grep -q "^hovalid: --output needs a file name ending in .vtu or .msh, not 'x.txt'$" "$T/err"; then ok; else ko "--output=x.txt message: $(cat "$T/err")"; fi
 "$HV" --output="$T/two.vtu" tests/data/quad8.msh tests/data/quad8.msh > "$T/u.out" 2> "$T/err"; rc=$?
 if [ $rc = 3 ] && [ ! -s "$T/u.out" ] && grep -q 'take one input file, not 2' "$T/err" && [ ! -e "$T/two.vtu" ]; then ok; else ko "two files + --output: exit $rc"; fi
+rm -f "$T/oute.csv" "$T/outn.csv" "$T/outn.vtu"
 if [ -f ../shared/data/real/mfem-square-disc-nurbs.mesh ]; then # the real NURBS mesh, where present
-  "$HV" --output="$T/n.vtu" --elements="$T/n.csv" ../shared/data/real/mfem-square-disc-nurbs.mesh > "$T/u.out" 2> "$T/err"; rc=$?
-  if [ $rc = 3 ] && [ ! -s "$T/u.out" ] && grep -q 'MFEM NURBS meshes' "$T/err" && [ ! -e "$T/n.vtu" ] && [ ! -e "$T/n.csv" ]; then ok; else ko "NURBS + --output: exit $rc"; fi
+  "$HV" --output="$T/outn.vtu" --elements="$T/outn.csv" ../shared/data/real/mfem-square-disc-nurbs.mesh > "$T/u.out" 2> "$T/err"; rc=$?
+  if [ $rc = 3 ] && [ ! -s "$T/u.out" ] && grep -q 'MFEM NURBS meshes' "$T/err" && [ ! -e "$T/outn.vtu" ] && [ ! -e "$T/outn.csv" ]; then ok; else ko "NURBS + --output: exit $rc"; fi
 fi
 # an output that cannot be written: exit 3, no summary, no CSV, nothing left
 ln -s /dev/full "$T/full.vtu" 2> /dev/null
 for o in "$T/no/dir/o.vtu" "$T/no/dir/o.msh" "$T/full.vtu"; do
-  "$HV" --elements="$T/e.csv" --output="$o" tests/data/quad8.msh > "$T/u.out" 2> "$T/err"; rc=$?
-  if [ $rc = 3 ] && [ ! -s "$T/u.out" ] && grep -q 'cannot write' "$T/err" && [ ! -e "$T/e.csv" ] && [ -z "$(ls "$T" | grep 'tmp-')" ]; then ok; else ko "--output=$o: exit $rc, $(head -c 200 "$T/err")"; fi
+  "$HV" --elements="$T/oute.csv" --output="$o" tests/data/quad8.msh > "$T/u.out" 2> "$T/err"; rc=$?
+  if [ $rc = 3 ] && [ ! -s "$T/u.out" ] && grep -q 'cannot write' "$T/err" && [ ! -e "$T/oute.csv" ] && [ -z "$(ls "$T" | grep 'tmp-')" ]; then ok; else ko "--output=$o: exit $rc, $(head -c 200 "$T/err")"; fi
 done
 rm -f "$T/full.vtu"
 
