@@ -6,8 +6,8 @@ packages; not part of make test, which uses tests/output_check.py).
 Usage: check_output.py [--hovalid build/hovalid] MESH...
 For each mesh: hovalid --output=OUT.vtu, OUT.msh (ASCII) and OUT.msh --binary
 with --elements=RUN.csv; then VTK's vtkXMLUnstructuredGridReader reads the
-.vtu (point and cell counts, the six CellData arrays against the CSV, every
-cell's type a VTK cell type with its point count) and Gmsh reads the .msh files
+.vtu (point and cell counts, the six CellData arrays against the CSV, and
+VTK's own volume of every valid 3D cell positive: a check of the node order) and Gmsh reads the .msh files
 (element count, the six views' values against the CSV)."""
 import argparse, math, os, subprocess, sys, tempfile
 
@@ -59,9 +59,23 @@ def check_vtu(path, rows):
         cell = g.GetCell(c)
         types[cell.GetCellType()] = types.get(cell.GetCellType(), 0) + 1
     bad = compare("vtk " + os.path.basename(path), per_id, rows)
-    print("  VTK %s: %d points, %d cells (types %s), %d mismatches" % (
+    # VTK's own geometry, independently of hovalid's tables: every valid 3D cell
+    # has a positive volume (VTK integrates its own shape functions), which a
+    # wrong node order would rarely give
+    cs = vtk.vtkCellSizeFilter()
+    cs.SetInputData(g)
+    cs.SetComputeVertexCount(False); cs.SetComputeLength(False); cs.SetComputeArea(False)
+    cs.Update()
+    vol = vtk_to_numpy(cs.GetOutput().GetCellData().GetArray("Volume"))
+    nvol = nneg = 0
+    for c in range(g.GetNumberOfCells()):
+        if int(arrs["hovalid_verdict"][c]) == 0 and g.GetCell(c).GetCellDimension() == 3:
+            nvol += 1
+            nneg += not vol[c] > 0
+    bad += nneg
+    print("  VTK %s: %d points, %d cells (types %s), %d mismatches; %d valid 3D cells, %d without a positive VTK volume" % (
         vtk.vtkVersion.GetVTKVersion(), g.GetNumberOfPoints(), g.GetNumberOfCells(),
-        dict(sorted(types.items())), bad))
+        dict(sorted(types.items())), bad - nneg, nvol, nneg))
     return bad
 
 
