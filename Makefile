@@ -57,9 +57,10 @@ endif
 LIBSRC = src/bernstein.c src/elements.c src/jacobian.c src/exact.c src/certify.c \
          src/batch.c src/error.c src/tables_gen.c src/kernels_gen.c src/nurbs.c src/splits_gen.c src/gl.c src/gl_gen.c \
          src/io/load.c src/io/detect.c src/io/msh.c src/io/vtk.c src/io/vtk_gen.c \
-         src/io/mfem_nurbs.c src/io/mfem_mesh.c src/io/cgns.c src/io/exodus.c src/io/medit.c
+         src/io/mfem_nurbs.c src/io/mfem_mesh.c src/io/cgns.c src/io/exodus.c src/io/medit.c \
+         src/io/write.c src/io/write_vtu.c src/io/write_msh.c src/io/write_pos.c
 LIBOBJ = $(LIBSRC:src/%.c=$(B)/obj/%.o)
-TESTS  = test_bernstein test_jacobian test_certify test_io_msh test_nurbs test_io_vtk test_families test_io_mfem_mesh test_fmt test_gl test_io_medit
+TESTS  = test_bernstein test_jacobian test_certify test_io_msh test_nurbs test_io_vtk test_families test_io_mfem_mesh test_fmt test_gl test_io_medit test_io_write
 ifeq ($(CGNS),1)
   TESTS += test_io_cgns
 endif
@@ -94,8 +95,8 @@ $(B)/libhovalid.so: $(LIBOBJ) tools/hovalid.map
 	ln -sf libhovalid.so.$(VERSION) $(B)/libhovalid.so.$(SOMAJOR)
 	ln -sf libhovalid.so.$(SOMAJOR) $@
 
-CLISRC = src/cli/main.c src/cli/fmt.c
-CLIHDR = src/cli/fmt.h src/cli/fmt_tables.h
+CLISRC = src/cli/main.c src/cli/options.c src/cli/run.c src/cli/report.c src/cli/fmt.c
+CLIHDR = src/cli/cli.h src/cli/fmt.h src/cli/fmt_tables.h
 $(B)/hovalid: $(CLISRC) $(CLIHDR) $(B)/libhovalid.a
 	$(CC) $(CFLAGS) $(HVC) $(CLISRC) -o $@ $(B)/libhovalid.a $(LDFLAGS) $(HVL) $(LDLIBS)
 
