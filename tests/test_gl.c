@@ -159,11 +159,68 @@ static void test_surface_and_bad(void **s) {
   }
 }
 
+/* The net's bound when the common power of two scales a component down into
+ * the subnormals (gl.c): x spans 2^400, so s = -400, and y spans 2^-670, so
+ * 2^s (y_j - y_0) is about 2^-1070 and loses its low bits (up to 2^-1075 a
+ * node) before C is applied; a row of C with sum |C_ij| = L carries that into
+ * up to L 2^-1075 on the control point, on top of the products' own
+ * underflow.  The y values are chosen so that both errors add up in one row
+ * (y_j 2^s = (k_j + r_j) 2^-1074 rounds to k_j, and C_ij k_j 2^-1074 rounds
+ * up by almost half a unit), and the computed control point is compared with
+ * the exact sum (in units of 2^-1074, in long double: far below the margin):
+ * delta must bound the difference.  Failed before delta had the L term. */
+static void test_net_subnormal_scaling(void **s) {
+  int gi;
+  (void)s;
+  for (gi = 0; gi < hv__gl_ntypes; gi++) {
+    const hv__gl_type *g = &hv__gl_types[gi];
+    const hv__plan *pl = NULL;
+    int ti, nn = g->nnodes, i, j, shift, best = 0;
+    for (ti = 0; ti < NGL; ti++) {
+      hv_elemtype t = GLT[ti];
+      const hv__plan *p = hv__plan_find(ctx, &t, 0);
+      if (p && p->gt->gmsh == g->gmsh) pl = p;
+    }
+    assert_non_null(pl);
+    int k = pl->k;
+    double xyz[64 * 3], Q[65 * 3], xb[64 * 3], delta[3], bestsum = 0;
+    long double ref = 0;
+    for (i = 0; i < nn; i++) { /* the row with the largest sum |C_ij| */
+      double a = 0;
+      for (j = 0; j < nn; j++) a += fabs(g->C[i * nn + j]);
+      if (a > bestsum) { bestsum = a; best = i; }
+    }
+    memset(xyz, 0, sizeof xyz);
+    for (j = 1; j < nn; j++) {
+      double c = g->C[best * nn + j], r = c > 0 ? -0.4990234375 : 0.4990234375;
+      long kk = 0;
+      xyz[j * k] = 0x1p400;
+      if (c != 0)
+        for (kk = 4096; kk < 1 << 20; kk++) { /* fl(c kk eta) rounds away from c kk eta by > 0.45 eta, upward */
+          double hi = c * (double)kk, lo = fma(c, (double)kk, -hi);
+          double p = ldexp(ldexp((double)kk, -1074) * c, 1074); /* the subnormal product, in units of eta */
+          if ((p - hi) - lo > 0.45) break;
+        }
+      xyz[j * k + 1] = ldexp((double)kk + r, -1074 + 400);
+      ref += (long double)c * ((long double)kk + r);
+    }
+    assert_int_equal(hv__gl_net(pl, g, xyz, Q, delta, &shift, xb), 0);
+    assert_int_equal(shift, -400 * k);
+    {
+      long double got = ldexpl((long double)Q[(size_t)pl->cp_of_row[best] * k + 1], 1074);
+      long double d = got > ref ? got - ref : ref - got, bound = ldexpl((long double)delta[1], 1074);
+      if (getenv("GLDEBUG")) print_message("type %d: error %.2Lf eta, delta %.2Lf eta\n", g->gmsh, d, bound);
+      assert_true(d <= bound);
+    }
+  }
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(test_same_map),
     cmocka_unit_test(test_never_valid_at_zero),
     cmocka_unit_test(test_surface_and_bad),
+    cmocka_unit_test(test_net_subnormal_scaling),
   };
   return cmocka_run_group_tests(tests, setup, teardown);
 }
