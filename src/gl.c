@@ -8,21 +8,26 @@
  * (HV_ST_INEXACT), never guessed.
  *
  * The bound.  u = 2^-53.  D_j = (x_j - x_0) 2^s exactly, D~_j = fl(x_j - x_0)
- * 2^s = D_j (1 + d), |d| <= u (the power of two is exact: s is chosen so that
- * nothing overflows, and a subtraction that underflows is exact).  C~ = fl(C)
+ * 2^s = D_j (1 + d), |d| <= u (a subtraction that underflows is exact; s is
+ * chosen so that nothing overflows), up to the rounding of the power of two:
+ * exact, except where s < 0 takes a component far smaller than the largest
+ * into the subnormals (x ~ 2^400, y ~ 2^-670), and there within eta / 2
+ * absolutely, eta = 2^-1074; through a row of C that adds at most
+ * sum_j |C_ij| eta / 2 < L eta (one row of the hexahedron's table lost 88 eta
+ * against the 66 eta allowed before this term was there).  C~ = fl(C)
  * entry by entry, so |C~ - C| <= u |C| and |C| <= |C~| / (1 - u).  Q~_i is the
  * recursive sum over the m <= M non-zero entries of row i of fl(C~_ij D~_j):
- *   |Q~_i - sum C~ D~| <= gamma_m sum |C~_ij| |D~_j| + m eta        (eta = 2^-1074:
- *                                                      a product that underflows)
+ *   |Q~_i - sum C~ D~| <= gamma_m sum |C~_ij| |D~_j| + m eta        (a product
+ *                                                      that underflows)
  *   |sum C~ D~ - sum C D| <= sum |C~ - C| |D~| + |C| |D~ - D|
  *                         <= (u / (1 - u) + u / (1 - u)^2) sum |C~| |D~|
  * and gamma_m + 2u / (1 - u)^2 <= gamma_(m+2) (m >= 1).  With sum_j |C~_ij|
  * <= L (the table's largest row sum, rounded up) and |D~_j| <= Dmax_c per
  * component c:
- *   |Q~_ic - Q_ic| <= gamma_(M+2) L Dmax_c + M eta = delta_c,
+ *   |Q~_ic - Q_ic| <= gamma_(M+2) L Dmax_c + (M + L) eta = delta_c,
  * computed with gamma_(M+2) rounded up and the two products rounded to
  * nearest (each within a relative u, so times 1 + 2^-50 covers both) plus
- * (M + 2) eta.  hv__net_d carries delta through the products (jacobian.c). */
+ * (M + 2 + ceil L) eta (an integer times eta: exact).  hv__net_d carries delta through the products (jacobian.c). */
 #include <math.h>
 #include <string.h>
 #include "internal.h"
@@ -75,7 +80,7 @@ int hv__gl_net(const hv__plan *pl, const hv__gl_type *g, const double *xyz, doub
   }
   {
     const double M = g->maxnz, gam = (M + 2) * 0x1p-53 / (1 - (M + 2) * 0x1p-53) * (1 + 0x1p-50);
-    for (c = 0; c < k; c++) delta[c] = gam * g->lsum * dmax[c] * (1 + 0x1p-50) + (M + 2) * eta;
+    for (c = 0; c < k; c++) delta[c] = gam * g->lsum * dmax[c] * (1 + 0x1p-50) + (M + 2 + ceil(g->lsum)) * eta;
   }
   *shift = k * s;
   return 0;
