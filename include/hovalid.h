@@ -116,6 +116,8 @@ int hv_type_node_lattice(const hv_elemtype *type, int i, int alpha[3]);
  * Jacobian takes the same values with the other sign, so a "reversed" element
  * (J < 0 everywhere) becomes valid with the same min J bounds; the same perm
  * applies to Bezier control points and rational weights.  It is an involution.
+ * Surfaces (hv_certify_surface) keep their verdict: n0 comes from the element's
+ * own corners and changes sign with the mirror, so n . n0 keeps its values.
  * [in]  gmsh_type  a type hovalid certifies (hv_type_from_gmsh succeeds)
  * [out] perm       caller array of cap >= the type's node count
  * Returns the node count, HV_EINVAL (perm NULL, cap too small) or HV_EUNSUPPORTED. */

@@ -529,6 +529,30 @@ static void test_mirror(void **s) {
       }
     }
   }
+  { /* surfaces: n0 is the element's own corner normal, which the mirror turns
+     * over too: n . n0 keeps its values, and the verdict stays (the header says so) */
+    for (g = 1; g < 141; g++) {
+      hv_elemtype t;
+      int perm[128], nn, i, rep;
+      if (hv_type_from_gmsh(g, &t) || hv_shape_dim(t.shape) != 2) continue;
+      nn = hv_type_nnodes(&t);
+      assert_int_equal(hv_mirror_perm(g, perm, 128), nn);
+      for (rep = 0; rep < 3; rep++) {
+        double x2[128 * 2], x[128 * 3], m[128 * 3];
+        hv_result r0, rm;
+        make_element(&t, 0.01 + 0.05 * rep, x2);
+        for (i = 0; i < nn; i++) {
+          x[3 * i] = x2[2 * i]; x[3 * i + 1] = x2[2 * i + 1];
+          x[3 * i + 2] = 0.3 * x2[2 * i] * x2[2 * i] - 0.2 * x2[2 * i + 1];
+        }
+        for (i = 0; i < nn; i++) memcpy(m + 3 * i, x + 3 * perm[i], sizeof(double) * 3);
+        assert_int_equal(hv_certify_surface(ws, &t, x, NULL, &r0), 0);
+        assert_int_equal(hv_certify_surface(ws, &t, m, NULL, &rm), 0);
+        assert_int_equal(rm.verdict, r0.verdict);
+        assert_int_equal(rm.status, r0.status);
+      }
+    }
+  }
   assert_int_equal(hv_mirror_perm(15, (int[1]){0}, 1), HV_EUNSUPPORTED); /* a point */
   assert_true(ntypes >= 24); /* every family: tri/quad/tet/hex/prism/pyramid, serendipity */
   assert_true(nflip > 100);
