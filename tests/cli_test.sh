@@ -420,7 +420,9 @@ else ko "MFEM summary/CSV: exit $rc, $(head -c 300 "$T/out") / $(head -3 "$T/m.c
 "$HV" tests/data/mfem/quad-p3-cgl.mesh > "$T/out"
 if grep -q "skipped Quadrilateral 16 (gmsh 36): 4 (nodes not at equispaced points" "$T/out"; then ok; else ko "MFEM closed GL P3: $(cat "$T/out")"; fi
 # Gauss-Lobatto nodes: certified in floating point only (never exact), also with --exact=always
-"$HV" --exact=always --json tests/data/mfem/tet-p4-gl.mesh > "$T/g.json"; rc=$?
+# (without GMP --exact=always is refused, exit 3: the default mode there)
+if [ $gmp = 1 ]; then xa=--exact=always; else xa=--exact=auto; fi
+"$HV" $xa --json tests/data/mfem/tet-p4-gl.mesh > "$T/g.json"; rc=$?
 if [ $rc = 0 ] && [ "$(field valid "$T/g.json")" = 6 ] && [ "$(field exact "$T/g.json")" = 0 ]; then ok; else ko "MFEM GL P4 tets: exit $rc, $(head -c 300 "$T/g.json")"; fi
 # hostile MFEM meshes again in 2 GB of address space, and a large straight
 # mesh (180 000 triangles, 5 MB) read and certified in bounded time and memory
