@@ -153,6 +153,8 @@ typedef struct {
                          pieces left unsplit do not stop the search elsewhere */
   int exact;          /* hv_exact_mode (default HV_EXACT_AUTO) */
   int classify;       /* nonzero: tell reversed from tangled for invalid elements (default 1) */
+  int jmax;           /* 1: fill hv_result.jmax_upper (a pass over each element's net: about
+                         7 % more work on the fastest elements); 0 (default): +inf */
 } hv_options;
 /* [out] opt: the defaults (nothing happens when opt is NULL).  The functions
  * taking options return HV_EINVAL for values outside the ranges above. */
@@ -169,7 +171,7 @@ typedef struct {
   double jmax_upper;     /* proved: max J <= jmax_upper: the largest control (Bernstein)
                             coefficient of the element's net, rounded up (+inf when a
                             coefficient is not finite, or none was computed: skipped,
-                            non-finite input, bad weight).  jmin_lower / jmax_upper, when
+                            non-finite input, bad weight, or hv_options.jmax 0).  jmin_lower / jmax_upper, when
                             both are positive, bounds min J / max J from below (the
                             .vtu / .msh writers' hovalid_jmin_ratio) */
   double witness_ref[3]; /* invalid: reference coordinates (exact dyadic) where J <= 0 */

@@ -158,7 +158,7 @@ static int certify4(hv_workspace *ws, const hv__plan *pl, const hv_mesh *m, long
   pl->kernel4(X4, Q4, N4);
   hv__fast_post4(pl, Q4, xmax4, err4);
   for (l = 0; l < 4; l++) use[l] = ok[l] && !(opt && opt->exact == HV_EXACT_ALWAYS);
-  hv__sufficient4(pl, N4, err4, pl->scale0[1], use, done, r);
+  hv__sufficient4(pl, N4, err4, pl->scale0[1], use, opt && opt->jmax, done, r);
   if (done[0] & done[1] & done[2] & done[3]) return 0; /* the common case: all valid by the test */
   int left = 0;
   for (l = 0; l < 4; l++) left += !done[l] && ok[l];

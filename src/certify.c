@@ -861,6 +861,7 @@ static int classify_d(loop_t *L, const double *N, double err, const hv_options *
 int hv__options_check(const hv_options *o) {
   if (o->max_subdomains < 1 || o->max_depth < 0 || o->max_depth > 1000) return HV_EINVAL;
   if (o->exact != HV_EXACT_AUTO && o->exact != HV_EXACT_ALWAYS && o->exact != HV_EXACT_NEVER) return HV_EINVAL;
+  if (o->jmax != 0 && o->jmax != 1) return HV_EINVAL;
   return 0;
 }
 
@@ -879,18 +880,22 @@ void hv_options_default(hv_options *o) {
   o->max_depth = 50;
   o->exact = HV_EXACT_AUTO;
   o->classify = 1;
+  o->jmax = 0;
 }
 
 /* the result of an element proved valid by the sufficient test */
 static inline void valid_by_test(hv_result *res, double lo, double up, double mx) {
-  memset(res, 0, sizeof *res);
-  res->verdict = HV_VALID; res->status = HV_ST_OK; res->subdomains = 1;
+  /* field by field, not memset + stores: GCC clears the 88 bytes with a
+   * rep stos (11 counted steps and its start-up, on the fastest path) */
+  int i;
+  res->verdict = HV_VALID; res->status = HV_ST_OK; res->subdomains = 1; res->exact = 0;
   res->jmin_lower = lo; res->jmin_upper = up; res->jmax_upper = mx;
+  for (i = 0; i < 3; i++) res->witness_ref[i] = res->witness_xyz[i] = 0;
 }
 
 /* max J <= the largest coefficient (J is a convex combination of them) + err,
  * rounded up and scaled up: +inf when a coefficient is not finite */
-static double net_max_up(const double *N, int n, int stride, double err, double scale, int sexp) {
+double hv__net_max_up(const double *N, int n, int stride, double err, double scale, int sexp) {
   double mx = -INFINITY, z = 0;
   int i;
   for (i = 0; i < n; i++) { double x = N[(size_t)i * stride]; mx = x > mx ? x : mx; z += x; }
@@ -908,8 +913,7 @@ static inline int sufficient_min(const hv__plan *pl, double mn, const double *N,
   cm = N[(size_t)pl->corner[0] * stride];
   for (ci = 1; ci < pl->ncorner; ci++) if (N[(size_t)pl->corner[ci] * stride] < cm) cm = N[(size_t)pl->corner[ci] * stride];
   up = hv__up(cm + err);
-  valid_by_test(res, mul_down(lo, scale, sexp), mul_up(up, scale, sexp),
-                net_max_up(N, pl->jsp.n, stride, err, scale, sexp));
+  valid_by_test(res, mul_down(lo, scale, sexp), mul_up(up, scale, sexp), INFINITY);
   return 1;
 }
 
@@ -933,41 +937,31 @@ int hv__sufficient(const hv__plan *pl, const double *N, int stride, double err, 
  * the slow dirty-upper state (it made the P2 tet benchmark 2.5x slower). */
 HV__WIDE static void lanes_sufficient(const double *restrict N4, int nj, const int *restrict corner, int ncorner,
                                       const double *restrict err, double scale, double *restrict lo,
-                                      double *restrict up, double *restrict mxo, int *restrict ok,
-                                      int *restrict maybe) {
-  double a[4], b[4], cm[4], t[4], sm[4], z[4], x[4], sx[4];
-  uint64_t bt[4], bs[4], bx[4];
+                                      double *restrict up, int *restrict ok, int *restrict maybe) {
+  double a[4], b[4], cm[4], t[4], sm[4], z[4];
+  uint64_t bt[4], bs[4];
   int i, l;
-  for (l = 0; l < 4; l++) { a[l] = N4[l]; b[l] = N4[l]; x[l] = N4[l]; cm[l] = N4[4 * corner[0] + l]; z[l] = N4[l]; }
+  for (l = 0; l < 4; l++) { a[l] = N4[l]; b[l] = N4[l]; cm[l] = N4[4 * corner[0] + l]; z[l] = N4[l]; }
   for (i = 1; i + 1 < nj; i += 2)
     for (l = 0; l < 4; l++) {
       a[l] = N4[4 * i + l] < a[l] ? N4[4 * i + l] : a[l];
       b[l] = N4[4 * i + 4 + l] < b[l] ? N4[4 * i + 4 + l] : b[l];
-      x[l] = N4[4 * i + l] > x[l] ? N4[4 * i + l] : x[l];
-      x[l] = N4[4 * i + 4 + l] > x[l] ? N4[4 * i + 4 + l] : x[l];
       z[l] += N4[4 * i + l] + N4[4 * i + 4 + l];
     }
   for (; i < nj; i++)
-    for (l = 0; l < 4; l++) {
-      a[l] = N4[4 * i + l] < a[l] ? N4[4 * i + l] : a[l];
-      x[l] = N4[4 * i + l] > x[l] ? N4[4 * i + l] : x[l];
-      z[l] += N4[4 * i + l];
-    }
+    for (l = 0; l < 4; l++) { a[l] = N4[4 * i + l] < a[l] ? N4[4 * i + l] : a[l]; z[l] += N4[4 * i + l]; }
   for (i = 1; i < ncorner; i++)
     for (l = 0; l < 4; l++) cm[l] = N4[4 * corner[i] + l] < cm[l] ? N4[4 * corner[i] + l] : cm[l];
   for (l = 0; l < 4; l++) {
     t[l] = (b[l] < a[l] ? b[l] : a[l]) - err[l] + (z[l] - z[l]);
     sm[l] = cm[l] + err[l];
-    sx[l] = x[l] + err[l];
   }
-  memcpy(bt, t, sizeof t); memcpy(bs, sm, sizeof sm); memcpy(bx, sx, sizeof sx);
-  for (l = 0; l < 4; l++) { bt[l] -= 1; bs[l] += 1; bx[l] += 1; }
-  memcpy(lo, bt, sizeof bt); memcpy(up, bs, sizeof bs); memcpy(mxo, bx, sizeof bx);
+  memcpy(bt, t, sizeof t); memcpy(bs, sm, sizeof sm);
+  for (l = 0; l < 4; l++) { bt[l] -= 1; bs[l] += 1; }
+  memcpy(lo, bt, sizeof bt); memcpy(up, bs, sizeof bs);
   for (l = 0; l < 4; l++) {
-    /* rx as net_max_up gives it when in range (an infinite sx gives NaN: not ok) */
-    double rl = lo[l] * scale * (1 - 8 * U), ru = up[l] * scale * (1 + 8 * U), rx = mxo[l] * scale * (1 + 8 * U);
-    ok[l] = (t[l] >= 0x1p-1000) & (t[l] <= 0x1p1000) & (rl >= 0x1p-1000) & (ru <= DBL_MAX) & (rx <= DBL_MAX);
-    mxo[l] = rx;
+    double rl = lo[l] * scale * (1 - 8 * U), ru = up[l] * scale * (1 + 8 * U);
+    ok[l] = (t[l] >= 0x1p-1000) & (t[l] <= 0x1p1000) & (rl >= 0x1p-1000) & (ru <= DBL_MAX);
     /* t = fl(min - err) (NaN with a non-finite coefficient); sufficient_min's
      * lo = hv__down(t) <= t: when t is not > 0 the test fails there too */
     maybe[l] = t[l] > 0;
@@ -994,17 +988,21 @@ HV__WIDE void hv__lanes_stats(const double *restrict N4, int nj, double *restric
 }
 
 void hv__sufficient4(const hv__plan *pl, const double *N4, const double *err4, double scale,
-                     const int *use, int *done, hv_result *res) {
-  double lo[4], up[4], mx[4];
+                     const int *use, int jmax, int *done, hv_result *res) {
+  double lo[4], up[4];
   int ok[4], maybe[4], l, scale_ok = scale > 0x1p-900 && scale < 0x1p900; /* mul_down's range for f */
-  lanes_sufficient(N4, pl->jsp.n, pl->corner, pl->ncorner, err4, scale, lo, up, mx, ok, maybe);
+  lanes_sufficient(N4, pl->jsp.n, pl->corner, pl->ncorner, err4, scale, lo, up, ok, maybe);
   for (l = 0; l < 4; l++) {
     if (!use[l] || !maybe[l]) { done[l] = 0; continue; } /* !maybe: fails, as hv__sufficient would */
     if (ok[l] && scale_ok) {
-      valid_by_test(&res[l], lo[l], up[l], mx[l]);
+      valid_by_test(&res[l], lo[l], up[l], INFINITY);
       done[l] = 1;
     } else done[l] = hv__sufficient(pl, N4 + l, 4, err4[l], scale, 0, &res[l]);
   }
+  /* the same doubles as the one-element path: the same net, the same function */
+  if (jmax)
+    for (l = 0; l < 4; l++)
+      if (done[l]) res[l].jmax_upper = hv__net_max_up(N4 + l, pl->jsp.n, 4, err4[l], scale, 0);
 }
 
 static int check_args(hv_workspace *ws, const hv_elemtype *t, const double *xyz,
@@ -1120,11 +1118,16 @@ int hv__certify_net(hv_workspace *ws, const hv__plan *pl, int lagrange, const do
   if (opt.exact == HV_EXACT_ALWAYS) return HV_ENOGMP;
   opt.exact = HV_EXACT_NEVER;
 #endif
-  if (opt.exact != HV_EXACT_ALWAYS && !tested && hv__sufficient(pl, Nin, 1, err, scale, sexp, res)) return 0;
+  if (opt.exact != HV_EXACT_ALWAYS && !tested && hv__sufficient(pl, Nin, 1, err, scale, sexp, res)) {
+    if (opt.jmax) res->jmax_upper = hv__net_max_up(Nin, pl->jsp.n, 1, err, scale, sexp);
+    return 0;
+  }
   memset(res, 0, sizeof *res);
   res->jmin_lower = -INFINITY; res->jmin_upper = INFINITY;
   nj = pl->jsp.n;
-  res->jmax_upper = net_max_up(Nin, nj, 1, err, scale, sexp); /* the float net bounds it on either path */
+  /* the float net bounds it on either path; only on request (hv_options.jmax):
+   * it costs a pass over the net, 7 % of the fastest path's instructions */
+  res->jmax_upper = opt.jmax ? hv__net_max_up(Nin, nj, 1, err, scale, sexp) : INFINITY;
   /* the slow path keeps N (and -N for classification) in the workspace */
   if ((rc = grow_buf(ws, hv__jacobian_work(pl) + 2 * (size_t)nj))) return rc;
   N = ws->buf + hv__jacobian_work(pl);

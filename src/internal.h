@@ -289,7 +289,11 @@ int hv__sufficient(const hv__plan *pl, const double *N, int stride, double err, 
  * its bound err4[l]): lanes with use[l] = 0 are left alone; done[l] = the
  * return value of hv__sufficient for lane l (res[l] filled when 1). */
 void hv__sufficient4(const hv__plan *pl, const double *N4, const double *err4, double scale,
-                     const int *use, int *done, hv_result *res);
+                     const int *use, int jmax, int *done, hv_result *res);
+/* max J <= the largest coefficient (J is a convex combination of them) + err,
+ * rounded up and scaled up: +inf when a coefficient is not finite (the
+ * hv_result.jmax_upper of every path) */
+double hv__net_max_up(const double *N, int n, int stride, double err, double scale, int sexp);
 /* st4[2 l], st4[2 l + 1]: min and max |.| of lane l's net, as net_min finds
  * them (hv__certify_net's tested) */
 void hv__lanes_stats(const double *N4, int nj, double *st4);

@@ -17,6 +17,7 @@ static hv_result run(const hv_elemtype *t, const double *x, const double *w, int
   hv_result r;
   hv_options_default(&o);
   o.exact = exact;
+  o.jmax = 1; /* every result's jmax_upper is checked (check_result) */
   assert_int_equal(hv_certify(ws, t, x, w, &o, &r), 0);
   return r;
 }
@@ -428,6 +429,8 @@ static void test_depth_status(void **s) {
   }
   /* options out of range are argument errors, not silently clamped */
   hv_options o;
+  hv_options_default(&o); o.jmax = 2;
+  assert_int_equal(hv_certify(ws, &tl, xb, NULL, &o, &r), HV_EINVAL);
   hv_options_default(&o); o.exact = 42;
   assert_int_equal(hv_certify(ws, &tl, xb, NULL, &o, &r), HV_EINVAL);
   hv_options_default(&o); o.max_depth = 1001;
@@ -484,7 +487,7 @@ static void test_nan_coefficient(void **s) {
       N[i] = 1;
       N4[4 * i + 2] = bad;
       double st4[8];
-      hv__sufficient4(pl, N4, err4, 1, use, done, r);
+      hv__sufficient4(pl, N4, err4, 1, use, 0, done, r);
       hv__lanes_stats(N4, nj, st4);
       assert_int_equal(done[0], 1); assert_int_equal(done[1], 1);
       assert_int_equal(done[2], 0); assert_int_equal(done[3], 1);
@@ -661,8 +664,11 @@ static void test_mesh_equals_single(void **s) {
     int th;
     assert_int_equal(hv_read_msh(files[f], &m, err, sizeof err), 0);
     hv_result *r = malloc(sizeof(hv_result) * m.nelem);
+    hv_options oj;
+    hv_options_default(&oj);
+    oj.jmax = 1; /* the lanes' jmax_upper equals the one-element path's */
     for (th = 1; th <= 2; th++) {
-      assert_int_equal(hv_certify_mesh(ctx, &m, NULL, th, r), 0);
+      assert_int_equal(hv_certify_mesh(ctx, &m, &oj, th, r), 0);
       for (e = 0; e < m.nelem; e++) {
         hv_elemtype t;
         hv_result one;
@@ -673,7 +679,7 @@ static void test_mesh_equals_single(void **s) {
         n = hv_shape_dim(t.shape);
         for (i = 0; i < hv_type_nnodes(&t); i++)
           for (c = 0; c < n; c++) x[i * n + c] = m.xyz[3 * m.conn[m.conn_ptr[e] + i] + c];
-        assert_int_equal(hv_certify(ws, &t, x, NULL, NULL, &one), 0);
+        assert_int_equal(hv_certify(ws, &t, x, NULL, &oj, &one), 0);
         assert_int_equal(one.verdict, r[e].verdict);
         assert_int_equal(one.status, r[e].status);
         assert_true(one.jmin_lower == r[e].jmin_lower && one.jmin_upper == r[e].jmin_upper);
@@ -689,7 +695,7 @@ static void test_mesh_equals_single(void **s) {
       for (b = 0; b < sizeof blk / sizeof blk[0]; b++)
         for (e0 = 0; e0 < m.nelem; e0 += blk[b]) {
           size_t nb = m.nelem - e0 < blk[b] ? m.nelem - e0 : blk[b];
-          assert_int_equal(hv_certify_mesh_range(ctx, &m, NULL, 2, e0, nb, rb), 0);
+          assert_int_equal(hv_certify_mesh_range(ctx, &m, &oj, 2, e0, nb, rb), 0);
           for (e = 0; e < nb; e++) {
             const hv_result *p = &r[e0 + e], *q = &rb[e];
             assert_int_equal(p->verdict, q->verdict);
@@ -733,10 +739,16 @@ static void test_jmax_upper(void **s) {
     size_t e;
     assert_int_equal(hv_read_msh("tests/data/box-tet10-perturbed.msh", &m, err, sizeof err), 0);
     hv_result *rr = malloc(sizeof(hv_result) * m.nelem);
-    assert_int_equal(hv_certify_mesh(ctx, &m, NULL, 1, rr), 0);
+    hv_options oj;
+    hv_options_default(&oj);
+    oj.jmax = 1;
+    assert_int_equal(hv_certify_mesh(ctx, &m, &oj, 1, rr), 0);
     for (e = 0; e < m.nelem; e++)
       if (rr[e].verdict == HV_SKIPPED) assert_true(rr[e].jmax_upper == INFINITY);
       else assert_true(rr[e].jmax_upper >= rr[e].jmin_upper && rr[e].jmax_upper < INFINITY);
+    /* not asked for (the default): +inf everywhere, on every path */
+    assert_int_equal(hv_certify_mesh(ctx, &m, NULL, 2, rr), 0);
+    for (e = 0; e < m.nelem; e++) assert_true(rr[e].jmax_upper == INFINITY);
     free(rr);
     hv_mesh_free(&m);
   }

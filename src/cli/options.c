@@ -145,6 +145,7 @@ int hv__cli_parse(int argc, char **argv, hv__cli_args *A) {
     return 3;
   }
 
+  opt.jmax = A->output || A->extract; /* the writers' hovalid_jmin_ratio needs max J */
   A->opt = opt; A->json = json; A->nthreads = nthreads; A->nfiles = nfiles;
   A->csv = csv; A->files = files;
   return -1;
