@@ -551,5 +551,43 @@ if [ $rc = 3 ] && [ "$(cat "$T/k.csv")" = keep ] && [ -z "$(ls "$T" | grep 'k.cs
 # --output, --extract, --witnesses, --list (tests/output_test.sh)
 . tests/output_test.sh
 
+# --fix-reversed: each mesh written by --output, mirrored in x (tests/flip_msh.py: valid
+# elements become reversed), then fixed; the fixed file certifies every element
+# that was valid or reversed as valid (tangled ones untouched), row by row
+if command -v python3 > /dev/null 2>&1; then
+  for f in disk-tri10-perturbed square-quad9-perturbed box-tet10-perturbed cube-hex27-perturbed \
+           slab-prism18-perturbed families-3d quad8; do
+    "$HV" --output="$T/fo.msh" "tests/data/$f.msh" > /dev/null 2>&1
+    "$HV" --elements="$T/fo.csv" "$T/fo.msh" > /dev/null 2>&1
+    python3 tests/flip_msh.py "$T/fo.msh" "$T/ff.msh"
+    "$HV" --json --fix-reversed="$T/fx.msh" "$T/ff.msh" > "$T/fx.json" 2> "$T/fx.err"; rc=$?
+    "$HV" --elements="$T/fx.csv" "$T/fx.msh" > /dev/null 2>&1
+    if python3 - "$T/fo.csv" "$T/fx.csv" "$T/fx.json" <<'PY'
+import csv, json, sys
+a = list(csv.DictReader(open(sys.argv[1]))); b = list(csv.DictReader(open(sys.argv[2])))
+d = json.load(open(sys.argv[3]))
+assert len(a) == len(b), (len(a), len(b))
+nv = sum(r["verdict"] == "valid" for r in a)
+assert d["fixed_reversed"] == nv and d["fixed_valid"] == nv, (d["fixed_reversed"], d["fixed_valid"], nv)
+for x, y in zip(a, b):
+    if x["verdict"] == "valid" or x["status"] == "reversed":
+        assert y["verdict"] == "valid", (x, y)
+    if x["verdict"] == "valid":  # the same J values: both brackets hold the same min J
+        lo, up = float(y["jmin_lower"]), float(y["jmin_upper"])
+        xl, xu = float(x["jmin_lower"]), float(x["jmin_upper"])
+        assert lo <= xu * (1 + 1e-9) + 1e-300 and xl <= up * (1 + 1e-9) + 1e-300, (x, y)
+    if x["status"] == "tangled":
+        assert y["status"] == "tangled", (x, y)
+PY
+    then ok; else ko "--fix-reversed on $f: exit $rc, $(head -c 300 "$T/fx.err")"; fi
+  done
+  "$HV" "$T/ff.msh" 2>/dev/null | grep -q "every certified element is reversed" && ko "the all-reversed hint on a mixed mesh" || ok
+  "$HV" --output="$T/fo.msh" tests/data/mfem/quad-p2.mesh > /dev/null 2>&1
+  python3 tests/flip_msh.py "$T/fo.msh" "$T/ff.msh"
+  "$HV" "$T/ff.msh" | grep -q "every certified element is reversed .* --fix-reversed=OUT.msh" && ok || ko "the all-reversed hint"
+fi
+"$HV" --fix-reversed="$T/x.txt" tests/data/quad8.msh > /dev/null 2> "$T/err"; rc=$?
+if [ $rc = 3 ] && grep -q "fix-reversed" "$T/err"; then ok; else ko "--fix-reversed=x.txt: exit $rc, $(cat "$T/err")"; fi
+
 echo "cli: $pass passed, $failn failed"
 [ "$failn" = 0 ]

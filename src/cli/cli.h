@@ -50,6 +50,7 @@ typedef struct {
     long long n[4];
     double jlo, jhi;
   } *per_file, *cur;
+  long long fixed, fixed_valid; /* --fix-reversed: elements renumbered, and valid after it */
 } hv__cli_stats;
 
 /* what the command line asks for */
@@ -58,6 +59,7 @@ typedef struct {
   int json, nthreads, nfiles;
   const char *csv; /* --elements=, or NULL */
   const char *output, *extract, *witnesses; /* --output=, --extract=, --witnesses=, or NULL */
+  const char *fix;  /* --fix-reversed=, or NULL */
   int binary;      /* --binary: .msh outputs in binary */
   int list;        /* --list=N: worst elements in the summary */
   char **files;    /* nfiles input files (compacted in argv) */

@@ -51,6 +51,10 @@ static const char *usage =
   "                       MSH 4.1 with one view per array for Gmsh; one input file)\n"
   "  --binary             binary .msh outputs (default ASCII)\n"
   "  --extract=OUT.vtu|OUT.msh  the same, only the invalid and undecided elements\n"
+  "  --fix-reversed=OUT.msh|OUT.vtu  the mesh with every reversed element (J < 0 on the\n"
+  "                       whole element: numbered the other way round) renumbered to its\n"
+  "                       mirror image, certified again and written with its arrays;\n"
+  "                       tangled elements are never touched\n"
   "  --witnesses=OUT.vtu|OUT.pos  the witness points of invalid elements (VTK vertices\n"
   "                       with hovalid_id, or a Gmsh list-based view)\n"
   "  --list=N             list the first N invalid, then undecided, elements in the\n"
@@ -111,6 +115,7 @@ int hv__cli_parse(int argc, char **argv, hv__cli_args *A) {
     else if (!strncmp(a, "--elements=", 11)) csv = a + 11;
     else if (!strncmp(a, "--output=", 9)) { if (out_ext(a, a + 9, ".vtu", ".msh")) return 3; A->output = a + 9; }
     else if (!strncmp(a, "--extract=", 10)) { if (out_ext(a, a + 10, ".vtu", ".msh")) return 3; A->extract = a + 10; }
+    else if (!strncmp(a, "--fix-reversed=", 15)) { if (out_ext(a, a + 15, ".vtu", ".msh")) return 3; A->fix = a + 15; }
     else if (!strncmp(a, "--witnesses=", 12)) { if (out_ext(a, a + 12, ".vtu", ".pos")) return 3; A->witnesses = a + 12; }
     else if (!strcmp(a, "--binary")) A->binary = 1;
     else if (!strncmp(a, "--list=", 7)) {
@@ -140,12 +145,12 @@ int hv__cli_parse(int argc, char **argv, hv__cli_args *A) {
     } else files[nfiles++] = argv[i];
   }
   if (!nfiles) { fputs("hovalid: no input file (see hovalid --help)\n", stderr); return 3; }
-  if (nfiles > 1 && (A->output || A->extract || A->witnesses)) {
-    fprintf(stderr, "hovalid: --output, --extract and --witnesses take one input file, not %d\n", nfiles);
+  if (nfiles > 1 && (A->output || A->extract || A->witnesses || A->fix)) {
+    fprintf(stderr, "hovalid: --output, --extract, --witnesses and --fix-reversed take one input file, not %d\n", nfiles);
     return 3;
   }
 
-  opt.jmax = A->output || A->extract; /* the writers' hovalid_jmin_ratio needs max J */
+  opt.jmax = A->output || A->extract || A->fix; /* the writers' hovalid_jmin_ratio needs max J */
   A->opt = opt; A->json = json; A->nthreads = nthreads; A->nfiles = nfiles;
   A->csv = csv; A->files = files;
   return -1;

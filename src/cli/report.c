@@ -92,6 +92,7 @@ void hv__cli_report(const hv__cli_args *A, const hv__cli_stats *S) {
     printf(", \"undecided_budget\": %lld, \"undecided_depth\": %lld, \"undecided_inexact\": %lld, \"nonfinite\": %lld",
            S->st[HV_ST_BUDGET], S->st[HV_ST_DEPTH], S->st[HV_ST_INEXACT], S->st[HV_ST_NONFINITE]);
     printf(", \"subdivided\": %lld, \"exact\": %lld, \"surface_elements\": %lld", S->subdivided, S->exact, S->surface);
+    if (A->fix) printf(", \"fixed_reversed\": %lld, \"fixed_valid\": %lld", S->fixed, S->fixed_valid);
     if (cert) printf(", \"jmin_lower\": %s, \"jmin_upper\": %s",
                      isinf(S->jlo) ? "null" : lo, isinf(S->jhi) ? "null" : hi);
     printf(", \"read_seconds\": %.6f, \"certify_seconds\": %.6f, \"csv_seconds\": %.6f", S->tread, S->tcert, S->tcsv);
@@ -263,6 +264,12 @@ void hv__cli_report(const hv__cli_args *A, const hv__cli_stats *S) {
       printf("  skipped Exodus %s: %lld (%s)\n", nm ? nm : "?", S->exo_n[g],
              low ? "lower-dimensional or not a volume/face element" : "no element hovalid certifies");
     }
+    if (A->fix)
+      printf("  --fix-reversed: %lld reversed element%s renumbered to the mirror image, %lld valid after it"
+             " (certified again), written to %s\n", S->fixed, S->fixed == 1 ? "" : "s", S->fixed_valid, A->fix);
+    else if (cert > 0 && S->st[HV_ST_REVERSED] == cert)
+      printf("  every certified element is reversed (nodes numbered the other way round, e.g. clockwise):"
+             " --fix-reversed=OUT.msh writes them renumbered\n");
     if (S->surface)
       printf("  surface elements %lld: certified n . n0 > 0 (n = x_xi x x_eta, n0 the vertex normal);\n"
              "    their bounds below are of n . n0\n", S->surface);

@@ -56,12 +56,55 @@ static void note_worst(hv__cli_stats *S, int list, int file, const char *id, con
   memcpy(w->xyz, r->witness_xyz, sizeof w->xyz);
 }
 
-/* --output, --extract, --witnesses of one mesh and its results */
-static int write_outputs(const hv__cli_args *A, const hv_mesh *m, const hv_result *all) {
+/* --fix-reversed: the mesh with every reversed element renumbered to its
+ * mirror image (hv_mirror_perm: J(xi) -> -J(S xi), so J < 0 everywhere becomes
+ * J > 0 everywhere), certified again and written with those results; tangled
+ * and other elements are left as they are */
+static int write_fixed(const hv__cli_args *A, const hv_mesh *m, const hv_result *all, int nthreads,
+                       hv__cli_stats *S, char *err, size_t errlen) {
+  hv_mesh f = *m;
+  size_t e, nc = m->conn_ptr[m->nelem];
+  hv_result *r2;
+  hv_context *ctx = NULL;
+  int rc, perm[128];
+  size_t *conn = malloc(sizeof(size_t) * (nc ? nc : 1));
+  r2 = malloc(sizeof(hv_result) * (m->nelem ? m->nelem : 1));
+  if (!conn || !r2) { free(conn); free(r2); return HV_ENOMEM; }
+  memcpy(conn, m->conn, sizeof(size_t) * nc);
+  for (e = 0; e < m->nelem; e++) {
+    int n, k;
+    const size_t *c = m->conn + m->conn_ptr[e];
+    if (all[e].verdict != HV_INVALID || all[e].status != HV_ST_REVERSED) continue;
+    if ((n = hv_mirror_perm(m->gmsh_type[e], perm, 128)) <= 0 || (size_t)n != m->conn_ptr[e + 1] - m->conn_ptr[e])
+      continue;
+    for (k = 0; k < n; k++) conn[m->conn_ptr[e] + (size_t)k] = c[perm[k]];
+    S->fixed++;
+  }
+  f.conn = conn;
+  /* the written file's arrays are its own: certified again (the same options) */
+  if (!(rc = hv_context_new(&ctx)) && !(rc = hv_certify_mesh(ctx, &f, &A->opt, nthreads, r2))) {
+    for (e = 0; e < m->nelem; e++)
+      if (memcmp(conn + m->conn_ptr[e], m->conn + m->conn_ptr[e],
+                                    sizeof(size_t) * (m->conn_ptr[e + 1] - m->conn_ptr[e])) &&
+          r2[e].verdict == HV_VALID)
+        S->fixed_valid++;
+    size_t n = strlen(A->fix);
+    rc = !strcmp(A->fix + n - 4, ".vtu") ? hv_write_vtu(A->fix, &f, r2, NULL, err, errlen)
+                                         : hv_write_msh(A->fix, &f, r2, NULL, A->binary, err, errlen);
+  }
+  hv_context_free(ctx);
+  free(conn); free(r2);
+  return rc;
+}
+
+/* --output, --extract, --witnesses, --fix-reversed of one mesh and its results */
+static int write_outputs(const hv__cli_args *A, const hv_mesh *m, const hv_result *all, int nthreads,
+                         hv__cli_stats *S) {
   char err[600];
   int rc = 0;
   unsigned char *keep = NULL;
   size_t e;
+  err[0] = 0;
   if (A->output) {
     size_t n = strlen(A->output);
     rc = !strcmp(A->output + n - 4, ".vtu") ? hv_write_vtu(A->output, m, all, NULL, err, sizeof err)
@@ -79,6 +122,7 @@ static int write_outputs(const hv__cli_args *A, const hv_mesh *m, const hv_resul
     size_t n = strlen(A->witnesses);
     rc = hv_write_witnesses(A->witnesses, !strcmp(A->witnesses + n - 4, ".pos"), m, all, err, sizeof err);
   }
+  if (!rc && A->fix) rc = write_fixed(A, m, all, nthreads, S, err, sizeof err);
   if (rc == HV_ENOMEM) fputs("hovalid: out of memory\n", stderr);
   else if (rc) fprintf(stderr, "hovalid: %s\n", err[0] ? err : hv_strerror(rc));
   return rc;
@@ -320,8 +364,8 @@ int hv__cli_run(const hv__cli_args *A, hv__cli_stats *S) {
     double t1 = now();
     S->tread += t1 - t0;
     if (fmt == HV_FMT_MFEM_NURBS) {
-      if (A->output || A->extract || A->witnesses) {
-        fprintf(stderr, "hovalid: %s: --output, --extract and --witnesses do not write MFEM NURBS meshes yet\n", files[i]);
+      if (A->output || A->extract || A->witnesses || A->fix) {
+        fprintf(stderr, "hovalid: %s: --output, --extract, --witnesses and --fix-reversed do not write MFEM NURBS meshes yet\n", files[i]);
         hv_nurbs_mesh_free(&nm); goto done;
       }
       if (run_nurbs(files[i], &nm, ws, &opt, nthreads, S, out, ch, csv, nfiles > 1, A->list, i)) goto done;
@@ -332,7 +376,7 @@ int hv__cli_run(const hv__cli_args *A, hv__cli_stats *S) {
      * the buffer stays in cache (a buffer of every result costs page faults) */
     size_t nblk = HV_CLI_BLOCK, b0, e;
     hv_result *all = NULL; /* every result, for the output files */
-    if ((A->output || A->extract || A->witnesses) && !(all = malloc(sizeof(hv_result) * (m.nelem ? m.nelem : 1)))) {
+    if ((A->output || A->extract || A->witnesses || A->fix) && !(all = malloc(sizeof(hv_result) * (m.nelem ? m.nelem : 1)))) {
       fputs("hovalid: out of memory\n", stderr);
       hv_mesh_free(&m); goto done;
     }
@@ -405,7 +449,7 @@ int hv__cli_run(const hv__cli_args *A, hv__cli_stats *S) {
       if (out) S->tcsv += now() - t1;
     }
     if (all) {
-      rc = write_outputs(A, &m, all);
+      rc = write_outputs(A, &m, all, nthreads, S);
       free(all);
       if (rc) { hv_mesh_free(&m); goto done; }
     }
