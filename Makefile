@@ -238,6 +238,8 @@ install: all
 	      -e 's|@LIBS@|$(subst $(space),;,$(strip $(LDLIBS) $(LDFLAGS) $(HVL)))|' \
 	      tools/$$f.cmake.in > $(DESTDIR)$(PREFIX)/lib/cmake/hovalid/$$f.cmake; done
 	install -m 755 $(B)/hovalid $(DESTDIR)$(PREFIX)/bin/
+	install -d $(DESTDIR)$(PREFIX)/share/man/man1
+	install -m 644 docs/hovalid.1 $(DESTDIR)$(PREFIX)/share/man/man1/
 	sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@LIBS@|$(LDLIBS) $(LDFLAGS) $(HVL)|' tools/hovalid.pc.in > $(DESTDIR)$(PREFIX)/lib/pkgconfig/hovalid.pc
 
 clean:

@@ -589,5 +589,10 @@ fi
 "$HV" --fix-reversed="$T/x.txt" tests/data/quad8.msh > /dev/null 2> "$T/err"; rc=$?
 if [ $rc = 3 ] && grep -q "fix-reversed" "$T/err"; then ok; else ko "--fix-reversed=x.txt: exit $rc, $(cat "$T/err")"; fi
 
+# the man page (docs/hovalid.1) describes every option --help lists
+for o in $("$HV" --help | grep -oE -- '--[a-z][a-z-]*' | sort -u); do
+  if grep -q -- "$(echo "$o" | sed 's/-/\\\\-/g')" docs/hovalid.1; then ok; else ko "man page lacks $o"; fi
+done
+
 echo "cli: $pass passed, $failn failed"
 [ "$failn" = 0 ]

@@ -9,6 +9,7 @@ trap 'rm -rf "$P"' EXIT
 pass=0
 make -s install PREFIX="$P" > /dev/null
 test -x "$P/bin/hovalid"
+test -f "$P/share/man/man1/hovalid.1" || { echo "install: no man page"; exit 1; }
 check() { # $1: what, $2: the example's output
   echo "$2" | grep -q "^invalid (tangled)" || { echo "install: $1: unexpected output: $2"; exit 1; }
   pass=$((pass + 1))
