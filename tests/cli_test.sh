@@ -589,6 +589,17 @@ fi
 "$HV" --fix-reversed="$T/x.txt" tests/data/quad8.msh > /dev/null 2> "$T/err"; rc=$?
 if [ $rc = 3 ] && grep -q "fix-reversed" "$T/err"; then ok; else ko "--fix-reversed=x.txt: exit $rc, $(cat "$T/err")"; fi
 
+# progress: on a terminal only (script gives one), after HOVALID_PROGRESS_AFTER seconds,
+# erased before the summary; never in a pipe or a file; --quiet: none
+HOVALID_PROGRESS_AFTER=0 "$HV" tests/data/box-tet10-perturbed.msh 2> "$T/p.err" > /dev/null
+if [ ! -s "$T/p.err" ]; then ok; else ko "progress written to a file: $(head -c 200 "$T/p.err")"; fi
+if command -v script > /dev/null 2>&1 && script -qc true /dev/null > /dev/null 2>&1; then
+  HOVALID_PROGRESS_AFTER=0 script -qc "$HV tests/data/box-tet10-perturbed.msh" /dev/null > "$T/p.tty" 2>&1
+  if grep -q "box-tet10-perturbed.msh: [0-9]* / [0-9]* elements" "$T/p.tty" && grep -q "valid" "$T/p.tty"; then ok; else ko "no progress on a terminal: $(head -c 300 "$T/p.tty")"; fi
+  HOVALID_PROGRESS_AFTER=0 script -qc "$HV --quiet tests/data/box-tet10-perturbed.msh" /dev/null > "$T/p.tty" 2>&1
+  if ! grep -q " / [0-9]* elements (" "$T/p.tty"; then ok; else ko "progress despite --quiet"; fi
+fi
+
 # the man page (docs/hovalid.1) describes every option --help lists
 for o in $("$HV" --help | grep -oE -- '--[a-z][a-z-]*' | sort -u); do
   if grep -q -- "$(echo "$o" | sed 's/-/\\\\-/g')" docs/hovalid.1; then ok; else ko "man page lacks $o"; fi

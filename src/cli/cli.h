@@ -60,6 +60,7 @@ typedef struct {
   const char *csv; /* --elements=, or NULL */
   const char *output, *extract, *witnesses; /* --output=, --extract=, --witnesses=, or NULL */
   const char *fix;  /* --fix-reversed=, or NULL */
+  int quiet;        /* --quiet: no progress line */
   int binary;      /* --binary: .msh outputs in binary */
   int list;        /* --list=N: worst elements in the summary */
   char **files;    /* nfiles input files (compacted in argv) */

@@ -69,6 +69,8 @@ static const char *usage =
   "                       split further (default 50, at most 1000); undecided pieces are\n"
   "                       reported as 'depth', a spent budget as 'budget'\n"
   "  --no-classify        do not tell reversed from tangled (saves work on invalid elements)\n"
+  "  --quiet              no progress line (one is shown on stderr, when it is a\n"
+  "                       terminal, for runs longer than about two seconds)\n"
   "  -h, --help           this help;  --version  the version\n"
   "\n"
   "J is d x / d xi on hovalid's reference elements: unit simplex, [0,1]^n for quads and\n"
@@ -118,6 +120,7 @@ int hv__cli_parse(int argc, char **argv, hv__cli_args *A) {
     else if (!strncmp(a, "--fix-reversed=", 15)) { if (out_ext(a, a + 15, ".vtu", ".msh")) return 3; A->fix = a + 15; }
     else if (!strncmp(a, "--witnesses=", 12)) { if (out_ext(a, a + 12, ".vtu", ".pos")) return 3; A->witnesses = a + 12; }
     else if (!strcmp(a, "--binary")) A->binary = 1;
+    else if (!strcmp(a, "--quiet")) A->quiet = 1;
     else if (!strncmp(a, "--list=", 7)) {
       if (parse_int(a + 7, &A->list, 0, 1000000)) { fprintf(stderr, "hovalid: --list needs a count >= 0, not '%s'\n", a + 7); return 3; }
     }

@@ -290,6 +290,33 @@ static int run_nurbs(const char *path, hv_nurbs_mesh *pnm, hv_workspace *ws, con
   return rc;
 }
 
+/* The progress line: on stderr when it is a terminal, never in files or pipes,
+ * after about two seconds of a run (HOVALID_PROGRESS_AFTER=seconds moves
+ * that: the tests use 0), at most four times a second; erased at the end. */
+typedef struct { int on, shown; double start, last, after; } progress_t;
+static void progress_init(progress_t *P, const hv__cli_args *A) {
+  const char *e = getenv("HOVALID_PROGRESS_AFTER");
+  memset(P, 0, sizeof *P);
+  P->on = !A->quiet && isatty(STDERR_FILENO);
+  P->after = e && *e ? atof(e) : 2.0;
+  P->start = now();
+}
+static void progress_tick(progress_t *P, const char *file, size_t done, size_t total) {
+  double t;
+  if (!P->on) return;
+  t = now();
+  if (t - P->start < P->after || (P->shown && t - P->last < 0.25)) return;
+  double el = t - P->start, rate = el > 0 ? (double)done / el : 0;
+  fprintf(stderr, "\r\033[Khovalid: %s: %zu / %zu elements (%.0f %%), %.3g elements/s, %.0f s left", file, done,
+          total, total ? 100.0 * (double)done / (double)total : 100.0, rate,
+          rate > 0 ? (double)(total - done) / rate : 0.0);
+  P->shown = 1; P->last = t;
+}
+static void progress_end(progress_t *P) {
+  if (P->shown) fputs("\r\033[K", stderr);
+  P->shown = 0;
+}
+
 int hv__cli_run(const hv__cli_args *A, hv__cli_stats *S) {
   hv_options opt = A->opt;
   int nthreads = A->nthreads, i, nfiles = A->nfiles, rc;
@@ -303,6 +330,8 @@ int hv__cli_run(const hv__cli_args *A, hv__cli_stats *S) {
   chunk_t *ch = NULL;     /* the CSV's rows of one block */
   const char *tname[NTYPE]; /* type names by Gmsh type */
   int status = 3;
+  progress_t P;
+  progress_init(&P, A);
   if ((rc = hv_context_new(&ctx))) { fprintf(stderr, "hovalid: %s\n", hv_strerror(rc)); goto done; }
   if (csv) {
     /* the CSV is written beside its destination and renamed there only when
@@ -390,6 +419,7 @@ int hv__cli_run(const hv__cli_args *A, hv__cli_stats *S) {
         hv_mesh_free(&m); goto done;
       }
       S->tcert += now() - t1;
+      progress_tick(&P, files[i], b0 + nb, m.nelem);
       for (e = b0; e < b0 + nb; e++) {
         const hv_result *r = &res[e - b0];
         int gt = m.gmsh_type[e] < NTYPE && m.gmsh_type[e] >= 0 ? m.gmsh_type[e] : 0;
@@ -469,6 +499,7 @@ int hv__cli_run(const hv__cli_args *A, hv__cli_stats *S) {
   }
   status = 0;
 done:
+  progress_end(&P);
   hv_workspace_free(ws);
   if (out) fclose(out);
   if (tmpcsv) { unlink(tmpcsv); free(tmpcsv); }
