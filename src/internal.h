@@ -2,6 +2,7 @@
 #ifndef HV_INTERNAL_H
 #define HV_INTERNAL_H
 
+#include <stdarg.h>
 #include <math.h>
 #include <string.h>
 #include "hovalid.h"
@@ -388,6 +389,9 @@ int hv__read_exodus(const char *path, char *buf, size_t len, hv_mesh *m, char *e
 /* io/medit.c: hv_read_medit() on a loaded file (HV_EUNSUPPORTED with err
  * empty: not a Medit file) */
 int hv__read_medit_buf(const char *path, char *buf, size_t len, hv_mesh *m, char *err, size_t errlen);
+/* io/load.c: a reader's message "path:line: message" ("path: message" when
+ * line <= 0) into err (nothing when err is NULL or errlen 0) */
+void hv__vmsg(char *err, size_t errlen, const char *path, long line, const char *fmt, va_list ap);
 /* ask for transparent huge pages on a large fresh buffer (advice only) */
 void hv__hint_huge(void *p, size_t n);
 

@@ -13,6 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <errno.h>
+#include <stdarg.h>
 #include "internal.h"
 
 void hv__hint_huge(void *p, size_t n) {
@@ -130,4 +131,11 @@ int hv__read_file(const char *path, hv_mesh *m, char *err, size_t errlen, hv__bu
   if (e == HV_EUNSUPPORTED && notthis && err && errlen && !err[0]) snprintf(err, errlen, "%s: %s", path, notthis);
   free(buf);
   return e;
+}
+
+void hv__vmsg(char *err, size_t errlen, const char *path, long line, const char *fmt, va_list ap) {
+  int n;
+  if (!err || !errlen) return;
+  n = line > 0 ? snprintf(err, errlen, "%s:%ld: ", path, line) : snprintf(err, errlen, "%s: ", path);
+  if (n >= 0 && (size_t)n < errlen) vsnprintf(err + n, errlen - (size_t)n, fmt, ap);
 }

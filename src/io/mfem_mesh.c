@@ -65,10 +65,7 @@ typedef struct {
 
 static int vfail(lx_t *r, int code, long line, const char *fmt, va_list ap) {
   if (r->rc) return r->rc;
-  if (r->err && r->errlen) {
-    int n = line > 0 ? snprintf(r->err, r->errlen, "%s:%ld: ", r->path, line) : snprintf(r->err, r->errlen, "%s: ", r->path);
-    if (n >= 0 && (size_t)n < r->errlen) vsnprintf(r->err + n, r->errlen - (size_t)n, fmt, ap);
-  }
+  hv__vmsg(r->err, r->errlen, r->path, line, fmt, ap);
   return r->rc = code;
 }
 /* a format error at a line (0: none) */

@@ -63,6 +63,11 @@ int hv__wclose(hv__wfile *w, int rc, char *err, size_t errlen) {
 
 int hv__wsubset(const hv_mesh *m, const unsigned char *keep, size_t **map, size_t *nnodes, size_t *nelem) {
   size_t e, i, nn = 0, ne = 0, *mp;
+  /* the writers' argument checks, in one place: a mesh whose arrays are there
+   * and whose offsets do not go backwards */
+  if (!m || (m->nelem && (!m->conn_ptr || !m->gmsh_type || !m->tag)) || (m->nnodes && !m->xyz)) return HV_EINVAL;
+  for (e = 0; e < m->nelem; e++)
+    if (m->conn_ptr[e + 1] < m->conn_ptr[e]) return HV_EINVAL;
   if (!(mp = malloc(sizeof(size_t) * (m->nnodes ? m->nnodes : 1)))) return HV_ENOMEM;
   for (i = 0; i < m->nnodes; i++) mp[i] = keep ? SIZE_MAX : i;
   for (e = 0; e < m->nelem; e++) {

@@ -57,11 +57,8 @@ int hv_write_msh(const char *path, const hv_mesh *m, const hv_result *res, const
   int64_t prev = 0, first = 0;
   FILE *f;
   if (err && errlen) err[0] = 0;
-  if (!path || !m || (m->nelem && (!m->conn_ptr || !m->gmsh_type || !m->tag)) || (m->nnodes && !m->xyz))
-    return HV_EINVAL;
-  for (e = 0; e < m->nelem; e++)
-    if (m->conn_ptr[e + 1] < m->conn_ptr[e]) return HV_EINVAL;
-  if ((rc = hv__wsubset(m, keep, &map, &nn, &ne))) return rc;
+  if (!path) return HV_EINVAL;
+  if ((rc = hv__wsubset(m, keep, &map, &nn, &ne))) return rc; /* checks the mesh too */
   /* per Gmsh type, the elements written; the input's ids as element tags when
    * they can be (increasing, 1..INT_MAX: binary data sections hold an int),
    * else the 1-based positions (hovalid_id keeps the ids either way) */

@@ -99,11 +99,8 @@ int hv_write_vtu(const char *path, const hv_mesh *m, const hv_result *res, const
   b64_t b;
   FILE *f;
   if (err && errlen) err[0] = 0;
-  if (!path || !m || (m->nelem && (!m->conn_ptr || !m->gmsh_type || !m->tag)) || (m->nnodes && !m->xyz))
-    return HV_EINVAL;
-  for (e = 0; e < m->nelem; e++)
-    if (m->conn_ptr[e + 1] < m->conn_ptr[e]) return HV_EINVAL;
-  if ((rc = hv__wsubset(m, keep, &map, &nn, &ne))) return rc;
+  if (!path) return HV_EINVAL;
+  if ((rc = hv__wsubset(m, keep, &map, &nn, &ne))) return rc; /* checks the mesh too */
   for (e = 0; e < m->nelem; e++)
     if (!keep || keep[e]) { vtk_cell(m, e, &vt, &np, &perm); tot += (size_t)np; }
   if ((rc = hv__wopen(&w, path, err, errlen))) { free(map); return rc; }
