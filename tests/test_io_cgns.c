@@ -287,34 +287,8 @@ static void test_nan(void **s) {
 /* every prefix of a good file (and an HDF5 file that is not CGNS) is read or
  * refused with "file: message", never anything else */
 static void test_prefixes(void **s) {
-  FILE *f = fopen(D "bad/ok-cgns.cgns", "rb");
-  char *buf, tmp[] = "/tmp/hv-cgns-prefix-XXXXXX", err[512];
-  long n, k;
-  int fd = mkstemp(tmp);
   (void)s;
-  assert_non_null(f);
-  assert_true(fd >= 0);
-  close(fd);
-  fseek(f, 0, SEEK_END); n = ftell(f); fseek(f, 0, SEEK_SET);
-  buf = malloc((size_t)n);
-  assert_int_equal(fread(buf, 1, (size_t)n, f), (size_t)n);
-  fclose(f);
-  for (k = 0; k < n; k += k < 64 ? 8 : 997) {
-    hv_mesh m;
-    hv_nurbs_mesh nm;
-    int fmt, rc;
-    FILE *o = fopen(tmp, "wb");
-    fwrite(buf, 1, (size_t)k, o);
-    fclose(o);
-    rc = hv_read_mesh(tmp, &m, &nm, &fmt, err, sizeof err);
-    assert_true(rc == HV_EFORMAT || rc == HV_EUNSUPPORTED);
-    assert_int_equal(strncmp(err, tmp, strlen(tmp)), 0);
-    assert_true(err[strlen(tmp)] == ':');
-    assert_int_equal(m.nelem, 0);
-    assert_null(m.xyz);
-  }
-  unlink(tmp);
-  free(buf);
+  check_prefixes(D "bad/ok-cgns.cgns", 997);
 }
 
 int main(void) {

@@ -201,41 +201,12 @@ static void test_read_mesh(void **s) {
   hv_mesh_free(&m);
 }
 
-/* every prefix of a good file is refused with "file: ..." or "file:line: ..." */
-static void prefixes(const char *good) {
-  FILE *f = fopen(good, "rb");
-  char *buf, tmp[] = "/tmp/hv-medit-prefix-XXXXXX", err[512];
-  long n, k;
-  int fd = mkstemp(tmp);
-  assert_non_null(f);
-  assert_true(fd >= 0);
-  close(fd);
-  fseek(f, 0, SEEK_END); n = ftell(f); fseek(f, 0, SEEK_SET);
-  buf = malloc((size_t)n);
-  assert_int_equal(fread(buf, 1, (size_t)n, f), (size_t)n);
-  fclose(f);
-  for (k = 0; k < n; k += k < 64 ? 1 : 101) {
-    hv_mesh m;
-    hv_nurbs_mesh nm;
-    int fmt, rc;
-    FILE *o = fopen(tmp, "wb");
-    fwrite(buf, 1, (size_t)k, o);
-    fclose(o);
-    rc = hv_read_mesh(tmp, &m, &nm, &fmt, err, sizeof err);
-    if (!(rc == HV_EFORMAT || rc == HV_EUNSUPPORTED)) fail_msg("%s cut at %ld: %d %s", good, k, rc, err);
-    assert_int_equal(strncmp(err, tmp, strlen(tmp)), 0);
-    assert_true(err[strlen(tmp)] == ':');
-    assert_int_equal(m.nelem, 0);
-    assert_null(m.xyz);
-  }
-  unlink(tmp);
-  free(buf);
-}
+/* every prefix of a good file is refused with "file: ..." or "file:line: ..." (check_prefixes) */
 static void test_prefixes(void **s) {
   (void)s;
-  prefixes(D "medit/square-quad9-ordering.mesh");
-  prefixes(D "medit/square-quad9-ordering-v3-le.meshb");
-  prefixes(D "medit/square-quad9-v2-be.meshb");
+  check_prefixes(D "medit/square-quad9-ordering.mesh", 101);
+  check_prefixes(D "medit/square-quad9-ordering-v3-le.meshb", 101);
+  check_prefixes(D "medit/square-quad9-v2-be.meshb", 101);
 }
 
 int main(void) {

@@ -4,6 +4,9 @@
  * exact rationals (GMP). */
 #ifndef HV_TESTUTIL_H
 #define HV_TESTUTIL_H
+#ifndef _POSIX_C_SOURCE
+#define _POSIX_C_SOURCE 200809L /* mkstemp */
+#endif
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
@@ -13,6 +16,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h> /* close, unlink: check_prefixes */
 #include "internal.h"
 
 static uint64_t rng_state = 0x9e3779b97f4a7c15ull;
@@ -202,4 +206,38 @@ static inline void exact_net_at(const hv_context *c0, const hv__plan *pl, mpz_t 
   mpq_clear(term); mpq_clear(pw); mpq_clear(fac);
 }
 #endif
+/* Every prefix of a good file (the first 64 bytes one by one, then every
+ * `step`-th) is refused by hv_read_mesh with HV_EFORMAT or HV_EUNSUPPORTED and
+ * a message "FILE:..." naming the cut file, and nothing is left in the mesh:
+ * the truncation test of the readers that do not read streams. */
+static inline void check_prefixes(const char *good, long step) {
+  FILE *f = fopen(good, "rb");
+  char *buf, tmp[] = "/tmp/hv-prefix-XXXXXX", err[512];
+  long n, k;
+  int fd = mkstemp(tmp);
+  assert_non_null(f);
+  assert_true(fd >= 0);
+  close(fd);
+  fseek(f, 0, SEEK_END); n = ftell(f); fseek(f, 0, SEEK_SET);
+  buf = malloc((size_t)n + 1);
+  assert_int_equal(fread(buf, 1, (size_t)n, f), (size_t)n);
+  fclose(f);
+  for (k = 0; k < n; k += k < 64 ? 1 : step) {
+    hv_mesh m;
+    hv_nurbs_mesh nm;
+    int fmt, rc;
+    FILE *o = fopen(tmp, "wb");
+    fwrite(buf, 1, (size_t)k, o);
+    fclose(o);
+    rc = hv_read_mesh(tmp, &m, &nm, &fmt, err, sizeof err);
+    if (!(rc == HV_EFORMAT || rc == HV_EUNSUPPORTED)) fail_msg("%s cut at %ld bytes: %d %s", good, k, rc, err);
+    assert_int_equal(strncmp(err, tmp, strlen(tmp)), 0);
+    assert_true(err[strlen(tmp)] == ':');
+    assert_int_equal(m.nelem, 0);
+    assert_null(m.xyz);
+  }
+  unlink(tmp);
+  free(buf);
+}
+
 #endif
