@@ -122,6 +122,7 @@ check-deps:
 
 test: check-deps
 	$(MAKE) all $(TESTBIN)
+	@mkdir -p build # the unit tests' scratch files (build/*.msh), in a SAN=1 build too
 	@set -e; for t in $(TESTBIN); do echo "== $$t"; $$t; done
 	@sh tests/cli_test.sh $(B)/hovalid
 	@echo "== without GMP, CGNS, Exodus and zlib (make GMP=0 CGNS=0 EXODUS=0 ZLIB=0), results in blocks of 5 elements: the CLI tests again"
