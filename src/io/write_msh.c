@@ -52,7 +52,7 @@ int hv_write_msh(const char *path, const hv_mesh *m, const hv_result *res, const
                  int binary, char *err, size_t errlen) {
   hv__wfile w;
   size_t *map = NULL, nn, ne, e, i, nout = 0, nblk = 0, *cnt = NULL;
-  int rc, a, d, np, usetag = 1, bin = binary != 0, ents[4] = {0, 0, 0, 0}, ndim = 0, topdim = 0;
+  int rc, a, d, np, usetag = 1, bin = binary != 0, ents[4] = {0, 0, 0, 0}, topdim = 0;
   double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
   int64_t prev = 0, first = 0;
   FILE *f;
@@ -78,7 +78,6 @@ int hv_write_msh(const char *path, const hv_mesh *m, const hv_result *res, const
   if (!usetag && nout > INT_MAX) { free(map); free(cnt); return HV_EUNSUPPORTED; } /* int tags in data sections */
   if (!nout) topdim = m->dim > 0 && m->dim <= 3 ? m->dim : 0;
   ents[topdim] = 1; /* the nodes' entity */
-  for (d = 0; d < 4; d++) ndim += ents[d];
   for (i = 0; i < m->nnodes; i++) {
     int c;
     if (map[i] == SIZE_MAX) continue;
