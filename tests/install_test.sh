@@ -20,6 +20,10 @@ if nm -D --defined-only "$P/lib/libhovalid.so" | awk '{print $3}' | grep -v '^hv
   echo "install: libhovalid.so exports more than hv_*:"; nm -D --defined-only "$P/lib/libhovalid.so" | grep -v ' hv_[a-z]' | head; exit 1
 fi
 pass=$((pass + 1))
+# a sanitized build (make SAN=1 test passes SAN=1 down to this install): its
+# shared library needs the sanitizer runtimes in the program that loads it
+SANFLAGS=""
+nm -D "$P/lib/libhovalid.so" 2>/dev/null | grep -q __asan_init && SANFLAGS="-fsanitize=address,undefined"
 if command -v pkg-config > /dev/null; then
   export PKG_CONFIG_PATH="$P/lib/pkgconfig"
   # static: the archive by name (with both installed, -lhovalid means the shared one)
@@ -27,7 +31,7 @@ if command -v pkg-config > /dev/null; then
     $(pkg-config --libs --static hovalid | sed 's/-lhovalid//')
   check "pkg-config --static" "$("$P/ex-static")"
   if ldd "$P/ex-static" | grep -q libhovalid; then echo "install: the static example links libhovalid.so"; exit 1; fi
-  cc -std=c11 $(pkg-config --cflags hovalid) examples/example.c -o "$P/ex-shared" $(pkg-config --libs hovalid)
+  cc -std=c11 $SANFLAGS $(pkg-config --cflags hovalid) examples/example.c -o "$P/ex-shared" $(pkg-config --libs hovalid)
   check "pkg-config (shared)" "$(LD_LIBRARY_PATH="$P/lib" "$P/ex-shared")"
   LD_LIBRARY_PATH="$P/lib" ldd "$P/ex-shared" | grep -q "libhovalid.so.[0-9] => $P/lib" || { echo "install: the shared example does not use libhovalid.so"; exit 1; }
 else
@@ -45,7 +49,7 @@ target_link_libraries(ex-shared PRIVATE hovalid::hovalid)
 add_executable(ex-static example.c)
 target_link_libraries(ex-static PRIVATE hovalid::static)
 CM
-  cmake -S "$P/cm" -B "$P/cm/b" -DCMAKE_PREFIX_PATH="$P" > "$P/cm.log" 2>&1 &&
+  cmake -S "$P/cm" -B "$P/cm/b" -DCMAKE_PREFIX_PATH="$P" -DCMAKE_C_FLAGS="$SANFLAGS" > "$P/cm.log" 2>&1 &&
     cmake --build "$P/cm/b" >> "$P/cm.log" 2>&1 || { echo "install: CMake build failed:"; tail -20 "$P/cm.log"; exit 1; }
   check "CMake hovalid::hovalid" "$("$P/cm/b/ex-shared")"
   check "CMake hovalid::static" "$("$P/cm/b/ex-static")"
