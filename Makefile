@@ -88,9 +88,12 @@ $(B)/libhovalid.a: $(LIBOBJ)
 	rm -f $@
 	ar rcs $@ $^
 
-# the shared library: soname libhovalid.so.<major>, only hv_* exported (tools/hovalid.map)
+# the shared library: soname libhovalid.so.<major>, only hv_* exported (tools/hovalid.map).
+# Linked with $(HVC) after your CFLAGS too: a link with -ffast-math (or -Ofast) in
+# force adds GCC's crtfastmath.o, whose constructor sets flush-to-zero in every
+# program that loads the library; -fno-fast-math last keeps it out.
 $(B)/libhovalid.so: $(LIBOBJ) tools/hovalid.map
-	$(CC) $(CFLAGS) -shared -Wl,-soname,libhovalid.so.$(SOMAJOR) -Wl,--version-script=tools/hovalid.map \
+	$(CC) $(CFLAGS) $(HVC) -shared -Wl,-soname,libhovalid.so.$(SOMAJOR) -Wl,--version-script=tools/hovalid.map \
 	  -o $(B)/libhovalid.so.$(VERSION) $(LIBOBJ) $(LDFLAGS) $(HVL) $(LDLIBS)
 	ln -sf libhovalid.so.$(VERSION) $(B)/libhovalid.so.$(SOMAJOR)
 	ln -sf libhovalid.so.$(SOMAJOR) $@

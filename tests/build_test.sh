@@ -2,7 +2,8 @@
 # The floating-point flags the error bounds rest on survive a user's CFLAGS:
 # `make CFLAGS="-O3 -ffast-math"` must still compile with -std=c11,
 # -ffp-contract=off and -fno-fast-math after the user's flags (certify.c's
-# #error refuses a build where -ffast-math is in force).
+# #error refuses a build where -ffast-math is in force), and link without
+# GCC's crtfastmath.o.
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
 pass=0; failn=0
@@ -13,5 +14,14 @@ case "$line" in
 esac
 if make -s CFLAGS="-O2 -ffast-math -ffp-contract=fast" B="$T" "$T/obj/certify.o" > "$T/log" 2>&1; then pass=$((pass + 1))
 else failn=$((failn + 1)); echo "FAIL: certify.c with CFLAGS=-ffast-math: $(head -3 "$T/log")"; fi
+# the links too: with -ffast-math in force at link time GCC adds crtfastmath.o,
+# whose constructor turns on flush-to-zero in every program that loads the
+# shared library (or runs the tool); the project's -fno-fast-math must come last
+make -s CFLAGS="-O2 -ffast-math" B="$T" "$T/libhovalid.so" "$T/hovalid" > "$T/log" 2>&1 ||
+  { failn=$((failn + 1)); echo "FAIL: the build with CFLAGS=-ffast-math: $(head -3 "$T/log")"; }
+for f in "$T/libhovalid.so" "$T/hovalid"; do
+  if [ -f "$f" ] && ! nm "$f" 2>/dev/null | grep -q set_fast_math; then pass=$((pass + 1))
+  else failn=$((failn + 1)); echo "FAIL: $f carries crtfastmath (flush-to-zero at start-up) or was not built"; fi
+done
 echo "build: $pass passed, $failn failed"
 [ "$failn" = 0 ]
