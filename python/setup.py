@@ -20,6 +20,9 @@ if not os.path.isfile(os.path.join(ROOT, "include", "hovalid.h")):
                      "the C sources are in ../src and ../include")
 
 FLAGS = ["-std=c11", "-ffp-contract=off", "-fno-fast-math", "-fopenmp", "-O2", "-Wall", "-Wextra"]
+# links last with -fno-fast-math too: a -ffast-math in the environment's flags would
+# add GCC's crtfastmath.o, which turns on flush-to-zero when the module is loaded
+LINKFLAGS = ["-fopenmp", "-fno-fast-math"]
 LIBSRC = sorted(glob.glob(os.path.join(ROOT, "src", "*.c")) + glob.glob(os.path.join(ROOT, "src", "io", "*.c")))
 CLISRC = sorted(glob.glob(os.path.join(ROOT, "src", "cli", "*.c")))
 HEADERS = sorted(glob.glob(os.path.join(ROOT, "include", "*.h")) + glob.glob(os.path.join(ROOT, "src", "**", "*.h"),
@@ -70,7 +73,7 @@ class BuildExt(build_ext):
         os.makedirs(bindir, exist_ok=True)
         exe = os.path.join(self.build_temp, "hovalid-cli")
         cc.link_executable(cli_objs + lib_objs, "hovalid-cli", output_dir=self.build_temp,
-                           libraries=LIBS, extra_postargs=["-fopenmp"])
+                           libraries=LIBS, extra_postargs=LINKFLAGS)
         shutil.copy2(exe, os.path.join(bindir, "hovalid"))
 
 
@@ -78,6 +81,6 @@ setup(
     # depends: the extension is rebuilt when any library source or header changed
     ext_modules=[Extension("hovalid._core", sources=["hovalid/_core.c"], depends=LIBSRC + CLISRC + HEADERS,
                            include_dirs=[os.path.join(ROOT, "include")], define_macros=MACROS,
-                           libraries=LIBS, extra_compile_args=FLAGS, extra_link_args=["-fopenmp"])],
+                           libraries=LIBS, extra_compile_args=FLAGS, extra_link_args=LINKFLAGS)],
     cmdclass={"build_ext": BuildExt},
 )
