@@ -56,19 +56,26 @@ static void note_worst(hv__cli_stats *S, int list, int file, const char *id, con
   memcpy(w->xyz, r->witness_xyz, sizeof w->xyz);
 }
 
+/* a mesh with its results, as .vtu or .msh by the name's extension (options.c
+ * allows no other) */
+static int write_mesh(const hv__cli_args *A, const char *path, const hv_mesh *m, const hv_result *r,
+                      const unsigned char *keep, char *err, size_t errlen) {
+  size_t n = strlen(path);
+  return !strcmp(path + n - 4, ".vtu") ? hv_write_vtu(path, m, r, keep, err, errlen)
+                                       : hv_write_msh(path, m, r, keep, A->binary, err, errlen);
+}
+
 /* --fix-reversed: the mesh with every reversed element renumbered to its
  * mirror image (hv_mirror_perm: J(xi) -> -J(S xi), so J < 0 everywhere becomes
  * J > 0 everywhere), certified again and written with those results; tangled
  * and other elements are left as they are */
-static int write_fixed(const hv__cli_args *A, const hv_mesh *m, const hv_result *all, int nthreads,
-                       hv__cli_stats *S, char *err, size_t errlen) {
+static int write_fixed(const hv__cli_args *A, const hv_context *ctx, const hv_mesh *m, const hv_result *all,
+                       int nthreads, hv__cli_stats *S, char *err, size_t errlen) {
   hv_mesh f = *m;
   size_t e, nc = m->conn_ptr[m->nelem];
-  hv_result *r2;
-  hv_context *ctx = NULL;
   int rc, perm[128];
   size_t *conn = malloc(sizeof(size_t) * (nc ? nc : 1));
-  r2 = malloc(sizeof(hv_result) * (m->nelem ? m->nelem : 1));
+  hv_result *r2 = malloc(sizeof(hv_result) * (m->nelem ? m->nelem : 1));
   if (!conn || !r2) { free(conn); free(r2); return HV_ENOMEM; }
   memcpy(conn, m->conn, sizeof(size_t) * nc);
   for (e = 0; e < m->nelem; e++) {
@@ -81,48 +88,37 @@ static int write_fixed(const hv__cli_args *A, const hv_mesh *m, const hv_result 
     S->fixed++;
   }
   f.conn = conn;
-  /* the written file's arrays are its own: certified again (the same options) */
-  if (!(rc = hv_context_new(&ctx)) && !(rc = hv_certify_mesh(ctx, &f, &A->opt, nthreads, r2))) {
+  /* the written file's arrays are its own: certified again (the same options);
+   * a reversed element valid now is one that was renumbered */
+  if (!(rc = hv_certify_mesh(ctx, &f, &A->opt, nthreads, r2))) {
     for (e = 0; e < m->nelem; e++)
-      if (memcmp(conn + m->conn_ptr[e], m->conn + m->conn_ptr[e],
-                                    sizeof(size_t) * (m->conn_ptr[e + 1] - m->conn_ptr[e])) &&
-          r2[e].verdict == HV_VALID)
-        S->fixed_valid++;
-    size_t n = strlen(A->fix);
-    rc = !strcmp(A->fix + n - 4, ".vtu") ? hv_write_vtu(A->fix, &f, r2, NULL, err, errlen)
-                                         : hv_write_msh(A->fix, &f, r2, NULL, A->binary, err, errlen);
+      S->fixed_valid += all[e].status == HV_ST_REVERSED && r2[e].verdict == HV_VALID;
+    rc = write_mesh(A, A->fix, &f, r2, NULL, err, errlen);
   }
-  hv_context_free(ctx);
   free(conn); free(r2);
   return rc;
 }
 
 /* --output, --extract, --witnesses, --fix-reversed of one mesh and its results */
-static int write_outputs(const hv__cli_args *A, const hv_mesh *m, const hv_result *all, int nthreads,
-                         hv__cli_stats *S) {
+static int write_outputs(const hv__cli_args *A, const hv_context *ctx, const hv_mesh *m, const hv_result *all,
+                         int nthreads, hv__cli_stats *S) {
   char err[600];
   int rc = 0;
   unsigned char *keep = NULL;
   size_t e;
   err[0] = 0;
-  if (A->output) {
-    size_t n = strlen(A->output);
-    rc = !strcmp(A->output + n - 4, ".vtu") ? hv_write_vtu(A->output, m, all, NULL, err, sizeof err)
-                                            : hv_write_msh(A->output, m, all, NULL, A->binary, err, sizeof err);
-  }
+  if (A->output) rc = write_mesh(A, A->output, m, all, NULL, err, sizeof err);
   if (!rc && A->extract) {
-    size_t n = strlen(A->extract);
     if (!(keep = malloc(m->nelem ? m->nelem : 1))) rc = HV_ENOMEM;
     for (e = 0; !rc && e < m->nelem; e++) keep[e] = all[e].verdict == HV_INVALID || all[e].verdict == HV_UNDECIDED;
-    if (!rc) rc = !strcmp(A->extract + n - 4, ".vtu") ? hv_write_vtu(A->extract, m, all, keep, err, sizeof err)
-                                                      : hv_write_msh(A->extract, m, all, keep, A->binary, err, sizeof err);
+    if (!rc) rc = write_mesh(A, A->extract, m, all, keep, err, sizeof err);
     free(keep);
   }
   if (!rc && A->witnesses) {
     size_t n = strlen(A->witnesses);
     rc = hv_write_witnesses(A->witnesses, !strcmp(A->witnesses + n - 4, ".pos"), m, all, err, sizeof err);
   }
-  if (!rc && A->fix) rc = write_fixed(A, m, all, nthreads, S, err, sizeof err);
+  if (!rc && A->fix) rc = write_fixed(A, ctx, m, all, nthreads, S, err, sizeof err);
   if (rc == HV_ENOMEM) fputs("hovalid: out of memory\n", stderr);
   else if (rc) fprintf(stderr, "hovalid: %s\n", err[0] ? err : hv_strerror(rc));
   return rc;
@@ -479,7 +475,7 @@ int hv__cli_run(const hv__cli_args *A, hv__cli_stats *S) {
       if (out) S->tcsv += now() - t1;
     }
     if (all) {
-      rc = write_outputs(A, &m, all, nthreads, S);
+      rc = write_outputs(A, ctx, &m, all, nthreads, S);
       free(all);
       if (rc) { hv_mesh_free(&m); goto done; }
     }
