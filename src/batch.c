@@ -21,14 +21,18 @@ static int type_skip_reason(const hv_mesh *m, int g) {
   return 0;
 }
 
+/* an element with a basis array: nodes hovalid cannot take (HV_NODES_OTHER, or
+ * Gauss-Lobatto nodes of a type without a table)?  Kept out of line: the
+ * common mesh has no basis array and elem_plan stays small enough to inline */
+__attribute__((noinline, cold)) static int basis_refused(const hv_mesh *m, long long e) {
+  return m->basis[e] == HV_NODES_OTHER || (m->basis[e] == HV_GAUSS_LOBATTO && !hv__gl_find(m->gmsh_type[e]));
+}
+
 int hv_mesh_skip_reason(const hv_mesh *m, size_t e) {
   int k;
   if (!m || e >= m->nelem) return HV_EINVAL;
   k = type_skip_reason(m, m->gmsh_type[e]);
-  if (!k && m->basis && (m->basis[e] == HV_NODES_OTHER ||
-                         (m->basis[e] == HV_GAUSS_LOBATTO && !hv__gl_find(m->gmsh_type[e]))))
-    return HV_SKIP_NODES;
-  return k;
+  return !k && m->basis && basis_refused(m, (long long)e) ? HV_SKIP_NODES : k;
 }
 
 /* the number of threads to use: n, or OpenMP's default when n <= 0 (1 without OpenMP) */
@@ -39,13 +43,6 @@ static int thread_count(int n) {
   (void)n;
   return 1;
 #endif
-}
-
-/* an element with a basis array: nodes hovalid cannot take (HV_NODES_OTHER, or
- * Gauss-Lobatto nodes of a type without a table)?  Kept out of line: the
- * common mesh has no basis array and elem_plan stays small enough to inline */
-__attribute__((noinline, cold)) static int basis_refused(const hv_mesh *m, long long e) {
-  return m->basis[e] == HV_NODES_OTHER || (m->basis[e] == HV_GAUSS_LOBATTO && !hv__gl_find(m->gmsh_type[e]));
 }
 
 static inline const hv__plan *elem_plan(const hv_mesh *m, const hv__plan *const *plan_of, long long e) {

@@ -1008,9 +1008,7 @@ void hv__sufficient4(const hv__plan *pl, const double *N4, const double *err4, d
 static int check_args(hv_workspace *ws, const hv_elemtype *t, const double *xyz,
                       const double *w, const hv__plan **pl) {
   if (!ws || !t || !xyz) return HV_EINVAL;
-  if (t->basis != HV_LAGRANGE && t->basis != HV_BEZIER && t->basis != HV_SERENDIPITY &&
-      t->basis != HV_GAUSS_LOBATTO)
-    return HV_EINVAL;
+  if (!hv__basis_valid(t->basis)) return HV_EINVAL;
   if (w && t->basis != HV_BEZIER) return HV_EINVAL;
   *pl = hv__plan_find(ws->ctx, t, w != NULL);
   if (!*pl || (t->basis == HV_GAUSS_LOBATTO && !hv__gl_find((*pl)->gt->gmsh))) return HV_EUNSUPPORTED;
@@ -1050,15 +1048,22 @@ int hv_certify_surface(hv_workspace *ws, const hv_elemtype *t, const double *xyz
   const hv__plan *pl;
   int rc;
   if (!ws || !t || !xyz || !res) return HV_EINVAL;
-  if (t->basis != HV_LAGRANGE && t->basis != HV_BEZIER && t->basis != HV_SERENDIPITY &&
-      t->basis != HV_GAUSS_LOBATTO)
-    return HV_EINVAL;
+  if (!hv__basis_valid(t->basis)) return HV_EINVAL;
   if (hv_shape_dim(t->shape) != 2) return HV_EINVAL;
   if (!(pl = hv__plan_find_surface(ws->ctx, t))) return HV_EUNSUPPORTED;
   if (t->basis == HV_GAUSS_LOBATTO && !hv__gl_find(pl->gt->gmsh)) return HV_EUNSUPPORTED;
   if ((rc = hv__fpenv_check())) return rc;
   if (t->basis == HV_GAUSS_LOBATTO) return hv__certify_gl(ws, pl, xyz, opt, res);
   return hv__certify_plan(ws, pl, t->basis != HV_BEZIER, xyz, NULL, opt, res);
+}
+
+/* an element whose input decides nothing (non-finite coordinates, bad
+ * weights: st, an hv_status): undecided, nothing proved */
+static int undecided_input(hv_result *res, int st) {
+  memset(res, 0, sizeof *res);
+  res->jmin_lower = -INFINITY; res->jmin_upper = INFINITY; res->jmax_upper = INFINITY;
+  res->verdict = HV_UNDECIDED; res->status = st;
+  return 0;
 }
 
 /* Gauss-Lobatto nodes (gl.c): the float net with its proved delta, then the
@@ -1077,12 +1082,7 @@ int hv__certify_gl(hv_workspace *ws, const hv__plan *pl, const double *xyz, cons
   N = ws->buf + hv__jacobian_work(pl);
   st = hv__gl_net(pl, g, xyz, Q, delta, &shift, xb);
   if (st < 0) return st;
-  if (st > 0) {
-    memset(res, 0, sizeof *res);
-    res->jmin_lower = -INFINITY; res->jmin_upper = INFINITY;
-    res->verdict = HV_UNDECIDED; res->status = st;
-    return 0;
-  }
+  if (st > 0) return undecided_input(res, st);
   hv__net_d(pl, Q, delta, N, &err, ws->buf);
   return hv__certify_net(ws, pl, 0, xb, NULL, NULL, &opt, N, err, hv__scale0(pl, 0), -shift, NULL, res);
 }
@@ -1095,12 +1095,7 @@ int hv__certify_plan(hv_workspace *ws, const hv__plan *pl, int lagrange, const d
   if ((rc = grow_buf(ws, hv__jacobian_work(pl) + 2 * (size_t)pl->jsp.n))) return rc;
   N = ws->buf + hv__jacobian_work(pl);
   st = hv__jacobian_d(pl, lagrange, xyz, w, N, &err, &scale, &sexp, ws->buf);
-  if (st > 0) {
-    memset(res, 0, sizeof *res);
-    res->jmin_lower = -INFINITY; res->jmin_upper = INFINITY; res->jmax_upper = INFINITY;
-    res->verdict = HV_UNDECIDED; res->status = st;
-    return 0;
-  }
+  if (st > 0) return undecided_input(res, st);
   return hv__certify_net(ws, pl, lagrange, xyz, w, NULL, opt_in, N, err, scale, sexp, NULL, res);
 }
 

@@ -42,9 +42,7 @@ int hv_shape_dim(int shape) {
 
 int hv_type_nnodes(const hv_elemtype *t) {
   const hv__gmsh_type *g;
-  if (!t || (t->basis != HV_LAGRANGE && t->basis != HV_BEZIER && t->basis != HV_SERENDIPITY &&
-             t->basis != HV_GAUSS_LOBATTO))
-    return HV_EINVAL;
+  if (!t || !hv__basis_valid(t->basis)) return HV_EINVAL;
   g = gmsh_of_type(t);
   if (g && t->basis == HV_GAUSS_LOBATTO && !hv__gl_find(g->gmsh)) return HV_EUNSUPPORTED;
   return g ? g->nnodes : HV_EUNSUPPORTED;

@@ -228,6 +228,11 @@ int hv__net_z(const hv__plan *pl, mpz_t *Q, mpz_t *N, mpz_t *work);
 void hv__split_z(const hv__lines *l, mpz_t *in, mpz_t *left, mpz_t *right, int deg, mpz_t *tmp);
 #endif
 
+/* an hv_elemtype.basis the certifying functions take (HV_NODES_OTHER is an
+ * hv_mesh marker only) */
+static inline int hv__basis_valid(int b) {
+  return b == HV_LAGRANGE || b == HV_BEZIER || b == HV_SERENDIPITY || b == HV_GAUSS_LOBATTO;
+}
 /* gl.c / gl_gen.c (tools/gen_gl_tables.py): MFEM Gauss-Lobatto nodes */
 #define HV__GL_MAXN 64
 typedef struct {
