@@ -152,22 +152,21 @@ static int control_net(const hv__plan *pl, const double *xyz, const double *w, i
  * own vector area (1/2 of the integral of x x dx along its boundary curve) in
  * the limit: the natural "average normal".  Any n0 the float and exact paths
  * share is sound (it is exact data to both); this one is 0 only when every
- * boundary node lies on one line.  Returns 0 (n0 set) */
-static int boundary_normal(const hv__plan *pl, const double *xyz, double n0[3]) {
+ * boundary node lies on one line. */
+static void boundary_normal(const hv__plan *pl, const double *xyz, double n0[3]) {
+  /* the boundary walked from each corner along its side, lattice steps of
+   * 1/p: triangles (0,0) (p,0) (0,p), quadrilaterals (0,0) (p,0) (p,p) (0,p) */
+  static const int corner[2][4][2] = {{{0, 0}, {1, 0}, {0, 1}}, {{0, 0}, {1, 0}, {1, 1}, {0, 1}}};
+  static const int step[2][4][2] = {{{1, 0}, {-1, 1}, {0, -1}}, {{1, 0}, {0, 1}, {-1, 0}, {0, -1}}};
   const hv__gmsh_type *g = pl->gt;
-  int p = g->order, nb = 0, s, t, i, j, c, e = 0, idx[4 * 16];
+  int p = g->order, q = pl->shape != HV_TRI, nb = 0, s, t, i, j, c, e = 0, idx[4 * 16];
   double m = 0, y[4 * 16][3];
-  /* the boundary lattice points, in order: triangles (t,0), (p-t,t), (0,p-t);
-   * quadrilaterals (t,0), (p,t), (p-t,p), (0,p-t), t = 0..p-1 */
-  int sides = pl->shape == HV_TRI ? 3 : 4;
-  for (s = 0; s < sides; s++)
+  for (s = 0; s < 3 + q; s++)
     for (t = 0; t < p; t++) {
-      int a, b;
-      if (pl->shape == HV_TRI) { int A[3] = {t, p - t, 0}, Bv[3] = {0, t, p - t}; a = A[s]; b = Bv[s]; }
-      else { int A[4] = {t, p, p - t, 0}, Bv[4] = {0, t, p, p - t}; a = A[s]; b = Bv[s]; }
+      int a = p * corner[q][s][0] + t * step[q][s][0], b = p * corner[q][s][1] + t * step[q][s][1];
       for (j = 0; j < g->nnodes; j++)
         if (g->lattice[2 * j] == a && g->lattice[2 * j + 1] == b) break;
-      if (j == g->nnodes || nb == 4 * 16) return 0; /* not reached: every boundary lattice point is a node */
+      if (j == g->nnodes || nb == 4 * 16) return; /* not reached: every boundary lattice point is a node */
       idx[nb++] = j;
     }
   for (i = 0; i < nb; i++)
@@ -175,7 +174,7 @@ static int boundary_normal(const hv__plan *pl, const double *xyz, double n0[3]) 
       y[i][c] = xyz[3 * idx[i] + c] - xyz[c];
       if (fabs(y[i][c]) > m) m = fabs(y[i][c]);
     }
-  if (!(m > 0) || !(m <= DBL_MAX)) return 0; /* all on x_0 (n0 stays 0), or not finite (checked before) */
+  if (!(m > 0) || !(m <= DBL_MAX)) return; /* all on x_0 (n0 stays 0), or not finite (checked before) */
   frexp(m, &e);
   for (i = 0; i < nb; i++) for (c = 0; c < 3; c++) y[i][c] = ldexp(y[i][c], -e);
   for (c = 0; c < 3; c++) n0[c] = 0;
@@ -189,7 +188,6 @@ static int boundary_normal(const hv__plan *pl, const double *xyz, double n0[3]) 
    * clear of underflow as the vertex normal's power of two does */
   m = fmax(fabs(n0[0]), fmax(fabs(n0[1]), fabs(n0[2])));
   if (m > 0) { frexp(m, &e); for (c = 0; c < 3; c++) n0[c] = ldexp(n0[c], -e); }
-  return 0;
 }
 
 int hv__surface_normal(const hv__plan *pl, const double *xyz, double n0[3]) {
@@ -221,7 +219,7 @@ int hv__surface_normal(const hv__plan *pl, const double *xyz, double n0[3]) {
     }
   }
   for (i = 0; i < 3; i++) n0[i] = v[i] == 0 ? 0 : ldexp(v[i], safe ? E[i] : E[i] - emax);
-  if (n0[0] == 0 && n0[1] == 0 && n0[2] == 0) return boundary_normal(pl, xyz, n0);
+  if (n0[0] == 0 && n0[1] == 0 && n0[2] == 0) boundary_normal(pl, xyz, n0);
   return 0;
 }
 
