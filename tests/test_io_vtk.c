@@ -63,6 +63,63 @@ static void test_same_as_source(void **s) {
   }
 }
 
+/* Files of XML version < 2.1 and legacy < 5.1 number Lagrange and Bezier
+ * hexahedra as VTK 8 did, and VTK's readers convert them
+ * (vtkUpdateCellsV8toV9; vtkHigherOrderHexahedron::NodeNumberingMappingFromVTK8To9
+ * gives, for degree 2, VTK 9's points 18 and 19 = VTK 8's 19 and 18): copies
+ * of 2.3 / 5.1 files with only the version edited read to the same mesh with
+ * those two points of every hexahedron swapped; 2.1 and later do not. */
+static void edited_copy(const char *src, const char *dst, const char *from, const char *to) {
+  FILE *f = fopen(src, "rb"), *g;
+  static char buf[1 << 20];
+  size_t n;
+  char *at;
+  assert_non_null(f);
+  n = fread(buf, 1, sizeof buf - 1, f);
+  fclose(f);
+  buf[n] = 0;
+  at = strstr(buf, from);
+  assert_non_null(at);
+  assert_non_null(g = fopen(dst, "wb"));
+  fwrite(buf, 1, (size_t)(at - buf), g);
+  fputs(to, g);
+  fwrite(at + strlen(from), 1, n - (size_t)(at - buf) - strlen(from), g);
+  fclose(g);
+}
+
+static void test_vtk8_hexes(void **s) {
+  static const struct { const char *src, *from, *to; int vtk, swapped; } C[] = {
+    {D "vtk/lagrange-hex-p2-ascii.vtu", "version=\"2.3\"", "version=\"1.0\"", 72, 1},
+    {D "vtk/lagrange-hex-p2-ascii.vtu", "version=\"2.3\"", "version=\"2.0\"", 72, 1},
+    {D "vtk/lagrange-hex-p2-ascii.vtu", "version=\"2.3\"", "", 72, 1}, /* no version: 0.0 */
+    {D "vtk/lagrange-hex-p2-ascii.vtu", "version=\"2.3\"", "version=\"2.1\"", 72, 0},
+    {D "vtk/bezier-hex-p2-ascii.vtu", "version=\"2.3\"", "version=\"0.1\"", 79, 1},
+    {D "vtk/enc-legacy-ascii-lagrange-hex-p2-bin.vtk", "Version 5.1", "Version 4.2", 72, 1},
+    {D "vtk/enc-legacy-ascii-lagrange-hex-p2-bin.vtk", "Version 5.1", "Version 5.2", 72, 0}};
+  size_t i, e;
+  int perm[27], gt, basis, k;
+  (void)s;
+  for (i = 0; i < sizeof C / sizeof C[0]; i++) {
+    hv_mesh a, b;
+    const char *dst = strstr(C[i].src, ".vtk") ? "build/test_vtk8.vtk" : "build/test_vtk8.vtu";
+    assert_int_equal(hv_vtk_cell_type(C[i].vtk, 27, &gt, &basis, perm), 0);
+    edited_copy(C[i].src, dst, C[i].from, C[i].to);
+    read_ok(C[i].src, &a);
+    read_ok(dst, &b);
+    assert_int_equal(a.nelem, b.nelem);
+    assert_true(a.nelem > 0);
+    for (e = 0; e < a.nelem; e++) {
+      const size_t *ca = a.conn + a.conn_ptr[e], *cb = b.conn + b.conn_ptr[e];
+      assert_int_equal(a.gmsh_type[e], gt);
+      for (k = 0; k < 27; k++) {
+        int j = C[i].swapped && (k == 18 || k == 19) ? 37 - k : k; /* VTK 9 point k = VTK 8 point j */
+        assert_int_equal(cb[perm[k]], ca[perm[j]]);
+      }
+    }
+    hv_mesh_free(&a); hv_mesh_free(&b);
+  }
+}
+
 /* the same mesh down to weights and bases (coordinates: within rel, 0 for
  * bit for bit), and the same verdict for every element */
 static void same_mesh_and_verdicts(const hv_mesh *a, const hv_mesh *b, double rel) {
@@ -313,6 +370,7 @@ int main(void) {
     cmocka_unit_test(test_many_arrays_linear),
     cmocka_unit_test(test_prefixes_and_edits),
     cmocka_unit_test(test_vtk_cell_type),
+    cmocka_unit_test(test_vtk8_hexes),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -79,6 +79,13 @@ def main():
             names.append(name)
         if "rational" not in src:
             for suffix, binary, version in LEGACY:
+                if version == 42 and "hex" in src:
+                    # VTK 9's legacy writer writes a 4.2 file in VTK 9's
+                    # numbering of Lagrange hexahedra, which VTK's reader (and
+                    # hovalid's) reads in VTK 8's (below 5.1): not the source's
+                    # mesh.  The VTK 8 numbering is tested on version-edited
+                    # copies in tests/test_io_vtk.c.
+                    continue
                 name = "enc-%s-%s.vtk" % (suffix, base)
                 w = vtk.vtkUnstructuredGridWriter()
                 w.SetInputData(grid)

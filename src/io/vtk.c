@@ -247,8 +247,20 @@ static const char *where(const where_t *w, int what, size_t c, size_t i, size_t 
  * or 3 degrees per cell.  A cell whose point count no cell of its type can
  * have is an error; a cell of a type or order hovalid does not certify is
  * kept (gmsh_type of the same Gmsh element, else -(VTK type)) and skipped. */
+/* VTK 8's numbering of Lagrange/Bezier hexahedra (files of XML version < 2.1,
+ * legacy < 5.1, which VTK's readers convert: vtkUpdateCellsV8toV9): VTK 9's
+ * point k of a hexahedron of degrees deg is VTK 8's point v8_point(k).  The
+ * edges along k at corners (1,1) and (0,1) swap their blocks of deg[2] - 1
+ * points (vtkHigherOrderHexahedron::NodeNumberingMappingFromVTK8To9: for
+ * degrees 2,2,2 points 18 <-> 19; 3,3,3: 28,29 <-> 30,31; 2,3,4: 26..28 <-> 29..31). */
+static size_t v8_point(size_t k, const int *deg) {
+  size_t a = (size_t)deg[0] - 1, b = (size_t)deg[1] - 1, c = (size_t)deg[2] - 1, o = 8 + 4 * (a + b);
+  if (deg[2] < 2 || k < o + 2 * c || k >= o + 4 * c) return k;
+  return k < o + 3 * c ? k + c : k - c;
+}
+
 static int build_cells(vr_t *r, hv_mesh *m, const int64_t *conn, size_t nconn, const int64_t *off,
-                       const int64_t *types, size_t ncell, const int64_t *hod, const where_t *w) {
+                       const int64_t *types, size_t ncell, const int64_t *hod, int v8, const where_t *w) {
   size_t c, k;
   m->nelem = ncell;
   m->gmsh_type = alloc_array(ncell, sizeof(int));
@@ -315,16 +327,22 @@ static int build_cells(vr_t *r, hv_mesh *m, const int64_t *conn, size_t nconn, c
         return vfail(r, where(w, W_CELL, c, 0, 0), "cell %zu: %s needs at least %d points, has %zu", c + 1, rule->name, rule->n, n);
     }
     const hv__vtk_type *vt = n <= 255 ? vtk_find((int)t, (int)n) : NULL;
+    int deg[3] = {1, 1, 1}, old = 0;
     if (vt && vt->npts && !uniform) vt = NULL; /* non-uniform degrees: not supported, skipped */
+    if (v8 && (t == 72 || t == 79) && n > 8) { /* the hexahedron's degrees (checked above) */
+      if (d) { deg[0] = (int)d[0]; deg[1] = (int)d[1]; deg[2] = (int)d[2]; }
+      else { int p = 1; while ((size_t)(p + 1) * (size_t)(p + 1) * (size_t)(p + 1) < n) p++; deg[0] = deg[1] = deg[2] = p; }
+      old = 1;
+    }
     m->tag[c] = (int64_t)c + 1;
     m->basis[c] = HV_LAGRANGE;
     if (vt && vt->npts) {
       m->gmsh_type[c] = vt->gmsh;
       m->basis[c] = vt->basis;
-      for (k = 0; k < n; k++) m->conn[b + vt->perm[k]] = (size_t)conn[b + k];
+      for (k = 0; k < n; k++) m->conn[b + vt->perm[k]] = (size_t)conn[b + (old ? v8_point(k, deg) : k)];
     } else {
       m->gmsh_type[c] = vt && vt->gmsh ? vt->gmsh : -(int)t; /* kept, skipped and counted */
-      for (k = 0; k < n; k++) m->conn[b + k] = (size_t)conn[b + k];
+      for (k = 0; k < n; k++) m->conn[b + k] = (size_t)conn[b + (old ? v8_point(k, deg) : k)];
     }
     m->conn_ptr[c + 1] = e;
   }
@@ -940,7 +958,11 @@ static int read_vtu(vr_t *r, hv_mesh *m) {
   }
   memset(&w, 0, sizeof w);
   w.types = &d.types; w.off = &d.off; w.conn = &d.conn; w.hod = &d.hod;
-  if (build_cells(r, m, conn, total, off, typ, nc, hod, &w)) goto out;
+  { /* VTK 8's hexahedra below version 2.1 (no version: 0.0, as VTK takes it) */
+    int major = 0, minor = 0;
+    if (xattr_str(d.va, d.vae, "version", v, sizeof v)) sscanf(v, "%d.%d", &major, &minor);
+    if (build_cells(r, m, conn, total, off, typ, nc, hod, major < 2 || (major == 2 && minor < 1), &w)) goto out;
+  }
   if (d.wname) {
     if (!d.weights.tag) { vfail(r, d.sec[S_PDATA], "no point DataArray named '%s' (RationalWeights)", show(v, d.wname, d.wlen)); goto out; }
     if (get_array(r, &d, &d.weights, "RationalWeights", np, &wd, NULL)) goto out;
@@ -1196,7 +1218,11 @@ static int read_legacy(vr_t *r, hv_mesh *m, char *start) {
   }
   if (!r->rc && (!m->xyz || !conn || !typ)) vfail(r, L.p, "needs POINTS, CELLS and CELL_TYPES");
   w.end = L.e;
-  if (!r->rc) build_cells(r, m, conn, nconn, off, typ, nc, NULL, &w);
+  if (!r->rc) { /* VTK 8's hexahedra below version 5.1 ("# vtk DataFile Version X.Y") */
+    int major = 0, minor = 0;
+    sscanf(start + 14, " Version %d.%d", &major, &minor);
+    build_cells(r, m, conn, nconn, off, typ, nc, NULL, major < 5 || (major == 5 && minor < 1), &w);
+  }
   free(conn); free(off); free(typ);
   return r->rc;
 }

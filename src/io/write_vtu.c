@@ -10,6 +10,13 @@
 #include <math.h>
 #include "internal.h"
 
+/* The file version: 2.2, VTK 9's numbering of Lagrange and Bezier hexahedra.
+ * VTK reads files of versions below 2.1 in the numbering of VTK 8, where the
+ * points of the edges along k at corners (1,1) and (0,1) come the other way
+ * round (vtkUpdateCellsV8toV9): written as "1.0", every hexahedron of order
+ * >= 2 would show in ParaView with those edges swapped. */
+#define VTU_VERSION "2.2"
+
 enum { VTK_VERTEX = 1, VTK_POLY_VERTEX = 2, VTK_LINE = 3, VTK_LAGRANGE_CURVE = 68, VTK_BEZIER_CURVE = 75 };
 
 /* base64 of a stream of bytes, on one line (VTK's reader takes no line breaks inside) */
@@ -107,7 +114,7 @@ int hv_write_vtu(const char *path, const hv_mesh *m, const hv_result *res, const
   f = w.f;
   b.f = f; b.nin = 0; b.col = 0;
   fprintf(f, "<?xml version=\"1.0\"?>\n<!-- written by hovalid %s -->\n"
-             "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"%s\" header_type=\"UInt64\">\n"
+             "<VTKFile type=\"UnstructuredGrid\" version=\"" VTU_VERSION "\" byte_order=\"%s\" header_type=\"UInt64\">\n"
              "<UnstructuredGrid>\n<Piece NumberOfPoints=\"%zu\" NumberOfCells=\"%zu\">\n",
           HV_VERSION, endian(), nn, ne);
   if (m->weights) {
@@ -188,7 +195,7 @@ int hv__write_witness_vtu(const char *path, const hv_mesh *m, const hv_result *r
   f = w.f;
   b.f = f; b.nin = 0; b.col = 0;
   fprintf(f, "<?xml version=\"1.0\"?>\n<!-- witness points of invalid elements, written by hovalid %s -->\n"
-             "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"%s\" header_type=\"UInt64\">\n"
+             "<VTKFile type=\"UnstructuredGrid\" version=\"" VTU_VERSION "\" byte_order=\"%s\" header_type=\"UInt64\">\n"
              "<UnstructuredGrid>\n<Piece NumberOfPoints=\"%zu\" NumberOfCells=\"%zu\">\n<CellData>\n",
           HV_VERSION, endian(), n, n);
   head(f, "Int64", "hovalid_id", 1);
