@@ -545,6 +545,41 @@ int hv_write_msh(const char *path, const hv_mesh *mesh, const hv_result *res, co
 int hv_write_witnesses(const char *path, int pos, const hv_mesh *mesh, const hv_result *res, char *err,
                        size_t errlen);
 
+/* Write B-spline/NURBS patches with their results as a .vtu: one VTK Bezier
+ * quadrilateral (77) or hexahedron (79) per non-empty knot span, its control
+ * points the span's Bezier extraction (rounded; the certification used the
+ * exact one), its degrees in the CellData array HigherOrderDegrees (a span of
+ * degrees 2 x 1 stays 2 x 1), the weights as the point array RationalWeights
+ * when any patch is rational (1 for a B-spline's points).  Every cell has
+ * its own points.  CellData: the arrays of hv_write_vtu(), hovalid_id the
+ * span's running number from 1 (the order of hv_certify_patches: patch by
+ * patch, direction 0 fastest), hovalid_patch (Int64, from 1) and hovalid_span
+ * (Int64, 3 components: the span's indices from 0, as the CLI's
+ * "patch:P:I:J[:K]" ids).
+ * [in]  path      as hv_write_vtu()
+ * [in]  patches   npatch >= 0 patches, all of one dim
+ * [in]  res       NULL, or one result per span (hv_certify_patches' order)
+ * [in]  keep      NULL, or per span nonzero to write it
+ * [in]  mirror    NULL, or per span nonzero to write that cell mirrored:
+ *                 directions 0 and 1 swapped (degrees too), its orientation
+ *                 reversed (J -> -J): what --fix-reversed writes
+ * [out] err       as hv_write_vtu()
+ * Returns 0, HV_EINVAL (path NULL, npatch < 0, patches NULL with npatch > 0,
+ * a patch failing hv_patch_check, patches of two dims), HV_EIO or HV_ENOMEM. */
+int hv_write_vtu_patches(const char *path, const hv_patch *patches, int npatch, const hv_result *res,
+                         const unsigned char *keep, const unsigned char *mirror, char *err, size_t errlen);
+
+/* The spans of patches as a mesh of straight quadrilaterals (2D) or hexahedra
+ * (3D) through the spans' corners, one element per span in the order of
+ * hv_certify_patches' results, tags from 1: what hv_write_msh() (Gmsh has no
+ * rational elements) and hv_write_witnesses() write for patches.  Corners are
+ * shared within a patch, not between patches.
+ * [in]  patches  npatch >= 0 patches, all of one dim
+ * [out] mesh     free with hv_mesh_free() (zeroed on failure)
+ * Returns 0, HV_EINVAL (mesh NULL, npatch < 0, patches NULL with npatch > 0, a
+ * patch failing hv_patch_check, patches of two dims) or HV_ENOMEM. */
+int hv_patches_mesh(const hv_patch *patches, int npatch, hv_mesh *mesh);
+
 /* Certify every element of a mesh with OpenMP (identical results for any
  * thread count).  Elements whose dimension is below mesh->dim, or whose type is
  * not supported, get verdict HV_SKIPPED.  The 2D elements of a mesh that is not

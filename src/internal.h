@@ -268,6 +268,12 @@ extern const int hv__vtk_ntypes;
 int hv__patch_eval(const hv_patch *p, const double *uvw, double *xyz);
 /* the homogeneous Bezier net of one span, tensor order (for tests) */
 int hv__patch_span_net(const hv_patch *p, const int *span, double *Q);
+/* every span's Bezier net, Cartesian points and weights (x, y, z, w), for the writers */
+int hv__patch_nets(const hv_patch *p, double *out);
+/* VTK's point number of lattice point (i, j[, k]) of a Lagrange/Bezier quadrilateral
+ * or hexahedron of degrees deg (vtkHigherOrderQuadrilateral/Hexahedron::PointIndexFromIJK) */
+int hv__vtk_quad_index(int i, int j, const int *deg);
+int hv__vtk_hex_index(int i, int j, int k, const int *deg);
 
 /* io/msh.c: decimal -> double, the same result as strtod (t need not be
  * NUL-terminated at n, but a separator or NUL must follow); 0 if not a number */

@@ -526,3 +526,37 @@ int hv__patch_span_net(const hv_patch *p, const int *span, double *Q) {
   grid_free(&g);
   return 0;
 }
+
+/* Every non-empty span's rational Bezier net, for the writers (hv_write_vtu_patches,
+ * hv_patches_mesh): span (s0, s1, s2) at s0 + nspan[0] (s1 + nspan[1] s2) as in
+ * hv_certify_patch's results, each with its (p0 + 1)(p1 + 1)(p2 + 1) points in
+ * tensor order (direction 0 fastest), 4 doubles a point: x, y, z (0 for a
+ * planar patch) and the weight (1 for a B-spline).  Rounded: a picture of the
+ * patch; what is certified is the extraction with its error bound (exactly
+ * when needed).
+ * [out] out  hv_patch_spans() total * points per span * 4 doubles */
+int hv__patch_nets(const hv_patch *p, double *out) {
+  grid_t g;
+  int rc, s0, s1, s2, t, c, d, ncp = 1, nspan[3];
+  double B[125 * 4], E[4];
+  size_t total;
+  if (!out) return HV_EINVAL;
+  if ((rc = hv_patch_spans(p, nspan, &total))) return rc;
+  if ((rc = grid_build(p, &g))) { grid_free(&g); return rc; }
+  for (d = 0; d < p->dim; d++) ncp *= g.deg[d] + 1;
+  for (s2 = 0; s2 < nspan[2]; s2++)
+    for (s1 = 0; s1 < nspan[1]; s1++)
+      for (s0 = 0; s0 < nspan[0]; s0++) {
+        int sp[3] = {s0, s1, s2};
+        double *o = out + (size_t)(s0 + nspan[0] * (s1 + nspan[1] * s2)) * (size_t)ncp * 4;
+        span_net_d(&g, sp, B, E);
+        for (t = 0; t < ncp; t++) {
+          const double *b = B + (size_t)t * g.k;
+          double w = g.k > p->dim ? b[p->dim] : 1;
+          for (c = 0; c < 3; c++) o[4 * t + c] = c < p->dim ? b[c] / w + g.x0[c] : 0;
+          o[4 * t + 3] = w;
+        }
+      }
+  grid_free(&g);
+  return 0;
+}

@@ -2,14 +2,17 @@
 """Check hovalid's annotated output files against the CSV of the same run
 (Python standard library only; used by tests/output_test.sh).
 
-Usage: output_check.py FILE.vtu|FILE.msh RUN.csv [--subset]
+Usage: output_check.py FILE.vtu|FILE.msh RUN.csv [--subset] [--row-ids FILE]
 Reads the per-element arrays (a .vtu's inline-binary CellData, a .msh's
 $ElementData views, ASCII or binary) and checks, for every CSV row, that the
 element with that hovalid_id has the same verdict, status and bounds (the same
 doubles), and a hovalid_jmin_ratio consistent with them; every other element
 must be skipped (verdict 3), unless --subset (an --extract file: only invalid
-and undecided elements, each with a row).  Prints one line; exit 1 on a
-mismatch."""
+and undecided elements, each with a row).  MFEM NURBS rows (ids
+patch:P:I:J[:K]) are the cells whose hovalid_id is the row's number (from 1;
+--row-ids: a file of the numbers of an extract's rows in the whole CSV), and
+in a .vtu their hovalid_patch and hovalid_span must be the id's numbers.
+Prints one line; exit 1 on a mismatch."""
 import base64, math, re, struct, sys
 
 VERDICTS = ["valid", "invalid", "undecided", "skipped"]
@@ -83,14 +86,30 @@ def main():
     for c in range(ncell):
         by_id.setdefault(int(arr["hovalid_id"][c]), []).append(c)
     rows = [l.rstrip("\n").split(",") for l in open(csvp)][1:]
+    row_ids = None
+    if "--row-ids" in sys.argv:  # the rows' numbers in the full CSV, one per line
+        row_ids = [int(l) for l in open(sys.argv[sys.argv.index("--row-ids") + 1])]
+    if "hovalid_span" in arr and len(arr.get("HigherOrderDegrees", [])) != 3 * ncell:
+        print("FAIL %s: patch cells without HigherOrderDegrees" % path); return 1
     seen = set()
     bad = 0
-    for r in rows:
-        cells = by_id.get(int(r[0]), [])
+    for k, r in enumerate(rows):
+        # MFEM NURBS: ids patch:P:I:J[:K]; the cells' hovalid_id is the row's
+        # number in the CSV of the whole mesh (an extract's rows keep theirs:
+        # its CSV is the whole run's rows filtered, --row-ids gives them)
+        patch = r[0].startswith("patch:")
+        want = (row_ids[k] if row_ids else k + 1) if patch else int(r[0])
+        cells = by_id.get(want, [])
         if len(cells) != 1:
             print("FAIL %s: element %s: %d cells" % (path, r[0], len(cells))); bad += 1; continue
         c = cells[0]
         seen.add(c)
+        if patch and "hovalid_span" in arr:
+            ps = [int(x) for x in r[0].split(":")[1:]]
+            span = arr["hovalid_span"][3 * c:3 * c + 3]
+            if arr["hovalid_patch"][c] != ps[0] or span[:len(ps) - 1] != ps[1:] or any(span[len(ps) - 1:]):
+                print("FAIL %s: row %s: cell of patch %d span %s" % (path, r[0], arr["hovalid_patch"][c], span)); bad += 1
+
         v, s = int(arr["hovalid_verdict"][c]), int(arr["hovalid_status"][c])
         lo, hi, q = arr["hovalid_jmin_lower"][c], arr["hovalid_jmin_upper"][c], arr["hovalid_jmin_ratio"][c]
         ok = VERDICTS[v] == r[2] and STATUSES[s] == r[6] and lo == float(r[3]) and hi == float(r[4])

@@ -100,10 +100,106 @@ done
 if grep -q "^hovalid: --output needs a file name ending in .vtu or .msh, not 'x.txt'$" "$T/err"; then ok; else ko "--output=x.txt message: $(cat "$T/err")"; fi
 "$HV" --output="$T/two.vtu" tests/data/quad8.msh tests/data/quad8.msh > "$T/u.out" 2> "$T/err"; rc=$?
 if [ $rc = 3 ] && [ ! -s "$T/u.out" ] && grep -q 'take one input file, not 2' "$T/err" && [ ! -e "$T/two.vtu" ]; then ok; else ko "two files + --output: exit $rc"; fi
-rm -f "$T/oute.csv" "$T/outn.csv" "$T/outn.vtu"
-if [ -f ../shared/data/real/mfem-square-disc-nurbs.mesh ]; then # the real NURBS mesh, where present
-  "$HV" --output="$T/outn.vtu" --elements="$T/outn.csv" ../shared/data/real/mfem-square-disc-nurbs.mesh > "$T/u.out" 2> "$T/err"; rc=$?
-  if [ $rc = 3 ] && [ ! -s "$T/u.out" ] && grep -q 'MFEM NURBS meshes' "$T/err" && [ ! -e "$T/outn.vtu" ] && [ ! -e "$T/outn.csv" ]; then ok; else ko "NURBS + --output: exit $rc"; fi
+rm -f "$T/oute.csv"
+# MFEM NURBS (tests/data/mfem3d: MFEM's own files, 2D and 3D, valid and reversed
+# spans): one Bezier cell per span in the .vtu, straight corner cells in the .msh
+for f in tests/data/mfem3d/square.mesh tests/data/mfem3d/reflected.mesh; do
+  "$HV" --list=0 --elements="$T/n.csv" "$f" > "$T/plain.out" 2>&1
+  nrow=$(($(wc -l < "$T/n.csv") - 1)); ninv=$(grep -c ',invalid,' "$T/n.csv")
+  for out in vtu msh mshb; do
+    ext=$out; bin=; [ $out = mshb ] && { ext=msh; bin=--binary; }
+    rm -f "$T/n.$ext"
+    "$HV" --list=0 $bin --output="$T/n.$ext" "$f" > "$T/o.out" 2> "$T/err"; rc=$?
+    if [ $rc -le 2 ] && [ -s "$T/n.$ext" ] && [ "$(grep -v time: "$T/o.out")" = "$(grep -v time: "$T/plain.out")" ]; then ok
+    else ko "$f --output=.$ext $bin: exit $rc, $(head -c 300 "$T/err")"; continue; fi
+    if [ -n "$PY" ]; then
+      if $PY tests/output_check.py "$T/n.$ext" "$T/n.csv" > "$T/chk" 2>&1; then ok; else ko "$f .$ext $bin arrays: $(head -c 400 "$T/chk")"; fi
+    fi
+  done
+  # the .vtu read back by hovalid's VTK reader (its own tables of VTK's order):
+  # rational Bezier cells of degree 2 with the same verdicts and statuses row by row
+  "$HV" --list=0 --elements="$T/b.csv" "$T/n.vtu" > /dev/null 2>&1
+  cut -d, -f3,7 "$T/n.csv" > "$T/o.cut"; cut -d, -f3,7 "$T/b.csv" > "$T/b.cut"
+  if [ "$(wc -l < "$T/b.csv")" = "$(wc -l < "$T/n.csv")" ] && cmp -s "$T/o.cut" "$T/b.cut"; then ok
+  else ko "$f: the NURBS .vtu re-certified differs: $(diff "$T/o.cut" "$T/b.cut" | head -4)"; fi
+  # --extract: the invalid spans only, with their rows' numbers
+  for ext in vtu msh; do
+    rm -f "$T/x.$ext"
+    "$HV" --list=0 --extract="$T/x.$ext" "$f" > /dev/null 2> "$T/err"; rc=$?
+    if [ $rc -le 2 ] && [ -s "$T/x.$ext" ]; then ok; else ko "$f --extract=.$ext: exit $rc, $(head -c 300 "$T/err")"; continue; fi
+    if [ -n "$PY" ]; then
+      { head -n 1 "$T/n.csv"; grep -E ',(invalid|undecided),' "$T/n.csv"; } > "$T/bad.csv"
+      tail -n +2 "$T/n.csv" | grep -n -E ',(invalid|undecided),' | cut -d: -f1 > "$T/bad.ids"
+      if $PY tests/output_check.py "$T/x.$ext" "$T/bad.csv" --subset --row-ids "$T/bad.ids" > "$T/chk" 2>&1; then ok; else ko "$f --extract=.$ext arrays: $(head -c 400 "$T/chk")"; fi
+    fi
+  done
+  "$HV" --list=0 --witnesses="$T/w.pos" "$f" > /dev/null 2>&1
+  if [ "$(grep -c '^SP(' "$T/w.pos")" = "$ninv" ] && [ "$ninv" -gt 0 ]; then ok; else ko "$f --witnesses=.pos: $(grep -c '^SP(' "$T/w.pos") points, $ninv invalid"; fi
+  # --fix-reversed: every reversed span mirrored; certified again all valid
+  for ext in vtu msh; do
+    "$HV" --list=0 --fix-reversed="$T/fx.$ext" "$f" > "$T/o.out" 2> "$T/err"; rc=$?
+    if [ $rc -le 2 ] && grep -q -- "--fix-reversed: $ninv reversed elements renumbered to the mirror image, $ninv valid after it" "$T/o.out"; then ok
+    else ko "$f --fix-reversed=.$ext: exit $rc, $(grep fix "$T/o.out") $(head -c 200 "$T/err")"; fi
+    "$HV" --json "$T/fx.$ext" > "$T/fx.json" 2>&1
+    if [ "$(field valid "$T/fx.json")" = "$nrow" ]; then ok; else ko "$f: fixed .$ext: $(head -c 300 "$T/fx.json")"; fi
+  done
+done
+# a span of degrees 2 x 1 (made here): HigherOrderDegrees 2 1, 6 points; hovalid
+# reads it back skipped (non-uniform degrees), VTK draws it
+cat > "$T/aniso.mesh" <<'EOF3'
+MFEM NURBS mesh v1.0
+
+dimension
+2
+
+elements
+1
+1 3 0 1 2 3
+
+boundary
+0
+
+edges
+4
+0 0 1
+0 3 2
+1 0 3
+1 1 2
+
+vertices
+4
+
+patches
+
+knotvectors
+2
+2 3 0 0 0 1 1 1
+1 2 0 0 1 1
+
+dimension
+2
+
+controlpoints_cartesian
+0 0 1
+0.5 -0.2 0.8
+1 0 1
+0 1 1
+0.5 1.2 0.8
+1 1 1
+EOF3
+"$HV" --list=0 --output="$T/an.vtu" --elements="$T/an.csv" "$T/aniso.mesh" > /dev/null 2> "$T/err"; rc=$?
+"$HV" --json "$T/an.vtu" > "$T/an.json" 2>&1
+if [ $rc = 0 ] && grep -q '"skipped": 1' "$T/an.json" && grep -q 'NumberOfPoints="6" NumberOfCells="1"' "$T/an.vtu"; then ok
+else ko "anisotropic NURBS span .vtu: exit $rc, $(head -c 300 "$T/an.json") $(cat "$T/err")"; fi
+if [ -n "$PY" ]; then
+  if $PY - "$T/an.vtu" <<'EOF3'
+import base64, re, struct, sys
+t = open(sys.argv[1]).read()
+m = re.search(r'Name="HigherOrderDegrees" NumberOfComponents="3" format="binary">\s*(\S+)', t)
+raw = base64.b64decode(m.group(1))
+sys.exit(0 if struct.unpack("<Q3q", raw[:32])[1:] == (2, 1, 1) else 1)
+EOF3
+  then ok; else ko "anisotropic NURBS span: HigherOrderDegrees not 2 1 1"; fi
 fi
 # an output that cannot be written: exit 3, no summary, no CSV, nothing left
 ln -s /dev/full "$T/full.vtu" 2> /dev/null

@@ -213,6 +213,64 @@ static void test_errors(void **s) {
   hv_mesh_free(&m);
 }
 
+/* patches: argument checks, the corner mesh (hv_patches_mesh) at the spans'
+ * corners as hv__patch_eval gives them, one .vtu cell per kept span */
+int hv__patch_eval(const hv_patch *p, const double *uvw, double *xyz);
+static void test_patches(void **s) {
+  /* a quadratic x linear NURBS patch, 2 spans along u (knot 0.4) */
+  static const double ku[] = {0, 0, 0, 0.4, 1, 1, 1}, kv[] = {0, 0, 1, 1};
+  static const double xy[] = {0, 0, 0.3, -0.1, 0.7, 0.1, 1, 0, 0, 1, 0.3, 1.2, 0.7, 0.9, 1, 1};
+  static const double w[] = {1, 0.8, 1.2, 1, 1, 0.9, 1.1, 1};
+  hv_patch p, q[2];
+  hv_mesh m;
+  hv_result res[2];
+  unsigned char keep[2] = {0, 1};
+  char path[128], err[256], buf[4096];
+  FILE *f;
+  size_t e, n;
+  int k;
+  (void)s;
+  memset(&p, 0, sizeof p);
+  memset(res, 0, sizeof res);
+  p.dim = 2; p.degree[0] = 2; p.degree[1] = 1; p.ncp[0] = 4; p.ncp[1] = 2;
+  p.knots[0] = ku; p.knots[1] = kv; p.xyz = xy; p.weights = w;
+  assert_int_equal(hv_patches_mesh(&p, 1, NULL), HV_EINVAL);
+  assert_int_equal(hv_patches_mesh(&p, -1, &m), HV_EINVAL);
+  assert_int_equal(hv_patches_mesh(NULL, 1, &m), HV_EINVAL);
+  q[0] = p; q[1] = p; q[1].dim = 3; /* two dims */
+  assert_int_equal(hv_patches_mesh(q, 2, &m), HV_EINVAL);
+  assert_int_equal(hv_write_vtu_patches(NULL, &p, 1, res, NULL, NULL, err, sizeof err), HV_EINVAL);
+  assert_int_equal(hv_write_vtu_patches("x.vtu", NULL, 1, res, NULL, NULL, err, sizeof err), HV_EINVAL);
+  assert_int_equal(hv_patches_mesh(&p, 1, &m), 0);
+  assert_int_equal(m.nelem, 2);
+  assert_int_equal(m.nnodes, 6);
+  for (e = 0; e < 2; e++) {
+    static const double C[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+    assert_int_equal(m.gmsh_type[e], 3);
+    assert_int_equal(m.tag[e], (int64_t)e + 1);
+    for (k = 0; k < 4; k++) {
+      double uv[2] = {(e ? 0.4 : 0) + C[k][0] * (e ? 0.6 : 0.4), C[k][1]}, x[3];
+      const double *y = m.xyz + 3 * m.conn[4 * e + (size_t)k];
+      assert_int_equal(hv__patch_eval(&p, uv, x), 0);
+      assert_true(fabs(x[0] - y[0]) < 1e-15 && fabs(x[1] - y[1]) < 1e-15 && y[2] == 0);
+    }
+  }
+  assert_int_equal(m.conn[1], m.conn[4]); /* the corner the spans share */
+  hv_mesh_free(&m);
+  teardown(NULL); setup(NULL);
+  snprintf(path, sizeof path, "%s/p.vtu", dir);
+  assert_int_equal(hv_write_vtu_patches(path, &p, 1, res, keep, NULL, err, sizeof err), 0);
+  assert_non_null(f = fopen(path, "r"));
+  n = fread(buf, 1, sizeof buf - 1, f);
+  buf[n] = 0;
+  fclose(f);
+  assert_non_null(strstr(buf, "version=\"2.2\""));
+  assert_non_null(strstr(buf, "NumberOfPoints=\"6\" NumberOfCells=\"1\""));
+  assert_non_null(strstr(buf, "RationalWeights"));
+  assert_non_null(strstr(buf, "Name=\"HigherOrderDegrees\" NumberOfComponents=\"3\""));
+  unlink(path);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(test_vtu_every_cell),
@@ -220,6 +278,7 @@ int main(void) {
     cmocka_unit_test(test_straight_fallbacks),
     cmocka_unit_test(test_subset),
     cmocka_unit_test(test_errors),
+    cmocka_unit_test(test_patches),
   };
   return cmocka_run_group_tests(tests, setup, teardown);
 }

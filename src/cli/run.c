@@ -124,6 +124,107 @@ static int write_outputs(const hv__cli_args *A, const hv_context *ctx, const hv_
   return rc;
 }
 
+/* A patch with directions 0 and 1 swapped (the mirror of hv_mirror_perm for
+ * patches: J -> -J); its arrays are allocated here, freed with free_swapped.
+ * Span (a, b, c) of the original is span (b, a, c) of this one. */
+static int swap_patch(const hv_patch *p, hv_patch *q) {
+  int n0 = p->ncp[0], n1 = p->ncp[1], n2 = p->dim == 3 ? p->ncp[2] : 1, k = p->dim, i, j, l, c;
+  size_t n = (size_t)n0 * (size_t)n1 * (size_t)n2;
+  double *x = malloc(sizeof(double) * n * (size_t)k), *w = p->weights ? malloc(sizeof(double) * n) : NULL;
+  *q = *p;
+  if (!x || (p->weights && !w)) { free(x); free(w); return HV_ENOMEM; }
+  q->degree[0] = p->degree[1]; q->degree[1] = p->degree[0];
+  q->ncp[0] = n1; q->ncp[1] = n0;
+  q->knots[0] = p->knots[1]; q->knots[1] = p->knots[0];
+  for (l = 0; l < n2; l++)
+    for (j = 0; j < n1; j++)
+      for (i = 0; i < n0; i++) {
+        size_t from = (size_t)i + (size_t)n0 * ((size_t)j + (size_t)n1 * (size_t)l);
+        size_t to = (size_t)j + (size_t)n1 * ((size_t)i + (size_t)n0 * (size_t)l);
+        for (c = 0; c < k; c++) x[to * (size_t)k + (size_t)c] = p->xyz[from * (size_t)k + (size_t)c];
+        if (w) w[to] = p->weights[from];
+      }
+  q->xyz = x; q->weights = w;
+  return 0;
+}
+
+/* --output, --extract, --witnesses, --fix-reversed of MFEM NURBS patches: .vtu
+ * files get one rational Bezier cell per span (hv_write_vtu_patches), .msh
+ * files and witnesses the straight cells of the spans' corners (hv_patches_mesh) */
+static int write_patch_outputs(const hv__cli_args *A, hv_workspace *ws, const hv_nurbs_mesh *nm, const size_t *off,
+                               const hv_result *all, hv__cli_stats *S) {
+  char err[600];
+  int rc = 0, i;
+  size_t tot = off[nm->npatch], g;
+  unsigned char *keep = NULL, *mir = NULL;
+  hv_result *r2 = NULL;
+  hv_mesh cm;
+  memset(&cm, 0, sizeof cm);
+  err[0] = 0;
+#define IS_VTU(f) (strlen(f) >= 4 && !strcmp((f) + strlen(f) - 4, ".vtu"))
+  if ((A->output && !IS_VTU(A->output)) || (A->extract && !IS_VTU(A->extract)) || A->witnesses ||
+      (A->fix && !IS_VTU(A->fix)))
+    rc = hv_patches_mesh(nm->patch, nm->npatch, &cm);
+  if (!rc && A->output)
+    rc = IS_VTU(A->output) ? hv_write_vtu_patches(A->output, nm->patch, nm->npatch, all, NULL, NULL, err, sizeof err)
+                           : hv_write_msh(A->output, &cm, all, NULL, A->binary, err, sizeof err);
+  if (!rc && A->extract) {
+    if (!(keep = malloc(tot ? tot : 1))) rc = HV_ENOMEM;
+    for (g = 0; !rc && g < tot; g++) keep[g] = all[g].verdict == HV_INVALID || all[g].verdict == HV_UNDECIDED;
+    if (!rc)
+      rc = IS_VTU(A->extract) ? hv_write_vtu_patches(A->extract, nm->patch, nm->npatch, all, keep, NULL, err, sizeof err)
+                              : hv_write_msh(A->extract, &cm, all, keep, A->binary, err, sizeof err);
+  }
+  if (!rc && A->witnesses)
+    rc = hv_write_witnesses(A->witnesses, !IS_VTU(A->witnesses), &cm, all, err, sizeof err);
+  if (!rc && A->fix) {
+    /* every reversed span mirrored; the patches holding one certified again
+     * with directions 0 and 1 swapped (exactly the same numbers), and those
+     * spans' results taken from there */
+    if (!(mir = calloc(tot ? tot : 1, 1)) || !(r2 = malloc(sizeof(hv_result) * (tot ? tot : 1)))) rc = HV_ENOMEM;
+    if (!rc) memcpy(r2, all, sizeof(hv_result) * tot);
+    for (i = 0; !rc && i < nm->npatch; i++) {
+      int ns[3], any = 0;
+      size_t t, s;
+      hv_patch q;
+      hv_result *rt;
+      for (g = off[i]; g < off[i + 1]; g++) any |= all[g].verdict == HV_INVALID && all[g].status == HV_ST_REVERSED;
+      if (!any) continue;
+      hv_patch_spans(&nm->patch[i], ns, &t);
+      if ((rc = swap_patch(&nm->patch[i], &q))) break;
+      if (!(rt = malloc(sizeof(hv_result) * t))) { free((void *)q.xyz); free((void *)q.weights); rc = HV_ENOMEM; break; }
+      rc = hv_certify_patch(ws, &q, &A->opt, rt, NULL);
+      for (s = 0; !rc && s < t; s++) {
+        size_t a = s % (size_t)ns[0], b = s / (size_t)ns[0] % (size_t)ns[1], c = s / ((size_t)ns[0] * (size_t)ns[1]);
+        const hv_result *r = &all[off[i] + s];
+        if (r->verdict != HV_INVALID || r->status != HV_ST_REVERSED) continue;
+        mir[off[i] + s] = 1;
+        r2[off[i] + s] = rt[b + (size_t)ns[1] * (a + (size_t)ns[0] * c)];
+        S->fixed++;
+        S->fixed_valid += r2[off[i] + s].verdict == HV_VALID;
+      }
+      free(rt); free((void *)q.xyz); free((void *)q.weights);
+    }
+    if (!rc && IS_VTU(A->fix)) rc = hv_write_vtu_patches(A->fix, nm->patch, nm->npatch, r2, NULL, mir, err, sizeof err);
+    else if (!rc) { /* the corner cells mirrored as a mesh's would be */
+      int perm[8], n = hv_mirror_perm(cm.gmsh_type[0], perm, 8), k;
+      for (g = 0; g < tot && n > 0; g++)
+        if (mir[g]) {
+          size_t c0[8], *c = cm.conn + cm.conn_ptr[g];
+          memcpy(c0, c, sizeof(size_t) * (size_t)n);
+          for (k = 0; k < n; k++) c[k] = c0[perm[k]];
+        }
+      rc = hv_write_msh(A->fix, &cm, r2, NULL, A->binary, err, sizeof err);
+    }
+  }
+#undef IS_VTU
+  free(keep); free(mir); free(r2);
+  hv_mesh_free(&cm);
+  if (rc == HV_ENOMEM) fputs("hovalid: out of memory\n", stderr);
+  else if (rc) fprintf(stderr, "hovalid: %s\n", err[0] ? err : hv_strerror(rc));
+  return rc;
+}
+
 /* CSV rows: formatted with fmt.c's shortest round-trip digits into memory
  * (no stdio per field), a block's rows in parallel chunks, written in order:
  * the bytes do not depend on the thread count. */
@@ -216,8 +317,8 @@ static int csv_block(FILE *out, chunk_t *ch, const hv_mesh *m, size_t b0, size_t
 }
 
 /* an MFEM NURBS file: every non-empty span of every patch is a row */
-static int run_nurbs(const char *path, hv_nurbs_mesh *pnm, hv_workspace *ws, const hv_options *opt, int nthreads,
-                     hv__cli_stats *S, FILE *out, chunk_t *ch, const char *csv, int multi, int list, int file) {
+static int run_nurbs(const hv__cli_args *A, const char *path, hv_nurbs_mesh *pnm, hv_workspace *ws, const hv_options *opt,
+                     int nthreads, hv__cli_stats *S, FILE *out, chunk_t *ch, const char *csv, int multi, int list, int file) {
   hv_nurbs_mesh nm = *pnm;
   int rc, i;
   /* every span of every patch, in one array; patches certified in parallel */
@@ -281,6 +382,7 @@ static int run_nurbs(const char *path, hv_nurbs_mesh *pnm, hv_workspace *ws, con
   if (out) ch->len = 0;
   if (rc == HV_ENOMEM) fputs("hovalid: out of memory\n", stderr);
   else if (rc == HV_EIO) fprintf(stderr, "hovalid: cannot write %s: %s\n", csv, strerror(errno));
+  if (!rc && (A->output || A->extract || A->witnesses || A->fix)) rc = write_patch_outputs(A, ws, &nm, off, all, S);
   free(all); free(off);
   hv_nurbs_mesh_free(&nm);
   return rc;
@@ -389,11 +491,7 @@ int hv__cli_run(const hv__cli_args *A, hv__cli_stats *S) {
     double t1 = now();
     S->tread += t1 - t0;
     if (fmt == HV_FMT_MFEM_NURBS) {
-      if (A->output || A->extract || A->witnesses || A->fix) {
-        fprintf(stderr, "hovalid: %s: --output, --extract, --witnesses and --fix-reversed do not write MFEM NURBS meshes yet\n", files[i]);
-        hv_nurbs_mesh_free(&nm); goto done;
-      }
-      if (run_nurbs(files[i], &nm, ws, &opt, nthreads, S, out, ch, csv, nfiles > 1, A->list, i)) goto done;
+      if (run_nurbs(A, files[i], &nm, ws, &opt, nthreads, S, out, ch, csv, nfiles > 1, A->list, i)) goto done;
       if (S->cur) { int k; for (k = 0; k < 4; k++) S->cur->n[k] = S->n[k] - n0[k]; }
       continue;
     }

@@ -121,3 +121,62 @@ int hv__wcorners(const hv__gmsh_type *g, int *linear_gmsh) {
     }
   return 0;
 }
+
+/* n elements of sz bytes (at least one), NULL when that overflows */
+static void *nalloc(size_t n, size_t sz, int zero) {
+  size_t b;
+  if (hv__array_ovf(n ? n : 1, sz, 0, &b)) return NULL;
+  return zero ? calloc(1, b) : malloc(b);
+}
+
+int hv_patches_mesh(const hv_patch *patches, int npatch, hv_mesh *m) {
+  size_t total = 0, nn = 0, e = 0, s;
+  int i, rc = 0;
+  if (!m) return HV_EINVAL;
+  memset(m, 0, sizeof *m);
+  if (npatch < 0 || (npatch > 0 && !patches)) return HV_EINVAL;
+  for (i = 0; i < npatch; i++) { /* spans, and the corner lattice's points */
+    int ns[3];
+    size_t t, c;
+    if ((rc = hv_patch_spans(&patches[i], ns, &t))) return rc;
+    if (patches[i].dim != patches[0].dim) return HV_EINVAL;
+    c = (size_t)(ns[0] + 1) * (size_t)(ns[1] + 1) * (size_t)(patches[i].dim == 3 ? ns[2] + 1 : 1);
+    if (hv__add_ovf(total, t, &total) || hv__add_ovf(nn, c, &nn)) return HV_ENOMEM;
+  }
+  int dim = npatch ? patches[0].dim : 2, nc = dim == 2 ? 4 : 8;
+  m->dim = dim; m->planar = dim == 2; m->nnodes = nn; m->nelem = total;
+  m->xyz = nalloc(nn, 3 * sizeof(double), 1);
+  m->gmsh_type = nalloc(total, sizeof(int), 0);
+  m->tag = nalloc(total, sizeof(int64_t), 0);
+  m->conn_ptr = total < SIZE_MAX ? nalloc(total + 1, sizeof(size_t), 0) : NULL;
+  m->conn = nalloc(total, (size_t)nc * sizeof(size_t), 0);
+  if (!m->xyz || !m->gmsh_type || !m->tag || !m->conn_ptr || !m->conn) { hv_mesh_free(m); return HV_ENOMEM; }
+  m->conn_ptr[0] = 0;
+  nn = 0;
+  for (i = 0; i < npatch; i++) {
+    const hv_patch *p = &patches[i];
+    int ns[3], d, deg[3] = {p->degree[0], p->degree[1], dim == 3 ? p->degree[2] : 0}, ncp = 1;
+    size_t t;
+    hv_patch_spans(p, ns, &t);
+    for (d = 0; d < 3; d++) ncp *= deg[d] + 1;
+    double *net = nalloc(t, (size_t)ncp * 4 * sizeof(double), 0);
+    if (!net || (rc = hv__patch_nets(p, net))) { free(net); hv_mesh_free(m); return rc ? rc : HV_ENOMEM; }
+    for (s = 0; s < t; s++, e++) {
+      /* Gmsh's corner order: (0,0), (1,0), (1,1), (0,1), then the same at k = 1 */
+      static const int C[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
+      int a = (int)(s % (size_t)ns[0]), b = (int)(s / (size_t)ns[0] % (size_t)ns[1]), c = (int)(s / ((size_t)ns[0] * ns[1])), k;
+      for (k = 0; k < nc; k++) {
+        size_t node = nn + (size_t)(a + C[k][0]) + (size_t)(ns[0] + 1) * ((size_t)(b + C[k][1]) + (size_t)(ns[1] + 1) * (size_t)(c + C[k][2]));
+        int q = C[k][0] * deg[0] + (deg[0] + 1) * (C[k][1] * deg[1] + (deg[1] + 1) * C[k][2] * deg[2]);
+        memcpy(m->xyz + 3 * node, net + (s * (size_t)ncp + (size_t)q) * 4, 3 * sizeof(double));
+        m->conn[e * (size_t)nc + (size_t)k] = node;
+      }
+      m->gmsh_type[e] = dim == 2 ? 3 : 5;
+      m->tag[e] = (int64_t)e + 1;
+      m->conn_ptr[e + 1] = (e + 1) * (size_t)nc;
+    }
+    nn += (size_t)(ns[0] + 1) * (size_t)(ns[1] + 1) * (size_t)(dim == 3 ? ns[2] + 1 : 1);
+    free(net);
+  }
+  return 0;
+}

@@ -233,3 +233,211 @@ int hv__write_witness_vtu(const char *path, const hv_mesh *m, const hv_result *r
   fprintf(f, "</DataArray>\n</Cells>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n");
   return hv__wclose(&w, 0, err, errlen);
 }
+
+/* ---- NURBS and B-spline patches: one rational Bezier cell per span ---------- */
+
+/* VTK's numbering of a quadrilateral's lattice (vtkHigherOrderQuadrilateral::
+ * PointIndexFromIJK): corners counter-clockwise, then the edges (i along
+ * j = 0, j along i = deg0, i along j = deg1, j along i = 0, each in increasing
+ * i or j), then the interior with i fastest */
+int hv__vtk_quad_index(int i, int j, const int *deg) {
+  int ib = i == 0 || i == deg[0], jb = j == 0 || j == deg[1];
+  if (ib && jb) return i ? (j ? 2 : 1) : (j ? 3 : 0);
+  if (jb) return 4 + (i - 1) + (j ? deg[0] - 1 + deg[1] - 1 : 0);
+  if (ib) return 4 + (j - 1) + (i ? deg[0] - 1 : 2 * (deg[0] - 1) + deg[1] - 1);
+  return 4 + 2 * (deg[0] - 1 + deg[1] - 1) + (i - 1) + (deg[0] - 1) * (j - 1);
+}
+
+/* the hexahedron's (vtkHigherOrderHexahedron::PointIndexFromIJK): corners of
+ * k = 0 then k = deg2, the edges of those two faces, the edges along k (in
+ * corner order), the faces i = 0, i = deg0, j = 0, j = deg1, k = 0, k = deg2,
+ * then the interior, i fastest */
+int hv__vtk_hex_index(int i, int j, int k, const int *deg) {
+  int ib = i == 0 || i == deg[0], jb = j == 0 || j == deg[1], kb = k == 0 || k == deg[2];
+  int a = deg[0] - 1, b = deg[1] - 1, c = deg[2] - 1, o = 8;
+  int nb = ib + jb + kb;
+  if (nb == 3) return (i ? (j ? 2 : 1) : (j ? 3 : 0)) + (k ? 4 : 0);
+  if (nb == 2) {
+    if (!ib) return o + (i - 1) + (j ? a + b : 0) + (k ? 2 * (a + b) : 0);
+    if (!jb) return o + (j - 1) + (i ? a : 2 * a + b) + (k ? 2 * (a + b) : 0);
+    return o + 4 * (a + b) + (k - 1) + c * (i ? (j ? 2 : 1) : (j ? 3 : 0));
+  }
+  o += 4 * (a + b + c);
+  if (nb == 1) {
+    if (ib) return o + (j - 1) + b * (k - 1) + (i ? b * c : 0);
+    o += 2 * b * c;
+    if (jb) return o + (i - 1) + a * (k - 1) + (j ? c * a : 0);
+    o += 2 * c * a;
+    return o + (i - 1) + a * (j - 1) + (k ? a * b : 0);
+  }
+  o += 2 * (b * c + c * a + a * b);
+  return o + (i - 1) + a * ((j - 1) + b * (k - 1));
+}
+
+/* the spans of the patches, in hv_certify_patches' order: per patch its span
+ * counts and points per span, with the totals of the kept ones */
+typedef struct {
+  int ns[3], deg[3], ncp;
+  size_t nspan, first; /* spans, and the running number of the first one */
+} pinfo_t;
+
+static int patch_info(const hv_patch *P, int np, const unsigned char *keep, pinfo_t *pi, size_t *ncell,
+                      size_t *npts, int *rational) {
+  int i, d;
+  size_t s, run = 0;
+  *ncell = 0; *npts = 0; *rational = 0;
+  for (i = 0; i < np; i++) {
+    int rc = hv_patch_spans(&P[i], pi[i].ns, &pi[i].nspan);
+    if (rc) return rc;
+    if (P[i].dim != P[0].dim) return HV_EINVAL;
+    pi[i].ncp = 1;
+    for (d = 0; d < 3; d++) { pi[i].deg[d] = d < P[i].dim ? P[i].degree[d] : 0; pi[i].ncp *= pi[i].deg[d] + 1; }
+    pi[i].first = run;
+    for (s = 0; s < pi[i].nspan; s++)
+      if (!keep || keep[run + s]) { *ncell += 1; *npts += (size_t)pi[i].ncp; }
+    run += pi[i].nspan;
+    *rational |= P[i].weights != NULL;
+  }
+  return 0;
+}
+
+/* one pass over every kept span's net: what = 0 weights, 1 points */
+static int put_nets(b64_t *b, const hv_patch *P, int np, const pinfo_t *pi, const unsigned char *keep,
+                    const unsigned char *mirror, int what) {
+  int i;
+  for (i = 0; i < np; i++) {
+    size_t s, nd = pi[i].nspan * (size_t)pi[i].ncp * 4;
+    double *net = malloc(sizeof(double) * (nd ? nd : 1));
+    int rc;
+    if (!net) return HV_ENOMEM;
+    if ((rc = hv__patch_nets(&P[i], net))) { free(net); return rc; }
+    for (s = 0; s < pi[i].nspan; s++) {
+      size_t g = pi[i].first + s;
+      const double *q = net + s * (size_t)pi[i].ncp * 4;
+      int mir = mirror && mirror[g], m0 = pi[i].deg[0] + 1, m1 = pi[i].deg[1] + 1;
+      if (keep && !keep[g]) continue;
+      /* points in VTK's order: VTK point v is lattice point (i, j, k) of the
+       * cell; a mirrored span's cell (degrees 0 and 1 swapped) has at (i, j, k)
+       * the net's point (j, i, k) */
+      {
+        int dg[3] = {mir ? pi[i].deg[1] : pi[i].deg[0], mir ? pi[i].deg[0] : pi[i].deg[1], pi[i].deg[2]};
+        int ncp = pi[i].ncp, v, ii, jj, kk;
+        int *ord = malloc(sizeof(int) * (size_t)ncp);
+        if (!ord) { free(net); return HV_ENOMEM; }
+        for (kk = 0; kk <= dg[2]; kk++)
+          for (jj = 0; jj <= dg[1]; jj++)
+            for (ii = 0; ii <= dg[0]; ii++) {
+              int cell = ii + (dg[0] + 1) * (jj + (dg[1] + 1) * kk); /* the cell's lattice, tensor order */
+              int src = mir ? jj + m0 * (ii + m1 * kk) : cell;      /* the net's point */
+              v = P[i].dim == 2 ? hv__vtk_quad_index(ii, jj, dg) : hv__vtk_hex_index(ii, jj, kk, dg);
+              ord[v] = src;
+            }
+        for (v = 0; v < ncp; v++) {
+          const double *x = q + 4 * (size_t)ord[v];
+          if (what == 0) b64_put(b, &x[3], 8);
+          else b64_put(b, x, 24);
+        }
+        free(ord);
+      }
+    }
+    free(net);
+  }
+  return 0;
+}
+
+int hv_write_vtu_patches(const char *path, const hv_patch *patches, int npatch, const hv_result *res,
+                         const unsigned char *keep, const unsigned char *mirror, char *err, size_t errlen) {
+  hv__wfile w;
+  pinfo_t *pi = NULL;
+  size_t nc, npts, s, tot;
+  uint64_t nb;
+  int rc, rat, i, a;
+  b64_t b;
+  FILE *f;
+  if (err && errlen) err[0] = 0;
+  if (!path || npatch < 0 || (npatch > 0 && !patches)) return HV_EINVAL;
+  if (!(pi = malloc(sizeof(pinfo_t) * (size_t)(npatch ? npatch : 1)))) return HV_ENOMEM;
+  if ((rc = patch_info(patches, npatch, keep, pi, &nc, &npts, &rat))) { free(pi); return rc; }
+  if ((rc = hv__wopen(&w, path, err, errlen))) { free(pi); return rc; }
+  f = w.f;
+  b.f = f; b.nin = 0; b.col = 0;
+  fprintf(f, "<?xml version=\"1.0\"?>\n<!-- written by hovalid %s: one Bezier cell per knot span -->\n"
+             "<VTKFile type=\"UnstructuredGrid\" version=\"" VTU_VERSION "\" byte_order=\"%s\" header_type=\"UInt64\">\n"
+             "<UnstructuredGrid>\n<Piece NumberOfPoints=\"%zu\" NumberOfCells=\"%zu\">\n",
+          HV_VERSION, endian(), npts, nc);
+  if (rat) {
+    fprintf(f, "<PointData RationalWeights=\"RationalWeights\">\n");
+    head(f, "Float64", "RationalWeights", 1);
+    nb = (uint64_t)npts * 8; b64_put(&b, &nb, 8);
+    if ((rc = put_nets(&b, patches, npatch, pi, keep, mirror, 0))) goto out;
+    b64_end(&b);
+    fprintf(f, "</DataArray>\n</PointData>\n");
+  }
+  fprintf(f, "<CellData Scalars=\"hovalid_verdict\" HigherOrderDegrees=\"HigherOrderDegrees\">\n");
+  for (a = 0; a < HV__WNARR + 4; a++) {
+    /* the result arrays, hovalid_id (the span's running number from 1, as the
+     * CSV's rows), hovalid_patch (from 1), hovalid_span (its indices from 0),
+     * HigherOrderDegrees */
+    static const char *const more[] = {"hovalid_patch", "hovalid_span", "HigherOrderDegrees"};
+    int sz = a < 2 ? 1 : 8, ncomp = a == HV__WNARR + 2 || a == HV__WNARR + 3 ? 3 : 1;
+    head(f, a < 2 ? "Int8" : a < HV__WNARR ? "Float64" : "Int64", a <= HV__WNARR ? hv__warr_name[a] : more[a - HV__WNARR - 1], ncomp);
+    nb = (uint64_t)nc * (uint64_t)sz * (uint64_t)ncomp; b64_put(&b, &nb, 8);
+    for (i = 0; i < npatch; i++)
+      for (s = 0; s < pi[i].nspan; s++) {
+        size_t g = pi[i].first + s;
+        double v[HV__WNARR];
+        int64_t id[3];
+        int mir = mirror && mirror[g];
+        if (keep && !keep[g]) continue;
+        hv__wvalues(res ? &res[g] : NULL, v);
+        if (a < 2) { int8_t c = (int8_t)v[a]; b64_put(&b, &c, 1); continue; }
+        if (a < HV__WNARR) { b64_put(&b, &v[a], 8); continue; }
+        id[0] = a == HV__WNARR ? (int64_t)g + 1 : i + 1;
+        if (a == HV__WNARR + 2) {
+          id[0] = (int64_t)(s % (size_t)pi[i].ns[0]); id[1] = (int64_t)(s / (size_t)pi[i].ns[0] % (size_t)pi[i].ns[1]);
+          id[2] = (int64_t)(s / ((size_t)pi[i].ns[0] * (size_t)pi[i].ns[1]));
+        }
+        if (a == HV__WNARR + 3) {
+          id[0] = pi[i].deg[mir ? 1 : 0]; id[1] = pi[i].deg[mir ? 0 : 1]; id[2] = patches[i].dim == 3 ? pi[i].deg[2] : 1;
+        }
+        b64_put(&b, id, (size_t)ncomp * 8);
+      }
+    b64_end(&b);
+    fprintf(f, "</DataArray>\n");
+  }
+  fprintf(f, "</CellData>\n<Points>\n");
+  head(f, "Float64", "Points", 3);
+  nb = (uint64_t)npts * 24; b64_put(&b, &nb, 8);
+  if ((rc = put_nets(&b, patches, npatch, pi, keep, mirror, 1))) goto out;
+  b64_end(&b);
+  fprintf(f, "</DataArray>\n</Points>\n<Cells>\n");
+  head(f, "Int64", "connectivity", 1);
+  nb = (uint64_t)npts * 8; b64_put(&b, &nb, 8);
+  for (s = 0; s < npts; s++) { int64_t k = (int64_t)s; b64_put(&b, &k, 8); } /* each cell its own points */
+  b64_end(&b);
+  fprintf(f, "</DataArray>\n");
+  head(f, "Int64", "offsets", 1);
+  nb = (uint64_t)nc * 8; b64_put(&b, &nb, 8);
+  tot = 0;
+  for (i = 0; i < npatch; i++)
+    for (s = 0; s < pi[i].nspan; s++) {
+      int64_t o;
+      if (keep && !keep[pi[i].first + s]) continue;
+      tot += (size_t)pi[i].ncp; o = (int64_t)tot;
+      b64_put(&b, &o, 8);
+    }
+  b64_end(&b);
+  fprintf(f, "</DataArray>\n");
+  head(f, "UInt8", "types", 1);
+  nb = (uint64_t)nc; b64_put(&b, &nb, 8);
+  for (i = 0; i < npatch; i++)
+    for (s = 0; s < pi[i].nspan; s++) {
+      uint8_t t = patches[i].dim == 2 ? 77 : 79; /* VTK_BEZIER_QUADRILATERAL, VTK_BEZIER_HEXAHEDRON */
+      if (!keep || keep[pi[i].first + s]) b64_put(&b, &t, 1);
+    }
+  b64_end(&b);
+  fprintf(f, "</DataArray>\n</Cells>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n");
+out:
+  free(pi);
+  return hv__wclose(&w, rc, err, errlen);
+}
