@@ -96,6 +96,14 @@ static void head(FILE *f, const char *type, const char *name, int ncomp) {
   fprintf(f, " format=\"binary\">\n");
 }
 
+/* the file's first lines, up to the <Piece> of np points and nc cells */
+static void begin(FILE *f, const char *what, size_t np, size_t nc) {
+  fprintf(f, "<?xml version=\"1.0\"?>\n<!-- %s, written by hovalid %s -->\n"
+             "<VTKFile type=\"UnstructuredGrid\" version=\"" VTU_VERSION "\" byte_order=\"%s\" header_type=\"UInt64\">\n"
+             "<UnstructuredGrid>\n<Piece NumberOfPoints=\"%zu\" NumberOfCells=\"%zu\">\n",
+          what, HV_VERSION, endian(), np, nc);
+}
+
 int hv_write_vtu(const char *path, const hv_mesh *m, const hv_result *res, const unsigned char *keep,
                  char *err, size_t errlen) {
   hv__wfile w;
@@ -113,10 +121,7 @@ int hv_write_vtu(const char *path, const hv_mesh *m, const hv_result *res, const
   if ((rc = hv__wopen(&w, path, err, errlen))) { free(map); return rc; }
   f = w.f;
   b.f = f; b.nin = 0; b.col = 0;
-  fprintf(f, "<?xml version=\"1.0\"?>\n<!-- written by hovalid %s -->\n"
-             "<VTKFile type=\"UnstructuredGrid\" version=\"" VTU_VERSION "\" byte_order=\"%s\" header_type=\"UInt64\">\n"
-             "<UnstructuredGrid>\n<Piece NumberOfPoints=\"%zu\" NumberOfCells=\"%zu\">\n",
-          HV_VERSION, endian(), nn, ne);
+  begin(f, "a mesh and its certification", nn, ne);
   if (m->weights) {
     fprintf(f, "<PointData RationalWeights=\"RationalWeights\">\n");
     head(f, "Float64", "RationalWeights", 1);
@@ -194,10 +199,8 @@ int hv__write_witness_vtu(const char *path, const hv_mesh *m, const hv_result *r
   if ((rc = hv__wopen(&w, path, err, errlen))) return rc;
   f = w.f;
   b.f = f; b.nin = 0; b.col = 0;
-  fprintf(f, "<?xml version=\"1.0\"?>\n<!-- witness points of invalid elements, written by hovalid %s -->\n"
-             "<VTKFile type=\"UnstructuredGrid\" version=\"" VTU_VERSION "\" byte_order=\"%s\" header_type=\"UInt64\">\n"
-             "<UnstructuredGrid>\n<Piece NumberOfPoints=\"%zu\" NumberOfCells=\"%zu\">\n<CellData>\n",
-          HV_VERSION, endian(), n, n);
+  begin(f, "witness points of invalid elements", n, n);
+  fprintf(f, "<CellData>\n");
   head(f, "Int64", "hovalid_id", 1);
   nb = (uint64_t)n * 8; b64_put(&b, &nb, 8);
   for (e = 0; e < m->nelem; e++)
@@ -361,10 +364,7 @@ int hv_write_vtu_patches(const char *path, const hv_patch *patches, int npatch, 
   if ((rc = hv__wopen(&w, path, err, errlen))) { free(pi); return rc; }
   f = w.f;
   b.f = f; b.nin = 0; b.col = 0;
-  fprintf(f, "<?xml version=\"1.0\"?>\n<!-- written by hovalid %s: one Bezier cell per knot span -->\n"
-             "<VTKFile type=\"UnstructuredGrid\" version=\"" VTU_VERSION "\" byte_order=\"%s\" header_type=\"UInt64\">\n"
-             "<UnstructuredGrid>\n<Piece NumberOfPoints=\"%zu\" NumberOfCells=\"%zu\">\n",
-          HV_VERSION, endian(), npts, nc);
+  begin(f, "patches and their certification, one Bezier cell per knot span", npts, nc);
   if (rat) {
     fprintf(f, "<PointData RationalWeights=\"RationalWeights\">\n");
     head(f, "Float64", "RationalWeights", 1);
