@@ -307,7 +307,8 @@ typedef struct {
 } hv_nurbs_mesh;
 
 /* Read an MFEM NURBS mesh ("MFEM NURBS mesh v1.0" or "v1.1"): the 'patches' form and
- * the topology form (elements, edges, knotvectors, weights, FiniteElementSpace).
+ * the topology form (elements, edges, knotvectors, weights, FiniteElementSpace);
+ * "MFEM NURBS NC-patch mesh v1.0" (vertex_to_knotspan) as MFEM 4.10 numbers it.
  * Patches keep the file's numbers: 'controlpoints' (w x, w) as homogeneous
  * points (homogeneous = 1), 'controlpoints_cartesian' (x, w) and the topology
  * form's degrees of freedom (MFEM keeps those Cartesian) as Cartesian ones.

@@ -149,15 +149,17 @@ if [ -d "$REAL" ]; then
   "$HV" -j 2 --elements="$T/b.csv" "$REAL/mfem-square-disc-nurbs-patch.mesh" > /dev/null
   if cmp -s "$T/a.csv" "$T/b.csv"; then ok; else ko "NURBS CSV differs between -j 1 and -j 2"; fi
 fi
-# MFEM NURBS v1.1 (spacing sections read, not used); NC-patch meshes refused
-# (the real ones of ../shared/corpus: exit 3 and the reason, nothing on stdout)
+# MFEM NURBS v1.1 (spacing sections read, not used); NC-patch meshes
+# (tools/make_mfem_ncnurbs_testdata.py, MFEM's numbering; ../shared's two in
+# real_expected.txt): counts, and the witnesses of the moved control point
 "$HV" --json tests/data/mfem-v11-spacing.mesh > "$T/n.json"; rc=$?
 if [ $rc = 0 ] && [ "$(field valid "$T/n.json")" = 2 ]; then ok; else ko "mfem-v11-spacing.mesh: exit $rc, $(cat "$T/n.json")"; fi
-for f in ../shared/corpus/mfem/nc3-nurbs.mesh ../shared/corpus/set1/mfem-nc-nurbs3d.mesh; do
-  [ -f "$f" ] || continue
-  "$HV" "$f" > "$T/out" 2> "$T/err"; rc=$?
-  if [ $rc = 3 ] && grep -q "$f:1: MFEM NURBS NC-patch meshes are not supported" "$T/err" && [ ! -s "$T/out" ]; then ok; else ko "$f: exit $rc, $(cat "$T/err")"; fi
+for spec in "nc2d 12 0" "nc2d-b 12 0" "nc3d 16 0" "nc3d-b 16 0" "nc3d-p1 8 0" "bad2d 10 2"; do
+  set -- $spec
+  check_counts "tests/data/mfemnc/$1.mesh" "$2" "$3" 0
 done
+"$HV" --elements="$T/n.csv" tests/data/mfemnc/bad2d.mesh > /dev/null
+if [ "$(grep -c '^patch:1:0:[01],nurbs2x2,invalid,.*,0.25 0.7 0 :' "$T/n.csv")" = 2 ]; then ok; else ko "bad2d witnesses: $(grep invalid "$T/n.csv")"; fi
 "$HV" tests/data/bad/mfem-bad-knots.mesh > /dev/null 2> "$T/err"; rc=$?
 if [ $rc = 3 ] && grep -q "mfem-bad-knots.mesh:34: " "$T/err"; then ok; else ko "bad MFEM file: exit $rc, $(cat "$T/err")"; fi
 

@@ -710,14 +710,20 @@ static void test_mfem_homogeneous(void **s) {
  * in all 8 face orientations; all list edges against the direction of
  * asymmetric knot vectors (MFEM runs those from the lower vertex to the higher). */
 static void test_mfem_topology(void **s) {
-  static const struct { const char *f; int dim, nneg; } cases[3] = {
-    {"tests/data/mfem3d/rotated", 3, 0}, {"tests/data/mfem3d/reflected", 3, 72}, {"tests/data/mfem3d/square", 2, 20}};
+  /* ninv: hovalid's invalid spans, -1: as MFEM's samples say (clear-cut cases);
+   * mfemnc: NC-patch meshes (tools/make_mfem_ncnurbs_testdata.py: MFEM numbered
+   * their degrees of freedom; bad2d has a control point moved: MFEM's det J is
+   * negative at one sample and, checked by that script, at both witnesses) */
+  static const struct { const char *f; int dim, nneg, ninv; } cases[] = {
+    {"tests/data/mfem3d/rotated", 3, 0, -1}, {"tests/data/mfem3d/reflected", 3, 72, -1}, {"tests/data/mfem3d/square", 2, 20, -1},
+    {"tests/data/mfemnc/nc2d", 2, 0, -1}, {"tests/data/mfemnc/nc2d-b", 2, 0, -1}, {"tests/data/mfemnc/nc3d", 3, 0, -1},
+    {"tests/data/mfemnc/nc3d-b", 3, 0, -1}, {"tests/data/mfemnc/nc3d-p1", 3, 0, -1}, {"tests/data/mfemnc/bad2d", 2, 1, 2}};
   int c;
   (void)s;
-  for (c = 0; c < 3; c++) {
+  for (c = 0; c < (int)(sizeof cases / sizeof cases[0]); c++) {
     char path[200], line[400], err[300];
     hv_nurbs_mesh m;
-    int p, e0 = 0, nsample = 0, nneg = 0, dim = cases[c].dim, npt = dim == 3 ? 9 : 5;
+    int p, e0 = 0, nsample = 0, nneg = 0, ninv = 0, dim = cases[c].dim, npt = dim == 3 ? 9 : 5;
     snprintf(path, sizeof path, "%s.mesh", cases[c].f);
     if (hv_read_mfem_nurbs(path, &m, err, sizeof err)) { print_error("%s\n", err); fail(); }
     assert_int_equal(m.dim, dim);
@@ -756,6 +762,15 @@ static void test_mfem_topology(void **s) {
           nsample++;
         }
         nneg += neg;
+        if (r[t].verdict == HV_INVALID) {
+          ninv++;
+          for (d = 0; d < dim; d++) /* the witness lies in the span */
+            assert_true(r[t].witness_ref[d] >= lo[d][id[d]] && r[t].witness_ref[d] <= hi[d][id[d]]);
+        }
+        if (cases[c].ninv >= 0) {
+          if (neg) assert_int_equal(r[t].verdict, HV_INVALID); /* J < 0 at a sample */
+          continue;
+        }
         assert_true(pos == npt || neg == npt); /* the cases are clear-cut */
         if (r[t].verdict != (pos == npt ? HV_VALID : HV_INVALID)) {
           print_error("%s: MFEM element %d: det J %s, hovalid %s\n", cases[c].f, e0, pos == npt ? "> 0" : "< 0", hv_verdict_name(r[t].verdict));
@@ -768,6 +783,7 @@ static void test_mfem_topology(void **s) {
     fclose(f);
     assert_int_equal(nsample, npt * e0);
     assert_int_equal(nneg, cases[c].nneg);
+    if (cases[c].ninv >= 0) assert_int_equal(ninv, cases[c].ninv);
     hv_nurbs_mesh_free(&m);
   }
 }

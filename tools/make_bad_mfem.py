@@ -149,6 +149,84 @@ COLLINEAR = [["0", "0", "1"], ["1", "3", "3"], ["-3", "-9", "3"], ["-3", "1", "1
 ULP = [["0", "0", "1"], ["1", repr(float.fromhex("0x1.8000000000001p+1")), "5"], ["-3", "-9", "7"], ["-3", "1", "1"]]
 
 
+# an NC-patch mesh (order 1): patch 0 5 6 1 is [0,1] x [0,2] in two spans along
+# its edge 1-6, where patches 1 2 4 3 and 3 4 7 6 meet it (hanging vertex 3);
+# checked with PyMFEM 4.10 (9 degrees of freedom: the vertices and the
+# interior point of edge 0-5; MFEM's edge order; spans 4, all valid)
+NC2 = """MFEM NURBS NC-patch mesh v1.0
+dimension
+2
+
+# rank attr geom ref_type nodes/children
+elements
+3
+0 1 3 0 0 1 6 5
+0 1 3 0 1 2 4 3
+0 1 3 0 3 4 7 6
+
+boundary
+0
+
+vertex_to_knotspan
+1
+3 1 1 6
+
+coordinates
+8
+2
+0 0
+1 0
+2 0
+1 1
+2 1
+0 2
+1 2
+2 2
+
+edges
+11
+0 0 1
+1 1 6
+0 5 6
+1 0 5
+0 1 2
+2 2 4
+0 3 4
+2 1 3
+2 4 7
+0 6 7
+2 3 6
+
+knotvectors
+3
+1 2 0 0 1 1
+1 3 0 0 0.5 1 1
+1 2 0 0 1 1
+
+spacing
+0
+
+weights
+1 1 1 1 1 1 1 1 1
+
+FiniteElementSpace
+FiniteElementCollection: NURBS1
+VDim: 2
+Ordering: 1
+
+0 0
+1 0
+2 0
+1 1
+2 1
+0 2
+1 2
+2 2
+0 1
+mfem_mesh_end
+"""
+
+
 def section_span(text, name):
     """start and end of section `name` (its header line to the next blank line)"""
     a = text.index("\n" + name + "\n") + 1
@@ -246,8 +324,7 @@ def bad_files():
     files.append(("mfem-truncated.mesh", t, "%d: unexpected end of file: expected a control point coordinate" % (t.count("\n") + 1)))
     files.append(("mfem-version.mesh", "MFEM NURBS mesh v1.2\n" + ok[len(HEAD):], "mfem-version.mesh:1: unsupported MFEM NURBS format"))
     # MFEM's non-conforming patches: refused, saying why
-    files.append(("mfem-nc-patch.mesh", "MFEM NURBS NC-patch mesh v1.0\n" + ok[len(HEAD):],
-                  "mfem-nc-patch.mesh:1: MFEM NURBS NC-patch meshes are not supported"))
+    files.extend(nc_files())
     # v1.1: spacing formulas (read, checked, unused)
     v11 = "MFEM NURBS mesh v1.1\n" + ok[len(HEAD):]
     files.append(("mfem-v11-no-spacing.mesh", v11, "mfem-v11-no-spacing.mesh: an 'MFEM NURBS mesh v1.1' topology form needs a 'spacing' section"))
@@ -315,6 +392,55 @@ def bad_files():
     t = patch_file(KV11, [["0", "0", "1"], ["1", "3", "3"], ["-3", "-9", "3"], ["-3", "1", "nan"]])
     files.append(("mfem-nan-patch-weight.mesh", t, "%d: a weight 'nan' is not a finite number" % line_of(t, "-3 1 nan")))
     return files
+
+
+def nc_files():
+    """hostile NC-patch files: NC2 and tests/data/mfemnc/nc3d-p1.mesh (written by
+    tools/make_mfem_ncnurbs_testdata.py) with one thing changed"""
+    f = []
+    L = lambda t, needle: line_of(t, needle)
+    t = NC2.replace("0 1 3 0 1 2 4 3", "0 1 3 1 1 2 4 3")
+    f.append(("mfem-nc-reftype.mesh", t, "%d: element 1: ref_type 1 (a refined patch, its children listed instead of vertices): not supported" % L(t, "0 1 3 1 1")))
+    t = NC2.replace("vertex_to_knotspan\n1\n", "vertex_to_knotspan\n1000000000\n")
+    f.append(("mfem-nc-v2k-claims.mesh", t, "%d: 1000000000 vertex_to_knotspan rows claimed, but the" % (L(t, "vertex_to_knotspan") + 1)))
+    t = NC2.replace("\n3 1 1 6\n", "\n3 2 1 6\n")
+    f.append(("mfem-nc-knotspan.mesh", t, "%d: vertex_to_knotspan: knot span index 2 on edge 1 6: MFEM needs them ascending within 1..1" % L(t, "3 2 1 6")))
+    t = NC2.replace("\n3 1 1 6\n", "\n3 1000000 1 6\n")
+    f.append(("mfem-nc-knotspan-range.mesh", t, "%d: a knot-span index 1000000 is out of range (0..100000)" % L(t, "3 1000000 1 6")))
+    t = NC2.replace("\n3 1 1 6\n", "\n7 1 1 6\n")
+    f.append(("mfem-nc-auxedge.mesh", t, "%d: vertices 1 and 7 on master edge 1 are not joined by an edge of any patch (an auxiliary edge in MFEM): not supported" % L(t, "7 1 1 6")))
+    t = NC2.replace("\n3 1 1 6\n", "\n3 1 0 7\n")
+    f.append(("mfem-nc-parent.mesh", t, "%d: vertex_to_knotspan: no edge joins the parent vertices 0 and 7" % L(t, "3 1 0 7")))
+    t = NC2.replace("\n0 0 1\n1 1 6\n", "\n1 1 6\n0 0 1\n")
+    f.append(("mfem-nc-edge-order.mesh", t, "%d: element 0: its edge 0 1 is edge 1 in 'edges', but MFEM numbers it 0" % L(t, "0 1 3 0 0 1 6 5")))
+    # the master edge's knot vector gains a span: its two interior points against one hanging vertex
+    t = NC2.replace("1 3 0 0 0.5 1 1", "1 4 0 0 0.3 0.6 1 1").replace("1 1 1 1 1 1 1 1 1\n", "1 1 1 1 1 1 1 1 1 1\n").replace("0 1\nmfem_mesh_end", "0 1\n0 1.5\nmfem_mesh_end")
+    f.append(("mfem-nc-master-count.mesh", t, "%d: master edge 1 (1 6) has 2 interior control points, its pieces and hanging vertices give 1 (MFEM needs them equal)" % L(t, "3 1 1 6")))
+    t = NC2.replace("vertex_to_knotspan\n1\n3 1 1 6\n", "vertex_to_knotspan\n0\n")
+    f.append(("mfem-nc-no-v2k.mesh", t, "mfem-nc-no-v2k.mesh: an NC-patch mesh without 'vertex_to_knotspan' rows (MFEM requires them)"))
+    t = NC2.replace("spacing\n0\n", "spacing\n1\n0 0 0 0\n")
+    f.append(("mfem-nc-spacing.mesh", t, "%d: 1 spacing formulas in an NC-patch mesh: not supported" % (L(t, "spacing") + 1)))
+    t = NC2.replace("boundary\n0\n", "boundary\n0\n\nvertices\n8\n")
+    f.append(("mfem-nc-vertices.mesh", t, "%d: section 'vertices' does not belong in an NC-patch mesh" % L(t, "vertices")))
+    t = NC2[:NC2.index("3 1 1 6") + 3]  # cut in its row: the count cannot be met
+    f.append(("mfem-nc-truncated.mesh", t, "%d: 1 vertex_to_knotspan rows claimed, but the 3 bytes left" % (L(t, "vertex_to_knotspan") + 1)))
+    t = NC2.replace("coordinates\n8\n2\n", "coordinates\n8\n3\n")
+    f.append(("mfem-nc-coordinates.mesh", t, "%d: the space dimension 3 is out of range (2..2)" % (L(t, "coordinates") + 2)))
+    t = NC2.replace("v1.0", "v2.0", 1)
+    f.append(("mfem-nc-version.mesh", t, "mfem-nc-version.mesh:1: unsupported MFEM NURBS NC-patch format"))
+    nc3 = open(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests", "data", "mfemnc", "nc3d-p1.mesh")).read()
+    rows = ["14 0 1 11 9 15 17", "10 1 0 11 9 15 17", "13 1 1 11 9 15 17", "16 1 2 11 9 15 17", "12 2 1 11 9 15 17"]
+    assert "vertex_to_knotspan\n5\n" + "\n".join(rows) + "\n" in nc3, "nc3d-p1.mesh changed: update tools/make_bad_mfem.py"
+    sub = lambda new: nc3.replace("vertex_to_knotspan\n5\n" + "\n".join(rows) + "\n", "vertex_to_knotspan\n%d\n" % len(new) + "\n".join(new) + "\n")
+    t = sub(rows[:4])
+    f.append(("mfem-nc3-partial.mesh", t, "%d: vertex_to_knotspan: master face 11 9 15 17: 4 rows for its 5 inner knot-span corners" % L(t, rows[0])))
+    t = sub([r.replace("11 9 15 17", "11 17 15 9") for r in rows])
+    f.append(("mfem-nc3-transposed.mesh", t, "%d: vertex_to_knotspan: face 11 17 15 9 runs across its own frame (15 17 11 9; MFEM transposes it): not supported" % L(t, "14 0 1 11 17")))
+    t = sub([r.replace("11 9 15 17", "11 9 15 16") for r in rows])
+    f.append(("mfem-nc3-notface.mesh", t, "%d: vertex_to_knotspan: 11 9 15 16 is not a face of a patch" % L(t, "14 0 1 11 9 15 16")))
+    t = sub(rows[:4] + ["12 1 2 11 9 15 17"])
+    f.append(("mfem-nc3-twice.mesh", t, "%d: vertex_to_knotspan: knot-span corner (1, 2) of face 11 9 15 17 is outside it, a corner, or given twice" % L(t, "12 1 2")))
+    return f
 
 
 def main():
