@@ -18,6 +18,8 @@
  * they are read and checked, not used.  "MFEM NURBS NC-patch mesh v1.0"
  * (patches meeting non-conformingly) is read as MFEM's NCNURBSExtension numbers
  * it, see "NC-patch meshes" below; what that needs beyond is refused.
+ * The FiniteElementSpace's collection must be "NURBS" or "NURBSp" with every
+ * knot vector of order p (MFEM elevates the others).
  * Numbers are kept as written: homogeneous control points are not divided by
  * w (the patch says homogeneous); MFEM's FiniteElementSpace points are
  * Cartesian (its Get2DPatchNets multiplies them by the weights).
@@ -285,6 +287,7 @@ typedef struct {
   long eline0;        /* line of the 'edges' header */
   kv_t *kvs;
   double *wdof, *xdof;
+  long fec_order, fec_line; /* the collection's NURBS<order> (0: "NURBS", variable) */
   int nc;             /* an NC-patch mesh */
   long nv2k, *v2k, *v2kline; /* its vertex_to_knotspan rows (4 or 7 numbers) and their lines */
 } topo_t;
@@ -1067,7 +1070,18 @@ int hv__read_mfem_nurbs_buf(const char *path, char *buf, size_t len, hv_nurbs_me
       char *k;
       while ((k = tok(&r)) && strcmp(k, "Ordering:")) {
         if (!strcmp(k, "VDim:")) { if (geti(&r, &vdim, "VDim")) break; }
-        else if (!strcmp(k, "FiniteElementCollection:")) tok(&r);
+        else if (!strcmp(k, "FiniteElementCollection:")) {
+          /* "NURBS": every knot vector keeps its order; "NURBSp": MFEM raises
+           * every one to order p (degree elevation, other control points) */
+          char *c = tok(&r), *e;
+          if (!c || strncmp(c, "NURBS", 5)) { mfail(&r, "FiniteElementCollection '%.40s': hovalid reads NURBS collections", c ? c : ""); break; }
+          T.fec_line = r.tline;
+          if (c[5]) {
+            errno = 0;
+            T.fec_order = strtol(c + 5, &e, 10);
+            if (*e || errno || T.fec_order < 1) { mfail(&r, "FiniteElementCollection '%.40s': not NURBS or NURBS<order>", c); break; }
+          }
+        }
         else { mfail(&r, "unexpected '%.40s' in FiniteElementSpace", k); break; }
       }
       if (r.rc) break;
@@ -1125,7 +1139,13 @@ int hv__read_mfem_nurbs_buf(const char *path, char *buf, size_t len, hv_nurbs_me
     if (!T.ev || !T.edges || !T.kvs || !T.wdof || !T.xdof || !seen[nc ? 13 : 4])
       lfail(&r, 0, nc ? "incomplete NURBS NC-patch mesh: it needs elements, vertex_to_knotspan, coordinates, edges, knotvectors, weights and FiniteElementSpace"
                       : "incomplete NURBS mesh: the topology form needs elements, edges, vertices, knotvectors, weights and FiniteElementSpace (or a 'patches' section)");
-    else read_topology(&r, m, &T);
+    else if (!read_topology(&r, m, &T))
+      for (i = 0; i < T.nkv && T.fec_order; i++)
+        if (T.kvs[i].order != T.fec_order) {
+          lfail(&r, T.fec_line, "FiniteElementCollection NURBS%ld, but knot vector %ld has order %d: MFEM raises every knot vector "
+                "to order %ld (degree elevation), which hovalid does not reproduce", T.fec_order, i, T.kvs[i].order, T.fec_order);
+          break;
+        }
   }
 done:
   free(T.ev); free(T.eline); free(T.edges); free(T.wdof); free(T.xdof); free(T.v2k); free(T.v2kline);
