@@ -235,6 +235,10 @@ if command -v python3 > /dev/null; then
   timeout 10 "$HV" "$T/grid3b.mesh" > "$T/out" 2> "$T/err"; rc=$?
   if [ $rc = 3 ] && grep -q "grid3b.mesh:27007: element 26999: vertex 99999999 does not exist" "$T/err" && [ ! -s "$T/out" ]; then ok
   else ko "30^3 topology grid, bad last element: exit $rc (timeout 10 s), $(head -c 300 "$T/err")"; fi
+  # NC-patch: 5000 master edges (2 MB) in linear time (0.1 s here)
+  python3 tools/make_bad_mfem.py --ncgrid 5000 "$T/ncgrid.mesh"
+  timeout 10 "$HV" --json "$T/ncgrid.mesh" > "$T/g.json"; rc=$?
+  if [ $rc = 0 ] && [ "$(field valid "$T/g.json")" = 20000 ]; then ok; else ko "NC-patch grid of 5000 blocks: exit $rc (timeout 10 s)"; fi
   python3 tools/make_bad_mfem.py --long 20000 "$T/long.mesh"
   timeout 10 "$HV" --json "$T/long.mesh" > "$T/l.json"; rc=$?
   if [ $rc = 0 ] && [ "$(field valid "$T/l.json")" = 19998 ]; then ok; else ko "patch of 19998 spans: exit $rc (timeout 10 s)"; fi

@@ -15,6 +15,9 @@
                                             an N x N x N topology-form grid of triquadratic
                                             hexahedra (every edge, face and element has an
                                             interior point; N = 20: 2.6 MB)
+  python3 tools/make_bad_mfem.py --ncgrid N OUT
+                                            N copies of the NC-patch mesh NC2 side by side
+                                            (3N patches, N master edges; N = 5000: 2 MB)
   python3 tools/make_bad_mfem.py --big DIR  a hostile file too large to commit (600 KB of
                                             knots claiming 10^15 control points)
 """
@@ -394,6 +397,28 @@ def bad_files():
     return files
 
 
+def ncgrid(n):
+    """n copies of NC2, block b's vertices 8b..8b+7 at x + 3b (edges in MFEM's order)"""
+    sec = lambda name, k: NC2.split("\n" + name + "\n")[1].split("\n\n")[0].split("\n")[k:]
+    els, edges = sec("elements", 1), sec("edges", 1)
+    coords = [tuple(map(float, r.split())) for r in sec("coordinates", 2)]
+    sh = lambda row, lo, b: " ".join(w if i < lo else str(int(w) + 8 * b) for i, w in enumerate(row.split()))
+    out = [NC2.split("elements\n")[0], "elements\n%d\n" % (3 * n)]
+    out += [sh(r, 4, b) + "\n" for b in range(n) for r in els]
+    out.append("\nboundary\n0\n\nvertex_to_knotspan\n%d\n" % n)
+    out += ["%d 1 %d %d\n" % (3 + 8 * b, 1 + 8 * b, 6 + 8 * b) for b in range(n)]
+    out.append("\ncoordinates\n%d\n2\n" % (8 * n))
+    out += ["%g %g\n" % (x + 3 * b, y) for b in range(n) for x, y in coords]
+    out.append("\nedges\n%d\n" % (11 * n))
+    out += [sh(r, 1, b) + "\n" for b in range(n) for r in edges]
+    out.append("\nknotvectors" + NC2.split("knotvectors")[1].split("weights")[0] + "weights\n")
+    out += ["1\n"] * (9 * n)
+    out.append("\nFiniteElementSpace\nFiniteElementCollection: NURBS1\nVDim: 2\nOrdering: 1\n\n")
+    out += ["%g %g\n" % (x + 3 * b, y) for b in range(n) for x, y in coords]
+    out += ["%g 1\n" % (3 * b) for b in range(n)]
+    return "".join(out)
+
+
 def nc_files():
     """hostile NC-patch files: NC2 and tests/data/mfemnc/nc3d-p1.mesh (written by
     tools/make_mfem_ncnurbs_testdata.py) with one thing changed"""
@@ -472,6 +497,10 @@ def main():
         pts = [[str(i), str(j), "1"] for j in range(2) for i in range(n)]
         with open(sys.argv[3], "w") as f:
             f.write(patch_file([(2, n, kv), (1, 2, ["0", "0", "1", "1"])], pts))
+        return
+    if len(sys.argv) == 4 and sys.argv[1] == "--ncgrid":
+        with open(sys.argv[3], "w") as f:
+            f.write(ncgrid(int(sys.argv[2])))
         return
     if len(sys.argv) == 3 and sys.argv[1] == "--big":
         # a 3D patch of 3 x 100000 knots claiming 10^15 control points, and a
