@@ -467,6 +467,20 @@ def nc_files():
     f.append(("mfem-nc3-transposed.mesh", t, "%d: vertex_to_knotspan: face 11 17 15 9 runs across its own frame (15 17 11 9; MFEM transposes it): not supported" % L(t, "14 0 1 11 17")))
     t = sub([r.replace("11 9 15 17", "11 9 15 16") for r in rows])
     f.append(("mfem-nc3-notface.mesh", t, "%d: vertex_to_knotspan: 11 9 15 16 is not a face of a patch" % L(t, "14 0 1 11 9 15 16")))
+    # a sixth patch whose face 9 18 17 19 has the diagonal 9-17 of the master face 15 17 11 9
+    V = [19, 17, 18, 9, 20, 21, 14, 16]
+    el = nc3.split("\nelements\n")[1].split("\n\n")[0].split("\n")
+    ed = nc3.split("\nedges\n")[1].split("\n\n")[0].split("\n")
+    have = {frozenset(map(int, r.split()[1:])) for r in ed[1:]}
+    new = []
+    for a_, b_ in [(0, 1), (1, 2), (3, 2), (0, 3), (4, 5), (5, 6), (7, 6), (4, 7), (0, 4), (1, 5), (2, 6), (3, 7)]:
+        k = frozenset((V[a_], V[b_]))
+        if k not in have:
+            have.add(k)
+            new.append("1 %d %d" % (min(k), max(k)))
+    t = nc3.replace("\nelements\n" + "\n".join(el), "\nelements\n%d\n" % (int(el[0]) + 1) + "\n".join(el[1:] + ["0 1 5 0 " + " ".join(map(str, V))]))
+    t = t.replace("\nedges\n" + "\n".join(ed), "\nedges\n%d\n" % (len(ed) - 1 + len(new)) + "\n".join(ed[1:] + new))
+    f.append(("mfem-nc3-diagonal.mesh", t, "%d: faces 9 18 17 19 and 15 17 11 9 have the same diagonal 9 17 (MFEM looks NC-patch faces up by it): not supported" % L(t, "0 1 5 0 19 17")))
     t = sub(rows[:4] + ["12 1 2 11 9 15 17"])
     f.append(("mfem-nc3-twice.mesh", t, "%d: vertex_to_knotspan: knot-span corner (1, 2) of face 11 9 15 17 is outside it, a corner, or given twice" % L(t, "12 1 2")))
     return f

@@ -773,6 +773,36 @@ static int read_topology(mr_t *r, hv_nurbs_mesh *m, const topo_t *T) {
       }
     if (next != nedge) { lfail(r, T->eline0, "edge %ld (%ld %ld) belongs to no element", next, T->edges[next].v0, T->edges[next].v1); goto done; }
     if (!T->nv2k) { lfail(r, 0, "an NC-patch mesh without 'vertex_to_knotspan' rows (MFEM requires them)"); goto done; }
+    if (dim == 3) {
+      /* MFEM finds NC faces by their lowest vertex and the one opposite it
+       * (QuadrupleToPair): two faces with the same such diagonal would be
+       * confused, the later one found */
+      edge_t *dg = malloc(sizeof(edge_t) * (size_t)(ft.n + 1));
+      etab_t dt = {NULL, 0, dg};
+      size_t dcap = 2;
+      while (dcap < 2 * (size_t)ft.n + 2) dcap *= 2;
+      dt.slot = malloc(sizeof(long) * dcap);
+      dt.mask = dcap - 1;
+      for (i = 0; dt.slot && i < (long)dcap; i++) dt.slot[i] = -1;
+      for (i = 0; dg && dt.slot && i < ft.n && !r->rc; i++) {
+        const long *w = ft.f[i].w;
+        int k0 = 0, k;
+        for (k = 1; k < 4; k++) if (w[k] < w[k0]) k0 = k;
+        dg[i].kv = i; dg[i].v0 = w[k0]; dg[i].v1 = w[(k0 + 2) % 4];
+        long j = find_edge(&dt, dg[i].v0, dg[i].v1, &rev);
+        if (j >= 0)
+          lfail(r, T->eline[ft.f[i].el], "faces %ld %ld %ld %ld and %ld %ld %ld %ld have the same diagonal %ld %ld (MFEM looks NC-patch faces up by it): not supported",
+                w[0], w[1], w[2], w[3], ft.f[j].w[0], ft.f[j].w[1], ft.f[j].w[2], ft.f[j].w[3], dg[i].v0, dg[i].v1);
+        else {
+          size_t h = ehash(dg[i].v0 < dg[i].v1 ? dg[i].v0 : dg[i].v1, dg[i].v0 < dg[i].v1 ? dg[i].v1 : dg[i].v0) & dt.mask;
+          while (dt.slot[h] >= 0) h = (h + 1) & dt.mask;
+          dt.slot[h] = i;
+        }
+      }
+      if ((!dg || !dt.slot) && !r->rc) nomem(r);
+      free(dg); free(dt.slot);
+      if (r->rc) goto done;
+    }
     if (nc_structure(r, T, nc, &et, &ft) || nc_refusals(r, T, nc, &et, &ft)) goto done;
     /* room for the points of the master entities: each is a part of a patch */
     for (i = 0; i < nedge; i++) if (ncs.emaster[i] >= 0) tot += T->kvs[T->edges[i].kv].ncp - 2;
