@@ -13,7 +13,7 @@ the reference square / cube that maps the corners onto each other.  Checked:
 positions agree (relative to the mesh size), cell k is the CSV's row k, VTK's
 own Jacobian (finite differences of EvaluateLocation) is positive at the
 sampled points of valid spans and negative for reversed ones, and in the
---fix-reversed file every span is positive.  Nothing here uses hovalid's
+--fix-reversed file every valid or reversed span is positive.  Nothing here uses hovalid's
 evaluation.  Prints one line per mesh; exit 1 on a mismatch."""
 import argparse, itertools, os, random, subprocess, sys, tempfile
 
@@ -109,7 +109,10 @@ def check(hv, path, rng):
                 r = [rng.uniform(0.05, 0.95) for _ in range(dim)]
                 worst = max(worst, dist(vtk_point(cell, sym(r)), mfem_point(mesh, c, r)) / size)
                 j = vtk_jac(cell, r, dim)
-                want = 1 if fixed or rows[c][2] == "valid" else -1 if rows[c][6] == "reversed" else 0
+                # valid spans positive, reversed ones negative (positive once
+                # fixed); tangled spans change sign: nothing to check
+                rev = rows[c][6] == "reversed"
+                want = 1 if rows[c][2] == "valid" or (fixed and rev) else -1 if rev else 0
                 if want and j * want <= 0:
                     bad.append("cell %d%s: VTK's J %.3g at %s, CSV %s %s" % (c, " (fixed)" if fixed else "", j, r,
                                                                            rows[c][2], rows[c][6]))
