@@ -181,6 +181,54 @@ static void test_skipped_and_ids(void **s) {
   unlink(path);
 }
 
+/* An element keyword with 0 lines first (no element read yet): the
+ * connectivity arrays did not exist, and the block's end was stored through a
+ * NULL pointer (found by tools/fuzz/fuzz_medit.c: a crash, UBSan's "zero
+ * offset to null pointer").  ASCII and binary (version 2, little-endian). */
+static void test_empty_first_block(void **s) {
+  static const char text[] = "MeshVersionFormatted 2\nDimension 3\nVertices\n4\n0 0 0 0\n1 0 0 0\n0 1 0 0\n0 0 1 0\n"
+                             "TrianglesP2\n0\nTetrahedra\n1\n1 2 3 4 0\nEdges\n0\nEnd\n";
+  unsigned char bin[256];
+  size_t n = 0, at;
+  int i, k;
+  hv_mesh m;
+#define I32(v) do { int32_t x_ = (int32_t)(v); memcpy(bin + n, &x_, 4); n += 4; } while (0)
+#define F64(v) do { double x_ = (v); memcpy(bin + n, &x_, 8); n += 8; } while (0)
+#define NEXT(v) do { int32_t x_ = (int32_t)(v); memcpy(bin + at, &x_, 4); } while (0)
+  (void)s;
+  write_file("build/medit-empty-first.mesh", text);
+  I32(1); I32(2);
+  I32(3); at = n; I32(0); I32(3); NEXT(n);                    /* Dimension 3 */
+  I32(4); at = n; I32(0); I32(4);                             /* Vertices 4 */
+  for (i = 0; i < 4; i++) { for (k = 0; k < 3; k++) F64(k == i - 1); I32(0); }
+  NEXT(n);
+  I32(24); at = n; I32(0); I32(0); NEXT(n);                   /* TrianglesP2, 0 lines */
+  I32(8); at = n; I32(0); I32(1); I32(1); I32(2); I32(3); I32(4); I32(0); NEXT(n); /* Tetrahedra 1 */
+  I32(5); at = n; I32(0); I32(0); NEXT(n);                    /* Edges, 0 lines */
+  I32(54); I32(0);                                            /* End */
+#undef I32
+#undef F64
+#undef NEXT
+  FILE *f = fopen("build/medit-empty-first.meshb", "wb");
+  assert_non_null(f);
+  assert_int_equal(fwrite(bin, 1, n, f), n);
+  fclose(f);
+  for (k = 0; k < 2; k++) {
+    read_ok(k ? "build/medit-empty-first.meshb" : "build/medit-empty-first.mesh", &m);
+    assert_int_equal(m.nelem, 1);
+    assert_int_equal(m.gmsh_type[0], 4);
+    assert_int_equal(m.conn_ptr[0], 0);
+    assert_int_equal(m.conn_ptr[1], 4);
+    for (i = 0; i < 4; i++) assert_int_equal(m.conn[i], i);
+    hv_result *r = certify(&m);
+    assert_int_equal(r[0].verdict, HV_VALID);
+    free(r);
+    hv_mesh_free(&m);
+  }
+  unlink("build/medit-empty-first.mesh");
+  unlink("build/medit-empty-first.meshb");
+}
+
 /* hv_read_mesh tells both kinds by content, also on standard input */
 static void test_read_mesh(void **s) {
   hv_mesh m;
@@ -214,6 +262,7 @@ int main(void) {
     cmocka_unit_test(test_args),
     cmocka_unit_test(test_same_as_msh),
     cmocka_unit_test(test_skipped_and_ids),
+    cmocka_unit_test(test_empty_first_block),
     cmocka_unit_test(test_read_mesh),
     cmocka_unit_test(test_prefixes),
   };

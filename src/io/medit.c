@@ -231,7 +231,8 @@ static int nomem(rd_t *r) { if (!r->rc) r->rc = HV_ENOMEM; return r->rc; }
 static int grow(rd_t *r, size_t n, size_t nn) {
   size_t want, c, bytes;
   if (hv__add_ovf(r->ne, n, &want)) return nomem(r);
-  if (want > r->ecap) {
+  /* also for a first keyword of 0 lines: its callers store ptr[ne] */
+  if (want > r->ecap || !r->ptr) {
     c = r->ecap ? r->ecap : 64;
     while (c < want) c = c > SIZE_MAX / 2 ? want : 2 * c;
     void *a, *b, *p;
