@@ -186,7 +186,7 @@ fuzz:
 FUZZ_SECONDS ?= 60
 FUZZ_CC ?= clang
 FUZZ_ARGS ?=
-FUZZ_HARNESSES = msh vtk mfem mfem_mesh detect certify
+FUZZ_HARNESSES = msh vtk mfem mfem_mesh medit detect certify
 FUZZ_FLAGS = -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer \
   -std=c11 -Wall -Wextra -Wno-unknown-pragmas -ffp-contract=off -fno-fast-math -Iinclude -Isrc -DHV_HAVE_GMP -DHV_HAVE_ZLIB
 FUZZ_LIBS = -lgmp -lz -lm

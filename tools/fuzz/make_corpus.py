@@ -2,7 +2,8 @@
 """Seed inputs for the libFuzzer harnesses (tools/fuzz/fuzz_*.c), written to
 OUT/<harness>/: small files of this repository's tests/data, and files made
 here (Gmsh meshes in the four encodings, legacy VTK, MFEM NURBS meshes in both
-forms, 2D and 3D, format-detection heads, encoded hv_certify inputs).
+forms, 2D and 3D, Medit meshes (ASCII and binary, both byte orders),
+format-detection heads, encoded hv_certify inputs).
 `make fuzz-corpus` runs this and merges (libFuzzer -merge=1) the result into
 tools/fuzz/corpus/<harness>/, the committed corpus.
 Usage: make_corpus.py OUT"""
@@ -273,6 +274,29 @@ def mfem_topology_3d():
     return s.encode()
 
 
+# ---- Medit ----------------------------------------------------------------------
+
+def medit_seeds():
+    """one P2 tetrahedron and a triangle (tools/make_bad_medit.py's good file) in
+    ASCII versions 1-4 and binary versions 1-4, both byte orders, with and without
+    an Ordering table; a BezierBasis file; the small files of tests/data/medit"""
+    sys.path.insert(0, os.path.join(ROOT, "tools"))
+    import make_bad_medit as mb
+    out = {}
+    for ver in (1, 2, 3, 4):
+        out["gen-v%d.mesh" % ver] = mb.ascii(ver=ver).encode()
+        for big in (0, 1):
+            out["gen-v%d-%s.meshb" % (ver, "be" if big else "le")] = mb.binary(ver=ver, big=bool(big))
+    out["gen-ordering.mesh"] = mb.ascii(ordering=mb.ORD[::-1]).encode()
+    out["gen-ordering-v4-be.meshb"] = mb.binary(ver=4, big=True, ordering=mb.ORD[::-1])
+    out["gen-ordering-v2-le.meshb"] = mb.binary(ver=2, ordering=mb.ORD)
+    out["gen-bezier-2d.mesh"] = (b"MeshVersionFormatted 2\nDimension 2\nBezierBasis\n1\nVertices\n6\n"
+                                 b"0 0 0\n1 0 0\n0 1 0\n0.5 -0.1 0\n0.6 0.6 0\n0 0.5 0\n"
+                                 b"TrianglesP2\n1\n1 2 3 4 5 6 0\nQuadrilaterals\n1\n1 2 5 3 0\n"
+                                 b"Edges\n1\n1 2 0\nCorners\n1\n1\n# a comment\nEnd\n")
+    return out
+
+
 # ---- hv_certify inputs (the layout of fuzz_certify.c) -----------------------------
 
 NTYPES = 21
@@ -298,7 +322,7 @@ def main():
     if len(sys.argv) != 2:
         sys.exit(__doc__)
     out = sys.argv[1]
-    dirs = {h: os.path.join(out, h) for h in ("msh", "vtk", "mfem", "detect", "certify", "exodus", "cgns")}
+    dirs = {h: os.path.join(out, h) for h in ("msh", "vtk", "mfem", "detect", "certify", "exodus", "cgns", "medit")}
     for d in dirs.values():
         shutil.rmtree(d, ignore_errors=True)
         os.makedirs(d)
@@ -347,6 +371,13 @@ def main():
              b"\0\0\0\x01\0\0\0\x02", b"$NOD\n", b""]
     for i, h in enumerate(heads):
         put("detect", "head-%02d" % i, h)
+    for n, b in medit_seeds().items():
+        put("medit", n, b)
+    md = os.path.join(data, "medit")
+    for d in (md, os.path.join(md, "real"), os.path.join(data, "bad")):
+        for f in sorted(os.listdir(d)):
+            if os.path.splitext(f)[1] in (".mesh", ".meshb") and (d != os.path.join(data, "bad") or "medit" in f):
+                copy("medit", os.path.join(d, f), 10000)
     for i, s in enumerate(certify_seeds()):
         put("certify", "seed-%03d" % i, s)
 
