@@ -111,7 +111,8 @@ static inline void fuzz_certify_mesh(const hv_mesh *m) {
     for (k = m->conn_ptr[e]; k < m->conn_ptr[e + 1]; k++)
       FUZZ_CHECK(m->conn[k] < m->nnodes, "element %zu: node %zu of %zu", e, m->conn[k], m->nnodes);
     if (m->basis)
-      FUZZ_CHECK(m->basis[e] == HV_LAGRANGE || m->basis[e] == HV_BEZIER || m->basis[e] == HV_NODES_OTHER,
+      FUZZ_CHECK(m->basis[e] == HV_LAGRANGE || m->basis[e] == HV_BEZIER || m->basis[e] == HV_NODES_OTHER ||
+                 m->basis[e] == HV_GAUSS_LOBATTO,
                  "element %zu: basis %d", e, m->basis[e]);
   }
   hv_result *res = malloc(sizeof(hv_result) * (m->nelem + 1));
