@@ -203,9 +203,13 @@ ifeq ($(EXODUS),1)
 endif
 FUZZ_OBJ = $(LIBSRC:src/%.c=build-fuzz/obj/%.o)
 .SECONDARY: $(FUZZ_OBJ)
+# The engine (src/*.c, not the readers in src/io/) without trace-cmp: its integer
+# comparisons are loop bounds over coefficients and limbs, useless as mutation
+# hints, and tracing them took 2/3 of fuzz_certify's time (perf); edge coverage,
+# ASan and UBSan are the same.
 build-fuzz/obj/%.o: src/%.c include/hovalid.h src/internal.h src/tables.h
 	@mkdir -p $(dir $@)
-	$(FUZZ_CC) $(FUZZ_FLAGS) -c $< -o $@
+	$(FUZZ_CC) $(FUZZ_FLAGS) $(if $(findstring /io/,$@),,-fno-sanitize-coverage=trace-cmp) -c $< -o $@
 build-fuzz/fuzz_%: tools/fuzz/fuzz_%.c tools/fuzz/fuzz_common.h $(FUZZ_OBJ)
 	$(FUZZ_CC) $(FUZZ_FLAGS) $< $(FUZZ_OBJ) -o $@ $(FUZZ_LIBS)
 fuzz-build: $(FUZZ_HARNESSES:%=build-fuzz/fuzz_%)
