@@ -200,7 +200,7 @@ ifeq ($(CGNS),1)
   FUZZ_LIBS += -lcgns
 endif
 ifeq ($(EXODUS),1)
-  FUZZ_HARNESSES += exodus
+  FUZZ_HARNESSES += exodus exodus_header
   FUZZ_FLAGS += -DHV_HAVE_EXODUS
   FUZZ_LIBS += -ldl -pthread
 endif

@@ -391,6 +391,10 @@ int hv__cgns_map(int cgns_type, int *gmsh_type, const unsigned char **perm);
  * for the size bound and for standard input).  HV_EUNSUPPORTED with err empty:
  * a netCDF/HDF5 file that is not Exodus. */
 int hv__read_exodus(const char *path, char *buf, size_t len, hv_mesh *m, char *err, size_t errlen);
+/* io/exodus.c (EXODUS=1 builds): the walk of a classic netCDF header that
+ * guards libnetcdf, alone (tools/fuzz/fuzz_exodus_header.c): 0, or
+ * HV_EFORMAT/HV_ENOMEM with "path: message" in err */
+int hv__exodus_check_header(const char *path, const char *buf, size_t len, char *err, size_t errlen);
 /* io/medit.c: hv_read_medit() on a loaded file (HV_EUNSUPPORTED with err
  * empty: not a Medit file) */
 int hv__read_medit_buf(const char *path, char *buf, size_t len, hv_mesh *m, char *err, size_t errlen);

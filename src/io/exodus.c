@@ -349,6 +349,12 @@ static int check_header(xr_t *r, const char *buf, size_t len) {
   return 0;
 }
 
+int hv__exodus_check_header(const char *path, const char *buf, size_t len, char *err, size_t errlen) {
+  xr_t r = {path, err, errlen, 0, 0};
+  if (err && errlen) err[0] = 0;
+  return check_header(&r, buf, len);
+}
+
 static int read_exodus(xr_t *r, const char *file, size_t cap, hv_mesh *m) {
   int cpu_ws = 8, io_ws = 0, exoid, rc = 0;
   float version = 0;

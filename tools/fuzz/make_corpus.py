@@ -3,7 +3,7 @@
 OUT/<harness>/: small files of this repository's tests/data, and files made
 here (Gmsh meshes in the four encodings, legacy VTK, MFEM NURBS meshes in both
 forms, 2D and 3D, Medit meshes (ASCII and binary, both byte orders),
-format-detection heads, encoded hv_certify inputs).
+format-detection heads, encoded hv_certify inputs, classic netCDF headers).
 `make fuzz-corpus` runs this and merges (libFuzzer -merge=1) the result into
 tools/fuzz/corpus/<harness>/, the committed corpus.
 Usage: make_corpus.py OUT"""
@@ -322,7 +322,7 @@ def main():
     if len(sys.argv) != 2:
         sys.exit(__doc__)
     out = sys.argv[1]
-    dirs = {h: os.path.join(out, h) for h in ("msh", "vtk", "mfem", "detect", "certify", "exodus", "cgns", "medit")}
+    dirs = {h: os.path.join(out, h) for h in ("msh", "vtk", "mfem", "detect", "certify", "exodus", "cgns", "medit", "exodus_header")}
     for d in dirs.values():
         shutil.rmtree(d, ignore_errors=True)
         os.makedirs(d)
@@ -350,6 +350,18 @@ def main():
             h = {".e": "exodus", ".cgns": "cgns"}.get(os.path.splitext(f)[1])
             if h:
                 copy(h, os.path.join(d, f), 65536)
+    # exodus_header: the classic netCDF files without their "CDF" (the harness
+    # puts it back), also with the version byte of the other two classic forms
+    for d in (os.path.join(data, "exodus"), os.path.join(data, "bad")):
+        for f in sorted(os.listdir(d)):
+            if f.endswith(".e"):
+                with open(os.path.join(d, f), "rb") as fh:
+                    b = fh.read()
+                if b[:3] == b"CDF" and len(b) <= 65536:
+                    put("exodus_header", f, b[3:])
+                    if f == "exo-ok.e":
+                        for v in (1, 5):
+                            put("exodus_header", "exo-ok-v%d" % v, bytes([v]) + b[4:])
     for name, m in (("gen3d", mesh3d()), ("gen2d", mesh2d())):
         for b in (0, 1):
             put("msh", "%s-v22-%s.msh" % (name, "bin" if b else "ascii"), msh22(m, b))
