@@ -79,7 +79,9 @@ NODES = [(x, y, z) for z in (0.0, 1.0) for y in (0.0, 1.0) for x in (0.0, 1.0, 2
 
 
 def exodus(num_dim=3, nodes=None, num_nodes=None, num_elem=None, topo="HEX8", npe=8, conn=None,
-           nelb=None, idmap=True, gatts=None, drop=(), coords_last=False):
+           nelb=None, idmap=True, gatts=None, drop=(), coords_last=False, big_dim=None):
+    """big_dim: (variable, dimension names) puts that variable on other
+    dimensions, among them num_big (40), filled with 1s"""
     nodes = NODES if nodes is None else nodes
     if conn is None:
         def n(x, y, z):
@@ -94,6 +96,8 @@ def exodus(num_dim=3, nodes=None, num_nodes=None, num_elem=None, topo="HEX8", np
     dims = [("len_string", 33), ("len_line", 81), ("four", 4), ("len_name", 33), ("num_dim", num_dim),
             ("num_nodes", nn), ("num_elem", ne if num_elem is None else num_elem), ("num_el_blk", 1),
             ("num_el_in_blk1", ne if nelb is None else nelb), ("num_nod_per_el1", npe)]
+    if big_dim:
+        dims.append(("num_big", 40))
     g = [("api_version", NC_FLOAT, [6.02]), ("version", NC_FLOAT, [6.02]),
          ("floating_point_word_size", NC_INT, [8]), ("file_size", NC_INT, [1]),
          ("title", NC_CHAR, "hovalid hostile test (tools/make_bad_exodus.py)")]
@@ -107,6 +111,12 @@ def exodus(num_dim=3, nodes=None, num_nodes=None, num_elem=None, topo="HEX8", np
     if idmap:
         v.append(("elem_num_map", ["num_elem"], NC_INT, [], [100 + i for i in range(ne)]))
     v = [x for x in v if x[0] not in drop]
+    if big_dim:
+        dl = dict(dims)
+        cnt = 1
+        for d in big_dim[1]:
+            cnt *= dl[d]
+        v = [(x[0], big_dim[1], x[2], x[3], [1] * cnt) if x[0] == big_dim[0] else x for x in v]
     if coords_last:  # a layout netCDF allows: then a cut loses coordinates, which read as zeros
         v = [x for x in v if not x[0].startswith("coord")] + [x for x in v if x[0].startswith("coord")]
     return cdf(dims, g, v)
@@ -147,6 +157,20 @@ def main():
         ("exo-no-coords.e", exodus(drop=("coordx", "coordy", "coordz")),
          "exo-no-coords.e: cannot read the node coordinates"),
         ("exo-no-connect.e", exodus(drop=("connect1",)), "exo-no-connect.e: %s" % B),
+    ]
+    # a variable on other dimensions than the counts the library reports: it
+    # read the whole variable into arrays sized by those counts (a heap
+    # overflow inside libnetcdf; found by tools/fuzz/fuzz_exodus.c)
+    W = "are expected (its dimensions are not the ones the counts come from)"
+    files += [
+        ("exo-connect-dims.e", exodus(big_dim=("connect1", ["num_el_in_blk1", "num_big"])),
+         "exo-connect-dims.e: %s: the netCDF variable connect1 holds 80 values, but 16 %s" % (B, W)),
+        ("exo-coord-dims.e", exodus(big_dim=("coordy", ["num_big"])),
+         "exo-coord-dims.e: the node coordinates: the netCDF variable coordy holds 40 values, but 12 %s" % W),
+        ("exo-map-dims.e", exodus(big_dim=("elem_num_map", ["num_big"])),
+         "exo-map-dims.e: the element number map: the netCDF variable elem_num_map holds 40 values, but 2 %s" % W),
+        ("exo-prop-dims.e", exodus(big_dim=("eb_prop1", ["num_big"])),
+         "exo-prop-dims.e: the element block ids: the netCDF variable eb_prop1 holds 40 values, but 1 %s" % W),
     ]
     # counts no file of this size could hold, in a few hundred bytes: 2^31 - 1 nodes (their
     # coordinates placed beyond the end), 2^31 - 1 elements that no variable stores

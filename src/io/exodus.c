@@ -188,6 +188,14 @@ typedef struct {
   char *err; size_t errlen;
   int rc;
   int hdf5; /* the file is HDF5 (netCDF-4, or another format's) */
+  /* The value counts of the variables the library reads into hovalid's
+   * arrays, from the header walk (UINT64_MAX: absent): the library sizes
+   * each read by the variable's own dimensions, not by the counts it
+   * reports (num_nodes, num_el_in_blk...), so a variable on other
+   * dimensions overflowed the buffer (found by fuzz_exodus).  coord: coordx,
+   * coordy, coordz, coord; conn[k - 1]: connect<k>, k <= nconn. */
+  uint64_t coord[4], prop, map, *conn;
+  size_t nconn;
 } xr_t;
 
 static int xfail(xr_t *r, int rc, const char *fmt, ...) {
@@ -276,10 +284,14 @@ static uint64_t cdf_u(cdf_t *c, int n8) { /* a big-endian 4- or 8-byte count */
 static void cdf_skip(cdf_t *c, uint64_t n) {
   if ((uint64_t)(c->e - c->p) < n) { c->bad = 1; c->p = c->e; } else c->p += n;
 }
-static void cdf_name(cdf_t *c) {
+static const unsigned char *cdf_name(cdf_t *c, uint64_t *len) {
   uint64_t n = cdf_u(c, c->v == 5);
-  if (n > (uint64_t)(c->e - c->p)) { c->bad = 1; c->p = c->e; return; }
+  const unsigned char *s = c->p;
+  *len = 0;
+  if (n > (uint64_t)(c->e - c->p)) { c->bad = 1; c->p = c->e; return s; }
   cdf_skip(c, n + (-n & 3));
+  *len = n;
+  return s;
 }
 /* a list's tag and count: ABSENT (0, 0) or tag `want` with a count whose
  * entries (at least `per` bytes each) fit in the bytes left */
@@ -292,8 +304,8 @@ static const int cdf_size[] = {0, 1, 1, 2, 4, 4, 8, 1, 2, 4, 8, 8}; /* by nc_typ
 static void cdf_atts(cdf_t *c) {
   uint64_t n = cdf_list(c, 0x0C /* NC_ATTRIBUTE */, 12), i;
   for (i = 0; i < n && !c->bad; i++) {
-    uint64_t t, k;
-    cdf_name(c);
+    uint64_t t, k, nl;
+    cdf_name(c, &nl);
     t = cdf_u(c, 0); k = cdf_u(c, c->v == 5);
     if (c->bad || t < 1 || t > 11 || k > (uint64_t)(c->e - c->p)) { c->bad = 1; return; }
     k *= (uint64_t)cdf_size[t];
@@ -310,16 +322,32 @@ static int check_header(xr_t *r, const char *buf, size_t len) {
   ndims = cdf_list(&c, 0x0A /* NC_DIMENSION */, 8);
   if (!c.bad && !(dl = malloc(ndims * sizeof *dl + 1))) return xfail(r, HV_ENOMEM, "out of memory for %llu dimensions", (unsigned long long)ndims);
   for (i = 0; i < ndims && !c.bad; i++) {
-    cdf_name(&c);
+    uint64_t nl;
+    cdf_name(&c, &nl);
     dl[i] = cdf_u(&c, c.v == 5);
     if (!dl[i]) { if (recdim != UINT64_MAX) why = "two unlimited dimensions"; recdim = i; }
   }
   cdf_atts(&c);
   nvars = cdf_list(&c, 0x0B /* NC_VARIABLE */, 16);
+  if (!c.bad && !(r->conn = malloc(nvars * sizeof *r->conn + 1))) {
+    free(dl);
+    return xfail(r, HV_ENOMEM, "out of memory for %llu variables", (unsigned long long)nvars);
+  }
+  r->nconn = nvars;
+  for (i = 0; i < nvars; i++) r->conn[i] = UINT64_MAX;
   for (i = 0; i < nvars && !c.bad && !why; i++) {
-    uint64_t nd, t, begin, n = 1, d0 = UINT64_MAX, d;
+    uint64_t nd, t, begin, n = 1, d0 = UINT64_MAX, d, nl, cnt, *slot = NULL;
     int ovf = 0;
-    cdf_name(&c);
+    const char *nm = (const char *)cdf_name(&c, &nl);
+    if (nl == 6 && !memcmp(nm, "coord", 5) && nm[5] >= 'x' && nm[5] <= 'z') slot = &r->coord[nm[5] - 'x'];
+    else if (nl == 5 && !memcmp(nm, "coord", 5)) slot = &r->coord[3];
+    else if (nl == 8 && !memcmp(nm, "eb_prop1", 8)) slot = &r->prop;
+    else if (nl == 12 && !memcmp(nm, "elem_num_map", 12)) slot = &r->map;
+    else if (nl > 7 && nl < 17 && !memcmp(nm, "connect", 7) && nm[7] != '0') {
+      uint64_t k = 0, q;
+      for (q = 7; q < nl && nm[q] >= '0' && nm[q] <= '9'; q++) k = 10 * k + (uint64_t)(nm[q] - '0');
+      if (q == nl && k >= 1 && k <= nvars) slot = &r->conn[k - 1];
+    }
     nd = cdf_u(&c, c.v == 5);
     if (nd > (uint64_t)(c.e - c.p) / 4) { c.bad = 1; break; }
     for (j = 0; j < nd && !c.bad; j++) {
@@ -334,6 +362,9 @@ static int check_header(xr_t *r, const char *buf, size_t len) {
     begin = cdf_u(&c, c.v != 1);
     if (c.bad || why) break;
     if (t < 1 || t > 11) { why = "a variable of an unknown type"; break; }
+    cnt = n;
+    if (d0 == recdim && recdim != UINT64_MAX && __builtin_mul_overflow(cnt, numrecs, &cnt)) cnt = UINT64_MAX - 1;
+    if (slot) *slot = ovf ? UINT64_MAX - 1 : cnt;
     ovf |= __builtin_mul_overflow(n, (uint64_t)cdf_size[t], &n);
     if (d0 == recdim && recdim != UINT64_MAX) ovf |= __builtin_mul_overflow(n, numrecs, &n); /* a lower bound */
     if (n && (ovf || __builtin_add_overflow(begin, n, &n))) n = UINT64_MAX; /* n: the end of its data */
@@ -350,9 +381,19 @@ static int check_header(xr_t *r, const char *buf, size_t len) {
 }
 
 int hv__exodus_check_header(const char *path, const char *buf, size_t len, char *err, size_t errlen) {
-  xr_t r = {path, err, errlen, 0, 0};
+  xr_t r = {path, err, errlen, 0, 0, {UINT64_MAX, UINT64_MAX, UINT64_MAX, UINT64_MAX}, UINT64_MAX, UINT64_MAX, NULL, 0};
+  int rc;
   if (err && errlen) err[0] = 0;
-  return check_header(&r, buf, len);
+  rc = check_header(&r, buf, len);
+  free(r.conn);
+  return rc;
+}
+
+/* a variable the library is about to read into n values: it must hold n */
+static int var_fits(xr_t *r, const char *what, const char *var, uint64_t have, size_t n) {
+  if (have == UINT64_MAX || have == (uint64_t)n) return 0;
+  return xfail(r, HV_EFORMAT, "%s: the netCDF variable %s holds %llu values, but %zu are expected (its dimensions "
+               "are not the ones the counts come from)", what, var, (unsigned long long)have, n);
 }
 
 static int read_exodus(xr_t *r, const char *file, size_t cap, hv_mesh *m) {
@@ -404,6 +445,12 @@ static int read_exodus(xr_t *r, const char *file, size_t cap, hv_mesh *m) {
     xfail(r, HV_ENOMEM, "out of memory for %zu nodes and %zu elements", nn, ne); goto out;
   }
   memset(z, 0, nn * sizeof(double));
+  if (var_fits(r, "the node coordinates", "coordx", r->coord[0], nn) || var_fits(r, "the node coordinates", "coordy", r->coord[1], nn) ||
+      (par.num_dim == 3 && var_fits(r, "the node coordinates", "coordz", r->coord[2], nn)) ||
+      var_fits(r, "the node coordinates", "coord", r->coord[3], (size_t)par.num_dim * nn) ||
+      (nb && var_fits(r, "the element block ids", "eb_prop1", r->prop, nb)) ||
+      (ne && var_fits(r, "the element number map", "elem_num_map", r->map, ne)))
+    goto out;
   if (nn && ex_get_coord(exoid, x, y, par.num_dim == 3 ? z : NULL) < 0) {
     xfail(r, HV_EFORMAT, "cannot read the node coordinates: %s", nc_word(exerrval)); goto out;
   }
@@ -416,7 +463,7 @@ static int read_exodus(xr_t *r, const char *file, size_t cap, hv_mesh *m) {
   /* the blocks' sizes first: their sum must be num_elem, and the connectivity fit the file */
   m->conn_ptr[0] = 0;
   for (i = 0; i < nb; i++) {
-    char topo[MAX_STR_LENGTH + 64];
+    char topo[MAX_STR_LENGTH + 64], vn[32];
     int64_t nel = 0, npe = 0, ned = 0, nfa = 0, nat = 0;
     const exo_count *ct;
     size_t k, j, nk;
@@ -447,6 +494,8 @@ static int read_exodus(xr_t *r, const char *file, size_t cap, hv_mesh *m) {
     if (nc) m->conn = nc;
     if (cb) conn = cb;
     if (!nc || !cb) { xfail(r, HV_ENOMEM, "%s: out of memory for its connectivity", blk); goto out; }
+    snprintf(vn, sizeof vn, "connect%zu", i + 1);
+    if (var_fits(r, blk, vn, i < r->nconn ? r->conn[i] : UINT64_MAX, nk * (size_t)npe)) goto out;
     if (ex_get_conn(exoid, EX_ELEM_BLOCK, ids[i], conn, NULL, NULL) < 0) {
       xfail(r, HV_EFORMAT, "%s: cannot read its connectivity: %s", blk, nc_word(exerrval)); goto out;
     }
@@ -480,7 +529,8 @@ out:
 }
 
 int hv__read_exodus(const char *path, char *buf, size_t len, hv_mesh *m, char *err, size_t errlen) {
-  xr_t r = {path, err, errlen, 0, !(len >= 4 && !memcmp(buf, "CDF", 3))};
+  xr_t r = {path, err, errlen, 0, !(len >= 4 && !memcmp(buf, "CDF", 3)),
+            {UINT64_MAX, UINT64_MAX, UINT64_MAX, UINT64_MAX}, UINT64_MAX, UINT64_MAX, NULL, 0};
   char tmp[64] = "";
   const char *file = path;
   size_t i, cap;
@@ -489,16 +539,16 @@ int hv__read_exodus(const char *path, char *buf, size_t len, hv_mesh *m, char *e
   if (err && errlen) err[0] = 0;
   if (r.hdf5) return HV_EUNSUPPORTED;
   cap = len; /* netCDF classic stores every value as it is */
-  if (check_header(&r, buf, len)) return r.rc;
+  if (check_header(&r, buf, len)) { free(r.conn); return r.rc; }
   if (!strcmp(path, "-")) { /* the library reads files by name */
     const char *td = getenv("TMPDIR");
     int fd;
     size_t off = 0;
     snprintf(tmp, sizeof tmp, "%s/hovalid-exo-XXXXXX", td && strlen(td) < 40 ? td : "/tmp");
-    if ((fd = mkstemp(tmp)) < 0) return xfail(&r, HV_EIO, "cannot write a temporary file for the Exodus library");
+    if ((fd = mkstemp(tmp)) < 0) { free(r.conn); return xfail(&r, HV_EIO, "cannot write a temporary file for the Exodus library"); }
     while (off < len) {
       ssize_t k = write(fd, buf + off, len - off);
-      if (k <= 0) { close(fd); unlink(tmp); return xfail(&r, HV_EIO, "cannot write a temporary file for the Exodus library"); }
+      if (k <= 0) { close(fd); unlink(tmp); free(r.conn); return xfail(&r, HV_EIO, "cannot write a temporary file for the Exodus library"); }
       off += (size_t)k;
     }
     close(fd);
@@ -512,6 +562,7 @@ int hv__read_exodus(const char *path, char *buf, size_t len, hv_mesh *m, char *e
     rc = read_exodus(&r, file, cap, m);
     pthread_mutex_unlock(&x_lock);
   }
+  free(r.conn);
   if (tmp[0]) unlink(tmp);
   if (rc) { hv_mesh_free(m); memset(m, 0, sizeof *m); if (rc == HV_EUNSUPPORTED && err && errlen) err[0] = 0; return rc; }
   m->dim = 0;
