@@ -45,9 +45,11 @@ const char *hv_cgns_skip_name(int gmsh_type) {
  * no frame pointers, so the fast unwinder sees only its allocator: the
  * suppression names cgi_malloc, which covers the library's own allocations
  * and nothing of hovalid's; likewise HDF5's own leaks on some damaged files
- * (found by tools/fuzz/fuzz_cgns.c: 56 bytes malloc'd inside libhdf5). */
+ * (found by tools/fuzz/fuzz_cgns.c: 56 bytes malloc'd inside libhdf5), and
+ * the ADF core's ADF_Read_All_Data on a damaged ADF file (64 bytes, its
+ * frame the only one under malloc: nothing of hovalid's). */
 const char *__lsan_default_suppressions(void);
-const char *__lsan_default_suppressions(void) { return "leak:cgi_malloc\nleak:libhdf5\n"; }
+const char *__lsan_default_suppressions(void) { return "leak:cgi_malloc\nleak:libhdf5\nleak:ADF_Read_All_Data\n"; }
 #endif
 
 /* does the buffer look like a CGNS file (its root's CGNSLibraryVersion node)? */
