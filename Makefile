@@ -182,11 +182,14 @@ fuzz:
 # corpus tools/fuzz/corpus/<harness>/ (new inputs go to build-fuzz/corpus/<harness>/),
 # one at a time; any crash, leak, timeout or out-of-memory fails the target and
 # leaves its input in build-fuzz/artifacts/.  FUZZ_ARGS adds libFuzzer options.
+# certify runs with -entropic=0: with its ~10^5 features the entropic schedule's
+# bookkeeping (UpdateFeatureFrequency, AddRareFeature) took 89% of the time (perf:
+# 56 inputs/s with it, 1,014 without, the machine loaded); the inputs and checks are the same.
 # Built without OpenMP: one thread, reproducible runs.
 FUZZ_SECONDS ?= 60
 FUZZ_CC ?= clang
 FUZZ_ARGS ?=
-FUZZ_HARNESSES = msh vtk mfem mfem_mesh detect certify
+FUZZ_HARNESSES = msh vtk mfem mfem_mesh medit detect certify
 FUZZ_FLAGS = -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer \
   -std=c11 -Wall -Wextra -Wno-unknown-pragmas -ffp-contract=off -fno-fast-math -Iinclude -Isrc -DHV_HAVE_GMP -DHV_HAVE_ZLIB
 FUZZ_LIBS = -lgmp -lz -lm
@@ -197,15 +200,19 @@ ifeq ($(CGNS),1)
   FUZZ_LIBS += -lcgns
 endif
 ifeq ($(EXODUS),1)
-  FUZZ_HARNESSES += exodus
+  FUZZ_HARNESSES += exodus exodus_header
   FUZZ_FLAGS += -DHV_HAVE_EXODUS
   FUZZ_LIBS += -ldl -pthread
 endif
 FUZZ_OBJ = $(LIBSRC:src/%.c=build-fuzz/obj/%.o)
 .SECONDARY: $(FUZZ_OBJ)
+# The engine (src/*.c, not the readers in src/io/) without trace-cmp: its integer
+# comparisons are loop bounds over coefficients and limbs, useless as mutation
+# hints, and tracing them took 2/3 of fuzz_certify's time (perf); edge coverage,
+# ASan and UBSan are the same.
 build-fuzz/obj/%.o: src/%.c include/hovalid.h src/internal.h src/tables.h
 	@mkdir -p $(dir $@)
-	$(FUZZ_CC) $(FUZZ_FLAGS) -c $< -o $@
+	$(FUZZ_CC) $(FUZZ_FLAGS) $(if $(findstring /io/,$@),,-fno-sanitize-coverage=trace-cmp) -c $< -o $@
 build-fuzz/fuzz_%: tools/fuzz/fuzz_%.c tools/fuzz/fuzz_common.h $(FUZZ_OBJ)
 	$(FUZZ_CC) $(FUZZ_FLAGS) $< $(FUZZ_OBJ) -o $@ $(FUZZ_LIBS)
 fuzz-build: $(FUZZ_HARNESSES:%=build-fuzz/fuzz_%)
@@ -219,7 +226,7 @@ fuzz-long: fuzz-build
 	for h in $(FUZZ_HARNESSES); do \
 	  mkdir -p build-fuzz/corpus/$$h; echo "== fuzz_$$h ($(FUZZ_SECONDS) s)"; \
 	  build-fuzz/fuzz_$$h -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=2048 \
-	    -print_final_stats=1 -artifact_prefix=build-fuzz/artifacts/$$h- $(FUZZ_ARGS) \
+	    -print_final_stats=1 -artifact_prefix=build-fuzz/artifacts/$$h- $$(test $$h = certify && echo -entropic=0) $(FUZZ_ARGS) \
 	    build-fuzz/corpus/$$h tools/fuzz/corpus/$$h > build-fuzz/fuzz_$$h.log 2>&1 \
 	    || { fail="$$fail $$h"; grep -E -A12 "^==[0-9]+==ERROR|^SUMMARY|violated|^=+$$" build-fuzz/fuzz_$$h.log | head -30; }; \
 	  grep -E "^stat::number_of_executed_units|^Done" build-fuzz/fuzz_$$h.log || true; \
