@@ -366,6 +366,17 @@ static void physical_point(const hv_workspace *ws, const hv__plan *pl, int lagra
  * size so stay meaningful wherever J is a double. */
 static double mul_down(double a, double f, int fe) {
   int ea, ef;
+  /* The common case, the same double without frexp / ldexp: when fe = 0 and
+   * r = fl(fl(a f) (1 -+ 8u)) is within [2^-1000, DBL_MAX], fl(a f) and r are
+   * normal, so they are the products of the mantissas below scaled by the
+   * exact power of two 2^(ea + ef) (rounding commutes with it), and the checks
+   * below pass on the same value.  (f > 0 finite and a finite nonzero are
+   * implied: a NaN, infinite or zero a or f gives a NaN, infinite or zero r,
+   * or a negative f a value of the wrong sign, which the slow path handles.) */
+  if (fe == 0 && f > 0 && f <= DBL_MAX) {
+    double r = a > 0 ? a * f * (1 - 8 * U) : a * f * (1 + 8 * U);
+    if (fabs(r) >= 0x1p-1000 && fabs(r) <= DBL_MAX) return r;
+  }
   if (a != a || a == -INFINITY || a == INFINITY) return a;
   if (!(f > 0 && f <= DBL_MAX)) return a >= 0 ? 0 : -INFINITY; /* nothing finer is claimed */
   if (a == 0) return 0;
@@ -499,6 +510,59 @@ static int probe(loop_t *L, const node_t *nd, const double *c, double err) {
   return 1;
 }
 
+/* J along the edges of the whole element (triangles, tetrahedra), from the
+ * float net c (true coefficients within err): most invalid elements that the
+ * corners and probe() do not catch are negative on an edge (their witnesses
+ * were edge points of dyadic parameter), and J there is the univariate
+ * Bernstein polynomial of the edge's d + 1 coefficients.  At a point s of
+ * pl->edge_s the basis values B_t are exact (elements.c), >= 0 and sum to 1,
+ * so with v^ = fl(sum_t B_t c^_t) (d + 1 products, d additions: n = d + 1
+ * roundings on each term), |v^ - sum_t B_t c^_t| <= gamma_n S and S <= S^
+ * (1 + 2 gamma_n) for S = sum_t |B_t c^_t| and S^ its computed value (gamma_n
+ * < 1/2), while |sum_t B_t c^_t - J| <= err sum_t B_t = err; g >= gamma_(n+2)
+ * is rounded up, fl(1 + 4 g) >= 1 + 2 g (4 g - 2 g > u), every sum of the
+ * bound is rounded up, and 2^-1000 covers underflow (under 100 operations,
+ * 2^-1074 each).  An edge is only looked at when a coefficient of it is
+ * below err (otherwise J > 0 on it is proved).  Returns 1 with L->witness
+ * (exact: s is dyadic, the root's vertices 0 and 1) and L->strict when J <=
+ * 0 (J < 0 when strict_only) is proved at a point; sets L->pos when J > 0
+ * is proved at a point, which is what the status needs (tangled). */
+static int edge_probe(loop_t *L, const double *c, double err) {
+  const hv__plan *pl = L->pl;
+  const int d = pl->jsp.fdeg[0], n = d + 1;
+  int e, p, t;
+  double g = hv__up((n + 2) * U / (1 - (n + 2) * U)), g4 = 1 + 4 * g;
+  for (e = 0; e < pl->nedge; e++) {
+    const int *idx = pl->edge_idx + e * n;
+    double ce[HV__MAXDEG + 1], mn = INFINITY;
+    for (t = 1; t < d; t++) { ce[t] = c[idx[t]]; mn = ce[t] < mn ? ce[t] : mn; }
+    if (mn > err) continue; /* every coefficient above its error: J > 0 on the edge */
+    ce[0] = c[idx[0]]; ce[d] = c[idx[d]];
+    for (p = 0; p < pl->nepts; p++) {
+      const double *B = pl->edge_tab + p * n;
+      double v = 0, S = 0;
+      for (t = 0; t < n; t++) v += B[t] * ce[t];
+      if (!(v <= 0) && L->pos) continue; /* nothing to learn at this point: no need of S */
+      for (t = 0; t < n; t++) S += B[t] * fabs(ce[t]);
+      double bound = hv__up(hv__up(err + hv__up(hv__up(g * S) * g4)) + 0x1p-1000);
+      double hi = hv__up(v + bound), lo = hv__down(v - bound);
+      if (lo > 0) L->pos = 1;
+      if (!(hi <= 0) || (L->strict_only && !(hi < 0))) continue;
+      {
+        double s = pl->edge_s[p], xi[3] = {0, 0, 0};
+        int vi = pl->edge_vtx[2 * e], vj = pl->edge_vtx[2 * e + 1];
+        if (vi) xi[vi - 1] = 1 - s;
+        xi[vj - 1] = s; /* vj > vi >= 0 */
+        memcpy(L->witness, xi, sizeof xi);
+      }
+      L->strict = hi < 0;
+      if (hi < L->upper) L->upper = hi;
+      return 1;
+    }
+  }
+  return 0;
+}
+
 /* The float loop's heap key is the piece's proved lower bound itself, so the
  * first piece popped with a positive key proves all the others positive; a
  * NaN bound (a coefficient NaN or infinite) would break the heap's order, so
@@ -559,7 +623,7 @@ static int loop_d(loop_t *L, const double *N, double err, int allow_escalate, co
      * on the valid elements that need subdivision than it saved (callgrind,
      * 2e4 invalid-heavy P3 tets: 408 M instructions at the root only, 468 M
      * to depth 8, 438 M without probing). */
-    if (cur->depth == 0 && cur->lower < 0 && probe(L, cur, c, cur->err)) {
+    if (cur->depth == 0 && cur->lower < 0 && (probe(L, cur, c, cur->err) || edge_probe(L, c, cur->err))) {
       L->lower = fmin(cur->lower, L->stuck_lower);
       return LOOP_INVALID;
     }

@@ -367,6 +367,59 @@ static int plan_build_deg(const hv_context *ctx, hv__plan *pl, int shape, const 
         pl->probe_tab[f][(size_t)p * sd->n + l] = b;
       }
   }
+  /* edge probe tables (see internal.h): the Bernstein basis of degree d on
+   * an edge at s = k / D, C(d, t) (D - k)^(d - t) k^t / D^d: the integer is
+   * computed in double, exact while every partial product (all factors are
+   * >= 1) stays below 2^53, and the division by D^d is exact (no underflow:
+   * D^d <= 2^64); D is the finest of 16, 8, 4, 2 for which every entry is
+   * exact (16 up to degree 10), so the tables hold the exact basis values */
+  if (nf == 1 && fdim[0] >= 2 && pl->jsp.fdeg[0] >= 2) { /* degree 1: its minimum is at a corner */
+    const int d = pl->jsp.fdeg[0], m = fdim[0];
+    int D, ok = 0, k, t, e = 0, a, b, p = 0;
+    for (D = 16; D >= 2 && !ok; D /= 2) {
+      ok = 1;
+      for (k = 1; k < D && ok; k++)
+        for (t = 0; t <= d && ok; t++) {
+          double v = 1;
+          int j;
+          for (j = 1; j <= t; j++) v = v * (d - t + j) / j; /* C(d, t): exact integers */
+          for (j = 0; j < d - t; j++) { v *= D - k; ok &= v < 0x1p53; }
+          for (j = 0; j < t; j++) { v *= k; ok &= v < 0x1p53; }
+        }
+      if (ok) break;
+    }
+    if (!ok) D = 1; /* not reached: D = 2 is exact up to degree 16 (C(16, 8) < 2^53) */
+    pl->nedge = m * (m + 1) / 2;
+    pl->nepts = D - 1;
+    pl->edge_vtx = malloc(sizeof(int) * 2 * (size_t)pl->nedge);
+    pl->edge_idx = malloc(sizeof(int) * (size_t)pl->nedge * (size_t)(d + 1));
+    pl->edge_s = malloc(sizeof(double) * (size_t)(pl->nepts ? pl->nepts : 1));
+    pl->edge_tab = malloc(sizeof(double) * (size_t)(pl->nepts ? pl->nepts : 1) * (size_t)(d + 1));
+    if (!pl->edge_vtx || !pl->edge_idx || !pl->edge_s || !pl->edge_tab) return HV_ENOMEM;
+    for (a = 0; a <= m; a++)
+      for (b = a + 1; b <= m; b++, e++) {
+        pl->edge_vtx[2 * e] = a; pl->edge_vtx[2 * e + 1] = b;
+        for (t = 0; t <= d; t++) {
+          int al[HV__MAXF][4] = {{0}};
+          al[0][a] = d - t; al[0][b] = t;
+          pl->edge_idx[e * (d + 1) + t] = hv__space_rank(ctx, &pl->jsp, al);
+        }
+      }
+    /* coarse to fine: 1/2, then the odd quarters, eighths, ... */
+    int step;
+    for (step = D / 2; step >= 1; step /= 2)
+      for (k = step; k < D; k += 2 * step, p++) {
+        pl->edge_s[p] = (double)k / D;
+        for (t = 0; t <= d; t++) {
+          double v = 1;
+          int j;
+          for (j = 1; j <= t; j++) v = v * (d - t + j) / j;
+          for (j = 0; j < d - t; j++) v *= D - k;
+          for (j = 0; j < t; j++) v *= k;
+          pl->edge_tab[p * (d + 1) + t] = v / hv__ipow(D, d);
+        }
+      }
+  }
   /* witness table (see internal.h): L_j = (1/d) sum_i A_ij B_i with B_i the
    * Bernstein function of control row i, at every quarter point */
   if (gt && !rational) {
@@ -486,6 +539,7 @@ static void plan_free(hv__plan *pl) {
   free(pl->jdiv); free(pl->corner); free(pl->corner_vtx);
   for (v = 0; v < HV__MAXF; v++) free(pl->probe_tab[v]);
   free(pl->wit_tab);
+  free(pl->edge_vtx); free(pl->edge_idx); free(pl->edge_s); free(pl->edge_tab);
   for (s = 0; s < pl->nsplit && pl->split; s++) hv__lines_free(&pl->split[s]);
   free(pl->split);
 #ifdef HV_HAVE_GMP

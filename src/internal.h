@@ -125,6 +125,15 @@ typedef struct {
    * products instead of a conversion of the whole net.  NULL otherwise. */
   double *wit_tab;
   int nwit;                 /* its points */
+  /* edge probes (certify.c), single-simplex plans (triangles, tetrahedra)
+   * only, else nedge = 0: edge e runs from vertex edge_vtx[2 e] to vertex
+   * edge_vtx[2 e + 1] of the reference simplex, and edge_idx[e (d + 1) + t]
+   * is the flat index of its coefficient a_vi = d - t, a_vj = t (d = jsp's
+   * degree); at the points s_p = edge_s[p] (dyadic, in (0, 1), coarse to
+   * fine) edge_tab[p (d + 1) + t] = C(d, t) (1 - s_p)^(d - t) s_p^t, exact */
+  int nedge, nepts;
+  int *edge_vtx, *edge_idx;
+  double *edge_s, *edge_tab;
   double scale0[2];         /* dscale / den^n for Bezier [0] and Lagrange [1] input */
 #ifdef HV_HAVE_GMP
   mpz_t lcm;                /* L = lcm of C_gamma; N' = b * (L / C_gamma) is an integer */

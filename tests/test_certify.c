@@ -869,6 +869,108 @@ static void test_lanes_every_type(void **s) {
   }
 }
 
+/* J = 0 (or 2 g) at the point s = 1/4 of an edge, > 0 elsewhere on it: on
+ * the reference frame of F, x = 2 l1^2 - l1 - l2, y = l2 (4 l1 - 1) +
+ * 4 g l1 (1 - l1) (z = l3 for a tet) has J = (4 l1 - 1)^2 + 4 l2 +
+ * 4 g (1 - 2 l1), so on the face l2 = 0 J = u^2 + 2 g (1 - u) with
+ * u = 4 l1 - 1: 2 g at l1 = 1/4, where no coefficient of the net lies (the
+ * least is at the edge's midpoint, J = 1 there), min 2 g - g^2 (> 0 for
+ * 0 < g < 2); for a tet J is that along the segment l1 = 1/4, l2 = 0.  The P2
+ * element interpolates F exactly, composed with the permutation of the
+ * vertices that puts F's edge 0 -> 1 on the element's edge vi -> vj (and one
+ * coordinate negated when it is odd). */
+static void edge_zero_element(const hv_elemtype *t, int vi, int vj, double g, double *x) {
+  int m = hv_shape_dim(t->shape), nn = hv_type_nnodes(t), role[4], r = 2, v, i, k, odd = 0;
+  role[0] = vi; role[1] = vj;
+  for (v = 0; v <= m; v++) if (v != vi && v != vj) role[r++] = v;
+  for (i = 0; i <= m; i++) for (k = i + 1; k <= m; k++) odd ^= role[i] > role[k];
+  for (i = 0; i < nn; i++) {
+    int a[3] = {0, 0, 0};
+    double mu[4], l[4];
+    hv_type_node_lattice(t, i, a);
+    mu[0] = 1;
+    for (k = 1; k <= m; k++) { mu[k] = (double)a[k - 1] / t->order; mu[0] -= mu[k]; }
+    for (k = 0; k <= m; k++) l[k] = mu[role[k]];
+    double X = 2 * l[1] * l[1] - l[1] - l[2], Y = l[2] * (4 * l[1] - 1) + 4 * g * l[1] * (1 - l[1]);
+    x[i * m] = odd ? -X : X;
+    x[i * m + 1] = Y;
+    if (m == 3) x[i * m + 2] = l[3];
+  }
+}
+
+/* The edge probe (certify.c edge_probe): J within a rounding of zero at an edge
+ * point, both signs, on every edge of a P2 triangle and a P2 tet: the float
+ * path agrees with the exact one, and a negative value is found on the whole
+ * element (one sub-domain) at that very point. */
+static void test_edge_probe(void **s) {
+  static const hv_elemtype types[2] = {{HV_TRI, 2, HV_LAGRANGE}, {HV_TET, 2, HV_LAGRANGE}};
+  /* |J| = 2 g at the point: within the net's error bound (a few 1e-12 here:
+   * only the exact path decides), and well outside it */
+  static const double mag[2] = {0x1p-44, 0x1p-30};
+  int ti, vi, vj, sg, mi;
+  (void)s;
+  for (ti = 0; ti < 2; ti++) {
+    const hv_elemtype *t = &types[ti];
+    int m = hv_shape_dim(t->shape);
+    for (vi = 0; vi <= m; vi++)
+      for (vj = vi + 1; vj <= m; vj++)
+        for (mi = 0; mi < 2; mi++)
+          for (sg = -1; sg <= 1; sg++) {
+            double x[30], xi[3] = {0, 0, 0}, g = sg * mag[mi];
+            /* the point: barycentric 3/4 at vi, 1/4 at vj */
+            if (vi) xi[vi - 1] = 0.75;
+            xi[vj - 1] = 0.25;
+            edge_zero_element(t, vi, vj, g, x);
+            hv_result r = run(t, x, NULL, HV_EXACT_AUTO), rx = run(t, x, NULL, HV_EXACT_ALWAYS);
+            check_result(t, x, &r);
+            assert_int_equal(r.verdict, rx.verdict);
+            assert_int_equal(r.status, rx.status);
+            assert_int_equal(r.verdict, sg > 0 ? HV_VALID : HV_INVALID);
+            if (sg < 0 && mi == 1) { /* found by the edge probe, at the root */
+              assert_int_equal(r.subdomains, 1);
+              assert_int_equal(r.exact, 0);
+              if (m == 2) assert_true(memcmp(r.witness_ref, xi, sizeof xi) == 0);
+              else { /* a tet: on the segment where J = 2 g (barycentric 1/4 at vj, 0 at F's vertex 2) */
+                double mu[4] = {1, r.witness_ref[0], r.witness_ref[1], r.witness_ref[2]};
+                int v2 = 0;
+                while (v2 == vi || v2 == vj) v2++;
+                mu[0] -= mu[1] + mu[2] + mu[3];
+                assert_true(mu[vj] == 0.25 && mu[v2] == 0);
+              }
+              assert_true(r.jmin_upper < 0);
+              assert_int_equal(r.status, HV_ST_TANGLED);
+            }
+            if (sg == 0) assert_true(rx.jmin_upper <= 0); /* J = 0 at the point: a witness */
+          }
+  }
+  /* the same rotated, scaled by 1/3 and moved (every coordinate rounded, so
+   * the net carries rounding noise above |J| at the point): float and exact
+   * agree (J at the point is now the rounded element's, either sign) */
+  for (ti = 0; ti < 2; ti++) {
+    const hv_elemtype *t = &types[ti];
+    int m = hv_shape_dim(t->shape), nn = hv_type_nnodes(t), i, nv[2] = {0, 0};
+    const double cs = cos(0.7) / 3, sn = sin(0.7) / 3;
+    for (vi = 0; vi <= m; vi++)
+      for (vj = vi + 1; vj <= m; vj++)
+        for (mi = -62; mi <= -44; mi++)
+          for (sg = -1; sg <= 1; sg += 2) {
+            double x[30];
+            edge_zero_element(t, vi, vj, sg * ldexp(1, mi), x);
+            for (i = 0; i < nn; i++) {
+              double a = x[i * m], b = x[i * m + 1];
+              x[i * m] = cs * a - sn * b + 0.3;
+              x[i * m + 1] = sn * a + cs * b - 0.2;
+            }
+            hv_result r = run(t, x, NULL, HV_EXACT_AUTO), rx = run(t, x, NULL, HV_EXACT_ALWAYS);
+            check_result(t, x, &r);
+            assert_int_equal(r.verdict, rx.verdict);
+            assert_int_equal(r.status, rx.status);
+            nv[r.verdict == HV_VALID]++;
+          }
+    assert_true(nv[0] > 0 && nv[1] > 0); /* both verdicts among them */
+  }
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(test_statuses),
@@ -890,6 +992,7 @@ int main(void) {
     cmocka_unit_test(test_symmetries),
     cmocka_unit_test(test_float_vs_exact),
     cmocka_unit_test(test_jmax_upper),
+    cmocka_unit_test(test_edge_probe),
   };
   return cmocka_run_group_tests(tests, setup, teardown);
 }
