@@ -72,11 +72,15 @@ static inline void prefetch_nodes(const hv_mesh *m, size_t e, size_t k) {
 
 /* the element's node coordinates, contiguous */
 static inline void gather_n(const hv_mesh *m, long long e, double *restrict xyz, const int n) {
-  int nn = (int)(m->conn_ptr[e + 1] - m->conn_ptr[e]), i, c;
+  int nn = (int)(m->conn_ptr[e + 1] - m->conn_ptr[e]), i;
   const size_t *cn = m->conn + m->conn_ptr[e];
   prefetch_nodes(m, (size_t)e + HV__PREFETCH, 1);
-  for (i = 0; i < nn; i++)
-    for (c = 0; c < n; c++) xyz[i * n + c] = m->xyz[3 * cn[i] + c];
+  /* (not a loop over c: GCC made it a call of memcpy per node) */
+  for (i = 0; i < nn; i++) {
+    const double *p = m->xyz + 3 * cn[i];
+    xyz[i * n] = p[0]; xyz[i * n + 1] = p[1];
+    if (n == 3) xyz[i * n + 2] = p[2];
+  }
 }
 /* n as a constant, so that the copy unrolls */
 static void gather(const hv_mesh *m, const hv__plan *pl, long long e, double *xyz) {
@@ -112,49 +116,41 @@ static int certify1(hv_workspace *ws, const hv__plan *pl, const hv_mesh *m, long
   return hv__certify_plan(ws, pl, 1, xyz, NULL, opt, r);
 }
 
-/* The raw node coordinates of four elements of one type with nn nodes, in
- * lanes (coordinate c of node i of element e0 + l at G[4 (i n + c) + l]) */
-static inline void gather4_n(const hv_mesh *m, long long e0, int nn, double *restrict G, const int n) {
-  const double *restrict xyz = m->xyz;
-  int l, i, c;
-  prefetch_nodes(m, (size_t)e0 + HV__PREFETCH, 4);
-  for (l = 0; l < 4; l++) {
-    const size_t *restrict cn = m->conn + m->conn_ptr[e0 + l];
-    double *restrict g = G + l;
-    for (i = 0; i < nn; i++, g += 4 * n) {
-      const double *restrict p = xyz + 3 * cn[i];
-#pragma GCC unroll 3
-      for (c = 0; c < n; c++) g[4 * c] = p[c];
-    }
-  }
-}
-
-/* Four consecutive elements of one type, in lanes from the gather to the
- * sufficient test (the same doubles as one by one: hv__fast_pre4 and
+/* Four consecutive elements of one type, in lanes from the nodes to the
+ * sufficient test (the same doubles as one by one: hv__lanes_front and
  * hv__sufficient4 say why); an element the sufficient test does not decide
  * goes on alone, from its net when it is in the common range. */
 #define HV__LANE_NJ 256   /* largest J space among the kernel types (hex27: 216) */
 #define HV__LANE_NX (27 * 3)
 static int certify4(hv_workspace *ws, const hv__plan *pl, const hv_mesh *m, long long e0,
-                    const hv_options *opt, hv_result *r) {
-  double G[4 * HV__LANE_NX], X4[4 * HV__LANE_NX], Q4[4 * HV__LANE_NX], N4[4 * HV__LANE_NJ];
-  double xmax4[4 * 3], err4[4];
-  double Nt[4][HV__LANE_NJ], Xt[4][HV__LANE_NX]; /* the lanes apart */
-  double st4[8];                                 /* per lane: min and max |.| of its net */
-  int ok[4], use[4], done[4], l, i, rc, nn = pl->nnodes, nx = nn * pl->k, nj = pl->jsp.n;
-  /* the buffers hold the nodes (X4, G) and the control net (Q4: cp.n rows, the
+                    const hv_options *opt, hv_result *r, const double *N4pre, const double *err4pre,
+                    const int *okpre) {
+  double X4[4 * HV__LANE_NX], Q4[4 * HV__LANE_NX], N4b[4 * HV__LANE_NJ], err4b[4];
+  const double *N4 = N4b, *err4 = err4b;
+  double Nt[4][HV__LANE_NJ], Xt[HV__LANE_NX]; /* the lanes apart (nodes: one at a time) */
+  double st4[8];                           /* per lane: min and max |.| of its net */
+  const size_t *cn[4];
+  int ok[4], use[4], done[4], l, i, rc, nn = pl->nnodes, nx = nn * pl->k, nj = pl->jsp.n, ok4 = 1;
+  /* the buffers hold the nodes (X4) and the control net (Q4: cp.n rows, the
    * same count for every type with a 4-lane kernel) */
   int same = nx <= HV__LANE_NX && pl->cp.n * pl->k <= HV__LANE_NX && nj <= HV__LANE_NJ;
-  for (l = 0; l < 4 && same; l++) same = (int)(m->conn_ptr[e0 + l + 1] - m->conn_ptr[e0 + l]) == nn;
+  const size_t *cp = m->conn_ptr + e0;
+  same &= cp[1] - cp[0] == (size_t)nn && cp[2] - cp[1] == (size_t)nn && cp[3] - cp[2] == (size_t)nn &&
+          cp[4] - cp[3] == (size_t)nn;
   if (!same) {
     for (l = 0; l < 4; l++) if ((rc = certify1(ws, pl, m, e0 + l, opt, &r[l]))) return rc;
     return 0;
   }
-  if (pl->n == 2) gather4_n(m, e0, nn, G, 2); else gather4_n(m, e0, nn, G, 3);
-  hv__fast_pre4(pl, G, X4, xmax4, ok);
-  pl->kernel4(X4, Q4, N4);
-  hv__fast_post4(pl, Q4, xmax4, err4);
-  for (l = 0; l < 4; l++) use[l] = ok[l] && !(opt && opt->exact == HV_EXACT_ALWAYS);
+  if (N4pre) { /* hv__lanes_run computed it */
+    N4 = N4pre; err4 = err4pre;
+    for (l = 0; l < 4; l++) ok[l] = okpre[l];
+  } else {
+    for (l = 0; l < 4; l++) cn[l] = m->conn + cp[l];
+    prefetch_nodes(m, (size_t)e0 + HV__PREFETCH, 4);
+    hv__lanes_front(pl, m->xyz, cn, X4, Q4, N4b, err4b, ok);
+  }
+  if (opt && opt->exact == HV_EXACT_ALWAYS) ok4 = 0;
+  for (l = 0; l < 4; l++) use[l] = ok[l] & ok4;
   hv__sufficient4(pl, N4, err4, pl->scale0[1], use, opt && opt->jmax, done, r);
   if (done[0] & done[1] & done[2] & done[3]) return 0; /* the common case: all valid by the test */
   int left = 0;
@@ -165,10 +161,6 @@ static int certify4(hv_workspace *ws, const hv__plan *pl, const hv_mesh *m, long
       const double *s = N4 + 4 * i;
       Nt[0][i] = s[0]; Nt[1][i] = s[1]; Nt[2][i] = s[2]; Nt[3][i] = s[3];
     }
-    for (i = 0; i < nx; i++) {
-      const double *s = G + 4 * i;
-      Xt[0][i] = s[0]; Xt[1][i] = s[1]; Xt[2][i] = s[2]; Xt[3][i] = s[3];
-    }
   }
   for (l = 0; l < 4; l++) {
     if (done[l]) continue;
@@ -178,7 +170,8 @@ static int certify4(hv_workspace *ws, const hv__plan *pl, const hv_mesh *m, long
     }
     /* its nodes and net, already computed; the sufficient test failed on this
      * net already (use[l]): not again */
-    if ((rc = hv__certify_net(ws, pl, 1, Xt[l], NULL, NULL, opt, Nt[l], err4[l], pl->scale0[1], 0,
+    gather(m, pl, e0 + l, Xt);
+    if ((rc = hv__certify_net(ws, pl, 1, Xt, NULL, NULL, opt, Nt[l], err4[l], pl->scale0[1], 0,
                               use[l] ? st4 + 2 * l : NULL, &r[l]))) return rc;
   }
   return 0;
@@ -206,27 +199,47 @@ int hv_certify_mesh_range(const hv_context *ctx, const hv_mesh *m, const hv_opti
     hv_workspace *ws = NULL;
     int myerr = hv_workspace_new(ctx, &ws);
     if (!myerr) myerr = hv__fpenv_check(); /* the rounding mode is per thread */
-    long long gi, ng = (ne + 3) / 4;
+    long long ci, ng = (ne + 3) / 4, nfull = ne / 4, nchunk = (ng + 63) / 64;
     /* groups of four consecutive elements: the 4-lane kernel when they share a
-     * type that has one, else one by one; results are the same either way */
-#pragma omp for schedule(dynamic, 64)
-    for (gi = 0; gi < ng; gi++) {
-      long long e0 = base + 4 * gi, e1 = e0 + 4 < base + ne ? e0 + 4 : base + ne;
-      const hv__plan *pl = elem_plan(m, plan_of, e0);
-      int lanes = e1 - e0 == 4 && pl && pl->kernel4 && !m->basis, l;
-      for (l = 1; l < 4 && lanes; l++) lanes = elem_plan(m, plan_of, e0 + l) == pl;
-      if (myerr) continue;
-      if (lanes) {
-        int rc = certify4(ws, pl, m, e0, opt, res + (e0 - base));
-        if (rc) myerr = rc;
-        continue;
-      }
-      long long e;
-      for (e = e0; e < e1; e++) {
-        int rc = certify1(ws, elem_plan(m, plan_of, e), m, e, opt, &res[e - base]);
-        if (rc) myerr = rc;
+     * type that has one, else one by one; results are the same either way.
+     * Chunks of 64 groups; within one, runs of groups that the 4-lane test
+     * proves valid go through hv__lanes_run in one call (the common case,
+     * where the options allow it: default exact mode, no jmax) */
+    int runs = !m->basis && !(opt && (opt->exact == HV_EXACT_ALWAYS || opt->jmax)), ok[4];
+    double *N4 = malloc(sizeof(double) * 4 * HV__LANE_NJ), err4[4]; /* a run's last group */
+    if (!N4 && !myerr) myerr = HV_ENOMEM;
+#pragma omp for schedule(dynamic, 1)
+    for (ci = 0; ci < nchunk; ci++) {
+      long long gi = 64 * ci, g1 = gi + 64 < ng ? gi + 64 : ng;
+      while (gi < g1 && !myerr) {
+        long long e0 = base + 4 * gi, e1 = e0 + 4 < base + ne ? e0 + 4 : base + ne;
+        const hv__plan *pl = elem_plan(m, plan_of, e0);
+        int lanes = e1 - e0 == 4 && pl && pl->kernel4 && !m->basis, l;
+        for (l = 1; l < 4 && lanes; l++) lanes = elem_plan(m, plan_of, e0 + l) == pl;
+        int have = 0;
+        if (lanes && runs) { /* full groups only (nfull) */
+          long long k = hv__lanes_run(pl, m, e0, (g1 < nfull ? g1 : nfull) - gi, res + (e0 - base), N4, err4,
+                                      ok, &have);
+          gi += k;
+          e0 = base + 4 * gi;
+          /* ended with the chunk or at another type or size: the loop says what next
+           * (nothing done: this group as below) */
+          if (!have && k) continue;
+        }
+        if (lanes) { /* with the front of the run's last group when it has it */
+          int rc = certify4(ws, pl, m, e0, opt, res + (e0 - base), have ? N4 : NULL, err4, ok);
+          if (rc) myerr = rc;
+        } else {
+          long long e;
+          for (e = e0; e < e1; e++) {
+            int rc = certify1(ws, elem_plan(m, plan_of, e), m, e, opt, &res[e - base]);
+            if (rc) myerr = rc;
+          }
+        }
+        gi++;
       }
     }
+    free(N4);
     hv_workspace_free(ws);
     if (myerr < err) err = myerr;
   }

@@ -184,6 +184,11 @@ static int heap_pop(heap_t *hp) {
 
 static void root_geometry(const hv__plan *pl, node_t *nd) {
   int f, v, c;
+  if (pl->jsp.nf == 1) { /* a simplex (or segment): its vertices 0, e_1, ..., e_m */
+    static const double V[4][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    memcpy(nd->vtx[0], V, sizeof V);
+    return;
+  }
   memset(nd->vtx, 0, sizeof nd->vtx[0] * (size_t)pl->jsp.nf); /* the factors in use */
   for (f = 0; f < pl->jsp.nf; f++)
     for (v = 1; v <= pl->jsp.fdim[f]; v++)
@@ -449,7 +454,7 @@ static double net_min(const double *restrict c, int n, double *amax) {
  * to 1).  Underflow: each of the < 2^13 operations errs by at most 2^-1074
  * absolutely, covered by 2^-1000.  Returns 1, with L->witness and
  * L->strict, when v^ + bound <= 0. */
-static int probe(loop_t *L, const node_t *nd, const double *c, double err) {
+static int probe(loop_t *L, const node_t *nd, const double *c, double err, double cmin) {
   const hv__plan *pl = L->pl;
   const hv_context *ctx = L->ws->ctx;
   const hv__space *sp = &pl->jsp;
@@ -458,7 +463,11 @@ static int probe(loop_t *L, const node_t *nd, const double *c, double err) {
   int t, f, k, w, tmin = 0, d = 0, n[3] = {1, 1, 1}, st[3] = {0, 0, 0}, mB = sp->nf;
   double xi[3] = {0, 0, 0};
   int a[HV__MAXF][4];
-  for (t = 1; t < L->nj; t++) if (c[t] < c[tmin]) tmin = t;
+  /* the first least coefficient: the first equal to the known minimum cmin
+   * (NaN when a coefficient is not finite: then the plain scan, which skips NaN) */
+  if (cmin == cmin) while (tmin < L->nj && !(c[tmin] == cmin)) tmin++;
+  if (!(cmin == cmin) || tmin == L->nj)
+    for (tmin = 0, t = 1; t < L->nj; t++) if (c[t] < c[tmin]) tmin = t;
   hv__space_alpha(ctx, sp, tmin, a);
   for (f = 0; f < sp->nf; f++) {
     const hv__simplex *sq = &ctx->simp[sp->fdim[f]][4];
@@ -586,8 +595,9 @@ static int loop_d(loop_t *L, const double *N, double err, int allow_escalate, co
   root_geometry(pl, &nd[0]);
   nd[0].err = err; nd[0].depth = 0;
   /* the root's min and max |.|: given (the same values net_min finds), or found */
-  if (root) { nd[0].lower = dkey(hv__down(root[0] - err)); amax = root[1]; }
-  else nd[0].lower = dkey(hv__down(net_min(N, nj, &amax) - err));
+  double rmin = root ? root[0] : net_min(N, nj, &amax);
+  if (root) amax = root[1];
+  nd[0].lower = dkey(hv__down(rmin - err));
   nd[0].amax = amax;
   nslot = 1;
   hp.h = ws->heap; hp.n = 0; hp.nd = nd;
@@ -623,7 +633,7 @@ static int loop_d(loop_t *L, const double *N, double err, int allow_escalate, co
      * on the valid elements that need subdivision than it saved (callgrind,
      * 2e4 invalid-heavy P3 tets: 408 M instructions at the root only, 468 M
      * to depth 8, 438 M without probing). */
-    if (cur->depth == 0 && cur->lower < 0 && (probe(L, cur, c, cur->err) || edge_probe(L, c, cur->err))) {
+    if (cur->depth == 0 && cur->lower < 0 && (probe(L, cur, c, cur->err, rmin) || edge_probe(L, c, cur->err))) {
       L->lower = fmin(cur->lower, L->stuck_lower);
       return LOOP_INVALID;
     }
@@ -986,6 +996,131 @@ int hv__sufficient(const hv__plan *pl, const double *N, int stride, double err, 
   return sufficient_min(pl, min_d(N, pl->jsp.n, stride), N, stride, err, scale, sexp, res);
 }
 
+/* GCC / clang vector extensions (element-wise, IEEE operations: the same
+ * doubles as scalar code; the default clone splits them into SSE2 halves) */
+#if defined(__GNUC__) && (defined(__clang__) || __GNUC__ >= 5)
+#define HV__VEC 1
+typedef double hv__v4 __attribute__((vector_size(32)));
+typedef double hv__v2u __attribute__((vector_size(16), aligned(8), may_alias)); /* unaligned loads of doubles */
+/* the coordinates of node i of the four lanes as rows r[c] (lane l at r[c][l]):
+ * per lane the (x, y) pair loaded whole and the pairs turned into a row of x
+ * and a row of y by two shuffles (z, when n = 3, value by value) */
+#if !defined(__clang__) /* GCC 12 reads the element-wise vector constructors below as reads of the rows */
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+static HV__INLINE void node_rows(const double *xyz, const size_t *const *cn, int i, hv__v4 *r, const int n) {
+  const double *p0 = xyz + 3 * cn[0][i], *p1 = xyz + 3 * cn[1][i], *p2 = xyz + 3 * cn[2][i],
+               *p3 = xyz + 3 * cn[3][i];
+  hv__v2u a0 = *(const hv__v2u *)p0, a1 = *(const hv__v2u *)p1, a2 = *(const hv__v2u *)p2,
+          a3 = *(const hv__v2u *)p3;
+  hv__v4 A = {a0[0], a0[1], a2[0], a2[1]}, B = {a1[0], a1[1], a3[0], a3[1]};
+  r[0] = (hv__v4){A[0], B[0], A[2], B[2]}; /* unpcklpd */
+  r[1] = (hv__v4){A[1], B[1], A[3], B[3]}; /* unpckhpd */
+  if (n == 3) r[2] = (hv__v4){p0[2], p1[2], p2[2], p3[2]};
+}
+#if !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
+#else
+#define HV__VEC 0
+#endif
+
+/* The nodes to the net of four elements in lanes, straight from the mesh (node
+ * i of lane l at xyz + 3 cn[l][i]): per lane the same operations on the same
+ * values as jacobian.c's fast_pre, kernel and fast_post (the differences
+ * x_i - x_0, their maxima, the finiteness test z, the net's maxima and
+ * bound() in the same order), so the same doubles as one by one; the loops
+ * over the lanes vectorise.  n, nn and ncp as constants for the common types,
+ * so that every loop unrolls. */
+static HV__INLINE void lanes_front(const hv__plan *pl, const double *restrict xyz, const size_t *const *cn,
+                               double *restrict X, double *restrict Q, double *restrict N,
+                               double *restrict err, int *restrict ok, const int n, const int nn,
+                               const int ncp) {
+  double z[4] = {0, 0, 0, 0}, mx[3 * 4] = {0}, qmax[3 * 4] = {0};
+  int i, c, l;
+#if HV__VEC
+  /* node by node, the rows of the four lanes (node_rows) minus node 0's: the
+   * same differences, fewer instructions than value by value */
+  hv__v4 r0[3], r[3];
+  node_rows(xyz, cn, 0, r0, n);
+#pragma GCC unroll 32
+  for (i = 0; i < nn; i++) {
+    node_rows(xyz, cn, i, r, n);
+    for (c = 0; c < n; c++) { hv__v4 d = r[c] - r0[c]; memcpy(X + 4 * (i * n + c), &d, sizeof d); }
+  }
+#else
+  for (l = 0; l < 4; l++) {
+    const size_t *restrict e = cn[l];
+    const double *restrict p0 = xyz + 3 * e[0];
+    for (i = 0; i < nn; i++) {
+      const double *restrict p = xyz + 3 * e[i];
+      for (c = 0; c < n; c++) X[4 * (i * n + c) + l] = p[c] - p0[c];
+    }
+  }
+#endif
+#pragma GCC unroll 32
+  for (i = 0; i < nn; i++)
+#pragma GCC unroll 3
+    for (c = 0; c < n; c++)
+      for (l = 0; l < 4; l++) {
+        double d = X[4 * (i * n + c) + l], a = fabs(d);
+        z[l] += 0 * d;  /* as in fast_pre */
+        mx[4 * c + l] = a > mx[4 * c + l] ? a : mx[4 * c + l];
+      }
+  for (l = 0; l < 4; l++) {
+    int bad = (z[l] != 0) | (z[l] != z[l]);
+    for (c = 0; c < n; c++) {
+      double a = mx[4 * c + l];
+      bad |= (a > 0) & ((a < 0x1p-60) | (a > 0x1p60));
+    }
+    ok[l] = !bad;
+  }
+  pl->kernel4(X, Q, N);
+#pragma GCC unroll 32
+  for (i = 0; i < ncp; i++)
+#pragma GCC unroll 3
+    for (c = 0; c < n; c++)
+      for (l = 0; l < 4; l++) {
+        double a = fabs(Q[4 * (i * n + c) + l]);
+        qmax[4 * c + l] = a > qmax[4 * c + l] ? a : qmax[4 * c + l];
+      }
+  { /* bound() lane by lane: the same operations in the same order */
+    double pq[4] = {1, 1, 1, 1}, dp[4] = {0, 0, 0, 0};
+    for (c = 0; c < n; c++)
+      for (l = 0; l < 4; l++) {
+        double q = qmax[4 * c + l], d = pl->conv_gamma * mx[4 * c + l];
+        dp[l] = dp[l] * (q + d) + pq[l] * d;
+        pq[l] *= q;
+      }
+    for (l = 0; l < 4; l++) err[l] = hv__bound_of(pl, pq[l], dp[l]);
+  }
+}
+
+/* The common types, whose sizes the 4-lane functions take as constants:
+ * 1 tri6 (n 2, 6 nodes, J space 6, 3 corners), 2 tet10 (3, 10, 20, 4),
+ * 3 tet20 (3, 20, 84, 4), 4 hex27 (3, 27, 216, 8); 0 for any other */
+static inline int lanes_kind(const hv__plan *pl) {
+  static const int sz[5][5] = {{0}, {2, 6, 6, 3}, {3, 10, 20, 4}, {3, 20, 84, 4}, {3, 27, 216, 8}};
+  int k = !pl->gt ? 0 : pl->gt->gmsh == 9 ? 1 : pl->gt->gmsh == 11 ? 2 : pl->gt->gmsh == 29 ? 3 :
+          pl->gt->gmsh == 12 ? 4 : 0;
+  return k && pl->n == sz[k][0] && pl->nnodes == sz[k][1] && pl->cp.n == sz[k][1] && pl->jsp.n == sz[k][2] &&
+         pl->ncorner == sz[k][3] ? k : 0;
+}
+
+HV__WIDE void hv__lanes_front(const hv__plan *pl, const double *xyz, const size_t *const *cn, double *X4,
+                              double *Q4, double *N4, double *err4, int *ok) {
+  switch (lanes_kind(pl)) {
+  case 1: lanes_front(pl, xyz, cn, X4, Q4, N4, err4, ok, 2, 6, 6); break;
+  case 2: lanes_front(pl, xyz, cn, X4, Q4, N4, err4, ok, 3, 10, 10); break;
+  case 3: lanes_front(pl, xyz, cn, X4, Q4, N4, err4, ok, 3, 20, 20); break;
+  case 4: lanes_front(pl, xyz, cn, X4, Q4, N4, err4, ok, 3, 27, 27); break;
+  default:
+    if (pl->n == 2) lanes_front(pl, xyz, cn, X4, Q4, N4, err4, ok, 2, pl->nnodes, pl->cp.n);
+    else lanes_front(pl, xyz, cn, X4, Q4, N4, err4, ok, 3, pl->nnodes, pl->cp.n);
+  }
+}
+
 /* The sufficient test of four lanes in the common range, where every step of
  * sufficient_min reduces to plain arithmetic: for a positive normal double x,
  * hv__down(x) and hv__up(x) are the neighbouring doubles (bits - 1, bits + 1),
@@ -996,10 +1131,10 @@ int hv__sufficient(const hv__plan *pl, const double *N, int stride, double err, 
  * itself decides.  Minima: two chains per lane (min is exact: any order gives
  * the same value when no coefficient is NaN; with z[l] = sum of N, z - z makes
  * t[l] NaN when a coefficient is NaN or infinite, as in min_d, and such a lane
- * is not ok).  Built for AVX2
- * and calls nothing: code built without AVX called from an AVX clone runs in
- * the slow dirty-upper state (it made the P2 tet benchmark 2.5x slower). */
-HV__WIDE static void lanes_sufficient(const double *restrict N4, int nj, const int *restrict corner, int ncorner,
+ * is not ok).  Inlined into hv__sufficient4 (built for AVX2) with nj and
+ * ncorner as constants for the common types. */
+static HV__INLINE void lanes_sufficient(const double *restrict N4, const int nj, const int *restrict corner,
+                                        const int ncorner,
                                       const double *restrict err, double scale, double *restrict lo,
                                       double *restrict up, int *restrict ok, int *restrict maybe) {
   double a[4], b[4], cm[4], t[4], sm[4], z[4];
@@ -1051,11 +1186,17 @@ HV__WIDE void hv__lanes_stats(const double *restrict N4, int nj, double *restric
   for (l = 0; l < 4; l++) { st4[2 * l] = a[l] + (z[l] - z[l]); st4[2 * l + 1] = x[l]; }
 }
 
-void hv__sufficient4(const hv__plan *pl, const double *N4, const double *err4, double scale,
-                     const int *use, int jmax, int *done, hv_result *res) {
+static HV__INLINE void sufficient4(const hv__plan *pl, const double *N4, const double *err4, double scale,
+                                   const int *use, int jmax, int *done, hv_result *res, const int nj,
+                                   const int ncorner) {
   double lo[4], up[4];
   int ok[4], maybe[4], l, scale_ok = scale > 0x1p-900 && scale < 0x1p900; /* mul_down's range for f */
-  lanes_sufficient(N4, pl->jsp.n, pl->corner, pl->ncorner, err4, scale, lo, up, ok, maybe);
+  lanes_sufficient(N4, nj, pl->corner, ncorner, err4, scale, lo, up, ok, maybe);
+  if (scale_ok & use[0] & use[1] & use[2] & use[3] & ok[0] & ok[1] & ok[2] & ok[3] & maybe[0] & maybe[1] &
+      maybe[2] & maybe[3] & !jmax) { /* the common case, what the loop below does then, without branches */
+    for (l = 0; l < 4; l++) { valid_by_test(&res[l], lo[l], up[l], INFINITY); done[l] = 1; }
+    return;
+  }
   for (l = 0; l < 4; l++) {
     if (!use[l] || !maybe[l]) { done[l] = 0; continue; } /* !maybe: fails, as hv__sufficient would */
     if (ok[l] && scale_ok) {
@@ -1066,7 +1207,79 @@ void hv__sufficient4(const hv__plan *pl, const double *N4, const double *err4, d
   /* the same doubles as the one-element path: the same net, the same function */
   if (jmax)
     for (l = 0; l < 4; l++)
-      if (done[l]) res[l].jmax_upper = hv__net_max_up(N4 + l, pl->jsp.n, 4, err4[l], scale, 0);
+      if (done[l]) res[l].jmax_upper = hv__net_max_up(N4 + l, nj, 4, err4[l], scale, 0);
+}
+
+/* (the calls out of it, rare, leave the AVX state clean: GCC puts a
+ * vzeroupper before each) */
+HV__WIDE void hv__sufficient4(const hv__plan *pl, const double *N4, const double *err4, double scale,
+                              const int *use, int jmax, int *done, hv_result *res) {
+  switch (pl->jsp.n * 16 + pl->ncorner) { /* J spaces of the common types, and their corners */
+  case 6 * 16 + 3: sufficient4(pl, N4, err4, scale, use, jmax, done, res, 6, 3); break;       /* tri6 */
+  case 20 * 16 + 4: sufficient4(pl, N4, err4, scale, use, jmax, done, res, 20, 4); break;     /* tet10 */
+  case 84 * 16 + 4: sufficient4(pl, N4, err4, scale, use, jmax, done, res, 84, 4); break;     /* tet20 */
+  case 216 * 16 + 8: sufficient4(pl, N4, err4, scale, use, jmax, done, res, 216, 8); break;   /* hex27 */
+  default: sufficient4(pl, N4, err4, scale, use, jmax, done, res, pl->jsp.n, pl->ncorner);
+  }
+}
+
+/* hv__lanes_run with the sizes as constants: group by group, the front, the
+ * test, and when all four lanes pass exactly what hv__sufficient4 stores then
+ * (use = ok, jmax = 0, scale in range: its branch-free case) */
+#define LANE_NX (27 * 3) /* the largest node and net arrays of a type with a 4-lane kernel (hex27) */
+#define LANE_NJ 256      /* and J space (hex27: 216) */
+static HV__INLINE long long lanes_run(const hv__plan *pl, const hv_mesh *m, long long e0, long long ngroup,
+                                      hv_result *res, double *restrict N4, double *restrict err4,
+                                      int *restrict ok, int *have, const int n, const int nn, const int ncp,
+                                      const int nj, const int ncorner) {
+  double X4[4 * LANE_NX], Q4[4 * LANE_NX], lo[4], up[4];
+  int oks[4], maybe[4], l, gt = m->gmsh_type[e0];
+  long long g;
+  const double scale = pl->scale0[1];
+  *have = 0;
+  if (!(scale > 0x1p-900 && scale < 0x1p900) || nn * n > LANE_NX || ncp * n > LANE_NX || nj > LANE_NJ) return 0;
+  for (g = 0; g < ngroup; g++) {
+    const long long e = e0 + 4 * g;
+    const size_t *cp = m->conn_ptr + e;
+    const int *ty = m->gmsh_type + e;
+    const size_t *cn[4];
+    if ((ty[0] != gt) | (ty[1] != gt) | (ty[2] != gt) | (ty[3] != gt)) break;
+    if ((cp[1] - cp[0] != (size_t)nn) | (cp[2] - cp[1] != (size_t)nn) | (cp[3] - cp[2] != (size_t)nn) |
+        (cp[4] - cp[3] != (size_t)nn)) break;
+#ifdef __GNUC__
+    /* the nodes of the group 4 groups ahead, as batch.c's prefetch_nodes */
+    if ((size_t)e + 20 <= m->nelem && m->conn_ptr[e + 20] - m->conn_ptr[e + 16] == 4 * (size_t)nn) {
+      const size_t *pf = m->conn + m->conn_ptr[e + 16];
+      int i;
+#pragma GCC unroll 128
+      for (i = 0; i < 4 * nn; i++) __builtin_prefetch(m->xyz + 3 * pf[i]);
+    }
+#endif
+    for (l = 0; l < 4; l++) cn[l] = m->conn + cp[l];
+    lanes_front(pl, m->xyz, cn, X4, Q4, N4, err4, ok, n, nn, ncp);
+    lanes_sufficient(N4, nj, pl->corner, ncorner, err4, scale, lo, up, oks, maybe);
+    if (!(ok[0] & ok[1] & ok[2] & ok[3] & oks[0] & oks[1] & oks[2] & oks[3] & maybe[0] & maybe[1] & maybe[2] &
+          maybe[3])) { *have = 1; break; } /* this group's front is in N4, err4, ok */
+    for (l = 0; l < 4; l++) valid_by_test(&res[4 * g + l], lo[l], up[l], INFINITY);
+  }
+  return g;
+}
+
+HV__WIDE long long hv__lanes_run(const hv__plan *pl, const hv_mesh *m, long long e0, long long ngroup,
+                                 hv_result *res, double *N4, double *err4, int *ok, int *have) {
+  *have = 0;
+  if (!pl->kernel4 || m->basis) return 0;
+  switch (lanes_kind(pl)) {
+  case 1: return lanes_run(pl, m, e0, ngroup, res, N4, err4, ok, have, 2, 6, 6, 6, 3);
+  case 2: return lanes_run(pl, m, e0, ngroup, res, N4, err4, ok, have, 3, 10, 10, 20, 4);
+  case 3: return lanes_run(pl, m, e0, ngroup, res, N4, err4, ok, have, 3, 20, 20, 84, 4);
+  case 4: return lanes_run(pl, m, e0, ngroup, res, N4, err4, ok, have, 3, 27, 27, 216, 8);
+  default:
+    return pl->n == 2 ? lanes_run(pl, m, e0, ngroup, res, N4, err4, ok, have, 2, pl->nnodes, pl->cp.n, pl->jsp.n,
+                                  pl->ncorner)
+                      : lanes_run(pl, m, e0, ngroup, res, N4, err4, ok, have, 3, pl->nnodes, pl->cp.n, pl->jsp.n,
+                                  pl->ncorner);
+  }
 }
 
 static int check_args(hv_workspace *ws, const hv_elemtype *t, const double *xyz,

@@ -25,6 +25,13 @@
 #else
 #define HV__WIDE
 #endif
+/* inlined whatever its size: a lane function instantiated with constant
+ * sizes inside an HV__WIDE one (and so built for AVX2 there too) */
+#ifdef __GNUC__
+#define HV__INLINE inline __attribute__((always_inline))
+#else
+#define HV__INLINE inline
+#endif
 #define HV__MAXK 4   /* size of the determinant: 4 for rational volumes */
 
 /* Table of the multi-indices (a_0..a_m), |a| = d, of one simplex factor. */
@@ -203,13 +210,31 @@ void hv__plan_free(hv__plan *pl);
 int hv__jacobian_d(const hv__plan *pl, int lagrange, const double *xyz, const double *w,
                    double *N, double *err, double *scale, int *sexp, double *work);
 size_t hv__jacobian_work(const hv__plan *pl);
-/* The common case of hv__jacobian_d (Lagrange nodes, a generated kernel, no
- * power of two needed) for four elements of one type in lanes
- * (entry j of lane l at A[4 j + l]): G the raw node coordinates; X4 for the
- * 4-lane kernel, xmax4[4 c + l], ok[l] = 1 when lane l is in the common case (lanes
- * outside the common case hold garbage); err4[l] the bound (the scale is pl->scale0[1]). */
-void hv__fast_pre4(const hv__plan *pl, const double *G, double *X4, double *xmax4, int *ok);
-void hv__fast_post4(const hv__plan *pl, const double *Q4, const double *xmax4, double *err4);
+/* The absolute term of the float net's bound (underflow; derived in the header
+ * of jacobian.c) and the bound itself from pq = prod qmax_c and dp =
+ * prod (qmax_c + delta_c) - prod qmax_c (part (b) there): jacobian.c's
+ * paths and the 4-lane path of certify.c */
+#define HV__TINY 0x1p-800
+static inline double hv__bound_of(const hv__plan *pl, double pq, double dp) {
+  return pl->gabs * (pl->err_gamma * pq + dp) * (1 + 16 * 0x1p-53) + HV__TINY;
+}
+/* The 4-lane path (certify.c) for a run of groups of four consecutive
+ * elements e0 + 4 g + l (g < ngroup) of pl's type in mesh m (no basis array):
+ * the nodes, the net and the sufficient test in lanes, the same doubles as
+ * element by element (hv_certify on each), results in res[4 g + l]; it stops
+ * at the first group where the test does not prove all four valid (or their
+ * types or node counts differ, or a lane is outside the common range) and
+ * returns the number of groups done; *have = 1 when it stopped at a group
+ * whose front it computed: that group's N4 (4 * 256 doubles), err4 and ok as
+ * hv__lanes_front gives them.  Only for no jmax, not exact-always: the caller
+ * checks. */
+long long hv__lanes_run(const hv__plan *pl, const hv_mesh *m, long long e0, long long ngroup, hv_result *res,
+                        double *N4, double *err4, int *ok, int *have);
+/* the nodes to the net in lanes (what hv__lanes_run starts with): node i of
+ * lane l at xyz + 3 cn[l][i]; X4, Q4, N4 lane-major, err4[l] the bound,
+ * ok[l] = 1 when lane l is in the common case (no power of two, finite) */
+void hv__lanes_front(const hv__plan *pl, const double *xyz, const size_t *const *cn, double *X4,
+                     double *Q4, double *N4, double *err4, int *ok);
 /* Steps 3-5 on a given control net Q (cp order, k components) known within
  * delta[c] per component: N and its proved error bound (work: jacobian_work). */
 int hv__net_d(const hv__plan *pl, const double *Q, const double *delta, double *N, double *err,

@@ -49,7 +49,6 @@
 #include <string.h>
 #include "internal.h"
 
-#define HV__TINY 0x1p-800
 
 size_t hv__jacobian_work(const hv__plan *pl) {
   if (pl->work) return pl->work;
@@ -88,7 +87,7 @@ static int control_net(const hv__plan *pl, const double *xyz, const double *w, i
       if (a > m) m = a;
     }
     /* scale by a power of two only when the range is extreme: within
-     * [2^-60, 2^60] the bound below holds as it is (see HV__TINY) */
+     * [2^-60, 2^60] the bound below holds as it is (see HV__TINY, internal.h) */
     if (m > 0 && (m < 0x1p-60 || m > 0x1p60)) { int e; frexp(m, &e); s[c] = 1 - e; }
     xm[c] = m;
   }
@@ -325,18 +324,13 @@ static void products_d(const hv__plan *pl, const double *Q, double *N, double *p
   for (c = 0; c < pl->jsp.n; c++) N[c] /= pl->jdiv[c];
 }
 
-/* err from pq = prod qmax_c and dp = prod (qmax_c + delta_c) - prod qmax_c */
-static inline double bound_of(const hv__plan *pl, double pq, double dp) {
-  return pl->gabs * (pl->err_gamma * pq + dp) * (1 + 16 * 0x1p-53) + HV__TINY;
-}
-
 /* the bound of part (b) from qmax and delta (see the header of this file) */
 static inline double bound(const hv__plan *pl, const double *qmax, const double *delta) {
   double pq = 1, dp = 0;
   int c;
   /* prod (q + d) - prod q = sum of positive terms: dp = dp (q_c + d_c) + p d_c */
   for (c = 0; c < pl->k; c++) { dp = dp * (qmax[c] + delta[c]) + pq * delta[c]; pq *= qmax[c]; }
-  return bound_of(pl, pq, dp);
+  return hv__bound_of(pl, pq, dp);
 }
 
 /* The bound for a surface: every monomial of S = det[D0, D1, n0] is
@@ -357,7 +351,7 @@ static inline double bound_surface(const hv__plan *pl, const double *qmax, const
     if (q > pq) pq = q;
     if (d > dp) dp = d;
   }
-  return bound_of(pl, pq, dp);
+  return hv__bound_of(pl, pq, dp);
 }
 
 int hv__net_d(const hv__plan *pl, const double *Q, const double *delta, double *N, double *err,
@@ -417,66 +411,6 @@ static inline void fast_post(const hv__plan *pl, const double *restrict Q, const
   for (c = 0; c < n; c++) delta[c] = pl->conv_gamma * m[c];
   *err = bound(pl, qmax, delta);
   *scale = pl->scale0[1];
-}
-
-/* fast_pre and fast_post for four elements of one type at once, in lanes
- * (entry j of lane l at A[4 j + l]): per lane the same operations on the same
- * values as fast_pre / fast_post, so the same doubles; the loops over the
- * lanes vectorise.  G holds the raw node coordinates (n per node). */
-static inline void fast_pre4(const hv__plan *pl, const double *restrict G, double *restrict X,
-                             double *restrict m, int *restrict ok, const int n) {
-  const int nn = pl->nnodes;
-  double z[4] = {0, 0, 0, 0}, mx[3 * 4] = {0};
-  int i, c, l;
-  for (i = 0; i < nn; i++)
-#pragma GCC unroll 3
-    for (c = 0; c < n; c++)
-      for (l = 0; l < 4; l++) {
-        double d = G[4 * (i * n + c) + l] - G[4 * c + l], a = fabs(d);
-        z[l] += 0 * d;  /* as in fast_pre */
-        X[4 * (i * n + c) + l] = d;
-        mx[4 * c + l] = a > mx[4 * c + l] ? a : mx[4 * c + l];
-      }
-  for (l = 0; l < 4; l++) {
-    int bad = (z[l] != 0) | (z[l] != z[l]);
-    for (c = 0; c < n; c++) {
-      double a = mx[4 * c + l];
-      bad |= (a > 0) & ((a < 0x1p-60) | (a > 0x1p60));
-      m[4 * c + l] = a;
-    }
-    ok[l] = !bad;
-  }
-}
-
-static inline void fast_post4(const hv__plan *pl, const double *restrict Q, const double *restrict m,
-                              double *restrict err, const int n) {
-  double qmax[3 * 4] = {0};
-  int i, c, l;
-  for (i = 0; i < pl->cp.n; i++)
-#pragma GCC unroll 3
-    for (c = 0; c < n; c++)
-      for (l = 0; l < 4; l++) {
-        double a = fabs(Q[4 * (i * n + c) + l]);
-        qmax[4 * c + l] = a > qmax[4 * c + l] ? a : qmax[4 * c + l];
-      }
-  { /* bound() lane by lane: the same operations in the same order */
-    double pq[4] = {1, 1, 1, 1}, dp[4] = {0, 0, 0, 0};
-    for (c = 0; c < n; c++)
-      for (l = 0; l < 4; l++) {
-        double q = qmax[4 * c + l], d = pl->conv_gamma * m[4 * c + l];
-        dp[l] = dp[l] * (q + d) + pq[l] * d;
-        pq[l] *= q;
-      }
-    for (l = 0; l < 4; l++) err[l] = bound_of(pl, pq[l], dp[l]);
-  }
-}
-
-HV__WIDE void hv__fast_pre4(const hv__plan *pl, const double *G, double *X4, double *xmax4, int *ok) {
-  if (pl->n == 2) fast_pre4(pl, G, X4, xmax4, ok, 2); else fast_pre4(pl, G, X4, xmax4, ok, 3);
-}
-
-HV__WIDE void hv__fast_post4(const hv__plan *pl, const double *Q4, const double *xmax4, double *err4) {
-  if (pl->n == 2) fast_post4(pl, Q4, xmax4, err4, 2); else fast_post4(pl, Q4, xmax4, err4, 3);
 }
 
 /* The common case of hv__jacobian_d in one pass: Lagrange nodes, a generated

@@ -804,11 +804,16 @@ static void test_mesh_bad_offsets(void **s) {
  * default options and with --exact=always; every result equals hv_certify's
  * on the element alone. */
 static void test_lanes_every_type(void **s) {
-  int ti;
+  int ti, layout;
   (void)s;
+  for (layout = 0; layout < 2; layout++)
   for (ti = 0; ti < NALL; ti++) {
     const hv_elemtype *t = &ALL_TYPES[ti];
-    const int ne = 48, nn = hv_type_nnodes(t), n = hv_shape_dim(t->shape);
+    /* layout 0: the kinds mixed within each group of four; 1: each group of
+     * one kind, so that runs of groups valid by the 4-lane test
+     * (hv__lanes_run) start and stop, across a chunk of 64 groups, with a
+     * last group of three */
+    const int ne = layout ? 303 : 48, nn = hv_type_nnodes(t), n = hv_shape_dim(t->shape);
     hv_mesh m;
     size_t e;
     int i, c, g = hv__plan_find(ctx, t, 0)->gt->gmsh, mode, nv[4] = {0, 0, 0, 0};
@@ -821,7 +826,7 @@ static void test_lanes_every_type(void **s) {
     m.conn = malloc(sizeof(size_t) * m.nnodes);
     for (e = 0; e < (size_t)ne; e++) {
       double x[64 * 3];
-      int kind = (int)(e % 12);
+      int kind = (int)(layout ? (e / 4) % 12 : e % 12);
       make_element(t, (kind == 3 ? 0.4 : 0.1) / t->order, x);
       for (i = 0; i < nn; i++)
         for (c = 0; c < n; c++) {
@@ -843,7 +848,7 @@ static void test_lanes_every_type(void **s) {
     m.conn_ptr[ne] = (size_t)ne * nn;
     for (mode = 0; mode < 2; mode++) {
       hv_options opt;
-      hv_result r[48];
+      hv_result *r = malloc(sizeof(hv_result) * (size_t)ne);
       hv_options_default(&opt);
       if (mode) opt.exact = HV_EXACT_ALWAYS;
       assert_int_equal(hv_certify_mesh(ctx, &m, &opt, 2, r), 0);
@@ -859,9 +864,10 @@ static void test_lanes_every_type(void **s) {
         assert_true(memcmp(&one.jmin_lower, &r[e].jmin_lower, sizeof(double)) == 0);
         assert_true(memcmp(&one.jmin_upper, &r[e].jmin_upper, sizeof(double)) == 0);
         assert_true(memcmp(one.witness_ref, r[e].witness_ref, sizeof one.witness_ref) == 0);
-        if (e % 12 == 7 || e % 12 == 8) assert_int_equal(r[e].status, HV_ST_NONFINITE);
+        if (!layout && (e % 12 == 7 || e % 12 == 8)) assert_int_equal(r[e].status, HV_ST_NONFINITE);
         nv[r[e].verdict & 3]++;
       }
+      free(r);
     }
     /* the mix reached both verdicts */
     assert_true(nv[HV_VALID] >= 24 && nv[HV_INVALID] >= 12);
