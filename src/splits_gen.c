@@ -2,7 +2,9 @@
 #include <math.h>
 #include "internal.h"
 
-static void split_9_0(const double *restrict in, double *restrict left, double *restrict right,
+/* The splits are HV__WIDE (internal.h): also built for AVX2. */
+
+HV__WIDE static void split_9_0(const double *restrict in, double *restrict left, double *restrict right,
                        double *restrict st) {
   double ML = INFINITY, AL = 0, ZL = 0, MR = INFINITY, AR = 0, ZR = 0;
   {
@@ -54,7 +56,7 @@ static void split_9_0(const double *restrict in, double *restrict left, double *
   st[0] = ML + (ZL - ZL); st[1] = AL; st[2] = MR + (ZR - ZR); st[3] = AR;
 }
 
-static void split_9_1(const double *restrict in, double *restrict left, double *restrict right,
+HV__WIDE static void split_9_1(const double *restrict in, double *restrict left, double *restrict right,
                        double *restrict st) {
   double ML = INFINITY, AL = 0, ZL = 0, MR = INFINITY, AR = 0, ZR = 0;
   {
@@ -106,7 +108,7 @@ static void split_9_1(const double *restrict in, double *restrict left, double *
   st[0] = ML + (ZL - ZL); st[1] = AL; st[2] = MR + (ZR - ZR); st[3] = AR;
 }
 
-static void split_9_2(const double *restrict in, double *restrict left, double *restrict right,
+HV__WIDE static void split_9_2(const double *restrict in, double *restrict left, double *restrict right,
                        double *restrict st) {
   double ML = INFINITY, AL = 0, ZL = 0, MR = INFINITY, AR = 0, ZR = 0;
   {
@@ -158,7 +160,7 @@ static void split_9_2(const double *restrict in, double *restrict left, double *
   st[0] = ML + (ZL - ZL); st[1] = AL; st[2] = MR + (ZR - ZR); st[3] = AR;
 }
 
-static void split_21_0(const double *restrict in, double *restrict left, double *restrict right,
+HV__WIDE static void split_21_0(const double *restrict in, double *restrict left, double *restrict right,
                        double *restrict st) {
   double ML = INFINITY, AL = 0, ZL = 0, MR = INFINITY, AR = 0, ZR = 0;
   {
@@ -279,7 +281,7 @@ static void split_21_0(const double *restrict in, double *restrict left, double 
   st[0] = ML + (ZL - ZL); st[1] = AL; st[2] = MR + (ZR - ZR); st[3] = AR;
 }
 
-static void split_21_1(const double *restrict in, double *restrict left, double *restrict right,
+HV__WIDE static void split_21_1(const double *restrict in, double *restrict left, double *restrict right,
                        double *restrict st) {
   double ML = INFINITY, AL = 0, ZL = 0, MR = INFINITY, AR = 0, ZR = 0;
   {
@@ -400,7 +402,7 @@ static void split_21_1(const double *restrict in, double *restrict left, double 
   st[0] = ML + (ZL - ZL); st[1] = AL; st[2] = MR + (ZR - ZR); st[3] = AR;
 }
 
-static void split_21_2(const double *restrict in, double *restrict left, double *restrict right,
+HV__WIDE static void split_21_2(const double *restrict in, double *restrict left, double *restrict right,
                        double *restrict st) {
   double ML = INFINITY, AL = 0, ZL = 0, MR = INFINITY, AR = 0, ZR = 0;
   {
@@ -521,7 +523,7 @@ static void split_21_2(const double *restrict in, double *restrict left, double 
   st[0] = ML + (ZL - ZL); st[1] = AL; st[2] = MR + (ZR - ZR); st[3] = AR;
 }
 
-static void split_23_0(const double *restrict in, double *restrict left, double *restrict right,
+HV__WIDE static void split_23_0(const double *restrict in, double *restrict left, double *restrict right,
                        double *restrict st) {
   double ML = INFINITY, AL = 0, ZL = 0, MR = INFINITY, AR = 0, ZR = 0;
   {
@@ -751,7 +753,7 @@ static void split_23_0(const double *restrict in, double *restrict left, double 
   st[0] = ML + (ZL - ZL); st[1] = AL; st[2] = MR + (ZR - ZR); st[3] = AR;
 }
 
-static void split_23_1(const double *restrict in, double *restrict left, double *restrict right,
+HV__WIDE static void split_23_1(const double *restrict in, double *restrict left, double *restrict right,
                        double *restrict st) {
   double ML = INFINITY, AL = 0, ZL = 0, MR = INFINITY, AR = 0, ZR = 0;
   {
@@ -981,7 +983,7 @@ static void split_23_1(const double *restrict in, double *restrict left, double 
   st[0] = ML + (ZL - ZL); st[1] = AL; st[2] = MR + (ZR - ZR); st[3] = AR;
 }
 
-static void split_23_2(const double *restrict in, double *restrict left, double *restrict right,
+HV__WIDE static void split_23_2(const double *restrict in, double *restrict left, double *restrict right,
                        double *restrict st) {
   double ML = INFINITY, AL = 0, ZL = 0, MR = INFINITY, AR = 0, ZR = 0;
   {
@@ -1211,7 +1213,7 @@ static void split_23_2(const double *restrict in, double *restrict left, double 
   st[0] = ML + (ZL - ZL); st[1] = AL; st[2] = MR + (ZR - ZR); st[3] = AR;
 }
 
-static void split_11_0(const double *restrict in, double *restrict left, double *restrict right,
+HV__WIDE static void split_11_0(const double *restrict in, double *restrict left, double *restrict right,
                        double *restrict st) {
   double ML = INFINITY, AL = 0, ZL = 0, MR = INFINITY, AR = 0, ZR = 0;
   {
@@ -1372,7 +1374,7 @@ static void split_11_0(const double *restrict in, double *restrict left, double 
   st[0] = ML + (ZL - ZL); st[1] = AL; st[2] = MR + (ZR - ZR); st[3] = AR;
 }
 
-static void split_11_1(const double *restrict in, double *restrict left, double *restrict right,
+HV__WIDE static void split_11_1(const double *restrict in, double *restrict left, double *restrict right,
                        double *restrict st) {
   double ML = INFINITY, AL = 0, ZL = 0, MR = INFINITY, AR = 0, ZR = 0;
   {
@@ -1533,7 +1535,7 @@ static void split_11_1(const double *restrict in, double *restrict left, double 
   st[0] = ML + (ZL - ZL); st[1] = AL; st[2] = MR + (ZR - ZR); st[3] = AR;
 }
 
-static void split_11_2(const double *restrict in, double *restrict left, double *restrict right,
+HV__WIDE static void split_11_2(const double *restrict in, double *restrict left, double *restrict right,
                        double *restrict st) {
   double ML = INFINITY, AL = 0, ZL = 0, MR = INFINITY, AR = 0, ZR = 0;
   {
@@ -1694,7 +1696,7 @@ static void split_11_2(const double *restrict in, double *restrict left, double 
   st[0] = ML + (ZL - ZL); st[1] = AL; st[2] = MR + (ZR - ZR); st[3] = AR;
 }
 
-static void split_11_3(const double *restrict in, double *restrict left, double *restrict right,
+HV__WIDE static void split_11_3(const double *restrict in, double *restrict left, double *restrict right,
                        double *restrict st) {
   double ML = INFINITY, AL = 0, ZL = 0, MR = INFINITY, AR = 0, ZR = 0;
   {
@@ -1855,7 +1857,7 @@ static void split_11_3(const double *restrict in, double *restrict left, double 
   st[0] = ML + (ZL - ZL); st[1] = AL; st[2] = MR + (ZR - ZR); st[3] = AR;
 }
 
-static void split_11_4(const double *restrict in, double *restrict left, double *restrict right,
+HV__WIDE static void split_11_4(const double *restrict in, double *restrict left, double *restrict right,
                        double *restrict st) {
   double ML = INFINITY, AL = 0, ZL = 0, MR = INFINITY, AR = 0, ZR = 0;
   {
@@ -2016,7 +2018,7 @@ static void split_11_4(const double *restrict in, double *restrict left, double 
   st[0] = ML + (ZL - ZL); st[1] = AL; st[2] = MR + (ZR - ZR); st[3] = AR;
 }
 
-static void split_11_5(const double *restrict in, double *restrict left, double *restrict right,
+HV__WIDE static void split_11_5(const double *restrict in, double *restrict left, double *restrict right,
                        double *restrict st) {
   double ML = INFINITY, AL = 0, ZL = 0, MR = INFINITY, AR = 0, ZR = 0;
   {
@@ -2177,7 +2179,7 @@ static void split_11_5(const double *restrict in, double *restrict left, double 
   st[0] = ML + (ZL - ZL); st[1] = AL; st[2] = MR + (ZR - ZR); st[3] = AR;
 }
 
-static void split_29_0(const double *restrict in, double *restrict left, double *restrict right,
+HV__WIDE static void split_29_0(const double *restrict in, double *restrict left, double *restrict right,
                        double *restrict st) {
   double ML = INFINITY, AL = 0, ZL = 0, MR = INFINITY, AR = 0, ZR = 0;
   {
@@ -2841,7 +2843,7 @@ static void split_29_0(const double *restrict in, double *restrict left, double 
   st[0] = ML + (ZL - ZL); st[1] = AL; st[2] = MR + (ZR - ZR); st[3] = AR;
 }
 
-static void split_29_1(const double *restrict in, double *restrict left, double *restrict right,
+HV__WIDE static void split_29_1(const double *restrict in, double *restrict left, double *restrict right,
                        double *restrict st) {
   double ML = INFINITY, AL = 0, ZL = 0, MR = INFINITY, AR = 0, ZR = 0;
   {
@@ -3505,7 +3507,7 @@ static void split_29_1(const double *restrict in, double *restrict left, double 
   st[0] = ML + (ZL - ZL); st[1] = AL; st[2] = MR + (ZR - ZR); st[3] = AR;
 }
 
-static void split_29_2(const double *restrict in, double *restrict left, double *restrict right,
+HV__WIDE static void split_29_2(const double *restrict in, double *restrict left, double *restrict right,
                        double *restrict st) {
   double ML = INFINITY, AL = 0, ZL = 0, MR = INFINITY, AR = 0, ZR = 0;
   {
@@ -4169,7 +4171,7 @@ static void split_29_2(const double *restrict in, double *restrict left, double 
   st[0] = ML + (ZL - ZL); st[1] = AL; st[2] = MR + (ZR - ZR); st[3] = AR;
 }
 
-static void split_29_3(const double *restrict in, double *restrict left, double *restrict right,
+HV__WIDE static void split_29_3(const double *restrict in, double *restrict left, double *restrict right,
                        double *restrict st) {
   double ML = INFINITY, AL = 0, ZL = 0, MR = INFINITY, AR = 0, ZR = 0;
   {
@@ -4833,7 +4835,7 @@ static void split_29_3(const double *restrict in, double *restrict left, double 
   st[0] = ML + (ZL - ZL); st[1] = AL; st[2] = MR + (ZR - ZR); st[3] = AR;
 }
 
-static void split_29_4(const double *restrict in, double *restrict left, double *restrict right,
+HV__WIDE static void split_29_4(const double *restrict in, double *restrict left, double *restrict right,
                        double *restrict st) {
   double ML = INFINITY, AL = 0, ZL = 0, MR = INFINITY, AR = 0, ZR = 0;
   {
@@ -5497,7 +5499,7 @@ static void split_29_4(const double *restrict in, double *restrict left, double 
   st[0] = ML + (ZL - ZL); st[1] = AL; st[2] = MR + (ZR - ZR); st[3] = AR;
 }
 
-static void split_29_5(const double *restrict in, double *restrict left, double *restrict right,
+HV__WIDE static void split_29_5(const double *restrict in, double *restrict left, double *restrict right,
                        double *restrict st) {
   double ML = INFINITY, AL = 0, ZL = 0, MR = INFINITY, AR = 0, ZR = 0;
   {
@@ -6161,7 +6163,7 @@ static void split_29_5(const double *restrict in, double *restrict left, double 
   st[0] = ML + (ZL - ZL); st[1] = AL; st[2] = MR + (ZR - ZR); st[3] = AR;
 }
 
-static void split_3_0(const double *restrict in, double *restrict left, double *restrict right,
+HV__WIDE static void split_3_0(const double *restrict in, double *restrict left, double *restrict right,
                        double *restrict st) {
   double ML = INFINITY, AL = 0, ZL = 0, MR = INFINITY, AR = 0, ZR = 0;
   {
@@ -6197,7 +6199,7 @@ static void split_3_0(const double *restrict in, double *restrict left, double *
   st[0] = ML + (ZL - ZL); st[1] = AL; st[2] = MR + (ZR - ZR); st[3] = AR;
 }
 
-static void split_3_1(const double *restrict in, double *restrict left, double *restrict right,
+HV__WIDE static void split_3_1(const double *restrict in, double *restrict left, double *restrict right,
                        double *restrict st) {
   double ML = INFINITY, AL = 0, ZL = 0, MR = INFINITY, AR = 0, ZR = 0;
   {
@@ -6233,7 +6235,7 @@ static void split_3_1(const double *restrict in, double *restrict left, double *
   st[0] = ML + (ZL - ZL); st[1] = AL; st[2] = MR + (ZR - ZR); st[3] = AR;
 }
 
-static void split_10_0(const double *restrict in, double *restrict left, double *restrict right,
+HV__WIDE static void split_10_0(const double *restrict in, double *restrict left, double *restrict right,
                        double *restrict st) {
   double ML = INFINITY, AL = 0, ZL = 0, MR = INFINITY, AR = 0, ZR = 0;
   {
@@ -6359,7 +6361,7 @@ static void split_10_0(const double *restrict in, double *restrict left, double 
   st[0] = ML + (ZL - ZL); st[1] = AL; st[2] = MR + (ZR - ZR); st[3] = AR;
 }
 
-static void split_10_1(const double *restrict in, double *restrict left, double *restrict right,
+HV__WIDE static void split_10_1(const double *restrict in, double *restrict left, double *restrict right,
                        double *restrict st) {
   double ML = INFINITY, AL = 0, ZL = 0, MR = INFINITY, AR = 0, ZR = 0;
   {
@@ -6485,7 +6487,7 @@ static void split_10_1(const double *restrict in, double *restrict left, double 
   st[0] = ML + (ZL - ZL); st[1] = AL; st[2] = MR + (ZR - ZR); st[3] = AR;
 }
 
-static void split_36_0(const double *restrict in, double *restrict left, double *restrict right,
+HV__WIDE static void split_36_0(const double *restrict in, double *restrict left, double *restrict right,
                        double *restrict st) {
   double ML = INFINITY, AL = 0, ZL = 0, MR = INFINITY, AR = 0, ZR = 0;
   {
@@ -6785,7 +6787,7 @@ static void split_36_0(const double *restrict in, double *restrict left, double 
   st[0] = ML + (ZL - ZL); st[1] = AL; st[2] = MR + (ZR - ZR); st[3] = AR;
 }
 
-static void split_36_1(const double *restrict in, double *restrict left, double *restrict right,
+HV__WIDE static void split_36_1(const double *restrict in, double *restrict left, double *restrict right,
                        double *restrict st) {
   double ML = INFINITY, AL = 0, ZL = 0, MR = INFINITY, AR = 0, ZR = 0;
   {
@@ -7085,7 +7087,7 @@ static void split_36_1(const double *restrict in, double *restrict left, double 
   st[0] = ML + (ZL - ZL); st[1] = AL; st[2] = MR + (ZR - ZR); st[3] = AR;
 }
 
-static void split_5_0(const double *restrict in, double *restrict left, double *restrict right,
+HV__WIDE static void split_5_0(const double *restrict in, double *restrict left, double *restrict right,
                        double *restrict st) {
   double ML = INFINITY, AL = 0, ZL = 0, MR = INFINITY, AR = 0, ZR = 0;
   {
@@ -7289,7 +7291,7 @@ static void split_5_0(const double *restrict in, double *restrict left, double *
   st[0] = ML + (ZL - ZL); st[1] = AL; st[2] = MR + (ZR - ZR); st[3] = AR;
 }
 
-static void split_5_1(const double *restrict in, double *restrict left, double *restrict right,
+HV__WIDE static void split_5_1(const double *restrict in, double *restrict left, double *restrict right,
                        double *restrict st) {
   double ML = INFINITY, AL = 0, ZL = 0, MR = INFINITY, AR = 0, ZR = 0;
   {
@@ -7493,7 +7495,7 @@ static void split_5_1(const double *restrict in, double *restrict left, double *
   st[0] = ML + (ZL - ZL); st[1] = AL; st[2] = MR + (ZR - ZR); st[3] = AR;
 }
 
-static void split_5_2(const double *restrict in, double *restrict left, double *restrict right,
+HV__WIDE static void split_5_2(const double *restrict in, double *restrict left, double *restrict right,
                        double *restrict st) {
   double ML = INFINITY, AL = 0, ZL = 0, MR = INFINITY, AR = 0, ZR = 0;
   {
@@ -7697,7 +7699,7 @@ static void split_5_2(const double *restrict in, double *restrict left, double *
   st[0] = ML + (ZL - ZL); st[1] = AL; st[2] = MR + (ZR - ZR); st[3] = AR;
 }
 
-static void split_12_0(const double *restrict in, double *restrict left, double *restrict right,
+HV__WIDE static void split_12_0(const double *restrict in, double *restrict left, double *restrict right,
                        double *restrict st) {
   double ML = INFINITY, AL = 0, ZL = 0, MR = INFINITY, AR = 0, ZR = 0;
   {
@@ -9467,7 +9469,7 @@ static void split_12_0(const double *restrict in, double *restrict left, double 
   st[0] = ML + (ZL - ZL); st[1] = AL; st[2] = MR + (ZR - ZR); st[3] = AR;
 }
 
-static void split_12_1(const double *restrict in, double *restrict left, double *restrict right,
+HV__WIDE static void split_12_1(const double *restrict in, double *restrict left, double *restrict right,
                        double *restrict st) {
   double ML = INFINITY, AL = 0, ZL = 0, MR = INFINITY, AR = 0, ZR = 0;
   {
@@ -11237,7 +11239,7 @@ static void split_12_1(const double *restrict in, double *restrict left, double 
   st[0] = ML + (ZL - ZL); st[1] = AL; st[2] = MR + (ZR - ZR); st[3] = AR;
 }
 
-static void split_12_2(const double *restrict in, double *restrict left, double *restrict right,
+HV__WIDE static void split_12_2(const double *restrict in, double *restrict left, double *restrict right,
                        double *restrict st) {
   double ML = INFINITY, AL = 0, ZL = 0, MR = INFINITY, AR = 0, ZR = 0;
   {
@@ -13007,7 +13009,7 @@ static void split_12_2(const double *restrict in, double *restrict left, double 
   st[0] = ML + (ZL - ZL); st[1] = AL; st[2] = MR + (ZR - ZR); st[3] = AR;
 }
 
-static void split_6_0(const double *restrict in, double *restrict left, double *restrict right,
+HV__WIDE static void split_6_0(const double *restrict in, double *restrict left, double *restrict right,
                        double *restrict st) {
   double ML = INFINITY, AL = 0, ZL = 0, MR = INFINITY, AR = 0, ZR = 0;
   {
@@ -13085,7 +13087,7 @@ static void split_6_0(const double *restrict in, double *restrict left, double *
   st[0] = ML + (ZL - ZL); st[1] = AL; st[2] = MR + (ZR - ZR); st[3] = AR;
 }
 
-static void split_6_1(const double *restrict in, double *restrict left, double *restrict right,
+HV__WIDE static void split_6_1(const double *restrict in, double *restrict left, double *restrict right,
                        double *restrict st) {
   double ML = INFINITY, AL = 0, ZL = 0, MR = INFINITY, AR = 0, ZR = 0;
   {
@@ -13163,7 +13165,7 @@ static void split_6_1(const double *restrict in, double *restrict left, double *
   st[0] = ML + (ZL - ZL); st[1] = AL; st[2] = MR + (ZR - ZR); st[3] = AR;
 }
 
-static void split_6_2(const double *restrict in, double *restrict left, double *restrict right,
+HV__WIDE static void split_6_2(const double *restrict in, double *restrict left, double *restrict right,
                        double *restrict st) {
   double ML = INFINITY, AL = 0, ZL = 0, MR = INFINITY, AR = 0, ZR = 0;
   {
@@ -13241,7 +13243,7 @@ static void split_6_2(const double *restrict in, double *restrict left, double *
   st[0] = ML + (ZL - ZL); st[1] = AL; st[2] = MR + (ZR - ZR); st[3] = AR;
 }
 
-static void split_6_3(const double *restrict in, double *restrict left, double *restrict right,
+HV__WIDE static void split_6_3(const double *restrict in, double *restrict left, double *restrict right,
                        double *restrict st) {
   double ML = INFINITY, AL = 0, ZL = 0, MR = INFINITY, AR = 0, ZR = 0;
   {
@@ -13313,7 +13315,7 @@ static void split_6_3(const double *restrict in, double *restrict left, double *
   st[0] = ML + (ZL - ZL); st[1] = AL; st[2] = MR + (ZR - ZR); st[3] = AR;
 }
 
-static void split_13_0(const double *restrict in, double *restrict left, double *restrict right,
+HV__WIDE static void split_13_0(const double *restrict in, double *restrict left, double *restrict right,
                        double *restrict st) {
   double ML = INFINITY, AL = 0, ZL = 0, MR = INFINITY, AR = 0, ZR = 0;
   {
@@ -14009,7 +14011,7 @@ static void split_13_0(const double *restrict in, double *restrict left, double 
   st[0] = ML + (ZL - ZL); st[1] = AL; st[2] = MR + (ZR - ZR); st[3] = AR;
 }
 
-static void split_13_1(const double *restrict in, double *restrict left, double *restrict right,
+HV__WIDE static void split_13_1(const double *restrict in, double *restrict left, double *restrict right,
                        double *restrict st) {
   double ML = INFINITY, AL = 0, ZL = 0, MR = INFINITY, AR = 0, ZR = 0;
   {
@@ -14705,7 +14707,7 @@ static void split_13_1(const double *restrict in, double *restrict left, double 
   st[0] = ML + (ZL - ZL); st[1] = AL; st[2] = MR + (ZR - ZR); st[3] = AR;
 }
 
-static void split_13_2(const double *restrict in, double *restrict left, double *restrict right,
+HV__WIDE static void split_13_2(const double *restrict in, double *restrict left, double *restrict right,
                        double *restrict st) {
   double ML = INFINITY, AL = 0, ZL = 0, MR = INFINITY, AR = 0, ZR = 0;
   {
@@ -15401,7 +15403,7 @@ static void split_13_2(const double *restrict in, double *restrict left, double 
   st[0] = ML + (ZL - ZL); st[1] = AL; st[2] = MR + (ZR - ZR); st[3] = AR;
 }
 
-static void split_13_3(const double *restrict in, double *restrict left, double *restrict right,
+HV__WIDE static void split_13_3(const double *restrict in, double *restrict left, double *restrict right,
                        double *restrict st) {
   double ML = INFINITY, AL = 0, ZL = 0, MR = INFINITY, AR = 0, ZR = 0;
   {
