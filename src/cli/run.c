@@ -56,13 +56,18 @@ static void note_worst(hv__cli_stats *S, int list, int file, const char *id, con
   memcpy(w->xyz, r->witness_xyz, sizeof w->xyz);
 }
 
-/* a mesh with its results, as .vtu or .msh by the name's extension (options.c
- * allows no other) */
+/* whether an output file is a .vtu: options.c allows one other extension per
+ * option (.msh, or .pos for --witnesses), of at least 4 characters */
+static int is_vtu(const char *path) {
+  size_t n = strlen(path);
+  return n >= 4 && !strcmp(path + n - 4, ".vtu");
+}
+
+/* a mesh with its results, as .vtu or .msh by the name's extension */
 static int write_mesh(const hv__cli_args *A, const char *path, const hv_mesh *m, const hv_result *r,
                       const unsigned char *keep, char *err, size_t errlen) {
-  size_t n = strlen(path);
-  return !strcmp(path + n - 4, ".vtu") ? hv_write_vtu(path, m, r, keep, err, errlen)
-                                       : hv_write_msh(path, m, r, keep, A->binary, err, errlen);
+  return is_vtu(path) ? hv_write_vtu(path, m, r, keep, err, errlen)
+                      : hv_write_msh(path, m, r, keep, A->binary, err, errlen);
 }
 
 /* --fix-reversed: the mesh with every reversed element renumbered to its
@@ -114,10 +119,7 @@ static int write_outputs(const hv__cli_args *A, const hv_context *ctx, const hv_
     if (!rc) rc = write_mesh(A, A->extract, m, all, keep, err, sizeof err);
     free(keep);
   }
-  if (!rc && A->witnesses) {
-    size_t n = strlen(A->witnesses);
-    rc = hv_write_witnesses(A->witnesses, !strcmp(A->witnesses + n - 4, ".pos"), m, all, err, sizeof err);
-  }
+  if (!rc && A->witnesses) rc = hv_write_witnesses(A->witnesses, !is_vtu(A->witnesses), m, all, err, sizeof err);
   if (!rc && A->fix) rc = write_fixed(A, ctx, m, all, nthreads, S, err, sizeof err);
   if (rc == HV_ENOMEM) fputs("hovalid: out of memory\n", stderr);
   else if (rc) fprintf(stderr, "hovalid: %s\n", err[0] ? err : hv_strerror(rc));
@@ -161,22 +163,21 @@ static int write_patch_outputs(const hv__cli_args *A, hv_workspace *ws, const hv
   hv_mesh cm;
   memset(&cm, 0, sizeof cm);
   err[0] = 0;
-#define IS_VTU(f) (strlen(f) >= 4 && !strcmp((f) + strlen(f) - 4, ".vtu"))
-  if ((A->output && !IS_VTU(A->output)) || (A->extract && !IS_VTU(A->extract)) || A->witnesses ||
-      (A->fix && !IS_VTU(A->fix)))
+  if ((A->output && !is_vtu(A->output)) || (A->extract && !is_vtu(A->extract)) || A->witnesses ||
+      (A->fix && !is_vtu(A->fix)))
     rc = hv_patches_mesh(nm->patch, nm->npatch, &cm);
   if (!rc && A->output)
-    rc = IS_VTU(A->output) ? hv_write_vtu_patches(A->output, nm->patch, nm->npatch, all, NULL, NULL, err, sizeof err)
+    rc = is_vtu(A->output) ? hv_write_vtu_patches(A->output, nm->patch, nm->npatch, all, NULL, NULL, err, sizeof err)
                            : hv_write_msh(A->output, &cm, all, NULL, A->binary, err, sizeof err);
   if (!rc && A->extract) {
     if (!(keep = malloc(tot ? tot : 1))) rc = HV_ENOMEM;
     for (g = 0; !rc && g < tot; g++) keep[g] = all[g].verdict == HV_INVALID || all[g].verdict == HV_UNDECIDED;
     if (!rc)
-      rc = IS_VTU(A->extract) ? hv_write_vtu_patches(A->extract, nm->patch, nm->npatch, all, keep, NULL, err, sizeof err)
+      rc = is_vtu(A->extract) ? hv_write_vtu_patches(A->extract, nm->patch, nm->npatch, all, keep, NULL, err, sizeof err)
                               : hv_write_msh(A->extract, &cm, all, keep, A->binary, err, sizeof err);
   }
   if (!rc && A->witnesses)
-    rc = hv_write_witnesses(A->witnesses, !IS_VTU(A->witnesses), &cm, all, err, sizeof err);
+    rc = hv_write_witnesses(A->witnesses, !is_vtu(A->witnesses), &cm, all, err, sizeof err);
   if (!rc && A->fix) {
     /* every reversed span mirrored; the patches holding one certified again
      * with directions 0 and 1 swapped (exactly the same numbers), and those
@@ -205,7 +206,7 @@ static int write_patch_outputs(const hv__cli_args *A, hv_workspace *ws, const hv
       }
       free(rt); free((void *)q.xyz); free((void *)q.weights);
     }
-    if (!rc && IS_VTU(A->fix)) rc = hv_write_vtu_patches(A->fix, nm->patch, nm->npatch, r2, NULL, mir, err, sizeof err);
+    if (!rc && is_vtu(A->fix)) rc = hv_write_vtu_patches(A->fix, nm->patch, nm->npatch, r2, NULL, mir, err, sizeof err);
     else if (!rc) { /* the corner cells mirrored as a mesh's would be */
       int perm[8], n = hv_mirror_perm(cm.gmsh_type[0], perm, 8), k;
       for (g = 0; g < tot && n > 0; g++)
@@ -217,7 +218,6 @@ static int write_patch_outputs(const hv__cli_args *A, hv_workspace *ws, const hv
       rc = hv_write_msh(A->fix, &cm, r2, NULL, A->binary, err, sizeof err);
     }
   }
-#undef IS_VTU
   free(keep); free(mir); free(r2);
   hv_mesh_free(&cm);
   if (rc == HV_ENOMEM) fputs("hovalid: out of memory\n", stderr);

@@ -304,43 +304,42 @@ static int patch_info(const hv_patch *P, int np, const unsigned char *keep, pinf
   return 0;
 }
 
-/* one pass over every kept span's net: what = 0 weights, 1 points */
+/* VTK's order of a span's points: ord[v] is the net's point (tensor order)
+ * at VTK point v of the cell; mirrored (mir 1), the cell has degrees 0 and 1
+ * swapped and at lattice point (i, j, k) the net's point (j, i, k) */
+static void vtk_order(int dim, const int *deg, int mir, int *ord) {
+  int dg[3] = {deg[mir ? 1 : 0], deg[mir ? 0 : 1], deg[2]}, m0 = deg[0] + 1, m1 = deg[1] + 1, i, j, k;
+  for (k = 0; k <= dg[2]; k++)
+    for (j = 0; j <= dg[1]; j++)
+      for (i = 0; i <= dg[0]; i++) {
+        int v = dim == 2 ? hv__vtk_quad_index(i, j, dg) : hv__vtk_hex_index(i, j, k, dg);
+        ord[v] = mir ? j + m0 * (i + m1 * k) : i + m0 * (j + m1 * k);
+      }
+}
+
+/* one pass over every kept span's net: what = 0 weights, 1 points.  The
+ * weights and the points are two DataArrays, so the extraction runs once
+ * per pass and patch: memory stays one patch's nets, not the whole mesh's. */
 static int put_nets(b64_t *b, const hv_patch *P, int np, const pinfo_t *pi, const unsigned char *keep,
                     const unsigned char *mirror, int what) {
   int i;
   for (i = 0; i < np; i++) {
     size_t s, nd = pi[i].nspan * (size_t)pi[i].ncp * 4;
     double *net = malloc(sizeof(double) * (nd ? nd : 1));
-    int rc;
+    int rc, v, ord[2][125]; /* degrees <= 4: at most 5^3 points */
     if (!net) return HV_ENOMEM;
     if ((rc = hv__patch_nets(&P[i], net))) { free(net); return rc; }
+    vtk_order(P[i].dim, pi[i].deg, 0, ord[0]);
+    vtk_order(P[i].dim, pi[i].deg, 1, ord[1]);
     for (s = 0; s < pi[i].nspan; s++) {
       size_t g = pi[i].first + s;
       const double *q = net + s * (size_t)pi[i].ncp * 4;
-      int mir = mirror && mirror[g], m0 = pi[i].deg[0] + 1, m1 = pi[i].deg[1] + 1;
+      const int *o = ord[mirror && mirror[g]];
       if (keep && !keep[g]) continue;
-      /* points in VTK's order: VTK point v is lattice point (i, j, k) of the
-       * cell; a mirrored span's cell (degrees 0 and 1 swapped) has at (i, j, k)
-       * the net's point (j, i, k) */
-      {
-        int dg[3] = {mir ? pi[i].deg[1] : pi[i].deg[0], mir ? pi[i].deg[0] : pi[i].deg[1], pi[i].deg[2]};
-        int ncp = pi[i].ncp, v, ii, jj, kk;
-        int *ord = malloc(sizeof(int) * (size_t)ncp);
-        if (!ord) { free(net); return HV_ENOMEM; }
-        for (kk = 0; kk <= dg[2]; kk++)
-          for (jj = 0; jj <= dg[1]; jj++)
-            for (ii = 0; ii <= dg[0]; ii++) {
-              int cell = ii + (dg[0] + 1) * (jj + (dg[1] + 1) * kk); /* the cell's lattice, tensor order */
-              int src = mir ? jj + m0 * (ii + m1 * kk) : cell;      /* the net's point */
-              v = P[i].dim == 2 ? hv__vtk_quad_index(ii, jj, dg) : hv__vtk_hex_index(ii, jj, kk, dg);
-              ord[v] = src;
-            }
-        for (v = 0; v < ncp; v++) {
-          const double *x = q + 4 * (size_t)ord[v];
-          if (what == 0) b64_put(b, &x[3], 8);
-          else b64_put(b, x, 24);
-        }
-        free(ord);
+      for (v = 0; v < pi[i].ncp; v++) {
+        const double *x = q + 4 * (size_t)o[v];
+        if (what == 0) b64_put(b, &x[3], 8);
+        else b64_put(b, x, 24);
       }
     }
     free(net);
