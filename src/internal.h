@@ -441,6 +441,10 @@ int hv__read_medit_buf(const char *path, char *buf, size_t len, hv_mesh *m, char
 /* io/load.c: a reader's message "path:line: message" ("path: message" when
  * line <= 0) into err (nothing when err is NULL or errlen 0) */
 void hv__vmsg(char *err, size_t errlen, const char *path, long line, const char *fmt, va_list ap);
+/* io/load.c: a reader's error state keeps its first error (later ones are its
+ * consequences): when *rc is 0, the message as hv__vmsg and *rc = code;
+ * returns *rc either way */
+int hv__vfail(int *rc, int code, char *err, size_t errlen, const char *path, long line, const char *fmt, va_list ap);
 /* ask for transparent huge pages on a large fresh buffer (advice only) */
 void hv__hint_huge(void *p, size_t n);
 

@@ -152,13 +152,10 @@ typedef struct {
 } rd;
 
 static int fail(rd *r, int code, const char *fmt, ...) {
-  if (r->err && r->errlen) {
-    int k = snprintf(r->err, r->errlen, "%s: ", r->path);
-    va_list ap;
-    va_start(ap, fmt);
-    if (k >= 0 && (size_t)k < r->errlen) vsnprintf(r->err + k, r->errlen - (size_t)k, fmt, ap);
-    va_end(ap);
-  }
+  va_list ap;
+  va_start(ap, fmt);
+  hv__vmsg(r->err, r->errlen, r->path, 0, fmt, ap);
+  va_end(ap);
   return code;
 }
 static int libfail(rd *r, const char *where) {

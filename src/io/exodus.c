@@ -199,15 +199,11 @@ typedef struct {
 } xr_t;
 
 static int xfail(xr_t *r, int rc, const char *fmt, ...) {
-  if (r->rc) return r->rc;
-  if (r->err && r->errlen) {
-    va_list ap;
-    int n = snprintf(r->err, r->errlen, "%s: ", r->path);
-    va_start(ap, fmt);
-    if (n >= 0 && (size_t)n < r->errlen) vsnprintf(r->err + n, r->errlen - (size_t)n, fmt, ap);
-    va_end(ap);
-  }
-  return r->rc = rc;
+  va_list ap;
+  va_start(ap, fmt);
+  hv__vfail(&r->rc, rc, r->err, r->errlen, r->path, 0, fmt, ap);
+  va_end(ap);
+  return r->rc;
 }
 
 /* A topology name, as the file gives it: base (letters, '_'), then digits.

@@ -139,3 +139,9 @@ void hv__vmsg(char *err, size_t errlen, const char *path, long line, const char 
   n = line > 0 ? snprintf(err, errlen, "%s:%ld: ", path, line) : snprintf(err, errlen, "%s: ", path);
   if (n >= 0 && (size_t)n < errlen) vsnprintf(err + n, errlen - (size_t)n, fmt, ap);
 }
+
+int hv__vfail(int *rc, int code, char *err, size_t errlen, const char *path, long line, const char *fmt, va_list ap) {
+  if (*rc) return *rc;
+  hv__vmsg(err, errlen, path, line, fmt, ap);
+  return *rc = code;
+}

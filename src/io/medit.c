@@ -213,9 +213,7 @@ typedef struct {
 } rd_t;
 
 static int vfail(rd_t *r, int code, long line, const char *fmt, va_list ap) {
-  if (r->rc) return r->rc;
-  hv__vmsg(r->err, r->errlen, r->path, line, fmt, ap);
-  return r->rc = code;
+  return hv__vfail(&r->rc, code, r->err, r->errlen, r->path, line, fmt, ap);
 }
 /* a format error at a line (0: none, binary files) */
 static int lfail(rd_t *r, long line, const char *fmt, ...) {

@@ -64,9 +64,7 @@ typedef struct {
 } lx_t;
 
 static int vfail(lx_t *r, int code, long line, const char *fmt, va_list ap) {
-  if (r->rc) return r->rc;
-  hv__vmsg(r->err, r->errlen, r->path, line, fmt, ap);
-  return r->rc = code;
+  return hv__vfail(&r->rc, code, r->err, r->errlen, r->path, line, fmt, ap);
 }
 /* a format error at a line (0: none) */
 static int lfail(lx_t *r, long line, const char *fmt, ...) {

@@ -53,12 +53,7 @@ typedef struct {
 } mr_t;
 
 static int vfail(mr_t *r, long line, const char *fmt, va_list ap) {
-  if (r->rc) return r->rc;
-  if (r->err && r->errlen) {
-    int n = line > 0 ? snprintf(r->err, r->errlen, "%s:%ld: ", r->path, line) : snprintf(r->err, r->errlen, "%s: ", r->path);
-    if (n >= 0 && (size_t)n < r->errlen) vsnprintf(r->err + n, r->errlen - (size_t)n, fmt, ap);
-  }
-  return r->rc = HV_EFORMAT;
+  return hv__vfail(&r->rc, HV_EFORMAT, r->err, r->errlen, r->path, line, fmt, ap);
 }
 
 /* an error at the last token read */
@@ -666,7 +661,12 @@ static int read_topology(mr_t *r, hv_nurbs_mesh *m, const topo_t *T) {
   et.mask = cap - 1;
   for (i = 0; i < (long)cap; i++) et.slot[i] = -1;
   /* edges: knot vector, vertices, no pair twice; their interiors (all of
-   * them unless the mesh is NC-patch, where masters have none) */
+   * them unless the mesh is NC-patch, where masters have none).  A conforming
+   * mesh numbers its edges in file order: MFEM's LoadPatchTopo keeps the
+   * 'edges' rows as edge_vertex, and GetVertexToVertexTable pushes them in
+   * that order into the DSTable whose insertion index is the edge number (a
+   * repeated pair would get the earlier number: refused here).  NC-patch
+   * meshes number them otherwise: checked below. */
   off = T->nv;
   for (i = 0; i < nedge; i++) {
     const edge_t *e = &T->edges[i];

@@ -32,15 +32,10 @@ typedef struct {
 } rd_t;
 
 static int fail(rd_t *r, const char *fmt, ...) {
-  if (r->rc) return r->rc; /* keep the first error */
-  if (r->err && r->errlen) {
-    va_list ap;
-    int n = snprintf(r->err, r->errlen, "%s:%ld: ", r->path, r->line);
-    va_start(ap, fmt);
-    if (n >= 0 && (size_t)n < r->errlen) vsnprintf(r->err + n, r->errlen - (size_t)n, fmt, ap);
-    va_end(ap);
-  }
-  r->rc = HV_EFORMAT;
+  va_list ap;
+  va_start(ap, fmt);
+  hv__vfail(&r->rc, HV_EFORMAT, r->err, r->errlen, r->path, r->line, fmt, ap);
+  va_end(ap);
   return r->rc;
 }
 /* HV_ENOMEM, with the place in the file (the CLI prints the message) */

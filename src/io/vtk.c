@@ -42,15 +42,12 @@ static long line_of(const vr_t *r, const char *at) {
 }
 
 static int vfail(vr_t *r, const char *at, const char *fmt, ...) {
-  if (r->rc) return r->rc;
-  if (r->err && r->errlen) {
-    va_list ap;
-    int n = snprintf(r->err, r->errlen, "%s:%ld: ", r->path, at ? line_of(r, at) : 1L);
-    va_start(ap, fmt);
-    if (n >= 0 && (size_t)n < r->errlen) vsnprintf(r->err + n, r->errlen - (size_t)n, fmt, ap);
-    va_end(ap);
-  }
-  return r->rc = HV_EFORMAT;
+  va_list ap;
+  if (r->rc) return r->rc; /* line_of() only for the first error */
+  va_start(ap, fmt);
+  hv__vfail(&r->rc, HV_EFORMAT, r->err, r->errlen, r->path, at ? line_of(r, at) : 1L, fmt, ap);
+  va_end(ap);
+  return r->rc;
 }
 
 static int is_ws(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
