@@ -69,6 +69,12 @@ for f in tests/data/msh40/*-v41.msh; do
        [ "$(wc -l < "$T/t40.csv")" -gt 5 ]; then ok; else ko "$g: verdicts differ from $f's or between -j 1 and -j 2"; fi
   done
 done
+# MSH 4.1 binary of data size 4 (tools/msh41_z4.py from the Gmsh file): the same
+# rows, bit for bit, on 1 and 2 threads
+"$HV" -j 1 --elements="$T/z8.csv" tests/data/box-tet10-v41-bin.msh > /dev/null
+"$HV" -j 2 --elements="$T/z4.csv" tests/data/box-tet10-v41-bin-z4.msh > /dev/null
+if head -2 tests/data/box-tet10-v41-bin-z4.msh | grep -q '^4.1 1 4$' && cmp -s "$T/z8.csv" "$T/z4.csv" &&
+   [ "$(wc -l < "$T/z4.csv")" -gt 100 ]; then ok; else ko "box-tet10-v41-bin-z4.msh: rows differ from box-tet10-v41-bin.msh's"; fi
 # MSH 1 and MSH 3: refused, saying which versions are read and how to convert
 printf '$NOD\n1\n1 0 0 0\n$ENDNOD\n$ELM\n0\n$ENDELM\n' > "$T/v1.msh"
 printf '$MeshFormat\n3 0 8\n$EndMeshFormat\n' > "$T/v3.msh"

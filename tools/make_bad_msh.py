@@ -34,8 +34,15 @@ class Bin:
         return struct.pack(self.o + "%dd" % len(v), *v)
 
 
+class Bin4(Bin):
+    """MSH 4.1 of data size 4 (a 32-bit writer's size_t): 4-byte counts and tags"""
+
+    def u64(self, *v):
+        return struct.pack(self.o + "%dI" % len(v), *v)
+
+
 def head41(b, binary=1):
-    s = b"$MeshFormat\n4.1 %d 8\n" % binary
+    s = b"$MeshFormat\n4.1 %d %d\n" % (binary, 4 if isinstance(b, Bin4) else 8)
     if binary:
         s += b.i32(1) + b"\n"
     return s + b"$EndMeshFormat\n"
@@ -137,6 +144,12 @@ def cases():
                                   (3, 1, 0, [2, 3, 4] + [5] * 512, xyz[3:], M64)], nn=4) + tet_elems41(le),
         "node blocks hold more nodes than the 4 announced", 6)
     bad("v41b-nodes-huge.msh", tet41(le, {"nn": 10**12}), "nodes: 1000000000000 announced, but the", 6)
+    # data size 4: counts of 4 bytes, checked the same way; data sizes other than 8 and 4 refused
+    z4 = Bin4("<")
+    bad("v41z4-nodes-huge.msh", tet41(z4, {"nn": 2**32 - 1}), "nodes: 4294967295 announced, but the", 6)
+    bad("v41z4-elems-short.msh", tet41(z4, elems_kw={"ne": 1})[:-22], "elements in the block: 1 announced, but", 9)
+    bad("v41-data-size-16.msh", b"$MeshFormat\n4.1 1 16\n" + le.i32(1) + b"\n$EndMeshFormat\n",
+        "data size must be 8 or 4, not 16", 2)
     bad("v41b-nodes-max.msh", tet41(le, {"nn": M64}), "nodes: 18446744073709551615 announced", 6)
     bad("v41b-node-blocks-max.msh",
         head41(le) + b"$Nodes\n" + le.u64(M64, 4, 1, 4) + le.i32(3, 1, 0) + le.u64(4, 1, 2, 3, 4) + le.f64(*xyz)

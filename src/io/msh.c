@@ -25,6 +25,7 @@ typedef struct {
   size_t len, pos;
   long line;
   int binary, swap, version; /* version: 22, 40 or 41 */
+  int zs;          /* bytes of a size_t field: the data size, 8 (4 in some 4.1 files) */
   size_t seg;      /* lines per segment of the parallel ASCII path; 0: token parser only */
   int nfast;       /* sections read by that path */
   char *err; size_t errlen;
@@ -241,6 +242,10 @@ static int get_size(rd_t *r, size_t *v, const char *what) {
     if (x < 0) return fail(r, "%s must not be negative (%d)", what, (int)x);
     *v = (size_t)x; return 0;
   }
+  if (r->zs == 4) {
+    uint32_t x; if (bin_take(r, &x, 4, what)) return r->rc;
+    *v = x; return 0;
+  }
   uint64_t x; if (bin_take(r, &x, 8, what)) return r->rc;
   if (x > SIZE_MAX) return fail(r, "%s too large (%llu)", what, (unsigned long long)x);
   *v = (size_t)x; return 0;
@@ -256,6 +261,10 @@ static inline int32_t ld_i32(const char *p, int swap) {
   uint32_t x;
   memcpy(&x, p, 4);
   return (int32_t)(swap ? __builtin_bswap32(x) : x);
+}
+/* a size_t field of zs (8 or 4) bytes */
+static inline uint64_t ld_uz(const char *p, int zs, int swap) {
+  return zs == 8 ? ld_u64(p, swap) : (uint64_t)(uint32_t)ld_i32(p, swap);
 }
 static inline double ld_f64(const char *p, int swap) {
   uint64_t x = ld_u64(p, swap);
@@ -779,7 +788,13 @@ static int read_format(rd_t *r) {
                    " gmsh FILE -save -format msh41)", v);
   if (read_i64(r, &ft, "the file type") || read_i64(r, &ds, "the data size")) return r->rc;
   if (ft != 0 && ft != 1) return fail(r, "file type must be 0 (ASCII) or 1 (binary), not %lld", ft);
-  if (ds != 8) return fail(r, "data size must be 8, not %lld", ds);
+  /* the data size: sizeof(double) in 2.2, sizeof(size_t) of the writer in 4.1
+   * (4 from 32-bit writers: PETSc's gmsh-3d-binary-32.msh; Gmsh itself reads
+   * only its own machine's size_t; 4.0 files: 8 only); it matters in binary
+   * files only */
+  if (ds != 8 && !(ds == 4 && r->version == 41))
+    return fail(r, "data size must be 8%s, not %lld", r->version == 41 ? " or 4" : "", ds);
+  r->zs = (int)ds;
   r->binary = (int)ft;
   if (r->binary) {
     end_line(r);
@@ -801,7 +816,8 @@ static int read_entities_bin(rd_t *r) {
   /* 4.1 gives a point entity its coordinates, 4.0 a bounding box like the others */
   size_t pbox = r->version == 41 ? 3 : 6;
   /* the fewest bytes of an entity: tag, bounding box, 0 physical tags (and 0 bounding entities) */
-  for (d = 0; d < 4; d++) if (need(r, cnt[d], d ? 4 + 48 + 8 + 8 : 4 + 8 * pbox + 8, "entities")) return r->rc;
+  size_t z = (size_t)r->zs;
+  for (d = 0; d < 4; d++) if (need(r, cnt[d], d ? 4 + 48 + 2 * z : 4 + 8 * pbox + z, "entities")) return r->rc;
   for (d = 0; d < 4; d++)
     for (i = 0; i < cnt[d]; i++) {
       long long tag; double x;
@@ -837,19 +853,19 @@ static int grow_nodes(rd_t *r, build_t *b, size_t n) {
  * z and npar parametric coordinates, into nodes first.. */
 static int bin_nodes41(rd_t *r, build_t *b, size_t first, size_t cnt, int npar) {
   hv_mesh *m = b->m;
-  size_t rec = 8 * (3 + (size_t)npar);
+  size_t rec = 8 * (3 + (size_t)npar), z = (size_t)r->zs;
   long long j, n = (long long)cnt;
-  if (need(r, cnt, 8 + rec, "nodes in the block")) return r->rc;
-  const char *tg = r->buf + r->pos, *xs = tg + 8 * cnt;
-  int sw = r->swap;
+  if (need(r, cnt, z + rec, "nodes in the block")) return r->rc;
+  const char *tg = r->buf + r->pos, *xs = tg + z * cnt;
+  int sw = r->swap, zs = r->zs;
 #pragma omp parallel for schedule(static) if (n > HV__BIN_PAR)
   for (j = 0; j < n; j++) {
     const char *p = xs + rec * (size_t)j;
     double *x = m->xyz + 3 * (first + (size_t)j);
-    b->ntag[first + (size_t)j] = (size_t)ld_u64(tg + 8 * (size_t)j, sw);
+    b->ntag[first + (size_t)j] = (size_t)ld_uz(tg + z * (size_t)j, zs, sw);
     x[0] = ld_f64(p, sw); x[1] = ld_f64(p + 8, sw); x[2] = ld_f64(p + 16, sw);
   }
-  r->pos += cnt * (8 + rec);
+  r->pos += cnt * (z + rec);
   return 0;
 }
 
@@ -958,11 +974,12 @@ static int read_nodes(rd_t *r, build_t *b) {
 }
 
 /* a binary element block after its header: cnt elements of the Gmsh type
- * (4.1: 8-byte tag and node tags; 2.2: 4-byte number, ntags tags, node
- * numbers; 4.0: 4-byte tag and node tags, i.e. 2.2's with ntags 0) */
+ * (4.1: tag and node tags of the data size, 8 or 4 bytes; 2.2: 4-byte
+ * number, ntags tags, node numbers; 4.0: 4-byte tag and node tags, i.e.
+ * 2.2's with ntags 0) */
 static int bin_elements(rd_t *r, build_t *b, long long type, size_t cnt, size_t ntags) {
   hv_mesh *m = b->m;
-  int nn, sw = r->swap, v41 = r->version == 41;
+  int nn, sw = r->swap, v41 = r->version == 41, zs = r->zs;
   size_t per, base, e0 = m->nelem, nc;
   long long j, n = (long long)cnt, bad = n;
   if (!cnt) return 0;
@@ -972,7 +989,7 @@ static int bin_elements(rd_t *r, build_t *b, long long type, size_t cnt, size_t 
     else if (get_int(r, &tag, "an element number")) return r->rc;
     return fail(r, "unknown element type %lld (element %lld)", type, tag);
   }
-  if (v41) per = 8 * (1 + (size_t)nn);
+  if (v41) per = (size_t)r->zs * (1 + (size_t)nn);
   else if (hv__add_ovf(ntags, 1 + (size_t)nn, &per) || hv__mul_ovf(per, 4, &per)) per = SIZE_MAX;
   if (need(r, cnt, per, "elements in the block")) return r->rc;
   nc = cnt * (size_t)nn; /* no overflow: cnt * per fits */
@@ -986,8 +1003,8 @@ static int bin_elements(rd_t *r, build_t *b, long long type, size_t cnt, size_t 
     size_t e = e0 + (size_t)j, *cn = m->conn + base + (size_t)j * (size_t)nn;
     int k;
     if (v41) {
-      m->tag[e] = (int64_t)ld_u64(p, sw);
-      for (k = 0; k < nn; k++) cn[k] = (size_t)ld_u64(p + 8 + 8 * (size_t)k, sw);
+      m->tag[e] = (int64_t)ld_uz(p, zs, sw);
+      for (k = 0; k < nn; k++) cn[k] = (size_t)ld_uz(p + zs + zs * (size_t)k, zs, sw);
     } else {
       const char *q = p + 4 * (1 + ntags);
       m->tag[e] = ld_i32(p, sw);
