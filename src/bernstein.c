@@ -98,23 +98,46 @@ double hv__space_multinom(const hv_context *ctx, const hv__space *sp, int flat) 
 
 int hv__prod_build(const hv_context *ctx, const hv__space *a, const hv__space *b,
                    const hv__space *c, hv__prod *p) {
-  int i, j, f, k;
+  /* Degrees add factor by factor, so the product's flat index is the sum over
+   * the factors of (local rank of a_f + b_f) * stride_f: one small table per
+   * factor (local a x local b -> local c, -1 outside c), then the pairs from
+   * the tables (a hex125's rational plan has 10^6 pairs: no per-pair decoding) */
+  int *tab[HV__MAXF] = {NULL}, nbf[HV__MAXF], i, j, f, k, rc = 0;
   p->na = a->n; p->nb = b->n;
   p->out = malloc(sizeof(int) * (size_t)a->n * (size_t)b->n);
   if (!p->out) return HV_ENOMEM;
-  for (i = 0; i < a->n; i++) {
-    int ai[HV__MAXF][4];
-    hv__space_alpha(ctx, a, i, ai);
-    for (j = 0; j < b->n; j++) {
-      int bj[HV__MAXF][4], s[HV__MAXF][4];
-      hv__space_alpha(ctx, b, j, bj);
-      for (f = 0; f < c->nf; f++) for (k = 0; k < 4; k++) s[f][k] = ai[f][k] + bj[f][k];
-      int r = hv__space_rank(ctx, c, s);
-      if (r < 0) return HV_EINVAL;
+  for (f = 0; f < c->nf && !rc; f++) {
+    const hv__simplex *sa = &ctx->simp[a->fdim[f]][a->fdeg[f]], *sb = &ctx->simp[b->fdim[f]][b->fdeg[f]],
+                      *sc = &ctx->simp[c->fdim[f]][c->fdeg[f]];
+    nbf[f] = sb->n;
+    if (!(tab[f] = malloc(sizeof(int) * (size_t)sa->n * (size_t)sb->n))) { rc = HV_ENOMEM; break; }
+    for (i = 0; i < sa->n; i++)
+      for (j = 0; j < sb->n; j++) {
+        int key = 0, sum = 0, ok = sc->m == sa->m && sc->m == sb->m;
+        for (k = 1; k <= sc->m && ok; k++) {
+          int s = sa->alpha[4 * i + k] + sb->alpha[4 * j + k];
+          ok = s <= sc->d;
+          key += s * ipow(sc->d + 1, k - 1); sum += s;
+        }
+        ok = ok && sum <= sc->d && sa->alpha[4 * i] + sb->alpha[4 * j] == sc->d - sum;
+        tab[f][i * sb->n + j] = ok ? sc->rank[key] : -1;
+      }
+  }
+  for (i = 0; i < a->n && !rc; i++) {
+    int la[HV__MAXF];
+    for (f = 0; f < c->nf; f++) la[f] = (i / a->stride[f]) % ctx->simp[a->fdim[f]][a->fdeg[f]].n;
+    for (j = 0; j < b->n && !rc; j++) {
+      int r = 0;
+      for (f = 0; f < c->nf; f++) {
+        int t = tab[f][la[f] * nbf[f] + (j / b->stride[f]) % nbf[f]];
+        if (t < 0) { rc = HV_EINVAL; break; }
+        r += t * c->stride[f];
+      }
       p->out[i * b->n + j] = r;
     }
   }
-  return 0;
+  for (f = 0; f < HV__MAXF; f++) free(tab[f]);
+  return rc;
 }
 
 int hv__lines_build(const hv_context *ctx, const hv__space *sp, int f, int vi, int vj,

@@ -65,6 +65,44 @@ static void test_product_rule(void **s) {
   }
 }
 
+/* hv__prod_build's per-factor tables give, for every pair of every plan's
+ * products, the rank of the summed multi-index decoded pair by pair */
+static void check_prod(const hv__space *A, const hv__space *B, const hv__space *C, const hv__prod *p) {
+  int i, j, f, k;
+  assert_int_equal(p->na, A->n);
+  assert_int_equal(p->nb, B->n);
+  for (i = 0; i < A->n; i++) {
+    int a[HV__MAXF][4];
+    hv__space_alpha(ctx, A, i, a);
+    for (j = 0; j < B->n; j++) {
+      int b[HV__MAXF][4];
+      hv__space_alpha(ctx, B, j, b);
+      for (f = 0; f < C->nf; f++) for (k = 0; k < 4; k++) b[f][k] += a[f][k];
+      if (p->out[i * B->n + j] != hv__space_rank(ctx, C, b)) fail_msg("pair %d %d", i, j);
+    }
+  }
+}
+
+static void test_product_tables(void **s) {
+  int ip, n = 0;
+  (void)s;
+  for (ip = 0; ip < ctx->nplan; ip++) {
+    const hv__plan *pl = &ctx->plan[ip];
+    if (pl->k == 2) check_prod(&pl->dsp[0], &pl->dsp[1], &pl->jsp, &pl->p01);
+    if (pl->k == 3) {
+      check_prod(&pl->dsp[1], &pl->dsp[2], &pl->s12sp, &pl->p12);
+      check_prod(&pl->dsp[0], &pl->s12sp, &pl->jsp, &pl->p0);
+    }
+    if (pl->k == 4) {
+      check_prod(&pl->dsp[0], &pl->dsp[1], &pl->s12sp, &pl->p01);
+      check_prod(&pl->dsp[2], &pl->dsp[3], &pl->s23sp, &pl->p23);
+      check_prod(&pl->s12sp, &pl->s23sp, &pl->jsp, &pl->p0);
+    }
+    n++;
+  }
+  assert_true(n > 50);
+}
+
 /* exact value of an integer Bernstein net at rational barycentric coordinates */
 static void eval_q(const hv__space *sp, mpz_t *c, mpq_t lam[HV__MAXF][4], mpq_t out) {
   mpq_t term, pw;
@@ -204,6 +242,7 @@ int main(void) {
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(test_partition_of_unity),
     cmocka_unit_test(test_product_rule),
+    cmocka_unit_test(test_product_tables),
     cmocka_unit_test(test_split_exact),
     cmocka_unit_test(test_corners),
     cmocka_unit_test(test_split_kernels),
