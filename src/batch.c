@@ -89,7 +89,7 @@ static void gather(const hv_mesh *m, const hv__plan *pl, long long e, double *xy
 
 static int certify1(hv_workspace *ws, const hv__plan *pl, const hv_mesh *m, long long e,
                     const hv_options *opt, hv_result *r) {
-  double xyz[64 * 3], w[64];
+  double xyz[HV__MAXNODES * 3], w[HV__MAXNODES];
   if (!pl) { /* hv_mesh_skip_reason() says why */
     memset(r, 0, sizeof *r);
     r->verdict = HV_SKIPPED; r->status = HV_ST_UNSUPPORTED;

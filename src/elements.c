@@ -49,16 +49,16 @@ int hv_type_nnodes(const hv_elemtype *t) {
 }
 
 const char *hv_type_name(const hv_elemtype *t) {
-  static const char *full[7][5] = {
-    {"?", "?", "?", "?", "?"},
-    {"?", "tri3", "tri6", "tri10", "tri15"},
-    {"?", "quad4", "quad9", "quad16", "?"},
-    {"?", "tet4", "tet10", "tet20", "tet35"},
-    {"?", "hex8", "hex27", "hex64", "?"},
-    {"?", "prism6", "prism18", "?", "?"},
-    {"?", "pyr5", "pyr14", "pyr30", "pyr55"}};
+  static const char *full[7][6] = {
+    {"?", "?", "?", "?", "?", "?"},
+    {"?", "tri3", "tri6", "tri10", "tri15", "tri21"},
+    {"?", "quad4", "quad9", "quad16", "quad25", "quad36"},
+    {"?", "tet4", "tet10", "tet20", "tet35", "tet56"},
+    {"?", "hex8", "hex27", "hex64", "hex125", "?"},
+    {"?", "prism6", "prism18", "?", "?", "?"},
+    {"?", "pyr5", "pyr14", "pyr30", "pyr55", "?"}};
   static const char *ser[7] = {"?", "?", "quad8", "?", "hex20", "prism15", "pyr13"};
-  if (!t || t->shape < 1 || t->shape > 6 || t->order < 1 || t->order > 4) return "?";
+  if (!t || t->shape < 1 || t->shape > 6 || t->order < 1 || t->order > 5) return "?";
   if (t->basis == HV_SERENDIPITY) return t->order == 2 ? ser[t->shape] : "?";
   return full[t->shape][t->order];
 }

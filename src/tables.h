@@ -25,6 +25,8 @@ typedef struct {
 } hv__gmsh_type;
 
 #define HV__NGMSH 141 /* Gmsh type numbers are below this */
+#define HV__MAXNODES 125 /* nodes (and ncp) of the largest supported type, hex125: callers
+                            size node buffers by it (tools/gen_tables.py asserts it) */
 extern const hv__gmsh_type hv__gmsh_types[];
 extern const int hv__gmsh_ntypes;
 

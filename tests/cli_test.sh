@@ -29,6 +29,11 @@ while read -r f v i s; do
   case "$f" in "#"*|"") continue;; esac
   check_counts "tests/data/$f" "$v" "$i" "$s"
 done < tests/data/expected.txt
+# the orders of issue 9 (tri21, quad25, quad36, tet56, hex125): tools/make_order5_testdata.py
+while read -r f v i s; do
+  case "$f" in "#"*|"") continue;; esac
+  check_counts "tests/data/order5/$f" "$v" "$i" "$s"
+done < tests/data/order5/expected.txt
 
 REAL=../shared/data/real
 if [ -d "$REAL" ]; then
@@ -254,7 +259,8 @@ if command -v python3 > /dev/null; then
 else
   echo "note: python3 not found, MFEM timing and memory checks skipped"
 fi
-for f in tests/data/box-tet10-perturbed.msh tests/data/disk-tri10-perturbed.msh tests/data/cube-hex27-perturbed.msh; do
+for f in tests/data/box-tet10-perturbed.msh tests/data/disk-tri10-perturbed.msh tests/data/cube-hex27-perturbed.msh \
+         tests/data/order5/*.msh; do
   "$HV" -j 1 --elements="$T/a.csv" "$f" > /dev/null
   "$HV" -j 2 --elements="$T/b.csv" "$f" > /dev/null
   if cmp -s "$T/a.csv" "$T/b.csv"; then ok; else ko "$f: CSV differs between -j 1 and -j 2"; fi
@@ -461,15 +467,17 @@ for tab in tests/data/bad/*_errors.txt; do
   done < "$tab"
 done
 
-# Gmsh types of more than 128 nodes (hexahedra of 125, 216, 1000) beside tets:
-# read, skipped and counted by type (tools/make_bad_msh.py): file valid skipped n1000
-for spec in "sk-v22-big-types.msh 1 3 1" "sk-v22b-big-types.msh 1 2 1" "sk-v41b-big-types.msh 2 3 2" \
-            "sk-v41b-big-types-be.msh 2 3 2"; do
+# Gmsh types of more than 128 nodes (hexahedra of 216, 1000) beside tets and a
+# hex125: read, skipped and counted by type (tools/make_bad_msh.py); the hex125
+# (the first 125 nodes of a 1000-node hex's list) is certified, tangled:
+# file valid skipped n1000
+for spec in "sk-v22-big-types.msh 1 2 1" "sk-v22b-big-types.msh 1 1 1" "sk-v41b-big-types.msh 2 2 2" \
+            "sk-v41b-big-types-be.msh 2 2 2"; do
   set -- $spec
-  check_counts "tests/data/bad/$1" "$2" 0 "$3"
+  check_counts "tests/data/bad/$1" "$2" 1 "$3"
   "$HV" --json "tests/data/bad/$1" > "$T/sk.json"
   if grep -q "\"98\": {\"name\": \"Hexahedron 1000\", \"lower_dimension\": 0, \"unsupported\": $4," "$T/sk.json" &&
-     grep -q '"93": {"name": "Hexahedron 125", "lower_dimension": 0, "unsupported": 1,' "$T/sk.json"; then ok
+     ! grep -q '"93": {"name": "Hexahedron 125"' "$T/sk.json"; then ok
   else ko "$1: skipped_types $(grep -o '"skipped_types": {[^]]*' "$T/sk.json" | head -c 300)"; fi
 done
 

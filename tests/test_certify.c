@@ -72,7 +72,7 @@ static void test_float_vs_exact(void **s) {
   (void)s;
   for (i = 0; i < 10000; i++) {
     const hv_elemtype *t = &types[i % 12];
-    double x[64 * 3];
+    double x[HV__MAXNODES * 3];
     if (t->shape == HV_HEX && t->order == 2 && i % 5) continue; /* keep the run short */
     /* noise from tiny to element-breaking, so that every verdict occurs */
     double eps = ldexp(1.0, -(int)(rng_u64() % 12)) * 0.4;
@@ -125,7 +125,7 @@ static void test_invariances(void **s) {
   for (ti = 0; ti < NALL; ti++) {
     const hv_elemtype *t = &ALL_TYPES[ti];
     for (rep = 0; rep < 6; rep++) {
-      double x[64 * 3], y[64 * 3], off[3] = {0, 0, 0};
+      double x[HV__MAXNODES * 3], y[HV__MAXNODES * 3], off[3] = {0, 0, 0};
       make_element(t, rep < 3 ? 0.02 : 0.25, x);
       hv_result r0 = run(t, x, NULL, HV_EXACT_AUTO);
       /* scaling by powers of two: the same verdict, bounds scaled exactly */
@@ -147,7 +147,7 @@ static void test_invariances(void **s) {
       if (r0.verdict == HV_VALID && r0.jmin_lower > 1e-3) assert_int_equal(r3.verdict, HV_VALID);
     }
     /* mirror image of a straight element: valid <-> invalid, reversed */
-    double x[64 * 3], y[64 * 3], off[3] = {0, 0, 0};
+    double x[HV__MAXNODES * 3], y[HV__MAXNODES * 3], off[3] = {0, 0, 0};
     make_element(t, 0, x);
     assert_int_equal(run(t, x, NULL, HV_EXACT_AUTO).verdict, HV_VALID);
     transform(t, x, y, off, 0, 1);
@@ -184,7 +184,7 @@ static void test_symmetries(void **s) {
   (void)s;
   for (ti = 0; ti < NALL; ti++) {
     const hv_elemtype *t = &ALL_TYPES[ti];
-    int nn = hv_type_nnodes(t), n = hv_shape_dim(t->shape), i, j, c, map[64];
+    int nn = hv_type_nnodes(t), n = hv_shape_dim(t->shape), i, j, c, map[HV__MAXNODES];
     for (j = 0; j < nn; j++) {
       int a[3], b[3], q[3];
       hv_type_node_lattice(t, j, a);
@@ -197,7 +197,7 @@ static void test_symmetries(void **s) {
       assert_true(map[j] >= 0);
     }
     for (rep = 0; rep < 8; rep++) {
-      double x[64 * 3], y[64 * 3];
+      double x[HV__MAXNODES * 3], y[HV__MAXNODES * 3];
       make_element(t, 0.02 + 0.05 * rep, x);
       for (j = 0; j < nn; j++) for (c = 0; c < n; c++) y[j * n + c] = x[map[j] * n + c];
       hv_result r0 = run(t, x, NULL, HV_EXACT_AUTO), r1 = run(t, y, NULL, HV_EXACT_AUTO);
@@ -314,7 +314,7 @@ static void test_statuses(void **s) {
   assert_int_equal(r.verdict, HV_VALID);
   assert_true(r.subdomains > 1);
   /* unsupported */
-  hv_elemtype bad = {HV_HEX, 4, HV_LAGRANGE};
+  hv_elemtype bad = {HV_HEX, 5, HV_LAGRANGE};
   assert_int_equal(hv_certify(ws, &bad, x, NULL, NULL, &r), HV_EUNSUPPORTED);
 }
 
@@ -343,7 +343,7 @@ static void test_undecided_tail(void **s) {
     if ((t->shape == HV_TRI || t->shape == HV_TET) && t->order == 1) continue; /* J constant */
     int nn = hv_type_nnodes(t), n = hv_shape_dim(t->shape), i, c, kk, it;
     for (sd = 0; sd < 3; sd++) {
-      double x0[64 * 3], d[64 * 3], x[64 * 3], A[3][3], lo = 0, hi = 1;
+      double x0[HV__MAXNODES * 3], d[HV__MAXNODES * 3], x[HV__MAXNODES * 3], A[3][3], lo = 0, hi = 1;
       int found = 0;
       for (c = 0; c < 3; c++) for (kk = 0; kk < 3; kk++) A[c][kk] = (c == kk) + 0.2 * rng_sym();
       for (i = 0; i < nn; i++) {
@@ -392,7 +392,7 @@ static void test_undecided_tail(void **s) {
  * search elsewhere: with max_depth 0 nothing is split. */
 static void test_depth_status(void **s) {
   hv_elemtype tl = {HV_TRI, 2, HV_LAGRANGE};
-  double xb[64 * 3];
+  double xb[HV__MAXNODES * 3];
   hv_result r;
   int tries = 0;
   (void)s;
@@ -537,7 +537,7 @@ static void test_bounds_any_scale(void **s) {
   for (ti = 0; ti < 3; ti++) {
     const hv_elemtype *t = &types[ti];
     int nn = hv_type_nnodes(t), n = hv_shape_dim(t->shape);
-    double x[64 * 3], y[64 * 3];
+    double x[HV__MAXNODES * 3], y[HV__MAXNODES * 3];
     hv_result r0;
     tries = 0;
     do { make_element(t, 0.05, x); r0 = run(t, x, NULL, HV_EXACT_AUTO); assert_true(++tries < 1000); }
@@ -574,7 +574,7 @@ static void test_exact_any_scale(void **s) {
     const hv_elemtype *t = &types[ti];
     int nn = hv_type_nnodes(t), n = hv_shape_dim(t->shape);
     for (rep = 0; rep < 40; rep++) {
-      double x[64 * 3], y[64 * 3];
+      double x[HV__MAXNODES * 3], y[HV__MAXNODES * 3];
       make_element(t, 0.15, x);
       hv_result r0 = run(t, x, NULL, HV_EXACT_ALWAYS);
       if (r0.verdict == HV_UNDECIDED) continue;
@@ -672,7 +672,7 @@ static void test_mesh_equals_single(void **s) {
       for (e = 0; e < m.nelem; e++) {
         hv_elemtype t;
         hv_result one;
-        double x[64 * 3];
+        double x[HV__MAXNODES * 3];
         int i, c, n;
         if (r[e].verdict == HV_SKIPPED) { assert_true(hv_mesh_skip_reason(&m, e) != 0); continue; }
         assert_int_equal(hv_type_from_gmsh(m.gmsh_type[e], &t), 0);
@@ -825,9 +825,11 @@ static void test_lanes_every_type(void **s) {
     m.conn_ptr = malloc(sizeof(size_t) * (ne + 1));
     m.conn = malloc(sizeof(size_t) * m.nnodes);
     for (e = 0; e < (size_t)ne; e++) {
-      double x[64 * 3];
+      double x[HV__MAXNODES * 3];
       int kind = (int)(layout ? (e / 4) % 12 : e % 12);
-      make_element(t, (kind == 3 ? 0.4 : 0.1) / t->order, x);
+      /* (order 5 and hex125: a noise of 0.1 / p tangles most tet56 and hex125) */
+      const int fine = t->order >= 5 || (t->shape == HV_HEX && t->order == 4);
+      make_element(t, (kind == 3 ? 0.4 : fine ? 0.03 : 0.1) / t->order, x);
       for (i = 0; i < nn; i++)
         for (c = 0; c < n; c++) {
           double v = x[i * n + c];
@@ -853,7 +855,7 @@ static void test_lanes_every_type(void **s) {
       if (mode) opt.exact = HV_EXACT_ALWAYS;
       assert_int_equal(hv_certify_mesh(ctx, &m, &opt, 2, r), 0);
       for (e = 0; e < (size_t)ne; e++) {
-        double x[64 * 3];
+        double x[HV__MAXNODES * 3];
         hv_result one;
         for (i = 0; i < nn; i++) for (c = 0; c < n; c++) x[i * n + c] = m.xyz[3 * (e * nn + i) + c];
         assert_int_equal(hv_certify(ws, t, x, NULL, &opt, &one), 0);
@@ -870,7 +872,10 @@ static void test_lanes_every_type(void **s) {
       free(r);
     }
     /* the mix reached both verdicts */
-    assert_true(nv[HV_VALID] >= 24 && nv[HV_INVALID] >= 12);
+    if (!(nv[HV_VALID] >= 24 && nv[HV_INVALID] >= 12)) {
+      print_error("%s layout %d: valid %d invalid %d undecided %d\n", hv_type_name(t), layout, nv[HV_VALID], nv[HV_INVALID], nv[HV_UNDECIDED]);
+      fail();
+    }
     free(m.xyz); free(m.gmsh_type); free(m.conn_ptr); free(m.conn);
   }
 }

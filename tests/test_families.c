@@ -11,12 +11,16 @@ static hv_context *ctx;
 static hv_workspace *ws;
 
 static int setup(void **s) { (void)s; return hv_context_new(&ctx) || hv_workspace_new(ctx, &ws); }
-static int teardown(void **s) { (void)s; hv_workspace_free(ws); hv_context_free(ctx); return 0; }
+static void fit_drop(void);
+static int teardown(void **s) { (void)s; fit_drop(); hv_workspace_free(ws); hv_context_free(ctx); return 0; }
 
 static const hv_elemtype FAM[] = {
   {HV_PYRAMID, 1, HV_LAGRANGE}, {HV_PYRAMID, 2, HV_LAGRANGE}, {HV_PYRAMID, 3, HV_LAGRANGE},
   {HV_PYRAMID, 4, HV_LAGRANGE}, {HV_PYRAMID, 2, HV_SERENDIPITY}, {HV_QUAD, 2, HV_SERENDIPITY},
-  {HV_HEX, 2, HV_SERENDIPITY}, {HV_PRISM, 2, HV_SERENDIPITY}};
+  {HV_HEX, 2, HV_SERENDIPITY}, {HV_PRISM, 2, HV_SERENDIPITY},
+  /* the orders of issue 9 (complete Lagrange spaces) */
+  {HV_TRI, 5, HV_LAGRANGE}, {HV_QUAD, 4, HV_LAGRANGE}, {HV_QUAD, 5, HV_LAGRANGE}, {HV_TET, 5, HV_LAGRANGE},
+  {HV_HEX, 4, HV_LAGRANGE}};
 #define NFAM ((int)(sizeof FAM / sizeof FAM[0]))
 
 /* The type's space as terms x^e0 y^e1 z^e2 (boxes, prisms: reference
@@ -34,7 +38,8 @@ static int fam_terms(const hv_elemtype *t, int (*e)[4]) {
         case HV_PYRAMID: ok = c <= p - m && (!ser || a + b <= p || (a + b == p + 1 && (a == 1 || b == 1))); break;
         case HV_QUAD: ok = c == 0 && (!ser || !(a == 2 && b == 2)); break;
         case HV_TRI: ok = c == 0 && a + b <= p; break;
-        case HV_HEX: ok = a + b + c - lin <= 2; break;
+        case HV_HEX: ok = !ser || a + b + c - lin <= 2; break;
+        case HV_TET: ok = a + b + c <= p; break;
         case HV_PRISM: ok = a + b <= 2 && (c <= 1 || a + b <= 1); break;
         }
         if (ok) { e[n][0] = a; e[n][1] = b; e[n][2] = c; e[n][3] = t->shape == HV_PYRAMID ? m : 0; n++; }
@@ -148,16 +153,35 @@ static void fit_eval(const hv_elemtype *t, const fit_t *F, const mpq_t x[3], int
   mpq_clear(tmp);
 }
 
+/* the last element's fit, kept: one exact 125 x 125 solve per hex125, not per point */
+static struct { hv_elemtype t; double xyz[HV__MAXNODES * 3]; fit_t F; int have; } last_fit;
+
+static const fit_t *fit_cached(const hv_elemtype *t, const double *xyz) {
+  int n = hv_shape_dim(t->shape), nn = hv_type_nnodes(t);
+  if (last_fit.have && !memcmp(&last_fit.t, t, sizeof *t) &&
+      !memcmp(last_fit.xyz, xyz, sizeof(double) * (size_t)(nn * n))) return &last_fit.F;
+  if (last_fit.have) fit_free(&last_fit.F);
+  last_fit.t = *t;
+  memcpy(last_fit.xyz, xyz, sizeof(double) * (size_t)(nn * n));
+  fit_q(t, xyz, n, &last_fit.F);
+  last_fit.have = 1;
+  return &last_fit.F;
+}
+
+static void fit_drop(void) {
+  if (last_fit.have) fit_free(&last_fit.F);
+  last_fit.have = 0;
+}
+
 /* exact J at x (collapsed coordinates for pyramids): the interpolant of the
  * nodes in the type's own terms, then det of its derivative columns */
 static void direct_j_q(const hv_elemtype *t, const double *xyz, const mpq_t x[3], mpq_t out) {
   int n = hv_shape_dim(t->shape), i, c, d;
   mpq_t f, tmp, G[3][3];
-  fit_t F;
-  fit_q(t, xyz, n, &F);
+  const fit_t *Fp = fit_cached(t, xyz);
   mpq_init(f); mpq_init(tmp);
   for (c = 0; c < n; c++)
-    for (d = 0; d < n; d++) { mpq_init(G[c][d]); fit_eval(t, &F, x, c, d, 1, G[c][d]); }
+    for (d = 0; d < n; d++) { mpq_init(G[c][d]); fit_eval(t, Fp, x, c, d, 1, G[c][d]); }
   if (n == 2) {
     mpq_mul(out, G[0][0], G[1][1]); mpq_mul(tmp, G[0][1], G[1][0]); mpq_sub(out, out, tmp);
   } else {
@@ -169,7 +193,6 @@ static void direct_j_q(const hv_elemtype *t, const double *xyz, const mpq_t x[3]
     }
   }
   for (c = 0; c < n; c++) for (d = 0; d < n; d++) mpq_clear(G[c][d]);
-  fit_free(&F);
   mpq_clear(f); mpq_clear(tmp);
 }
 
@@ -228,9 +251,11 @@ static void test_space_dimensions(void **s) {
   (void)s;
   for (i = 0; i < NFAM; i++) assert_int_equal(fam_terms(&FAM[i], e), hv_type_nnodes(&FAM[i]));
   { hv_elemtype t; /* Gmsh numbers and names */
-    static const int g[] = {7, 14, 118, 119, 19, 16, 17, 18};
-    static const char *nm[] = {"pyr5", "pyr14", "pyr30", "pyr55", "pyr13", "quad8", "hex20", "prism15"};
-    for (i = 0; i < 8; i++) {
+    static const int g[] = {7, 14, 118, 119, 19, 16, 17, 18, 25, 37, 38, 31, 93};
+    static const char *nm[] = {"pyr5", "pyr14", "pyr30", "pyr55", "pyr13", "quad8", "hex20", "prism15",
+                               "tri21", "quad25", "quad36", "tet56", "hex125"};
+    assert_int_equal((int)(sizeof g / sizeof g[0]), NFAM);
+    for (i = 0; i < NFAM; i++) {
       assert_int_equal(hv_type_from_gmsh(g[i], &t), 0);
       assert_int_equal(t.shape, FAM[i].shape); assert_int_equal(t.order, FAM[i].order);
       assert_int_equal(t.basis, FAM[i].basis);
@@ -259,7 +284,7 @@ static void test_sum_equals_direct(void **s) {
     const hv__plan *pl = hv__plan_find(ctx, t, 0);
     assert_non_null(pl);
     for (rep = 0; rep < 4; rep++) {
-      double xyz[64 * 3], N[2000], err, scale, x[3], lam[HV__MAXF][4];
+      double xyz[HV__MAXNODES * 3], N[2000], err, scale, x[3], lam[HV__MAXF][4];
       double *work = malloc(sizeof(double) * hv__jacobian_work(pl));
       int sexp;
       assert_true(pl->jsp.n <= 2000);
@@ -277,8 +302,9 @@ static void test_sum_equals_direct(void **s) {
         }
       }
       /* measured (J ~ 1): 1e-14 (pyr5) to 1.2e-6 (pyr55: the P4 pyramid's conversion has
-       * denominator 139968 and large entries) */
-      if (!(err > 0 && err * scale < 1e-5)) { print_error("%s: err %g\n", hv_type_name(t), err * scale); fail(); }
+       * denominator 139968 and large entries), and 8e-5 on hex125 (den 46656: its
+       * control net amplifies the nodes' noise) */
+      if (!(err > 0 && err * scale < (pl->nnodes == 125 && t->shape == HV_HEX ? 1e-3 : 1e-5))) { print_error("%s: err %g\n", hv_type_name(t), err * scale); fail(); }
       free(work);
     }
   }
@@ -294,7 +320,7 @@ static void test_exact_at_rational_points(void **s) {
     const hv__plan *pl = hv__plan_find(ctx, t, 0);
     size_t zw = hv__jacobian_zwork(pl), i;
     mpz_t *Z = malloc(sizeof(mpz_t) * (zw + (size_t)pl->jsp.n));
-    double xyz[64 * 3];
+    double xyz[HV__MAXNODES * 3];
     int zexp, k;
     for (i = 0; i < zw + (size_t)pl->jsp.n; i++) mpz_init(Z[i]);
     make_fam(t, 0.05, xyz);
@@ -329,11 +355,14 @@ static void test_verdicts(void **s) {
   (void)s;
   for (ti = 0; ti < NFAM; ti++) {
     const hv_elemtype *t = &FAM[ti];
+    int v0 = nvalid, i0 = ninvalid;
     for (rep = 0; rep < 12; rep++) {
-      double xyz[64 * 3], x[3];
+      double xyz[HV__MAXNODES * 3], x[3];
       hv_result r, r2;
       hv_options o;
-      make_fam(t, 0.02 + 0.03 * rep, xyz);
+      /* (the complete types of issue 9, order 4-5: noise / p, else all tangle) */
+      const int hi = t->basis == HV_LAGRANGE && t->shape != HV_PYRAMID;
+      make_fam(t, (0.02 + 0.03 * rep) / (hi ? t->order : 1), xyz);
       assert_int_equal(hv_certify(ws, t, xyz, NULL, NULL, &r), 0);
       hv_options_default(&o); o.exact = HV_EXACT_ALWAYS;
       assert_int_equal(hv_certify(ws, t, xyz, NULL, &o, &r2), 0);
@@ -359,6 +388,12 @@ static void test_verdicts(void **s) {
         rand_pt(t, x);
         assert_true(direct_j(t, xyz, x) >= r.jmin_lower - 1e-12 * (1 + fabs(r.jmin_lower)));
       }
+    }
+    /* each curved type: a valid element and an invalid one (the pyr5's
+     * noise of at most 0.35 does not tangle it) */
+    if (t->order > 1 && !(nvalid > v0 && ninvalid > i0)) {
+      print_error("%s: %d valid, %d invalid\n", hv_type_name(t), nvalid - v0, ninvalid - i0);
+      fail();
     }
   }
   assert_true(nvalid > 10 && ninvalid > 10); /* both verdicts were exercised */
@@ -408,7 +443,7 @@ static void test_serendipity_is_complete(void **s) {
     assert_int_equal(hv_type_from_gmsh(pairs[pi].full, &tf), 0);
     int ns = hv_type_nnodes(&ts), nf = hv_type_nnodes(&tf), n = hv_shape_dim(ts.shape), i, c, k;
     for (rep = 0; rep < 10; rep++) {
-      double xs[64 * 3], xf[64 * 3];
+      double xs[HV__MAXNODES * 3], xf[HV__MAXNODES * 3];
       hv_result rs, rf;
       /* dyadic nodes: multiples of 2^-6 */
       make_fam(&ts, 0.04 + 0.04 * rep, xs);
@@ -450,7 +485,7 @@ static void test_invariance(void **s) {
     const hv_elemtype *t = &FAM[ti];
     int nn = hv_type_nnodes(t), n = hv_shape_dim(t->shape);
     for (rep = 0; rep < 6; rep++) {
-      double x[64 * 3], xt[64 * 3], xs[64 * 3];
+      double x[HV__MAXNODES * 3], xt[HV__MAXNODES * 3], xs[HV__MAXNODES * 3];
       hv_result r, rt, rs;
       make_fam(t, 0.03 + 0.05 * rep, x);
       for (i = 0; i < nn * n; i++) { xt[i] = x[i] + 1e6; xs[i] = ldexp(x[i], -40); }
@@ -523,7 +558,12 @@ static void test_mirror(void **s) {
             random_point(t.shape, xi);
             sx[0] = xi[1]; sx[1] = xi[0]; sx[2] = xi[2];
             double jm = direct_jac(&t, m, xi), jo = direct_jac(&t, x, sx);
-            assert_close(jm, -jo, 1e-9);
+            /* the double monomial fit of testutil.h loses digits with the order
+             * (its Vandermonde matrix): measured 1.2e-8 on hex125 */
+            if (fabs(jm + jo) > (nn > 64 ? 1e-7 : 1e-9) * (1 + fabs(jo))) {
+              print_error("%s: jm %.17g, -jo %.17g\n", hv_type_name(&t), jm, -jo);
+              fail();
+            }
           }
         }
       }
@@ -562,7 +602,8 @@ static void test_mirror(void **s) {
 
 static const hv_elemtype SURF[] = {
   {HV_TRI, 1, HV_LAGRANGE}, {HV_TRI, 2, HV_LAGRANGE}, {HV_TRI, 3, HV_LAGRANGE}, {HV_TRI, 4, HV_LAGRANGE},
-  {HV_QUAD, 1, HV_LAGRANGE}, {HV_QUAD, 2, HV_LAGRANGE}, {HV_QUAD, 3, HV_LAGRANGE}, {HV_QUAD, 2, HV_SERENDIPITY}};
+  {HV_QUAD, 1, HV_LAGRANGE}, {HV_QUAD, 2, HV_LAGRANGE}, {HV_QUAD, 3, HV_LAGRANGE}, {HV_QUAD, 2, HV_SERENDIPITY},
+  {HV_TRI, 5, HV_LAGRANGE}, {HV_QUAD, 4, HV_LAGRANGE}, {HV_QUAD, 5, HV_LAGRANGE}};
 #define NSURF ((int)(sizeof SURF / sizeof SURF[0]))
 
 /* exact n . n0 at x for a surface element (3 coordinates per node): the
@@ -600,7 +641,7 @@ static void test_surface_embedded(void **s) {
     const hv__plan *pl = hv__plan_find_surface(ctx, t);
     assert_non_null(pl);
     for (rep = 0; rep < 12; rep++) {
-      double x2[64 * 2], x3[64 * 3], xr[64 * 3], n0[3], R[3][3];
+      double x2[HV__MAXNODES * 2], x3[HV__MAXNODES * 3], xr[HV__MAXNODES * 3], n0[3], R[3][3];
       hv_result r2, r3, rr;
       make_element(t, 0.03 + 0.04 * rep, x2);
       for (i = 0; i < nn; i++) { x3[3 * i] = x2[2 * i]; x3[3 * i + 1] = x2[2 * i + 1]; x3[3 * i + 2] = 0; }
@@ -647,7 +688,7 @@ static void test_surface_verdicts(void **s) {
     const hv__plan *pl = hv__plan_find_surface(ctx, t);
     int nn = hv_type_nnodes(t), i, c;
     for (rep = 0; rep < 12; rep++) {
-      double x[64 * 3], n0[3], xi[3];
+      double x[HV__MAXNODES * 3], n0[3], xi[3];
       hv_result r, r2;
       hv_options o;
       for (i = 0; i < nn; i++) { /* a bent element: z = bump, then noise */
@@ -707,7 +748,7 @@ static void test_surface_collinear_vertices(void **s) {
     hv_elemtype t = {HV_TRI, p, HV_LAGRANGE}, t2 = {HV_TRI, 2, HV_LAGRANGE};
     const hv__plan *pl = hv__plan_find_surface(ctx, &t);
     int nn = hv_type_nnodes(&t);
-    double x2[12], x[64 * 3], n0[3];
+    double x2[12], x[HV__MAXNODES * 3], n0[3];
     hv_result r, ra;
     hv_options o;
     for (i = 0; i < 6; i++) { x2[2 * i] = X[i][0]; x2[2 * i + 1] = X[i][1]; }
@@ -758,7 +799,7 @@ static void test_surface_scaled(void **s) {
     const hv_elemtype *t = &SURF[ti];
     int nn = hv_type_nnodes(t);
     for (rep = 0; rep < 4; rep++) {
-      double x[64 * 3], y[64 * 3];
+      double x[HV__MAXNODES * 3], y[HV__MAXNODES * 3];
       hv_result r, r2;
       hv_options o;
       for (i = 0; i < nn; i++) {

@@ -610,8 +610,9 @@ static void test_node_block_wrap(void **s) {
   free(b);
 }
 
-/* elements of more than 128 nodes (Gmsh hexahedra of 125, 216 and 1000 nodes)
- * are kept with their nodes and skipped as unsupported, in all encodings */
+/* elements of more than 128 nodes (Gmsh hexahedra of 216 and 1000 nodes) are
+ * kept with their nodes and skipped as unsupported, in all encodings, beside a
+ * hex125 (supported) */
 static void test_big_types(void **s) {
   static const char *f[] = {D "bad/sk-v41b-big-types.msh", D "bad/sk-v41b-big-types-be.msh"};
   hv_mesh m, m2;
@@ -626,7 +627,8 @@ static void test_big_types(void **s) {
   assert_int_equal(m.conn_ptr[4] - m.conn_ptr[3], 216);
   assert_int_equal(m.conn[m.conn_ptr[2] + 999], 1003);
   assert_int_equal(hv_mesh_skip_reason(&m, 0), 0);
-  for (i = 1; i < 4; i++) assert_int_equal(hv_mesh_skip_reason(&m, i), HV_SKIP_UNSUPPORTED);
+  assert_int_equal(hv_mesh_skip_reason(&m, 1), 0); /* hex125: supported since issue 9 */
+  for (i = 2; i < 4; i++) assert_int_equal(hv_mesh_skip_reason(&m, i), HV_SKIP_UNSUPPORTED);
   assert_int_equal(hv_read_msh(D "bad/sk-v22b-big-types.msh", &m2, err, sizeof err), 0);
   assert_int_equal(m2.nelem, 3);
   assert_int_equal(m2.gmsh_type[1], 98); assert_int_equal(m2.gmsh_type[2], 93);

@@ -29,7 +29,7 @@ static void test_sum_equals_direct(void **s) {
   for (ti = 0; ti < NALL; ti++) {
     const hv_elemtype *t = &ALL_TYPES[ti];
     for (rep = 0; rep < 10; rep++) {
-      double xyz[64 * 3], N[1000], scale, err, xi[3], lam[HV__MAXF][4];
+      double xyz[HV__MAXNODES * 3], N[NJ_MAX], scale, err, xi[3], lam[HV__MAXF][4];
       const hv__plan *pl;
       make_element(t, 0.05, xyz);
       coefs(t, 1, xyz, NULL, &pl, N, &scale, &err);
@@ -37,11 +37,15 @@ static void test_sum_equals_direct(void **s) {
         random_point(t->shape, xi);
         point_lambda(pl, xi, lam);
         double jb = hv__space_eval(ctx, &pl->jsp, N, lam) * scale, jd = direct_jac(t, xyz, xi);
-        assert_close(jb, jd, 1e-9);
+        /* direct_jac's double monomial fit loses digits with the order:
+         * measured 6.5e-9 on hex125, below 4e-10 on every other type */
+        assert_close(jb, jd, hv_type_nnodes(t) > 64 ? 1e-7 : 1e-9);
       }
       /* the error bound is small for a well-shaped element (J ~ 1), and not zero:
-       * measured 1e-14 (P1) to 2e-8 (Q3 hex, ill-conditioned Lagrange -> Bezier) */
-      assert_true(err > 0 && err * scale < 1e-7);
+       * measured 1e-14 (P1) to 4e-8 (Q3 hex, P5 tet, Q5 quad: ill-conditioned
+       * Lagrange -> Bezier), and 2e-4 on hex125 (its control net amplifies the
+       * nodes' noise of 0.05 about 3500 times: den 46656, |A| row sums 1.6e8) */
+      assert_true(err > 0 && err * scale < (hv_type_nnodes(t) > 64 ? 1e-3 : 1e-7));
     }
   }
 }
@@ -120,7 +124,7 @@ static void test_exact_at_rational_points(void **s) {
     mpz_t *Z = malloc(sizeof(mpz_t) * (zw + pl->jsp.n));
     for (i = 0; i < zw + (size_t)pl->jsp.n; i++) mpz_init(Z[i]);
     for (rep = 0; rep < nreps; rep++) {
-      double xyz[64 * 3];
+      double xyz[HV__MAXNODES * 3];
       int zexp;
       make_element(t, 0.05, xyz);
       hv__jacobian_z(pl, 1, xyz, NULL, Z + zw, Z, &zexp);
@@ -176,7 +180,7 @@ static void test_rational_vs_finite_differences(void **s) {
     hv_elemtype t = ALL_TYPES[ti];
     t.basis = HV_BEZIER;
     for (rep = 0; rep < 4; rep++) {
-      double P[64 * 3], w[64], N[2000], scale, err, xi[3], lam[HV__MAXF][4];
+      double P[HV__MAXNODES * 3], w[HV__MAXNODES], N[NJ_MAX], scale, err, xi[3], lam[HV__MAXF][4];
       const hv__plan *pl;
       int i, nn = hv_type_nnodes(&t), n = hv_shape_dim(t.shape);
       make_element(&t, 0.03, P);
@@ -214,12 +218,12 @@ static void test_rational_unit_weights(void **s) {
   (void)s;
   for (ti = 0; ti < NALL; ti++) {
     hv_elemtype t = ALL_TYPES[ti];
-    double P[64 * 3], w[64], N1[1000], N2[2000], s1, s2, e, xi[3], l1[HV__MAXF][4];
+    double P[HV__MAXNODES * 3], w[HV__MAXNODES], N1[NJ_MAX], N2[NJ_MAX], s1, s2, e, xi[3], l1[HV__MAXF][4];
     const hv__plan *p1, *p2;
     int i;
     t.basis = HV_BEZIER;
     make_element(&t, 0.05, P);
-    for (i = 0; i < 64; i++) w[i] = 1;
+    for (i = 0; i < hv_type_nnodes(&t); i++) w[i] = 1;
     coefs(&t, 0, P, NULL, &p1, N1, &s1, &e);
     coefs(&t, 0, P, w, &p2, N2, &s2, &e);
     for (q = 0; q < 5; q++) {
@@ -362,7 +366,7 @@ static void test_kernels_equal_generic(void **s) {
     nk++;
     pl.kernel = NULL;
     for (rep = 0; rep < 50; rep++) {
-      double xyz[64 * 3], N1[1000], N2[1000], s1, s2, e1, e2;
+      double xyz[HV__MAXNODES * 3], N1[NJ_MAX], N2[NJ_MAX], s1, s2, e1, e2;
       double *w1 = malloc(sizeof(double) * hv__jacobian_work(&pl)), *w2 = malloc(sizeof(double) * hv__jacobian_work(&pl));
       int c;
       make_element(t, rep % 2 ? 0.3 : 0.01, xyz);

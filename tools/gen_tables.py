@@ -16,10 +16,10 @@ from math import comb, factorial
 import gmsh
 
 SUPPORTED = {  # gmsh type -> (shape name, order)
-    2: ("HV_TRI", 1), 9: ("HV_TRI", 2), 21: ("HV_TRI", 3), 23: ("HV_TRI", 4),
-    4: ("HV_TET", 1), 11: ("HV_TET", 2), 29: ("HV_TET", 3), 30: ("HV_TET", 4),
-    3: ("HV_QUAD", 1), 10: ("HV_QUAD", 2), 36: ("HV_QUAD", 3),
-    5: ("HV_HEX", 1), 12: ("HV_HEX", 2), 92: ("HV_HEX", 3),
+    2: ("HV_TRI", 1), 9: ("HV_TRI", 2), 21: ("HV_TRI", 3), 23: ("HV_TRI", 4), 25: ("HV_TRI", 5),
+    4: ("HV_TET", 1), 11: ("HV_TET", 2), 29: ("HV_TET", 3), 30: ("HV_TET", 4), 31: ("HV_TET", 5),
+    3: ("HV_QUAD", 1), 10: ("HV_QUAD", 2), 36: ("HV_QUAD", 3), 37: ("HV_QUAD", 4), 38: ("HV_QUAD", 5),
+    5: ("HV_HEX", 1), 12: ("HV_HEX", 2), 92: ("HV_HEX", 3), 93: ("HV_HEX", 4),
     6: ("HV_PRISM", 1), 13: ("HV_PRISM", 2),
     7: ("HV_PYRAMID", 1), 14: ("HV_PYRAMID", 2), 118: ("HV_PYRAMID", 3), 119: ("HV_PYRAMID", 4),
     16: ("HV_QUAD", 2), 17: ("HV_HEX", 2), 18: ("HV_PRISM", 2), 19: ("HV_PYRAMID", 2),
@@ -184,6 +184,7 @@ def main():
         shape, p = SUPPORTED[t]
         assert order == p
         ndim = len(ref) // nn
+        assert nn <= 125, t  # HV__MAXNODES (tables.h): the callers' node buffers
         lat = [lattice(shape, p, ref[i * ndim:(i + 1) * ndim]) for i in range(nn)]
         assert len(set(map(tuple, lat))) == nn
         # the control net: its lattice points (rows of A) and, at each, the
