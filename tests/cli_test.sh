@@ -110,6 +110,11 @@ while read -r f v i; do
   case "$f" in "#"*|"") continue;; esac
   check_vtk "tests/data/vtk/$f" "$v" "$i"
 done < tests/data/vtk/variants_expected.txt
+# Lagrange/Bezier cells of the orders of issue 9 (tools/make_vtk_order5_testdata.py)
+while read -r f v i; do
+  case "$f" in "#"*|"") continue;; esac
+  check_vtk "tests/data/vtk/$f" "$v" "$i"
+done < tests/data/vtk/order5_expected.txt
 if [ -d "$REAL" ]; then
   while read -r f v i; do
     case "$f" in "#"*|"") continue;; esac

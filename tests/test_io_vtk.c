@@ -220,14 +220,15 @@ static void test_nan(void **s) {
   hv_mesh_free(&m);
 }
 
-/* 21-point (order 5) and 7-point Lagrange triangles: valid counts of orders
- * hovalid does not certify, kept as skipped VTK cells */
+/* 21-point (order 5) and 7-point Lagrange triangles: the first is Gmsh's
+ * tri21 since issue 9; the second a valid count of no order hovalid
+ * certifies, kept as a skipped VTK cell */
 static void test_skipped_orders(void **s) {
   hv_mesh m;
   (void)s;
   read_ok(D "bad/ok-vtk-lagrange-skipped.vtu", &m);
   assert_int_equal(m.nelem, 2);
-  assert_int_equal(m.gmsh_type[0], -69);
+  assert_int_equal(m.gmsh_type[0], 25);
   assert_int_equal(m.gmsh_type[1], -69);
   assert_int_equal(m.conn_ptr[1], 21);
   assert_int_equal(m.conn_ptr[2], 28);

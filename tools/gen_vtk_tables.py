@@ -14,17 +14,17 @@ import gmsh
 
 # (vtk type, vtk class, orders, gmsh types by order, basis) ; classic types have one order
 LAGRANGE = [
-    (vtk.VTK_LAGRANGE_TRIANGLE, vtk.vtkLagrangeTriangle, {1: 2, 2: 9, 3: 21, 4: 23}),
-    (vtk.VTK_LAGRANGE_QUADRILATERAL, vtk.vtkLagrangeQuadrilateral, {1: 3, 2: 10, 3: 36}),
-    (vtk.VTK_LAGRANGE_TETRAHEDRON, vtk.vtkLagrangeTetra, {1: 4, 2: 11, 3: 29, 4: 30}),
-    (vtk.VTK_LAGRANGE_HEXAHEDRON, vtk.vtkLagrangeHexahedron, {1: 5, 2: 12, 3: 92}),
+    (vtk.VTK_LAGRANGE_TRIANGLE, vtk.vtkLagrangeTriangle, {1: 2, 2: 9, 3: 21, 4: 23, 5: 25}),
+    (vtk.VTK_LAGRANGE_QUADRILATERAL, vtk.vtkLagrangeQuadrilateral, {1: 3, 2: 10, 3: 36, 4: 37, 5: 38}),
+    (vtk.VTK_LAGRANGE_TETRAHEDRON, vtk.vtkLagrangeTetra, {1: 4, 2: 11, 3: 29, 4: 30, 5: 31}),
+    (vtk.VTK_LAGRANGE_HEXAHEDRON, vtk.vtkLagrangeHexahedron, {1: 5, 2: 12, 3: 92, 4: 93}),
     (vtk.VTK_LAGRANGE_WEDGE, vtk.vtkLagrangeWedge, {1: 6, 2: 13}),
 ]
 BEZIER = [
-    (vtk.VTK_BEZIER_TRIANGLE, vtk.vtkBezierTriangle, {1: 2, 2: 9, 3: 21, 4: 23}),
-    (vtk.VTK_BEZIER_QUADRILATERAL, vtk.vtkBezierQuadrilateral, {1: 3, 2: 10, 3: 36}),
-    (vtk.VTK_BEZIER_TETRAHEDRON, vtk.vtkBezierTetra, {1: 4, 2: 11, 3: 29, 4: 30}),
-    (vtk.VTK_BEZIER_HEXAHEDRON, vtk.vtkBezierHexahedron, {1: 5, 2: 12, 3: 92}),
+    (vtk.VTK_BEZIER_TRIANGLE, vtk.vtkBezierTriangle, {1: 2, 2: 9, 3: 21, 4: 23, 5: 25}),
+    (vtk.VTK_BEZIER_QUADRILATERAL, vtk.vtkBezierQuadrilateral, {1: 3, 2: 10, 3: 36, 4: 37, 5: 38}),
+    (vtk.VTK_BEZIER_TETRAHEDRON, vtk.vtkBezierTetra, {1: 4, 2: 11, 3: 29, 4: 30, 5: 31}),
+    (vtk.VTK_BEZIER_HEXAHEDRON, vtk.vtkBezierHexahedron, {1: 5, 2: 12, 3: 92, 4: 93}),
     (vtk.VTK_BEZIER_WEDGE, vtk.vtkBezierWedge, {1: 6, 2: 13}),
 ]
 CLASSIC = [

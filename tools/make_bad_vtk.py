@@ -465,7 +465,7 @@ def ok_files():
         return mo.group(1) + base64.b64encode(raw[:4]).decode() + base64.b64encode(raw[4:]).decode()
     out["ok-vtk-b64-two-streams.vtu"] = re.sub(r'(format="binary"[^>]*>\s*)([A-Za-z0-9+/=]+)', split, b)
     out["ok-vtk-nan.vtu"] = sub(XML, "0 0 0 1 0 0", "0 0 0 nan 0 0")
-    # Lagrange triangles: order 5 (21 points) and VTK's 7-point quadratic: read, skipped
+    # Lagrange triangles: order 5 (21 points: Gmsh's tri21 since issue 9) and VTK's 7-point quadratic (read, skipped)
     t = sub(sub(sub(sub(XML, 'NumberOfCells="1"', 'NumberOfCells="2"'), "0 1 2 3\n", " ".join(["0 1 2"] * 7 + ["0 1 2 3 0 1 2"]) + "\n"),
                 "\n          4\n", "\n          21 28\n"), "\n          10\n", "\n          69 69\n")
     out["ok-vtk-lagrange-skipped.vtu"] = t

@@ -14,96 +14,116 @@ static const unsigned char perm_0[] = {0,1,2};
 static const unsigned char perm_1[] = {0,1,2,3,4,5};
 static const unsigned char perm_2[] = {0,1,2,3,4,5,6,7,8,9};
 static const unsigned char perm_3[] = {0,1,2,3,4,5,6,7,8,9,10,11,12,13,14};
-static const unsigned char perm_4[] = {0,1,2,3};
-static const unsigned char perm_5[] = {0,1,2,3,4,5,6,7,8};
-static const unsigned char perm_6[] = {0,1,2,3,4,5,6,7,9,8,11,10,12,13,15,14};
-static const unsigned char perm_7[] = {0,1,2,3};
-static const unsigned char perm_8[] = {0,1,2,3,4,5,6,7,9,8};
-static const unsigned char perm_9[] = {0,1,2,3,4,5,6,7,8,9,11,10,15,14,13,12,17,19,18,16};
-static const unsigned char perm_10[] = {0,1,2,3,4,5,6,7,8,9,10,11,12,15,14,13,21,20,19,18,17,16,25,26,27,33,31,32,28,29,30,22,23,24,34};
-static const unsigned char perm_11[] = {0,1,2,3,4,5,6,7};
-static const unsigned char perm_12[] = {0,1,2,3,4,5,6,7,8,11,13,9,16,18,19,17,10,12,14,15,22,23,21,24,20,25,26};
-static const unsigned char perm_13[] = {0,1,2,3,4,5,6,7,8,9,14,15,19,18,10,11,24,25,28,29,31,30,26,27,12,13,16,17,20,21,22,23,40,43,41,42,44,45,47,46,36,37,39,38,49,48,50,51,32,35,33,34,52,53,55,54,56,57,59,58,60,61,63,62};
-static const unsigned char perm_14[] = {0,1,2,3,4,5};
-static const unsigned char perm_15[] = {0,1,2,3,4,5,6,9,7,12,14,13,8,10,11,15,17,16};
-static const unsigned char perm_16[] = {0,1,2};
-static const unsigned char perm_17[] = {0,1,2,3,4,5};
-static const unsigned char perm_18[] = {0,1,2,3,4,5,6,7,8,9};
-static const unsigned char perm_19[] = {0,1,2,3,4,5,6,7,8,9,10,11,12,13,14};
-static const unsigned char perm_20[] = {0,1,2,3};
-static const unsigned char perm_21[] = {0,1,2,3,4,5,6,7,8};
-static const unsigned char perm_22[] = {0,1,2,3,4,5,6,7,9,8,11,10,12,13,15,14};
-static const unsigned char perm_23[] = {0,1,2,3};
-static const unsigned char perm_24[] = {0,1,2,3,4,5,6,7,9,8};
-static const unsigned char perm_25[] = {0,1,2,3,4,5,6,7,8,9,11,10,15,14,13,12,17,19,18,16};
-static const unsigned char perm_26[] = {0,1,2,3,4,5,6,7,8,9,10,11,12,15,14,13,21,20,19,18,17,16,25,26,27,33,31,32,28,29,30,22,23,24,34};
-static const unsigned char perm_27[] = {0,1,2,3,4,5,6,7};
-static const unsigned char perm_28[] = {0,1,2,3,4,5,6,7,8,11,13,9,16,18,19,17,10,12,14,15,22,23,21,24,20,25,26};
-static const unsigned char perm_29[] = {0,1,2,3,4,5,6,7,8,9,14,15,19,18,10,11,24,25,28,29,31,30,26,27,12,13,16,17,20,21,22,23,40,43,41,42,44,45,47,46,36,37,39,38,49,48,50,51,32,35,33,34,52,53,55,54,56,57,59,58,60,61,63,62};
-static const unsigned char perm_30[] = {0,1,2,3,4,5};
-static const unsigned char perm_31[] = {0,1,2,3,4,5,6,9,7,12,14,13,8,10,11,15,17,16};
-static const unsigned char perm_32[] = {0,1,2};
-static const unsigned char perm_33[] = {0,1,2,3};
-static const unsigned char perm_34[] = {0,1,2,3};
-static const unsigned char perm_35[] = {0,1,2,3,4,5,6,7};
-static const unsigned char perm_36[] = {0,1,2,3,4,5};
-static const unsigned char perm_37[] = {0,1,2,3,4,5};
-static const unsigned char perm_38[] = {0,1,2,3,4,5,6,7,8};
-static const unsigned char perm_39[] = {0,1,2,3,4,5,6,7,9,8};
-static const unsigned char perm_40[] = {0,1,2,3,4,5,6,7,8,11,13,9,16,18,19,17,10,12,14,15,22,23,21,24,20,25,26};
+static const unsigned char perm_4[] = {0,1,2,3,4,5,6,7,8,9,10,11,12,13,14,15,16,17,18,19,20};
+static const unsigned char perm_5[] = {0,1,2,3};
+static const unsigned char perm_6[] = {0,1,2,3,4,5,6,7,8};
+static const unsigned char perm_7[] = {0,1,2,3,4,5,6,7,9,8,11,10,12,13,15,14};
+static const unsigned char perm_8[] = {0,1,2,3,4,5,6,7,8,9,12,11,10,15,14,13,16,20,17,23,24,21,19,22,18};
+static const unsigned char perm_9[] = {0,1,2,3,4,5,6,7,8,9,10,11,15,14,13,12,19,18,17,16,20,24,25,21,31,32,33,26,30,35,34,27,23,29,28,22};
+static const unsigned char perm_10[] = {0,1,2,3};
+static const unsigned char perm_11[] = {0,1,2,3,4,5,6,7,9,8};
+static const unsigned char perm_12[] = {0,1,2,3,4,5,6,7,8,9,11,10,15,14,13,12,17,19,18,16};
+static const unsigned char perm_13[] = {0,1,2,3,4,5,6,7,8,9,10,11,12,15,14,13,21,20,19,18,17,16,25,26,27,33,31,32,28,29,30,22,23,24,34};
+static const unsigned char perm_14[] = {0,1,2,3,4,5,6,7,8,9,10,11,12,13,14,15,19,18,17,16,27,26,25,24,23,22,21,20,34,35,36,37,38,39,48,46,47,51,49,50,40,41,42,43,44,45,28,29,30,31,32,33,52,53,54,55};
+static const unsigned char perm_15[] = {0,1,2,3,4,5,6,7};
+static const unsigned char perm_16[] = {0,1,2,3,4,5,6,7,8,11,13,9,16,18,19,17,10,12,14,15,22,23,21,24,20,25,26};
+static const unsigned char perm_17[] = {0,1,2,3,4,5,6,7,8,9,14,15,19,18,10,11,24,25,28,29,31,30,26,27,12,13,16,17,20,21,22,23,40,43,41,42,44,45,47,46,36,37,39,38,49,48,50,51,32,35,33,34,52,53,55,54,56,57,59,58,60,61,63,62};
+static const unsigned char perm_18[] = {0,1,2,3,4,5,6,7,8,9,10,17,18,19,25,24,23,11,12,13,32,33,34,38,39,40,43,42,41,35,36,37,14,15,16,20,21,22,26,27,28,29,30,31,62,69,65,66,70,68,63,67,64,71,75,72,78,79,76,74,77,73,53,57,54,60,61,58,56,59,55,81,84,80,85,88,87,82,86,83,44,51,47,48,52,50,45,49,46,89,93,90,96,97,94,92,95,91,98,106,99,107,118,109,101,111,100,108,119,110,120,124,121,113,122,112,102,114,103,115,123,116,105,117,104};
+static const unsigned char perm_19[] = {0,1,2,3,4,5};
+static const unsigned char perm_20[] = {0,1,2,3,4,5,6,9,7,12,14,13,8,10,11,15,17,16};
+static const unsigned char perm_21[] = {0,1,2};
+static const unsigned char perm_22[] = {0,1,2,3,4,5};
+static const unsigned char perm_23[] = {0,1,2,3,4,5,6,7,8,9};
+static const unsigned char perm_24[] = {0,1,2,3,4,5,6,7,8,9,10,11,12,13,14};
+static const unsigned char perm_25[] = {0,1,2,3,4,5,6,7,8,9,10,11,12,13,14,15,16,17,18,19,20};
+static const unsigned char perm_26[] = {0,1,2,3};
+static const unsigned char perm_27[] = {0,1,2,3,4,5,6,7,8};
+static const unsigned char perm_28[] = {0,1,2,3,4,5,6,7,9,8,11,10,12,13,15,14};
+static const unsigned char perm_29[] = {0,1,2,3,4,5,6,7,8,9,12,11,10,15,14,13,16,20,17,23,24,21,19,22,18};
+static const unsigned char perm_30[] = {0,1,2,3,4,5,6,7,8,9,10,11,15,14,13,12,19,18,17,16,20,24,25,21,31,32,33,26,30,35,34,27,23,29,28,22};
+static const unsigned char perm_31[] = {0,1,2,3};
+static const unsigned char perm_32[] = {0,1,2,3,4,5,6,7,9,8};
+static const unsigned char perm_33[] = {0,1,2,3,4,5,6,7,8,9,11,10,15,14,13,12,17,19,18,16};
+static const unsigned char perm_34[] = {0,1,2,3,4,5,6,7,8,9,10,11,12,15,14,13,21,20,19,18,17,16,25,26,27,33,31,32,28,29,30,22,23,24,34};
+static const unsigned char perm_35[] = {0,1,2,3,4,5,6,7,8,9,10,11,12,13,14,15,19,18,17,16,27,26,25,24,23,22,21,20,34,35,36,37,38,39,48,46,47,51,49,50,40,41,42,43,44,45,28,29,30,31,32,33,52,53,54,55};
+static const unsigned char perm_36[] = {0,1,2,3,4,5,6,7};
+static const unsigned char perm_37[] = {0,1,2,3,4,5,6,7,8,11,13,9,16,18,19,17,10,12,14,15,22,23,21,24,20,25,26};
+static const unsigned char perm_38[] = {0,1,2,3,4,5,6,7,8,9,14,15,19,18,10,11,24,25,28,29,31,30,26,27,12,13,16,17,20,21,22,23,40,43,41,42,44,45,47,46,36,37,39,38,49,48,50,51,32,35,33,34,52,53,55,54,56,57,59,58,60,61,63,62};
+static const unsigned char perm_39[] = {0,1,2,3,4,5,6,7,8,9,10,17,18,19,25,24,23,11,12,13,32,33,34,38,39,40,43,42,41,35,36,37,14,15,16,20,21,22,26,27,28,29,30,31,62,69,65,66,70,68,63,67,64,71,75,72,78,79,76,74,77,73,53,57,54,60,61,58,56,59,55,81,84,80,85,88,87,82,86,83,44,51,47,48,52,50,45,49,46,89,93,90,96,97,94,92,95,91,98,106,99,107,118,109,101,111,100,108,119,110,120,124,121,113,122,112,102,114,103,115,123,116,105,117,104};
+static const unsigned char perm_40[] = {0,1,2,3,4,5};
 static const unsigned char perm_41[] = {0,1,2,3,4,5,6,9,7,12,14,13,8,10,11,15,17,16};
-static const unsigned char perm_42[] = {0,1,2,3,4,5,6,7};
-static const unsigned char perm_43[] = {0,1,2,3,4,5,6,7,8,11,13,9,16,18,19,17,10,12,14,15};
-static const unsigned char perm_44[] = {0,1,2,3,4,5,6,9,7,12,14,13,8,10,11};
-static const unsigned char perm_45[] = {0,1,2,3,4};
+static const unsigned char perm_42[] = {0,1,2};
+static const unsigned char perm_43[] = {0,1,2,3};
+static const unsigned char perm_44[] = {0,1,2,3};
+static const unsigned char perm_45[] = {0,1,2,3,4,5,6,7};
+static const unsigned char perm_46[] = {0,1,2,3,4,5};
+static const unsigned char perm_47[] = {0,1,2,3,4,5};
+static const unsigned char perm_48[] = {0,1,2,3,4,5,6,7,8};
+static const unsigned char perm_49[] = {0,1,2,3,4,5,6,7,9,8};
+static const unsigned char perm_50[] = {0,1,2,3,4,5,6,7,8,11,13,9,16,18,19,17,10,12,14,15,22,23,21,24,20,25,26};
+static const unsigned char perm_51[] = {0,1,2,3,4,5,6,9,7,12,14,13,8,10,11,15,17,16};
+static const unsigned char perm_52[] = {0,1,2,3,4,5,6,7};
+static const unsigned char perm_53[] = {0,1,2,3,4,5,6,7,8,11,13,9,16,18,19,17,10,12,14,15};
+static const unsigned char perm_54[] = {0,1,2,3,4,5,6,9,7,12,14,13,8,10,11};
+static const unsigned char perm_55[] = {0,1,2,3,4};
 
 const hv__vtk_type hv__vtk_types[] = {
   {69, 3, 2, HV_LAGRANGE, perm_0},
   {69, 6, 9, HV_LAGRANGE, perm_1},
   {69, 10, 21, HV_LAGRANGE, perm_2},
   {69, 15, 23, HV_LAGRANGE, perm_3},
-  {70, 4, 3, HV_LAGRANGE, perm_4},
-  {70, 9, 10, HV_LAGRANGE, perm_5},
-  {70, 16, 36, HV_LAGRANGE, perm_6},
-  {71, 4, 4, HV_LAGRANGE, perm_7},
-  {71, 10, 11, HV_LAGRANGE, perm_8},
-  {71, 20, 29, HV_LAGRANGE, perm_9},
-  {71, 35, 30, HV_LAGRANGE, perm_10},
-  {72, 8, 5, HV_LAGRANGE, perm_11},
-  {72, 27, 12, HV_LAGRANGE, perm_12},
-  {72, 64, 92, HV_LAGRANGE, perm_13},
-  {73, 6, 6, HV_LAGRANGE, perm_14},
-  {73, 18, 13, HV_LAGRANGE, perm_15},
-  {76, 3, 2, HV_BEZIER, perm_16},
-  {76, 6, 9, HV_BEZIER, perm_17},
-  {76, 10, 21, HV_BEZIER, perm_18},
-  {76, 15, 23, HV_BEZIER, perm_19},
-  {77, 4, 3, HV_BEZIER, perm_20},
-  {77, 9, 10, HV_BEZIER, perm_21},
-  {77, 16, 36, HV_BEZIER, perm_22},
-  {78, 4, 4, HV_BEZIER, perm_23},
-  {78, 10, 11, HV_BEZIER, perm_24},
-  {78, 20, 29, HV_BEZIER, perm_25},
-  {78, 35, 30, HV_BEZIER, perm_26},
-  {79, 8, 5, HV_BEZIER, perm_27},
-  {79, 27, 12, HV_BEZIER, perm_28},
-  {79, 64, 92, HV_BEZIER, perm_29},
-  {80, 6, 6, HV_BEZIER, perm_30},
-  {80, 18, 13, HV_BEZIER, perm_31},
-  {5, 3, 2, HV_LAGRANGE, perm_32},
-  {9, 4, 3, HV_LAGRANGE, perm_33},
-  {10, 4, 4, HV_LAGRANGE, perm_34},
-  {12, 8, 5, HV_LAGRANGE, perm_35},
-  {13, 6, 6, HV_LAGRANGE, perm_36},
-  {22, 6, 9, HV_LAGRANGE, perm_37},
-  {28, 9, 10, HV_LAGRANGE, perm_38},
-  {24, 10, 11, HV_LAGRANGE, perm_39},
-  {29, 27, 12, HV_LAGRANGE, perm_40},
-  {32, 18, 13, HV_LAGRANGE, perm_41},
-  {23, 8, 16, HV_LAGRANGE, perm_42},
-  {25, 20, 17, HV_LAGRANGE, perm_43},
-  {26, 15, 18, HV_LAGRANGE, perm_44},
-  {14, 5, 7, HV_LAGRANGE, perm_45},
+  {69, 21, 25, HV_LAGRANGE, perm_4},
+  {70, 4, 3, HV_LAGRANGE, perm_5},
+  {70, 9, 10, HV_LAGRANGE, perm_6},
+  {70, 16, 36, HV_LAGRANGE, perm_7},
+  {70, 25, 37, HV_LAGRANGE, perm_8},
+  {70, 36, 38, HV_LAGRANGE, perm_9},
+  {71, 4, 4, HV_LAGRANGE, perm_10},
+  {71, 10, 11, HV_LAGRANGE, perm_11},
+  {71, 20, 29, HV_LAGRANGE, perm_12},
+  {71, 35, 30, HV_LAGRANGE, perm_13},
+  {71, 56, 31, HV_LAGRANGE, perm_14},
+  {72, 8, 5, HV_LAGRANGE, perm_15},
+  {72, 27, 12, HV_LAGRANGE, perm_16},
+  {72, 64, 92, HV_LAGRANGE, perm_17},
+  {72, 125, 93, HV_LAGRANGE, perm_18},
+  {73, 6, 6, HV_LAGRANGE, perm_19},
+  {73, 18, 13, HV_LAGRANGE, perm_20},
+  {76, 3, 2, HV_BEZIER, perm_21},
+  {76, 6, 9, HV_BEZIER, perm_22},
+  {76, 10, 21, HV_BEZIER, perm_23},
+  {76, 15, 23, HV_BEZIER, perm_24},
+  {76, 21, 25, HV_BEZIER, perm_25},
+  {77, 4, 3, HV_BEZIER, perm_26},
+  {77, 9, 10, HV_BEZIER, perm_27},
+  {77, 16, 36, HV_BEZIER, perm_28},
+  {77, 25, 37, HV_BEZIER, perm_29},
+  {77, 36, 38, HV_BEZIER, perm_30},
+  {78, 4, 4, HV_BEZIER, perm_31},
+  {78, 10, 11, HV_BEZIER, perm_32},
+  {78, 20, 29, HV_BEZIER, perm_33},
+  {78, 35, 30, HV_BEZIER, perm_34},
+  {78, 56, 31, HV_BEZIER, perm_35},
+  {79, 8, 5, HV_BEZIER, perm_36},
+  {79, 27, 12, HV_BEZIER, perm_37},
+  {79, 64, 92, HV_BEZIER, perm_38},
+  {79, 125, 93, HV_BEZIER, perm_39},
+  {80, 6, 6, HV_BEZIER, perm_40},
+  {80, 18, 13, HV_BEZIER, perm_41},
+  {5, 3, 2, HV_LAGRANGE, perm_42},
+  {9, 4, 3, HV_LAGRANGE, perm_43},
+  {10, 4, 4, HV_LAGRANGE, perm_44},
+  {12, 8, 5, HV_LAGRANGE, perm_45},
+  {13, 6, 6, HV_LAGRANGE, perm_46},
+  {22, 6, 9, HV_LAGRANGE, perm_47},
+  {28, 9, 10, HV_LAGRANGE, perm_48},
+  {24, 10, 11, HV_LAGRANGE, perm_49},
+  {29, 27, 12, HV_LAGRANGE, perm_50},
+  {32, 18, 13, HV_LAGRANGE, perm_51},
+  {23, 8, 16, HV_LAGRANGE, perm_52},
+  {25, 20, 17, HV_LAGRANGE, perm_53},
+  {26, 15, 18, HV_LAGRANGE, perm_54},
+  {14, 5, 7, HV_LAGRANGE, perm_55},
   {1, 0, 15, 0, 0},
   {3, 0, 1, 0, 0},
   {21, 0, 8, 0, 0},
@@ -113,4 +133,4 @@ const hv__vtk_type hv__vtk_types[] = {
   {74, 0, 0, 0, 0},
   {81, 0, 0, 0, 0},
 };
-const int hv__vtk_ntypes = 54;
+const int hv__vtk_ntypes = 64;
