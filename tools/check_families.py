@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
-"""Check hovalid's pyramids and serendipity elements against Gmsh's own shape
-functions (an independent evaluation: Gmsh's Bergot/serendipity bases, not
-hovalid's tables).
+"""Check hovalid's pyramids, serendipity elements and the orders of issue 9
+(25 tri21, 37 quad25, 38 quad36, 31 tet56, 93 hex125) against Gmsh's own
+shape functions (an independent evaluation: Gmsh's Bergot/serendipity/Lagrange
+bases, not hovalid's tables).
 
 For random curved elements of every such type (vertices of the reference
 element, high-order nodes moved by up to AMP of the size), J is sampled on a
@@ -16,6 +17,7 @@ J is compared on hovalid's reference elements (Gmsh's [-1,1] boxes: J_hv =
 
 Needs the gmsh Python package (pip install gmsh) and build/hovalid.
 Usage: python3 tools/check_families.py [--n 300] [--amp 0.3] [--types 7,14,19,118,16,17,18]
+       python3 tools/check_families.py --types 25,37,38,31,93 --amp 0.1  (the orders of issue 9)
        python3 tools/check_families.py --write tests/data   (families-3d.msh, quad8.msh:
        clear-cut elements; the counts it prints go to tests/data/expected.txt)
 """
@@ -29,8 +31,13 @@ import tempfile
 
 import gmsh
 
-SCALE = {"pyr": 4.0, "quad": 4.0, "hex": 8.0, "prism": 2.0}
-FAMILY = {7: "pyr", 14: "pyr", 19: "pyr", 118: "pyr", 119: "pyr", 16: "quad", 17: "hex", 18: "prism"}
+SCALE = {"pyr": 4.0, "quad": 4.0, "hex": 8.0, "prism": 2.0, "tri": 1.0, "tet": 1.0}
+FAMILY = {7: "pyr", 14: "pyr", 19: "pyr", 118: "pyr", 119: "pyr", 16: "quad", 17: "hex", 18: "prism",
+          25: "tri", 37: "quad", 38: "quad", 31: "tet", 93: "hex"}
+try:  # only for speed (a hex125 has 125 x 3 gradients per sample)
+    import numpy
+except ImportError:
+    numpy = None
 
 
 def sample_points(fam, rng, n):
@@ -44,6 +51,11 @@ def sample_points(fam, rng, n):
             pts.append([rng.uniform(-1, 1), rng.uniform(-1, 1), 0])
         elif fam == "hex":
             pts.append([rng.uniform(-1, 1) for _ in range(3)])
+        elif fam in ("tri", "tet"):
+            x = [rng.random() for _ in range(2 if fam == "tri" else 3)]
+            if sum(x) > 1:
+                continue
+            pts.append((x + [0])[:3])
         else:
             a, b = rng.random(), rng.random()
             if a + b > 1:
@@ -56,6 +68,10 @@ def jac(t, nodes, pts, dim):
     flat = [c for p in pts for c in p]
     _, g, _ = gmsh.model.mesh.getBasisFunctions(t, flat, "GradLagrange")
     nn = len(nodes)
+    if numpy is not None:
+        G = numpy.array(g).reshape(len(pts), nn, 3)[:, :, :dim]
+        M = numpy.einsum("ja,qjb->qab", numpy.array(nodes)[:, :dim], G)
+        return [float(x) for x in numpy.linalg.det(M)]
     out = []
     for q in range(len(pts)):
         M = [[0.0] * dim for _ in range(dim)]
@@ -81,7 +97,7 @@ def write_clear_cut(path, types, per, rng, amp, samples):
     for t in types:
         fam = FAMILY[t]
         name, dim, order, nn, ref, npri = gmsh.model.mesh.getElementProperties(t)
-        refp = [list(ref[i * dim:(i + 1) * dim]) for i in range(nn)]
+        refp = [[float(c) for c in ref[i * dim:(i + 1) * dim]] for i in range(nn)]  # (floats: repr of numpy 2 scalars is not a number)
         got = {"valid": 0, "invalid": 0}
         while min(got.values()) < per:
             first = npri if npri < nn else 0
@@ -134,7 +150,7 @@ def main():
     for t in [int(x) for x in a.types.split(",")]:
         fam = FAMILY[t]
         name, dim, order, nn, ref, npri = gmsh.model.mesh.getElementProperties(t)
-        refp = [list(ref[i * dim:(i + 1) * dim]) for i in range(nn)]
+        refp = [[float(c) for c in ref[i * dim:(i + 1) * dim]] for i in range(nn)]  # (floats: repr of numpy 2 scalars is not a number)
         els = []
         for e in range(a.n):
             amp = a.amp * rng.random()
@@ -176,6 +192,8 @@ def main():
                     g = [(2 * uu - 1) * (1 - ww), (2 * vv - 1) * (1 - ww), ww]
                 elif fam in ("quad", "hex"):
                     g = [2 * x - 1 for x in ref_w]
+                elif fam in ("tri", "tet"):
+                    g = list(ref_w)
                 else:
                     g = [ref_w[0], ref_w[1], 2 * ref_w[2] - 1]
                 jw = SCALE[fam] * jac(t, nodes, [(g + [0])[:3]], dim)[0]

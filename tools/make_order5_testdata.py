@@ -136,6 +136,7 @@ CASES = [("disk-tri21.msh", "tri", 5, 0.6, 0.012, 4.1, 0),
          ("cube-hex125.msh", "hex", 4, 0.5, 0.012, 2.2, 1)]
 # larger meshes for --compare (hex125: Gmsh's minDetJac takes ~0.7 s per element)
 BIG = {"tri": 0.15, "quad": 0.2, "tet": 0.35, "hex": 0.25}
+BIG_FRAC = {"disk-quad25.msh": 2.5}  # more noise there: some invalid elements to compare
 
 
 def main():
@@ -149,7 +150,7 @@ def main():
         os.makedirs(d, exist_ok=True)
         for name, kind, order, _, frac, ver, binary in CASES:
             dim = build(kind, order, BIG[kind])
-            perturb(dim, frac * BIG[kind] / 0.6, rng)
+            perturb(dim, frac * BIG[kind] / 0.6 * BIG_FRAC.get(name, 1), rng)
             m = measure(dim)
             gmsh.option.setNumber("Mesh.MshFileVersion", 4.1)
             gmsh.option.setNumber("Mesh.Binary", 1)
