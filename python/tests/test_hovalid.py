@@ -429,12 +429,15 @@ def test_meshio_reads_vtk(rel):
 def test_meshio_gmsh_order_types():
     """meshio's types without a VTK cell (triangle10) stay in Gmsh order: meshio.read of a .msh
     gives certify_file's results"""
-    src = os.path.join(DATA, "disk-tri10-perturbed.msh")
-    r = hovalid.certify_meshio(meshio.read(src))
-    f = hovalid.certify_file(src)
-    a, b = r.verdict != hovalid.SKIPPED, f.verdict != hovalid.SKIPPED
-    for k in ("verdict", "status", "jmin_lower", "jmin_upper", "witness_ref"):
-        assert np.array_equal(getattr(r, k)[a], getattr(f, k)[b]), k
+    for rel in ("disk-tri10-perturbed.msh", "order5/disk-tri21.msh", "order5/disk-quad25.msh",
+                "order5/disk-quad36.msh", "order5/ball-tet56.msh", "order5/cube-hex125.msh"):
+        src = os.path.join(DATA, rel)
+        r = hovalid.certify_meshio(meshio.read(src))
+        f = hovalid.certify_file(src)
+        a, b = r.verdict != hovalid.SKIPPED, f.verdict != hovalid.SKIPPED
+        assert a.sum() == b.sum() > 0, rel
+        for k in ("verdict", "status", "jmin_lower", "jmin_upper", "witness_ref"):
+            assert np.array_equal(getattr(r, k)[a], getattr(f, k)[b]), (rel, k)
 
 
 @need_meshio
