@@ -81,8 +81,17 @@ typedef enum {
                       triangles and tetrahedra, order 3 of quadrilaterals and hexahedra.  Their
                       Bezier conversion is irrational: decided in floating point with proved
                       bounds (exact arithmetic does not apply, whatever hv_options.exact says;
-                      res->exact is 0), undecided HV_ST_INEXACT where that cannot decide */
+                      res->exact is 0), undecided HV_ST_INEXACT where that cannot decide */,
+  HV_VTK_SERENDIPITY = 5 /* order-2 pyramids only: the 13 nodes of Gmsh's 13-node pyramid, in
+                      Gmsh's order, interpolated by VTK's shape functions (VTK_QUADRATIC_PYRAMID):
+                      another element than HV_SERENDIPITY's
+                      (Gmsh's, which is Bedrosian's, libMesh's and Intrepid2's).  Its Gmsh-style
+                      number is HV_TYPE_VTK_PYR13 */
 } hv_basis;
+/* The type number (hv_mesh.gmsh_type, hv_type_from_gmsh) of VTK's 13-node
+ * pyramid (HV_VTK_SERENDIPITY): not a Gmsh type (Gmsh's stop at 140); a .msh
+ * file may not use it */
+#define HV_TYPE_VTK_PYR13 200
 
 /* An element type: shape, polynomial order, basis. */
 typedef struct {
@@ -103,7 +112,8 @@ const char *hv_type_name(const hv_elemtype *type);
  * [in]  gmsh_type  Gmsh element type number (e.g. 11 for the 10-node tetrahedron)
  * [out] type       the matching Lagrange hv_elemtype
  * Returns 0, HV_EINVAL (type NULL) or HV_EUNSUPPORTED (orders hovalid lacks).
- * The serendipity types 16, 17, 18, 19 come with basis HV_SERENDIPITY. */
+ * The serendipity types 16, 17, 18, 19 come with basis HV_SERENDIPITY,
+ * HV_TYPE_VTK_PYR13 with HV_VTK_SERENDIPITY. */
 int hv_type_from_gmsh(int gmsh_type, hv_elemtype *type);
 /* Facts about any Gmsh type hovalid knows of (supported or not).
  * [out] dim, nnodes, name (static string); any may be NULL.  Returns 0 or HV_EINVAL. */

@@ -29,7 +29,7 @@ static const hv__gmsh_type *gmsh_of(int shape, int order, int serendipity) {
  * types do not exist) */
 static const hv__gmsh_type *gmsh_of_type(const hv_elemtype *t) {
   if (t->basis == HV_BEZIER && t->shape == HV_PYRAMID) return NULL;
-  return gmsh_of(t->shape, t->order, t->basis == HV_SERENDIPITY);
+  return gmsh_of(t->shape, t->order, t->basis == HV_SERENDIPITY ? 1 : t->basis == HV_VTK_SERENDIPITY ? 2 : 0);
 }
 
 int hv_shape_dim(int shape) {
@@ -60,6 +60,7 @@ const char *hv_type_name(const hv_elemtype *t) {
   static const char *ser[7] = {"?", "?", "quad8", "?", "hex20", "prism15", "pyr13"};
   if (!t || t->shape < 1 || t->shape > 6 || t->order < 1 || t->order > 4) return "?";
   if (t->basis == HV_SERENDIPITY) return t->order == 2 ? ser[t->shape] : "?";
+  if (t->basis == HV_VTK_SERENDIPITY) return t->order == 2 && t->shape == HV_PYRAMID ? "pyr13vtk" : "?";
   return full[t->shape][t->order];
 }
 
@@ -67,7 +68,8 @@ int hv_type_from_gmsh(int gmsh_type, hv_elemtype *t) {
   const hv__gmsh_type *g = hv__gmsh_find(gmsh_type);
   if (!t) return HV_EINVAL;
   if (!g || !g->shape) return HV_EUNSUPPORTED;
-  t->shape = g->shape; t->order = g->order; t->basis = g->serendipity ? HV_SERENDIPITY : HV_LAGRANGE;
+  t->shape = g->shape; t->order = g->order;
+  t->basis = g->serendipity == 2 ? HV_VTK_SERENDIPITY : g->serendipity ? HV_SERENDIPITY : HV_LAGRANGE;
   return 0;
 }
 

@@ -11,7 +11,8 @@ typedef struct {
   int nnodes;
   int shape;              /* hv_shape, 0 when hovalid does not support the type */
   int serendipity;        /* 1: a serendipity type (8-node quad, 20-node hex, 15-node
-                             prism, 13-node pyramid) on the complete type's control net */
+                             prism, 13-node pyramid) on the complete type's control net;
+                             2: VTK's 13-node pyramid (HV_VTK_SERENDIPITY) */
   int conv_den;           /* d: control point = (1/d) * sum_j A_ij node_j */
   const signed char *lattice; /* per node: dim ints, lattice point in units of 1/order */
   const int *conv_ptr, *conv_col, *conv_val; /* A in CSR: rows = control points (cp_lattice
@@ -24,7 +25,7 @@ typedef struct {
                              elements.c */
 } hv__gmsh_type;
 
-#define HV__NGMSH 141 /* Gmsh type numbers are below this */
+#define HV__NGMSH 201 /* type numbers are below this: Gmsh's (1-140) and HV_TYPE_VTK_PYR13 */
 extern const hv__gmsh_type hv__gmsh_types[];
 extern const int hv__gmsh_ntypes;
 

@@ -112,6 +112,29 @@ if [ -d "$REAL" ]; then
     check_vtk "$REAL/$f" "$v" "$i"
   done < tests/data/vtk/real_expected.txt
 fi
+# VTK's 13-node pyramid (tools/make_vtk_pyr13_testdata.py: counts from J
+# sampled from VTK's own functions) and the same nodes as Gmsh's 13-node
+# pyramid (Bedrosian's functions), 4 cells invalid as one and valid as the
+# other; the summary names the type; --exact=always and -j 2 give the same
+# verdicts; a .vtu written back (VTK_QUADRATIC_PYRAMID) reads the same
+while read -r f v i; do
+  case "$f" in "#"*|"") continue;; esac
+  check_vtk "tests/data/vtk/$f" "$v" "$i"
+done < tests/data/vtk/pyr13_expected.txt
+P13=tests/data/vtk/pyr13-vtk.vtu
+if "$HV" "$P13" | grep -q '^  pyr13vtk (VTK 27): 8 valid, 12 invalid, 0 undecided$' &&
+   "$HV" --json "$P13" | grep -q '"types": {"pyr13vtk": {"gmsh_type": 200, "valid": 8, "invalid": 12, "undecided": 0}}' &&
+   "$HV" tests/data/vtk/pyr13-vtk-as-gmsh19.msh | grep -q '^  pyr13    (gmsh 19): 12 valid, 8 invalid, 0 undecided$'; then ok
+else ko "pyr13 summaries: $("$HV" "$P13" | sed -n 5p)"; fi
+"$HV" --elements="$T/p1.csv" -j 1 "$P13" > /dev/null; "$HV" --elements="$T/p2.csv" -j 2 "$P13" > /dev/null
+x13=--exact=always; "$HV" --version | grep -q "no GMP" && x13=--exact=auto  # (refused without GMP)
+"$HV" --elements="$T/p3.csv" $x13 "$P13" > /dev/null
+if [ "$(cut -d, -f1-3,6,7 "$T/p1.csv")" = "$(cut -d, -f1-3,6,7 "$T/p2.csv")" ] &&
+   [ "$(cut -d, -f1-3,7 "$T/p1.csv")" = "$(cut -d, -f1-3,7 "$T/p3.csv")" ] && [ "$(wc -l < "$T/p1.csv")" = 21 ]; then ok
+else ko "$P13: -j 1, -j 2 and --exact=always differ"; fi
+"$HV" --output="$T/p13.vtu" "$P13" > /dev/null; "$HV" --elements="$T/p4.csv" "$T/p13.vtu" > /dev/null
+if grep -q '<DataArray type="UInt8" Name="types"' "$T/p13.vtu" && [ "$(cut -d, -f1-5,7 "$T/p1.csv")" = "$(cut -d, -f1-5,7 "$T/p4.csv")" ]; then ok
+else ko "$P13 written back as .vtu: other verdicts"; fi
 # wedges written as .vtu (VTK's point order) and as .msh (Gmsh's): the same
 # verdict and status for every cell (tools/make_vtk_testdata.py)
 for f in tests/data/vtk/pair-*.vtu; do
@@ -178,7 +201,9 @@ if [ $exo = 1 ]; then
     check_counts "tests/data/exodus/$f" "$v" "$i" "$s"
   done < tests/data/exodus/expected.txt
   "$HV" --json tests/data/exodus/mixed-blocks.e > "$T/x.json"
-  if grep -q '"skipped_exodus_types": {"SHELL": {"lower_dimension": 3, "unsupported": 0}, "BEAM": {"lower_dimension": 2, "unsupported": 0}, "TETRA14": {"lower_dimension": 0, "unsupported": 4}, "PYRAMID13": {"lower_dimension": 0, "unsupported": 1}}' "$T/x.json"; then ok
+  # (its PYRAMID13 is certified: Gmsh's 13-node pyramid, Bedrosian's element)
+  if grep -q '"skipped_exodus_types": {"SHELL": {"lower_dimension": 3, "unsupported": 0}, "BEAM": {"lower_dimension": 2, "unsupported": 0}, "TETRA14": {"lower_dimension": 0, "unsupported": 4}}' "$T/x.json" &&
+     grep -q '"pyr13": {"gmsh_type": 19, "valid": 0, "invalid": 1, "undecided": 0}' "$T/x.json"; then ok
   else ko "mixed-blocks.e: $(grep -o '"skipped_exodus_types": {[^]]*' "$T/x.json" | head -c 300)"; fi
   "$HV" --elements="$T/x.csv" tests/data/exodus/mixed-blocks.e > /dev/null
   if [ "$(sed -n '2p;17p' "$T/x.csv" | cut -d, -f1-2 | tr '\n' ' ')" = "1000,hex27 1126,hex20 " ]; then ok; else ko "mixed-blocks.e ids: $(sed -n '2p;17p' "$T/x.csv")"; fi

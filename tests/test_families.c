@@ -3,7 +3,10 @@
  * fitted to the nodes, no Bernstein code, no table of tables_gen.c), in double
  * and exactly; the pyramid's collapsed-cube formula against the chain rule in
  * the reference pyramid's own coordinates; verdicts, witnesses (checked
- * exactly) and closed forms. */
+ * exactly) and closed forms.  VTK's 13-node pyramid (HV_VTK_SERENDIPITY) is
+ * not a monomial space: it is evaluated from VTK's shape functions written
+ * here as polynomials in the collapsed cube (vtk_pyr13), its nodes found by
+ * position. */
 #include "testutil.h"
 #include <gmp.h>
 
@@ -16,7 +19,7 @@ static int teardown(void **s) { (void)s; hv_workspace_free(ws); hv_context_free(
 static const hv_elemtype FAM[] = {
   {HV_PYRAMID, 1, HV_LAGRANGE}, {HV_PYRAMID, 2, HV_LAGRANGE}, {HV_PYRAMID, 3, HV_LAGRANGE},
   {HV_PYRAMID, 4, HV_LAGRANGE}, {HV_PYRAMID, 2, HV_SERENDIPITY}, {HV_QUAD, 2, HV_SERENDIPITY},
-  {HV_HEX, 2, HV_SERENDIPITY}, {HV_PRISM, 2, HV_SERENDIPITY}};
+  {HV_HEX, 2, HV_SERENDIPITY}, {HV_PRISM, 2, HV_SERENDIPITY}, {HV_PYRAMID, 2, HV_VTK_SERENDIPITY}};
 #define NFAM ((int)(sizeof FAM / sizeof FAM[0]))
 
 /* The type's space as terms x^e0 y^e1 z^e2 (boxes, prisms: reference
@@ -26,6 +29,7 @@ static const hv_elemtype FAM[] = {
 static int fam_terms(const hv_elemtype *t, int (*e)[4]) {
   int p = t->order, n = 0, a, b, c;
   int ser = t->basis == HV_SERENDIPITY;
+  if (t->basis == HV_VTK_SERENDIPITY) return 13; /* its own functions (vtk_pyr13) */
   for (a = 0; a <= p; a++)
     for (b = 0; b <= p; b++)
       for (c = 0; c <= p; c++) {
@@ -91,6 +95,103 @@ done:
   mpq_clear(a); mpq_clear(om);
 }
 
+/* VTK's 13-node pyramid: its shape functions (vtkQuadraticPyramid::
+ * InterpolationFunctions, VTK point order: base corners 0-3, apex 4, the
+ * midpoints of edges 01 12 23 30 04 14 24 34) in VTK's parametric coordinates,
+ * which are the collapsed cube's (u, v, w); tools/make_vtk_pyr13_testdata.py
+ * checks hovalid against VTK itself.  Each is an integer times a product of
+ * factors, parsed into a dense polynomial of degree <= 2 in each variable. */
+static const struct { int c; const char *f[5]; } VTKP[13] = {
+  {1, {"u-1", "v-1", "w-1", "8uvw-2uw+2u-2vw+2v+2w-1"}}, {1, {"u", "v-1", "w-1", "8uvw-2uw+2u-6vw-2v-1"}},
+  {1, {"u", "v", "w-1", "8uvw-6uw-2u-6vw-2v+6w+3"}}, {1, {"v", "u-1", "w-1", "8uvw-6uw-2u-2vw+2v-1"}},
+  {1, {"w", "2w-1"}}, {-4, {"u", "u-1", "v-1", "w-1", "2vw-w+1"}}, {-4, {"u", "v", "v-1", "w-1", "2uw-w-1"}},
+  {-4, {"u", "v", "u-1", "w-1", "2vw-w-1"}}, {-4, {"v", "u-1", "v-1", "w-1", "2uw-w+1"}},
+  {-4, {"w", "u-1", "v-1", "w-1"}}, {4, {"u", "w", "v-1", "w-1"}}, {-4, {"u", "v", "w", "w-1"}},
+  {4, {"v", "w", "u-1", "w-1"}}};
+/* VTK point k's position, in units of 1/2 on hovalid's corner pyramid */
+static const int VTKPOS[13][3] = {{0, 0, 0}, {2, 0, 0}, {2, 2, 0}, {0, 2, 0}, {0, 0, 2}, {1, 0, 0}, {2, 1, 0},
+                                  {1, 2, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
+typedef struct { long long c[3][3][3]; } poly3; /* c[a][b][k]: u^a v^b w^k */
+
+static void poly_parse(const char *s, poly3 *P) {
+  memset(P, 0, sizeof *P);
+  while (*s) {
+    int sg = 1, co = 0, dig = 0, e[3] = {0, 0, 0};
+    if (*s == '+' || *s == '-') sg = *s++ == '-' ? -1 : 1;
+    while (*s >= '0' && *s <= '9') { co = 10 * co + (*s++ - '0'); dig = 1; }
+    if (!dig) co = 1;
+    while (*s == 'u' || *s == 'v' || *s == 'w') e[*s++ - 'u']++;
+    P->c[e[0]][e[1]][e[2]] += sg * co;
+  }
+}
+
+static void poly_mul(const poly3 *A, const poly3 *B, poly3 *R) {
+  int a, b, k, x, y, z;
+  poly3 T;
+  memset(&T, 0, sizeof T);
+  for (a = 0; a < 3; a++) for (b = 0; b < 3; b++) for (k = 0; k < 3; k++) {
+    if (!A->c[a][b][k]) continue;
+    for (x = 0; x < 3; x++) for (y = 0; y < 3; y++) for (z = 0; z < 3; z++) {
+      if (!B->c[x][y][z]) continue;
+      assert_true(a + x <= 2 && b + y <= 2 && k + z <= 2);
+      T.c[a + x][b + y][k + z] += A->c[a][b][k] * B->c[x][y][z];
+    }
+  }
+  *R = T;
+}
+
+/* VTK function k (VTK order), or (dd) its derivative column d: d/du and d/dv
+ * divided by 1 - w (exactly: the remainder is asserted 0), d/dw */
+static void vtk_poly(int k, int d, int dd, poly3 *P) {
+  int i, a, b, c;
+  poly3 F;
+  memset(P, 0, sizeof *P);
+  P->c[0][0][0] = VTKP[k].c;
+  for (i = 0; i < 5 && VTKP[k].f[i]; i++) { poly_parse(VTKP[k].f[i], &F); poly_mul(P, &F, P); }
+  if (!dd) return;
+  memset(&F, 0, sizeof F);
+  for (a = 0; a < 3; a++) for (b = 0; b < 3; b++) for (c = 0; c < 3; c++) {
+    int e[3] = {a, b, c};
+    if (!e[d]) continue;
+    e[d]--;
+    F.c[e[0]][e[1]][e[2]] += (long long)(d == 0 ? a : d == 1 ? b : c) * P->c[a][b][c];
+  }
+  *P = F;
+  if (d == 2) return;
+  for (a = 0; a < 3; a++) for (b = 0; b < 3; b++) { /* q_k = sum_(i <= k) p_i, p = (1 - w) q */
+    long long s = 0;
+    for (c = 0; c < 3; c++) { s += F.c[a][b][c]; P->c[a][b][c] = c < 2 ? s : 0; }
+    assert_true(s == 0);
+  }
+}
+
+static void poly_eval_q(const poly3 *P, const mpq_t x[3], mpq_t out) {
+  int a, b, c;
+  mpq_t t, p;
+  mpq_init(t); mpq_init(p);
+  mpq_set_ui(out, 0, 1);
+  for (a = 0; a < 3; a++) for (b = 0; b < 3; b++) for (c = 0; c < 3; c++) {
+    if (!P->c[a][b][c]) continue;
+    mpq_set_si(t, P->c[a][b][c], 1);
+    qpow(p, x[0], a); mpq_mul(t, t, p);
+    qpow(p, x[1], b); mpq_mul(t, t, p);
+    qpow(p, x[2], c); mpq_mul(t, t, p);
+    mpq_add(out, out, t);
+  }
+  mpq_clear(t); mpq_clear(p);
+}
+
+/* the Gmsh-order node of VTK point k, by position */
+static int vtk_node(const hv_elemtype *t, int k) {
+  int i, al[3];
+  for (i = 0; i < 13; i++) {
+    hv_type_node_lattice(t, i, al);
+    if (al[0] == VTKPOS[k][0] && al[1] == VTKPOS[k][1] && al[2] == VTKPOS[k][2]) return i;
+  }
+  fail();
+  return -1;
+}
+
 /* The interpolant of the nodes (nc coordinates each) in the type's own terms
  * (fam_terms), exactly: nm terms, coefficient of term j for coordinate c at
  * C[j * nc + c].  Free with fit_free. */
@@ -98,9 +199,16 @@ typedef struct { int nm, nc, e[128][4]; mpq_t *C; } fit_t;
 
 static void fit_q(const hv_elemtype *t, const double *xyz, int nc, fit_t *F) {
   int nm = fam_terms(t, F->e), W = nm + nc, i, j, k, c;
-  mpq_t *V = malloc(sizeof(mpq_t) * (size_t)(nm * W)), f, tmp, y[3];
+  mpq_t *V, f, tmp, y[3];
   assert_int_equal(nm, hv_type_nnodes(t));
   F->nm = nm; F->nc = nc;
+  if (t->basis == HV_VTK_SERENDIPITY) { /* no fit: C holds the nodes, VTK order */
+    F->C = malloc(sizeof(mpq_t) * (size_t)(nm * nc));
+    for (k = 0; k < nm; k++)
+      for (c = 0; c < nc; c++) { mpq_init(F->C[k * nc + c]); mpq_set_d(F->C[k * nc + c], xyz[vtk_node(t, k) * nc + c]); }
+    return;
+  }
+  V = malloc(sizeof(mpq_t) * (size_t)(nm * W));
   mpq_init(f); mpq_init(tmp);
   for (k = 0; k < 3; k++) mpq_init(y[k]);
   for (i = 0; i < nm * W; i++) mpq_init(V[i]);
@@ -141,7 +249,8 @@ static void fit_eval(const hv_elemtype *t, const fit_t *F, const mpq_t x[3], int
   mpq_init(tmp);
   mpq_set_ui(out, 0, 1);
   for (j = 0; j < F->nm; j++) {
-    term_q(t, F->e[j], x, d, dd, tmp);
+    if (t->basis == HV_VTK_SERENDIPITY) { poly3 P; vtk_poly(j, d, dd, &P); poly_eval_q(&P, x, tmp); }
+    else term_q(t, F->e[j], x, d, dd, tmp);
     mpq_mul(tmp, tmp, F->C[j * F->nc + c]);
     mpq_add(out, out, tmp);
   }
@@ -223,14 +332,57 @@ static void rand_pt(const hv_elemtype *t, double *x) {
   else random_point(t->shape, x);
 }
 
+/* VTK's pyramid functions as written here: 1 at their own node and 0 at the
+ * others (the apex direction w = 1 included), a partition of unity; and on
+ * the same nodes the element is not Gmsh's 13-node pyramid: J differs */
+static void test_vtk_pyr13_functions(void **s) {
+  const hv_elemtype tv = {HV_PYRAMID, 2, HV_VTK_SERENDIPITY}, tg = {HV_PYRAMID, 2, HV_SERENDIPITY};
+  int k, j, c, ndiff = 0, rep;
+  mpq_t x[3], val, sum;
+  (void)s;
+  for (c = 0; c < 3; c++) mpq_init(x[c]);
+  mpq_init(val); mpq_init(sum);
+  for (k = 0; k < 13; k++) { /* node k: (u, v, w) = (xi, eta) / (1 - zeta), zeta */
+    int z = VTKPOS[k][2];
+    mpq_set_si(x[2], z, 2); mpq_canonicalize(x[2]);
+    for (c = 0; c < 2; c++) {
+      if (z == 2) mpq_set_si(x[c], 1, 3); /* the apex: any direction */
+      else { mpq_set_si(x[c], VTKPOS[k][c], 2 - z); mpq_canonicalize(x[c]); }
+    }
+    for (j = 0; j < 13; j++) {
+      poly3 P;
+      vtk_poly(j, 0, 0, &P);
+      poly_eval_q(&P, (const mpq_t *)x, val);
+      assert_int_equal(mpq_cmp_si(val, j == k, 1), 0);
+    }
+  }
+  mpq_set_si(x[0], 2, 7); mpq_set_si(x[1], 5, 11); mpq_set_si(x[2], 3, 13);
+  mpq_set_ui(sum, 0, 1);
+  for (j = 0; j < 13; j++) { poly3 P; vtk_poly(j, 0, 0, &P); poly_eval_q(&P, (const mpq_t *)x, val); mpq_add(sum, sum, val); }
+  assert_int_equal(mpq_cmp_si(sum, 1, 1), 0);
+  for (rep = 0; rep < 5; rep++) {
+    double xyz[13 * 3];
+    mpq_t a, b;
+    make_fam(&tv, 0.1, xyz);
+    mpq_init(a); mpq_init(b);
+    direct_j_q(&tv, xyz, (const mpq_t *)x, a);
+    direct_j_q(&tg, xyz, (const mpq_t *)x, b);
+    ndiff += !mpq_equal(a, b);
+    mpq_clear(a); mpq_clear(b);
+  }
+  assert_int_equal(ndiff, 5);
+  for (c = 0; c < 3; c++) mpq_clear(x[c]);
+  mpq_clear(val); mpq_clear(sum);
+}
+
 static void test_space_dimensions(void **s) {
   int i, e[128][4];
   (void)s;
   for (i = 0; i < NFAM; i++) assert_int_equal(fam_terms(&FAM[i], e), hv_type_nnodes(&FAM[i]));
   { hv_elemtype t; /* Gmsh numbers and names */
-    static const int g[] = {7, 14, 118, 119, 19, 16, 17, 18};
-    static const char *nm[] = {"pyr5", "pyr14", "pyr30", "pyr55", "pyr13", "quad8", "hex20", "prism15"};
-    for (i = 0; i < 8; i++) {
+    static const int g[] = {7, 14, 118, 119, 19, 16, 17, 18, HV_TYPE_VTK_PYR13};
+    static const char *nm[] = {"pyr5", "pyr14", "pyr30", "pyr55", "pyr13", "quad8", "hex20", "prism15", "pyr13vtk"};
+    for (i = 0; i < 9; i++) {
       assert_int_equal(hv_type_from_gmsh(g[i], &t), 0);
       assert_int_equal(t.shape, FAM[i].shape); assert_int_equal(t.order, FAM[i].order);
       assert_int_equal(t.basis, FAM[i].basis);
@@ -271,7 +423,7 @@ static void test_sum_equals_direct(void **s) {
         point_lambda(pl, x, lam);
         double jb = hv__space_eval(ctx, &pl->jsp, N, lam) * scale, jd = direct_j(t, xyz, x);
         assert_close(jb, jd, 1e-9);
-        if (t->shape == HV_PYRAMID && x[2] < 0.99) {
+        if (t->shape == HV_PYRAMID && t->basis != HV_VTK_SERENDIPITY && x[2] < 0.99) {
           double r[3] = {x[0] * (1 - x[2]), x[1] * (1 - x[2]), x[2]};
           assert_close(pyramid_j_chain(t, xyz, r), jd, 1e-7);
         }
@@ -477,7 +629,7 @@ static void test_invariance(void **s) {
 static void test_mirror(void **s) {
   int g, ntypes = 0, nflip = 0;
   (void)s;
-  for (g = 1; g < 141; g++) {
+  for (g = 1; g < HV__NGMSH; g++) { /* Gmsh's types and HV_TYPE_VTK_PYR13 */
     hv_elemtype t;
     int perm[128], nn, n, i, k, b;
     if (hv_type_from_gmsh(g, &t)) continue;
@@ -805,6 +957,7 @@ static void test_surface_scaled(void **s) {
 int main(void) {
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(test_space_dimensions),
+    cmocka_unit_test(test_vtk_pyr13_functions),
     cmocka_unit_test(test_sum_equals_direct),
     cmocka_unit_test(test_exact_at_rational_points),
     cmocka_unit_test(test_verdicts),

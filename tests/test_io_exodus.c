@@ -119,12 +119,13 @@ static void test_blocks_and_map(void **s) {
   assert_string_equal(hv_exodus_type_name(a.gmsh_type[8], &low), "SHELL"); assert_int_equal(low, 1);
   assert_string_equal(hv_exodus_type_name(a.gmsh_type[19], &low), "BEAM"); assert_int_equal(low, 1);
   assert_string_equal(hv_exodus_type_name(a.gmsh_type[21], &low), "TETRA14"); assert_int_equal(low, 0);
-  assert_string_equal(hv_exodus_type_name(a.gmsh_type[25], &low), "PYRAMID13"); assert_int_equal(low, 0);
+  assert_int_equal(a.gmsh_type[25], 19); /* PYRAMID13: Gmsh's 13-node pyramid (Bedrosian's element) */
   assert_null(hv_exodus_type_name(12, &low));
   assert_null(hv_exodus_type_name(-42, NULL)); /* a VTK type */
   hv_result *r = certify(&a);
   for (i = 8; i < 11; i++) assert_int_equal(r[i].verdict, HV_SKIPPED);
-  for (i = 19; i < a.nelem; i++) assert_int_equal(r[i].verdict, HV_SKIPPED);
+  for (i = 19; i < a.nelem - 1; i++) assert_int_equal(r[i].verdict, HV_SKIPPED);
+  assert_int_not_equal(r[25].verdict, HV_SKIPPED);
   free(r);
   hv_mesh_free(&a); hv_mesh_free(&h27); hv_mesh_free(&h20);
 }

@@ -99,6 +99,7 @@ static void test_msh_every_type(void **s) {
     hv_elemtype t;
     int nn;
     if (hv_type_from_gmsh(g, &t) || hv_gmsh_type_info(g, NULL, &nn, NULL)) continue;
+    if (g == HV_TYPE_VTK_PYR13) continue; /* not Gmsh's: test_straight_fallbacks */
     for (bin = 0; bin < 2; bin++) {
       hv_mesh m, r;
       hv_result res;
@@ -134,6 +135,20 @@ static void test_straight_fallbacks(void **s) {
   assert_int_equal(hv_read_msh(path, &r, err, sizeof err), 0);
   m.gmsh_type[0] = 4;
   same_element(&m, &r, 4);
+  hv_mesh_free(&m); hv_mesh_free(&r);
+  /* VTK's 13-node pyramid: its own cell in .vtu (type 27, read back as itself),
+   * the straight pyramid of its corners in .msh (Gmsh has no such element) */
+  snprintf(path, sizeof path, "%s/pyr13vtk.vtu", dir);
+  one_element(&m, HV_TYPE_VTK_PYR13, 13, HV_LAGRANGE, 0);
+  assert_int_equal(hv_write_vtu(path, &m, &res, NULL, err, sizeof err), 0);
+  assert_int_equal(hv_read_vtk(path, &r, err, sizeof err), 0);
+  same_element(&m, &r, 13);
+  hv_mesh_free(&r);
+  snprintf(path, sizeof path, "%s/pyr13vtk.msh", dir);
+  assert_int_equal(hv_write_msh(path, &m, &res, NULL, 0, err, sizeof err), 0);
+  assert_int_equal(hv_read_msh(path, &r, err, sizeof err), 0);
+  m.gmsh_type[0] = 7;
+  same_element(&m, &r, 5);
   hv_mesh_free(&m); hv_mesh_free(&r);
 }
 

@@ -41,19 +41,24 @@ CLASSIC = [
     # VTK's parametric pyramid is the collapsed cube (apex listed at (0,0,1)),
     # its linear functions are Gmsh's P1 pyramid's
     (vtk.VTK_PYRAMID, vtk.vtkPyramid, 7),
+    # VTK's 13-node pyramid is not Gmsh's 13-node pyramid (its shape functions
+    # lie in the collapsed cube's Q2 but not in Gmsh's 13-node space: fitted
+    # residual 0.04): hovalid's type VTK_PYR13 (HV_TYPE_VTK_PYR13), on the
+    # nodes of Gmsh's type 19 in Gmsh's order, with VTK's functions
+    # (tools/gen_tables.py)
+    (vtk.VTK_QUADRATIC_PYRAMID, vtk.vtkQuadraticPyramid, 200),
 ]
+VTK_PYR13 = 200
 # VTK types hovalid skips, with the Gmsh type of the same element (for the
-# summary), or 0 when no Gmsh type is the same element: VTK's 13-node pyramid
-# is not Gmsh's (its shape functions lie in the collapsed cube's Q2 but not in
-# Gmsh's 13-node space: fitted residual 0.04), nor are its Lagrange/Bezier
-# pyramids; those stay VTK types (summary: "VTK type N")
+# summary), or 0 when no Gmsh type is the same element: VTK's Lagrange/Bezier
+# pyramids are not Gmsh's; those stay VTK types (summary: "VTK type N")
 SKIPPED = [(vtk.VTK_VERTEX, 15), (vtk.VTK_LINE, 1), (vtk.VTK_QUADRATIC_EDGE, 8),
-           (vtk.VTK_QUADRATIC_PYRAMID, 0), (vtk.VTK_LAGRANGE_CURVE, 8), (vtk.VTK_BEZIER_CURVE, 8),
+           (vtk.VTK_LAGRANGE_CURVE, 8), (vtk.VTK_BEZIER_CURVE, 8),
            (vtk.VTK_LAGRANGE_PYRAMID, 0), (vtk.VTK_BEZIER_PYRAMID, 0)]
 
 
 def gmsh_lattice(t):
-    name, dim, order, nn, ref, npri = gmsh.model.mesh.getElementProperties(t)
+    name, dim, order, nn, ref, npri = gmsh.model.mesh.getElementProperties(19 if t == VTK_PYR13 else t)
     out = []
     for i in range(nn):
         x = ref[i * dim:(i + 1) * dim]
@@ -84,6 +89,8 @@ def vtk_lattice(cls, npts, order, dim):
     out = []
     for p in ref_coords(cls, npts):
         x = p[:dim]
+        if cls in (vtk.vtkPyramid, vtk.vtkQuadraticPyramid):  # VTK's (r, s, t) is the collapsed cube's (u, v, w)
+            x = (x[0] * (1 - x[2]), x[1] * (1 - x[2]), x[2])
         lv = [v * order for v in x]
         assert all(abs(v - round(v)) < 1e-9 for v in lv), (cls, order, x)
         out.append(tuple(round(v) for v in lv))
@@ -103,7 +110,7 @@ def main():
                 rows.append((vt, len(glat), gt, basis, perm))
     for vt, cls, gt in CLASSIC:
         glat, dim = gmsh_lattice(gt)
-        order = gmsh.model.mesh.getElementProperties(gt)[2]
+        order = gmsh.model.mesh.getElementProperties(19 if gt == VTK_PYR13 else gt)[2]
         vlat = vtk_lattice(cls, len(glat), order, dim)
         perm = [glat.index(v) for v in vlat]
         rows.append((vt, len(glat), gt, "HV_LAGRANGE", perm))

@@ -30,6 +30,7 @@ static const exo_el ELS[] = {
   {"WEDGE18", 13, 18, 6, {"1", "2", "3", "4", "5", "6", "12", "23", "31", "14", "25", "36", "45", "56", "64",
                           "1254", "2365", "3146"}},
   {"WEDGE15", 18, 15, 6, {"1", "2", "3", "4", "5", "6", "12", "23", "31", "14", "25", "36", "45", "56", "64"}},
+  {"PYRAMID13", 19, 13, 5, {"1", "2", "3", "4", "5", "12", "23", "34", "41", "15", "25", "35", "45"}},
 };
 
 /* perm[k] = the Gmsh node of Exodus node k, by reference position */
@@ -123,13 +124,16 @@ static void read_msh(const char *path, hv_mesh *m) {
 int main(int argc, char **argv) {
   const char *dir = argc > 1 ? argv[1] : "tests/data/exodus";
   char p[512];
-  hv_mesh tet, hex, pri, qua;
+  hv_mesh tet, hex, pri, qua, pyr;
   blk_t b[6];
   int i;
   read_msh("tests/data/box-tet10-perturbed.msh", &tet);
   read_msh("tests/data/cube-hex27-perturbed.msh", &hex);
   read_msh("tests/data/slab-prism18-perturbed.msh", &pri);
   read_msh("tests/data/square-quad9-perturbed.msh", &qua);
+  /* Gmsh 13-node pyramids (Bedrosian's element, as Exodus's PYRAMID13) made by
+   * tools/make_vtk_pyr13_testdata.py */
+  read_msh("tests/data/vtk/pyr13-vtk-as-gmsh19.msh", &pyr);
 #define OUT(name) (snprintf(p, sizeof p, "%s/%s", dir, name), p)
   b[0] = block_of(&tet, 11, "TETRA10"); write_exo(OUT("box-tet10.e"), &tet, 3, b, 1, NULL); free(b[0].conn);
   b[0] = block_of(&hex, 12, "HEX27"); write_exo(OUT("cube-hex27.e"), &hex, 3, b, 1, NULL); free(b[0].conn);
@@ -140,6 +144,7 @@ int main(int argc, char **argv) {
   write_exo(OUT("square-quad9-z.e"), &qua, 'z', b, 1, NULL);
   write_exo(OUT("square-quad9-tilted.e"), &qua, 't', b, 1, NULL); free(b[0].conn);
   b[0] = block_of(&qua, 10, "QUAD8"); write_exo(OUT("square-quad8.e"), &qua, 2, b, 1, NULL); free(b[0].conn);
+  b[0] = block_of(&pyr, 19, "PYRAMID13"); write_exo(OUT("pyr13.e"), &pyr, 3, b, 1, NULL); free(b[0].conn);
   /* several blocks, an element number map: the hexes (HEX27, then HEX20 in
    * its own block), shells, beams, and elements hovalid does not certify */
   {
@@ -158,6 +163,6 @@ int main(int argc, char **argv) {
     free(map);
     for (i = 0; i < 6; i++) free(h[i].conn);
   }
-  hv_mesh_free(&tet); hv_mesh_free(&hex); hv_mesh_free(&pri); hv_mesh_free(&qua);
+  hv_mesh_free(&tet); hv_mesh_free(&hex); hv_mesh_free(&pri); hv_mesh_free(&qua); hv_mesh_free(&pyr);
   return 0;
 }

@@ -227,7 +227,9 @@ void hv__cli_report(const hv__cli_args *A, const hv__cli_stats *S) {
       const long long *b = S->by_type[g];
       if (!(b[0] + b[1] + b[2])) continue;
       hv_elemtype t; hv_type_from_gmsh(g, &t);
-      printf("  %-8s (gmsh %2d): %lld valid, %lld invalid, %lld undecided\n", hv_type_name(&t), g, b[0], b[1], b[2]);
+      if (g == HV_TYPE_VTK_PYR13) /* hovalid's number for a VTK cell, not Gmsh's */
+        printf("  %-8s (VTK 27): %lld valid, %lld invalid, %lld undecided\n", hv_type_name(&t), b[0], b[1], b[2]);
+      else printf("  %-8s (gmsh %2d): %lld valid, %lld invalid, %lld undecided\n", hv_type_name(&t), g, b[0], b[1], b[2]);
     }
     for (g = 0; g < S->nkind; g++)
       printf("  %-12s spans: %lld valid, %lld invalid, %lld undecided\n", S->kind[g], S->by_kind[g][0],

@@ -91,9 +91,11 @@ int hv__read_cgns_buf(const char *path, char *buf, size_t len, hv_mesh *m, char 
  * type's lattice (hv_type_node_lattice), and checked again by
  * tests/test_io_cgns.c.  Not here, skipped and counted by name: TRI_9,
  * QUAD_12, TETRA_16 (incomplete cubic elements, no Gmsh twin), PYRA_13 (the
- * SIDS gives only its node positions, and 13-node pyramids of the same
- * nodes span different spaces -- VTK's is not Gmsh's -- so Gmsh's cannot be
- * assumed), and the cubic pyramids and prisms and the quartic types. */
+ * SIDS gives only its node positions, and two elements on these nodes are in
+ * use: Bedrosian's (Gmsh's type 19; libMesh, Intrepid2) and VTK's
+ * (HV_VTK_SERENDIPITY), whose J differ on the same nodes; CGNS names neither,
+ * and a reader that guessed would certify one element for another), and the
+ * cubic pyramids and prisms and the quartic types. */
 static const struct { int cgns, gmsh, n; unsigned char perm[64]; } cgns_map[] = {
   { 2,  15,  1, {0}},
   { 3,   1,  2, {0, 1}},

@@ -67,13 +67,22 @@ static const unsigned char P_WEDGE15[15] = {0, 1, 2, 3, 4, 5, 6, 9, 7, 8, 10, 11
  * are 0143, 0253, 1254 */
 static const unsigned char P_WEDGE18[18] = {0, 1, 2, 3, 4, 5, 6, 9, 7, 8, 10, 11, 12, 14, 13, 15, 17, 16};
 
+/* PYRAMID13: Exodus 6-13 (shards' Pyramid<13>, libMesh's Pyramid13) are the
+ * edges 12 23 34 41 15 25 35 45; Gmsh's 5-12 are 01 03 04 12 14 23 24 34.  The
+ * element is Bedrosian's rational serendipity pyramid (libMesh's
+ * fe_lagrange_shape_3D.C and Intrepid2's HGRAD_PYR_I2, the finite element codes
+ * that write and read PYRAMID13), whose 13 functions are Gmsh's type 19's:
+ * equal to 3e-16 at random points (gmsh.model.mesh.getBasisFunctions).  VTK's
+ * Exodus reader makes it a VTK_QUADRATIC_PYRAMID, which is another element
+ * (HV_VTK_SERENDIPITY): hovalid takes the element of the codes that compute
+ * with it. */
+static const unsigned char P_PYRAMID13[13] = {0, 1, 2, 3, 4, 5, 8, 10, 6, 7, 9, 11, 12};
+
 /* Not mapped (a different element, or none hovalid certifies): TRI7, TETRA14,
  * TETRA15 (P2 with face/centre bubbles), TRI4, QUAD5, TETRA8, HEX9 (extra
- * centre or face nodes), PYRAMID13 (Bedrosian's rational serendipity pyramid,
- * not Gmsh's 13-node space; VTK's 13-node pyramid is the same element and
- * tools/gen_vtk_tables.py measured it), PYRAMID14 (Exodus defines no shape
- * functions for it and its users differ: not known to be Gmsh's Bergot
- * pyramid), the cubic and higher ones. */
+ * centre or face nodes), PYRAMID14 (Exodus defines no shape functions for it
+ * and its users differ: not known to be Gmsh's Bergot pyramid), the cubic and
+ * higher ones. */
 static const exo_topo topos[] = {
   {"TRI", {"TRIANGLE", NULL}, 2, {{3, 2, NULL}, {4, 0, NULL}, {6, 9, NULL}, {7, 0, NULL}, {9, 0, NULL}, {13, 0, NULL}}},
   {"QUAD", {"QUADRILATERAL", NULL}, 2,
@@ -86,7 +95,7 @@ static const exo_topo topos[] = {
   {"WEDGE", {NULL}, 3,
    {{6, 6, NULL}, {12, 0, NULL}, {15, 18, P_WEDGE15}, {16, 0, NULL}, {18, 13, P_WEDGE18}, {20, 0, NULL},
     {21, 0, NULL}, {24, 0, NULL}, {52, 0, NULL}}},
-  {"PYRAMID", {"PYRA", NULL}, 3, {{5, 7, NULL}, {13, 0, NULL}, {14, 0, NULL}, {18, 0, NULL}, {19, 0, NULL}}},
+  {"PYRAMID", {"PYRA", NULL}, 3, {{5, 7, NULL}, {13, 19, P_PYRAMID13}, {14, 0, NULL}, {18, 0, NULL}, {19, 0, NULL}}},
   /* lower-dimensional or not finite elements of a shape: skipped, any count */
   {"SHELL", {"TRISHELL", "QUADSHELL", NULL}, 0, {{0, 0, NULL}}},
   {"BEAM", {"BAR", "TRUSS", NULL}, 0, {{0, 0, NULL}}},

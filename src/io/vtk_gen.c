@@ -56,6 +56,7 @@ static const unsigned char perm_42[] = {0,1,2,3,4,5,6,7};
 static const unsigned char perm_43[] = {0,1,2,3,4,5,6,7,8,11,13,9,16,18,19,17,10,12,14,15};
 static const unsigned char perm_44[] = {0,1,2,3,4,5,6,9,7,12,14,13,8,10,11};
 static const unsigned char perm_45[] = {0,1,2,3,4};
+static const unsigned char perm_46[] = {0,1,2,3,4,5,8,10,6,7,9,11,12};
 
 const hv__vtk_type hv__vtk_types[] = {
   {69, 3, 2, HV_LAGRANGE, perm_0},
@@ -104,10 +105,10 @@ const hv__vtk_type hv__vtk_types[] = {
   {25, 20, 17, HV_LAGRANGE, perm_43},
   {26, 15, 18, HV_LAGRANGE, perm_44},
   {14, 5, 7, HV_LAGRANGE, perm_45},
+  {27, 13, 200, HV_LAGRANGE, perm_46},
   {1, 0, 15, 0, 0},
   {3, 0, 1, 0, 0},
   {21, 0, 8, 0, 0},
-  {27, 0, 0, 0, 0},
   {68, 0, 8, 0, 0},
   {75, 0, 8, 0, 0},
   {74, 0, 0, 0, 0},
