@@ -147,7 +147,7 @@ def main():
                 f.write("$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n%d\n" % (a.n * nn))
                 for e, nodes in enumerate(els):
                     for i, p in enumerate(nodes):
-                        f.write("%d %s\n" % (e * nn + i + 1, " ".join(repr(c) for c in (p + [0])[:3])))
+                        f.write("%d %s\n" % (e * nn + i + 1, " ".join(repr(float(c)) for c in (p + [0])[:3])))
                 f.write("$EndNodes\n$Elements\n%d\n" % a.n)
                 for e in range(a.n):
                     f.write("%d %d 2 0 1 %s\n" % (e + 1, t, " ".join(str(e * nn + i + 1) for i in range(nn))))
