@@ -530,7 +530,8 @@ printf 'MFEM mesh v1.0\nrest\n' > "$T/m.mesh"
 "$HV" "$T/m.mesh" > /dev/null 2> "$T/err"; rc=$?
 if [ $rc = 3 ] && grep -q "m.mesh:2: expected 'dimension', found 'rest'" "$T/err"; then ok; else ko "MFEM mesh header: exit $rc, $(cat "$T/err")"; fi
 for spec in "hex-p2-bad.mesh 5 3 0" "tet-p3-cubic.mesh 6 0 0" "quad-periodic-l2.mesh 9 0 0" "tri-p3-gl.mesh 8 0 0" "tri-p4-gl-bad.mesh 11 7 0" "quad-p3-cgl.mesh 0 0 4" \
-            "mixed-3d-p2.mesh 9 0 0" "tri-straight.mesh 17 1 0"; do
+            "mixed-3d-p2.mesh 9 0 0" "tri-straight.mesh 17 1 0" \
+            "pyr-tet-h1pos-p2.mesh 1 0 1" "pyr-tet-h1pos-p3.mesh 1 0 1" "pyr-tet-h1-p2.mesh 1 0 1"; do
   set -- $spec
   check_counts "tests/data/mfem/$1" "$2" "$3" "$4"
 done
@@ -538,6 +539,10 @@ done
 if [ $rc = 1 ] && grep -q "tri6     (gmsh  9): 10 valid, 8 invalid, 0 undecided" "$T/out" &&
    [ "$(sed -n 2p "$T/m.csv" | cut -d, -f1-3)" = "0,tri6,invalid" ] && [ "$(tail -1 "$T/m.csv" | cut -d, -f1)" = 17 ]; then ok
 else ko "MFEM summary/CSV: exit $rc, $(head -c 300 "$T/out") / $(head -3 "$T/m.csv")"; fi
+# MFEM's pyramids (tools/make_mfem_pyramid_testdata.py): read (H1Pos: the
+# lattice dofs, H1: (p - 1)^3 interior dofs), skipped by name
+"$HV" tests/data/mfem/pyr-tet-h1pos-p3.mesh > "$T/out"
+if grep -q "skipped MFEM pyramid of order 3: 1 (no element hovalid certifies)" "$T/out"; then ok; else ko "MFEM H1Pos pyramid: $(cat "$T/out")"; fi
 "$HV" tests/data/mfem/quad-p3-cgl.mesh > "$T/out"
 if grep -q "skipped Quadrilateral 16 (gmsh 36): 4 (nodes not at equispaced points" "$T/out"; then ok; else ko "MFEM closed GL P3: $(cat "$T/out")"; fi
 # Gauss-Lobatto nodes: certified in floating point only (never exact), also with --exact=always

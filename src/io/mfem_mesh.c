@@ -257,7 +257,8 @@ static void put(size_t *cn, const geo_t *G, int p, int a, int b, int c, size_t d
   cn[G->node[key(p, a, b, c)]] = d;
 }
 
-static int geo_build(geo_t *G, int g, int p) {
+/* bern: the H1Pos (Bernstein) collection, whose pyramids are not H1's */
+static int geo_build(geo_t *G, int g, int p, int bern) {
   int a, b, c, n = 0, d = gdim[g], cz = d == 3 ? p : 0, k = 0, q = (p + 1) * (p + 1) * (p + 1);
   hv_elemtype t;
   G->node = malloc(sizeof(int) * (size_t)q);
@@ -284,11 +285,13 @@ static int geo_build(geo_t *G, int g, int p) {
     for (k = 0; k < n; k++) G->node[G->lex[k]] = k;
   }
   if (!G->gmsh) G->gmsh = -(100 * g + p); /* no Gmsh type: kept, skipped */
-  if (g == 7 && p > 1) {
+  if (g == 7 && p > 1 && !bern) {
     /* MFEM's H1 pyramid (Fuentes et al.) is not the Lagrange pyramid: its
      * vertices, edges and faces are lattice points, then (p - 1)^3 interior
      * dofs that are not; nodes: the surface points (lexicographic), then the
-     * interior dofs in MFEM's order.  Never certified (no Gmsh type). */
+     * interior dofs in MFEM's order.  Not certified yet (no Gmsh type; its
+     * space lies in the collapsed cube's Q_p: docs/method.md, "MFEM's
+     * pyramids"). */
     int nb = 0;
     for (k = 0; k < q; k++) G->node[k] = -1;
     for (k = 0; k < n; k++) {
@@ -308,6 +311,10 @@ static int geo_build(geo_t *G, int g, int p) {
     if (d == 2) G->nint = n - gnv[g] - ne * (p - 1);
     else G->nint = n - gnv[g] - ne * (p - 1) - tri * (p - 1) * (p - 2) / 2 - quad * (p - 1) * (p - 1);
   }
+  /* H1Pos pyramids: the dofs of the lattice (14, 30 for p = 2, 3), the
+   * Bernstein basis of Bergot's space (Gmsh's pyramids' space), which
+   * hovalid has no conversion of: kept and skipped */
+  if (g == 7 && p > 1) G->gmsh = -(700 + p);
   G->used = 1;
   return 0;
 }
@@ -620,7 +627,7 @@ int hv__read_mfem_mesh_buf(const char *path, char *buf, size_t len, hv_mesh *m, 
     int p = curved ? fec.order : 1;
     for (e = 0; e < T.ne; e++) {
       g = T.geom[e];
-      if (!G[g].used && (rc = geo_build(&G[g], g, p))) { if (rc == HV_ENOMEM) nomem(r); else lfail(r, 0, "internal error"); goto fail; }
+      if (!G[g].used && (rc = geo_build(&G[g], g, p, curved && fec.pos == POS_BERN))) { if (rc == HV_ENOMEM) nomem(r); else lfail(r, 0, "internal error"); goto fail; }
     }
   }
 
@@ -782,7 +789,7 @@ int hv__read_mfem_mesh_buf(const char *path, char *buf, size_t len, hv_mesh *m, 
           }
           /* the rest: the interior, lexicographic (the legacy Cubic hexahedron:
            * the bottom square counterclockwise, then the top one) */
-          if (g == 7 && p > 1) { /* MFEM's pyramid interior: after the surface nodes */
+          if (g == 7 && p > 1 && fec.pos != POS_BERN) { /* MFEM's H1 pyramid interior: after the surface nodes */
             for (k = 0; k < Gg->nint; k++) cn[Gg->nn - Gg->nint + k] = ioff[e] + (size_t)k;
           } else if (fec.cubic && g == 5) {
             static const signed char cub[8][3] = {{1, 1, 1}, {2, 1, 1}, {2, 2, 1}, {1, 2, 1},
