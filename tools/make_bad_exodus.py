@@ -188,6 +188,19 @@ def main():
                   "exo-huge-nodes.e: truncated or inconsistent: its netCDF header places data up to byte"))
     files.append(("exo-huge-elems.e", exodus(num_elem=big, idmap=False),
                   "exo-huge-elems.e: 2147483647 elements in 1 blocks claimed, more than the file's"))
+    # a global attribute the library reads into one variable, with more values:
+    # ex_open wrote them all over its stack (found by tools/fuzz/fuzz_exodus.c:
+    # int64_status of 101 ints, "stack smashing detected")
+    G = [("api_version", NC_FLOAT, [6.02]), ("version", NC_FLOAT, [6.02]),
+         ("floating_point_word_size", NC_INT, [8]), ("file_size", NC_INT, [1]),
+         ("title", NC_CHAR, "hovalid hostile test (tools/make_bad_exodus.py)")]
+    A = "holds %d values: Exodus defines one (the Exodus library would read them all into one variable)"
+    files.append(("exo-int64-status.e", exodus(gatts=G + [("int64_status", NC_INT, list(range(101)))]),
+                  "exo-int64-status.e: the global attribute 'int64_status' " + A % 101))
+    files.append(("exo-version-array.e", exodus(gatts=[("api_version", NC_FLOAT, [6.02]), ("version", NC_FLOAT, [6.02] * 64)] + G[2:]),
+                  "exo-version-array.e: the global attribute 'version' " + A % 64))
+    files.append(("exo-word-size-array.e", exodus(gatts=G[:2] + [("floating_point_word_size", NC_INT, [8] * 40)] + G[3:]),
+                  "exo-word-size-array.e: the global attribute 'floating_point_word_size' " + A % 40))
     with open(os.path.join(out, "exodus_errors.txt"), "w") as t:
         t.write("# tools/make_bad_exodus.py: FILE<TAB>text the message must contain (run when built with Exodus)\n")
         for fn, data, msg in files:

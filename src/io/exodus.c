@@ -161,6 +161,9 @@ static struct {
   __typeof__(ex_get_block) *get_block;
   __typeof__(ex_get_conn) *get_conn;
   __typeof__(ex_get_id_map) *get_id_map;
+  __typeof__(nc_open) *nc_open;
+  __typeof__(nc_inq_att) *nc_inq_att;
+  __typeof__(nc_close) *nc_close;
   int *errval;
 } X;
 static char x_err[256];
@@ -176,6 +179,8 @@ static void x_load(void) {
   X_SYM(set_int64_status, "ex_set_int64_status"); X_SYM(get_init_ext, "ex_get_init_ext");
   X_SYM(get_coord, "ex_get_coord"); X_SYM(get_ids, "ex_get_ids"); X_SYM(get_block, "ex_get_block");
   X_SYM(get_conn, "ex_get_conn"); X_SYM(get_id_map, "ex_get_id_map"); X_SYM(errval, "exerrval");
+  /* netCDF's, from the library's dependencies (dlsym searches them) */
+  X_SYM(nc_open, "nc_open"); X_SYM(nc_inq_att, "nc_inq_att"); X_SYM(nc_close, "nc_close");
 #undef X_SYM
   if (miss) { snprintf(x_err, sizeof x_err, "%s has no %s", HV__EXO_SONAME, miss); X.open_int = NULL; }
 }
@@ -401,6 +406,30 @@ static int var_fits(xr_t *r, const char *what, const char *var, uint64_t have, s
                "are not the ones the counts come from)", what, var, (unsigned long long)have, n);
 }
 
+/* ex_open (ex_open_int, SEACAS 2023) reads these global attributes into one
+ * variable each (int64_status into an int on its stack, the versions into
+ * floats, the word sizes...) with nc_get_att_*, which writes every value the
+ * attribute has: one of more than one value overflows the library's stack
+ * (fuzz_exodus found it: int64_status of 101 ints, 'stack smashing detected'
+ * in release builds).  So each must hold at most one value before the
+ * library opens the file, classic or netCDF-4/HDF5 alike. */
+static const char *const EX_SCALAR_ATTS[] = {
+  "version", "api_version", "api version", "floating_point_word_size", "floating point word size",
+  "file_size", "maximum_name_length", "int64_status", "nemesis_api_version", "nemesis_file_version",
+  "last_written_time"};
+static int check_scalar_atts(xr_t *r, const char *file) {
+  int ncid, rc = 0;
+  size_t k, n;
+  nc_type t;
+  if (X.nc_open(file, NC_NOWRITE, &ncid) != NC_NOERR) return 0; /* ex_open says why */
+  for (k = 0; k < sizeof EX_SCALAR_ATTS / sizeof *EX_SCALAR_ATTS && !rc; k++)
+    if (X.nc_inq_att(ncid, NC_GLOBAL, EX_SCALAR_ATTS[k], &t, &n) == NC_NOERR && n > 1)
+      rc = xfail(r, HV_EFORMAT, "the global attribute '%s' holds %zu values: Exodus defines one (the Exodus "
+                 "library would read them all into one variable)", EX_SCALAR_ATTS[k], n);
+  X.nc_close(ncid);
+  return rc;
+}
+
 static int read_exodus(xr_t *r, const char *file, size_t cap, hv_mesh *m) {
   int cpu_ws = 8, io_ws = 0, exoid, rc = 0;
   float version = 0;
@@ -411,6 +440,7 @@ static int read_exodus(xr_t *r, const char *file, size_t cap, hv_mesh *m) {
   char blk[96];
 
   ex_opts(0); /* no messages from the library on stderr: ours names the file */
+  if (check_scalar_atts(r, file)) return r->rc;
   exoid = ex_open(file, EX_READ, &cpu_ws, &io_ws, &version);
   if (exoid < 0) {
     /* a netCDF file without Exodus's attributes is not ours: the caller says what it looks like */
