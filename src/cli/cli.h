@@ -17,6 +17,11 @@
 #ifndef HV_CLI_BLOCK
 #define HV_CLI_BLOCK 65536
 #endif
+/* One thread waits for nobody: its blocks are smaller, so that its results
+ * (88 bytes each: 720 kB) stay in L2 between the stores and the tally; 2e5
+ * P2 triangles at -j 1: 1.17x faster with 8192 than with 65 536 (2048: 1.19x,
+ * 16 384: 1.11x; interleaved best of 11) */
+#define HV_CLI_BLOCK1 (HV_CLI_BLOCK < 8192 ? HV_CLI_BLOCK : 8192)
 /* MFEM's geometry numbers (Geometry::Type) */
 
 typedef struct {

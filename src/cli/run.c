@@ -497,7 +497,7 @@ int hv__cli_run(const hv__cli_args *A, hv__cli_stats *S) {
     }
     /* blocks of results through one reused buffer: memory stays small and
      * the buffer stays in cache (a buffer of every result costs page faults) */
-    size_t nblk = HV_CLI_BLOCK, b0, e;
+    size_t nblk = nthreads == 1 ? HV_CLI_BLOCK1 : HV_CLI_BLOCK, b0, e;
     hv_result *all = NULL; /* every result, for the output files */
     if ((A->output || A->extract || A->witnesses || A->fix) && !(all = malloc(sizeof(hv_result) * (m.nelem ? m.nelem : 1)))) {
       fputs("hovalid: out of memory\n", stderr);
