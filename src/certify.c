@@ -1001,6 +1001,8 @@ int hv__sufficient(const hv__plan *pl, const double *N, int stride, double err, 
 #if defined(__GNUC__) && (defined(__clang__) || __GNUC__ >= 5)
 #define HV__VEC 1
 typedef double hv__v4 __attribute__((vector_size(32)));
+typedef long long hv__m4 __attribute__((vector_size(32))); /* a comparison of two hv__v4: -1 or 0 */
+typedef unsigned long long hv__u4 __attribute__((vector_size(32))); /* bit patterns (wrapping) */
 typedef double hv__v2u __attribute__((vector_size(16), aligned(8), may_alias)); /* unaligned loads of doubles */
 /* the coordinates of node i of the four lanes as rows r[c] (lane l at r[c][l]):
  * per lane the (x, y) pair loaded whole and the pairs turned into a row of x
@@ -1068,6 +1070,22 @@ static HV__INLINE void lanes_front(const hv__plan *pl, const double *restrict xy
         z[l] += 0 * d;  /* as in fast_pre */
         mx[4 * c + l] = a > mx[4 * c + l] ? a : mx[4 * c + l];
       }
+#if HV__VEC
+  { /* the same comparisons on the four lanes at once (GCC made them lane by
+     * lane: 8 % of the P2 tets' instructions) */
+    const hv__v4 zero = {0, 0, 0, 0}, lo = {0x1p-60, 0x1p-60, 0x1p-60, 0x1p-60},
+                 hi = {0x1p60, 0x1p60, 0x1p60, 0x1p60};
+    hv__v4 zv, a;
+    hv__m4 bad;
+    memcpy(&zv, z, sizeof zv);
+    bad = (zv != zero) | (zv != zv);
+    for (c = 0; c < n; c++) {
+      memcpy(&a, mx + 4 * c, sizeof a);
+      bad |= (a > zero) & ((a < lo) | (a > hi));
+    }
+    for (l = 0; l < 4; l++) ok[l] = !bad[l];
+  }
+#else
   for (l = 0; l < 4; l++) {
     int bad = (z[l] != 0) | (z[l] != z[l]);
     for (c = 0; c < n; c++) {
@@ -1076,6 +1094,7 @@ static HV__INLINE void lanes_front(const hv__plan *pl, const double *restrict xy
     }
     ok[l] = !bad;
   }
+#endif
   pl->kernel4(X, Q, N);
 #pragma GCC unroll 32
   for (i = 0; i < ncp; i++)
@@ -1137,8 +1156,7 @@ static HV__INLINE void lanes_sufficient(const double *restrict N4, const int nj,
                                         const int ncorner,
                                       const double *restrict err, double scale, double *restrict lo,
                                       double *restrict up, int *restrict ok, int *restrict maybe) {
-  double a[4], b[4], cm[4], t[4], sm[4], z[4];
-  uint64_t bt[4], bs[4];
+  double a[4], b[4], cm[4], z[4];
   int i, l;
   for (l = 0; l < 4; l++) { a[l] = N4[l]; b[l] = N4[l]; cm[l] = N4[4 * corner[0] + l]; z[l] = N4[l]; }
   for (i = 1; i + 1 < nj; i += 2)
@@ -1151,6 +1169,39 @@ static HV__INLINE void lanes_sufficient(const double *restrict N4, const int nj,
     for (l = 0; l < 4; l++) { a[l] = N4[4 * i + l] < a[l] ? N4[4 * i + l] : a[l]; z[l] += N4[4 * i + l]; }
   for (i = 1; i < ncorner; i++)
     for (l = 0; l < 4; l++) cm[l] = N4[4 * corner[i] + l] < cm[l] ? N4[4 * corner[i] + l] : cm[l];
+#if HV__VEC
+  { /* the rest on the four lanes at once: the same operations lane by lane
+     * (GCC made them lane by lane) */
+    hv__v4 av, bv, cv, zv, e, t, sm, rl, ru;
+    hv__m4 okm, m, lt;
+    hv__u4 bt, bs, one = {1, 1, 1, 1};
+    const hv__v4 sc = {scale, scale, scale, scale}, fl = {1 - 8 * U, 1 - 8 * U, 1 - 8 * U, 1 - 8 * U},
+                 fu = {1 + 8 * U, 1 + 8 * U, 1 + 8 * U, 1 + 8 * U},
+                 tiny = {0x1p-1000, 0x1p-1000, 0x1p-1000, 0x1p-1000}, big = {0x1p1000, 0x1p1000, 0x1p1000, 0x1p1000},
+                 dmax = {DBL_MAX, DBL_MAX, DBL_MAX, DBL_MAX}, zero = {0, 0, 0, 0};
+    memcpy(&av, a, sizeof av); memcpy(&bv, b, sizeof bv); memcpy(&cv, cm, sizeof cv);
+    memcpy(&zv, z, sizeof zv); memcpy(&e, err, sizeof e);
+    lt = bv < av; /* b < a ? b : a */
+    memcpy(&bt, &bv, sizeof bt); memcpy(&bs, &av, sizeof bs);
+    bt = ((hv__u4)lt & bt) | (~(hv__u4)lt & bs);
+    memcpy(&t, &bt, sizeof t);
+    t = t - e + (zv - zv);
+    sm = cv + e;
+    /* one step down and up: the neighbouring bit patterns */
+    memcpy(&bt, &t, sizeof bt); memcpy(&bs, &sm, sizeof bs);
+    bt -= one; bs += one;
+    memcpy(&rl, &bt, sizeof rl); memcpy(&ru, &bs, sizeof ru);
+    rl = rl * sc * fl; ru = ru * sc * fu;
+    okm = (t >= tiny) & (t <= big) & (rl >= tiny) & (ru <= dmax);
+    /* t = fl(min - err) (NaN with a non-finite coefficient); sufficient_min's
+     * lo = hv__down(t) <= t: when t is not > 0 the test fails there too */
+    m = t > zero;
+    memcpy(lo, &rl, sizeof rl); memcpy(up, &ru, sizeof ru);
+    for (l = 0; l < 4; l++) { ok[l] = okm[l] != 0; maybe[l] = m[l] != 0; }
+  }
+#else
+  double t[4], sm[4];
+  uint64_t bt[4], bs[4];
   for (l = 0; l < 4; l++) {
     t[l] = (b[l] < a[l] ? b[l] : a[l]) - err[l] + (z[l] - z[l]);
     sm[l] = cm[l] + err[l];
@@ -1166,6 +1217,7 @@ static HV__INLINE void lanes_sufficient(const double *restrict N4, const int nj,
     maybe[l] = t[l] > 0;
     lo[l] = rl; up[l] = ru;
   }
+#endif
 }
 
 /* min (NaN when a coefficient is not finite) and max |.| of four nets in
