@@ -1003,6 +1003,7 @@ int hv__sufficient(const hv__plan *pl, const double *N, int stride, double err, 
 typedef double hv__v4 __attribute__((vector_size(32)));
 typedef long long hv__m4 __attribute__((vector_size(32))); /* a comparison of two hv__v4: -1 or 0 */
 typedef unsigned long long hv__u4 __attribute__((vector_size(32))); /* bit patterns (wrapping) */
+typedef int hv__i4 __attribute__((vector_size(16)));
 typedef double hv__v2u __attribute__((vector_size(16), aligned(8), may_alias)); /* unaligned loads of doubles */
 /* the coordinates of node i of the four lanes as rows r[c] (lane l at r[c][l]):
  * per lane the (x, y) pair loaded whole and the pairs turned into a row of x
@@ -1035,12 +1036,12 @@ static HV__INLINE void node_rows(const double *xyz, const size_t *const *cn, int
  * bound() in the same order), so the same doubles as one by one; the loops
  * over the lanes vectorise.  n, nn and ncp as constants for the common types,
  * so that every loop unrolls. */
-static HV__INLINE void lanes_front(const hv__plan *pl, const double *restrict xyz, const size_t *const *cn,
+static HV__INLINE int lanes_front(const hv__plan *pl, const double *restrict xyz, const size_t *const *cn,
                                double *restrict X, double *restrict Q, double *restrict N,
                                double *restrict err, int *restrict ok, const int n, const int nn,
                                const int ncp) {
   double z[4] = {0, 0, 0, 0}, mx[3 * 4] = {0}, qmax[3 * 4] = {0};
-  int i, c, l;
+  int i, c, l, all;
 #if HV__VEC
   /* node by node, the rows of the four lanes (node_rows) minus node 0's: the
    * same differences, fewer instructions than value by value */
@@ -1084,6 +1085,7 @@ static HV__INLINE void lanes_front(const hv__plan *pl, const double *restrict xy
       bad |= (a > zero) & ((a < lo) | (a > hi));
     }
     for (l = 0; l < 4; l++) ok[l] = !bad[l];
+    all = !((bad[0] | bad[1]) | (bad[2] | bad[3]));
   }
 #else
   for (l = 0; l < 4; l++) {
@@ -1094,6 +1096,7 @@ static HV__INLINE void lanes_front(const hv__plan *pl, const double *restrict xy
     }
     ok[l] = !bad;
   }
+  all = ok[0] & ok[1] & ok[2] & ok[3];
 #endif
   pl->kernel4(X, Q, N);
 #pragma GCC unroll 32
@@ -1114,6 +1117,7 @@ static HV__INLINE void lanes_front(const hv__plan *pl, const double *restrict xy
       }
     for (l = 0; l < 4; l++) err[l] = hv__bound_of(pl, pq[l], dp[l]);
   }
+  return all;
 }
 
 /* The common types, whose sizes the 4-lane functions take as constants:
@@ -1152,7 +1156,7 @@ HV__WIDE void hv__lanes_front(const hv__plan *pl, const double *xyz, const size_
  * t[l] NaN when a coefficient is NaN or infinite, as in min_d, and such a lane
  * is not ok).  Inlined into hv__sufficient4 (built for AVX2) with nj and
  * ncorner as constants for the common types. */
-static HV__INLINE void lanes_sufficient(const double *restrict N4, const int nj, const int *restrict corner,
+static HV__INLINE int lanes_sufficient(const double *restrict N4, const int nj, const int *restrict corner,
                                         const int ncorner,
                                       const double *restrict err, double scale, double *restrict lo,
                                       double *restrict up, int *restrict ok, int *restrict maybe) {
@@ -1198,6 +1202,8 @@ static HV__INLINE void lanes_sufficient(const double *restrict N4, const int nj,
     m = t > zero;
     memcpy(lo, &rl, sizeof rl); memcpy(up, &ru, sizeof ru);
     for (l = 0; l < 4; l++) { ok[l] = okm[l] != 0; maybe[l] = m[l] != 0; }
+    okm &= m;
+    return ((okm[0] & okm[1]) & (okm[2] & okm[3])) != 0;
   }
 #else
   double t[4], sm[4];
@@ -1217,6 +1223,7 @@ static HV__INLINE void lanes_sufficient(const double *restrict N4, const int nj,
     maybe[l] = t[l] > 0;
     lo[l] = rl; up[l] = ru;
   }
+  return ok[0] & ok[1] & ok[2] & ok[3] & maybe[0] & maybe[1] & maybe[2] & maybe[3];
 #endif
 }
 
@@ -1288,6 +1295,10 @@ static HV__INLINE long long lanes_run(const hv__plan *pl, const hv_mesh *m, long
   int oks[4], maybe[4], l, gt = m->gmsh_type[e0];
   long long g;
   const double scale = pl->scale0[1];
+#if HV__VEC && SIZE_MAX == 0xffffffffffffffffu
+  const hv__u4 nnv = {(size_t)nn, (size_t)nn, (size_t)nn, (size_t)nn};
+  const hv__i4 gtv = {gt, gt, gt, gt};
+#endif
   *have = 0;
   if (!(scale > 0x1p-900 && scale < 0x1p900) || nn * n > LANE_NX || ncp * n > LANE_NX || nj > LANE_NJ) return 0;
   for (g = 0; g < ngroup; g++) {
@@ -1295,9 +1306,21 @@ static HV__INLINE long long lanes_run(const hv__plan *pl, const hv_mesh *m, long
     const size_t *cp = m->conn_ptr + e;
     const int *ty = m->gmsh_type + e;
     const size_t *cn[4];
+#if HV__VEC && SIZE_MAX == 0xffffffffffffffffu /* (size_t as the lanes of hv__u4) */
+    { /* the same tests on the four at once */
+      hv__u4 c0, c1;
+      hv__i4 tv;
+      hv__m4 bc;
+      memcpy(&c0, cp, sizeof c0); memcpy(&c1, cp + 1, sizeof c1); memcpy(&tv, ty, sizeof tv);
+      bc = c1 - c0 != nnv;
+      tv = tv != gtv;
+      if ((bc[0] | bc[1] | bc[2] | bc[3]) | (tv[0] | tv[1] | tv[2] | tv[3])) break;
+    }
+#else
     if ((ty[0] != gt) | (ty[1] != gt) | (ty[2] != gt) | (ty[3] != gt)) break;
     if ((cp[1] - cp[0] != (size_t)nn) | (cp[2] - cp[1] != (size_t)nn) | (cp[3] - cp[2] != (size_t)nn) |
         (cp[4] - cp[3] != (size_t)nn)) break;
+#endif
 #ifdef __GNUC__
     /* the nodes of the group 4 groups ahead, as batch.c's prefetch_nodes */
     if ((size_t)e + 20 <= m->nelem && m->conn_ptr[e + 20] - m->conn_ptr[e + 16] == 4 * (size_t)nn) {
@@ -1308,10 +1331,11 @@ static HV__INLINE long long lanes_run(const hv__plan *pl, const hv_mesh *m, long
     }
 #endif
     for (l = 0; l < 4; l++) cn[l] = m->conn + cp[l];
-    lanes_front(pl, m->xyz, cn, X4, Q4, N4, err4, ok, n, nn, ncp);
-    lanes_sufficient(N4, nj, pl->corner, ncorner, err4, scale, lo, up, oks, maybe);
-    if (!(ok[0] & ok[1] & ok[2] & ok[3] & oks[0] & oks[1] & oks[2] & oks[3] & maybe[0] & maybe[1] & maybe[2] &
-          maybe[3])) { *have = 1; break; } /* this group's front is in N4, err4, ok */
+    /* (the two calls, each all four lanes' flags) */
+    if (!(lanes_front(pl, m->xyz, cn, X4, Q4, N4, err4, ok, n, nn, ncp) &
+          lanes_sufficient(N4, nj, pl->corner, ncorner, err4, scale, lo, up, oks, maybe))) {
+      *have = 1; break; /* this group's front is in N4, err4, ok */
+    }
     for (l = 0; l < 4; l++) valid_by_test(&res[4 * g + l], lo[l], up[l], INFINITY);
   }
   return g;

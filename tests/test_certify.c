@@ -875,6 +875,60 @@ static void test_lanes_every_type(void **s) {
   }
 }
 
+/* A run of groups of P2 triangles valid by the 4-lane test, broken in lane l
+ * of some groups by a P1 triangle (another type, another node count): the
+ * run must stop there whichever lane it is in (hv__lanes_run tests the four
+ * lanes' types and sizes at once), and every result equals hv_certify's on
+ * the element alone (a missed lane certifies the P1 triangle's 3 nodes and
+ * the next element's as a P2 triangle). */
+static void test_lanes_run_breaks(void **s) {
+  hv_elemtype t6, t3;
+  const int ne = 4 * 80;
+  hv_mesh m;
+  hv_result *r = malloc(sizeof(hv_result) * (size_t)ne);
+  size_t e, k = 0;
+  int i, c;
+  (void)s;
+  assert_int_equal(hv_type_from_gmsh(9, &t6), 0);
+  assert_int_equal(hv_type_from_gmsh(2, &t3), 0);
+  memset(&m, 0, sizeof m);
+  m.dim = 2; m.planar = 1; m.nelem = (size_t)ne;
+  m.xyz = calloc(3 * 6 * (size_t)ne, sizeof(double));
+  m.gmsh_type = malloc(sizeof(int) * (size_t)ne);
+  m.conn_ptr = malloc(sizeof(size_t) * (size_t)(ne + 1));
+  m.conn = malloc(sizeof(size_t) * 6 * (size_t)ne);
+  assert_non_null(r); assert_non_null(m.xyz); assert_non_null(m.gmsh_type); assert_non_null(m.conn_ptr);
+  assert_non_null(m.conn);
+  for (e = 0; e < (size_t)ne; e++) {
+    /* lane l of groups 3 + 16 l (within the first chunk of 64 groups) and
+     * 67 + 3 l (the second) */
+    size_t g = e / 4, l = e % 4;
+    int p1 = g == 3 + 16 * l || g == 67 + 3 * l, nn = p1 ? 3 : 6;
+    double x[6 * 2];
+    make_element(p1 ? &t3 : &t6, 0.1 / 2, x);
+    m.conn_ptr[e] = k;
+    m.gmsh_type[e] = p1 ? 2 : 9;
+    for (i = 0; i < nn; i++, k++) {
+      for (c = 0; c < 2; c++) m.xyz[3 * k + c] = x[2 * i + c] + (double)e; /* apart: no shared node */
+      m.conn[k] = k;
+    }
+  }
+  m.conn_ptr[ne] = k; m.nnodes = k;
+  assert_int_equal(hv_certify_mesh(ctx, &m, NULL, 1, r), 0);
+  for (e = 0; e < (size_t)ne; e++) {
+    double x[6 * 2];
+    hv_result one;
+    int nn = (int)(m.conn_ptr[e + 1] - m.conn_ptr[e]);
+    for (i = 0; i < nn; i++) for (c = 0; c < 2; c++) x[2 * i + c] = m.xyz[3 * m.conn[m.conn_ptr[e] + i] + c];
+    assert_int_equal(hv_certify(ws, nn == 3 ? &t3 : &t6, x, NULL, NULL, &one), 0);
+    assert_int_equal(one.verdict, HV_VALID);
+    assert_int_equal(r[e].verdict, HV_VALID);
+    assert_true(memcmp(&one.jmin_lower, &r[e].jmin_lower, sizeof(double)) == 0);
+    assert_true(memcmp(&one.jmin_upper, &r[e].jmin_upper, sizeof(double)) == 0);
+  }
+  free(r); free(m.xyz); free(m.gmsh_type); free(m.conn_ptr); free(m.conn);
+}
+
 /* J = 0 (or 2 g) at the point s = 1/4 of an edge, > 0 elsewhere on it: on
  * the reference frame of F, x = 2 l1^2 - l1 - l2, y = l2 (4 l1 - 1) +
  * 4 g l1 (1 - l1) (z = l3 for a tet) has J = (4 l1 - 1)^2 + 4 l2 +
@@ -992,6 +1046,7 @@ int main(void) {
     cmocka_unit_test(test_mesh_bad_offsets),
     cmocka_unit_test(test_mesh_bezier_without_net),
     cmocka_unit_test(test_lanes_every_type),
+    cmocka_unit_test(test_lanes_run_breaks),
     cmocka_unit_test(test_zero_at_vertex),
     cmocka_unit_test(test_zero_inside),
     cmocka_unit_test(test_invariances),
