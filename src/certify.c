@@ -1003,7 +1003,6 @@ int hv__sufficient(const hv__plan *pl, const double *N, int stride, double err, 
 typedef double hv__v4 __attribute__((vector_size(32)));
 typedef long long hv__m4 __attribute__((vector_size(32))); /* a comparison of two hv__v4: -1 or 0 */
 typedef unsigned long long hv__u4 __attribute__((vector_size(32))); /* bit patterns (wrapping) */
-typedef int hv__i4 __attribute__((vector_size(16)));
 typedef double hv__v2u __attribute__((vector_size(16), aligned(8), may_alias)); /* unaligned loads of doubles */
 /* the coordinates of node i of the four lanes as rows r[c] (lane l at r[c][l]):
  * per lane the (x, y) pair loaded whole and the pairs turned into a row of x
@@ -1295,10 +1294,6 @@ static HV__INLINE long long lanes_run(const hv__plan *pl, const hv_mesh *m, long
   int oks[4], maybe[4], l, gt = m->gmsh_type[e0];
   long long g;
   const double scale = pl->scale0[1];
-#if HV__VEC && SIZE_MAX == 0xffffffffffffffffu
-  const hv__u4 nnv = {(size_t)nn, (size_t)nn, (size_t)nn, (size_t)nn};
-  const hv__i4 gtv = {gt, gt, gt, gt};
-#endif
   *have = 0;
   if (!(scale > 0x1p-900 && scale < 0x1p900) || nn * n > LANE_NX || ncp * n > LANE_NX || nj > LANE_NJ) return 0;
   for (g = 0; g < ngroup; g++) {
@@ -1306,21 +1301,9 @@ static HV__INLINE long long lanes_run(const hv__plan *pl, const hv_mesh *m, long
     const size_t *cp = m->conn_ptr + e;
     const int *ty = m->gmsh_type + e;
     const size_t *cn[4];
-#if HV__VEC && SIZE_MAX == 0xffffffffffffffffu /* (size_t as the lanes of hv__u4) */
-    { /* the same tests on the four at once */
-      hv__u4 c0, c1;
-      hv__i4 tv;
-      hv__m4 bc;
-      memcpy(&c0, cp, sizeof c0); memcpy(&c1, cp + 1, sizeof c1); memcpy(&tv, ty, sizeof tv);
-      bc = c1 - c0 != nnv;
-      tv = tv != gtv;
-      if ((bc[0] | bc[1] | bc[2] | bc[3]) | (tv[0] | tv[1] | tv[2] | tv[3])) break;
-    }
-#else
     if ((ty[0] != gt) | (ty[1] != gt) | (ty[2] != gt) | (ty[3] != gt)) break;
     if ((cp[1] - cp[0] != (size_t)nn) | (cp[2] - cp[1] != (size_t)nn) | (cp[3] - cp[2] != (size_t)nn) |
         (cp[4] - cp[3] != (size_t)nn)) break;
-#endif
 #ifdef __GNUC__
     /* the nodes of the group 4 groups ahead, as batch.c's prefetch_nodes */
     if ((size_t)e + 20 <= m->nelem && m->conn_ptr[e + 20] - m->conn_ptr[e + 16] == 4 * (size_t)nn) {
