@@ -1001,6 +1001,8 @@ int hv__sufficient(const hv__plan *pl, const double *N, int stride, double err, 
 #if defined(__GNUC__) && (defined(__clang__) || __GNUC__ >= 5)
 #define HV__VEC 1
 typedef double hv__v4 __attribute__((vector_size(32)));
+typedef long long hv__m4 __attribute__((vector_size(32))); /* a comparison of two hv__v4: -1 or 0 */
+typedef unsigned long long hv__u4 __attribute__((vector_size(32))); /* bit patterns (wrapping) */
 typedef double hv__v2u __attribute__((vector_size(16), aligned(8), may_alias)); /* unaligned loads of doubles */
 /* the coordinates of node i of the four lanes as rows r[c] (lane l at r[c][l]):
  * per lane the (x, y) pair loaded whole and the pairs turned into a row of x
@@ -1033,12 +1035,12 @@ static HV__INLINE void node_rows(const double *xyz, const size_t *const *cn, int
  * bound() in the same order), so the same doubles as one by one; the loops
  * over the lanes vectorise.  n, nn and ncp as constants for the common types,
  * so that every loop unrolls. */
-static HV__INLINE void lanes_front(const hv__plan *pl, const double *restrict xyz, const size_t *const *cn,
+static HV__INLINE int lanes_front(const hv__plan *pl, const double *restrict xyz, const size_t *const *cn,
                                double *restrict X, double *restrict Q, double *restrict N,
                                double *restrict err, int *restrict ok, const int n, const int nn,
                                const int ncp) {
   double z[4] = {0, 0, 0, 0}, mx[3 * 4] = {0}, qmax[3 * 4] = {0};
-  int i, c, l;
+  int i, c, l, all;
 #if HV__VEC
   /* node by node, the rows of the four lanes (node_rows) minus node 0's: the
    * same differences, fewer instructions than value by value */
@@ -1068,6 +1070,23 @@ static HV__INLINE void lanes_front(const hv__plan *pl, const double *restrict xy
         z[l] += 0 * d;  /* as in fast_pre */
         mx[4 * c + l] = a > mx[4 * c + l] ? a : mx[4 * c + l];
       }
+#if HV__VEC
+  { /* the same comparisons on the four lanes at once (GCC made them lane by
+     * lane: 8 % of the P2 tets' instructions) */
+    const hv__v4 zero = {0, 0, 0, 0}, lo = {0x1p-60, 0x1p-60, 0x1p-60, 0x1p-60},
+                 hi = {0x1p60, 0x1p60, 0x1p60, 0x1p60};
+    hv__v4 zv, a;
+    hv__m4 bad;
+    memcpy(&zv, z, sizeof zv);
+    bad = (zv != zero) | (zv != zv);
+    for (c = 0; c < n; c++) {
+      memcpy(&a, mx + 4 * c, sizeof a);
+      bad |= (a > zero) & ((a < lo) | (a > hi));
+    }
+    for (l = 0; l < 4; l++) ok[l] = !bad[l];
+    all = !((bad[0] | bad[1]) | (bad[2] | bad[3]));
+  }
+#else
   for (l = 0; l < 4; l++) {
     int bad = (z[l] != 0) | (z[l] != z[l]);
     for (c = 0; c < n; c++) {
@@ -1076,6 +1095,8 @@ static HV__INLINE void lanes_front(const hv__plan *pl, const double *restrict xy
     }
     ok[l] = !bad;
   }
+  all = ok[0] & ok[1] & ok[2] & ok[3];
+#endif
   pl->kernel4(X, Q, N);
 #pragma GCC unroll 32
   for (i = 0; i < ncp; i++)
@@ -1095,6 +1116,7 @@ static HV__INLINE void lanes_front(const hv__plan *pl, const double *restrict xy
       }
     for (l = 0; l < 4; l++) err[l] = hv__bound_of(pl, pq[l], dp[l]);
   }
+  return all;
 }
 
 /* The common types, whose sizes the 4-lane functions take as constants:
@@ -1133,12 +1155,11 @@ HV__WIDE void hv__lanes_front(const hv__plan *pl, const double *xyz, const size_
  * t[l] NaN when a coefficient is NaN or infinite, as in min_d, and such a lane
  * is not ok).  Inlined into hv__sufficient4 (built for AVX2) with nj and
  * ncorner as constants for the common types. */
-static HV__INLINE void lanes_sufficient(const double *restrict N4, const int nj, const int *restrict corner,
+static HV__INLINE int lanes_sufficient(const double *restrict N4, const int nj, const int *restrict corner,
                                         const int ncorner,
                                       const double *restrict err, double scale, double *restrict lo,
                                       double *restrict up, int *restrict ok, int *restrict maybe) {
-  double a[4], b[4], cm[4], t[4], sm[4], z[4];
-  uint64_t bt[4], bs[4];
+  double a[4], b[4], cm[4], z[4];
   int i, l;
   for (l = 0; l < 4; l++) { a[l] = N4[l]; b[l] = N4[l]; cm[l] = N4[4 * corner[0] + l]; z[l] = N4[l]; }
   for (i = 1; i + 1 < nj; i += 2)
@@ -1151,6 +1172,41 @@ static HV__INLINE void lanes_sufficient(const double *restrict N4, const int nj,
     for (l = 0; l < 4; l++) { a[l] = N4[4 * i + l] < a[l] ? N4[4 * i + l] : a[l]; z[l] += N4[4 * i + l]; }
   for (i = 1; i < ncorner; i++)
     for (l = 0; l < 4; l++) cm[l] = N4[4 * corner[i] + l] < cm[l] ? N4[4 * corner[i] + l] : cm[l];
+#if HV__VEC
+  { /* the rest on the four lanes at once: the same operations lane by lane
+     * (GCC made them lane by lane) */
+    hv__v4 av, bv, cv, zv, e, t, sm, rl, ru;
+    hv__m4 okm, m, lt;
+    hv__u4 bt, bs, one = {1, 1, 1, 1};
+    const hv__v4 sc = {scale, scale, scale, scale}, fl = {1 - 8 * U, 1 - 8 * U, 1 - 8 * U, 1 - 8 * U},
+                 fu = {1 + 8 * U, 1 + 8 * U, 1 + 8 * U, 1 + 8 * U},
+                 tiny = {0x1p-1000, 0x1p-1000, 0x1p-1000, 0x1p-1000}, big = {0x1p1000, 0x1p1000, 0x1p1000, 0x1p1000},
+                 dmax = {DBL_MAX, DBL_MAX, DBL_MAX, DBL_MAX}, zero = {0, 0, 0, 0};
+    memcpy(&av, a, sizeof av); memcpy(&bv, b, sizeof bv); memcpy(&cv, cm, sizeof cv);
+    memcpy(&zv, z, sizeof zv); memcpy(&e, err, sizeof e);
+    lt = bv < av; /* b < a ? b : a */
+    memcpy(&bt, &bv, sizeof bt); memcpy(&bs, &av, sizeof bs);
+    bt = ((hv__u4)lt & bt) | (~(hv__u4)lt & bs);
+    memcpy(&t, &bt, sizeof t);
+    t = t - e + (zv - zv);
+    sm = cv + e;
+    /* one step down and up: the neighbouring bit patterns */
+    memcpy(&bt, &t, sizeof bt); memcpy(&bs, &sm, sizeof bs);
+    bt -= one; bs += one;
+    memcpy(&rl, &bt, sizeof rl); memcpy(&ru, &bs, sizeof ru);
+    rl = rl * sc * fl; ru = ru * sc * fu;
+    okm = (t >= tiny) & (t <= big) & (rl >= tiny) & (ru <= dmax);
+    /* t = fl(min - err) (NaN with a non-finite coefficient); sufficient_min's
+     * lo = hv__down(t) <= t: when t is not > 0 the test fails there too */
+    m = t > zero;
+    memcpy(lo, &rl, sizeof rl); memcpy(up, &ru, sizeof ru);
+    for (l = 0; l < 4; l++) { ok[l] = okm[l] != 0; maybe[l] = m[l] != 0; }
+    okm &= m;
+    return ((okm[0] & okm[1]) & (okm[2] & okm[3])) != 0;
+  }
+#else
+  double t[4], sm[4];
+  uint64_t bt[4], bs[4];
   for (l = 0; l < 4; l++) {
     t[l] = (b[l] < a[l] ? b[l] : a[l]) - err[l] + (z[l] - z[l]);
     sm[l] = cm[l] + err[l];
@@ -1166,6 +1222,8 @@ static HV__INLINE void lanes_sufficient(const double *restrict N4, const int nj,
     maybe[l] = t[l] > 0;
     lo[l] = rl; up[l] = ru;
   }
+  return ok[0] & ok[1] & ok[2] & ok[3] & maybe[0] & maybe[1] & maybe[2] & maybe[3];
+#endif
 }
 
 /* min (NaN when a coefficient is not finite) and max |.| of four nets in
@@ -1256,10 +1314,11 @@ static HV__INLINE long long lanes_run(const hv__plan *pl, const hv_mesh *m, long
     }
 #endif
     for (l = 0; l < 4; l++) cn[l] = m->conn + cp[l];
-    lanes_front(pl, m->xyz, cn, X4, Q4, N4, err4, ok, n, nn, ncp);
-    lanes_sufficient(N4, nj, pl->corner, ncorner, err4, scale, lo, up, oks, maybe);
-    if (!(ok[0] & ok[1] & ok[2] & ok[3] & oks[0] & oks[1] & oks[2] & oks[3] & maybe[0] & maybe[1] & maybe[2] &
-          maybe[3])) { *have = 1; break; } /* this group's front is in N4, err4, ok */
+    /* (the two calls, each all four lanes' flags) */
+    if (!(lanes_front(pl, m->xyz, cn, X4, Q4, N4, err4, ok, n, nn, ncp) &
+          lanes_sufficient(N4, nj, pl->corner, ncorner, err4, scale, lo, up, oks, maybe))) {
+      *have = 1; break; /* this group's front is in N4, err4, ok */
+    }
     for (l = 0; l < 4; l++) valid_by_test(&res[4 * g + l], lo[l], up[l], INFINITY);
   }
   return g;
