@@ -31,7 +31,7 @@ static const char *usage =
   "files (through the Exodus library, when built with it); CGNS files\n"
   "(unstructured zones, through the CGNS library; CSV rows are CGNS element numbers, zone\n"
   "by zone); Medit .mesh and .meshb files (versions 1-4; ids are positions in the file).\n"
-  "Triangles and tets of order 1-4, quads and hexes of order 1-3, prisms of order 1-2,\n"
+  "Triangles, tets and quads of order 1-5, hexes of order 1-4, prisms of order 1-2,\n"
   "pyramids of order 1-4, serendipity quad8, hex20, prism15, pyr13 (Gmsh's, Exodus's),\n"
   "pyr13vtk (VTK_QUADRATIC_PYRAMID, another element on the same nodes); MFEM's Gauss-Lobatto\n"
   "nodes of order 3-4 (in floating point only, with proved bounds); 2D elements off a\n"
