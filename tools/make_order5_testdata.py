@@ -23,23 +23,11 @@ import random
 import sys
 import gmsh
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from make_testdata import grid, nskipped  # noqa: E402  (one grid and one skipped count for every generator)
+
 OUT = "tests/data/order5"
 SHAPE = {25: "tri", 37: "quad", 38: "quad", 31: "tet", 93: "hex"}
-
-
-def grid(dim, shape, n):
-    pts = []
-    rng = [i / n for i in range(n + 1)]
-    for a in rng:
-        for b in rng:
-            for c in (rng if dim == 3 else [0.0]):
-                if shape in ("tri", "tet") and a + b + c > 1 + 1e-12:
-                    continue
-                if shape in ("quad", "hex"):
-                    pts += [2 * a - 1, 2 * b - 1, (2 * c - 1) if dim == 3 else 0.0]
-                else:
-                    pts += [a, b, c]
-    return pts
 
 
 def measure(dim):
@@ -122,10 +110,6 @@ def build(kind, order, size):
     gmsh.model.mesh.setOrder(order)
     gmsh.option.setNumber("Mesh.RecombineAll", 0)
     return dim
-
-
-def nskipped(dim):
-    return sum(len(tg) for d in range(dim) for tg in gmsh.model.mesh.getElements(d)[1])
 
 
 # name, kind, order, mesh size (small test mesh), perturbation, MSH version, binary

@@ -62,25 +62,20 @@ def convert(b):
                     n = size_t(); out += z4(n) + take(4 * n)
                     if d:
                         n = size_t(); out += z4(n) + take(4 * n)
-        elif name == b"$Nodes":
+        elif name in (b"$Nodes", b"$Elements"):
+            # both: 4 counts, then blocks of 3 ints and a count; nodes: tags then
+            # coordinates, elements: records of a tag and the node tags
             out += head
-            nb, nn, lo, hi = (size_t() for _ in range(4))
-            out += z4(nb) + z4(nn) + z4(lo) + z4(hi)
-            for _ in range(nb):
-                dim, _tag, par = struct.unpack("<3i", b[pos:pos + 12])
+            counts = [size_t() for _ in range(4)]
+            out += b"".join(z4(c) for c in counts)
+            for _ in range(counts[0]):
+                dim, _tag, third = struct.unpack("<3i", b[pos:pos + 12])
                 out += take(12)
                 c = size_t(); out += z4(c)
-                out += b"".join(z4(size_t()) for _ in range(c))
-                out += take(8 * c * (3 + (dim if par else 0)))
-        elif name == b"$Elements":
-            out += head
-            nb, ne, lo, hi = (size_t() for _ in range(4))
-            out += z4(nb) + z4(ne) + z4(lo) + z4(hi)
-            for _ in range(nb):
-                _dim, _tag, typ = struct.unpack("<3i", b[pos:pos + 12])
-                out += take(12)
-                c = size_t(); out += z4(c)
-                out += b"".join(z4(size_t()) for _ in range(c * (1 + NODES[typ])))
+                if name == b"$Nodes":  # third: the parametric flag
+                    out += b"".join(z4(size_t()) for _ in range(c)) + take(8 * c * (3 + (dim if third else 0)))
+                else:  # third: the element type
+                    out += b"".join(z4(size_t()) for _ in range(c * (1 + NODES[third])))
         elif name in (b"$Periodic", b"$PartitionedEntities", b"$GhostElements", b"$Parametrizations"):
             raise SystemExit("%s holds size_t fields: not converted" % name.decode())
         else:  # an ASCII section ($PhysicalNames, ...) or the $End line of one converted above
