@@ -70,6 +70,15 @@ static int write_mesh(const hv__cli_args *A, const char *path, const hv_mesh *m,
                       : hv_write_msh(path, m, r, keep, A->binary, err, errlen);
 }
 
+/* element e's nodes `from` numbered the other way round (hv_mirror_perm) into
+ * `to` (another array); 0 when its type has no mirror or e another node count */
+static int mirror_nodes(const hv_mesh *m, size_t e, const size_t *from, size_t *to) {
+  int perm[128], n = hv_mirror_perm(m->gmsh_type[e], perm, 128), k;
+  if (n <= 0 || (size_t)n != m->conn_ptr[e + 1] - m->conn_ptr[e]) return 0;
+  for (k = 0; k < n; k++) to[k] = from[perm[k]];
+  return 1;
+}
+
 /* --fix-reversed: the mesh with every reversed element renumbered to its
  * mirror image (hv_mirror_perm: J(xi) -> -J(S xi), so J < 0 everywhere becomes
  * J > 0 everywhere), certified again and written with those results; tangled
@@ -78,20 +87,15 @@ static int write_fixed(const hv__cli_args *A, const hv_context *ctx, const hv_me
                        int nthreads, hv__cli_stats *S, char *err, size_t errlen) {
   hv_mesh f = *m;
   size_t e, nc = m->conn_ptr[m->nelem];
-  int rc, perm[128];
+  int rc;
   size_t *conn = malloc(sizeof(size_t) * (nc ? nc : 1));
   hv_result *r2 = malloc(sizeof(hv_result) * (m->nelem ? m->nelem : 1));
   if (!conn || !r2) { free(conn); free(r2); return HV_ENOMEM; }
   memcpy(conn, m->conn, sizeof(size_t) * nc);
-  for (e = 0; e < m->nelem; e++) {
-    int n, k;
-    const size_t *c = m->conn + m->conn_ptr[e];
-    if (all[e].verdict != HV_INVALID || all[e].status != HV_ST_REVERSED) continue;
-    if ((n = hv_mirror_perm(m->gmsh_type[e], perm, 128)) <= 0 || (size_t)n != m->conn_ptr[e + 1] - m->conn_ptr[e])
-      continue;
-    for (k = 0; k < n; k++) conn[m->conn_ptr[e] + (size_t)k] = c[perm[k]];
-    S->fixed++;
-  }
+  for (e = 0; e < m->nelem; e++)
+    if (all[e].verdict == HV_INVALID && all[e].status == HV_ST_REVERSED &&
+        mirror_nodes(m, e, m->conn + m->conn_ptr[e], conn + m->conn_ptr[e]))
+      S->fixed++;
   f.conn = conn;
   /* the written file's arrays are its own: certified again (the same options);
    * a reversed element valid now is one that was renumbered */
@@ -208,12 +212,11 @@ static int write_patch_outputs(const hv__cli_args *A, hv_workspace *ws, const hv
     }
     if (!rc && is_vtu(A->fix)) rc = hv_write_vtu_patches(A->fix, nm->patch, nm->npatch, r2, NULL, mir, err, sizeof err);
     else if (!rc) { /* the corner cells mirrored as a mesh's would be */
-      int perm[8], n = hv_mirror_perm(cm.gmsh_type[0], perm, 8), k;
-      for (g = 0; g < tot && n > 0; g++)
+      for (g = 0; g < tot; g++)
         if (mir[g]) {
           size_t c0[8], *c = cm.conn + cm.conn_ptr[g];
-          memcpy(c0, c, sizeof(size_t) * (size_t)n);
-          for (k = 0; k < n; k++) c[k] = c0[perm[k]];
+          memcpy(c0, c, sizeof(size_t) * (cm.conn_ptr[g + 1] - cm.conn_ptr[g]));
+          mirror_nodes(&cm, g, c0, c);
         }
       rc = hv_write_msh(A->fix, &cm, r2, NULL, A->binary, err, sizeof err);
     }

@@ -161,9 +161,6 @@ static struct {
   __typeof__(ex_get_block) *get_block;
   __typeof__(ex_get_conn) *get_conn;
   __typeof__(ex_get_id_map) *get_id_map;
-  __typeof__(nc_open) *nc_open;
-  __typeof__(nc_inq_att) *nc_inq_att;
-  __typeof__(nc_close) *nc_close;
   int *errval;
 } X;
 static char x_err[256];
@@ -179,8 +176,6 @@ static void x_load(void) {
   X_SYM(set_int64_status, "ex_set_int64_status"); X_SYM(get_init_ext, "ex_get_init_ext");
   X_SYM(get_coord, "ex_get_coord"); X_SYM(get_ids, "ex_get_ids"); X_SYM(get_block, "ex_get_block");
   X_SYM(get_conn, "ex_get_conn"); X_SYM(get_id_map, "ex_get_id_map"); X_SYM(errval, "exerrval");
-  /* netCDF's, from the library's dependencies (dlsym searches them) */
-  X_SYM(nc_open, "nc_open"); X_SYM(nc_inq_att, "nc_inq_att"); X_SYM(nc_close, "nc_close");
 #undef X_SYM
   if (miss) { snprintf(x_err, sizeof x_err, "%s has no %s", HV__EXO_SONAME, miss); X.open_int = NULL; }
 }
@@ -311,13 +306,34 @@ static uint64_t cdf_list(cdf_t *c, uint64_t want, uint64_t per) {
   return n;
 }
 static const int cdf_size[] = {0, 1, 1, 2, 4, 4, 8, 1, 2, 4, 8, 8}; /* by nc_type */
-static void cdf_atts(cdf_t *c) {
+/* ex_open (ex_open_int, SEACAS 2023) reads these global attributes into one
+ * variable each (int64_status into an int on its stack, the versions into
+ * floats, the word sizes...) with nc_get_att_*, which writes every value the
+ * attribute has: one of more than one value overflows the library's stack
+ * (fuzz_exodus found it: int64_status of 101 ints, 'stack smashing detected'
+ * in release builds).  So each must hold at most one value before the library
+ * opens the file (hovalid reads classic files only: their header is walked
+ * here). */
+static const char *const EX_SCALAR_ATTS[] = {
+  "version", "api_version", "api version", "floating_point_word_size", "floating point word size",
+  "file_size", "maximum_name_length", "int64_status", "nemesis_api_version", "nemesis_file_version",
+  "last_written_time"};
+typedef struct { const unsigned char *name; uint64_t len, count; } cdf_att_t;
+/* an attribute list; *multi (global attributes only, else NULL): the first of
+ * EX_SCALAR_ATTS with more than one value (name NULL: none) */
+static void cdf_atts(cdf_t *c, cdf_att_t *multi) {
   uint64_t n = cdf_list(c, 0x0C /* NC_ATTRIBUTE */, 12), i;
+  size_t a;
   for (i = 0; i < n && !c->bad; i++) {
     uint64_t t, k, nl;
-    cdf_name(c, &nl);
+    const unsigned char *nm = cdf_name(c, &nl);
     t = cdf_u(c, 0); k = cdf_u(c, c->v == 5);
     if (c->bad || t < 1 || t > 11 || k > (uint64_t)(c->e - c->p)) { c->bad = 1; return; }
+    if (multi && !multi->name && k > 1)
+      for (a = 0; a < sizeof EX_SCALAR_ATTS / sizeof *EX_SCALAR_ATTS; a++)
+        if (strlen(EX_SCALAR_ATTS[a]) == nl && !memcmp(nm, EX_SCALAR_ATTS[a], nl)) {
+          multi->name = nm; multi->len = nl; multi->count = k;
+        }
     k *= (uint64_t)cdf_size[t];
     cdf_skip(c, k + (-k & 3));
   }
@@ -326,6 +342,7 @@ static int check_header(xr_t *r, const char *buf, size_t len) {
   cdf_t c = {(const unsigned char *)buf + 4, (const unsigned char *)buf + len, len > 3 ? buf[3] : 0, 0};
   uint64_t numrecs, ndims, nvars, i, j, *dl = NULL, need = 0, recdim = UINT64_MAX;
   const char *why = NULL;
+  cdf_att_t multi = {NULL, 0, 0};
   if (len < 4 || (c.v != 1 && c.v != 2 && c.v != 5)) return 0; /* not classic: the library says what it is */
   numrecs = cdf_u(&c, c.v == 5);
   if (numrecs == (c.v == 5 ? UINT64_MAX : 0xFFFFFFFFu)) numrecs = 0; /* streaming: unknown */
@@ -337,7 +354,7 @@ static int check_header(xr_t *r, const char *buf, size_t len) {
     dl[i] = cdf_u(&c, c.v == 5);
     if (!dl[i]) { if (recdim != UINT64_MAX) why = "two unlimited dimensions"; recdim = i; }
   }
-  cdf_atts(&c);
+  cdf_atts(&c, &multi);
   nvars = cdf_list(&c, 0x0B /* NC_VARIABLE */, 16);
   if (!c.bad && !(r->conn = malloc(nvars * sizeof *r->conn + 1))) {
     free(dl);
@@ -366,7 +383,7 @@ static int check_header(xr_t *r, const char *buf, size_t len) {
       if (j == 0) d0 = d;
       if (d != recdim) ovf |= __builtin_mul_overflow(n, dl[d], &n);
     }
-    cdf_atts(&c);
+    cdf_atts(&c, NULL);
     t = cdf_u(&c, 0);
     cdf_u(&c, c.v == 5); /* vsize (capped in CDF-1): recomputed */
     begin = cdf_u(&c, c.v != 1);
@@ -387,6 +404,10 @@ static int check_header(xr_t *r, const char *buf, size_t len) {
   if (need > len)
     return xfail(r, HV_EFORMAT, "truncated or inconsistent: its netCDF header places data up to byte %llu, the "
                  "file has %zu bytes", (unsigned long long)need, len);
+  if (multi.name)
+    return xfail(r, HV_EFORMAT, "the global attribute '%.*s' holds %llu values: Exodus defines one (the Exodus "
+                 "library would read them all into one variable)", (int)multi.len, (const char *)multi.name,
+                 (unsigned long long)multi.count);
   return 0;
 }
 
@@ -406,30 +427,6 @@ static int var_fits(xr_t *r, const char *what, const char *var, uint64_t have, s
                "are not the ones the counts come from)", what, var, (unsigned long long)have, n);
 }
 
-/* ex_open (ex_open_int, SEACAS 2023) reads these global attributes into one
- * variable each (int64_status into an int on its stack, the versions into
- * floats, the word sizes...) with nc_get_att_*, which writes every value the
- * attribute has: one of more than one value overflows the library's stack
- * (fuzz_exodus found it: int64_status of 101 ints, 'stack smashing detected'
- * in release builds).  So each must hold at most one value before the
- * library opens the file, classic or netCDF-4/HDF5 alike. */
-static const char *const EX_SCALAR_ATTS[] = {
-  "version", "api_version", "api version", "floating_point_word_size", "floating point word size",
-  "file_size", "maximum_name_length", "int64_status", "nemesis_api_version", "nemesis_file_version",
-  "last_written_time"};
-static int check_scalar_atts(xr_t *r, const char *file) {
-  int ncid, rc = 0;
-  size_t k, n;
-  nc_type t;
-  if (X.nc_open(file, NC_NOWRITE, &ncid) != NC_NOERR) return 0; /* ex_open says why */
-  for (k = 0; k < sizeof EX_SCALAR_ATTS / sizeof *EX_SCALAR_ATTS && !rc; k++)
-    if (X.nc_inq_att(ncid, NC_GLOBAL, EX_SCALAR_ATTS[k], &t, &n) == NC_NOERR && n > 1)
-      rc = xfail(r, HV_EFORMAT, "the global attribute '%s' holds %zu values: Exodus defines one (the Exodus "
-                 "library would read them all into one variable)", EX_SCALAR_ATTS[k], n);
-  X.nc_close(ncid);
-  return rc;
-}
-
 static int read_exodus(xr_t *r, const char *file, size_t cap, hv_mesh *m) {
   int cpu_ws = 8, io_ws = 0, exoid, rc = 0;
   float version = 0;
@@ -440,7 +437,6 @@ static int read_exodus(xr_t *r, const char *file, size_t cap, hv_mesh *m) {
   char blk[96];
 
   ex_opts(0); /* no messages from the library on stderr: ours names the file */
-  if (check_scalar_atts(r, file)) return r->rc;
   exoid = ex_open(file, EX_READ, &cpu_ws, &io_ws, &version);
   if (exoid < 0) {
     /* a netCDF file without Exodus's attributes is not ours: the caller says what it looks like */
