@@ -26,8 +26,11 @@ ifeq ($(GMP),1)
   LDLIBS += -lgmp
 endif
 ifeq ($(CGNS),1)
-  HVC += -DHV_HAVE_CGNS
-  LDLIBS += -lcgns
+  # HDF5 (libhdf5-dev, which libcgns is built on): src/io/cgns.c checks an HDF5 file's tree before the CGNS library reads it
+  HDF5_CFLAGS ?= $(shell pkg-config --cflags hdf5 2>/dev/null || echo -I/usr/include/hdf5/serial)
+  HDF5_LIBS ?= $(shell pkg-config --libs hdf5 2>/dev/null || echo -lhdf5_serial)
+  HVC += -DHV_HAVE_CGNS $(HDF5_CFLAGS)
+  LDLIBS += -lcgns $(HDF5_LIBS)
 endif
 ifeq ($(ZLIB),1)
   HVC += -DHV_HAVE_ZLIB
@@ -196,8 +199,8 @@ FUZZ_LIBS = -lgmp -lz -lm
 # the readers built on libraries (their harnesses write each input to a temporary file)
 ifeq ($(CGNS),1)
   FUZZ_HARNESSES += cgns
-  FUZZ_FLAGS += -DHV_HAVE_CGNS
-  FUZZ_LIBS += -lcgns
+  FUZZ_FLAGS += -DHV_HAVE_CGNS $(HDF5_CFLAGS)
+  FUZZ_LIBS += -lcgns $(HDF5_LIBS)
 endif
 ifeq ($(EXODUS),1)
   FUZZ_HARNESSES += exodus exodus_header

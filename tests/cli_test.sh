@@ -426,6 +426,15 @@ if [ $cgns = 1 ]; then
   if [ $rc = 1 ] && grep -q "hex64    (gmsh 92): 1 valid, 1 invalid" "$T/s.out"; then ok; else ko "CGNS on standard input: exit $rc"; fi
   "$HV" --json tests/data/bad/ok-cgns-nan.cgns > "$T/n.json"; rc=$?
   if [ $rc = 1 ] && [ "$(field nonfinite "$T/n.json")" = 1 ]; then ok; else ko "ok-cgns-nan.cgns: exit $rc, $(cat "$T/n.json")"; fi
+  # a link into another file that is a FIFO: the CGNS library opened it and
+  # waited forever; hovalid refuses links into other files before it reads
+  mkdir -p "$T/lnk" && cp tests/data/bad/cgns-link-hdf5.cgns tests/data/bad/cgns-link-adf.cgns "$T/lnk/" &&
+  mkfifo "$T/lnk/cgns-link-target.cgns" 2>/dev/null && for f in cgns-link-hdf5.cgns cgns-link-adf.cgns; do
+    hva=$(cd "$(dirname "$HV")" && pwd)/$(basename "$HV")
+    (cd "$T/lnk" && timeout 20 "$hva" "$f") > /dev/null 2> "$T/err"; rc=$?
+    if [ $rc = 3 ] && grep -q "$f: the CGNS node /Base/Zone/GridCoordinates is a link to another file" "$T/err"; then ok
+    else ko "CGNS link to a FIFO ($f): exit $rc, $(head -c 300 "$T/err")"; fi
+  done
   # the hostile files again in 2 GB of address space (not under ASan)
   if ! grep -q __asan_init "$HV" 2>/dev/null; then
     while IFS='	' read -r f want; do

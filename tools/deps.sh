@@ -1,6 +1,6 @@
 #!/bin/sh
 # Make sure the build dependencies are there: a C compiler with OpenMP, GMP, cmocka,
-# the CGNS library (not with CGNS=0 in the environment, as make check-deps passes it),
+# the CGNS library and HDF5 (not with CGNS=0 in the environment, as make check-deps passes it),
 # zlib (not with ZLIB=0);
 # and, optional (make EXODUS=0 builds without it), Debian's Exodus II library.
 # Installs the missing Debian packages with apt-get when run as root; otherwise
@@ -9,6 +9,7 @@ missing=""
 [ -f /usr/include/gmp.h ] || [ -f /usr/include/x86_64-linux-gnu/gmp.h ] || missing="$missing libgmp-dev"
 [ -f /usr/include/cmocka.h ] || missing="$missing libcmocka-dev"
 [ "${CGNS:-1}" = 0 ] || [ -f /usr/include/cgnslib.h ] || missing="$missing libcgns-dev"
+[ "${CGNS:-1}" = 0 ] || [ -f /usr/include/hdf5/serial/hdf5.h ] || [ -f /usr/include/hdf5.h ] || missing="$missing libhdf5-dev"
 [ "${ZLIB:-1}" = 0 ] || [ -f /usr/include/zlib.h ] || missing="$missing zlib1g-dev"
 cc=${CC:-cc}
 if ! command -v "$cc" >/dev/null 2>&1; then missing="$missing gcc make"; fi

@@ -3,7 +3,8 @@
 tools/make_cgns_testdata.c with the CGNS library) by truncating it or by
 overwriting one array's bytes in place: HDF5 stores a small contiguous
 dataset's values as they are, and ok-cgns.cgns's arrays were chosen so that
-each one's bytes occur once in the file.  Writes the files and
+each one's bytes occur once in the file; and from cube-hex27-adf.cgns by
+overwriting a field of an ADF node header.  Writes the files and
 cgns_errors.txt (FILE<TAB>text the message must contain).  Python stdlib only.
 
     python3 tools/make_bad_cgns.py tests/data/bad
@@ -63,6 +64,32 @@ def main():
         "@: zone 'Tiny', section 'Mix': element 1003: TETRA_10 has 10 nodes, the section gives 4")
     add("cgns-mixed-node-out.cgns", patch(mix, i32(10, 21, 22, 23, 99)),
         "@: zone 'Tiny', section 'Mix': element 1003: node 4 is 99, outside the zone's vertices 1..37")
+    # ADF (cube-hex27-adf.cgns): node headers are ASCII ("NoDe", name, label,
+    # child count in 8 hex digits at +68, table size at +76, data type at +96,
+    # dimension count at +128, 12 dimensions of 8 hex digits from +130)
+    adf = open(os.path.join(d, "..", "cgns", "cube-hex27-adf.cgns"), "rb").read()
+
+    def adf_patch(node, off, new):  # the first header of that name; its byte offset goes into the message
+        i = adf.find(b"NoDe" + node.ljust(32))
+        assert i >= 0 and adf[i + 242:i + 246] == b"TaiL", node
+        return adf[:i + off] + new + adf[i + off + len(new):], i
+    # the CGNS library allocated 8 bytes per claimed child (8 GB) and exit(1)ed without a word when it could not
+    kids = "@: the ADF node 'GridCoordinates' (byte %d) claims %d children, a file of %d bytes holds at most %d"
+    f, i = adf_patch(b"GridCoordinates", 68, b"40000002")
+    add("cgns-adf-children.cgns", f, kids % (i, 0x40000002, len(adf), len(adf) // 44))
+    f, i = adf_patch(b"GridCoordinates", 76, b"FFFFFFF0")
+    add("cgns-adf-table.cgns", f, kids % (i, 0xFFFFFFF0, len(adf), len(adf) // 44))
+    f, i = adf_patch(b"ElementRange", 130, b"7FFFFFFF")
+    add("cgns-adf-data.cgns", f, "@: the ADF node 'ElementRange' (byte %d) claims more data than a file of %d bytes holds"
+        % (i, len(adf)))
+    # written by tools/make_cgns_testdata.c (the CGNS and HDF5 libraries)
+    link = "the CGNS node /Base/Zone/GridCoordinates is a link to another file (cgns-link-target.cgns, node " \
+           "/Base/Zone/GridCoordinates): hovalid does not follow links into other files"
+    errs.append(("cgns-link-hdf5.cgns", "cgns-link-hdf5.cgns: " + link))
+    errs.append(("cgns-link-adf.cgns", "cgns-link-adf.cgns: " + link))
+    errs.append(("cgns-hdf5-huge.cgns", "cgns-hdf5-huge.cgns: the HDF5 dataset /Base/Tiny/Tets/ElementRange/ data claims "
+                 "2147483648 values of 4 bytes, more than the file's"))
+    errs.append(("cgns-hdf5-cycle.cgns", "cgns-hdf5-cycle.cgns: the HDF5 object /Base/Tiny/Loop has 2 hard links"))
     # not an error: a NaN coordinate is data (as in the .msh and VTK readers)
     # and makes its element (the MIXED tet) undecided, non-finite input
     out["ok-cgns-nan.cgns"] = patch(x37, struct.pack("<d", float("nan")))

@@ -9,11 +9,16 @@
  *   make_cgns_testdata OUTDIR BADDIR   (run from the top directory: reads tests/data/ .msh files)
  *
  * BADDIR gets ok-cgns.cgns, the small file tools/make_bad_cgns.py damages:
- * its numbers are chosen so that each array is a byte pattern found once. */
+ * its numbers are chosen so that each array is a byte pattern found once;
+ * and the hostile files only a library can write: links to another file
+ * (HDF5 and ADF), an HDF5 dataset claiming 2^31 values in a small file
+ * (chunked, no chunk written), a UserDefinedData_t node that is its own child
+ * (an HDF5 hard link: the CGNS library recursed into it forever). */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <cgnslib.h>
+#include <hdf5.h>
 #include "hovalid.h"
 #include "cgns_order.h"
 
@@ -312,6 +317,48 @@ int main(int argc, char **argv) {
     CK(cg_poly_section_write(fn, B, Z, "Mix", CGNS_ENUMV(MIXED), 1003, 1003, 0, mix, moff, &S));
   }
   CK(cg_close(fn));
+
+  /* links to another file (its name is a file hovalid's tests make a FIFO
+   * of: the library would open it and wait forever) */
+  for (int adf = 0; adf < 2; adf++) {
+    cgsize_t sz[3] = {4, 1, 0};
+    CK(cg_set_file_type(adf ? CG_FILE_ADF : CG_FILE_HDF5));
+    fn = open_out(argv[2], adf ? "cgns-link-adf.cgns" : "cgns-link-hdf5.cgns", 3, 3, &B);
+    CK(cg_zone_write(fn, B, "Zone", sz, CGNS_ENUMV(Unstructured), &Z));
+    CK(cg_goto(fn, B, "Zone_t", Z, NULL));
+    CK(cg_link_write("GridCoordinates", "cgns-link-target.cgns", "/Base/Zone/GridCoordinates"));
+    CK(cg_close(fn));
+  }
+  CK(cg_set_file_type(CG_FILE_HDF5));
+  /* HDF5 edits of ok-cgns.cgns's tree, where the CGNS library cannot go */
+  for (int k = 0; k < 2; k++) {
+    char q[1024], o[1024];
+    const char *nm = k ? "cgns-hdf5-cycle.cgns" : "cgns-hdf5-huge.cgns";
+    snprintf(q, sizeof q, "%s/ok-cgns.cgns", argv[2]);
+    snprintf(o, sizeof o, "%s/%s", argv[2], nm);
+    FILE *fi = fopen(q, "rb"), *fo = fopen(o, "wb");
+    int ch;
+    if (!fi || !fo) die(o);
+    while ((ch = getc(fi)) != EOF) putc(ch, fo);
+    fclose(fi); fclose(fo);
+    if (k == 1) { /* a UserDefinedData_t node (the schema nests these) in zone 'Tiny' */
+      CK(cg_open(o, CG_MODE_MODIFY, &fn));
+      CK(cg_goto(fn, 1, "Zone_t", 1, NULL));
+      CK(cg_user_data_write("Loop"));
+      CK(cg_close(fn));
+    }
+    hid_t f = H5Fopen(o, H5F_ACC_RDWR, H5P_DEFAULT);
+    if (f < 0) die(o);
+    if (k == 0) { /* ElementRange of 'Tets': 2^31 int32 values, chunked, no chunk written */
+      hsize_t dims = 2147483648ull, chunk = 1024;
+      hid_t sp = H5Screate_simple(1, &dims, NULL), dc = H5Pcreate(H5P_DATASET_CREATE);
+      if (H5Ldelete(f, "/Base/Tiny/Tets/ElementRange/ data", H5P_DEFAULT) < 0 || H5Pset_chunk(dc, 1, &chunk) < 0) die(o);
+      hid_t d = H5Dcreate2(f, "/Base/Tiny/Tets/ElementRange/ data", H5T_NATIVE_INT, sp, H5P_DEFAULT, dc, H5P_DEFAULT);
+      if (d < 0) die(o);
+      H5Dclose(d); H5Pclose(dc); H5Sclose(sp);
+    } else if (H5Lcreate_hard(f, "/Base/Tiny/Loop", f, "/Base/Tiny/Loop/Again", H5P_DEFAULT, H5P_DEFAULT) < 0) die(o);
+    H5Fclose(f);
+  }
   snprintf(p, sizeof p, "%s", dir);
   printf("make_cgns_testdata: wrote the CGNS files of %s\n", p);
   return 0;

@@ -398,6 +398,241 @@ static int read_open(rd *r, hv_mesh *m) {
   return 0;
 }
 
+/* Checks before cg_open.  cg_open reads the whole node tree at once and
+ * trusts it: it sizes allocations by counts and dimensions in the file and
+ * exits the process when one fails (cgi_malloc: exit(1), no message; found by
+ * tools/fuzz/fuzz_cgns.c: an ADF node claiming 2^30 children, 16 kB file,
+ * calloc of 8 GB), it opens the files that links name (an HDF5 external link
+ * to a FIFO blocks forever), and it recurses through nested nodes without a
+ * limit.  So hovalid looks at the tree first, through the library's node
+ * level (cgio) for ADF and through HDF5 itself for HDF5, without following
+ * any link, and refuses what cg_open could not survive: a node's children or
+ * data larger than the file can hold (a CGNS file stores both uncompressed:
+ * an ADF sub-node table entry is 44 bytes, data are stored as they are), a
+ * link to another file (not followed: a linked file could hold all of the
+ * above, and checking it as well is left for when a user needs links), a node
+ * reachable by two paths or nested deeper than CGNS_MAXDEPTH (the schema
+ * nests about ten levels; deeper is a cycle or a hostile file). */
+#include <cgns_io.h>
+#include <hdf5.h>
+#define CGNS_MAXDEPTH 64
+
+/* the byte size of one value of an ADF/CGNS data type ("R8", "I4", "C1",
+ * "X8" complex: 16), 16 (the largest) for a name the library may not know */
+static size_t adf_type_size(const char *t) {
+  if ((t[0] == 'I' || t[0] == 'U' || t[0] == 'R' || t[0] == 'B' || t[0] == 'C') && t[1] >= '1' && t[1] <= '8')
+    return (size_t)(t[1] - '0');
+  if (t[0] == 'X' && (t[1] == '4' || t[1] == '8')) return 2 * (size_t)(t[1] - '0');
+  if ((t[0] == 'M' && t[1] == 'T') || (t[0] == 'L' && t[1] == 'K')) return 1;
+  return 16;
+}
+
+/* n ASCII hex digits (the ADF header's numbers); -1 if any is not one (the
+ * library refuses such a header itself) */
+static long long adf_hex(const char *p, int n) {
+  long long v = 0;
+  for (int i = 0; i < n; i++) {
+    int c = (unsigned char)p[i], d = c >= '0' && c <= '9' ? c - '0' : c >= 'A' && c <= 'F' ? c - 'A' + 10
+                                   : c >= 'a' && c <= 'f' ? c - 'a' + 10 : -1;
+    if (d < 0) return -1;
+    v = 16 * v + d;
+  }
+  return v;
+}
+
+/* Every ADF node header in the file ("NoDe" ... "TaiL", 246 bytes, anywhere:
+ * the library reads a header wherever a pointer says and checks only its two
+ * tags): its child count and table size against the 44 bytes per child
+ * entry, and its data (the product of up to 12 dimensions, 8 hex digits each,
+ * as libcgns 3.4 writes and reads them; 8-byte integers in the file's byte
+ * order when not hex, as newer ADF writes them) against the file. */
+static int adf_scan(rd *r, const char *buf, size_t len) {
+  size_t i;
+  const unsigned long long maxkids = len / 44;
+  int big = len > 100 && buf[100] == 'B';
+  for (i = 0; i + 246 <= len; i++) {
+    const char *p = memchr(buf + i, 'N', len - 245 - i);
+    if (!p) break;
+    i = (size_t)(p - buf);
+    if (memcmp(p, "NoDe", 4) || memcmp(p + 242, "TaiL", 4)) continue;
+    long long ns = adf_hex(p + 68, 8), ne = adf_hex(p + 76, 8), nd = adf_hex(p + 128, 2);
+    char nm[33];
+    memcpy(nm, p + 4, 32); nm[32] = 0;
+    for (int k = 31; k >= 0 && nm[k] == ' '; k--) nm[k] = 0;
+    if ((ns > 0 && (unsigned long long)ns > maxkids) || (ne > 0 && (unsigned long long)ne > maxkids))
+      return fail(r, HV_EFORMAT, "the ADF node '%s' (byte %zu) claims %lld children, a file of %zu bytes holds "
+                  "at most %llu", nm, i, ns > ne ? ns : ne, len, maxkids);
+    if (nd <= 0 || nd > 12) continue;
+    size_t sz = adf_type_size(p + 96), tot = sz;
+    int hex = 1, k;
+    for (k = 0; k < 96 && hex; k++) hex = adf_hex(p + 130 + k, 1) >= 0;
+    for (k = 0; k < nd; k++) {
+      unsigned long long d = 0;
+      if (hex) d = (unsigned long long)adf_hex(p + 130 + 8 * k, 8);
+      else for (int b = 0; b < 8; b++) d |= (unsigned long long)(unsigned char)p[130 + 8 * k + b] << (8 * (big ? 7 - b : b));
+      if (!d) { tot = 0; break; }
+      if (d > SIZE_MAX || hv__mul_ovf(tot, (size_t)d, &tot)) { tot = SIZE_MAX; }
+      if (tot > len) {
+        for (k++; k < nd; k++) { /* a later zero dimension makes the data empty */
+          unsigned long long e = 0;
+          if (hex) e = (unsigned long long)adf_hex(p + 130 + 8 * k, 8);
+          else for (int b = 0; b < 8; b++) e |= (unsigned long long)(unsigned char)p[130 + 8 * k + b] << (8 * (big ? 7 - b : b));
+          if (!e) break;
+        }
+        if (k < nd) { tot = 0; break; }
+        return fail(r, HV_EFORMAT, "the ADF node '%s' (byte %zu) claims more data than a file of %zu bytes holds",
+                    nm, i, len);
+      }
+    }
+  }
+  return 0;
+}
+
+/* the ADF tree through the library's node level, no link followed */
+static int adf_walk(rd *r, int cg, double id, int depth, size_t *count, char *path, size_t pl) {
+  int ll = 0, fl = 0, nl = 0, n = 0, got = 0, e = 0;
+  char nm[CGIO_MAX_NAME_LENGTH + 1];
+  if (++*count > r->flen / 246 + 1)
+    return fail(r, HV_EFORMAT, "the ADF tree has more nodes than its file holds headers (a node with two parents?) at %s",
+                pl ? path : "/");
+  if (depth > CGNS_MAXDEPTH) return fail(r, HV_EFORMAT, "CGNS nodes nested deeper than %d levels at %s (a cycle?)",
+                                         CGNS_MAXDEPTH, path);
+  if (cgio_is_link(cg, id, &ll)) return fail(r, HV_EFORMAT, "not a readable CGNS file (truncated or damaged?) at %s",
+                                             pl ? path : "/");
+  if (ll > 0) {
+    char file[CGIO_MAX_FILE_LENGTH + 1], name[CGIO_MAX_LINK_LENGTH + 1];
+    if (cgio_link_size(cg, id, &fl, &nl) || fl < 0 || nl < 0 || fl > CGIO_MAX_FILE_LENGTH || nl > CGIO_MAX_LINK_LENGTH)
+      return fail(r, HV_EFORMAT, "the link at %s is damaged", path);
+    if (fl == 0) return 0; /* a link inside the file: the library follows it (at most CGIO_MAX_LINK_DEPTH) */
+    if (cgio_get_link(cg, id, file, name)) return fail(r, HV_EFORMAT, "the link at %s is damaged", path);
+    file[fl] = 0; name[nl] = 0;
+    return fail(r, HV_EFORMAT, "the CGNS node %s is a link to another file (%s, node %s): hovalid does not follow "
+                "links into other files; give it the file that holds the mesh", path, file, name);
+  }
+  if (cgio_number_children(cg, id, &n) || n < 0)
+    return fail(r, HV_EFORMAT, "not a readable CGNS file (truncated or damaged?) at %s", pl ? path : "/");
+  if (!n) return 0;
+  double *ids = malloc(sizeof(double) * (size_t)n); /* n <= len / 44: adf_scan */
+  if (!ids) return HV_ENOMEM;
+  if (cgio_children_ids(cg, id, 1, n, &got, ids) || got != n) e = fail(r, HV_EFORMAT, "not a readable CGNS file "
+                                                                      "(truncated or damaged?) at %s", pl ? path : "/");
+  for (int k = 0; k < got && !e; k++) {
+    if (cgio_get_name(cg, ids[k], nm)) { e = fail(r, HV_EFORMAT, "not a readable CGNS file (truncated or damaged?) at %s",
+                                                  pl ? path : "/"); break; }
+    nm[CGIO_MAX_NAME_LENGTH] = 0;
+    int w = snprintf(path + pl, 4096 - pl, "/%s", nm);
+    e = adf_walk(r, cg, ids[k], depth + 1, count, path, pl + (size_t)w);
+    path[pl] = 0;
+  }
+  free(ids);
+  return e;
+}
+
+typedef struct { rd *r; int e; hid_t fid; } h5ck;
+
+/* H5Lvisit: every link of the file, none followed; refuse the external ones */
+static herr_t h5_link(hid_t g, const char *name, const H5L_info_t *li, void *op) {
+  h5ck *c = op;
+  if (li->type == H5L_TYPE_HARD || li->type == H5L_TYPE_SOFT) return 0;
+  if (li->type == H5L_TYPE_EXTERNAL && li->u.val_size <= 8192) {
+    char v[8192];
+    const char *file = NULL, *obj = NULL;
+    unsigned fl = 0;
+    if (H5Lget_val(g, name, v, li->u.val_size, H5P_DEFAULT) >= 0 &&
+        H5Lunpack_elink_val(v, li->u.val_size, &fl, &file, &obj) >= 0 && file && obj) {
+      /* a CGNS link node is a group holding the external link " link" */
+      size_t nl = strlen(name);
+      int cg = nl >= 6 && !strcmp(name + nl - 6, "/ link");
+      c->e = fail(c->r, HV_EFORMAT, "the CGNS node /%.*s is a link to another file (%s, node %s): hovalid does not "
+                  "follow links into other files; give it the file that holds the mesh", (int)(cg ? nl - 6 : nl), name,
+                  file, obj);
+      return -1;
+    }
+  }
+  c->e = fail(c->r, HV_EFORMAT, "the HDF5 link /%s is a link to another file or of an unknown kind: hovalid does not "
+              "follow links into other files", name);
+  return -1;
+}
+
+/* H5Ovisit: every object once; a dataset's values must fit in the file, in
+ * it (no external raw data, no virtual dataset), and no object may have two
+ * hard links (cg_open would read it twice, or forever in a cycle) */
+#if H5_VERSION_GE(1, 12, 0)
+static herr_t h5_obj(hid_t g, const char *name, const H5O_info2_t *oi, void *op) {
+#else
+static herr_t h5_obj(hid_t g, const char *name, const H5O_info_t *oi, void *op) {
+#endif
+  h5ck *c = op;
+  if (oi->rc > 1) {
+    c->e = fail(c->r, HV_EFORMAT, "the HDF5 object /%s has %u hard links: a CGNS tree has one path to each node",
+                name, (unsigned)oi->rc);
+    return -1;
+  }
+  if (oi->type != H5O_TYPE_DATASET) return 0;
+  hid_t d = H5Dopen2(g, name, H5P_DEFAULT), sp = -1, ty = -1, pl = -1;
+  int bad = 0;
+  if (d < 0 || (sp = H5Dget_space(d)) < 0 || (ty = H5Dget_type(d)) < 0 || (pl = H5Dget_create_plist(d)) < 0) bad = 1;
+  else {
+    hssize_t np = H5Sget_simple_extent_npoints(sp);
+    size_t ts = H5Tget_size(ty), tot = 0;
+    H5D_layout_t lay = H5Pget_layout(pl);
+    if (np < 0 || !ts) bad = 1;
+    else if (lay == H5D_VIRTUAL || H5Pget_external_count(pl) > 0) bad = 2;
+    else if ((unsigned long long)np > SIZE_MAX || hv__mul_ovf((size_t)np, ts, &tot) || tot > c->r->flen) bad = 3;
+    if (bad == 3)
+      c->e = fail(c->r, HV_EFORMAT, "the HDF5 dataset /%s claims %lld values of %zu bytes, more than the file's %zu "
+                  "bytes hold (CGNS stores its arrays uncompressed)", name, (long long)np, ts, c->r->flen);
+    else if (bad == 2)
+      c->e = fail(c->r, HV_EFORMAT, "the HDF5 dataset /%s keeps its values in other files: hovalid does not read them", name);
+  }
+  if (bad == 1) c->e = fail(c->r, HV_EFORMAT, "not a readable CGNS file (truncated or damaged?): HDF5 cannot read /%s", name);
+  if (pl >= 0) H5Pclose(pl);
+  if (ty >= 0) H5Tclose(ty);
+  if (sp >= 0) H5Sclose(sp);
+  if (d >= 0) H5Dclose(d);
+  return bad ? -1 : 0;
+}
+
+static int precheck(rd *r, const char *name, const char *buf, size_t len) {
+  static const char h5sig[8] = {'\x89', 'H', 'D', 'F', '\r', '\n', '\x1a', '\n'};
+  int e = 0;
+  if (len >= 8 && !memcmp(buf, h5sig, 8)) {
+    H5E_auto2_t fn;
+    void *cd;
+    h5ck c = {r, 0, -1};
+    H5Eget_auto2(H5E_DEFAULT, &fn, &cd);
+    H5Eset_auto2(H5E_DEFAULT, NULL, NULL); /* HDF5 prints its error stack otherwise */
+    hid_t fa = H5Pcreate(H5P_FILE_ACCESS);
+    if (fa >= 0) H5Pset_fclose_degree(fa, H5F_CLOSE_STRONG);
+    c.fid = fa < 0 ? -1 : H5Fopen(name, H5F_ACC_RDONLY, fa);
+    if (c.fid < 0) e = fail(r, HV_EFORMAT, "not a readable CGNS file (truncated or damaged?): HDF5 cannot open it");
+    else if (H5Lvisit(c.fid, H5_INDEX_NAME, H5_ITER_NATIVE, h5_link, &c) < 0)
+      e = c.e ? c.e : fail(r, HV_EFORMAT, "not a readable CGNS file (truncated or damaged?): HDF5 cannot list its links");
+#if H5_VERSION_GE(1, 12, 0)
+    else if (H5Ovisit3(c.fid, H5_INDEX_NAME, H5_ITER_NATIVE, h5_obj, &c, H5O_INFO_BASIC) < 0)
+#else
+    else if (H5Ovisit(c.fid, H5_INDEX_NAME, H5_ITER_NATIVE, h5_obj, &c) < 0)
+#endif
+      e = c.e ? c.e : fail(r, HV_EFORMAT, "not a readable CGNS file (truncated or damaged?): HDF5 cannot list its objects");
+    if (c.fid >= 0) H5Fclose(c.fid);
+    if (fa >= 0) H5Pclose(fa);
+    H5Eset_auto2(H5E_DEFAULT, fn, cd);
+    return e;
+  }
+  /* ADF (CGNS's older storage) or not CGNS at all: cgio says which */
+  if ((e = adf_scan(r, buf, len))) return e;
+  int cg = -1;
+  double root;
+  char path[4096];
+  size_t count = 0;
+  path[0] = 0;
+  if (cgio_open_file(name, CGIO_MODE_READ, CGIO_FILE_ADF, &cg)) return 0; /* cg_open says what is wrong */
+  if (cgio_get_root_id(cg, &root)) e = fail(r, HV_EFORMAT, "not a readable CGNS file (truncated or damaged?)");
+  else e = adf_walk(r, cg, root, 0, &count, path, 0);
+  cgio_close_file(cg);
+  return e;
+}
+
 int hv__read_cgns_buf(const char *path, char *buf, size_t len, hv_mesh *m, char *err, size_t errlen) {
   rd r;
   int e = 0, iscgns = looks_cgns(buf, len);
@@ -425,7 +660,8 @@ int hv__read_cgns_buf(const char *path, char *buf, size_t len, hv_mesh *m, char 
   }
 #pragma omp critical(hv__cgns)
   {
-    if (cg_open(name, CG_MODE_READ, &r.fn)) e = fail(&r, HV_EFORMAT, "not a readable CGNS file (truncated or damaged?): the CGNS library says: %s", cg_get_error());
+    if ((e = precheck(&r, name, buf, len))) {}
+    else if (cg_open(name, CG_MODE_READ, &r.fn)) e = fail(&r, HV_EFORMAT, "not a readable CGNS file (truncated or damaged?): the CGNS library says: %s", cg_get_error());
     else {
       e = read_open(&r, m);
       cg_close(r.fn);
