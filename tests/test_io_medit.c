@@ -108,6 +108,11 @@ static void test_same_as_msh(void **s) {
     {"square-quad9-perturbed", "square-quad9-v2-be.meshb", 21, 0, 0},
     {"square-quad9-perturbed", "square-quad9-ordering.mesh", 21, 0, 0},
     {"square-quad9-perturbed", "square-quad9-ordering-v3-le.meshb", 21, 0, 0},
+    /* QuadrilateralsQ4, HexahedraQ4: read only with their Ordering (tools/make_medit_q4_testdata.py) */
+    {"order5/disk-quad25", "disk-quad25-q4-ordering.mesh", 20, 0, 0},
+    {"order5/disk-quad25", "disk-quad25-q4-ordering-v3-le.meshb", 20, 0, 0},
+    {"order5/cube-hex125", "cube-hex125-q4-ordering.mesh", 8, 0, 0},
+    {"order5/cube-hex125", "cube-hex125-q4-ordering-v3-le.meshb", 8, 0, 0},
   };
   size_t k, i;
   (void)s;
