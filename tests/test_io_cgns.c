@@ -37,6 +37,24 @@ static void test_args(void **s) {
   assert_string_equal(hv_cgns_skip_name(-(HV_CGNS_SKIP_BASE + HV_CGNS_STRUCTURED)), "structured zone");
 }
 
+/* found by fuzz_cgns: an HDF5 signature and "CGNSLibraryVersion" in 30 bytes,
+ * not an HDF5 file; opened as ADF for the tree check, the ADF core asserted
+ * (abort).  Now: what cg_open says, an error. */
+static void test_not_hdf5_not_adf(void **s) {
+  static const unsigned char bytes[30] = {0x89, 'H', 'D', 'F', 'C', 'G', 'N', 'S', 'L', 'i', 'b', 'r', 'a', 'r', 'y',
+                                          'V', 'e', 'r', 's', 'i', 'o', 'n', 0xe2, 0xff, 0x34, 0xdb, 0xff, 0xff, 0xff, 0};
+  char path[] = "/tmp/hv-test-cgns-XXXXXX", err[512];
+  hv_mesh m;
+  int fd = mkstemp(path);
+  (void)s;
+  assert_true(fd >= 0);
+  assert_int_equal(write(fd, bytes, sizeof bytes), (int)sizeof bytes);
+  close(fd);
+  assert_int_equal(hv_read_cgns(path, &m, err, sizeof err), HV_EFORMAT);
+  assert_non_null(strstr(err, "not a readable CGNS file"));
+  unlink(path);
+}
+
 /* the Gmsh node of CGNS node k of a mapped type, and its lattice point */
 static void lattice_of(int cgns, int k, int a[3]) {
   int g = 0, n;
@@ -302,6 +320,7 @@ int main(void) {
     cmocka_unit_test(test_read_mesh_and_stdin),
     cmocka_unit_test(test_nan),
     cmocka_unit_test(test_prefixes),
+    cmocka_unit_test(test_not_hdf5_not_adf),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -594,9 +594,11 @@ static herr_t h5_obj(hid_t g, const char *name, const H5O_info_t *oi, void *op) 
 }
 
 static int precheck(rd *r, const char *name, const char *buf, size_t len) {
-  static const char h5sig[8] = {'\x89', 'H', 'D', 'F', '\r', '\n', '\x1a', '\n'};
-  int e = 0;
-  if (len >= 8 && !memcmp(buf, h5sig, 8)) {
+  int e = 0, ft = CGIO_FILE_NONE;
+  /* what cg_open will open it as (HDF5 also with a user block before its
+   * superblock; the ADF core asserts on a header that is not ADF's) */
+  if (cgio_check_file(name, &ft)) return 0; /* cg_open says what is wrong */
+  if (ft == CGIO_FILE_HDF5) {
     H5E_auto2_t fn;
     void *cd;
     h5ck c = {r, 0, -1};
@@ -619,14 +621,15 @@ static int precheck(rd *r, const char *name, const char *buf, size_t len) {
     H5Eset_auto2(H5E_DEFAULT, fn, cd);
     return e;
   }
-  /* ADF (CGNS's older storage) or not CGNS at all: cgio says which */
+  if (ft != CGIO_FILE_ADF) return 0; /* cg_open says what is wrong */
+  /* ADF (CGNS's older storage) */
   if ((e = adf_scan(r, buf, len))) return e;
   int cg = -1;
   double root;
   char path[4096];
   size_t count = 0;
   path[0] = 0;
-  if (cgio_open_file(name, CGIO_MODE_READ, CGIO_FILE_ADF, &cg)) return 0; /* cg_open says what is wrong */
+  if (cgio_open_file(name, CGIO_MODE_READ, CGIO_FILE_ADF, &cg)) return 0;
   if (cgio_get_root_id(cg, &root)) e = fail(r, HV_EFORMAT, "not a readable CGNS file (truncated or damaged?)");
   else e = adf_walk(r, cg, root, 0, &count, path, 0);
   cgio_close_file(cg);
