@@ -39,7 +39,10 @@ static void test_args(void **s) {
 
 /* found by fuzz_cgns: an HDF5 signature and "CGNSLibraryVersion" in 30 bytes,
  * not an HDF5 file; opened as ADF for the tree check, the ADF core asserted
- * (abort).  Now: what cg_open says, an error. */
+ * (abort) in the fuzzer's process -- after other inputs: alone, in a fresh
+ * process, it did not (the assert reads state an earlier failed open left),
+ * so this test pins the answer, not the abort; the fix is that nothing but
+ * an ADF file (cgio_check_file) is opened as ADF.  Now: an error. */
 static void test_not_hdf5_not_adf(void **s) {
   static const unsigned char bytes[30] = {0x89, 'H', 'D', 'F', 'C', 'G', 'N', 'S', 'L', 'i', 'b', 'r', 'a', 'r', 'y',
                                           'V', 'e', 'r', 's', 'i', 'o', 'n', 0xe2, 0xff, 0x34, 0xdb, 0xff, 0xff, 0xff, 0};
