@@ -96,6 +96,18 @@ static void head(FILE *f, const char *type, const char *name, int ncomp) {
   fprintf(f, " format=\"binary\">\n");
 }
 
+/* an inline binary DataArray: its header line and its
+ * byte count (the UInt64 header of VTK's base64 blocks), then the values by
+ * b64_put, then arr_end */
+static void arr_begin(FILE *f, b64_t *b, const char *type, const char *name, int ncomp, uint64_t bytes) {
+  head(f, type, name, ncomp);
+  b64_put(b, &bytes, 8);
+}
+static void arr_end(FILE *f, b64_t *b) {
+  b64_end(b);
+  fprintf(f, "</DataArray>\n");
+}
+
 /* the file's first lines, up to the <Piece> of np points and nc cells */
 static void begin(FILE *f, const char *what, size_t np, size_t nc) {
   fprintf(f, "<?xml version=\"1.0\"?>\n<!-- %s, written by hovalid %s -->\n"
@@ -108,7 +120,6 @@ int hv_write_vtu(const char *path, const hv_mesh *m, const hv_result *res, const
                  char *err, size_t errlen) {
   hv__wfile w;
   size_t *map = NULL, nn, ne, e, i, tot = 0;
-  uint64_t nb;
   int rc, a, vt, np;
   const unsigned char *perm;
   b64_t b;
@@ -124,17 +135,15 @@ int hv_write_vtu(const char *path, const hv_mesh *m, const hv_result *res, const
   begin(f, "a mesh and its certification", nn, ne);
   if (m->weights) {
     fprintf(f, "<PointData RationalWeights=\"RationalWeights\">\n");
-    head(f, "Float64", "RationalWeights", 1);
-    nb = (uint64_t)nn * 8; b64_put(&b, &nb, 8);
+    arr_begin(f, &b, "Float64", "RationalWeights", 1, (uint64_t)nn * 8);
     for (i = 0; i < m->nnodes; i++) if (map[i] != SIZE_MAX) b64_put(&b, &m->weights[i], 8);
-    b64_end(&b);
-    fprintf(f, "</DataArray>\n</PointData>\n");
+    arr_end(f, &b);
+    fprintf(f, "</PointData>\n");
   }
   fprintf(f, "<CellData Scalars=\"hovalid_verdict\">\n");
   for (a = 0; a <= HV__WNARR; a++) {
     int sz = a < 2 ? 1 : 8;
-    head(f, a < 2 ? "Int8" : a < HV__WNARR ? "Float64" : "Int64", hv__warr_name[a], 1);
-    nb = (uint64_t)ne * (uint64_t)sz; b64_put(&b, &nb, 8);
+    arr_begin(f, &b, a < 2 ? "Int8" : a < HV__WNARR ? "Float64" : "Int64", hv__warr_name[a], 1, (uint64_t)ne * (uint64_t)sz);
     for (e = 0; e < m->nelem; e++) {
       double v[HV__WNARR];
       if (keep && !keep[e]) continue;
@@ -143,27 +152,22 @@ int hv_write_vtu(const char *path, const hv_mesh *m, const hv_result *res, const
       else if (a < HV__WNARR) b64_put(&b, &v[a], 8);
       else { int64_t id = m->tag[e]; b64_put(&b, &id, 8); }
     }
-    b64_end(&b);
-    fprintf(f, "</DataArray>\n");
+    arr_end(f, &b);
   }
   fprintf(f, "</CellData>\n<Points>\n");
-  head(f, "Float64", "Points", 3);
-  nb = (uint64_t)nn * 24; b64_put(&b, &nb, 8);
+  arr_begin(f, &b, "Float64", "Points", 3, (uint64_t)nn * 24);
   for (i = 0; i < m->nnodes; i++) if (map[i] != SIZE_MAX) b64_put(&b, &m->xyz[3 * i], 24);
-  b64_end(&b);
-  fprintf(f, "</DataArray>\n</Points>\n<Cells>\n");
-  head(f, "Int64", "connectivity", 1);
-  nb = (uint64_t)tot * 8; b64_put(&b, &nb, 8);
+  arr_end(f, &b);
+  fprintf(f, "</Points>\n<Cells>\n");
+  arr_begin(f, &b, "Int64", "connectivity", 1, (uint64_t)tot * 8);
   for (e = 0; e < m->nelem; e++) {
     const size_t *cn = m->conn + m->conn_ptr[e];
     if (keep && !keep[e]) continue;
     vtk_cell(m, e, &vt, &np, &perm);
     for (a = 0; a < np; a++) { int64_t k = (int64_t)map[cn[perm ? perm[a] : a]]; b64_put(&b, &k, 8); }
   }
-  b64_end(&b);
-  fprintf(f, "</DataArray>\n");
-  head(f, "Int64", "offsets", 1);
-  nb = (uint64_t)ne * 8; b64_put(&b, &nb, 8);
+  arr_end(f, &b);
+  arr_begin(f, &b, "Int64", "offsets", 1, (uint64_t)ne * 8);
   tot = 0;
   for (e = 0; e < m->nelem; e++) {
     int64_t o;
@@ -172,18 +176,16 @@ int hv_write_vtu(const char *path, const hv_mesh *m, const hv_result *res, const
     tot += (size_t)np; o = (int64_t)tot;
     b64_put(&b, &o, 8);
   }
-  b64_end(&b);
-  fprintf(f, "</DataArray>\n");
-  head(f, "UInt8", "types", 1);
-  nb = (uint64_t)ne; b64_put(&b, &nb, 8);
+  arr_end(f, &b);
+  arr_begin(f, &b, "UInt8", "types", 1, (uint64_t)ne);
   for (e = 0; e < m->nelem; e++) {
     uint8_t t;
     if (keep && !keep[e]) continue;
     vtk_cell(m, e, &vt, &np, &perm);
     t = (uint8_t)vt; b64_put(&b, &t, 1);
   }
-  b64_end(&b);
-  fprintf(f, "</DataArray>\n</Cells>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n");
+  arr_end(f, &b);
+  fprintf(f, "</Cells>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n");
   free(map);
   return hv__wclose(&w, 0, err, errlen);
 }
@@ -191,7 +193,6 @@ int hv_write_vtu(const char *path, const hv_mesh *m, const hv_result *res, const
 int hv__write_witness_vtu(const char *path, const hv_mesh *m, const hv_result *res, char *err, size_t errlen) {
   hv__wfile w;
   size_t e, n = 0, k;
-  uint64_t nb;
   int rc;
   b64_t b;
   FILE *f;
@@ -201,39 +202,30 @@ int hv__write_witness_vtu(const char *path, const hv_mesh *m, const hv_result *r
   b.f = f; b.nin = 0; b.col = 0;
   begin(f, "witness points of invalid elements", n, n);
   fprintf(f, "<CellData>\n");
-  head(f, "Int64", "hovalid_id", 1);
-  nb = (uint64_t)n * 8; b64_put(&b, &nb, 8);
+  arr_begin(f, &b, "Int64", "hovalid_id", 1, (uint64_t)n * 8);
   for (e = 0; e < m->nelem; e++)
     if (res[e].verdict == HV_INVALID) { int64_t id = m->tag[e]; b64_put(&b, &id, 8); }
-  b64_end(&b);
-  fprintf(f, "</DataArray>\n");
-  head(f, "Int8", "hovalid_status", 1);
-  nb = (uint64_t)n; b64_put(&b, &nb, 8);
+  arr_end(f, &b);
+  arr_begin(f, &b, "Int8", "hovalid_status", 1, (uint64_t)n);
   for (e = 0; e < m->nelem; e++)
     if (res[e].verdict == HV_INVALID) { int8_t s = (int8_t)res[e].status; b64_put(&b, &s, 1); }
-  b64_end(&b);
-  fprintf(f, "</DataArray>\n</CellData>\n<Points>\n");
-  head(f, "Float64", "Points", 3);
-  nb = (uint64_t)n * 24; b64_put(&b, &nb, 8);
+  arr_end(f, &b);
+  fprintf(f, "</CellData>\n<Points>\n");
+  arr_begin(f, &b, "Float64", "Points", 3, (uint64_t)n * 24);
   for (e = 0; e < m->nelem; e++)
     if (res[e].verdict == HV_INVALID) { double x[3]; hv__witness_point(m, e, &res[e], x); b64_put(&b, x, 24); }
-  b64_end(&b);
-  fprintf(f, "</DataArray>\n</Points>\n<Cells>\n");
-  head(f, "Int64", "connectivity", 1);
-  nb = (uint64_t)n * 8; b64_put(&b, &nb, 8);
+  arr_end(f, &b);
+  fprintf(f, "</Points>\n<Cells>\n");
+  arr_begin(f, &b, "Int64", "connectivity", 1, (uint64_t)n * 8);
   for (k = 0; k < n; k++) { int64_t v = (int64_t)k; b64_put(&b, &v, 8); }
-  b64_end(&b);
-  fprintf(f, "</DataArray>\n");
-  head(f, "Int64", "offsets", 1);
-  b64_put(&b, &nb, 8);
+  arr_end(f, &b);
+  arr_begin(f, &b, "Int64", "offsets", 1, (uint64_t)n * 8);
   for (k = 0; k < n; k++) { int64_t v = (int64_t)k + 1; b64_put(&b, &v, 8); }
-  b64_end(&b);
-  fprintf(f, "</DataArray>\n");
-  head(f, "UInt8", "types", 1);
-  nb = (uint64_t)n; b64_put(&b, &nb, 8);
+  arr_end(f, &b);
+  arr_begin(f, &b, "UInt8", "types", 1, (uint64_t)n);
   for (k = 0; k < n; k++) { uint8_t t = VTK_VERTEX; b64_put(&b, &t, 1); }
-  b64_end(&b);
-  fprintf(f, "</DataArray>\n</Cells>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n");
+  arr_end(f, &b);
+  fprintf(f, "</Cells>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n");
   return hv__wclose(&w, 0, err, errlen);
 }
 
@@ -352,7 +344,6 @@ int hv_write_vtu_patches(const char *path, const hv_patch *patches, int npatch, 
   hv__wfile w;
   pinfo_t *pi = NULL;
   size_t nc, npts, s, tot;
-  uint64_t nb;
   int rc, rat, i, a;
   b64_t b;
   FILE *f;
@@ -366,11 +357,10 @@ int hv_write_vtu_patches(const char *path, const hv_patch *patches, int npatch, 
   begin(f, "patches and their certification, one Bezier cell per knot span", npts, nc);
   if (rat) {
     fprintf(f, "<PointData RationalWeights=\"RationalWeights\">\n");
-    head(f, "Float64", "RationalWeights", 1);
-    nb = (uint64_t)npts * 8; b64_put(&b, &nb, 8);
+    arr_begin(f, &b, "Float64", "RationalWeights", 1, (uint64_t)npts * 8);
     if ((rc = put_nets(&b, patches, npatch, pi, keep, mirror, 0))) goto out;
-    b64_end(&b);
-    fprintf(f, "</DataArray>\n</PointData>\n");
+    arr_end(f, &b);
+    fprintf(f, "</PointData>\n");
   }
   fprintf(f, "<CellData Scalars=\"hovalid_verdict\" HigherOrderDegrees=\"HigherOrderDegrees\">\n");
   for (a = 0; a < HV__WNARR + 4; a++) {
@@ -379,8 +369,7 @@ int hv_write_vtu_patches(const char *path, const hv_patch *patches, int npatch, 
      * HigherOrderDegrees */
     static const char *const more[] = {"hovalid_patch", "hovalid_span", "HigherOrderDegrees"};
     int sz = a < 2 ? 1 : 8, ncomp = a == HV__WNARR + 2 || a == HV__WNARR + 3 ? 3 : 1;
-    head(f, a < 2 ? "Int8" : a < HV__WNARR ? "Float64" : "Int64", a <= HV__WNARR ? hv__warr_name[a] : more[a - HV__WNARR - 1], ncomp);
-    nb = (uint64_t)nc * (uint64_t)sz * (uint64_t)ncomp; b64_put(&b, &nb, 8);
+    arr_begin(f, &b, a < 2 ? "Int8" : a < HV__WNARR ? "Float64" : "Int64", a <= HV__WNARR ? hv__warr_name[a] : more[a - HV__WNARR - 1], ncomp, (uint64_t)nc * (uint64_t)sz * (uint64_t)ncomp);
     for (i = 0; i < npatch; i++)
       for (s = 0; s < pi[i].nspan; s++) {
         size_t g = pi[i].first + s;
@@ -401,22 +390,17 @@ int hv_write_vtu_patches(const char *path, const hv_patch *patches, int npatch, 
         }
         b64_put(&b, id, (size_t)ncomp * 8);
       }
-    b64_end(&b);
-    fprintf(f, "</DataArray>\n");
+    arr_end(f, &b);
   }
   fprintf(f, "</CellData>\n<Points>\n");
-  head(f, "Float64", "Points", 3);
-  nb = (uint64_t)npts * 24; b64_put(&b, &nb, 8);
+  arr_begin(f, &b, "Float64", "Points", 3, (uint64_t)npts * 24);
   if ((rc = put_nets(&b, patches, npatch, pi, keep, mirror, 1))) goto out;
-  b64_end(&b);
-  fprintf(f, "</DataArray>\n</Points>\n<Cells>\n");
-  head(f, "Int64", "connectivity", 1);
-  nb = (uint64_t)npts * 8; b64_put(&b, &nb, 8);
+  arr_end(f, &b);
+  fprintf(f, "</Points>\n<Cells>\n");
+  arr_begin(f, &b, "Int64", "connectivity", 1, (uint64_t)npts * 8);
   for (s = 0; s < npts; s++) { int64_t k = (int64_t)s; b64_put(&b, &k, 8); } /* each cell its own points */
-  b64_end(&b);
-  fprintf(f, "</DataArray>\n");
-  head(f, "Int64", "offsets", 1);
-  nb = (uint64_t)nc * 8; b64_put(&b, &nb, 8);
+  arr_end(f, &b);
+  arr_begin(f, &b, "Int64", "offsets", 1, (uint64_t)nc * 8);
   tot = 0;
   for (i = 0; i < npatch; i++)
     for (s = 0; s < pi[i].nspan; s++) {
@@ -425,17 +409,15 @@ int hv_write_vtu_patches(const char *path, const hv_patch *patches, int npatch, 
       tot += (size_t)pi[i].ncp; o = (int64_t)tot;
       b64_put(&b, &o, 8);
     }
-  b64_end(&b);
-  fprintf(f, "</DataArray>\n");
-  head(f, "UInt8", "types", 1);
-  nb = (uint64_t)nc; b64_put(&b, &nb, 8);
+  arr_end(f, &b);
+  arr_begin(f, &b, "UInt8", "types", 1, (uint64_t)nc);
   for (i = 0; i < npatch; i++)
     for (s = 0; s < pi[i].nspan; s++) {
       uint8_t t = patches[i].dim == 2 ? 77 : 79; /* VTK_BEZIER_QUADRILATERAL, VTK_BEZIER_HEXAHEDRON */
       if (!keep || keep[pi[i].first + s]) b64_put(&b, &t, 1);
     }
-  b64_end(&b);
-  fprintf(f, "</DataArray>\n</Cells>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n");
+  arr_end(f, &b);
+  fprintf(f, "</Cells>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n");
 out:
   free(pi);
   return hv__wclose(&w, rc, err, errlen);
