@@ -593,12 +593,23 @@ static herr_t h5_obj(hid_t g, const char *name, const H5O_info_t *oi, void *op) 
   return bad ? -1 : 0;
 }
 
+/* The ADF file header (186 bytes: the "what" string, tags AdF0-AdF5, the
+ * numeric format and size bytes): what ADF_Database_Open reads before it
+ * checks anything itself (its ADFI_read_file_header asserts that the format
+ * is known: abort, found by fuzz_cgns on a 30-byte file) */
+static int adf_header_ok(const char *b, size_t len) {
+  static const int at[6] = {32, 64, 96, 102, 130, 182};
+  if (len < 186 || memcmp(b + 4, "ADF Database Version", 20)) return 0;
+  for (int i = 0; i < 6; i++) if (b[at[i]] != 'A' || b[at[i] + 1] != 'd' || b[at[i] + 2] != 'F' || b[at[i] + 3] != '0' + i) return 0;
+  return strchr("BLCN", b[100]) && b[100] && strchr("LB", b[101]) && b[101];
+}
+
 static int precheck(rd *r, const char *name, const char *buf, size_t len) {
-  int e = 0, ft = CGIO_FILE_NONE;
-  /* what cg_open will open it as (HDF5 also with a user block before its
-   * superblock; the ADF core asserts on a header that is not ADF's) */
-  if (cgio_check_file(name, &ft)) return 0; /* cg_open says what is wrong */
-  if (ft == CGIO_FILE_HDF5) {
+  static const char h5sig[8] = {'\x89', 'H', 'D', 'F', '\r', '\n', '\x1a', '\n'};
+  int e = 0;
+  /* the library's own test (cgio_check_file): HDF5 by its signature at byte
+   * 0, ADF by its "what" string; anything else never reaches it */
+  if (len >= 8 && !memcmp(buf, h5sig, 8)) {
     H5E_auto2_t fn;
     void *cd;
     h5ck c = {r, 0, -1};
@@ -621,7 +632,9 @@ static int precheck(rd *r, const char *name, const char *buf, size_t len) {
     H5Eset_auto2(H5E_DEFAULT, fn, cd);
     return e;
   }
-  if (ft != CGIO_FILE_ADF) return 0; /* cg_open says what is wrong */
+  if (!adf_header_ok(buf, len))
+    return fail(r, HV_EFORMAT, "not a readable CGNS file (truncated or damaged?): neither an HDF5 file nor an ADF file "
+                "with a whole header");
   /* ADF (CGNS's older storage) */
   if ((e = adf_scan(r, buf, len))) return e;
   int cg = -1;
