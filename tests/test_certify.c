@@ -715,6 +715,118 @@ static void test_mesh_equals_single(void **s) {
   }
 }
 
+/* A mesh's elements in another order, and its nodes renumbered (the layouts
+ * tools/locality_probe.c measures: a random order, elements sorted by their
+ * smallest corner index with nodes in first-touch order, and each alone):
+ * every element's result is the same bytes as in the file's order, at 1 and
+ * 2 threads, default and exact=always.  The engine's results depend on the
+ * element's own nodes only, never on its neighbours in memory. */
+/* q: m's elements in the order eperm (q's element e is m's eperm[e]), its
+ * nodes renumbered: renumber 0 in first-touch order of q's elements, 1 at
+ * random (seed) */
+static void scramble(const hv_mesh *m, hv_mesh *q, const size_t *eperm, int renumber, unsigned seed) {
+  size_t e, j, k = 0, next = 0, nc = m->conn_ptr[m->nelem], *np = malloc(sizeof(size_t) * m->nnodes);
+  assert_true(!m->basis && !m->weights); /* (per-node and per-element arrays not permuted here) */
+  *q = *m;
+  q->xyz = malloc(sizeof(double) * 3 * m->nnodes);
+  q->conn = malloc(sizeof(size_t) * (nc ? nc : 1));
+  q->conn_ptr = malloc(sizeof(size_t) * (m->nelem + 1));
+  q->gmsh_type = malloc(sizeof(int) * m->nelem);
+  q->tag = malloc(sizeof(int64_t) * m->nelem);
+  assert_non_null(np); assert_non_null(q->xyz); assert_non_null(q->conn); assert_non_null(q->conn_ptr);
+  assert_non_null(q->gmsh_type); assert_non_null(q->tag);
+  for (e = 0; e < m->nelem; e++) {
+    size_t f = eperm[e];
+    q->conn_ptr[e] = k;
+    q->gmsh_type[e] = m->gmsh_type[f];
+    q->tag[e] = m->tag[f];
+    for (j = m->conn_ptr[f]; j < m->conn_ptr[f + 1]; j++) q->conn[k++] = m->conn[j];
+  }
+  q->conn_ptr[m->nelem] = k;
+  if (renumber == 1) {
+    for (j = 0; j < m->nnodes; j++) np[j] = j;
+    for (j = m->nnodes; j > 1; j--) {
+      size_t r, t;
+      seed = seed * 1103515245u + 12345u;
+      r = (size_t)(seed >> 8) % j;
+      t = np[j - 1]; np[j - 1] = np[r]; np[r] = t;
+    }
+  } else {
+    for (j = 0; j < m->nnodes; j++) np[j] = (size_t)-1;
+    for (j = 0; j < k; j++) if (np[q->conn[j]] == (size_t)-1) np[q->conn[j]] = next++;
+    for (j = 0; j < m->nnodes; j++) if (np[j] == (size_t)-1) np[j] = next++; /* nodes of no element */
+  }
+  for (j = 0; j < k; j++) q->conn[j] = np[q->conn[j]];
+  for (j = 0; j < m->nnodes; j++) memcpy(q->xyz + 3 * np[j], m->xyz + 3 * j, 3 * sizeof(double));
+  free(np);
+}
+static void unscramble_free(hv_mesh *q) { free(q->xyz); free(q->conn); free(q->conn_ptr); free(q->gmsh_type); free(q->tag); }
+static size_t g_min_corner(const hv_mesh *m, size_t e) {
+  size_t j, k = m->conn[m->conn_ptr[e]];
+  for (j = 1; j < 3; j++) /* the first three nodes are corners of every type */ if (m->conn[m->conn_ptr[e] + j] < k) k = m->conn[m->conn_ptr[e] + j];
+  return k;
+}
+static const hv_mesh *g_sort_mesh;
+static int cmp_min_corner(const void *a, const void *b) {
+  size_t x = g_min_corner(g_sort_mesh, *(const size_t *)a), y = g_min_corner(g_sort_mesh, *(const size_t *)b);
+  return x < y ? -1 : x > y ? 1 : *(const size_t *)a < *(const size_t *)b ? -1 : 1;
+}
+static void test_mesh_order_independent(void **s) {
+  static const char *files[] = {"tests/data/box-tet10-perturbed.msh", "tests/data/disk-tri10-perturbed.msh",
+                                "tests/data/cube-hex27-perturbed.msh", "tests/data/families-3d.msh"};
+  unsigned f;
+  (void)s;
+  for (f = 0; f < sizeof files / sizeof files[0]; f++) {
+    hv_mesh m;
+    char err[256];
+    size_t e, *perm;
+    int layout, mode, th;
+    assert_int_equal(hv_read_msh(files[f], &m, err, sizeof err), 0);
+    hv_result *r0 = malloc(sizeof(hv_result) * m.nelem), *r1 = malloc(sizeof(hv_result) * m.nelem);
+    perm = malloc(sizeof(size_t) * m.nelem);
+    assert_non_null(r0); assert_non_null(r1); assert_non_null(perm);
+    for (layout = 0; layout < 4; layout++) {
+      hv_mesh q;
+      for (e = 0; e < m.nelem; e++) perm[e] = e;
+      if (layout == 0 || layout == 1) { /* a random element order (1: nodes at random too) */
+        unsigned seed = 12345u + f;
+        for (e = m.nelem; e > 1; e--) {
+          size_t r, t;
+          seed = seed * 1103515245u + 12345u;
+          r = (size_t)(seed >> 8) % e;
+          t = perm[e - 1]; perm[e - 1] = perm[r]; perm[r] = t;
+        }
+      }
+      if (layout == 2) { g_sort_mesh = &m; qsort(perm, m.nelem, sizeof *perm, cmp_min_corner); }
+      /* layouts 0 and 2: nodes in first-touch order; 1: random; 3: the file's
+       * element order with nodes at random */
+      scramble(&m, &q, perm, layout == 1 || layout == 3, 777u + f);
+      for (mode = 0; mode < 2; mode++)
+        for (th = 1; th <= 2; th++) {
+          hv_options opt;
+          int nv = 0;
+          hv_options_default(&opt);
+          if (mode) opt.exact = HV_EXACT_ALWAYS;
+          memset(r0, 0x5a, sizeof(hv_result) * m.nelem);
+          memset(r1, 0x5a, sizeof(hv_result) * m.nelem);
+          assert_int_equal(hv_certify_mesh(ctx, &m, &opt, th, r0), 0);
+          assert_int_equal(hv_certify_mesh(ctx, &q, &opt, th, r1), 0);
+          for (e = 0; e < m.nelem; e++) {
+            if (memcmp(&r1[e], &r0[perm[e]], sizeof(hv_result))) {
+              print_error("%s layout %d mode %d -j %d: element %zu (file %zu) differs\n", files[f], layout, mode, th, e, perm[e]);
+              fail();
+            }
+            nv += r0[e].verdict == HV_INVALID;
+          }
+          if (f == 0) assert_true(nv > 0); /* the perturbed box has invalid elements: both verdicts compared */
+        }
+      unscramble_free(&q);
+    }
+    free(perm); free(r0); free(r1);
+    hv_mesh_free(&m);
+  }
+}
+
 /* jmax_upper of straight elements (J constant): J itself, rounded up by a few
  * ulps at most, on the sufficient test's path and on the loop's (exact=always);
  * a flat (collapsed) one: 0 or just above; a skipped element: +inf */
@@ -1048,6 +1160,7 @@ int main(void) {
     cmocka_unit_test(test_depth_status),
     cmocka_unit_test(test_undecided_tail),
     cmocka_unit_test(test_mesh_equals_single),
+    cmocka_unit_test(test_mesh_order_independent),
     cmocka_unit_test(test_mesh_bad_offsets),
     cmocka_unit_test(test_mesh_bezier_without_net),
     cmocka_unit_test(test_lanes_every_type),
