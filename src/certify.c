@@ -1305,12 +1305,18 @@ static HV__INLINE long long lanes_run(const hv__plan *pl, const hv_mesh *m, long
     if ((cp[1] - cp[0] != (size_t)nn) | (cp[2] - cp[1] != (size_t)nn) | (cp[3] - cp[2] != (size_t)nn) |
         (cp[4] - cp[3] != (size_t)nn)) break;
 #ifdef __GNUC__
-    /* the nodes of the group 4 groups ahead, as batch.c's prefetch_nodes */
-    if ((size_t)e + 20 <= m->nelem && m->conn_ptr[e + 20] - m->conn_ptr[e + 16] == 4 * (size_t)nn) {
-      const size_t *pf = m->conn + m->conn_ptr[e + 16];
+    /* the nodes of the group 2 groups ahead, both ends of each: a node's 16 or
+     * 24 bytes at a 24-byte stride cross a cache line for 1 in 8 nodes in 2D
+     * and 3 in 8 in 3D, and the second line was a miss at the load (2 groups
+     * ahead measured a little better than 4 with both ends) */
+    if ((size_t)e + 12 <= m->nelem && m->conn_ptr[e + 12] - m->conn_ptr[e + 8] == 4 * (size_t)nn) {
+      const size_t *pf = m->conn + m->conn_ptr[e + 8];
       int i;
 #pragma GCC unroll 128
-      for (i = 0; i < 4 * nn; i++) __builtin_prefetch(m->xyz + 3 * pf[i]);
+      for (i = 0; i < 4 * nn; i++) {
+        __builtin_prefetch(m->xyz + 3 * pf[i]);
+        __builtin_prefetch(m->xyz + 3 * pf[i] + (n - 1));
+      }
     }
 #endif
     for (l = 0; l < 4; l++) cn[l] = m->conn + cp[l];
