@@ -69,7 +69,7 @@ ifeq ($(EXODUS),1)
 endif
 TESTBIN = $(TESTS:%=$(B)/tests/%)
 
-.PHONY: all test test-python cgns-testdata check-deps demo bench install clean sanitize kernels splits fmt-tables fuzz fuzz-long fuzz-build fuzz-corpus
+.PHONY: all test test-python cgns-testdata check-deps demo bench install clean sanitize kernels splits fmt-tables fuzz fuzz-long fuzz-build fuzz-corpus locality-probe
 all: $(B)/hovalid $(B)/libhovalid.a $(B)/libhovalid.so
 
 # One set of objects for both libraries: position-independent (as Debian's
@@ -235,6 +235,13 @@ fuzz-long: fuzz-build
 
 bench: all
 	python3 tools/bench.py --hovalid $(B)/hovalid
+
+# The cost of node loads in certification, and what cache-friendlier layouts
+# would buy and cost (tools/locality_probe.c): make locality-probe MESH=build/bench/p2tri.msh
+$(B)/locality_probe: tools/locality_probe.c $(B)/libhovalid.a
+	$(CC) $(CFLAGS) $(HVC) tools/locality_probe.c -o $@ $(B)/libhovalid.a $(LDFLAGS) $(HVL) $(LDLIBS)
+locality-probe: $(B)/locality_probe
+	$(B)/locality_probe $(MESH)
 
 install: all
 	install -d $(DESTDIR)$(PREFIX)/include $(DESTDIR)$(PREFIX)/lib $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/lib/pkgconfig \
