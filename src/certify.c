@@ -51,6 +51,7 @@ typedef struct {
   double amax;                    /* float: max |coefficient| of the net */
   double jlo;                     /* exact: a proved lower bound of J on the piece (units of J) */
   double err;                     /* float: bound on |coef - exact| */
+  double cmin;                    /* float: the least computed coefficient (NaN: one not finite) */
   int shift;                      /* exact: coefficients are 2^shift times the net */
   int depth;
   double vtx[HV__MAXF][4][3];     /* per factor: vertices of the sub-domain */
@@ -580,6 +581,8 @@ static inline double dkey(double lower) { return lower == lower ? lower : -INFIN
 
 /* Float loop on the net N (nj doubles, uniform error bound err).
  * allow_escalate: return LOOP_ESCALATE when a needed sign is beyond double. */
+/* an end without a proof: to the exact loop once precision may have mattered */
+#define UNDECIDED_OR_EXACT (allow_escalate && L->inexact ? LOOP_ESCALATE : LOOP_UNDECIDED)
 static int loop_d(loop_t *L, const double *N, double err, int allow_escalate, const double *root) {
   const hv__plan *pl = L->pl;
   hv_workspace *ws = L->ws;
@@ -598,12 +601,12 @@ static int loop_d(loop_t *L, const double *N, double err, int allow_escalate, co
   double rmin = root ? root[0] : net_min(N, nj, &amax);
   if (root) amax = root[1];
   nd[0].lower = dkey(hv__down(rmin - err));
-  nd[0].amax = amax;
+  nd[0].amax = amax; nd[0].cmin = rmin;
   nslot = 1;
   hp.h = ws->heap; hp.n = 0; hp.nd = nd;
   heap_push(&hp, 0);
   while (1) {
-    if (!hp.n) { L->lower = L->stuck_lower; return LOOP_UNDECIDED; } /* only stuck pieces were left */
+    if (!hp.n) { L->lower = L->stuck_lower; return UNDECIDED_OR_EXACT; } /* only stuck pieces were left */
     int s = heap_pop(&hp), ci;
     node_t *cur = &nd[s];
     const double *c = ws->pool + (size_t)s * nj;
@@ -620,6 +623,9 @@ static int loop_d(loop_t *L, const double *N, double err, int allow_escalate, co
       if (!(lo > 0) && !(L->strict_only ? hi < 0 : hi <= 0)) amb = 1; /* sign of J at this corner unknown */
     }
     if (neg >= 0) {
+      /* a zero proved in double would need J == 0 (an all-zero exact net:
+       * collapsed, which only the exact loop tells): left to it (see below) */
+      if (allow_escalate && L->inexact && !L->strict) return LOOP_ESCALATE;
       corner_point(pl, cur, neg, L->witness);
       /* the least bound left: this piece's (the least queued) and the stuck ones' */
       L->lower = fmin(cur->lower, L->stuck_lower);
@@ -639,19 +645,54 @@ static int loop_d(loop_t *L, const double *N, double err, int allow_escalate, co
     }
     /* best first: every piece left is positive too (the stuck ones are not) */
     if (cur->lower > 0) {
-      if (L->stuck) { L->lower = L->stuck_lower; return LOOP_UNDECIDED; }
+      if (L->stuck) { L->lower = L->stuck_lower; return UNDECIDED_OR_EXACT; }
       L->lower = cur->lower; return LOOP_VALID;
     }
     amax = cur->amax;
-    /* double cannot go on: a corner sign within the error, or precision lost */
+    /* When double may not suffice.  Two conditions, kept apart:
+     *  (P) precision may matter here: a corner sign within the error (amb), or
+     *      the error above 2^-26 of the largest coefficient.  L->inexact
+     *      records that (P) held at some piece: exactly the old rule, which
+     *      escalated at the first such piece; --exact=never goes on and ends
+     *      HV_ST_INEXACT with it, as before.
+     *  (E) escalate now: amb, or (P) on a piece whose least true coefficient
+     *      is not proved <= 0 (up(cmin + err) <= 0 fails).
+     * A piece with a coefficient proved <= 0 and every corner proved > 0 (not
+     * amb, no witness) is split by the exact loop too, into the same two
+     * pieces (choose_split and can_split see only the geometry): splitting it
+     * here does work the exact loop would do, whatever the size of err.
+     * Only a piece that may be positive in truth (cmin - err <= 0 < cmin + err)
+     * is one the exact loop could set aside where double cannot: that, or a
+     * corner sign, is where exact arithmetic is needed now.  High orders need
+     * this: a hex125's conversion gives err > 2^-26 amax on the whole element,
+     * so (P) alone sent 3 in 4 of the elements that need any split to GMP.
+     * Why no verdict can be wrong: this loop decides only on proved bounds
+     * (a corner with up(v + e) <= 0, probe/edge_probe's bounds, a least piece
+     * with down(cmin - err) > 0 and the heap ordered by it), and err is a
+     * proved bound of every piece however large it gets (the split's bound
+     * holds for any err); no rule of escalation enters any decision.
+     * Why nothing decided before is undecided now: up to the first piece with
+     * (P) this loop is the old one, step for step.  After it, every end
+     * that is not a proof goes to the exact loop (UNDECIDED_OR_EXACT: the
+     * budget, the depth limit, only stuck pieces left), which starts afresh
+     * (its own budget, nothing taken from this loop), so it is the old run's
+     * exact loop and decides what that decided; so does a witness of J <= 0
+     * that is not J < 0 (the status: collapsed needs the exact net).  A proved
+     * verdict of this loop is the exact loop's (they are facts), or decides
+     * an element that loop left undecided.  The status of an invalid element
+     * stays tangled / reversed (facts) or degenerate within the budget: the
+     * classification's loop is this same loop with the same fallback.
+     * Termination: every pop counts against max_subdomains (the budget check
+     * comes before any split or drop), so this loop ends within that many
+     * pops, and the exact loop after it within as many again. */
     if (amb || cur->err > amax * 0x1p-26) {
-      if (allow_escalate) return LOOP_ESCALATE;
       L->inexact = 1;
+      if (allow_escalate && (amb || !(hv__up(cur->cmin + cur->err) <= 0))) return LOOP_ESCALATE;
     }
     if (L->count >= L->opt->max_subdomains) {
       L->lower = fmin(cur->lower, L->stuck_lower);
       L->out_of_budget = 1;
-      return LOOP_UNDECIDED;
+      return UNDECIDED_OR_EXACT;
     }
     int sp = choose_split(pl, cur, &len2), ls, rs;
     if (!can_split(pl, cur, sp, len2, lim2)) {
@@ -683,6 +724,7 @@ static int loop_d(loop_t *L, const double *N, double err, int allow_escalate, co
     nd[ls].err = nd[rs].err = e2;
     double ml = spl->kern ? st[0] : net_min(lc, nj, &st[1]), mr = spl->kern ? st[2] : net_min(rcf, nj, &st[3]);
     nd[ls].amax = st[1]; nd[rs].amax = st[3];
+    nd[ls].cmin = ml; nd[rs].cmin = mr;
     nd[ls].lower = dkey(hv__down(ml - e2));
     nd[rs].lower = dkey(hv__down(mr - e2));
     /* slot s is free again */
@@ -691,6 +733,7 @@ static int loop_d(loop_t *L, const double *N, double err, int allow_escalate, co
     heap_push(&hp, rs);
   }
 }
+#undef UNDECIDED_OR_EXACT
 
 #ifdef HV_HAVE_GMP
 /* The exact loop's bounds are in units of J: J_true = c 2^-shift fz for a

@@ -302,8 +302,12 @@ for f in tests/data/box-tet10-perturbed.msh tests/data/disk-tri10-perturbed.msh 
   if cmp -s "$T/a.csv" "$T/b.csv"; then ok; else ko "$f: CSV differs between -j 1 and -j 2"; fi
   if [ $gmp = 1 ]; then
     "$HV" --exact=always --elements="$T/c.csv" "$f" > /dev/null
-    cut -d, -f1-3 "$T/a.csv" > "$T/a3"; cut -d, -f1-3 "$T/c.csv" > "$T/c3"
-    if cmp -s "$T/a3" "$T/c3"; then ok; else ko "$f: verdicts differ between --exact=auto and always"; fi
+    cut -d, -f1-3,7 "$T/a.csv" > "$T/a3"; cut -d, -f1-3,7 "$T/c.csv" > "$T/c3"
+    if cmp -s "$T/a3" "$T/c3"; then ok; else ko "$f: verdicts or statuses differ between --exact=auto and always"; fi
+    # hex125s decide in double (certify.c loop_d's escalation rule; all 8 went to GMP before it)
+    case $f in *hex125*)
+      if [ "$(cut -d, -f9 "$T/a.csv" | sed 1d | sort -u)" = 0 ]; then ok; else ko "$f: hex125 elements went to exact arithmetic"; fi;;
+    esac
   else
     "$HV" --exact=always "$f" > /dev/null 2>&1; rc=$?
     if [ $rc = 3 ]; then ok; else ko "--exact=always without GMP: exit $rc, expected 3"; fi

@@ -1036,6 +1036,85 @@ static void test_edge_probe(void **s) {
   }
 }
 
+/* The float -> exact escalation rule (certify.c loop_d).  An element whose
+ * min J is within rounding of 0 still gets the exact path, at high orders
+ * too: x = ((u - 1/2)^3 + d u, v + u^4 / 4, w + u^2 v^4 / 2) (2D: the first
+ * two), a map of degree <= 4 in each variable, so an order-4 element
+ * interpolates it exactly (its nodes at quarters: every coordinate exact),
+ * with J = 3 (u - 1/2)^2 + d (triangular Jacobian matrix): min J = d on the
+ * plane u = 1/2, curved in every direction.  d = 0 (a zero: only exact
+ * arithmetic proves it) and +-2^-50 (far below the float net's error bound). */
+static void zero_plane_element(const hv_elemtype *t, double d, double *x) {
+  int m = hv_shape_dim(t->shape), nn = hv_type_nnodes(t), i;
+  for (i = 0; i < nn; i++) {
+    int a[3] = {0, 0, 0};
+    hv_type_node_lattice(t, i, a);
+    double u = a[0] / 4.0, v = a[1] / 4.0, w = a[2] / 4.0;
+    x[i * m] = (u - 0.5) * (u - 0.5) * (u - 0.5) + d * u;
+    x[i * m + 1] = v + u * u * u * u / 4;
+    if (m == 3) x[i * m + 2] = w + u * u * v * v * v * v / 2;
+  }
+}
+
+static void test_escalation_near_zero(void **s) {
+  static const hv_elemtype types[] = {{HV_HEX, 4, HV_LAGRANGE}, {HV_TET, 4, HV_LAGRANGE},
+                                      {HV_QUAD, 4, HV_LAGRANGE}, {HV_TRI, 4, HV_LAGRANGE}};
+  static const double ds[] = {0, 0x1p-50, -0x1p-50};
+  int ti, di;
+  (void)s;
+  for (ti = 0; ti < (int)(sizeof types / sizeof types[0]); ti++)
+    for (di = 0; di < 3; di++) {
+      const hv_elemtype *t = &types[ti];
+      double x[HV__MAXNODES * 3];
+      zero_plane_element(t, ds[di], x);
+      hv_result r = run(t, x, NULL, HV_EXACT_AUTO), rx = run(t, x, NULL, HV_EXACT_ALWAYS);
+      check_result(t, x, &r);
+      assert_int_equal(r.verdict, ds[di] > 0 ? HV_VALID : HV_INVALID);
+      assert_int_equal(r.verdict, rx.verdict);
+      assert_int_equal(r.status, rx.status);
+      assert_int_equal(r.exact, 1); /* double cannot decide it: exact arithmetic did */
+      if (r.verdict == HV_INVALID) {
+        assert_true(fabs(r.witness_ref[0] - 0.5) < 0x1p-20); /* J <= 0 only near u = 1/2 */
+        assert_int_equal(r.status, HV_ST_TANGLED);
+      }
+      hv_result rn = run(t, x, NULL, HV_EXACT_NEVER);
+      assert_int_equal(rn.verdict, HV_UNDECIDED);
+      assert_int_equal(rn.status, HV_ST_INEXACT);
+    }
+}
+
+/* Hex125s that need subdivision decide in double (they went to GMP 3 times
+ * in 4 when any piece's error bound exceeded 2^-26 of its largest
+ * coefficient, which the Lagrange -> Bezier conversion of order 4 causes on
+ * the whole element: 8 ms an element), with exact=always's verdicts and
+ * statuses; both verdicts occur. */
+static void test_escalation_hex125(void **s) {
+  hv_elemtype t = {HV_HEX, 4, HV_LAGRANGE};
+  int i, nsub = 0, nexact = 0, nv[3] = {0, 0, 0};
+  (void)s;
+  for (i = 0; i < 400 && nsub < 24; i++) {
+    double x[125 * 3];
+    make_element(&t, ldexp(1.0, -(int)(rng_u64() % 4)) * 0.15, x);
+    hv_result r = run(&t, x, NULL, HV_EXACT_AUTO);
+    if (r.subdomains <= 1) continue;
+    hv_result rx = run(&t, x, NULL, HV_EXACT_ALWAYS);
+    /* proved bounds of the same min J: they intersect (check_result's
+     * physical witness check is left out: its monomial fit of 125 nodes is
+     * not accurate to 1e-9 at a deep witness) */
+    assert_true(r.jmin_lower <= r.jmin_upper && r.jmin_lower <= rx.jmin_upper && rx.jmin_lower <= r.jmin_upper);
+    assert_int_equal(r.verdict, rx.verdict);
+    assert_int_equal(r.status, rx.status);
+    nsub++;
+    nexact += r.exact;
+    nv[r.verdict]++;
+  }
+  print_message("hex125: %d subdivided, %d of them exact, %d valid, %d invalid\n", nsub, nexact,
+                nv[HV_VALID], nv[HV_INVALID]);
+  assert_int_equal(nsub, 24);
+  assert_true(nv[HV_VALID] > 0 && nv[HV_INVALID] > 0);
+  assert_true(nexact * 10 <= nsub);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(test_statuses),
@@ -1059,6 +1138,8 @@ int main(void) {
     cmocka_unit_test(test_float_vs_exact),
     cmocka_unit_test(test_jmax_upper),
     cmocka_unit_test(test_edge_probe),
+    cmocka_unit_test(test_escalation_near_zero),
+    cmocka_unit_test(test_escalation_hex125),
   };
   return cmocka_run_group_tests(tests, setup, teardown);
 }
