@@ -51,7 +51,6 @@ typedef struct {
   double amax;                    /* float: max |coefficient| of the net */
   double jlo;                     /* exact: a proved lower bound of J on the piece (units of J) */
   double err;                     /* float: bound on |coef - exact| */
-  double cmin;                    /* float: the least computed coefficient (NaN: one not finite) */
   int shift;                      /* exact: coefficients are 2^shift times the net */
   int depth;
   double vtx[HV__MAXF][4][3];     /* per factor: vertices of the sub-domain */
@@ -579,6 +578,19 @@ static int edge_probe(loop_t *L, const double *c, double err) {
  * it becomes -inf: a true lower bound, popped first. */
 static inline double dkey(double lower) { return lower == lower ? lower : -INFINITY; }
 
+/* Whether a float piece has a true coefficient proved < 0, from its key
+ * alone (no field more in node_t: the heap's stride is part of its cost).
+ * lower = pred(y), y = fl(m - err) (m the least computed coefficient), so
+ * hv__up(lower) = y and m - err < succ(y) = up(up(lower)) (round to nearest:
+ * within half the gap to the neighbour); 2 err is exact (or +inf: no), the
+ * sum rounded then bumped up is >= the exact sum, so a result <= 0 gives
+ * m + err < 0, and the true least coefficient is <= m + err.  A key of -inf
+ * (a coefficient not finite: dkey, or m - err overflowed) proves nothing,
+ * nor y = 0 (then up(up(lower)) = 2^-1074 > 0). */
+static inline int coef_neg_proved(double lower, double err) {
+  return lower > -INFINITY && hv__up(hv__up(hv__up(lower)) + 2 * err) <= 0;
+}
+
 /* Float loop on the net N (nj doubles, uniform error bound err).
  * allow_escalate: return LOOP_ESCALATE when a needed sign is beyond double. */
 /* an end without a proof: to the exact loop once precision may have mattered */
@@ -601,7 +613,7 @@ static int loop_d(loop_t *L, const double *N, double err, int allow_escalate, co
   double rmin = root ? root[0] : net_min(N, nj, &amax);
   if (root) amax = root[1];
   nd[0].lower = dkey(hv__down(rmin - err));
-  nd[0].amax = amax; nd[0].cmin = rmin;
+  nd[0].amax = amax;
   nslot = 1;
   hp.h = ws->heap; hp.n = 0; hp.nd = nd;
   heap_push(&hp, 0);
@@ -623,9 +635,6 @@ static int loop_d(loop_t *L, const double *N, double err, int allow_escalate, co
       if (!(lo > 0) && !(L->strict_only ? hi < 0 : hi <= 0)) amb = 1; /* sign of J at this corner unknown */
     }
     if (neg >= 0) {
-      /* a zero proved in double would need J == 0 (an all-zero exact net:
-       * collapsed, which only the exact loop tells): left to it (see below) */
-      if (allow_escalate && L->inexact && !L->strict) return LOOP_ESCALATE;
       corner_point(pl, cur, neg, L->witness);
       /* the least bound left: this piece's (the least queued) and the stuck ones' */
       L->lower = fmin(cur->lower, L->stuck_lower);
@@ -655,20 +664,21 @@ static int loop_d(loop_t *L, const double *N, double err, int allow_escalate, co
      *      records that (P) held at some piece: exactly the old rule, which
      *      escalated at the first such piece; --exact=never goes on and ends
      *      HV_ST_INEXACT with it, as before.
-     *  (E) escalate now: amb, or (P) on a piece whose least true coefficient
-     *      is not proved <= 0 (up(cmin + err) <= 0 fails).
-     * A piece with a coefficient proved <= 0 and every corner proved > 0 (not
+     *  (E) escalate now: amb, or (P) on a piece with no true coefficient
+     *      proved < 0 (coef_neg_proved).
+     * A piece with a coefficient proved < 0 and every corner proved > 0 (not
      * amb, no witness) is split by the exact loop too, into the same two
      * pieces (choose_split and can_split see only the geometry): splitting it
      * here does work the exact loop would do, whatever the size of err.
-     * Only a piece that may be positive in truth (cmin - err <= 0 < cmin + err)
+     * Only a piece that may be positive in truth (m - err <= 0 <= m + err,
+     * m its least computed coefficient)
      * is one the exact loop could set aside where double cannot: that, or a
      * corner sign, is where exact arithmetic is needed now.  High orders need
      * this: a hex125's conversion gives err > 2^-26 amax on the whole element,
      * so (P) alone sent 3 in 4 of the elements that need any split to GMP.
      * Why no verdict can be wrong: this loop decides only on proved bounds
      * (a corner with up(v + e) <= 0, probe/edge_probe's bounds, a least piece
-     * with down(cmin - err) > 0 and the heap ordered by it), and err is a
+     * with down(m - err) > 0 and the heap ordered by it), and err is a
      * proved bound of every piece however large it gets (the split's bound
      * holds for any err); no rule of escalation enters any decision.
      * Why nothing decided before is undecided now: up to the first piece with
@@ -676,18 +686,21 @@ static int loop_d(loop_t *L, const double *N, double err, int allow_escalate, co
      * that is not a proof goes to the exact loop (UNDECIDED_OR_EXACT: the
      * budget, the depth limit, only stuck pieces left), which starts afresh
      * (its own budget, nothing taken from this loop), so it is the old run's
-     * exact loop and decides what that decided; so does a witness of J <= 0
-     * that is not J < 0 (the status: collapsed needs the exact net).  A proved
+     * exact loop and decides what that decided.  A proved
      * verdict of this loop is the exact loop's (they are facts), or decides
      * an element that loop left undecided.  The status of an invalid element
-     * stays tangled / reversed (facts) or degenerate within the budget: the
-     * classification's loop is this same loop with the same fallback.
+     * stays tangled / reversed (facts) or degenerate within the budget (the
+     * classification's loop is this same loop with the same fallback), and
+     * never collapsed where the exact loop would say so: a corner witness of
+     * this loop has J < 0 (hi = up(fl(v + e)) <= 0 needs fl(v + e) < 0, as
+     * hv__up(0) > 0, so v + e < 0), and the probes run at the root only,
+     * before any (P); an all-zero exact net has J == 0 everywhere.
      * Termination: every pop counts against max_subdomains (the budget check
      * comes before any split or drop), so this loop ends within that many
      * pops, and the exact loop after it within as many again. */
     if (amb || cur->err > amax * 0x1p-26) {
       L->inexact = 1;
-      if (allow_escalate && (amb || !(hv__up(cur->cmin + cur->err) <= 0))) return LOOP_ESCALATE;
+      if (allow_escalate && (amb || !coef_neg_proved(cur->lower, cur->err))) return LOOP_ESCALATE;
     }
     if (L->count >= L->opt->max_subdomains) {
       L->lower = fmin(cur->lower, L->stuck_lower);
@@ -724,7 +737,6 @@ static int loop_d(loop_t *L, const double *N, double err, int allow_escalate, co
     nd[ls].err = nd[rs].err = e2;
     double ml = spl->kern ? st[0] : net_min(lc, nj, &st[1]), mr = spl->kern ? st[2] : net_min(rcf, nj, &st[3]);
     nd[ls].amax = st[1]; nd[rs].amax = st[3];
-    nd[ls].cmin = ml; nd[rs].cmin = mr;
     nd[ls].lower = dkey(hv__down(ml - e2));
     nd[rs].lower = dkey(hv__down(mr - e2));
     /* slot s is free again */
