@@ -578,8 +578,23 @@ static int edge_probe(loop_t *L, const double *c, double err) {
  * it becomes -inf: a true lower bound, popped first. */
 static inline double dkey(double lower) { return lower == lower ? lower : -INFINITY; }
 
+/* Whether a float piece has a true coefficient proved < 0, from its key
+ * alone (no field more in node_t: the heap's stride is part of its cost).
+ * lower = pred(y), y = fl(m - err) (m the least computed coefficient), so
+ * hv__up(lower) = y and m - err < succ(y) = up(up(lower)) (round to nearest:
+ * within half the gap to the neighbour); 2 err is exact (or +inf: no), the
+ * sum rounded then bumped up is >= the exact sum, so a result <= 0 gives
+ * m + err < 0, and the true least coefficient is <= m + err.  A key of -inf
+ * (a coefficient not finite: dkey, or m - err overflowed) proves nothing,
+ * nor y = 0 (then up(up(lower)) = 2^-1074 > 0). */
+static inline int coef_neg_proved(double lower, double err) {
+  return lower > -INFINITY && hv__up(hv__up(hv__up(lower)) + 2 * err) <= 0;
+}
+
 /* Float loop on the net N (nj doubles, uniform error bound err).
  * allow_escalate: return LOOP_ESCALATE when a needed sign is beyond double. */
+/* an end without a proof: to the exact loop once precision may have mattered */
+#define UNDECIDED_OR_EXACT (allow_escalate && L->inexact ? LOOP_ESCALATE : LOOP_UNDECIDED)
 static int loop_d(loop_t *L, const double *N, double err, int allow_escalate, const double *root) {
   const hv__plan *pl = L->pl;
   hv_workspace *ws = L->ws;
@@ -603,7 +618,7 @@ static int loop_d(loop_t *L, const double *N, double err, int allow_escalate, co
   hp.h = ws->heap; hp.n = 0; hp.nd = nd;
   heap_push(&hp, 0);
   while (1) {
-    if (!hp.n) { L->lower = L->stuck_lower; return LOOP_UNDECIDED; } /* only stuck pieces were left */
+    if (!hp.n) { L->lower = L->stuck_lower; return UNDECIDED_OR_EXACT; } /* only stuck pieces were left */
     int s = heap_pop(&hp), ci;
     node_t *cur = &nd[s];
     const double *c = ws->pool + (size_t)s * nj;
@@ -639,19 +654,58 @@ static int loop_d(loop_t *L, const double *N, double err, int allow_escalate, co
     }
     /* best first: every piece left is positive too (the stuck ones are not) */
     if (cur->lower > 0) {
-      if (L->stuck) { L->lower = L->stuck_lower; return LOOP_UNDECIDED; }
+      if (L->stuck) { L->lower = L->stuck_lower; return UNDECIDED_OR_EXACT; }
       L->lower = cur->lower; return LOOP_VALID;
     }
     amax = cur->amax;
-    /* double cannot go on: a corner sign within the error, or precision lost */
+    /* When double may not suffice.  Two conditions, kept apart:
+     *  (P) precision may matter here: a corner sign within the error (amb), or
+     *      the error above 2^-26 of the largest coefficient.  L->inexact
+     *      records that (P) held at some piece: exactly the old rule, which
+     *      escalated at the first such piece; --exact=never goes on and ends
+     *      HV_ST_INEXACT with it, as before.
+     *  (E) escalate now: amb, or (P) on a piece with no true coefficient
+     *      proved < 0 (coef_neg_proved).
+     * A piece with a coefficient proved < 0 and every corner proved > 0 (not
+     * amb, no witness) is split by the exact loop too, into the same two
+     * pieces (choose_split and can_split see only the geometry): splitting it
+     * here does work the exact loop would do, whatever the size of err.
+     * Only a piece that may be positive in truth (m - err <= 0 <= m + err,
+     * m its least computed coefficient)
+     * is one the exact loop could set aside where double cannot: that, or a
+     * corner sign, is where exact arithmetic is needed now.  High orders need
+     * this: a hex125's conversion gives err > 2^-26 amax on the whole element,
+     * so (P) alone sent 3 in 4 of the elements that need any split to GMP.
+     * Why no verdict can be wrong: this loop decides only on proved bounds
+     * (a corner with up(v + e) <= 0, probe/edge_probe's bounds, a least piece
+     * with down(m - err) > 0 and the heap ordered by it), and err is a
+     * proved bound of every piece however large it gets (the split's bound
+     * holds for any err); no rule of escalation enters any decision.
+     * Why nothing decided before is undecided now: up to the first piece with
+     * (P) this loop is the old one, step for step.  After it, every end
+     * that is not a proof goes to the exact loop (UNDECIDED_OR_EXACT: the
+     * budget, the depth limit, only stuck pieces left), which starts afresh
+     * (its own budget, nothing taken from this loop), so it is the old run's
+     * exact loop and decides what that decided.  A proved
+     * verdict of this loop is the exact loop's (they are facts), or decides
+     * an element that loop left undecided.  The status of an invalid element
+     * stays tangled / reversed (facts) or degenerate within the budget (the
+     * classification's loop is this same loop with the same fallback), and
+     * never collapsed where the exact loop would say so: a corner witness of
+     * this loop has J < 0 (hi = up(fl(v + e)) <= 0 needs fl(v + e) < 0, as
+     * hv__up(0) > 0, so v + e < 0), and the probes run at the root only,
+     * before any (P); an all-zero exact net has J == 0 everywhere.
+     * Termination: every pop counts against max_subdomains (the budget check
+     * comes before any split or drop), so this loop ends within that many
+     * pops, and the exact loop after it within as many again. */
     if (amb || cur->err > amax * 0x1p-26) {
-      if (allow_escalate) return LOOP_ESCALATE;
       L->inexact = 1;
+      if (allow_escalate && (amb || !coef_neg_proved(cur->lower, cur->err))) return LOOP_ESCALATE;
     }
     if (L->count >= L->opt->max_subdomains) {
       L->lower = fmin(cur->lower, L->stuck_lower);
       L->out_of_budget = 1;
-      return LOOP_UNDECIDED;
+      return UNDECIDED_OR_EXACT;
     }
     int sp = choose_split(pl, cur, &len2), ls, rs;
     if (!can_split(pl, cur, sp, len2, lim2)) {
@@ -691,6 +745,7 @@ static int loop_d(loop_t *L, const double *N, double err, int allow_escalate, co
     heap_push(&hp, rs);
   }
 }
+#undef UNDECIDED_OR_EXACT
 
 #ifdef HV_HAVE_GMP
 /* The exact loop's bounds are in units of J: J_true = c 2^-shift fz for a
