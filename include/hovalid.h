@@ -86,12 +86,19 @@ typedef enum {
                       Gmsh's order, interpolated by VTK's shape functions (VTK_QUADRATIC_PYRAMID):
                       another element than HV_SERENDIPITY's
                       (Gmsh's, which is Bedrosian's, libMesh's and Intrepid2's).  Its Gmsh-style
-                      number is HV_TYPE_VTK_PYR13 */
+                      number is HV_TYPE_VTK_PYR13 */,
+  HV_FUENTES = 6   /* order-2 pyramids only: MFEM's H1_ pyramid (Fuentes et al.), 15 nodes: Gmsh's
+                      14-node pyramid's, in Gmsh's order, then the interior node at
+                      (1/4, 1/4, 1/2); its functions are polynomials of degree 2 in each
+                      collapsed coordinate (docs/method.md).  Type number HV_TYPE_MFEM_PYR15 */
 } hv_basis;
 /* The type number (hv_mesh.gmsh_type, hv_type_from_gmsh) of VTK's 13-node
  * pyramid (HV_VTK_SERENDIPITY): not a Gmsh type (Gmsh's stop at 140); a .msh
  * file may not use it */
 #define HV_TYPE_VTK_PYR13 200
+/* The type number of MFEM's order-2 H1 pyramid (HV_FUENTES), 15 nodes: not a
+ * Gmsh type either; a .msh file may not use it */
+#define HV_TYPE_MFEM_PYR15 201
 
 /* An element type: shape, polynomial order, basis. */
 typedef struct {
@@ -113,13 +120,15 @@ const char *hv_type_name(const hv_elemtype *type);
  * [out] type       the matching Lagrange hv_elemtype
  * Returns 0, HV_EINVAL (type NULL) or HV_EUNSUPPORTED (orders hovalid lacks).
  * The serendipity types 16, 17, 18, 19 come with basis HV_SERENDIPITY,
- * HV_TYPE_VTK_PYR13 with HV_VTK_SERENDIPITY. */
+ * HV_TYPE_VTK_PYR13 with HV_VTK_SERENDIPITY, HV_TYPE_MFEM_PYR15 with HV_FUENTES. */
 int hv_type_from_gmsh(int gmsh_type, hv_elemtype *type);
 /* Facts about any Gmsh type hovalid knows of (supported or not).
  * [out] dim, nnodes, name (static string); any may be NULL.  Returns 0 or HV_EINVAL. */
 int hv_gmsh_type_info(int gmsh_type, int *dim, int *nnodes, const char **name);
 /* The lattice point of node i of a type: alpha[k] in 0..order such that the node
- * sits at xi_k = alpha[k] / order on the reference element.  Returns 0 or HV_EINVAL. */
+ * sits at xi_k = alpha[k] / order on the reference element.  Returns 0, HV_EINVAL, or
+ * HV_EUNSUPPORTED for a node at no lattice point (HV_FUENTES's interior node: alpha
+ * is then -1s). */
 int hv_type_node_lattice(const hv_elemtype *type, int i, int alpha[3]);
 /* The renumbering that mirrors an element of a Gmsh type (xi_1 <-> xi_2 on the
  * reference element): new_conn[i] = conn[perm[i]] gives the element whose

@@ -29,7 +29,8 @@ static const hv__gmsh_type *gmsh_of(int shape, int order, int serendipity) {
  * types do not exist) */
 static const hv__gmsh_type *gmsh_of_type(const hv_elemtype *t) {
   if (t->basis == HV_BEZIER && t->shape == HV_PYRAMID) return NULL;
-  return gmsh_of(t->shape, t->order, t->basis == HV_SERENDIPITY ? 1 : t->basis == HV_VTK_SERENDIPITY ? 2 : 0);
+  return gmsh_of(t->shape, t->order, t->basis == HV_SERENDIPITY ? 1 : t->basis == HV_VTK_SERENDIPITY ? 2
+                                     : t->basis == HV_FUENTES ? 3 : 0);
 }
 
 int hv_shape_dim(int shape) {
@@ -61,6 +62,7 @@ const char *hv_type_name(const hv_elemtype *t) {
   if (!t || t->shape < 1 || t->shape > 6 || t->order < 1 || t->order > 5) return "?";
   if (t->basis == HV_SERENDIPITY) return t->order == 2 ? ser[t->shape] : "?";
   if (t->basis == HV_VTK_SERENDIPITY) return t->order == 2 && t->shape == HV_PYRAMID ? "pyr13vtk" : "?";
+  if (t->basis == HV_FUENTES) return t->order == 2 && t->shape == HV_PYRAMID ? "pyr15mfem" : "?";
   return full[t->shape][t->order];
 }
 
@@ -69,7 +71,8 @@ int hv_type_from_gmsh(int gmsh_type, hv_elemtype *t) {
   if (!t) return HV_EINVAL;
   if (!g || !g->shape) return HV_EUNSUPPORTED;
   t->shape = g->shape; t->order = g->order;
-  t->basis = g->serendipity == 2 ? HV_VTK_SERENDIPITY : g->serendipity ? HV_SERENDIPITY : HV_LAGRANGE;
+  t->basis = g->serendipity == 3 ? HV_FUENTES : g->serendipity == 2 ? HV_VTK_SERENDIPITY
+             : g->serendipity ? HV_SERENDIPITY : HV_LAGRANGE;
   return 0;
 }
 
@@ -90,7 +93,7 @@ int hv_type_node_lattice(const hv_elemtype *t, int i, int alpha[3]) {
   if (!g || i < 0 || i >= g->nnodes) return HV_EINVAL;
   n = hv_shape_dim(t->shape);
   for (k = 0; k < 3; k++) alpha[k] = k < n ? g->lattice[n * i + k] : 0;
-  return 0;
+  return alpha[0] < 0 ? HV_EUNSUPPORTED : 0; /* HV_FUENTES's interior node */
 }
 
 int hv_mirror_perm(int gmsh_type, int *perm, int cap) {

@@ -6,7 +6,12 @@
  * exactly) and closed forms.  VTK's 13-node pyramid (HV_VTK_SERENDIPITY) is
  * not a monomial space: it is evaluated from VTK's shape functions written
  * here as polynomials in the collapsed cube (vtk_pyr13), its nodes found by
- * position. */
+ * position.  MFEM's order-2 H1 pyramid (HV_FUENTES) neither: it is evaluated
+ * as the Q_2 polynomial of the collapsed cube with its values at the 27 grid
+ * points (fuentes_grid: the nodes, the apex on w = 1, and at the middles of
+ * the triangular faces the P2 triangle interpolant of the face's six nodes,
+ * which conformity with tetrahedra demands; tools/make_mfem_pyramid_testdata.py
+ * checks hovalid against MFEM itself). */
 #include "testutil.h"
 #include <gmp.h>
 
@@ -23,7 +28,7 @@ static const hv_elemtype FAM[] = {
   {HV_HEX, 2, HV_SERENDIPITY}, {HV_PRISM, 2, HV_SERENDIPITY},
   /* the orders of issue 9 (complete Lagrange spaces) */
   {HV_TRI, 5, HV_LAGRANGE}, {HV_QUAD, 4, HV_LAGRANGE}, {HV_QUAD, 5, HV_LAGRANGE}, {HV_TET, 5, HV_LAGRANGE},
-  {HV_HEX, 4, HV_LAGRANGE}, {HV_PYRAMID, 2, HV_VTK_SERENDIPITY}};
+  {HV_HEX, 4, HV_LAGRANGE}, {HV_PYRAMID, 2, HV_VTK_SERENDIPITY}, {HV_PYRAMID, 2, HV_FUENTES}};
 #define NFAM ((int)(sizeof FAM / sizeof FAM[0]))
 
 /* The type's space as terms x^e0 y^e1 z^e2 (boxes, prisms: reference
@@ -34,6 +39,7 @@ static int fam_terms(const hv_elemtype *t, int (*e)[4]) {
   int p = t->order, n = 0, a, b, c;
   int ser = t->basis == HV_SERENDIPITY;
   if (t->basis == HV_VTK_SERENDIPITY) return 13; /* its own functions (vtk_pyr13) */
+  if (t->basis == HV_FUENTES) return 15;         /* Q_2 on its grid values (fuentes_grid) */
   for (a = 0; a <= p; a++)
     for (b = 0; b <= p; b++)
       for (c = 0; c <= p; c++) {
@@ -197,6 +203,84 @@ static int vtk_node(const hv_elemtype *t, int k) {
   return -1;
 }
 
+/* MFEM's order-2 H1 pyramid: the value of coordinate c at the collapsed grid
+ * point (a, b, k) / 2, from the nodes.  Node positions in units of 1/4 on the
+ * corner pyramid: the lattice points' doubled, the interior node (1, 1, 2). */
+static void fuentes_pos(const hv_elemtype *t, int i, int q[3]) {
+  int al[3], k;
+  if (hv_type_node_lattice(t, i, al) == HV_EUNSUPPORTED) { q[0] = q[1] = 1; q[2] = 2; return; }
+  for (k = 0; k < 3; k++) q[k] = 2 * al[k];
+}
+static int fuentes_node(const hv_elemtype *t, int x, int y, int z) {
+  int i, q[3];
+  for (i = 0; i < 15; i++) { fuentes_pos(t, i, q); if (q[0] == x && q[1] == y && q[2] == z) return i; }
+  return -1;
+}
+static void fuentes_grid(const hv_elemtype *t, const double *xyz, int nc, int a, int b, int k, int c, mpq_t out) {
+  int i, m;
+  mpq_t tmp;
+  if (k == 2) a = b = 0; /* w = 1: the apex */
+  i = fuentes_node(t, a * (2 - k), b * (2 - k), 2 * k);
+  if (i >= 0) { mpq_set_d(out, xyz[i * nc + c]); return; }
+  /* the middle of a triangular face (w = 1/2): xi = (B0 + B1) / 4 + apex / 2 */
+  assert_true(k == 1 && ((a != 1) != (b != 1)));
+  {
+    int B0[2] = {a != 1 ? a / 2 : 0, a != 1 ? 0 : b / 2}, B1[2] = {a != 1 ? a / 2 : 1, a != 1 ? 1 : b / 2};
+    /* P2 on the triangle B0 B1 apex at barycentrics (1/4, 1/4, 1/2) */
+    int nd[5] = {fuentes_node(t, 4 * B0[0], 4 * B0[1], 0), fuentes_node(t, 4 * B1[0], 4 * B1[1], 0),
+                 fuentes_node(t, 2 * (B0[0] + B1[0]), 2 * (B0[1] + B1[1]), 0),
+                 fuentes_node(t, 2 * B0[0], 2 * B0[1], 2), fuentes_node(t, 2 * B1[0], 2 * B1[1], 2)};
+    static const int num[5] = {-1, -1, 2, 4, 4}; /* eighths */
+    mpq_init(tmp);
+    mpq_set_ui(out, 0, 1);
+    for (m = 0; m < 5; m++) {
+      assert_true(nd[m] >= 0);
+      mpq_set_d(tmp, xyz[nd[m] * nc + c]);
+      { mpq_t f; mpq_init(f); mpq_set_si(f, num[m], 8); mpq_mul(tmp, tmp, f); mpq_clear(f); }
+      mpq_add(out, out, tmp);
+    }
+    mpq_clear(tmp);
+  }
+}
+
+/* the Q_2 grid function (a, b, k) of the collapsed cube at x, or (dd) its
+ * derivative column d (d/du, d/dv divided by 1 - w, which every grid
+ * function of w but the top one carries: the top layer is the apex, whose
+ * u and v derivatives cancel) */
+static void grid1(int a, const mpq_t t, int dd, int div, mpq_t out) {
+  mpq_t s, h;
+  mpq_init(s); mpq_init(h);
+  mpq_set_ui(h, 1, 2);
+  /* l0 = 2 (t - 1/2)(t - 1), l1 = -4 t (t - 1), l2 = 2 t (t - 1/2) */
+  if (div) { /* l0 / (1 - t) = 1 - 2t, l1 / (1 - t) = 4t (a < 2 only) */
+    mpq_set(s, t); mpq_mul_2exp(s, s, a ? 2 : 1);
+    if (a) mpq_set(out, s); else { mpq_set_ui(out, 1, 1); mpq_sub(out, out, s); }
+  } else if (!dd) {
+    mpq_set_ui(s, 1, 1);
+    if (a == 0) { mpq_sub(out, t, h); mpq_sub(s, t, s); mpq_mul(out, out, s); mpq_mul_2exp(out, out, 1); }
+    else if (a == 1) { mpq_sub(s, t, s); mpq_mul(out, t, s); mpq_mul_2exp(out, out, 2); mpq_neg(out, out); }
+    else { mpq_sub(out, t, h); mpq_mul(out, out, t); mpq_mul_2exp(out, out, 1); }
+  } else { /* l0' = 4t - 3, l1' = 4 - 8t, l2' = 4t - 1 */
+    mpq_set(s, t); mpq_mul_2exp(s, s, 2);
+    if (a == 0) { mpq_set_ui(h, 3, 1); mpq_sub(out, s, h); }
+    else if (a == 1) { mpq_set_ui(h, 4, 1); mpq_mul_2exp(s, s, 1); mpq_sub(out, h, s); }
+    else { mpq_set_ui(h, 1, 1); mpq_sub(out, s, h); }
+  }
+  mpq_clear(s); mpq_clear(h);
+}
+static void grid_q(int j, const mpq_t x[3], int d, int dd, mpq_t out) {
+  int e[3] = {j % 3, j / 3 % 3, j / 9}, k;
+  mpq_t f;
+  mpq_init(f);
+  mpq_set_ui(out, 1, 1);
+  if (dd && d < 2 && e[2] == 2) { mpq_set_ui(out, 0, 1); mpq_clear(f); return; } /* the apex layer: cancels */
+  for (k = 0; k < 3; k++) {
+    grid1(e[k], x[k], dd && k == d, dd && d < 2 && k == 2, f);
+    mpq_mul(out, out, f);
+  }
+  mpq_clear(f);
+}
+
 /* The interpolant of the nodes (nc coordinates each) in the type's own terms
  * (fam_terms), exactly: nm terms, coefficient of term j for coordinate c at
  * C[j * nc + c].  Free with fit_free. */
@@ -211,6 +295,13 @@ static void fit_q(const hv_elemtype *t, const double *xyz, int nc, fit_t *F) {
     F->C = malloc(sizeof(mpq_t) * (size_t)(nm * nc));
     for (k = 0; k < nm; k++)
       for (c = 0; c < nc; c++) { mpq_init(F->C[k * nc + c]); mpq_set_d(F->C[k * nc + c], xyz[vtk_node(t, k) * nc + c]); }
+    return;
+  }
+  if (t->basis == HV_FUENTES) { /* no fit: C holds the 27 grid values */
+    F->nm = 27;
+    F->C = malloc(sizeof(mpq_t) * (size_t)(27 * nc));
+    for (k = 0; k < 27; k++)
+      for (c = 0; c < nc; c++) { mpq_init(F->C[k * nc + c]); fuentes_grid(t, xyz, nc, k % 3, k / 3 % 3, k / 9, c, F->C[k * nc + c]); }
     return;
   }
   V = malloc(sizeof(mpq_t) * (size_t)(nm * W));
@@ -255,6 +346,7 @@ static void fit_eval(const hv_elemtype *t, const fit_t *F, const mpq_t x[3], int
   mpq_set_ui(out, 0, 1);
   for (j = 0; j < F->nm; j++) {
     if (t->basis == HV_VTK_SERENDIPITY) { poly3 P; vtk_poly(j, d, dd, &P); poly_eval_q(&P, x, tmp); }
+    else if (t->basis == HV_FUENTES) grid_q(j, x, d, dd, tmp);
     else term_q(t, F->e[j], x, d, dd, tmp);
     mpq_mul(tmp, tmp, F->C[j * F->nc + c]);
     mpq_add(out, out, tmp);
@@ -403,9 +495,10 @@ static void test_space_dimensions(void **s) {
   (void)s;
   for (i = 0; i < NFAM; i++) assert_int_equal(fam_terms(&FAM[i], e), hv_type_nnodes(&FAM[i]));
   { hv_elemtype t; /* Gmsh numbers and names */
-    static const int g[] = {7, 14, 118, 119, 19, 16, 17, 18, 25, 37, 38, 31, 93, HV_TYPE_VTK_PYR13};
+    static const int g[] = {7, 14, 118, 119, 19, 16, 17, 18, 25, 37, 38, 31, 93, HV_TYPE_VTK_PYR13,
+                            HV_TYPE_MFEM_PYR15};
     static const char *nm[] = {"pyr5", "pyr14", "pyr30", "pyr55", "pyr13", "quad8", "hex20", "prism15",
-                               "tri21", "quad25", "quad36", "tet56", "hex125", "pyr13vtk"};
+                               "tri21", "quad25", "quad36", "tet56", "hex125", "pyr13vtk", "pyr15mfem"};
     assert_int_equal((int)(sizeof g / sizeof g[0]), NFAM);
     for (i = 0; i < NFAM; i++) {
       assert_int_equal(hv_type_from_gmsh(g[i], &t), 0);
@@ -448,7 +541,7 @@ static void test_sum_equals_direct(void **s) {
         point_lambda(pl, x, lam);
         double jb = hv__space_eval(ctx, &pl->jsp, N, lam) * scale, jd = direct_j(t, xyz, x);
         assert_close(jb, jd, 1e-9);
-        if (t->shape == HV_PYRAMID && t->basis != HV_VTK_SERENDIPITY && x[2] < 0.99) {
+        if (t->shape == HV_PYRAMID && t->basis != HV_VTK_SERENDIPITY && t->basis != HV_FUENTES && x[2] < 0.99) {
           double r[3] = {x[0] * (1 - x[2]), x[1] * (1 - x[2]), x[2]};
           assert_close(pyramid_j_chain(t, xyz, r), jd, 1e-7);
         }
@@ -666,7 +759,7 @@ static void test_invariance(void **s) {
 static void test_mirror(void **s) {
   int g, ntypes = 0, nflip = 0;
   (void)s;
-  for (g = 1; g < HV__NGMSH; g++) { /* Gmsh's types and HV_TYPE_VTK_PYR13 */
+  for (g = 1; g < HV__NGMSH; g++) { /* Gmsh's types, HV_TYPE_VTK_PYR13, HV_TYPE_MFEM_PYR15 */
     hv_elemtype t;
     int perm[128], nn, n, i, k, b;
     if (hv_type_from_gmsh(g, &t)) continue;

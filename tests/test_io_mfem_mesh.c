@@ -43,7 +43,7 @@ static void exp_read(const char *path, expect_t *x) {
   fclose(f);
 }
 
-static const int mfem_shape[8] = {0, 0, HV_TRI, HV_QUAD, HV_TET, HV_HEX, HV_PRISM, 0};
+static const int mfem_shape[8] = {0, 0, HV_TRI, HV_QUAD, HV_TET, HV_HEX, HV_PRISM, HV_PYRAMID};
 
 /* lattice points of a shape at order p in the generator's order (last coordinate slowest) */
 static int lattice(int shape, int p, int (*a)[3]) {
@@ -51,7 +51,8 @@ static int lattice(int shape, int p, int (*a)[3]) {
   for (k = 0; k <= cz; k++)
     for (j = 0; j <= p; j++)
       for (i = 0; i <= p; i++) {
-        int ok = shape == HV_TRI ? i + j <= p : shape == HV_TET ? i + j + k <= p : shape == HV_PRISM ? i + j <= p : 1;
+        int ok = shape == HV_TRI ? i + j <= p : shape == HV_TET ? i + j + k <= p : shape == HV_PRISM ? i + j <= p
+                 : shape == HV_PYRAMID ? i <= p - k && j <= p - k : 1;
         if (ok) { a[n][0] = i; a[n][1] = j; a[n][2] = k; n++; }
       }
   return n;
@@ -192,9 +193,12 @@ static const struct { const char *name; int certified, invalid, skipped; } CASES
   {"tet-p2", 48, 0, 0}, {"tet-p3-u", 6, 0, 0}, {"tet-p3-cubic", 6, 0, 0}, {"tet-p4-pos", 6, 0, 0},
   {"hex-p2", 8, 0, 0}, {"hex-p3-u", 8, 0, 0}, {"hex-p3-cubic", 8, 0, 0}, {"hex-p2-pos", 8, 0, 0},
   {"prism-p2", 16, 0, 0}, {"mixed-3d-p2", 9, 0, 0},
-  /* MFEM's H1 pyramids (kept, skipped) share a face with a hexahedron whose
-   * face dofs are checked: the pyramids' faces count in the numbering */
-  {"hex-pyr-p2", 1, 0, 6}, {"hex-pyr-p3-u", 1, 0, 6},
+  /* MFEM's H1 pyramids share a face with a hexahedron whose face dofs are
+   * checked: the pyramids' faces count in the numbering.  Order 2 is
+   * certified (HV_TYPE_MFEM_PYR15: its 14 lattice nodes checked against
+   * MFEM's map, its verdicts against MFEM's determinants), order 3 kept and
+   * skipped */
+  {"hex-pyr-p2", 7, 0, 0}, {"hex-pyr-p3-u", 1, 0, 6},
   {"tri-p2-bad", 18, -1, 0}, {"quad-p3-u-bad", 9, -1, 0}, {"tet-p2-bad", 6, -1, 0}, {"hex-p2-bad", 8, -1, 0},
   {"prism-p2-bad", 16, -1, 0},
 };

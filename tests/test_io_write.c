@@ -99,7 +99,7 @@ static void test_msh_every_type(void **s) {
     hv_elemtype t;
     int nn;
     if (hv_type_from_gmsh(g, &t) || hv_gmsh_type_info(g, NULL, &nn, NULL)) continue;
-    if (g == HV_TYPE_VTK_PYR13) continue; /* not Gmsh's: test_straight_fallbacks */
+    if (g == HV_TYPE_VTK_PYR13 || g == HV_TYPE_MFEM_PYR15) continue; /* not Gmsh's: test_straight_fallbacks */
     for (bin = 0; bin < 2; bin++) {
       hv_mesh m, r;
       hv_result res;
@@ -148,6 +148,23 @@ static void test_straight_fallbacks(void **s) {
   assert_int_equal(hv_write_msh(path, &m, &res, NULL, 0, err, sizeof err), 0);
   assert_int_equal(hv_read_msh(path, &r, err, sizeof err), 0);
   m.gmsh_type[0] = 7;
+  same_element(&m, &r, 5);
+  hv_mesh_free(&m); hv_mesh_free(&r);
+  /* MFEM's 15-node pyramid: no VTK cell and no Gmsh element is it, the
+   * straight pyramid of its corners in both */
+  snprintf(path, sizeof path, "%s/pyr15mfem.vtu", dir);
+  one_element(&m, HV_TYPE_MFEM_PYR15, 15, HV_LAGRANGE, 0);
+  assert_int_equal(hv_write_vtu(path, &m, &res, NULL, err, sizeof err), 0);
+  assert_int_equal(hv_read_vtk(path, &r, err, sizeof err), 0);
+  hv_mesh_free(&r);
+  snprintf(path, sizeof path, "%s/pyr15mfem.msh", dir);
+  assert_int_equal(hv_write_msh(path, &m, &res, NULL, 0, err, sizeof err), 0);
+  assert_int_equal(hv_read_msh(path, &r, err, sizeof err), 0);
+  m.gmsh_type[0] = 7;
+  same_element(&m, &r, 5);
+  hv_mesh_free(&r);
+  snprintf(path, sizeof path, "%s/pyr15mfem.vtu", dir);
+  assert_int_equal(hv_read_vtk(path, &r, err, sizeof err), 0);
   same_element(&m, &r, 5);
   hv_mesh_free(&m); hv_mesh_free(&r);
 }

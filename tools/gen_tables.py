@@ -11,7 +11,10 @@ a common denominator d:  control point = (1/d) * sum_j A[i][j] * node_j.
 VTK's 13-node pyramid (VTK_QUADRATIC_PYRAMID), a different element from
 Gmsh's 13-node one, has a row of its own under a number no Gmsh type uses
 (VTK_PYR13 below); its shape functions are checked against VTK's own
-(the vtk Python package) at random points.
+(the vtk Python package) at random points.  MFEM's H1_ pyramid of order 2
+(Fuentes et al.; 15 nodes) likewise (MFEM_PYR15), checked against MFEM's own
+CalcShape (PyMFEM) when the mfem package is importable (it is optional: a
+note on stderr says when the check did not run; the output is the same).
 
 Usage: python3 tools/gen_tables.py > src/tables_gen.c
 """
@@ -28,7 +31,7 @@ SUPPORTED = {  # gmsh type -> (shape name, order)
     6: ("HV_PRISM", 1), 13: ("HV_PRISM", 2),
     7: ("HV_PYRAMID", 1), 14: ("HV_PYRAMID", 2), 118: ("HV_PYRAMID", 3), 119: ("HV_PYRAMID", 4),
     16: ("HV_QUAD", 2), 17: ("HV_HEX", 2), 18: ("HV_PRISM", 2), 19: ("HV_PYRAMID", 2),
-    200: ("HV_PYRAMID", 2),
+    200: ("HV_PYRAMID", 2), 201: ("HV_PYRAMID", 2),
 }
 # Serendipity types: the complete type of the same shape and order whose
 # control net (space and lattice order) they use.
@@ -63,6 +66,92 @@ def vtk_pyr13(x):
             4 * u * w * (v - 1) * (w - 1),
             -4 * u * v * w * (w - 1),
             4 * v * w * (u - 1) * (w - 1)]
+
+
+# MFEM's H1_ pyramid of order 2 (H1_FuentesPyramidElement; HV_TYPE_MFEM_PYR15
+# in include/hovalid.h, basis HV_FUENTES, serendipity flag 3): 15 nodes, Gmsh
+# 14's in Gmsh's order (vertices, edge midpoints, base centre: MFEM's own dofs
+# there), then the interior node at (1/4, 1/4, 1/2).  MFEM's functions lie in
+# Q_2 of the collapsed coordinates (tools/mfem_pyramid_space.py), so they are
+# their values at the 27 collapsed lattice points, which mfem_pyr15_row gives
+# exactly (measured with MFEM, checked against it in check_mfem_pyr15).
+MFEM_PYR15 = 201
+MFEM_PYR15_INTERIOR = (Fraction(1, 4), Fraction(1, 4), Fraction(1, 2))
+
+
+def mfem_pyr15_row(l, nodes):
+    """MFEM's 15 order-2 H1 pyramid functions at the collapsed lattice point l
+    (units 1/2), hovalid's node order; nodes: the 15 nodes' (xi, eta, zeta).
+    At a node: 1 there; on w = 1: the apex; the other four points, (u, v, w) =
+    the middles of the lateral faces, xi = (B0 + B1)/4 + apex/2 with B0, B1 the
+    face's base corners: -1/8 at B0 and B1, 1/4 at their edge's midpoint, 1/2
+    at the midpoints of the lateral edges B0-apex and B1-apex (MFEM's
+    CalcShape there, to the last bit)."""
+    u, v, w = (Fraction(c, 2) for c in l)
+    x = (u * (1 - w), v * (1 - w), w) if w != 1 else (Fraction(0), Fraction(0), Fraction(1))
+    row = [Fraction(0)] * len(nodes)
+    if x in nodes:
+        row[nodes.index(x)] = Fraction(1)
+        return row
+    assert w == Fraction(1, 2) and (u in (0, 1)) != (v in (0, 1)), l
+    apex = (Fraction(0), Fraction(0), Fraction(1))
+    if u in (0, 1):
+        b0, b1 = (u, Fraction(0), Fraction(0)), (u, Fraction(1), Fraction(0))
+    else:
+        b0, b1 = (Fraction(0), v, Fraction(0)), (Fraction(1), v, Fraction(0))
+    mid = lambda a, b: tuple((s + t) / 2 for s, t in zip(a, b))
+    assert x == tuple(s / 4 + t / 4 + a / 2 for s, t, a in zip(b0, b1, apex))
+    for pt, val in ((b0, Fraction(-1, 8)), (b1, Fraction(-1, 8)), (mid(b0, b1), Fraction(1, 4)),
+                    (mid(b0, apex), Fraction(1, 2)), (mid(b1, apex), Fraction(1, 2))):
+        row[nodes.index(pt)] = val
+    return row
+
+
+def mfem_pyr15_element():
+    """MFEM's order-2 H1 pyramid and, per hovalid node, its MFEM dof; None
+    without PyMFEM"""
+    try:
+        import mfem.ser as mfem
+    except ImportError:
+        return None
+    fec = mfem.H1_FECollection(2, 3)
+    fe = fec.FiniteElementForGeometry(mfem.Geometry.PYRAMID)
+    return mfem, fec, fe
+
+
+def check_mfem_pyr15(nodes, cpl, V, rng):
+    """The exact rows against MFEM's CalcShape at the 27 lattice points and at
+    random points; returns [(x, 15 values)] at the random points for main()'s
+    check of the Bernstein form, or None without PyMFEM."""
+    el = mfem_pyr15_element()
+    if el is None:
+        sys.stderr.write("gen_tables.py: PyMFEM (mfem) not importable: MFEM's H1 pyramid (type %d) "
+                         "not checked against MFEM this time\n" % MFEM_PYR15)
+        return None
+    mfem, fec, fe = el
+    nd = fe.GetDof()
+    assert nd == 15
+    ir = fe.GetNodes()
+    mpos = [tuple(Fraction(c).limit_denominator(8) for c in (ir.IntPoint(i).x, ir.IntPoint(i).y, ir.IntPoint(i).z))
+            for i in range(nd)]
+    perm = [mpos.index(x) for x in nodes]  # hovalid node j is MFEM dof perm[j]
+
+    def shape(x):
+        ip = mfem.IntegrationPoint()
+        ip.Set3(float(x[0]), float(x[1]), float(x[2]))
+        s = mfem.Vector(nd)
+        fe.CalcShape(ip, s)
+        a = s.GetDataArray()
+        return [float(a[perm[j]]) for j in range(nd)]
+    for l, row in zip(cpl, V):
+        u, v, w = (Fraction(c, 2) for c in l)
+        s = shape((u * (1 - w), v * (1 - w), w))
+        assert max(abs(a - float(b)) for a, b in zip(s, row)) < 1e-13, (l, s, row)
+    out = []
+    for _ in range(50):
+        u, v, w = rng.random(), rng.random(), 0.99 * rng.random()
+        out.append(((u, v, w), shape((u * (1 - w), v * (1 - w), w))))
+    return out
 
 
 # VTK point k of its 13-node pyramid is Gmsh 19's node VTK_PYR13_PERM[k]
@@ -215,6 +304,12 @@ def main():
     # VTK's 13-node pyramid: Gmsh 19's nodes (the same points), VTK's functions
     assert VTK_PYR13 not in info
     infos.append((VTK_PYR13, "Pyramid 13 (VTK)", 3, 2, 13, info[19][5]))
+    # MFEM's 15-node pyramid: Gmsh 14's nodes, then the interior one (Gmsh's
+    # coordinates: x = 2 xi - 1 + zeta, ...)
+    assert MFEM_PYR15 not in info
+    xi = MFEM_PYR15_INTERIOR
+    infos.append((MFEM_PYR15, "Pyramid 15 (MFEM H1)", 3, 2, 15,
+                  info[14][5] + [float(2 * xi[0] - 1 + xi[2]), float(2 * xi[1] - 1 + xi[2]), float(xi[2])]))
     import vtk
     vcell = vtk.vtkQuadraticPyramid()
     pc = vcell.GetParametricCoords()
@@ -237,7 +332,10 @@ def main():
         assert order == p
         ndim = len(ref) // nn
         assert nn <= 125, t  # HV__MAXNODES (tables.h): the callers' node buffers
-        lat = [lattice(shape, p, ref[i * ndim:(i + 1) * ndim]) for i in range(nn)]
+        if t == MFEM_PYR15:  # the interior node is no lattice point: (-1, -1, -1)
+            lat = [lattice(shape, p, ref[i * ndim:(i + 1) * ndim]) for i in range(nn - 1)] + [[-1, -1, -1]]
+        else:
+            lat = [lattice(shape, p, ref[i * ndim:(i + 1) * ndim]) for i in range(nn)]
         assert len(set(map(tuple, lat))) == nn
         # the control net: its lattice points (rows of A) and, at each, the
         # values of the type's Lagrange basis (V[i][j] = L_j(control point i))
@@ -251,6 +349,10 @@ def main():
         ncp = len(cpl)
         if cpl is lat:
             V = [[Fraction(int(i == j)) for j in range(nn)] for i in range(nn)]
+        elif t == MFEM_PYR15:
+            nodes = [tuple(Fraction(c, p) for c in l) for l in lat[:-1]] + [MFEM_PYR15_INTERIOR]
+            V = [mfem_pyr15_row(l, nodes) for l in cpl]
+            mfem_pts = check_mfem_pyr15(nodes, cpl, V, rng)
         elif t == VTK_PYR13:
             V = []
             for l in cpl:
@@ -304,7 +406,13 @@ def main():
                 g[1] *= 1 - g[2]
             pts.append(g)
         flat = [c for g in pts for c in (g + [0, 0, 0])[:3]]
-        if t == VTK_PYR13:  # VTK's own functions at the same points
+        if t == MFEM_PYR15:  # MFEM's own functions at MFEM's random points
+            pts, bf = [], []
+            for x, sv in mfem_pts or []:
+                g = [2 * x[0] * (1 - x[2]) - 1 + x[2], 2 * x[1] * (1 - x[2]) - 1 + x[2], x[2]]
+                pts.append(g)
+                bf += sv
+        elif t == VTK_PYR13:  # VTK's own functions at the same points
             bf, wk = [0.0] * (len(pts) * nn), [0.0] * nn
             for q, g in enumerate(pts):
                 vcell.InterpolationFunctions(to_hovalid(shape, g), wk)
@@ -340,7 +448,7 @@ def main():
         if t in sup:
             shape, p, nn, d, ncp, cpn = sup[t]
             w('  {%d, "%s", %d, %d, %d, %s, %d, %d, lat_%d, conv_ptr_%d, conv_col_%d, conv_val_%d, %d, %s},\n'
-              % (t, name, dim, order, nn, shape, 2 if t == VTK_PYR13 else int(t in SERENDIPITY), d, t, t, t, t, ncp, cpn))
+              % (t, name, dim, order, nn, shape, 2 if t == VTK_PYR13 else 3 if t == MFEM_PYR15 else int(t in SERENDIPITY), d, t, t, t, t, ncp, cpn))
         else:
             w('  {%d, "%s", %d, %d, %d, 0, 0, 0, 0, 0, 0, 0, 0, 0},\n' % (t, name, dim, order, nn))
     w("};\nconst int hv__gmsh_ntypes = %d;\n" % len(infos))

@@ -1,16 +1,44 @@
 #!/usr/bin/env python3
-"""Write tests/data/mfem/pyr-tet-{h1pos-p2,h1pos-p3,h1-p2}.mesh with MFEM itself
-(PyMFEM): one pyramid and one tetrahedron on its face (1, 2, 4), curved by
-MFEM's H1Pos_ (Bernstein) or H1_ collection of that order (nodes: MFEM's
-interpolation of the straight mesh).  hovalid reads them, certifies the
-tetrahedron and skips the pyramid (counted as an MFEM pyramid of order p):
-MFEM's pyramids have no conversion in hovalid yet (docs/method.md, "MFEM's
-pyramids").  The H1Pos pyramid has Bergot's dof count (14, 30: the lattice
-points), the H1 one p^3 + 3p + 1 (15 at p = 2).
-Usage: /tmp/mfemvenv/bin/python tools/make_mfem_pyramid_testdata.py"""
+"""MFEM meshes with pyramids, made and printed by MFEM itself (PyMFEM 4.10),
+for the CLI tests (tests/data/mfem/), and the check of hovalid's verdicts on
+them against MFEM's own det J.
+
+Written:
+  * pyr-tet-{h1pos-p2,h1pos-p3,h1-p2}.mesh: one pyramid and one tetrahedron on
+    its face (1, 2, 4), nodes of MFEM's H1Pos_ (Bernstein) or H1_ collection of
+    that order (MFEM's interpolation of the straight mesh).  The H1Pos pyramid
+    has Bergot's dof count (14, 30: the lattice points), the H1 one
+    p^3 + 3p + 1 (15 at p = 2).
+  * pyr-h1-p2{,-bad}.mesh: two unit cubes, each cut into six pyramids with the
+    apex at the cube's centre (bases rotated at random, so that every vertex of
+    a base is the first one somewhere), H1_3D_P2 nodes warped by a smooth map;
+    the -bad mesh also has every node (the interior dofs too) moved by random
+    noise, so that some pyramids tangle.
+  * pyr_expected.txt: per mesh, the valid and invalid counts by MFEM's det J
+    (ElementTransformation::Jacobian sampled on the 17^3 grid of the collapsed
+    cube, w < 1; the mesh is drawn again until no element's least sample is
+    within 3% of its largest |det J| of 0).
+MFEM's H1 pyramids of order 2 are hovalid's pyr15mfem (HV_TYPE_MFEM_PYR15);
+the other orders and the H1Pos pyramids are read and skipped.
+
+--check HOVALID: hovalid's verdicts on the pyr-h1-p2 meshes against MFEM's
+sampled det J (the same verdict for every element; a valid element's proved
+lower bound below every sample; MFEM's det J <= 0 at every invalid element's
+witness (u, v, w), taken as xi = u (1 - w), eta = v (1 - w), zeta = w), with
+the default options, --exact=always and -j 2, which must give the same
+verdicts.
+Usage: /tmp/mfemvenv/bin/python tools/make_mfem_pyramid_testdata.py [--check build/hovalid]"""
+import math
+import os
+import random
+import subprocess
+import sys
+import tempfile
+
 import mfem.ser as mfem
 
 OUT = "tests/data/mfem"
+N = 16  # the sampling grid: (i/N, j/N, k/N), k < N
 
 
 def make(kind, p, path):
@@ -27,9 +55,162 @@ def make(kind, p, path):
     m.Print(path)
 
 
+def cube_pyramids(rnd):
+    """two unit cubes side by side, each cut into 6 pyramids (apex: its centre)"""
+    verts = [(x, y, z) for z in (0, 1) for y in (0, 1) for x in (0, 1, 2)]
+    vid = {v: i for i, v in enumerate(verts)}
+    elems = []
+    for cx in (0, 1):
+        c = (cx + 0.5, 0.5, 0.5)
+        verts.append(c)
+        apex = len(verts) - 1
+        for axis in range(3):
+            for side in (0, 1):
+                # the face's corners, in cyclic order
+                q = []
+                for a, b in ((0, 0), (1, 0), (1, 1), (0, 1)):
+                    pnt = [0, 0, 0]
+                    o = [k for k in range(3) if k != axis]
+                    pnt[axis] = side
+                    pnt[o[0]], pnt[o[1]] = a, b
+                    pnt[0] += cx
+                    q.append(vid[tuple(pnt)])
+                # base counterclockwise seen from the apex: J > 0 on the straight pyramid
+                P = [verts[i] for i in q]
+                e1 = [P[1][k] - P[0][k] for k in range(3)]
+                e2 = [P[3][k] - P[0][k] for k in range(3)]
+                h = [c[k] - P[0][k] for k in range(3)]
+                n = [e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]]
+                if sum(n[k] * h[k] for k in range(3)) < 0:
+                    q = [q[0], q[3], q[2], q[1]]
+                r = rnd.randrange(4)
+                elems.append(q[r:] + q[:r] + [apex])
+    return verts, elems
+
+
+def warp(x, y, z):
+    return (x + 0.06 * math.sin(1.7 * y + 0.4) * math.cos(1.3 * z),
+            y + 0.05 * math.sin(1.1 * x + 0.9 * z),
+            z + 0.07 * math.cos(0.8 * x + 1.5 * y) * z)
+
+
+def make_cubes(path, seed, noise):
+    rnd = random.Random(seed)
+    verts, elems = cube_pyramids(rnd)
+    m = mfem.Mesh(3, len(verts), len(elems), 0, 3)
+    for v in verts:
+        m.AddVertex(float(v[0]), float(v[1]), float(v[2]))
+    for i, e in enumerate(elems):
+        m.AddPyramid(*e, i % 3 + 1)
+    m.FinalizeTopology()
+    m.Finalize(True, True)
+    fec = mfem.H1_FECollection(2, 3)
+    fes = mfem.FiniteElementSpace(m, fec, 3, mfem.Ordering.byVDIM)
+    m.SetNodalFESpace(fes)
+    nodes = m.GetNodes()
+    a = nodes.GetDataArray()
+    for d in range(len(a) // 3):
+        X = warp(a[3 * d], a[3 * d + 1], a[3 * d + 2])
+        for k in range(3):
+            a[3 * d + k] = X[k] + (noise * rnd.uniform(-1, 1) if noise else 0.0)
+    m.Print(path)
+
+
+def sampled(path, n=N):
+    """per element: (least det J on the grid, largest |det J|); MFEM reads the file as written"""
+    m = mfem.Mesh(path, 1, 0, False)
+    out = []
+    for e in range(m.GetNE()):
+        assert m.GetElementBaseGeometry(e) == mfem.Geometry.PYRAMID
+        T = m.GetElementTransformation(e)
+        lo, big = float("inf"), 0.0
+        for k in range(n):
+            for j in range(n + 1):
+                for i in range(n + 1):
+                    u, v, w = i / n, j / n, k / n
+                    d = det_at(T, u, v, w)
+                    lo, big = min(lo, d), max(big, abs(d))
+        out.append((lo, big))
+    return m, out
+
+
+def det_at(T, u, v, w):
+    ip = mfem.IntegrationPoint()
+    ip.Set3(u * (1 - w), v * (1 - w), w)
+    T.SetIntPoint(ip)
+    return T.Jacobian().Det()
+
+
+def write_all():
+    make("h1pos", 2, "%s/pyr-tet-h1pos-p2.mesh" % OUT)
+    make("h1pos", 3, "%s/pyr-tet-h1pos-p3.mesh" % OUT)
+    make("h1", 2, "%s/pyr-tet-h1-p2.mesh" % OUT)
+    lines = []
+    for name, noise in (("pyr-h1-p2", 0.0), ("pyr-h1-p2-bad", 0.06)):
+        path = "%s/%s.mesh" % (OUT, name)
+        for seed in range(1, 200):
+            make_cubes(path, seed, noise)
+            # no element near 0 (sampling decides them), and the bad one has
+            # both verdicts: screened on the 7^3 grid, then the full one
+            ok = lambda s: all(abs(lo) > 0.03 * big for lo, big in s) and (
+                all(lo > 0 for lo, _ in s) if noise == 0 else 3 <= sum(1 for lo, _ in s if lo > 0) <= len(s) - 3)
+            if ok(sampled(path, 6)[1]) and ok(sampled(path)[1]):
+                s = sampled(path)[1]
+                nv = sum(1 for lo, _ in s if lo > 0)
+                break
+        else:
+            sys.exit("no seed found for " + name)
+        lines.append("%s.mesh %d %d" % (name, nv, len(s) - nv))
+        print("%s: seed %d, %d pyramids, %d valid by MFEM's det J" % (path, seed, len(s), nv))
+    with open(os.path.join(OUT, "pyr_expected.txt"), "w") as f:
+        f.write("# file valid invalid -- by tools/make_mfem_pyramid_testdata.py (MFEM's det J sampled on the\n"
+                "# 17^3 grid of the collapsed cube)\n")
+        f.write("\n".join(lines) + "\n")
+
+
+def check(hv):
+    bad = 0
+    for name in ("pyr-h1-p2", "pyr-h1-p2-bad"):
+        path = "%s/%s.mesh" % (OUT, name)
+        m, s = sampled(path)
+        rows0 = None
+        for extra in ([], ["--exact=always"], ["-j", "2"]):
+            with tempfile.TemporaryDirectory() as d:
+                csv = os.path.join(d, "e.csv")
+                subprocess.run([hv, "--elements=" + csv] + extra + [path], stdout=subprocess.DEVNULL, check=False)
+                rows = [l.rstrip("\n").split(",") for l in open(csv)][1:]
+            assert len(rows) == len(s), (len(rows), len(s))
+            if rows0 is None:
+                rows0 = rows
+            elif [r[2] + r[6] for r in rows] != [r[2] + r[6] for r in rows0]:
+                print("%s: verdicts differ with %s" % (name, extra))
+                bad += 1
+            for e, (r, (lo, big)) in enumerate(zip(rows, s)):
+                want = "valid" if lo > 0 else "invalid"
+                if int(r[0]) != e or r[1] != "pyr15mfem" or r[2] != want:
+                    print("%s element %s: hovalid %s %s, MFEM's sampled det J %g" % (name, r[0], r[1], r[2], lo))
+                    bad += 1
+                if r[2] == "valid" and not float(r[3]) <= lo * (1 + 1e-12):
+                    print("%s element %d: lower bound %s above MFEM's sample %g" % (name, e, r[3], lo))
+                    bad += 1
+                if r[2] == "invalid":
+                    u, v, w = (float(x) for x in r[5].split(":")[0].split())
+                    j = det_at(m.GetElementTransformation(e), u, v, min(w, 1 - 1e-7))
+                    if j > 1e-9 * big:
+                        print("%s element %d: MFEM's det J at hovalid's witness (%g, %g, %g) is %g > 0"
+                              % (name, e, u, v, w, j))
+                        bad += 1
+        nv = sum(1 for lo, _ in s if lo > 0)
+        print("%s: %d pyramids (%d valid, %d invalid by MFEM's det J): %s" %
+              (path, len(s), nv, len(s) - nv, "hovalid agrees, witnesses det J <= 0" if not bad else
+               "%d disagreements so far" % bad))
+    return 1 if bad else 0
+
+
 def main():
-    for kind, p in (("h1pos", 2), ("h1pos", 3), ("h1", 2)):
-        make(kind, p, "%s/pyr-tet-%s-p%d.mesh" % (OUT, kind, p))
+    if len(sys.argv) == 3 and sys.argv[1] == "--check":
+        sys.exit(check(sys.argv[2]))
+    write_all()
 
 
 if __name__ == "__main__":

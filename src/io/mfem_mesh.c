@@ -34,7 +34,8 @@
  * kept with basis HV_NODES_OTHER, and skipped (no exact conversion exists; a
  * rounded one is not certified as if exact).  Orders and shapes hovalid lacks keep their Gmsh type (nodes then in
  * lexicographic lattice order), or a negative type when Gmsh has none (MFEM's
- * H1 pyramids of order >= 2, whose interior dofs are no lattice points).
+ * H1 pyramids of order >= 3, whose interior dofs are no lattice points; order
+ * 2 is hovalid's HV_TYPE_MFEM_PYR15).
  *
  * Hostile input: one element, boundary element or vertex per line, as MFEM
  * writes them (a line with too few or too many numbers is an error there);
@@ -287,11 +288,28 @@ static int geo_build(geo_t *G, int g, int p, int bern) {
     /* MFEM's H1 pyramid (Fuentes et al.) is not the Lagrange pyramid: its
      * vertices, edges and faces are lattice points, then (p - 1)^3 interior
      * dofs that are not; nodes: the surface points (lexicographic), then the
-     * interior dofs in MFEM's order.  Not certified yet (no Gmsh type; its
-     * space lies in the collapsed cube's Q_p: docs/method.md, "MFEM's
+     * interior dofs in MFEM's order.  Order 2 is hovalid's type
+     * HV_TYPE_MFEM_PYR15 (Gmsh 14's nodes in Gmsh's order, then the interior
+     * one; the same element for MFEM's GL, closed GL and equispaced H1 bases,
+     * checked with MFEM).  Higher orders are not certified yet (no type; their
+     * space lies in the collapsed cube's Q_p too: docs/method.md, "MFEM's
      * pyramids"). */
     int nb = 0;
     for (k = 0; k < q; k++) G->node[k] = -1;
+    if (p == 2) {
+      const hv_elemtype t15 = {HV_PYRAMID, 2, HV_FUENTES};
+      if (hv_type_nnodes(&t15) != 15) return HV_EINVAL;
+      for (k = 0; k < 14; k++) {
+        int al[3];
+        if (hv_type_node_lattice(&t15, k, al)) return HV_EINVAL;
+        G->node[key(p, al[0], al[1], al[2])] = k;
+      }
+      G->nint = 1;
+      G->nn = 15;
+      G->gmsh = HV_TYPE_MFEM_PYR15;
+      G->used = 1;
+      return 0;
+    }
     for (k = 0; k < n; k++) {
       int l = G->lex[k], a0 = l % (p + 1), b0 = l / (p + 1) % (p + 1), c0 = l / ((p + 1) * (p + 1));
       if (c0 == 0 || a0 == 0 || b0 == 0 || a0 == p - c0 || b0 == p - c0) G->node[l] = nb++;

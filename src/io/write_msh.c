@@ -12,15 +12,15 @@
 
 /* the Gmsh type and node count element e is written as: its own, except for
  * nodes Gmsh would read as something else (Bezier control points, rational or
- * not; nodes not at the equispaced points; VTK's 13-node pyramid, which is not
- * Gmsh's): the straight element of its corners.  0: none (a type Gmsh does not
+ * not; nodes not at the equispaced points; VTK's 13-node pyramid and MFEM's
+ * 15-node one, which are not Gmsh's): the straight element of its corners.  0: none (a type Gmsh does not
  * have). */
 static int msh_type(const hv_mesh *m, size_t e, int *np) {
   int g = m->gmsh_type[e], nn = (int)(m->conn_ptr[e + 1] - m->conn_ptr[e]), lin, nc;
   int basis = m->basis ? m->basis[e] : HV_LAGRANGE;
   const hv__gmsh_type *gt = g > 0 ? hv__gmsh_find(g) : NULL;
   if (!gt || gt->nnodes != nn || gt->nnodes == 0) return 0;
-  if (basis == HV_BEZIER || (basis == HV_NODES_OTHER && gt->order > 1) || gt->serendipity == 2) { /* (.msh has no weights either) */
+  if (basis == HV_BEZIER || (basis == HV_NODES_OTHER && gt->order > 1) || gt->serendipity >= 2) { /* (.msh has no weights either) */
     if (!(nc = hv__wcorners(gt, &lin))) return 0;
     *np = nc;
     return lin;

@@ -1,0 +1,60 @@
+#!/usr/bin/env python3
+"""Write the malformed files of tests/data/bad/ about hovalid's type number for
+MFEM's order-2 H1 pyramid (HV_TYPE_MFEM_PYR15 = 201, not a Gmsh type: a .msh
+file may not use it, or a 15-node element would be read as MFEM's) and the
+table tests/data/bad/mfempyr_errors.txt (FILE<TAB>text the message must
+contain).  Python standard library only.  Run from the repository root:
+python3 tools/make_bad_mfempyr.py"""
+import os
+import struct
+
+OUT = "tests/data/bad"
+T = 201
+# the 15 nodes of a straight pyramid (base [0,1]^2, apex (0,0,1)): Gmsh 14's,
+# then the interior node (1/4, 1/4, 1/2)
+NODES = [(0, 0, 0), (1, 0, 0), (1, 1, 0), (0, 1, 0), (0, 0, 1), (.5, 0, 0), (0, .5, 0), (0, 0, .5),
+         (1, .5, 0), (.5, 0, .5), (.5, 1, 0), (.5, .5, .5), (0, .5, .5), (.5, .5, 0), (.25, .25, .5)]
+NN = len(NODES)
+
+
+def msh22_ascii():
+    s = "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n%d\n" % NN
+    s += "".join("%d %g %g %g\n" % ((i + 1,) + p) for i, p in enumerate(NODES))
+    s += "$EndNodes\n$Elements\n1\n1 %d 2 0 1 %s\n$EndElements\n" % (T, " ".join(str(i + 1) for i in range(NN)))
+    return s.encode()
+
+
+def msh41_ascii():
+    s = "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n1 %d 1 %d\n3 1 0 %d\n" % (NN, NN, NN)
+    s += "".join("%d\n" % (i + 1) for i in range(NN))
+    s += "".join("%g %g %g\n" % p for p in NODES)
+    s += "$EndNodes\n$Elements\n1 1 1 1\n3 1 %d 1\n1 %s\n$EndElements\n" % (T, " ".join(str(i + 1) for i in range(NN)))
+    return s.encode()
+
+
+def msh41_bin():
+    s = b"$MeshFormat\n4.1 1 8\n" + struct.pack("<i", 1) + b"\n$EndMeshFormat\n$Nodes\n"
+    s += struct.pack("<4Q", 1, NN, 1, NN) + struct.pack("<iiiQ", 3, 1, 0, NN)
+    s += struct.pack("<%dQ" % NN, *range(1, NN + 1)) + b"".join(struct.pack("<3d", *p) for p in NODES)
+    s += b"\n$EndNodes\n$Elements\n" + struct.pack("<4Q", 1, 1, 1, 1) + struct.pack("<iiiQ", 3, 1, T, 1)
+    s += struct.pack("<%dQ" % (NN + 1), 1, *range(1, NN + 1)) + b"\n$EndElements\n"
+    return s
+
+
+def main():
+    rows = []
+    for name, data, where in (("mfempyr-type201-v22.msh", msh22_ascii(), ":24: unknown element type 201 (element 1)"),
+                              ("mfempyr-type201-v41.msh", msh41_ascii(), ":41: unknown element type 201 (element 1)"),
+                              ("mfempyr-type201-v41-bin.msh", msh41_bin(), ":9: unknown element type 201 (element 1)")):
+        with open(os.path.join(OUT, name), "wb") as f:
+            f.write(data)
+        rows.append((name, name + where))
+    with open(os.path.join(OUT, "mfempyr_errors.txt"), "w") as f:
+        f.write("# tests/data/bad files of tools/make_bad_mfempyr.py: element type 201 (hovalid's number for\n"
+                "# MFEM's 15-node H1 pyramid) is not a Gmsh type, and a .msh file may not use it\n")
+        for name, want in rows:
+            f.write("%s\t%s\n" % (name, want))
+
+
+if __name__ == "__main__":
+    main()
