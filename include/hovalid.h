@@ -90,7 +90,13 @@ typedef enum {
   HV_FUENTES = 6   /* order-2 pyramids only: MFEM's H1_ pyramid (Fuentes et al.), 15 nodes: Gmsh's
                       14-node pyramid's, in Gmsh's order, then the interior node at
                       (1/4, 1/4, 1/2); its functions are polynomials of degree 2 in each
-                      collapsed coordinate (docs/method.md).  Type number HV_TYPE_MFEM_PYR15 */
+                      collapsed coordinate (docs/method.md).  Type number HV_TYPE_MFEM_PYR15 */,
+  HV_BERGOT_POS = 7 /* pyramids of orders 2-3: MFEM's H1Pos_ pyramid, the Bernstein basis of
+                      Bergot's space (Gmsh's pyramids' space): one control point per lattice
+                      point, in Gmsh's node order; the function of lattice point (i, j, k) is
+                      B^(p-k)_i(u) B^(p-k)_j(v) B^p_k(w) in the collapsed coordinates.  Type
+                      numbers HV_TYPE_MFEM_POS_PYR14, HV_TYPE_MFEM_POS_PYR30 (order 1 is the
+                      Lagrange pyramid, Gmsh's 7) */
 } hv_basis;
 /* The type number (hv_mesh.gmsh_type, hv_type_from_gmsh) of VTK's 13-node
  * pyramid (HV_VTK_SERENDIPITY): not a Gmsh type (Gmsh's stop at 140); a .msh
@@ -99,6 +105,11 @@ typedef enum {
 /* The type number of MFEM's order-2 H1 pyramid (HV_FUENTES), 15 nodes: not a
  * Gmsh type either; a .msh file may not use it */
 #define HV_TYPE_MFEM_PYR15 201
+/* The type numbers of MFEM's H1Pos pyramids of orders 2 and 3 (HV_BERGOT_POS):
+ * not Gmsh types; a .msh file may not use them.  In an hv_mesh these types'
+ * elements have basis HV_LAGRANGE (the type says what the nodes are) */
+#define HV_TYPE_MFEM_POS_PYR14 202
+#define HV_TYPE_MFEM_POS_PYR30 203
 
 /* An element type: shape, polynomial order, basis. */
 typedef struct {
@@ -120,7 +131,8 @@ const char *hv_type_name(const hv_elemtype *type);
  * [out] type       the matching Lagrange hv_elemtype
  * Returns 0, HV_EINVAL (type NULL) or HV_EUNSUPPORTED (orders hovalid lacks).
  * The serendipity types 16, 17, 18, 19 come with basis HV_SERENDIPITY,
- * HV_TYPE_VTK_PYR13 with HV_VTK_SERENDIPITY, HV_TYPE_MFEM_PYR15 with HV_FUENTES. */
+ * HV_TYPE_VTK_PYR13 with HV_VTK_SERENDIPITY, HV_TYPE_MFEM_PYR15 with HV_FUENTES,
+ * HV_TYPE_MFEM_POS_PYR14 and HV_TYPE_MFEM_POS_PYR30 with HV_BERGOT_POS. */
 int hv_type_from_gmsh(int gmsh_type, hv_elemtype *type);
 /* Facts about any Gmsh type hovalid knows of (supported or not).
  * [out] dim, nnodes, name (static string); any may be NULL.  Returns 0 or HV_EINVAL. */

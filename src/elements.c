@@ -30,7 +30,7 @@ static const hv__gmsh_type *gmsh_of(int shape, int order, int serendipity) {
 static const hv__gmsh_type *gmsh_of_type(const hv_elemtype *t) {
   if (t->basis == HV_BEZIER && t->shape == HV_PYRAMID) return NULL;
   return gmsh_of(t->shape, t->order, t->basis == HV_SERENDIPITY ? 1 : t->basis == HV_VTK_SERENDIPITY ? 2
-                                     : t->basis == HV_FUENTES ? 3 : 0);
+                                     : t->basis == HV_FUENTES ? 3 : t->basis == HV_BERGOT_POS ? 4 : 0);
 }
 
 int hv_shape_dim(int shape) {
@@ -63,6 +63,8 @@ const char *hv_type_name(const hv_elemtype *t) {
   if (t->basis == HV_SERENDIPITY) return t->order == 2 ? ser[t->shape] : "?";
   if (t->basis == HV_VTK_SERENDIPITY) return t->order == 2 && t->shape == HV_PYRAMID ? "pyr13vtk" : "?";
   if (t->basis == HV_FUENTES) return t->order == 2 && t->shape == HV_PYRAMID ? "pyr15mfem" : "?";
+  if (t->basis == HV_BERGOT_POS)
+    return t->shape != HV_PYRAMID ? "?" : t->order == 2 ? "pyr14pos" : t->order == 3 ? "pyr30pos" : "?";
   return full[t->shape][t->order];
 }
 
@@ -71,7 +73,8 @@ int hv_type_from_gmsh(int gmsh_type, hv_elemtype *t) {
   if (!t) return HV_EINVAL;
   if (!g || !g->shape) return HV_EUNSUPPORTED;
   t->shape = g->shape; t->order = g->order;
-  t->basis = g->serendipity == 3 ? HV_FUENTES : g->serendipity == 2 ? HV_VTK_SERENDIPITY
+  t->basis = g->serendipity == 4 ? HV_BERGOT_POS : g->serendipity == 3 ? HV_FUENTES
+             : g->serendipity == 2 ? HV_VTK_SERENDIPITY
              : g->serendipity ? HV_SERENDIPITY : HV_LAGRANGE;
   return 0;
 }

@@ -266,7 +266,7 @@ void hv__split_z(const hv__lines *l, mpz_t *in, mpz_t *left, mpz_t *right, int d
  * hv_mesh marker only) */
 static inline int hv__basis_valid(int b) {
   return b == HV_LAGRANGE || b == HV_BEZIER || b == HV_SERENDIPITY || b == HV_GAUSS_LOBATTO ||
-         b == HV_VTK_SERENDIPITY || b == HV_FUENTES;
+         b == HV_VTK_SERENDIPITY || b == HV_FUENTES || b == HV_BERGOT_POS;
 }
 /* gl.c / gl_gen.c (tools/gen_gl_tables.py): MFEM Gauss-Lobatto nodes */
 #define HV__GL_MAXN 64

@@ -13,7 +13,8 @@ typedef struct {
   int serendipity;        /* 1: a serendipity type (8-node quad, 20-node hex, 15-node
                              prism, 13-node pyramid) on the complete type's control net;
                              2: VTK's 13-node pyramid (HV_VTK_SERENDIPITY);
-                             3: MFEM's 15-node H1 pyramid (HV_FUENTES) */
+                             3: MFEM's 15-node H1 pyramid (HV_FUENTES);
+                             4: MFEM's H1Pos pyramids (HV_BERGOT_POS) */
   int conv_den;           /* d: control point = (1/d) * sum_j A_ij node_j */
   const signed char *lattice; /* per node: dim ints, lattice point in units of 1/order
                              (-1s: a node at no lattice point, HV_FUENTES's interior one) */
@@ -27,7 +28,7 @@ typedef struct {
                              elements.c */
 } hv__gmsh_type;
 
-#define HV__NGMSH 202 /* type numbers are below this: Gmsh's (1-140), HV_TYPE_VTK_PYR13, HV_TYPE_MFEM_PYR15 */
+#define HV__NGMSH 204 /* type numbers are below this: Gmsh's (1-140) and hovalid's own (200-203) */
 #define HV__MAXNODES 125 /* nodes (and ncp) of the largest supported type, hex125: callers
                             size node buffers by it (tools/gen_tables.py asserts it) */
 extern const hv__gmsh_type hv__gmsh_types[];

@@ -11,7 +11,9 @@
  * points (fuentes_grid: the nodes, the apex on w = 1, and at the middles of
  * the triangular faces the P2 triangle interpolant of the face's six nodes,
  * which conformity with tetrahedra demands; tools/make_mfem_pyramid_testdata.py
- * checks hovalid against MFEM itself). */
+ * checks hovalid against MFEM itself).  MFEM's H1Pos pyramids (HV_BERGOT_POS)
+ * are evaluated from their control points as B^(p-k)_i(u) B^(p-k)_j(v)
+ * B^p_k(w) per lattice point (i, j, k) (pos_q). */
 #include "testutil.h"
 #include <gmp.h>
 
@@ -28,7 +30,8 @@ static const hv_elemtype FAM[] = {
   {HV_HEX, 2, HV_SERENDIPITY}, {HV_PRISM, 2, HV_SERENDIPITY},
   /* the orders of issue 9 (complete Lagrange spaces) */
   {HV_TRI, 5, HV_LAGRANGE}, {HV_QUAD, 4, HV_LAGRANGE}, {HV_QUAD, 5, HV_LAGRANGE}, {HV_TET, 5, HV_LAGRANGE},
-  {HV_HEX, 4, HV_LAGRANGE}, {HV_PYRAMID, 2, HV_VTK_SERENDIPITY}, {HV_PYRAMID, 2, HV_FUENTES}};
+  {HV_HEX, 4, HV_LAGRANGE}, {HV_PYRAMID, 2, HV_VTK_SERENDIPITY}, {HV_PYRAMID, 2, HV_FUENTES},
+  {HV_PYRAMID, 2, HV_BERGOT_POS}, {HV_PYRAMID, 3, HV_BERGOT_POS}};
 #define NFAM ((int)(sizeof FAM / sizeof FAM[0]))
 
 /* The type's space as terms x^e0 y^e1 z^e2 (boxes, prisms: reference
@@ -40,6 +43,7 @@ static int fam_terms(const hv_elemtype *t, int (*e)[4]) {
   int ser = t->basis == HV_SERENDIPITY;
   if (t->basis == HV_VTK_SERENDIPITY) return 13; /* its own functions (vtk_pyr13) */
   if (t->basis == HV_FUENTES) return 15;         /* Q_2 on its grid values (fuentes_grid) */
+  if (t->basis == HV_BERGOT_POS) return hv_type_nnodes(t); /* its own functions (pos_q) */
   for (a = 0; a <= p; a++)
     for (b = 0; b <= p; b++)
       for (c = 0; c <= p; c++) {
@@ -281,6 +285,45 @@ static void grid_q(int j, const mpq_t x[3], int d, int dd, mpq_t out) {
   mpq_clear(f);
 }
 
+/* C(n, i) t^i (1 - t)^(n - i), or (dd) its derivative */
+static void bern1_q(int n, int i, const mpq_t t, int dd, mpq_t out) {
+  mpq_t a, b, om;
+  mpq_init(a); mpq_init(b); mpq_init(om);
+  mpq_set_ui(om, 1, 1); mpq_sub(om, om, t);
+  if (!dd) { qpow(a, t, i); qpow(b, om, n - i); mpq_mul(out, a, b); }
+  else {
+    mpq_set_ui(out, 0, 1);
+    if (i > 0) { qpow(a, t, i - 1); qpow(b, om, n - i); mpq_mul(a, a, b); mpq_set_ui(b, (unsigned long)i, 1); mpq_mul(a, a, b); mpq_add(out, out, a); }
+    if (i < n) { qpow(a, t, i); qpow(b, om, n - i - 1); mpq_mul(a, a, b); mpq_set_ui(b, (unsigned long)(n - i), 1); mpq_mul(a, a, b); mpq_sub(out, out, a); }
+  }
+  { unsigned long c = 1; int k; for (k = 1; k <= i; k++) c = c * (unsigned long)(n - i + k) / (unsigned long)k;
+    mpq_set_ui(a, c, 1); mpq_mul(out, out, a); }
+  mpq_clear(a); mpq_clear(b); mpq_clear(om);
+}
+
+/* MFEM's H1Pos pyramid function of node j at collapsed x, or (dd) its
+ * derivative column d (d/du, d/dv divided by 1 - w: B^p_k(w) / (1 - w) =
+ * C(p, k) w^k (1 - w)^(p-k-1) for k < p; the apex's function has none) */
+static void pos_q(const hv_elemtype *t, int j, const mpq_t x[3], int d, int dd, mpq_t out) {
+  int al[3], p = t->order, n, k;
+  mpq_t f;
+  hv_type_node_lattice(t, j, al);
+  n = p - al[2];
+  mpq_init(f);
+  if (dd && d < 2 && n == 0) { mpq_set_ui(out, 0, 1); mpq_clear(f); return; }
+  bern1_q(n, al[0], x[0], dd && d == 0, out);
+  bern1_q(n, al[1], x[1], dd && d == 1, f); mpq_mul(out, out, f);
+  if (dd && d < 2) { mpq_set_ui(f, 1, 1);
+    { mpq_t a, om; mpq_init(a); mpq_init(om); mpq_set_ui(om, 1, 1); mpq_sub(om, om, x[2]);
+      qpow(a, x[2], al[2]); mpq_mul(f, f, a); qpow(a, om, p - al[2] - 1); mpq_mul(f, f, a);
+      { unsigned long c = 1; for (k = 1; k <= al[2]; k++) c = c * (unsigned long)(p - al[2] + k) / (unsigned long)k;
+        mpq_set_ui(a, c, 1); mpq_mul(f, f, a); }
+      mpq_clear(a); mpq_clear(om); } }
+  else bern1_q(p, al[2], x[2], dd && d == 2, f);
+  mpq_mul(out, out, f);
+  mpq_clear(f);
+}
+
 /* The interpolant of the nodes (nc coordinates each) in the type's own terms
  * (fam_terms), exactly: nm terms, coefficient of term j for coordinate c at
  * C[j * nc + c].  Free with fit_free. */
@@ -295,6 +338,11 @@ static void fit_q(const hv_elemtype *t, const double *xyz, int nc, fit_t *F) {
     F->C = malloc(sizeof(mpq_t) * (size_t)(nm * nc));
     for (k = 0; k < nm; k++)
       for (c = 0; c < nc; c++) { mpq_init(F->C[k * nc + c]); mpq_set_d(F->C[k * nc + c], xyz[vtk_node(t, k) * nc + c]); }
+    return;
+  }
+  if (t->basis == HV_BERGOT_POS) { /* no fit: C holds the control points */
+    F->C = malloc(sizeof(mpq_t) * (size_t)(nm * nc));
+    for (k = 0; k < nm * nc; k++) { mpq_init(F->C[k]); mpq_set_d(F->C[k], xyz[k]); }
     return;
   }
   if (t->basis == HV_FUENTES) { /* no fit: C holds the 27 grid values */
@@ -347,6 +395,7 @@ static void fit_eval(const hv_elemtype *t, const fit_t *F, const mpq_t x[3], int
   for (j = 0; j < F->nm; j++) {
     if (t->basis == HV_VTK_SERENDIPITY) { poly3 P; vtk_poly(j, d, dd, &P); poly_eval_q(&P, x, tmp); }
     else if (t->basis == HV_FUENTES) grid_q(j, x, d, dd, tmp);
+    else if (t->basis == HV_BERGOT_POS) pos_q(t, j, x, d, dd, tmp);
     else term_q(t, F->e[j], x, d, dd, tmp);
     mpq_mul(tmp, tmp, F->C[j * F->nc + c]);
     mpq_add(out, out, tmp);
@@ -496,9 +545,10 @@ static void test_space_dimensions(void **s) {
   for (i = 0; i < NFAM; i++) assert_int_equal(fam_terms(&FAM[i], e), hv_type_nnodes(&FAM[i]));
   { hv_elemtype t; /* Gmsh numbers and names */
     static const int g[] = {7, 14, 118, 119, 19, 16, 17, 18, 25, 37, 38, 31, 93, HV_TYPE_VTK_PYR13,
-                            HV_TYPE_MFEM_PYR15};
+                            HV_TYPE_MFEM_PYR15, HV_TYPE_MFEM_POS_PYR14, HV_TYPE_MFEM_POS_PYR30};
     static const char *nm[] = {"pyr5", "pyr14", "pyr30", "pyr55", "pyr13", "quad8", "hex20", "prism15",
-                               "tri21", "quad25", "quad36", "tet56", "hex125", "pyr13vtk", "pyr15mfem"};
+                               "tri21", "quad25", "quad36", "tet56", "hex125", "pyr13vtk", "pyr15mfem",
+                               "pyr14pos", "pyr30pos"};
     assert_int_equal((int)(sizeof g / sizeof g[0]), NFAM);
     for (i = 0; i < NFAM; i++) {
       assert_int_equal(hv_type_from_gmsh(g[i], &t), 0);
@@ -541,7 +591,8 @@ static void test_sum_equals_direct(void **s) {
         point_lambda(pl, x, lam);
         double jb = hv__space_eval(ctx, &pl->jsp, N, lam) * scale, jd = direct_j(t, xyz, x);
         assert_close(jb, jd, 1e-9);
-        if (t->shape == HV_PYRAMID && t->basis != HV_VTK_SERENDIPITY && t->basis != HV_FUENTES && x[2] < 0.99) {
+        if (t->shape == HV_PYRAMID && t->basis != HV_VTK_SERENDIPITY && t->basis != HV_FUENTES &&
+            t->basis != HV_BERGOT_POS && x[2] < 0.99) {
           double r[3] = {x[0] * (1 - x[2]), x[1] * (1 - x[2]), x[2]};
           assert_close(pyramid_j_chain(t, xyz, r), jd, 1e-7);
         }
@@ -759,7 +810,7 @@ static void test_invariance(void **s) {
 static void test_mirror(void **s) {
   int g, ntypes = 0, nflip = 0;
   (void)s;
-  for (g = 1; g < HV__NGMSH; g++) { /* Gmsh's types, HV_TYPE_VTK_PYR13, HV_TYPE_MFEM_PYR15 */
+  for (g = 1; g < HV__NGMSH; g++) { /* Gmsh's types and hovalid's own (200-203) */
     hv_elemtype t;
     int perm[128], nn, n, i, k, b;
     if (hv_type_from_gmsh(g, &t)) continue;

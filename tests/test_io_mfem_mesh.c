@@ -88,6 +88,18 @@ static double bern(int shape, int p, const int *al, const double *x) {
   return 0;
 }
 
+/* MFEM's H1Pos pyramid function of lattice point al (HV_BERGOT_POS) at the
+ * reference point x (xi, eta, zeta): B^(p-k)_i(u) B^(p-k)_j(v) B^p_k(w) in the
+ * collapsed coordinates (the apex: 1 for the apex's function) */
+static double pos_pyr(int p, const int *al, const double *x) {
+  double w = x[2], u, v;
+  if (w >= 1) return al[2] == p;
+  u = x[0] / (1 - w); v = x[1] / (1 - w);
+  return binom(p - al[2], al[0]) * hv__ipow(u, al[0]) * hv__ipow(1 - u, p - al[2] - al[0]) *
+         binom(p - al[2], al[1]) * hv__ipow(v, al[1]) * hv__ipow(1 - v, p - al[2] - al[1]) *
+         binom(p, al[2]) * hv__ipow(w, al[2]) * hv__ipow(1 - w, p - al[2]);
+}
+
 static int (*lat)[3];
 
 /* every element's nodes at MFEM's positions; returns the number of elements checked */
@@ -119,7 +131,14 @@ static long check_positions(const hv_mesh *m, const expect_t *x) {
         if (al[0] == lat[k][0] && al[1] == lat[k][1] && al[2] == lat[k][2]) node = i;
       }
       assert_true(node >= 0);
-      if (basis == HV_BEZIER) {
+      if (t.basis == HV_BERGOT_POS) { /* MFEM's H1Pos pyramid: control points */
+        for (i = 0; i < n; i++) {
+          double b;
+          hv_type_node_lattice(&t, i, al);
+          b = pos_pyr(p, al, ref);
+          for (c = 0; c < 3; c++) v[c] += b * m->xyz[3 * cn[i] + c];
+        }
+      } else if (basis == HV_BEZIER) {
         for (i = 0; i < n; i++) {
           double b;
           hv_type_node_lattice(&t, i, al);
@@ -199,6 +218,8 @@ static const struct { const char *name; int certified, invalid, skipped; } CASES
    * MFEM's map, its verdicts against MFEM's determinants), order 3 kept and
    * skipped */
   {"hex-pyr-p2", 7, 0, 0}, {"hex-pyr-p3-u", 1, 0, 6},
+  /* H1Pos pyramids (pyr14pos, pyr30pos): control points, evaluated (pos_pyr) */
+  {"hex-pyr-p2-pos", 7, 0, 0}, {"hex-pyr-p3-pos", 7, 0, 0},
   {"tri-p2-bad", 18, -1, 0}, {"quad-p3-u-bad", 9, -1, 0}, {"tet-p2-bad", 6, -1, 0}, {"hex-p2-bad", 8, -1, 0},
   {"prism-p2-bad", 16, -1, 0},
 };

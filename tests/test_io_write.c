@@ -99,7 +99,7 @@ static void test_msh_every_type(void **s) {
     hv_elemtype t;
     int nn;
     if (hv_type_from_gmsh(g, &t) || hv_gmsh_type_info(g, NULL, &nn, NULL)) continue;
-    if (g == HV_TYPE_VTK_PYR13 || g == HV_TYPE_MFEM_PYR15) continue; /* not Gmsh's: test_straight_fallbacks */
+    if (g >= HV_TYPE_VTK_PYR13) continue; /* hovalid's own, not Gmsh's: test_straight_fallbacks */
     for (bin = 0; bin < 2; bin++) {
       hv_mesh m, r;
       hv_result res;
@@ -150,8 +150,9 @@ static void test_straight_fallbacks(void **s) {
   m.gmsh_type[0] = 7;
   same_element(&m, &r, 5);
   hv_mesh_free(&m); hv_mesh_free(&r);
-  /* MFEM's 15-node pyramid: no VTK cell and no Gmsh element is it, the
-   * straight pyramid of its corners in both */
+  /* MFEM's 15-node pyramid (and its H1Pos ones, 202-203, the same code): no
+   * VTK cell and no Gmsh element is it, the straight pyramid of its corners
+   * in both */
   snprintf(path, sizeof path, "%s/pyr15mfem.vtu", dir);
   one_element(&m, HV_TYPE_MFEM_PYR15, 15, HV_LAGRANGE, 0);
   assert_int_equal(hv_write_vtu(path, &m, &res, NULL, err, sizeof err), 0);

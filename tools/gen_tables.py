@@ -14,7 +14,8 @@ Gmsh's 13-node one, has a row of its own under a number no Gmsh type uses
 (the vtk Python package) at random points.  MFEM's H1_ pyramid of order 2
 (Fuentes et al.; 15 nodes) likewise (MFEM_PYR15), checked against MFEM's own
 CalcShape (PyMFEM) when the mfem package is importable (it is optional: a
-note on stderr says when the check did not run; the output is the same).
+note on stderr says when the check did not run; the output is the same), and
+so are MFEM's H1Pos pyramids of orders 2 and 3 (MFEM_POS).
 
 Usage: python3 tools/gen_tables.py > src/tables_gen.c
 """
@@ -31,7 +32,7 @@ SUPPORTED = {  # gmsh type -> (shape name, order)
     6: ("HV_PRISM", 1), 13: ("HV_PRISM", 2),
     7: ("HV_PYRAMID", 1), 14: ("HV_PYRAMID", 2), 118: ("HV_PYRAMID", 3), 119: ("HV_PYRAMID", 4),
     16: ("HV_QUAD", 2), 17: ("HV_HEX", 2), 18: ("HV_PRISM", 2), 19: ("HV_PYRAMID", 2),
-    200: ("HV_PYRAMID", 2), 201: ("HV_PYRAMID", 2),
+    200: ("HV_PYRAMID", 2), 201: ("HV_PYRAMID", 2), 202: ("HV_PYRAMID", 2), 203: ("HV_PYRAMID", 3),
 }
 # Serendipity types: the complete type of the same shape and order whose
 # control net (space and lattice order) they use.
@@ -151,6 +152,58 @@ def check_mfem_pyr15(nodes, cpl, V, rng):
     for _ in range(50):
         u, v, w = rng.random(), rng.random(), 0.99 * rng.random()
         out.append(((u, v, w), shape((u * (1 - w), v * (1 - w), w))))
+    return out
+
+
+# MFEM's H1Pos pyramids of orders 2 and 3 (H1Pos_PyramidElement; basis
+# HV_BERGOT_POS, serendipity flag 4): the Bernstein basis of Bergot's space, one
+# function per lattice point, Gmsh 14's / 118's nodes in Gmsh's order.  The
+# function of lattice point (i, j, k) (units 1/p of xi, eta, zeta) is, in the
+# collapsed coordinates,
+#     B^(p-k)_i(u) B^(p-k)_j(v) B^p_k(w)
+# (B^n_i the Bernstein polynomials of [0, 1]; measured with MFEM: 3e-16 at
+# random points, checked in check_mfem_pos).  Order 1 is Gmsh's type 7.
+MFEM_POS = {202: 14, 203: 118}
+
+
+def mfem_pos_fun(p, l, x):
+    """MFEM's H1Pos pyramid function of lattice point l at collapsed x (exact)"""
+    i, j, k = l
+    b = lambda n, a, t: comb(n, a) * t ** a * (1 - t) ** (n - a)
+    return b(p - k, i, x[0]) * b(p - k, j, x[1]) * b(p, k, x[2])
+
+
+def check_mfem_pos(t, p, lat, rng):
+    """MFEM's CalcShape against mfem_pos_fun at random points; returns
+    [(x, values)] for main()'s check of the Bernstein form, or None"""
+    try:
+        import mfem.ser as mfem
+    except ImportError:
+        sys.stderr.write("gen_tables.py: PyMFEM (mfem) not importable: MFEM's H1Pos pyramid (type %d) "
+                         "not checked against MFEM this time\n" % t)
+        return None
+    fec = mfem.H1Pos_FECollection(p, 3)
+    fe = fec.FiniteElementForGeometry(mfem.Geometry.PYRAMID)
+    nd = fe.GetDof()
+    assert nd == len(lat)
+    out = []
+    for _ in range(50):
+        u, v, w = rng.random(), rng.random(), 0.99 * rng.random()
+        ip = mfem.IntegrationPoint()
+        ip.Set3(u * (1 - w), v * (1 - w), w)
+        s = mfem.Vector(nd)
+        fe.CalcShape(ip, s)
+        a = list(s.GetDataArray())
+        f = [float(mfem_pos_fun(p, l, [Fraction(u), Fraction(v), Fraction(w)])) for l in lat]
+        # MFEM's dof order is hovalid's node order up to the interior dofs
+        # (GetNodes misplaces them at order 3): match every function by value
+        vals = []
+        for fj in f:
+            d = min(range(nd), key=lambda q: abs(a[q] - fj))
+            assert abs(a[d] - fj) < 1e-13, (t, fj, a[d])
+            vals.append(a[d])
+        assert sorted(vals) == sorted(a)
+        out.append(((u, v, w), vals))
     return out
 
 
@@ -310,6 +363,9 @@ def main():
     xi = MFEM_PYR15_INTERIOR
     infos.append((MFEM_PYR15, "Pyramid 15 (MFEM H1)", 3, 2, 15,
                   info[14][5] + [float(2 * xi[0] - 1 + xi[2]), float(2 * xi[1] - 1 + xi[2]), float(xi[2])]))
+    for t, g in sorted(MFEM_POS.items()):  # MFEM's H1Pos pyramids: Gmsh's lattice nodes
+        assert t not in info
+        infos.append((t, "Pyramid %d (MFEM H1Pos)" % info[g][4], 3, info[g][3], info[g][4], info[g][5]))
     import vtk
     vcell = vtk.vtkQuadraticPyramid()
     pc = vcell.GetParametricCoords()
@@ -353,6 +409,9 @@ def main():
             nodes = [tuple(Fraction(c, p) for c in l) for l in lat[:-1]] + [MFEM_PYR15_INTERIOR]
             V = [mfem_pyr15_row(l, nodes) for l in cpl]
             mfem_pts = check_mfem_pyr15(nodes, cpl, V, rng)
+        elif t in MFEM_POS:
+            V = [[mfem_pos_fun(p, lj, [Fraction(c, p) for c in l]) for lj in lat] for l in cpl]
+            mfem_pts = check_mfem_pos(t, p, lat, rng)
         elif t == VTK_PYR13:
             V = []
             for l in cpl:
@@ -406,7 +465,7 @@ def main():
                 g[1] *= 1 - g[2]
             pts.append(g)
         flat = [c for g in pts for c in (g + [0, 0, 0])[:3]]
-        if t == MFEM_PYR15:  # MFEM's own functions at MFEM's random points
+        if t == MFEM_PYR15 or t in MFEM_POS:  # MFEM's own functions at MFEM's random points
             pts, bf = [], []
             for x, sv in mfem_pts or []:
                 g = [2 * x[0] * (1 - x[2]) - 1 + x[2], 2 * x[1] * (1 - x[2]) - 1 + x[2], x[2]]
@@ -448,7 +507,7 @@ def main():
         if t in sup:
             shape, p, nn, d, ncp, cpn = sup[t]
             w('  {%d, "%s", %d, %d, %d, %s, %d, %d, lat_%d, conv_ptr_%d, conv_col_%d, conv_val_%d, %d, %s},\n'
-              % (t, name, dim, order, nn, shape, 2 if t == VTK_PYR13 else 3 if t == MFEM_PYR15 else int(t in SERENDIPITY), d, t, t, t, t, ncp, cpn))
+              % (t, name, dim, order, nn, shape, 2 if t == VTK_PYR13 else 3 if t == MFEM_PYR15 else 4 if t in MFEM_POS else int(t in SERENDIPITY), d, t, t, t, t, ncp, cpn))
         else:
             w('  {%d, "%s", %d, %d, %d, 0, 0, 0, 0, 0, 0, 0, 0, 0},\n' % (t, name, dim, order, nn))
     w("};\nconst int hv__gmsh_ntypes = %d;\n" % len(infos))

@@ -4,24 +4,27 @@ for the CLI tests (tests/data/mfem/), and the check of hovalid's verdicts on
 them against MFEM's own det J.
 
 Written:
-  * pyr-tet-{h1pos-p2,h1pos-p3,h1-p2}.mesh: one pyramid and one tetrahedron on
+  * pyr-tet-{h1pos-p1,h1pos-p2,h1pos-p3,h1-p2}.mesh: one pyramid and one tetrahedron on
     its face (1, 2, 4), nodes of MFEM's H1Pos_ (Bernstein) or H1_ collection of
     that order (MFEM's interpolation of the straight mesh).  The H1Pos pyramid
     has Bergot's dof count (14, 30: the lattice points), the H1 one
     p^3 + 3p + 1 (15 at p = 2).
-  * pyr-h1-p2{,-bad}.mesh: two unit cubes, each cut into six pyramids with the
-    apex at the cube's centre (bases rotated at random, so that every vertex of
-    a base is the first one somewhere), H1_3D_P2 nodes warped by a smooth map;
-    the -bad mesh also has every node (the interior dofs too) moved by random
-    noise, so that some pyramids tangle.
+  * pyr-{h1-p2,h1pos-p2,h1pos-p3}{,-bad}.mesh: two unit cubes, each cut into
+    six pyramids with the apex at the cube's centre (bases rotated at random,
+    so that every vertex of a base is the first one somewhere; the cubes'
+    common face is a base in both, seen in two orientations), nodes (H1_3D_P2)
+    or control points (H1Pos_3D_P2, _P3) warped by a smooth map; the -bad mesh
+    also has every dof (the interior ones too) moved by random noise, so that
+    some pyramids tangle.
   * pyr_expected.txt: per mesh, the valid and invalid counts by MFEM's det J
     (ElementTransformation::Jacobian sampled on the 17^3 grid of the collapsed
     cube, w < 1; the mesh is drawn again until no element's least sample is
-    within 3% of its largest |det J| of 0).
-MFEM's H1 pyramids of order 2 are hovalid's pyr15mfem (HV_TYPE_MFEM_PYR15);
-the other orders and the H1Pos pyramids are read and skipped.
+    within 2% of its largest |det J| of 0).
+MFEM's H1 pyramids of order 2 are hovalid's pyr15mfem (HV_TYPE_MFEM_PYR15),
+its H1Pos pyramids of order 2 and 3 pyr14pos and pyr30pos (order 1: pyr5);
+the other orders are read and skipped.
 
---check HOVALID: hovalid's verdicts on the pyr-h1-p2 meshes against MFEM's
+--check HOVALID: hovalid's verdicts on the pyr-{h1,h1pos}-p* meshes against MFEM's
 sampled det J (the same verdict for every element; a valid element's proved
 lower bound below every sample; MFEM's det J <= 0 at every invalid element's
 witness (u, v, w), taken as xi = u (1 - w), eta = v (1 - w), zeta = w), with
@@ -94,7 +97,7 @@ def warp(x, y, z):
             z + 0.07 * math.cos(0.8 * x + 1.5 * y) * z)
 
 
-def make_cubes(path, seed, noise):
+def make_cubes(path, seed, noise, fecname):
     rnd = random.Random(seed)
     verts, elems = cube_pyramids(rnd)
     m = mfem.Mesh(3, len(verts), len(elems), 0, 3)
@@ -104,7 +107,7 @@ def make_cubes(path, seed, noise):
         m.AddPyramid(*e, i % 3 + 1)
     m.FinalizeTopology()
     m.Finalize(True, True)
-    fec = mfem.H1_FECollection(2, 3)
+    fec = mfem.FiniteElementCollection.New(fecname)
     fes = mfem.FiniteElementSpace(m, fec, 3, mfem.Ordering.byVDIM)
     m.SetNodalFESpace(fes)
     nodes = m.GetNodes()
@@ -141,18 +144,26 @@ def det_at(T, u, v, w):
     return T.Jacobian().Det()
 
 
+# name, noise, collection (hovalid's type: TYPE)
+CASES = [("pyr-h1-p2", 0.0, "H1_3D_P2"), ("pyr-h1-p2-bad", 0.06, "H1_3D_P2"),
+         ("pyr-h1pos-p2", 0.0, "H1Pos_3D_P2"), ("pyr-h1pos-p2-bad", 0.2, "H1Pos_3D_P2"),
+         ("pyr-h1pos-p3", 0.0, "H1Pos_3D_P3"), ("pyr-h1pos-p3-bad", 0.14, "H1Pos_3D_P3")]
+TYPE = {"H1_3D_P2": "pyr15mfem", "H1Pos_3D_P2": "pyr14pos", "H1Pos_3D_P3": "pyr30pos"}
+
+
 def write_all():
+    make("h1pos", 1, "%s/pyr-tet-h1pos-p1.mesh" % OUT)
     make("h1pos", 2, "%s/pyr-tet-h1pos-p2.mesh" % OUT)
     make("h1pos", 3, "%s/pyr-tet-h1pos-p3.mesh" % OUT)
     make("h1", 2, "%s/pyr-tet-h1-p2.mesh" % OUT)
     lines = []
-    for name, noise in (("pyr-h1-p2", 0.0), ("pyr-h1-p2-bad", 0.06)):
+    for name, noise, fecname in CASES:
         path = "%s/%s.mesh" % (OUT, name)
         for seed in range(1, 200):
-            make_cubes(path, seed, noise)
+            make_cubes(path, seed, noise, fecname)
             # no element near 0 (sampling decides them), and the bad one has
             # both verdicts: screened on the 7^3 grid, then the full one
-            ok = lambda s: all(abs(lo) > 0.03 * big for lo, big in s) and (
+            ok = lambda s: all(abs(lo) > 0.02 * big for lo, big in s) and (
                 all(lo > 0 for lo, _ in s) if noise == 0 else 3 <= sum(1 for lo, _ in s if lo > 0) <= len(s) - 3)
             if ok(sampled(path, 6)[1]) and ok(sampled(path)[1]):
                 s = sampled(path)[1]
@@ -170,7 +181,7 @@ def write_all():
 
 def check(hv):
     bad = 0
-    for name in ("pyr-h1-p2", "pyr-h1-p2-bad"):
+    for name, _, fecname in CASES:
         path = "%s/%s.mesh" % (OUT, name)
         m, s = sampled(path)
         rows0 = None
@@ -187,7 +198,7 @@ def check(hv):
                 bad += 1
             for e, (r, (lo, big)) in enumerate(zip(rows, s)):
                 want = "valid" if lo > 0 else "invalid"
-                if int(r[0]) != e or r[1] != "pyr15mfem" or r[2] != want:
+                if int(r[0]) != e or r[1] != TYPE[fecname] or r[2] != want:
                     print("%s element %s: hovalid %s %s, MFEM's sampled det J %g" % (name, r[0], r[1], r[2], lo))
                     bad += 1
                 if r[2] == "valid" and not float(r[3]) <= lo * (1 + 1e-12):

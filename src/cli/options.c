@@ -34,7 +34,7 @@ static const char *usage =
   "Triangles, tets and quads of order 1-5, hexes of order 1-4, prisms of order 1-2,\n"
   "pyramids of order 1-4, serendipity quad8, hex20, prism15, pyr13 (Gmsh's, Exodus's),\n"
   "pyr13vtk (VTK_QUADRATIC_PYRAMID, another element on the same nodes), pyr15mfem (MFEM's\n"
-  "order-2 H1 pyramid); MFEM's Gauss-Lobatto\n"
+  "order-2 H1 pyramid), pyr14pos and pyr30pos (MFEM's H1Pos pyramids); MFEM's Gauss-Lobatto\n"
   "nodes of order 3-4 (in floating point only, with proved bounds); 2D elements off a\n"
   "z = const plane are certified as surfaces (n . n0 > 0).  Elements of lower dimension\n"
   "than the mesh (boundary faces), unsupported types and nodes hovalid has no conversion\n"

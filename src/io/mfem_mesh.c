@@ -23,7 +23,9 @@
  * holds one node per dof, elements in Gmsh node order.
  *
  * Node positions: H1Pos and L2_T2 (Positive) are Bernstein control points
- * (HV_BEZIER); equispaced bases (H1@U, L2_T4, the legacy collections) and the
+ * (HV_BEZIER; H1Pos pyramids: Gmsh's type 7 at order 1, where Bernstein is
+ * Lagrange, HV_TYPE_MFEM_POS_PYR14 / _PYR30 at orders 2-3, basis HV_LAGRANGE
+ * in the mesh); equispaced bases (H1@U, L2_T4, the legacy collections) and the
  * Gauss-Lobatto (H1_, L2_T1) and closed Gauss-Legendre (H1@c, L2_T7) bases of
  * order <= 2 (whose points are the equispaced ones) are Lagrange nodes,
  * certified exactly as written.  Gauss-Lobatto bases (H1_, L2_T1) of order
@@ -328,9 +330,13 @@ static int geo_build(geo_t *G, int g, int p, int bern) {
     else G->nint = n - gnv[g] - ne * (p - 1) - tri * (p - 1) * (p - 2) / 2 - quad * (p - 1) * (p - 1);
   }
   /* H1Pos pyramids: the dofs of the lattice (14, 30 for p = 2, 3), the
-   * Bernstein basis of Bergot's space (Gmsh's pyramids' space), which
-   * hovalid has no conversion of: kept and skipped */
-  if (g == 7 && p > 1) G->gmsh = -(700 + p);
+   * Bernstein basis of Bergot's space (Gmsh's pyramids' space): hovalid's
+   * HV_TYPE_MFEM_POS_PYR14 / _PYR30 at orders 2 and 3 (Gmsh 14's / 118's node
+   * order, as built above), kept and skipped above that.  Order 1 is Gmsh's
+   * type 7 (its Bernstein basis is the Lagrange one) */
+  if (g == 7 && p > 1)
+    G->gmsh = p == 2 && G->gmsh == 14 ? HV_TYPE_MFEM_POS_PYR14 : p == 3 && G->gmsh == 118 ? HV_TYPE_MFEM_POS_PYR30
+                                                                                           : -(700 + p);
   G->used = 1;
   return 0;
 }
@@ -854,7 +860,10 @@ int hv__read_mfem_mesh_buf(const char *path, char *buf, size_t len, hv_mesh *m, 
       m->basis = malloc(sizeof(int) * (T.ne + 1));
       if (!m->basis) { nomem(r); goto fail; }
       for (e = 0; e < T.ne; e++)
-        m->basis[e] = fec.pos == POS_BERN ? HV_BEZIER
+        /* (H1Pos pyramids: order 1 is the Lagrange pyramid, orders 2-3 types of
+         * their own, whose number says what the nodes are) */
+        m->basis[e] = fec.pos == POS_BERN && T.geom[e] == 7 ? HV_LAGRANGE
+                      : fec.pos == POS_BERN ? HV_BEZIER
                       : fec.pos == POS_GL && hv__gl_find(m->gmsh_type[e]) ? HV_GAUSS_LOBATTO : HV_NODES_OTHER;
     }
   }

@@ -372,10 +372,9 @@ static void add_elem(rd_t *r, build_t *b, int type, long long tag, int nn) {
 /* a Gmsh element type this reader knows (*nn: its node count), as read_elements
  * checks it; the parallel path makes the same check */
 static int known_type(long long type, int *nn) {
-  /* (HV_TYPE_VTK_PYR13 and HV_TYPE_MFEM_PYR15 are hovalid's numbers for a VTK
-   * cell and an MFEM element, not Gmsh's) */
-  return type == (int)type && type != HV_TYPE_VTK_PYR13 && type != HV_TYPE_MFEM_PYR15 &&
-         !hv_gmsh_type_info((int)type, NULL, nn, NULL);
+  /* (HV_TYPE_VTK_PYR13 and above are hovalid's numbers for VTK's and MFEM's
+   * elements, not Gmsh's) */
+  return type == (int)type && type < HV_TYPE_VTK_PYR13 && !hv_gmsh_type_info((int)type, NULL, nn, NULL);
 }
 
 /* the parametric coordinates of a 4.0 node in a block of that flag and entity

@@ -13,7 +13,7 @@
 /* the Gmsh type and node count element e is written as: its own, except for
  * nodes Gmsh would read as something else (Bezier control points, rational or
  * not; nodes not at the equispaced points; VTK's 13-node pyramid and MFEM's
- * 15-node one, which are not Gmsh's): the straight element of its corners.  0: none (a type Gmsh does not
+ * pyramids, which are not Gmsh's): the straight element of its corners.  0: none (a type Gmsh does not
  * have). */
 static int msh_type(const hv_mesh *m, size_t e, int *np) {
   int g = m->gmsh_type[e], nn = (int)(m->conn_ptr[e + 1] - m->conn_ptr[e]), lin, nc;
