@@ -18,6 +18,8 @@ note on stderr says when the check did not run; the output is the same), and
 so are MFEM's H1Pos pyramids of orders 2 and 3 (MFEM_POS).
 
 Usage: python3 tools/gen_tables.py > src/tables_gen.c
+(with PyMFEM's site-packages on PYTHONPATH for the MFEM checks, e.g.
+PYTHONPATH=/path/to/venv/lib/python3.11/site-packages: the same output)
 """
 import sys
 from fractions import Fraction
