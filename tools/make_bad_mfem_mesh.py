@@ -127,6 +127,10 @@ CASES = [
      "26: the space H1_3D_P32 on this mesh has 35937 degrees of freedom x VDim 3, more values than the"),
     ("mm-repeated-vertex.mesh", mesh(elements="2\n1 2 0 1 1\n1 2 0 2 3\n", nodes=fes()),
      "12: element 0 names vertex 1 twice (no H1 space of order 2 exists on it)"),
+    # MFEM's legacy Quadratic collection has no pyramid element: MFEM itself refuses the mesh
+    ("mm-quadratic-pyramid.mesh", mesh(dim=3, elements="1\n1 7 0 1 2 3 4\n", boundary="0\n", vertices="5\n",
+                                       nodes=fes("Quadratic", 3, 1, "0 0 0\n" * 15)),
+     "22: FiniteElementCollection Quadratic has no pyramid element (MFEM refuses such a mesh)"),
     ("mm-empty.mesh", "MFEM mesh v1.0\n", "2: unexpected end of file: expected 'dimension'"),
     ("mm-truncated.mesh", mesh()[:60], "11: 2 elements claimed, but the 4 bytes left in the file cannot hold them"),
 ]

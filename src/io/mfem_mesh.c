@@ -385,6 +385,8 @@ enum { POS_EQUI = 0, POS_BERN = 1, POS_OTHER = 2, POS_GL = 3 };
 typedef struct {
   int fam, order, dim, pos;
   int cubic; /* legacy "Cubic": its hexahedron's interior order */
+  int legacy; /* "Linear", "Quadratic", "Cubic" */
+  long line;  /* of the FiniteElementCollection */
 } fec_t;
 
 /* "H1_2D_P2", "H1@U_3D_P3", "H1Pos_3D_P2", "L2_T1_2D_P3", "L2_3D_P1", "Linear", ... */
@@ -400,6 +402,7 @@ static int parse_fec(lx_t *r, const char *t, size_t n, int dim, fec_t *f) {
     f->fam = FAM_H1; f->dim = dim; f->pos = POS_EQUI;
     f->order = s[0] == 'L' ? 1 : s[0] == 'Q' ? 2 : 3;
     f->cubic = s[0] == 'C';
+    f->legacy = 1; f->line = line;
     return 0;
   }
   if (sscanf(s, "H1_%dD_P%d%n", &d, &p, &k) == 2 && !s[k]) { f->fam = FAM_H1; b = 1; }
@@ -414,7 +417,7 @@ static int parse_fec(lx_t *r, const char *t, size_t n, int dim, fec_t *f) {
                  "L2_T0..5,7_, Linear, Quadratic, Cubic)", s);
   if (d != dim) return lfail(r, line, "FiniteElementCollection '%s' is %dD, the mesh %dD", s, d, dim);
   if (p < 1 || p > MAXP) return ufail(r, line, "FiniteElementCollection '%s': order %d (hovalid reads 1..%d)", s, p, MAXP);
-  f->dim = d; f->order = p;
+  f->dim = d; f->order = p; f->line = line;
   /* BasisType: 0 GaussLegendre, 1 GaussLobatto, 2 Positive, 3 OpenUniform,
    * 4 ClosedUniform, 5 OpenHalfUniform, 7 ClosedGL.  GL and closed GL have
    * the equispaced points up to order 2; open bases never do */
@@ -650,6 +653,13 @@ int hv__read_mfem_mesh_buf(const char *path, char *buf, size_t len, hv_mesh *m, 
     for (e = 0; e < T.ne; e++) {
       g = T.geom[e];
       if (!G[g].used && (rc = geo_build(&G[g], g, p, curved && fec.pos == POS_BERN))) { if (rc == HV_ENOMEM) nomem(r); else lfail(r, 0, "internal error"); goto fail; }
+    }
+    /* MFEM's legacy Quadratic and Cubic collections have no pyramid (MFEM:
+     * "unknown geometry type"): no element to read the nodes as */
+    if (curved && fec.legacy && p > 1 && G[7].used) {
+      lfail(r, fec.line, "FiniteElementCollection %s has no pyramid element (MFEM refuses such a mesh); H1_3D_P%d "
+            "or H1Pos_3D_P%d has", p == 2 ? "Quadratic" : "Cubic", p, p);
+      goto fail;
     }
   }
 
