@@ -5,7 +5,8 @@ library's error bounds assume no fused or reassociated arithmetic and refuses a
 fast-math build), OpenMP, and the system's GMP (Debian libgmp-dev; a build
 without it is refused, since undecided results would replace exact ones).
 CGNS, Exodus II and zlib follow the Makefile: used when their Debian headers
-exist (HOVALID_CGNS=0 / HOVALID_EXODUS=0 / HOVALID_ZLIB=0 turn them off)."""
+exist (CGNS with HDF5's, found by pkg-config; HOVALID_CGNS=0 / HOVALID_EXODUS=0 /
+HOVALID_ZLIB=0 turn them off)."""
 import glob
 import os
 import shutil
@@ -43,9 +44,31 @@ if not has_header("gmp.h"):
     raise SystemExit("hovalid: gmp.h not found: install GMP (Debian: apt-get install libgmp-dev)")
 MACROS = [("HV_HAVE_GMP", None)]
 LIBS = ["gmp", "m"]
-if env_on("HOVALID_CGNS", has_header("cgnslib.h")):
+INCDIRS, LIBDIRS = [], []
+
+
+def hdf5():
+    """HDF5's include and library directories and library (src/io/cgns.c checks
+    an HDF5 file's tree itself): pkg-config's, else Debian's serial HDF5"""
+    import subprocess
+    try:
+        c = subprocess.run(["pkg-config", "--cflags", "--libs", "hdf5"], capture_output=True, text=True, check=True)
+        w = c.stdout.split()
+        return ([x[2:] for x in w if x.startswith("-I")], [x[2:] for x in w if x.startswith("-L")],
+                [x[2:] for x in w if x.startswith("-l")] or ["hdf5"])
+    except (OSError, subprocess.CalledProcessError):
+        if os.path.isfile("/usr/include/hdf5/serial/hdf5.h"):
+            return ["/usr/include/hdf5/serial"], [], ["hdf5_serial"]
+        return None
+
+
+H5 = hdf5() if env_on("HOVALID_CGNS", has_header("cgnslib.h")) else None
+if H5 and (has_header("hdf5.h") or any(os.path.isfile(os.path.join(d, "hdf5.h")) for d in H5[0])):
     MACROS.append(("HV_HAVE_CGNS", None))
     LIBS.append("cgns")
+    INCDIRS += H5[0]
+    LIBDIRS += H5[1]
+    LIBS += H5[2]
 if env_on("HOVALID_ZLIB", has_header("zlib.h")):
     MACROS.append(("HV_HAVE_ZLIB", None))  # compressed .vtu (src/io/vtk.c)
     LIBS.append("z")
@@ -60,7 +83,7 @@ class BuildExt(build_ext):
     def build_extensions(self):
         cc = self.compiler
         tmp = os.path.join(self.build_temp, "hvlib")
-        incs = [os.path.join(ROOT, "include"), os.path.join(ROOT, "src")]
+        incs = [os.path.join(ROOT, "include"), os.path.join(ROOT, "src")] + INCDIRS
         lib_objs = cc.compile(LIBSRC, output_dir=tmp, macros=MACROS, include_dirs=incs, extra_postargs=FLAGS)
         for ext in self.extensions:
             ext.extra_objects = lib_objs
@@ -73,7 +96,7 @@ class BuildExt(build_ext):
         os.makedirs(bindir, exist_ok=True)
         exe = os.path.join(self.build_temp, "hovalid-cli")
         cc.link_executable(cli_objs + lib_objs, "hovalid-cli", output_dir=self.build_temp,
-                           libraries=LIBS, extra_postargs=LINKFLAGS)
+                           libraries=LIBS, library_dirs=LIBDIRS, extra_postargs=LINKFLAGS)
         shutil.copy2(exe, os.path.join(bindir, "hovalid"))
 
 
@@ -81,6 +104,7 @@ setup(
     # depends: the extension is rebuilt when any library source or header changed
     ext_modules=[Extension("hovalid._core", sources=["hovalid/_core.c"], depends=LIBSRC + CLISRC + HEADERS,
                            include_dirs=[os.path.join(ROOT, "include")], define_macros=MACROS,
-                           libraries=LIBS, extra_compile_args=FLAGS, extra_link_args=LINKFLAGS)],
+                           libraries=LIBS, library_dirs=LIBDIRS, extra_compile_args=FLAGS,
+                           extra_link_args=LINKFLAGS)],
     cmdclass={"build_ext": BuildExt},
 )
