@@ -463,27 +463,21 @@ static int adf_scan(rd *r, const char *buf, size_t len) {
       return fail(r, HV_EFORMAT, "the ADF node '%s' (byte %zu) claims %lld children, a file of %zu bytes holds "
                   "at most %llu", nm, i, ns > ne ? ns : ne, len, maxkids);
     if (nd <= 0 || nd > 12) continue;
-    size_t sz = adf_type_size(p + 96), tot = sz;
-    int hex = 1, k;
+    size_t tot = adf_type_size(p + 96);
+    unsigned long long d[12];
+    int hex = 1, k, zero = 0;
     for (k = 0; k < 96 && hex; k++) hex = adf_hex(p + 130 + k, 1) >= 0;
     for (k = 0; k < nd; k++) {
-      unsigned long long d = 0;
-      if (hex) d = (unsigned long long)adf_hex(p + 130 + 8 * k, 8);
-      else for (int b = 0; b < 8; b++) d |= (unsigned long long)(unsigned char)p[130 + 8 * k + b] << (8 * (big ? 7 - b : b));
-      if (!d) { tot = 0; break; }
-      if (d > SIZE_MAX || hv__mul_ovf(tot, (size_t)d, &tot)) { tot = SIZE_MAX; }
-      if (tot > len) {
-        for (k++; k < nd; k++) { /* a later zero dimension makes the data empty */
-          unsigned long long e = 0;
-          if (hex) e = (unsigned long long)adf_hex(p + 130 + 8 * k, 8);
-          else for (int b = 0; b < 8; b++) e |= (unsigned long long)(unsigned char)p[130 + 8 * k + b] << (8 * (big ? 7 - b : b));
-          if (!e) break;
-        }
-        if (k < nd) { tot = 0; break; }
-        return fail(r, HV_EFORMAT, "the ADF node '%s' (byte %zu) claims more data than a file of %zu bytes holds",
-                    nm, i, len);
-      }
+      d[k] = 0;
+      if (hex) d[k] = (unsigned long long)adf_hex(p + 130 + 8 * k, 8);
+      else for (int b = 0; b < 8; b++) d[k] |= (unsigned long long)(unsigned char)p[130 + 8 * k + b] << (8 * (big ? 7 - b : b));
+      zero |= !d[k];
     }
+    if (zero) continue; /* a zero dimension: no data */
+    for (k = 0; k < nd && tot <= len; k++)
+      if (d[k] > SIZE_MAX || hv__mul_ovf(tot, (size_t)d[k], &tot)) tot = SIZE_MAX;
+    if (tot > len)
+      return fail(r, HV_EFORMAT, "the ADF node '%s' (byte %zu) claims more data than a file of %zu bytes holds", nm, i, len);
   }
   return 0;
 }
@@ -492,40 +486,39 @@ static int adf_scan(rd *r, const char *buf, size_t len) {
 static int adf_walk(rd *r, int cg, double id, int depth, size_t *count, char *path, size_t pl) {
   int ll = 0, fl = 0, nl = 0, n = 0, got = 0, e = 0;
   char nm[CGIO_MAX_NAME_LENGTH + 1];
+  const char *at = pl ? path : "/";
+  double *ids = NULL;
   if (++*count > r->flen / 246 + 1)
-    return fail(r, HV_EFORMAT, "the ADF tree has more nodes than its file holds headers (a node with two parents?) at %s",
-                pl ? path : "/");
+    return fail(r, HV_EFORMAT, "the ADF tree has more nodes than its file holds headers (a node with two parents?) at %s", at);
   if (depth > CGNS_MAXDEPTH) return fail(r, HV_EFORMAT, "CGNS nodes nested deeper than %d levels at %s (a cycle?)",
-                                         CGNS_MAXDEPTH, path);
-  if (cgio_is_link(cg, id, &ll)) return fail(r, HV_EFORMAT, "not a readable CGNS file (truncated or damaged?) at %s",
-                                             pl ? path : "/");
+                                         CGNS_MAXDEPTH, at);
+  if (cgio_is_link(cg, id, &ll)) goto damaged;
   if (ll > 0) {
     char file[CGIO_MAX_FILE_LENGTH + 1], name[CGIO_MAX_LINK_LENGTH + 1];
     if (cgio_link_size(cg, id, &fl, &nl) || fl < 0 || nl < 0 || fl > CGIO_MAX_FILE_LENGTH || nl > CGIO_MAX_LINK_LENGTH)
-      return fail(r, HV_EFORMAT, "the link at %s is damaged", path);
+      return fail(r, HV_EFORMAT, "the link at %s is damaged", at);
     if (fl == 0) return 0; /* a link inside the file: the library follows it (at most CGIO_MAX_LINK_DEPTH) */
-    if (cgio_get_link(cg, id, file, name)) return fail(r, HV_EFORMAT, "the link at %s is damaged", path);
+    if (cgio_get_link(cg, id, file, name)) return fail(r, HV_EFORMAT, "the link at %s is damaged", at);
     file[fl] = 0; name[nl] = 0;
     return fail(r, HV_EFORMAT, "the CGNS node %s is a link to another file (%s, node %s): hovalid does not follow "
-                "links into other files; give it the file that holds the mesh", path, file, name);
+                "links into other files; give it the file that holds the mesh", at, file, name);
   }
-  if (cgio_number_children(cg, id, &n) || n < 0)
-    return fail(r, HV_EFORMAT, "not a readable CGNS file (truncated or damaged?) at %s", pl ? path : "/");
+  if (cgio_number_children(cg, id, &n) || n < 0) goto damaged;
   if (!n) return 0;
-  double *ids = malloc(sizeof(double) * (size_t)n); /* n <= len / 44: adf_scan */
-  if (!ids) return HV_ENOMEM;
-  if (cgio_children_ids(cg, id, 1, n, &got, ids) || got != n) e = fail(r, HV_EFORMAT, "not a readable CGNS file "
-                                                                      "(truncated or damaged?) at %s", pl ? path : "/");
+  if (!(ids = malloc(sizeof(double) * (size_t)n))) return HV_ENOMEM; /* n <= len / 44: adf_scan */
+  if (cgio_children_ids(cg, id, 1, n, &got, ids) || got != n) goto damaged;
   for (int k = 0; k < got && !e; k++) {
-    if (cgio_get_name(cg, ids[k], nm)) { e = fail(r, HV_EFORMAT, "not a readable CGNS file (truncated or damaged?) at %s",
-                                                  pl ? path : "/"); break; }
+    if (cgio_get_name(cg, ids[k], nm)) goto damaged;
     nm[CGIO_MAX_NAME_LENGTH] = 0;
-    int w = snprintf(path + pl, 4096 - pl, "/%s", nm);
+    int w = snprintf(path + pl, 4096 - pl, "/%s", nm); /* depth <= 64: at most 64 x 33 bytes */
     e = adf_walk(r, cg, ids[k], depth + 1, count, path, pl + (size_t)w);
     path[pl] = 0;
   }
   free(ids);
   return e;
+damaged:
+  free(ids);
+  return fail(r, HV_EFORMAT, "not a readable CGNS file (truncated or damaged?) at %s", at);
 }
 
 typedef struct { rd *r; int e; hid_t fid; } h5ck;
