@@ -17,11 +17,15 @@
 #define HV__MAXDEG 16
 #define HV__MAXF 3   /* factors of a space: hex = 3 segments */
 /* Functions of the 4-lane path (lane l of entry j at A[4 j + l]) are also
- * built for AVX2 and chosen at load time (GCC, x86-64): the same operations,
- * 4 lanes per instruction; no FMA (not enabled, and -ffp-contract=off), so
- * the same doubles. */
+ * built for AVX2 and for x86-64-v4 (AVX-512: the same 4-lane vectors, but 32
+ * registers instead of 16, so the P2 tet kernel keeps its values in registers
+ * instead of spilling a third of them: 1.04-1.10x on the benchmark meshes)
+ * and chosen at load time (GCC, x86-64): the same operations, 4 lanes per
+ * instruction; no FMA (-ffp-contract=off: the compiler never fuses, whatever
+ * the ISA; `make test` checks that the library holds no FMA instruction), so
+ * the same doubles in every clone. */
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(HV_NO_CLONES)
-#define HV__WIDE __attribute__((target_clones("avx2", "default")))
+#define HV__WIDE __attribute__((target_clones("arch=x86-64-v4", "avx2", "default")))
 #else
 #define HV__WIDE
 #endif

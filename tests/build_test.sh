@@ -23,5 +23,14 @@ for f in "$T/libhovalid.so" "$T/hovalid"; do
   if [ -f "$f" ] && ! nm "$f" 2>/dev/null | grep -q set_fast_math; then pass=$((pass + 1))
   else failn=$((failn + 1)); echo "FAIL: $f carries crtfastmath (flush-to-zero at start-up) or was not built"; fi
 done
+# no fused multiply-add anywhere in the library, even in its AVX-512 clones
+# (x86-64-v4 has FMA) and with the user's -ffp-contract=fast: every bound
+# assumes each product and sum is rounded on its own
+if command -v objdump > /dev/null 2>&1 && [ -f "$T/libhovalid.so" ]; then
+  nf=$(objdump -d --no-show-raw-insn "$T/libhovalid.so" | grep -c -E '[[:space:]]vf(n)?m(add|sub)')
+  nc=$(objdump -d --no-show-raw-insn "$T/libhovalid.so" | grep -c -E '(arch_x86_64_v4|avx2)>:')
+  if [ "$nf" = 0 ] && [ "$nc" -gt 0 ]; then pass=$((pass + 1))
+  else failn=$((failn + 1)); echo "FAIL: $nf FMA instructions in libhovalid.so (clones found: $nc)"; fi
+else echo "note: no objdump (binutils): the FMA check is skipped"; fi
 echo "build: $pass passed, $failn failed"
 [ "$failn" = 0 ]
