@@ -19,7 +19,7 @@ OPT     ?= -O2
 CFLAGS  ?= $(OPT) -g
 HVC     = -std=c11 -Wall -Wextra -ffp-contract=off -fno-fast-math -Iinclude -Isrc
 HVL     =
-LDLIBS  = -lm
+LDLIBS  = -lm -pthread # -pthread: a context's plans are built on first use under a mutex (src/elements.c)
 B       = build
 ifeq ($(GMP),1)
   HVC += -DHV_HAVE_GMP
@@ -38,7 +38,7 @@ ifeq ($(ZLIB),1)
 endif
 ifeq ($(EXODUS),1)
   HVC += -DHV_HAVE_EXODUS
-  LDLIBS += -ldl -pthread # libexoIIv2c is loaded when needed (src/io/exodus.c)
+  LDLIBS += -ldl # libexoIIv2c is loaded when needed (src/io/exodus.c)
 endif
 ifeq ($(OPENMP),1)
   HVC += -fopenmp

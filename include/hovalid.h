@@ -12,7 +12,8 @@
  *   range, an option outside its range give HV_EINVAL, never a crash.
  * - All buffers are owned by the caller unless a function says otherwise; every
  *   object allocated by hovalid has exactly one free function.
- * - An hv_context is read-only after hv_context_new(): share it between threads.
+ * - An hv_context can be shared between threads: its tables are built on first
+ *   use under a lock and read-only afterwards.
  *   An hv_workspace is scratch memory for one thread at a time.
  * - Reference elements: unit simplex (vertices 0, e_1, ..., e_n) for triangles
  *   and tetrahedra, [0,1]^n for quadrilaterals and hexahedra, unit triangle x
@@ -214,8 +215,9 @@ typedef struct {
 typedef struct hv_context hv_context;
 typedef struct hv_workspace hv_workspace;
 
-/* [out] ctx: tables for every supported type, read-only afterwards (thread-safe).
- * Free with hv_context_free().  Returns 0, HV_EINVAL (ctx NULL) or HV_ENOMEM. */
+/* [out] ctx: the tables of the supported types, each built on its first use
+ * (thread-safe; hv_context_prepare() builds a mesh's now).  Free with
+ * hv_context_free().  Returns 0, HV_EINVAL (ctx NULL) or HV_ENOMEM. */
 int hv_context_new(hv_context **ctx);
 void hv_context_free(hv_context *ctx);
 /* 1 when this build has exact (GMP) arithmetic. */
@@ -638,6 +640,16 @@ int hv_certify_mesh(const hv_context *ctx, const hv_mesh *mesh, const hv_options
  * Returns 0, HV_EINVAL (range outside the mesh) or a negative HV_E... code. */
 int hv_certify_mesh_range(const hv_context *ctx, const hv_mesh *mesh, const hv_options *opt,
                           int nthreads, size_t first, size_t count, hv_result *res);
+
+/* Build now the tables of the element types that hv_certify_mesh() would
+ * certify in this mesh.  A context builds each type's tables on first use
+ * (inside the first certification of that type: 0.1 ms for a P2 tet, a few
+ * ms for the largest types; thread-safe either way); call this to have that
+ * done before a timed or latency-bound certification, or to see an allocation
+ * failure before it.  The command-line tool does, before its timer starts.
+ * [in]  ctx, mesh
+ * Returns 0, HV_EINVAL (ctx or mesh NULL) or HV_ENOMEM. */
+int hv_context_prepare(const hv_context *ctx, const hv_mesh *mesh);
 
 #ifdef __cplusplus
 }

@@ -43,7 +43,7 @@ def env_on(var, default):
 if not has_header("gmp.h"):
     raise SystemExit("hovalid: gmp.h not found: install GMP (Debian: apt-get install libgmp-dev)")
 MACROS = [("HV_HAVE_GMP", None)]
-LIBS = ["gmp", "m"]
+LIBS = ["gmp", "m", "pthread"]  # pthread: plans built on first use under a mutex (src/elements.c)
 INCDIRS, LIBDIRS = [], []
 
 
@@ -74,7 +74,7 @@ if env_on("HOVALID_ZLIB", has_header("zlib.h")):
     LIBS.append("z")
 if env_on("HOVALID_EXODUS", has_header("exodusII.h")):
     MACROS.append(("HV_HAVE_EXODUS", None))
-    LIBS += ["dl", "pthread"]  # libexoIIv2c is loaded when needed (src/io/exodus.c)
+    LIBS += ["dl"]  # libexoIIv2c is loaded when needed (src/io/exodus.c)
 
 
 class BuildExt(build_ext):

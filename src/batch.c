@@ -177,21 +177,45 @@ static int certify4(hv_workspace *ws, const hv__plan *pl, const hv_mesh *m, long
   return 0;
 }
 
+/* plan_of[g]: the plan of each Gmsh type g of elements first .. first +
+ * count - 1 (built now when it was not: only the types present), NULL for the
+ * skipped ones.  Returns 0 or the error of a plan's build (memory). */
+static int mesh_plans(const hv_context *ctx, const hv_mesh *m, size_t first, size_t count,
+                      const hv__plan **plan_of) {
+  unsigned char present[HV__NGMSH] = {0};
+  size_t e;
+  int g;
+  for (e = first; e < first + count; e++) {
+    int gt = m->gmsh_type[e];
+    if (gt >= 0 && gt < HV__NGMSH) present[gt] = 1;
+  }
+  for (g = 0; g < HV__NGMSH; g++) {
+    hv_elemtype t;
+    int dim = 0, rc;
+    plan_of[g] = NULL;
+    if (!present[g] || type_skip_reason(m, g) || hv_type_from_gmsh(g, &t)) continue;
+    hv_gmsh_type_info(g, &dim, NULL, NULL);
+    rc = hv__plan_get(ctx, &t, dim == 2 && !m->planar ? 2 : 0, &plan_of[g]);
+    if (rc && rc != HV_EUNSUPPORTED) return rc;
+  }
+  return 0;
+}
+
+int hv_context_prepare(const hv_context *ctx, const hv_mesh *m) {
+  const hv__plan *plan_of[HV__NGMSH];
+  if (!ctx || !m) return HV_EINVAL;
+  return mesh_plans(ctx, m, 0, m->nelem, plan_of);
+}
+
 int hv_certify_mesh_range(const hv_context *ctx, const hv_mesh *m, const hv_options *opt,
                           int nthreads, size_t first, size_t count, hv_result *res) {
-  int err = 0, g;
+  int err = 0;
   long long ne, base;
   const hv__plan *plan_of[HV__NGMSH] = {0}; /* per Gmsh type: its plan, NULL when skipped */
   if (!ctx || !m || (count && !res) || first > m->nelem || count > m->nelem - first) return HV_EINVAL;
   if (opt && hv__options_check(opt)) return HV_EINVAL;
+  if ((err = mesh_plans(ctx, m, first, count, plan_of))) return err;
   ne = (long long)count; base = (long long)first;
-  for (g = 0; g < HV__NGMSH; g++) {
-    hv_elemtype t;
-    int dim = 0;
-    if (type_skip_reason(m, g) || hv_type_from_gmsh(g, &t)) continue;
-    hv_gmsh_type_info(g, &dim, NULL, NULL);
-    plan_of[g] = dim == 2 && !m->planar ? hv__plan_find_surface(ctx, &t) : hv__plan_find(ctx, &t, 0);
-  }
   nthreads = thread_count(nthreads);
   if (ne < 256) nthreads = 1; /* less than one scheduling chunk: not worth a thread */
 #pragma omp parallel num_threads(nthreads) reduction(min : err)

@@ -1407,7 +1407,8 @@ static int check_args(hv_workspace *ws, const hv_elemtype *t, const double *xyz,
   if (!ws || !t || !xyz) return HV_EINVAL;
   if (!hv__basis_valid(t->basis)) return HV_EINVAL;
   if (w && t->basis != HV_BEZIER) return HV_EINVAL;
-  *pl = hv__plan_find(ws->ctx, t, w != NULL);
+  int rc = hv__plan_get(ws->ctx, t, w != NULL, pl);
+  if (rc && rc != HV_EUNSUPPORTED) return rc; /* a plan that could not be built (memory) */
   if (!*pl || (t->basis == HV_GAUSS_LOBATTO && !hv__gl_find((*pl)->gt->gmsh))) return HV_EUNSUPPORTED;
   return 0;
 }
@@ -1447,7 +1448,7 @@ int hv_certify_surface(hv_workspace *ws, const hv_elemtype *t, const double *xyz
   if (!ws || !t || !xyz || !res) return HV_EINVAL;
   if (!hv__basis_valid(t->basis)) return HV_EINVAL;
   if (hv_shape_dim(t->shape) != 2) return HV_EINVAL;
-  if (!(pl = hv__plan_find_surface(ws->ctx, t))) return HV_EUNSUPPORTED;
+  if ((rc = hv__plan_get(ws->ctx, t, 2, &pl))) return rc; /* HV_EUNSUPPORTED, or memory */
   if (t->basis == HV_GAUSS_LOBATTO && !hv__gl_find(pl->gt->gmsh)) return HV_EUNSUPPORTED;
   if ((rc = hv__fpenv_check())) return rc;
   if (t->basis == HV_GAUSS_LOBATTO) return hv__certify_gl(ws, pl, xyz, opt, res);

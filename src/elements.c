@@ -1,8 +1,10 @@
 /* Element families: type queries and the per-type plans (index tables of the
- * sign polynomial), built once in hv_context_new() and read-only afterwards. */
+ * sign polynomial), each built on its first use (plan_get) and read-only
+ * afterwards. */
 #include <stdlib.h>
 #include <string.h>
 #include <math.h>
+#include <stdatomic.h>
 #include "internal.h"
 
 /* the generated table is sorted by Gmsh type number */
@@ -564,26 +566,24 @@ int hv_context_new(hv_context **out) {
   if (!out) return HV_EINVAL;
   *out = NULL;
   hv_context *ctx = calloc(1, sizeof *ctx);
-  int m, d, i, r, np = 0, rc = 0;
+  int m, d, i, rc = 0;
   if (!ctx) return HV_ENOMEM;
   for (m = 1; m <= 3 && !rc; m++)
     for (d = 0; d <= HV__MAXDEG && !rc; d++) rc = hv__simplex_build(&ctx->simp[m][d], m, d);
-  for (i = 0; i < hv__gmsh_ntypes; i++) if (hv__gmsh_types[i].shape) np += 3;
-  /* rational plans: only for the types that have Bezier (complete) nets */
-  ctx->plan = calloc((size_t)np, sizeof(hv__plan));
-  if (!ctx->plan) rc = HV_ENOMEM;
+  ctx->nplan = 3 * hv__gmsh_ntypes;
+  ctx->plan = calloc((size_t)ctx->nplan, sizeof(hv__plan));
+  ctx->state = calloc((size_t)ctx->nplan, sizeof *ctx->state);
+  ctx->rc = calloc((size_t)ctx->nplan, sizeof *ctx->rc);
+  ctx->lock = malloc(sizeof *ctx->lock);
+  if (!ctx->plan || !ctx->state || !ctx->rc || !ctx->lock) rc = HV_ENOMEM;
+  else if (pthread_mutex_init(ctx->lock, NULL)) { free(ctx->lock); ctx->lock = NULL; rc = HV_ENOMEM; }
   for (i = 0; i < hv__gmsh_ntypes && !rc; i++) {
-    if (!hv__gmsh_types[i].shape) continue;
-    int nr = hv__gmsh_types[i].serendipity || hv__gmsh_types[i].shape == HV_PYRAMID ? 1 : 2;
-    for (r = 0; r < nr && !rc; r++) {
-      rc = plan_build(ctx, &ctx->plan[ctx->nplan], &hv__gmsh_types[i], r);
-      ctx->nplan++;
-    }
-    if (!rc && hv__gmsh_types[i].dim == 2) { /* the same type as a surface in 3D */
-      int deg[3] = {hv__gmsh_types[i].order, hv__gmsh_types[i].order, hv__gmsh_types[i].order};
-      rc = plan_build_deg(ctx, &ctx->plan[ctx->nplan], hv__gmsh_types[i].shape, deg, &hv__gmsh_types[i], 0, 1);
-      ctx->nplan++;
-    }
+    const hv__gmsh_type *g = &hv__gmsh_types[i];
+    /* rational plans only for the types that have Bezier (complete) nets */
+    int rat = g->shape && !g->serendipity && g->shape != HV_PYRAMID;
+    atomic_init(&ctx->state[3 * i], g->shape ? HV__PLAN_TODO : HV__PLAN_NONE);
+    atomic_init(&ctx->state[3 * i + 1], rat ? HV__PLAN_TODO : HV__PLAN_NONE);
+    atomic_init(&ctx->state[3 * i + 2], g->shape && g->dim == 2 ? HV__PLAN_TODO : HV__PLAN_NONE);
   }
   if (rc) { hv_context_free(ctx); return rc; }
   *out = ctx;
@@ -593,26 +593,63 @@ int hv_context_new(hv_context **out) {
 void hv_context_free(hv_context *ctx) {
   int m, d, i;
   if (!ctx) return;
-  for (i = 0; i < ctx->nplan; i++) plan_free(&ctx->plan[i]);
-  free(ctx->plan);
+  for (i = 0; ctx->plan && i < ctx->nplan; i++) plan_free(&ctx->plan[i]); /* (a plan never built is zeros) */
+  free(ctx->plan); free(ctx->state); free(ctx->rc);
+  if (ctx->lock) { pthread_mutex_destroy(ctx->lock); free(ctx->lock); }
   for (m = 1; m <= 3; m++) for (d = 0; d <= HV__MAXDEG; d++) hv__simplex_free(&ctx->simp[m][d]);
   free(ctx);
 }
 
-const hv__plan *hv__plan_find(const hv_context *ctx, const hv_elemtype *t, int rational) {
-  int i;
+/* Plan k of the context (3 i + variant), built by the first caller that needs
+ * it: the state is read with acquire, so a caller that sees HV__PLAN_BUILT sees
+ * the whole plan the builder wrote before its release; a build runs under the
+ * lock, and the state is read again there (another thread may have built it
+ * meanwhile).  The context is const to its users: what changes are the
+ * arrays it points to, each slot once, from TODO to BUILT or FAILED. */
+static int plan_get(const hv_context *ctx, int k, const hv__plan **out) {
+  int st = atomic_load_explicit(&ctx->state[k], memory_order_acquire);
+  *out = NULL;
+  if (st == HV__PLAN_TODO) {
+    pthread_mutex_lock(ctx->lock);
+    st = atomic_load_explicit(&ctx->state[k], memory_order_relaxed);
+    if (st == HV__PLAN_TODO) {
+      const hv__gmsh_type *g = &hv__gmsh_types[k / 3];
+      hv__plan *pl = &ctx->plan[k];
+      int rc;
+      if (k % 3 == 2) {
+        int deg[3] = {g->order, g->order, g->order};
+        rc = plan_build_deg(ctx, pl, g->shape, deg, g, 0, 1);
+      } else rc = plan_build(ctx, pl, g, k % 3);
+      if (rc) { plan_free(pl); memset(pl, 0, sizeof *pl); ctx->rc[k] = rc; }
+      st = rc ? HV__PLAN_FAILED : HV__PLAN_BUILT;
+      atomic_store_explicit(&ctx->state[k], st, memory_order_release);
+    }
+    pthread_mutex_unlock(ctx->lock);
+  }
+  if (st == HV__PLAN_BUILT) { *out = &ctx->plan[k]; return 0; }
+  return st == HV__PLAN_FAILED ? ctx->rc[k] : HV_EUNSUPPORTED;
+}
+
+int hv__plan_get(const hv_context *ctx, const hv_elemtype *t, int variant, const hv__plan **pl) {
   const hv__gmsh_type *g = gmsh_of_type(t);
-  for (i = 0; i < ctx->nplan && g; i++)
-    if (ctx->plan[i].gt == g && ctx->plan[i].rational == rational && !ctx->plan[i].surface) return &ctx->plan[i];
-  return NULL;
+  *pl = NULL;
+  if (!g || variant < 0 || variant > 2) return HV_EUNSUPPORTED;
+  return plan_get(ctx, 3 * (int)(g - hv__gmsh_types) + variant, pl);
+}
+
+const hv__plan *hv__plan_at(const hv_context *ctx, int k) {
+  const hv__plan *pl;
+  return k < 0 || k >= ctx->nplan || plan_get(ctx, k, &pl) ? NULL : pl;
+}
+
+const hv__plan *hv__plan_find(const hv_context *ctx, const hv_elemtype *t, int rational) {
+  const hv__plan *pl;
+  return hv__plan_get(ctx, t, rational ? 1 : 0, &pl) ? NULL : pl;
 }
 
 const hv__plan *hv__plan_find_surface(const hv_context *ctx, const hv_elemtype *t) {
-  int i;
-  const hv__gmsh_type *g = gmsh_of_type(t);
-  for (i = 0; i < ctx->nplan && g; i++)
-    if (ctx->plan[i].gt == g && ctx->plan[i].surface) return &ctx->plan[i];
-  return NULL;
+  const hv__plan *pl;
+  return hv__plan_get(ctx, t, 2, &pl) ? NULL : pl;
 }
 
 int hv_have_gmp(void) {

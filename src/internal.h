@@ -3,6 +3,7 @@
 #define HV_INTERNAL_H
 
 #include <stdarg.h>
+#include <pthread.h>
 #include <math.h>
 #include <string.h>
 #include "hovalid.h"
@@ -152,10 +153,18 @@ typedef struct {
 #endif
 } hv__plan;
 
+enum { HV__PLAN_NONE, HV__PLAN_TODO, HV__PLAN_BUILT, HV__PLAN_FAILED }; /* no such plan, not built yet, built, failed */
+/* A context's plans are built on first use (elements.c, plan_get): building
+ * all of them took 20-40 ms, which every run of the tool paid for the one or
+ * two types its mesh has.  Thread-safe: a plan's state is read with acquire
+ * and set with release once it is whole, and it is built under the lock. */
 struct hv_context {
   hv__simplex simp[4][HV__MAXDEG + 1]; /* [m][d], m = 1..3 */
-  int nplan;
-  hv__plan *plan;            /* per supported (gmsh type, rational) */
+  int nplan;                 /* 3 per entry of hv__gmsh_types: polynomial, rational, surface */
+  hv__plan *plan;
+  _Atomic int *state;        /* per plan: an HV__PLAN_... state */
+  int *rc;                   /* per plan: the error of a failed build */
+  pthread_mutex_t *lock;     /* held while a plan is built */
 };
 
 /* Per-thread scratch; grows as needed, never shrinks. */
@@ -196,6 +205,15 @@ double hv__space_eval(const hv_context *ctx, const hv__space *sp, const double *
                       double lam[HV__MAXF][4]);
 
 /* elements.c */
+/* The plan of type t: variant 0 polynomial, 1 rational, 2 surface (a 2D type
+ * in 3D, polynomial only), built now if it was not.  Returns 0 with *pl set,
+ * HV_EUNSUPPORTED when the type has no such plan, or the error of its build
+ * (HV_ENOMEM), again on every later call. */
+int hv__plan_get(const hv_context *ctx, const hv_elemtype *t, int variant, const hv__plan **pl);
+/* plan k (3 i + variant for entry i of hv__gmsh_types) built, or NULL: for
+ * tests that walk every plan */
+const hv__plan *hv__plan_at(const hv_context *ctx, int k);
+/* the same, NULL when hv__plan_get fails */
 const hv__plan *hv__plan_find(const hv_context *ctx, const hv_elemtype *t, int rational);
 /* the surface plan of a 2D type (polynomial only), or NULL */
 const hv__plan *hv__plan_find_surface(const hv_context *ctx, const hv_elemtype *t);

@@ -45,7 +45,8 @@ static void test_product_rule(void **s) {
   int ip, q, i, j;
   (void)s;
   for (ip = 0; ip < ctx->nplan; ip++) {
-    const hv__plan *pl = &ctx->plan[ip];
+    const hv__plan *pl = hv__plan_at(ctx, ip);
+    if (!pl) continue; /* (no such plan) */
     if (pl->k != 3) continue;
     const hv__space *A = &pl->dsp[1], *B = &pl->dsp[2], *C = &pl->s12sp;
     double *a = malloc(sizeof(double) * A->n), *b = malloc(sizeof(double) * B->n), *c = calloc(C->n, sizeof(double));
@@ -87,7 +88,8 @@ static void test_product_tables(void **s) {
   int ip, n = 0;
   (void)s;
   for (ip = 0; ip < ctx->nplan; ip++) {
-    const hv__plan *pl = &ctx->plan[ip];
+    const hv__plan *pl = hv__plan_at(ctx, ip);
+    if (!pl) continue; /* (no such plan) */
     if (pl->k == 2) check_prod(&pl->dsp[0], &pl->dsp[1], &pl->jsp, &pl->p01);
     if (pl->k == 3) {
       check_prod(&pl->dsp[1], &pl->dsp[2], &pl->s12sp, &pl->p12);
@@ -130,8 +132,9 @@ static void eval_q(const hv__space *sp, mpz_t *c, mpq_t lam[HV__MAXF][4], mpq_t 
 static void test_split_exact(void **s) {
   int ip, sp, i, q, f, k;
   (void)s;
-  for (ip = 0; ip < ctx->nplan; ip += 2) {
-    const hv__plan *pl = &ctx->plan[ip];
+  for (ip = 0; ip < ctx->nplan; ip += 3) { /* the polynomial plans */
+    const hv__plan *pl = hv__plan_at(ctx, ip);
+    if (!pl) continue; /* (no such plan) */
     const hv__space *J = &pl->jsp;
     int n = J->n;
     mpz_t *in = malloc(sizeof(mpz_t) * n), *L = malloc(sizeof(mpz_t) * n), *R = malloc(sizeof(mpz_t) * n), tmp[HV__MAXDEG * 4];
@@ -190,7 +193,8 @@ static void test_split_kernels(void **s) {
   int ip, sp, rep, i, nk = 0;
   (void)s;
   for (ip = 0; ip < ctx->nplan; ip++) {
-    const hv__plan *pl = &ctx->plan[ip];
+    const hv__plan *pl = hv__plan_at(ctx, ip);
+    if (!pl) continue; /* (no such plan) */
     for (sp = 0; sp < pl->nsplit; sp++) {
       hv__lines l = pl->split[sp];
       if (!l.kern) continue;
@@ -224,7 +228,8 @@ static void test_corners(void **s) {
   int ip, ci;
   (void)s;
   for (ip = 0; ip < ctx->nplan; ip++) {
-    const hv__plan *pl = &ctx->plan[ip];
+    const hv__plan *pl = hv__plan_at(ctx, ip);
+    if (!pl) continue; /* (no such plan) */
     double *c = malloc(sizeof(double) * pl->jsp.n);
     int i;
     for (i = 0; i < pl->jsp.n; i++) c[i] = rng_sym();

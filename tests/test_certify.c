@@ -6,6 +6,8 @@
 #endif
 #include <fenv.h>
 #include <float.h>
+#include <pthread.h>
+#include <stdatomic.h>
 
 static hv_context *ctx;
 static hv_workspace *ws;
@@ -910,6 +912,86 @@ static void test_mesh_bad_offsets(void **s) {
   }
 }
 
+/* Plans are built on first use (elements.c, plan_get): a fresh context used
+ * by 4 threads at once, each certifying elements of every type in another
+ * order (so that threads race to build the same plans), gives every element
+ * the result bytes a context built one type at a time gives; and
+ * hv_context_prepare builds the plans of a mesh's types and no other. */
+typedef struct {
+  const hv_context *ctx;
+  int id, rc;
+  const double (*x)[HV__MAXNODES * 3];
+  hv_result *r;
+} race_t;
+#define RACE_N 4 /* elements per type */
+static void *race(void *arg) {
+  race_t *a = arg;
+  hv_workspace *w = NULL;
+  int k, i;
+  if ((a->rc = hv_workspace_new(a->ctx, &w))) return NULL;
+  for (k = 0; k < NALL; k++) {
+    int ti = a->id % 2 ? NALL - 1 - k : (k + 5 * a->id) % NALL; /* different orders */
+    for (i = 0; i < RACE_N && !a->rc; i++)
+      a->rc = hv_certify(w, &ALL_TYPES[ti], a->x[ti * RACE_N + i], NULL, NULL, &a->r[ti * RACE_N + i]);
+  }
+  hv_workspace_free(w);
+  return NULL;
+}
+static void test_plans_on_first_use(void **s) {
+  static double x[NALL * RACE_N][HV__MAXNODES * 3];
+  hv_result ref[NALL * RACE_N], got[4][NALL * RACE_N];
+  hv_context *fresh;
+  pthread_t th[4];
+  race_t a[4];
+  int i, ti, t;
+  (void)s;
+  for (ti = 0; ti < NALL; ti++)
+    for (i = 0; i < RACE_N; i++) make_element(&ALL_TYPES[ti], (i % 2 ? 0.3 : 0.05) / ALL_TYPES[ti].order, x[ti * RACE_N + i]);
+  for (ti = 0; ti < NALL * RACE_N; ti++)
+    assert_int_equal(hv_certify(ws, &ALL_TYPES[ti / RACE_N], x[ti], NULL, NULL, &ref[ti]), 0);
+  assert_int_equal(hv_context_new(&fresh), 0);
+  for (t = 0; t < 4; t++) {
+    a[t].ctx = fresh; a[t].id = t; a[t].rc = 0; a[t].x = (const double (*)[HV__MAXNODES * 3])x; a[t].r = got[t];
+    assert_int_equal(pthread_create(&th[t], NULL, race, &a[t]), 0);
+  }
+  for (t = 0; t < 4; t++) {
+    assert_int_equal(pthread_join(th[t], NULL), 0);
+    assert_int_equal(a[t].rc, 0);
+    for (ti = 0; ti < NALL * RACE_N; ti++) {
+      assert_int_equal(got[t][ti].verdict, ref[ti].verdict);
+      assert_int_equal(got[t][ti].status, ref[ti].status);
+      assert_int_equal(got[t][ti].subdomains, ref[ti].subdomains);
+      assert_true(memcmp(&got[t][ti].jmin_lower, &ref[ti].jmin_lower, sizeof(double)) == 0);
+      assert_true(memcmp(&got[t][ti].jmin_upper, &ref[ti].jmin_upper, sizeof(double)) == 0);
+      assert_true(memcmp(got[t][ti].witness_ref, ref[ti].witness_ref, sizeof ref[ti].witness_ref) == 0);
+    }
+  }
+  hv_context_free(fresh);
+
+  /* a mesh of one P2 tet and one P2 triangle (lower dimension: skipped) */
+  hv_mesh m;
+  double xyz[13 * 3] = {0};
+  size_t ptr[3] = {0, 10, 16}, conn[16];
+  int types[2] = {11, 9}, built = 0, k;
+  memset(&m, 0, sizeof m);
+  make_element(&(hv_elemtype){HV_TET, 2, 0}, 0.05, xyz);
+  for (i = 0; i < 16; i++) conn[i] = i < 10 ? (size_t)i : (size_t)(i - 10);
+  m.dim = 3; m.nnodes = 10; m.xyz = xyz; m.nelem = 2; m.gmsh_type = types; m.conn_ptr = ptr; m.conn = conn;
+  assert_int_equal(hv_context_prepare(NULL, &m), HV_EINVAL);
+  assert_int_equal(hv_context_new(&fresh), 0);
+  assert_int_equal(hv_context_prepare(fresh, NULL), HV_EINVAL);
+  for (k = 0; k < fresh->nplan; k++) assert_true(atomic_load(&fresh->state[k]) != HV__PLAN_BUILT);
+  assert_int_equal(hv_context_prepare(fresh, &m), 0);
+  for (k = 0; k < fresh->nplan; k++)
+    if (atomic_load(&fresh->state[k]) == HV__PLAN_BUILT) {
+      built++;
+      assert_int_equal(fresh->plan[k].gt->gmsh, 11);
+      assert_int_equal(k % 3, 0); /* the polynomial one */
+    }
+  assert_int_equal(built, 1);
+  hv_context_free(fresh);
+}
+
 /* Every type, through the 4-lane path of hv_certify_mesh: elements in groups
  * of four mixing the common case with the cases it must hand on (ranges that
  * need a power of two, non-finite nodes, offsets, mirrors, tangles), with
@@ -1243,6 +1325,7 @@ int main(void) {
     cmocka_unit_test(test_mesh_bad_offsets),
     cmocka_unit_test(test_mesh_bezier_without_net),
     cmocka_unit_test(test_lanes_every_type),
+    cmocka_unit_test(test_plans_on_first_use),
     cmocka_unit_test(test_lanes_run_breaks),
     cmocka_unit_test(test_zero_at_vertex),
     cmocka_unit_test(test_zero_inside),

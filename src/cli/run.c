@@ -506,6 +506,13 @@ int hv__cli_run(const hv__cli_args *A, hv__cli_stats *S) {
       fputs("hovalid: out of memory\n", stderr);
       hv_mesh_free(&m); goto done;
     }
+    /* the tables of the mesh's types, before the timer (as when the context
+     * built every type's) */
+    if ((rc = hv_context_prepare(ctx, &m))) {
+      free(all);
+      fprintf(stderr, "hovalid: %s: %s\n", files[i], hv_strerror(rc));
+      hv_mesh_free(&m); goto done;
+    }
     for (b0 = 0; b0 < m.nelem; b0 += nblk) {
       size_t nb = m.nelem - b0 < nblk ? m.nelem - b0 : nblk;
       hv_result *res = all ? all + b0 : res_blk;
