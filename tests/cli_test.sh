@@ -572,6 +572,34 @@ done
 if [ $rc = 1 ] && grep -q "tri6     (gmsh  9): 10 valid, 8 invalid, 0 undecided" "$T/out" &&
    [ "$(sed -n 2p "$T/m.csv" | cut -d, -f1-3)" = "0,tri6,invalid" ] && [ "$(tail -1 "$T/m.csv" | cut -d, -f1)" = 17 ]; then ok
 else ko "MFEM summary/CSV: exit $rc, $(head -c 300 "$T/out") / $(head -3 "$T/m.csv")"; fi
+# MFEM's non-conforming meshes (tools/make_mfem_nc_testdata.py: MFEM's own
+# refinements, counts by MFEM's sampled det J; its --check compares every
+# verdict and witness with MFEM): the counts, MFEM's element numbers as tags,
+# and the same verdicts with -j 2 and --exact=always
+while read -r f v i; do
+  case "$f" in "#"*|"") continue;; esac
+  check_counts "tests/data/mfem_nc/$f" "$v" "$i" 0
+done < tests/data/mfem_nc/expected.txt
+for f in tests/data/mfem_nc/quad-p2-bad.mesh tests/data/mfem_nc/hex-p2-bad.mesh tests/data/mfem_nc/tet-p2-bad.mesh \
+         tests/data/mfem_nc/prism-p2-bad.mesh tests/data/mfem_nc/tri-p2-bad.mesh; do
+  "$HV" --elements="$T/c1.csv" -j 1 "$f" > /dev/null; "$HV" --elements="$T/c2.csv" -j 2 "$f" > /dev/null
+  "$HV" --elements="$T/c3.csv" $x13 "$f" > /dev/null
+  n=$(grep -c "^E " "${f%.mesh}.expected")
+  if [ "$(cut -d, -f1-3,6,7 "$T/c1.csv")" = "$(cut -d, -f1-3,6,7 "$T/c2.csv")" ] &&
+     [ "$(cut -d, -f1-3,7 "$T/c1.csv")" = "$(cut -d, -f1-3,7 "$T/c3.csv")" ] &&
+     [ "$(tail -1 "$T/c1.csv" | cut -d, -f1)" = $((n - 1)) ] && [ "$(sed -n 2p "$T/c1.csv" | cut -d, -f1)" = 0 ]; then ok
+  else ko "$f: -j 1, -j 2 and --exact=always differ, or the tags are not 0..$((n - 1))"; fi
+done
+# a refinement tree and a vertex_parents chain 10^6 deep (60 MB, made here):
+# walked without recursion, in linear time and bounded memory
+if command -v python3 > /dev/null 2>&1; then
+  python3 tools/make_bad_mfem_nc.py --deep 1000000 "$T/deep.mesh"
+  if ldd "$HV" 2>/dev/null | grep -q libasan; then lim=unlimited; else lim=2000000; fi # ASan reserves more than any ulimit -v
+  (ulimit -v $lim; timeout 60 "$HV" "$T/deep.mesh" > "$T/out" 2> "$T/err"); rc=$?
+  if [ $rc = 3 ] && grep -q "deep.mesh:2000008: element 2000000: a leaf of rank 1" "$T/err" && [ ! -s "$T/out" ]; then ok
+  else ko "NC tree 10^6 deep: exit $rc, $(head -c 300 "$T/err")"; fi
+  rm -f "$T/deep.mesh"
+fi
 # MFEM's pyramids hovalid lacks (H1 of order 3: (p - 1)^3 interior dofs) are
 # read and skipped by name
 "$HV" tests/data/mfem/hex-pyr-p3-u.mesh > "$T/out"

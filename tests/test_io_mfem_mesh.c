@@ -224,6 +224,53 @@ static const struct { const char *name; int certified, invalid, skipped; } CASES
   {"prism-p2-bad", 16, -1, 0},
 };
 
+/* non-conforming meshes (tools/make_mfem_nc_testdata.py): MFEM's leaf
+ * elements, in MFEM's order, at MFEM's positions */
+static const struct { const char *name; int certified, invalid, skipped; } NC_CASES[] = {
+  {"quad-straight", 30, 0, 0}, {"quad-iso-straight", 43, 0, 0}, {"quad-p2-o0", 78, 0, 0}, {"quad-p2-o1", 78, 0, 0},
+  {"quad-iso-p2", 81, 0, 0}, {"quad-p3", 21, 0, 0}, {"quad-p3-u", 24, 0, 0}, {"quad-p2-pos", 42, 0, 0},
+  {"quad-p3-pos", 8, 0, 0}, {"quad-p2-bad", 47, -1, 0}, {"tri-straight", 186, 0, 0}, {"tri-p2", 183, 0, 0},
+  {"tri-p3-pos", 26, 0, 0}, {"tri-p2-bad", 234, -1, 0}, {"hex-straight", 65, 0, 0}, {"hex-iso-p2", 57, 0, 0},
+  {"hex-p2", 52, 0, 0}, {"hex-p3-u", 18, 0, 0}, {"hex-p2-pos", 41, 0, 0}, {"hex-p2-bad", 38, -1, 0},
+  {"tet-straight", 69, 0, 0}, {"tet-p2", 62, 0, 0}, {"tet-p3-u", 34, 0, 0}, {"tet-p2-bad", 90, -1, 0},
+  {"prism-straight", 5, 0, 0}, {"prism-p2", 12, 0, 0}, {"prism-p2-bad", 33, -1, 0}, {"mixed-3d-p2", 14, 0, 0},
+};
+
+static void run_cases(const char *dir, const char *name, int certified, int invalid, int skipped_want) {
+  {
+    char path[256], err[512];
+    hv_mesh m;
+    expect_t x;
+    long nv, ni, skipped = 0;
+    size_t e;
+    snprintf(path, sizeof path, "%s%s.mesh", dir, name);
+    if (hv_read_mfem(path, &m, err, sizeof err)) { print_error("%s\n", err); fail(); }
+    snprintf(path, sizeof path, "%s%s.expected", dir, name);
+    exp_read(path, &x);
+    assert_int_equal(check_positions(&m, &x), certified);
+    check_verdicts(&m, &x, &nv, &ni);
+    for (e = 0; e < m.nelem; e++) skipped += hv_mesh_skip_reason(&m, e) != 0;
+    assert_int_equal(skipped, skipped_want);
+    if (invalid >= 0) assert_int_equal(ni, invalid);
+    else assert_true(ni > 0); /* the perturbed meshes have invalid elements */
+    if (!skipped_want) assert_int_equal(nv + ni, (long)m.nelem);
+    exp_free(&x);
+    hv_mesh_free(&m);
+  }
+}
+
+static void test_nc_against_mfem(void **state) {
+  (void)state;
+  size_t c;
+  lat = malloc(sizeof(int[3]) * 40000);
+  for (c = 0; c < sizeof NC_CASES / sizeof NC_CASES[0]; c++) {
+    printf("  %s\n", NC_CASES[c].name);
+    fflush(stdout);
+    run_cases("tests/data/mfem_nc/", NC_CASES[c].name, NC_CASES[c].certified, NC_CASES[c].invalid, NC_CASES[c].skipped);
+  }
+  free(lat);
+}
+
 static void test_against_mfem(void **state) {
   (void)state;
   size_t c;
@@ -264,6 +311,14 @@ static void test_orderings(void **state) {
   assert_memory_equal(a.conn, b.conn, sizeof(size_t) * a.conn_ptr[a.nelem]);
   assert_memory_equal(a.gmsh_type, b.gmsh_type, sizeof(int) * a.nelem);
   hv_mesh_free(&a); hv_mesh_free(&b);
+  /* and of a non-conforming mesh */
+  assert_int_equal(hv_read_mfem("tests/data/mfem_nc/quad-p2-o0.mesh", &a, err, sizeof err), 0);
+  assert_int_equal(hv_read_mfem("tests/data/mfem_nc/quad-p2-o1.mesh", &b, err, sizeof err), 0);
+  assert_int_equal(a.nnodes, b.nnodes);
+  assert_int_equal(a.nelem, b.nelem);
+  assert_memory_equal(a.xyz, b.xyz, sizeof(double) * 3 * a.nnodes);
+  assert_memory_equal(a.conn, b.conn, sizeof(size_t) * a.conn_ptr[a.nelem]);
+  hv_mesh_free(&a); hv_mesh_free(&b);
 }
 
 /* a 2D mesh: planar like the other readers' (z = 0 for VDim 2) */
@@ -294,7 +349,9 @@ static void test_real(void **state) {
     "../shared/data/real/mfem-square-disc-p2.mesh", "../shared/data/real/mfem-star-q2.mesh",
     "../shared/corpus/mfem/fichera-mixed-p2.mesh", "../shared/corpus/mfem/star-mixed-p2.mesh",
     "../shared/corpus/set1/mfem-fichera-q3.mesh", "../shared/corpus/set1/mfem-escher-p3.mesh",
-    "../shared/corpus/mfem/cube.mesh", "../shared/corpus/mfem/box-cylinder.mesh"};
+    "../shared/corpus/mfem/cube.mesh", "../shared/corpus/mfem/box-cylinder.mesh",
+    /* MFEM NC mesh v1.0: 28 leaves, MFEM's sampled det J > 0 on all */
+    "../shared/corpus/mfem/amr-quad-q2.mesh"};
   size_t i, e;
   hv_context *ctx;
   assert_int_equal(hv_context_new(&ctx), 0);
@@ -315,6 +372,7 @@ static void test_real(void **state) {
 int main(void) {
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(test_against_mfem),
+    cmocka_unit_test(test_nc_against_mfem),
     cmocka_unit_test(test_orderings),
     cmocka_unit_test(test_planar_and_args),
     cmocka_unit_test(test_real),

@@ -2,7 +2,9 @@
  * non-conforming data, v1.2 and v1.3): dimension, elements, attribute sets
  * (skipped), boundary (checked, skipped: lower dimensional), vertices, and for
  * curved meshes the 'nodes' GridFunction (FiniteElementSpace,
- * FiniteElementCollection, VDim, Ordering, values).
+ * FiniteElementCollection, VDim, Ordering, values).  Non-conforming meshes
+ * ("MFEM NC mesh v1.0"): their leaf mesh is rebuilt first (read_nc, below),
+ * then read as a conforming one.
  *
  * Degrees of freedom, as MFEM numbers them (checked against MFEM 4.10 by
  * tools/make_mfem_testdata.py and tests/test_io_mfem_mesh.c):
@@ -55,6 +57,7 @@
 #include <math.h>
 #include "internal.h"
 
+#define NCVER 100 /* "MFEM NC mesh v1.0" */
 #define MAXP 32 /* highest order read: (p + 1)^3 lattice points per element */
 
 typedef struct {
@@ -509,6 +512,448 @@ static int read_attr_sets(lx_t *r, const char *sec) {
   return 0;
 }
 
+/* ---- non-conforming meshes ("MFEM NC mesh v1.0") --------------------------
+ *
+ * The file holds MFEM's refinement tree (NCMesh::NCMesh(std::istream &, ...),
+ * mesh/ncmesh.cpp): rows "rank attr geom ref_type children-or-vertices"
+ * (geom -1: an unused slot), the roots first; optional boundary,
+ * vertex_parents (a vertex made as the midpoint of two others), root_state
+ * (the Hilbert curve's state of each root); then 'coordinates' (top-level
+ * vertices, by node id) or a 'nodes' GridFunction.  MFEM's leaf Mesh, which
+ * the GridFunction lives on, is rebuilt here as MFEM builds it:
+ *  - elements: the leaves in NCMesh::CollectLeafElements order, root by
+ *    root, depth first; children of a quadrilateral refined XY (ref_type 3)
+ *    and of a hexahedron refined XYZ (7) in the Hilbert order of the parent's
+ *    state (quad/hex_hilbert_child_order / _state, ncmesh_tables.hpp), the
+ *    other children in the order given, the state handed down unchanged; the
+ *    leaf's vertices as listed;
+ *  - vertices (NCMesh::UpdateVertices): first the top-level ones (no parents)
+ *    in increasing node id, then the others in leaf order, element by element;
+ *  - edges, faces and dofs: the ordinary Mesh code on those elements, as for a
+ *    conforming mesh (the GridFunction holds every dof of the non-conforming
+ *    space, slave ones included), so the conforming path below gathers them;
+ *  - straight meshes: a vertex with parents sits at (p1 + p2) * 0.5
+ *    (NCMesh::CalcVertexPos), recursively.
+ * Checked against MFEM 4.10 by tools/make_mfem_nc_testdata.py.  Refused:
+ * parallel parts (a 'rank' section or leaves of another rank, which MFEM
+ * leaves out of the serial Mesh), pyramids (MFEM reads 8 children for a
+ * pyramid's 10), refinement types MFEM does not make for the geometry, and
+ * every inconsistent tree (a child out of range, unused, or of two parents;
+ * roots after non-roots; elements no root reaches) or vertex hierarchy
+ * (unknown vertices, a vertex given parents twice, two vertices with the same
+ * parents, cycles).  Walks are iterative with explicit stacks: linear time,
+ * no recursion depth. */
+
+static int cmp_u64(const void *a, const void *b) {
+  uint64_t x = *(const uint64_t *)a, y = *(const uint64_t *)b;
+  return x < y ? -1 : x > y;
+}
+
+static const int nc_nch[8] = {0, 2, 2, 4, 2, 4, 4, 8}; /* ref_type_num_children */
+static const signed char quad_hord[8][4] = {{0, 1, 2, 3}, {0, 3, 2, 1}, {1, 2, 3, 0}, {1, 0, 3, 2},
+                                            {2, 3, 0, 1}, {2, 1, 0, 3}, {3, 0, 1, 2}, {3, 2, 1, 0}};
+static const signed char quad_hst[8][4] = {{1, 0, 0, 5}, {0, 1, 1, 4}, {3, 2, 2, 7}, {2, 3, 3, 6},
+                                           {5, 4, 4, 1}, {4, 5, 5, 0}, {7, 6, 6, 3}, {6, 7, 7, 2}};
+static const signed char hex_hord[24][8] = {
+  {0, 1, 2, 3, 7, 6, 5, 4}, {0, 3, 7, 4, 5, 6, 2, 1}, {0, 4, 5, 1, 2, 6, 7, 3}, {1, 0, 3, 2, 6, 7, 4, 5},
+  {1, 2, 6, 5, 4, 7, 3, 0}, {1, 5, 4, 0, 3, 7, 6, 2}, {2, 1, 5, 6, 7, 4, 0, 3}, {2, 3, 0, 1, 5, 4, 7, 6},
+  {2, 6, 7, 3, 0, 4, 5, 1}, {3, 0, 4, 7, 6, 5, 1, 2}, {3, 2, 1, 0, 4, 5, 6, 7}, {3, 7, 6, 2, 1, 5, 4, 0},
+  {4, 0, 1, 5, 6, 2, 3, 7}, {4, 5, 6, 7, 3, 2, 1, 0}, {4, 7, 3, 0, 1, 2, 6, 5}, {5, 1, 0, 4, 7, 3, 2, 6},
+  {5, 4, 7, 6, 2, 3, 0, 1}, {5, 6, 2, 1, 0, 3, 7, 4}, {6, 2, 3, 7, 4, 0, 1, 5}, {6, 5, 1, 2, 3, 0, 4, 7},
+  {6, 7, 4, 5, 1, 0, 3, 2}, {7, 3, 2, 6, 5, 1, 0, 4}, {7, 4, 0, 3, 2, 1, 5, 6}, {7, 6, 5, 4, 0, 1, 2, 3}};
+static const signed char hex_hst[24][8] = {
+  {1, 2, 2, 7, 7, 21, 21, 17}, {2, 0, 0, 22, 22, 16, 16, 8},  {0, 1, 1, 15, 15, 6, 6, 23},
+  {4, 5, 5, 10, 10, 18, 18, 14}, {5, 3, 3, 19, 19, 13, 13, 11}, {3, 4, 4, 12, 12, 9, 9, 20},
+  {8, 7, 7, 17, 17, 23, 23, 2},  {6, 8, 8, 0, 0, 15, 15, 22},   {7, 6, 6, 21, 21, 1, 1, 16},
+  {11, 10, 10, 14, 14, 20, 20, 5}, {9, 11, 11, 3, 3, 12, 12, 19}, {10, 9, 9, 18, 18, 4, 4, 13},
+  {13, 14, 14, 5, 5, 19, 19, 10}, {14, 12, 12, 20, 20, 11, 11, 4}, {12, 13, 13, 9, 9, 3, 3, 18},
+  {16, 17, 17, 2, 2, 22, 22, 7}, {17, 15, 15, 23, 23, 8, 8, 1},   {15, 16, 16, 6, 6, 0, 0, 21},
+  {20, 19, 19, 11, 11, 14, 14, 3}, {18, 20, 20, 4, 4, 10, 10, 12}, {19, 18, 18, 13, 13, 5, 5, 9},
+  {23, 22, 22, 8, 8, 17, 17, 0}, {21, 23, 23, 1, 1, 7, 7, 15},   {22, 21, 21, 16, 16, 2, 2, 6}};
+
+/* the refinement types MFEM's NCMesh makes (and so writes) for a geometry */
+static int nc_ref_ok(int g, int rt) {
+  switch (g) {
+  case 2: return rt == 3;
+  case 3: return rt >= 1 && rt <= 3;
+  case 4: return rt == 7;
+  case 5: return rt >= 1 && rt <= 7;
+  case 6: return rt == 3 || rt == 4 || rt == 7;
+  default: return 0;
+  }
+}
+
+/* id of key (k0, k1), SIZE_MAX if absent */
+static size_t hash_find(const hash_t *h, uint64_t k0, uint64_t k1) {
+  uint64_t x = k0 * 0x9E3779B97F4A7C15ull ^ (k1 + 0x632BE59BD9B4E019ull) * 0xC2B2AE3D27D4EB4Full;
+  size_t i = (size_t)(x ^ (x >> 29)) & (h->cap - 1);
+  while (h->k0[i] != UINT64_MAX) {
+    if (h->k0[i] == k0 && h->k1[i] == k1) return h->id[i];
+    i = (i + 1) & (h->cap - 1);
+  }
+  return SIZE_MAX;
+}
+
+typedef struct {
+  size_t ne;           /* element rows */
+  signed char *geom;   /* -1: unused slot */
+  unsigned char *rt;   /* ref_type */
+  long long *rank;
+  size_t *off;         /* ne + 1: into item (children, or a leaf's vertex ids then dense nodes) */
+  long long *item;
+  long *line;
+  size_t *parent;      /* SIZE_MAX: none */
+  unsigned char *state; /* root states */
+  /* nodes (leaf vertices), dense */
+  size_t nn;
+  long long *nid;      /* node id */
+  size_t *p1, *p2;     /* parents (dense), SIZE_MAX: top-level */
+  long *pline;         /* line of the vertex_parents row, 0: none */
+  hash_t H, PH;        /* node id -> dense; parent pair -> its vertex */
+} nc_t;
+
+static void nc_free(nc_t *N) {
+  free(N->geom); free(N->rt); free(N->rank); free(N->off); free(N->item); free(N->line); free(N->parent);
+  free(N->state); free(N->nid); free(N->p1); free(N->p2); free(N->pline);
+  hash_free(&N->H); hash_free(&N->PH);
+  memset(N, 0, sizeof *N);
+}
+
+/* an integer of the row begun at line `line` */
+static int nc_geti(lx_t *r, long line, long long *v, long long lo, long long hi, const char *row, size_t idx,
+                   const char *what) {
+  if (next_line(r) != line) return lfail(r, line, "%s %zu: the line ends before its %s", row, idx, what);
+  return geti(r, v, lo, hi, what);
+}
+
+/* Reads an NC mesh up to its 'coordinates' (then read: m->xyz of the leaf
+ * Mesh's vertices) or 'nodes' (*curved = 1, the GridFunction follows); fills
+ * T with the leaf Mesh (elements in MFEM's order, MFEM's vertex numbers). */
+static int read_nc(lx_t *r, top_t *T, long long *dimp, hv_mesh *m, int *curved, int *vdim) {
+  nc_t N;
+  const char *t; size_t n;
+  long long v, dim, cnt;
+  size_t e, i, k, nleaf = 0, nref = 0, nroots = 0, *stk = NULL, *sti = NULL, *vidx = NULL, *order = NULL;
+  unsigned char *sst = NULL, *mark = NULL;
+  double *pos = NULL, *coord = NULL;
+  size_t ncoord = 0, icap;
+  int sdim = 0, rc = 0;
+  memset(&N, 0, sizeof N);
+
+  if (expect(r, "dimension") || geti(r, &dim, 1, 3, "the dimension")) goto fail;
+  if (dim == 1) { ufail(r, r->tline, "a 1D mesh: hovalid certifies 2D and 3D elements"); goto fail; }
+  *dimp = dim;
+  if (!next(r, &t, &n)) { lfail(r, r->tline, "unexpected end of file: expected 'elements'"); goto fail; }
+  if (is(t, n, "rank")) {
+    if (geti(r, &v, LLONG_MIN / 2, LLONG_MAX / 2, "a rank")) goto fail;
+    if (v != 0) {
+      ufail(r, r->tline, "rank %lld: a part of a parallel non-conforming mesh (hovalid reads serial ones: rank 0)", v);
+      goto fail;
+    }
+    if (!next(r, &t, &n)) { lfail(r, r->tline, "unexpected end of file: expected 'elements'"); goto fail; }
+  }
+  if (is(t, n, "sfc_version")) {
+    if (geti(r, &v, 0, 0, "the sfc_version (MFEM reads 0)")) goto fail;
+    if (!next(r, &t, &n)) { lfail(r, r->tline, "unexpected end of file: expected 'elements'"); goto fail; }
+  }
+  if (!is(t, n, "elements")) { lfail(r, r->tline, "expected 'elements', found '%.*s'", (int)(n < 40 ? n : 40), t); goto fail; }
+
+  /* the element rows */
+  if (geti(r, &cnt, 0, INT_MAX, "an element count") || fits(r, cnt, 3, "elements")) goto fail;
+  N.ne = (size_t)cnt;
+  N.geom = malloc(N.ne + 1); N.rt = malloc(N.ne + 1);
+  N.rank = malloc(sizeof(long long) * (N.ne + 1));
+  N.off = malloc(sizeof(size_t) * (N.ne + 1));
+  N.line = malloc(sizeof(long) * (N.ne + 1));
+  N.parent = malloc(sizeof(size_t) * (N.ne + 1));
+  /* at most 8 numbers a row, each taking 2 bytes or more */
+  icap = 8 * N.ne < (r->len - r->pos) / 2 + 1 ? 8 * N.ne : (r->len - r->pos) / 2 + 1;
+  N.item = malloc(sizeof(long long) * (icap + 1));
+  if (!N.geom || !N.rt || !N.rank || !N.off || !N.line || !N.parent || !N.item) { nomem(r); goto fail; }
+  N.off[0] = 0;
+  for (e = 0; e < N.ne; e++) {
+    long long rk, a, g, rt;
+    long line = next_line(r);
+    size_t q = N.off[e];
+    int c, nc;
+    if (line < 0) { lfail(r, r->line, "unexpected end of file: element %zu of %zu is missing", e, N.ne); goto fail; }
+    N.line[e] = line; N.parent[e] = SIZE_MAX; N.rt[e] = 0;
+    if (geti(r, &rk, LLONG_MIN / 2, LLONG_MAX / 2, "a rank") ||
+        nc_geti(r, line, &a, INT_MIN, INT_MAX, "element", e, "attribute") ||
+        nc_geti(r, line, &g, -1, 7, "element", e, "geometry")) goto fail;
+    N.rank[e] = rk; N.geom[e] = (signed char)g;
+    if (g >= 0) {
+      if (gdim[g] != dim) { lfail(r, line, "element %zu: a %s (geometry %lld) in a %lldD mesh", e, gname[g], g, dim); goto fail; }
+      if (g == 7) { ufail(r, line, "element %zu: pyramids in non-conforming MFEM meshes are not read", e); goto fail; }
+      if (nc_geti(r, line, &rt, 0, 7, "element", e, "refinement type")) goto fail;
+      if (rt && !nc_ref_ok((int)g, (int)rt)) {
+        lfail(r, line, "element %zu: refinement type %lld is not one MFEM makes for a %s", e, rt, gname[g]);
+        goto fail;
+      }
+      N.rt[e] = (unsigned char)rt;
+      nc = rt ? nc_nch[rt] : gnv[g];
+      for (c = 0; c < nc; c++) {
+        if (nc_geti(r, line, &v, 0, rt ? (long long)N.ne - 1 : INT_MAX, "element", e, rt ? "child index" : "vertex index"))
+          goto fail;
+        if (q >= icap) { lfail(r, line, "internal error: element rows"); goto fail; }
+        N.item[q++] = v;
+      }
+      if (rt) nref++; else nleaf++;
+    }
+    if (next_line(r) == line) { lfail(r, line, "element %zu: more numbers on its line than its row has", e); goto fail; }
+    N.off[e + 1] = q;
+  }
+
+  /* the tree: every child used and of one parent, the roots first, every
+   * element reached from a root */
+  for (e = 0; e < N.ne; e++) {
+    if (N.geom[e] < 0 || !N.rt[e]) continue;
+    for (k = N.off[e]; k < N.off[e + 1]; k++) {
+      size_t c = (size_t)N.item[k];
+      if (N.geom[c] < 0) { lfail(r, N.line[e], "element %zu: child %zu is an unused element", e, c); goto fail; }
+      if (c == e) { lfail(r, N.line[e], "element %zu is its own child (a cycle in the refinement tree)", e); goto fail; }
+      if (N.parent[c] != SIZE_MAX) {
+        lfail(r, N.line[e], "element %zu: child %zu is already a child of element %zu", e, c, N.parent[c]);
+        goto fail;
+      }
+      N.parent[c] = e;
+    }
+  }
+  while (nroots < N.ne && N.geom[nroots] >= 0 && N.parent[nroots] == SIZE_MAX) nroots++;
+  for (e = nroots; e < N.ne; e++)
+    if (N.geom[e] >= 0 && N.parent[e] == SIZE_MAX) {
+      lfail(r, N.line[e], "element %zu has no parent, but is not among the first elements (MFEM: the roots come first)", e);
+      goto fail;
+    }
+  if (!nroots && N.ne) { lfail(r, N.line[0], "no root element"); goto fail; }
+  N.state = calloc(nroots + 1, 1);
+  if (!N.state) { nomem(r); goto fail; }
+
+  /* leaf vertices: node ids -> dense numbers (first appearance) */
+  for (e = 0, k = 0; e < N.ne; e++) if (N.geom[e] >= 0 && !N.rt[e]) k += N.off[e + 1] - N.off[e];
+  if (hash_init(&N.H, k)) { nomem(r); goto fail; }
+  N.nid = malloc(sizeof(long long) * (N.off[N.ne] + 1));
+  if (!N.nid) { nomem(r); goto fail; }
+  for (e = 0; e < N.ne; e++) {
+    if (N.geom[e] < 0 || N.rt[e]) continue;
+    for (k = N.off[e]; k < N.off[e + 1]; k++) {
+      int nw;
+      size_t d = hash_get(&N.H, (uint64_t)N.item[k], 0, &nw);
+      if (nw) N.nid[d] = N.item[k];
+      N.item[k] = (long long)d;
+    }
+  }
+  N.nn = N.H.n;
+  N.p1 = malloc(sizeof(size_t) * (N.nn + 1)); N.p2 = malloc(sizeof(size_t) * (N.nn + 1));
+  N.pline = calloc(N.nn + 1, sizeof(long));
+  if (!N.p1 || !N.p2 || !N.pline) { nomem(r); goto fail; }
+  for (i = 0; i < N.nn; i++) N.p1[i] = N.p2[i] = SIZE_MAX;
+
+  if (!next(r, &t, &n)) { lfail(r, r->tline, "unexpected end of file: expected 'coordinates' or 'nodes'"); goto fail; }
+  if (is(t, n, "boundary")) {
+    /* checked and dropped: the leaf Mesh's elements do not depend on it */
+    long long nb, a, g;
+    if (geti(r, &nb, 0, LLONG_MAX, "a boundary element count") || fits(r, nb, 3, "boundary elements")) goto fail;
+    for (i = 0; i < (size_t)nb; i++) {
+      long line = next_line(r);
+      int c;
+      if (line < 0) { lfail(r, r->line, "unexpected end of file: boundary element %zu of %lld is missing", i, nb); goto fail; }
+      if (geti(r, &a, INT_MIN, INT_MAX, "an attribute") ||
+          nc_geti(r, line, &g, 0, 3, "boundary element", i, "geometry")) goto fail;
+      if (gdim[g] != dim - 1) { lfail(r, line, "boundary element %zu: a %s (geometry %lld) in a %lldD mesh", i, gname[g], g, dim); goto fail; }
+      for (c = 0; c < gnv[g]; c++)
+        if (nc_geti(r, line, &v, 0, INT_MAX, "boundary element", i, "vertex index")) goto fail;
+      if (next_line(r) == line) { lfail(r, line, "boundary element %zu: a %s has %d vertices, this line has more numbers", i, gname[g], gnv[g]); goto fail; }
+    }
+    if (!next(r, &t, &n)) { lfail(r, r->tline, "unexpected end of file: expected 'coordinates' or 'nodes'"); goto fail; }
+  }
+  if (is(t, n, "vertex_parents")) {
+    long long np;
+    if (geti(r, &np, 0, LLONG_MAX, "a vertex_parents count") || fits(r, np, 3, "vertex parents")) goto fail;
+    if (hash_init(&N.PH, (size_t)np)) { nomem(r); goto fail; }
+    for (i = 0; i < (size_t)np; i++) {
+      long long id[3];
+      size_t d[3];
+      int c, nw;
+      long line = next_line(r);
+      if (line < 0) { lfail(r, r->line, "unexpected end of file: vertex_parents row %zu of %lld is missing", i, np); goto fail; }
+      if (geti(r, &id[0], 0, INT_MAX, "a vertex id") || nc_geti(r, line, &id[1], 0, INT_MAX, "vertex_parents row", i, "first parent") ||
+          nc_geti(r, line, &id[2], 0, INT_MAX, "vertex_parents row", i, "second parent")) goto fail;
+      if (next_line(r) == line) { lfail(r, line, "vertex_parents row %zu: more than 3 numbers on its line", i); goto fail; }
+      for (c = 0; c < 3; c++) {
+        d[c] = hash_find(&N.H, (uint64_t)id[c], 0);
+        if (d[c] == SIZE_MAX) {
+          lfail(r, line, "vertex_parents: %s %lld is not a vertex of any leaf element", c ? "parent" : "vertex", id[c]);
+          goto fail;
+        }
+      }
+      if (id[1] == id[2] || id[0] == id[1] || id[0] == id[2]) {
+        lfail(r, line, "vertex_parents: vertex %lld with parents %lld and %lld (a vertex is the midpoint of two others)", id[0], id[1], id[2]);
+        goto fail;
+      }
+      if (N.pline[d[0]]) { lfail(r, line, "vertex_parents: vertex %lld is given parents twice (also line %ld)", id[0], N.pline[d[0]]); goto fail; }
+      {
+        uint64_t a = (uint64_t)(id[1] < id[2] ? id[1] : id[2]), b = (uint64_t)(id[1] < id[2] ? id[2] : id[1]);
+        size_t o = hash_get(&N.PH, a, b, &nw);
+        (void)o;
+        if (!nw) { lfail(r, line, "vertex_parents: parents (%lld, %lld) already given to another vertex", id[1], id[2]); goto fail; }
+      }
+      N.p1[d[0]] = d[1]; N.p2[d[0]] = d[2]; N.pline[d[0]] = line;
+    }
+    if (!next(r, &t, &n)) { lfail(r, r->tline, "unexpected end of file: expected 'coordinates' or 'nodes'"); goto fail; }
+  }
+  if (is(t, n, "root_state")) {
+    long long ns, s;
+    if (geti(r, &ns, 0, (long long)nroots, "a root_state count (at most the number of roots)")) goto fail;
+    for (i = 0; i < (size_t)ns; i++) {
+      int g = N.geom[i];
+      if (geti(r, &s, 0, g == 5 ? 23 : 7, g == 5 ? "a hexahedron's root state" : "a root state")) goto fail;
+      N.state[i] = (unsigned char)s;
+    }
+    if (!next(r, &t, &n)) { lfail(r, r->tline, "unexpected end of file: expected 'coordinates' or 'nodes'"); goto fail; }
+  }
+  if (is(t, n, "nodes")) *curved = 1;
+  else if (is(t, n, "coordinates")) {
+    long long nc, sd;
+    long cl = r->tline;
+    /* (MFEM reads no space dimension after a count of 0) */
+    if (geti(r, &nc, 0, LLONG_MAX, "a coordinate count")) goto fail;
+    sd = dim;
+    if (nc && geti(r, &sd, dim, 3, "the space dimension")) goto fail;
+    if (fits(r, nc, (size_t)sd, "vertex coordinates")) goto fail;
+    ncoord = (size_t)nc; sdim = (int)sd;
+    coord = calloc(3 * ncoord + 1, sizeof(double));
+    if (!coord) { nomem(r); goto fail; }
+    for (i = 0; i < ncoord * (size_t)sdim; i++)
+      if (getd(r, &coord[3 * (i / (size_t)sdim) + i % (size_t)sdim], "a vertex coordinate")) goto fail;
+    for (i = 0; i < N.nn; i++)
+      if (N.p1[i] == SIZE_MAX && (uint64_t)N.nid[i] >= ncoord) {
+        lfail(r, cl, "top-level vertex %lld has no coordinates (%zu given)", N.nid[i], ncoord);
+        goto fail;
+      }
+    *vdim = sdim;
+  } else {
+    lfail(r, r->tline, "expected 'coordinates' or 'nodes', found '%.*s'", (int)(n < 40 ? n : 40), t);
+    goto fail;
+  }
+
+  /* the vertex hierarchy has no cycle; straight: the positions */
+  stk = malloc(sizeof(size_t) * (N.nn + 1));
+  mark = calloc(N.nn + 1, 1);
+  pos = calloc(3 * N.nn + 1, sizeof(double));
+  if (!stk || !mark || !pos) { nomem(r); goto fail; }
+  for (i = 0; i < N.nn; i++) {
+    size_t sp = 0;
+    if (mark[i] == 2) continue;
+    stk[sp++] = i; mark[i] = 1;
+    while (sp) {
+      size_t d = stk[sp - 1], a = N.p1[d], b = N.p2[d];
+      int c;
+      if (a == SIZE_MAX) {
+        if (coord) for (c = 0; c < 3; c++) pos[3 * d + c] = coord[3 * (size_t)N.nid[d] + c];
+        mark[d] = 2; sp--; continue;
+      }
+      if (mark[a] == 1 || mark[b] == 1) {
+        lfail(r, N.pline[d], "vertex_parents: vertex %lld depends on itself (a cycle)", N.nid[d]);
+        goto fail;
+      }
+      if (!mark[a]) { stk[sp++] = a; mark[a] = 1; continue; }
+      if (!mark[b]) { stk[sp++] = b; mark[b] = 1; continue; }
+      for (c = 0; c < 3; c++) pos[3 * d + c] = (pos[3 * a + c] + pos[3 * b + c]) * 0.5;
+      mark[d] = 2; sp--;
+    }
+  }
+
+  /* leaf order: depth first from the roots, Hilbert order where MFEM uses it */
+  free(stk); free(mark);
+  stk = malloc(sizeof(size_t) * (N.ne + 1));
+  mark = calloc(N.ne + 1, 1);
+  sti = malloc(sizeof(size_t) * (N.ne + 1));
+  sst = malloc(N.ne + 1);
+  order = malloc(sizeof(size_t) * (nleaf + 1));
+  if (!stk || !mark || !sti || !sst || !order) { nomem(r); goto fail; }
+  {
+    size_t nl = 0, seen = 0;
+    for (e = 0; e < nroots; e++) {
+      size_t sp = 0;
+      stk[sp] = e; sti[sp] = 0; sst[sp] = N.state[e]; sp++;
+      while (sp) {
+        size_t x = stk[sp - 1], j = sti[sp - 1];
+        int g = N.geom[x], rt = N.rt[x], s = sst[sp - 1];
+        if (j == 0) { seen++; mark[x] = 1; }
+        if (!rt) {
+          if (N.rank[x] != 0) {
+            ufail(r, N.line[x], "element %zu: a leaf of rank %lld (a part of a parallel mesh; hovalid reads serial ones)", x, N.rank[x]);
+            goto fail;
+          }
+          order[nl++] = x; sp--; continue;
+        }
+        if (j == (size_t)nc_nch[rt]) { sp--; continue; }
+        sti[sp - 1] = j + 1;
+        {
+          int ch = (int)j, st = s;
+          if (g == 3 && rt == 3) { ch = quad_hord[s][j]; st = quad_hst[s][j]; }
+          else if (g == 5 && rt == 7) { ch = hex_hord[s][j]; st = hex_hst[s][j]; }
+          size_t c = (size_t)N.item[N.off[x] + (size_t)ch];
+          if (mark[c]) { lfail(r, N.line[x], "element %zu: child %zu is reached twice", x, c); goto fail; }
+          stk[sp] = c; sti[sp] = 0; sst[sp] = (unsigned char)st; sp++;
+        }
+      }
+    }
+    for (e = 0; e < N.ne && seen != nleaf + nref; e++)
+      if (N.geom[e] >= 0 && !mark[e]) {
+        lfail(r, N.line[e], "element %zu is not reached from any root (a cycle in the refinement tree)", e);
+        goto fail;
+      }
+    if (nl != nleaf) { lfail(r, 0, "internal error: the leaves"); goto fail; }
+  }
+
+  /* MFEM's vertex numbers: top-level vertices by node id, then the others in
+   * leaf order */
+  vidx = malloc(sizeof(size_t) * (N.nn + 1));
+  if (!vidx) { nomem(r); goto fail; }
+  {
+    size_t nt = 0, nv = 0;
+    uint64_t *key = malloc(sizeof(uint64_t) * (N.nn + 1));
+    if (!key || N.nn >= (size_t)1 << 32) { free(key); nomem(r); goto fail; }
+    for (i = 0; i < N.nn; i++) if (N.p1[i] == SIZE_MAX) key[nt++] = (uint64_t)N.nid[i] << 32 | i;
+    qsort(key, nt, sizeof *key, cmp_u64);
+    for (i = 0; i < N.nn; i++) vidx[i] = SIZE_MAX;
+    for (i = 0; i < nt; i++) vidx[key[i] & 0xFFFFFFFFu] = nv++;
+    free(key);
+    for (k = 0; k < nleaf; k++)
+      for (i = N.off[order[k]]; i < N.off[order[k] + 1]; i++)
+        if (vidx[(size_t)N.item[i]] == SIZE_MAX) vidx[(size_t)N.item[i]] = nv++;
+    /* the leaf Mesh */
+    T->ne = nleaf; T->nv = nv; T->nb = 0; T->nbv = 0;
+    T->geom = malloc(nleaf + 1);
+    T->voff = malloc(sizeof(size_t) * (nleaf + 1));
+    T->eline = malloc(sizeof(long) * (nleaf + 1));
+    T->vtx = malloc(sizeof(size_t) * (N.off[N.ne] + 1));
+    if (!T->geom || !T->voff || !T->eline || !T->vtx) { nomem(r); goto fail; }
+    T->voff[0] = 0;
+    for (k = 0; k < nleaf; k++) {
+      size_t x = order[k], q = T->voff[k];
+      T->geom[k] = (unsigned char)N.geom[x]; T->eline[k] = N.line[x];
+      for (i = N.off[x]; i < N.off[x + 1]; i++) T->vtx[q++] = vidx[(size_t)N.item[i]];
+      T->voff[k + 1] = q;
+    }
+    if (!*curved) {
+      m->nnodes = nv;
+      m->xyz = calloc(3 * nv + 1, sizeof(double));
+      if (!m->xyz) { nomem(r); goto fail; }
+      for (i = 0; i < N.nn; i++) memcpy(&m->xyz[3 * vidx[i]], &pos[3 * i], 3 * sizeof(double));
+    }
+  }
+  goto done;
+fail:
+  rc = r->rc ? r->rc : HV_EFORMAT;
+done:
+  free(stk); free(sti); free(sst); free(order); free(vidx); free(mark); free(pos); free(coord);
+  nc_free(&N);
+  return rc;
+}
+
 int hv__read_mfem_mesh_buf(const char *path, char *buf, size_t len, hv_mesh *m, char *err, size_t errlen) {
   lx_t R = {path, buf, len, 0, 1, 1, err, errlen, 0}, *r = &R;
   top_t T;
@@ -544,9 +989,10 @@ int hv__read_mfem_mesh_buf(const char *path, char *buf, size_t len, hv_mesh *m, 
     else if (is(t, n, "MFEM mesh v1.1")) version = 11;
     else if (is(t, n, "MFEM mesh v1.2")) version = 12;
     else if (is(t, n, "MFEM mesh v1.3")) version = 13;
+    else if (is(t, n, "MFEM NC mesh v1.0")) version = NCVER;
     else if (n >= 12 && !memcmp(t, "MFEM NC mesh", 12)) {
-      ufail(r, R.line, "'%.*s': non-conforming MFEM meshes are not read (hovalid reads MFEM mesh v1.0-v1.3 "
-            "and MFEM NURBS meshes)", (int)(n < 40 ? n : 40), t);
+      ufail(r, R.line, "'%.*s': hovalid reads non-conforming MFEM meshes of version 1.0 (MFEM NC mesh v1.0)",
+            (int)(n < 40 ? n : 40), t);
       goto fail;
     } else {
       ufail(r, R.line, "'%.*s' is not an MFEM mesh format hovalid reads (MFEM mesh v1.0-v1.3, MFEM NURBS mesh)",
@@ -556,6 +1002,11 @@ int hv__read_mfem_mesh_buf(const char *path, char *buf, size_t len, hv_mesh *m, 
     R.pos = q;
   }
 
+  if (version == NCVER) {
+    /* the leaf Mesh of the refinement tree, then as a conforming mesh */
+    if (read_nc(r, &T, &dim, m, &curved, &vdim)) goto fail;
+    goto nc_join;
+  }
   if (expect(r, "dimension") || geti(r, &dim, 1, 3, "the dimension")) goto fail;
   if (dim == 1) { ufail(r, R.tline, "a 1D mesh: hovalid certifies 2D and 3D elements"); goto fail; }
 
@@ -583,7 +1034,11 @@ int hv__read_mfem_mesh_buf(const char *path, char *buf, size_t len, hv_mesh *m, 
     if (read_elem(r, "boundary element", e, (int)dim - 1, &g, &T.bvtx, &T.nbv, &T.bcap, &maxv, &maxl)) goto fail;
   if (version == 13 && read_attr_sets(r, "bdr_attribute_sets")) goto fail;
   if (version == 11 && next(r, &t, &n) && (is(t, n, "vertex_parents") || is(t, n, "coarse_elements"))) {
-    ufail(r, R.tline, "'%.*s': non-conforming MFEM meshes are not read", (int)n, t);
+    /* MFEM reads these (NCMesh::LoadLegacyFormat) with the file's leaf order
+     * and its legacy vertex order (LegacyToNewVertexOrdering): not the
+     * machinery of "MFEM NC mesh v1.0", not checked against MFEM */
+    ufail(r, R.tline, "'%.*s': legacy non-conforming MFEM meshes (MFEM mesh v1.1 with vertex_parents) are not "
+          "read (hovalid reads MFEM NC mesh v1.0, which MFEM itself writes)", (int)n, t);
     goto fail;
   } else if (version == 11) {
     R.pos = (size_t)(t - buf); R.line = R.tline; /* not consumed */
@@ -625,6 +1080,7 @@ int hv__read_mfem_mesh_buf(const char *path, char *buf, size_t len, hv_mesh *m, 
     }
   }
 
+nc_join:
   if (curved) {
     long long o;
     if (expect(r, "FiniteElementSpace") || expect(r, "FiniteElementCollection:")) goto fail;
@@ -889,7 +1345,7 @@ int hv__read_mfem_mesh_buf(const char *path, char *buf, size_t len, hv_mesh *m, 
                                : "unexpected '%.*s' after the vertices", (int)(n < 40 ? n : 40), t);
       goto fail;
     }
-  } else if (version >= 12) {
+  } else if (version >= 12 && version != NCVER) {
     lfail(r, R.line, "unexpected end of file: expected 'mfem_mesh_end'");
     goto fail;
   }
