@@ -234,6 +234,7 @@ static const struct { const char *name; int certified, invalid, skipped; } NC_CA
   {"hex-p2", 52, 0, 0}, {"hex-p3-u", 18, 0, 0}, {"hex-p2-pos", 41, 0, 0}, {"hex-p2-bad", 38, -1, 0},
   {"tet-straight", 69, 0, 0}, {"tet-p2", 62, 0, 0}, {"tet-p3-u", 34, 0, 0}, {"tet-p2-bad", 90, -1, 0},
   {"prism-straight", 5, 0, 0}, {"prism-p2", 12, 0, 0}, {"prism-p2-bad", 33, -1, 0}, {"mixed-3d-p2", 14, 0, 0},
+  {"quad-l2-p2", 70, 0, 0}, {"hex-l2-p2", 62, 0, 0},
 };
 
 static void run_cases(const char *dir, const char *name, int certified, int invalid, int skipped_want) {

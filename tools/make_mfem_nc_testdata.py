@@ -165,6 +165,9 @@ def main():
         ("prism-p2", [6], 1, 2, 0.5, False, "H1_3D_P2", V, 0),
         ("prism-p2-bad", [6], 1, 2, 0.5, False, "H1_3D_P2", B, 0.3),
         ("mixed-3d-p2", [5, 6], 1, 2, 0.5, False, "H1_3D_P2", V, 0),
+        # discontinuous nodes: one block of dofs per leaf, in MFEM's leaf order
+        ("quad-l2-p2", [3], 3, 3, 0.5, False, "L2_T1_2D_P2", B, 0),
+        ("hex-l2-p2", [5], 2, 2, 0.5, False, "L2_T1_3D_P2", V, 0),
     ]
     counts = ["# file valid invalid: MFEM's det J sampled on the lattice of order 2 p + 2 (tools/make_mfem_nc_testdata.py)"]
     for name, geoms, n, rounds, frac, iso, fec, ordering, bad in cases:
