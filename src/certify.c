@@ -1086,9 +1086,13 @@ static HV__INLINE void node_rows(const double *xyz, const size_t *const *cn, int
 /* The nodes to the net of four elements in lanes, straight from the mesh (node
  * i of lane l at xyz + 3 cn[l][i]): per lane the same operations on the same
  * values as jacobian.c's fast_pre, kernel and fast_post (the differences
- * x_i - x_0, their maxima, the finiteness test z, the net's maxima and
- * bound() in the same order), so the same doubles as one by one; the loops
- * over the lanes vectorise.  n, nn and ncp as constants for the common types,
+ * x_i - x_0, their maxima, the net's maxima and bound() in the same order),
+ * so the same doubles as one by one; the loops over the lanes vectorise.  The
+ * finiteness test is fast_pre's in effect, not in form: fast_pre sums 0 * d,
+ * here z sums d (one addition a value instead of two operations); a NaN d
+ * makes either sum NaN, an infinite d makes mx infinite (out of range), and
+ * with every |d| <= 2^60 (in range) the sum of d cannot overflow, so a lane is
+ * ok exactly when fast_pre's test passes.  n, nn and ncp as constants for the common types,
  * so that every loop unrolls. */
 static HV__INLINE int lanes_front(const hv__plan *pl, const double *restrict xyz, const size_t *const *cn,
                                double *restrict X, double *restrict Q, double *restrict N,
@@ -1122,7 +1126,7 @@ static HV__INLINE int lanes_front(const hv__plan *pl, const double *restrict xyz
     for (c = 0; c < n; c++)
       for (l = 0; l < 4; l++) {
         double d = X[4 * (i * n + c) + l], a = fabs(d);
-        z[l] += 0 * d;  /* as in fast_pre */
+        z[l] += d;
         mx[4 * c + l] = a > mx[4 * c + l] ? a : mx[4 * c + l];
       }
 #if HV__VEC
@@ -1133,7 +1137,7 @@ static HV__INLINE int lanes_front(const hv__plan *pl, const double *restrict xyz
     hv__v4 zv, a;
     hv__m4 bad;
     memcpy(&zv, z, sizeof zv);
-    bad = (zv != zero) | (zv != zv);
+    bad = ~((zv - zv) == zero);
     for (c = 0; c < n; c++) {
       memcpy(&a, mx + 4 * c, sizeof a);
       bad |= (a > zero) & ((a < lo) | (a > hi));
@@ -1143,7 +1147,7 @@ static HV__INLINE int lanes_front(const hv__plan *pl, const double *restrict xyz
   }
 #else
   for (l = 0; l < 4; l++) {
-    int bad = (z[l] != 0) | (z[l] != z[l]);
+    int bad = !(z[l] - z[l] == 0);
     for (c = 0; c < n; c++) {
       double a = mx[4 * c + l];
       bad |= (a > 0) & ((a < 0x1p-60) | (a > 0x1p60));
