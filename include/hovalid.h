@@ -78,7 +78,9 @@ typedef enum {
                       default): the node of lattice index alpha (barycentric for simplices)
                       at x_d = g[alpha_d] / sum_k g[alpha_k] (simplices) or x_d = g[alpha_d]
                       (boxes), g the p + 1 Gauss-Lobatto points of [0, 1].  Orders 3 and 4 of
-                      triangles and tetrahedra, order 3 of quadrilaterals and hexahedra.  Their
+                      triangles and tetrahedra, order 3 of quadrilaterals and hexahedra, and
+                      {HV_PYRAMID, 3}: MFEM's H1_3D_P3 pyramid, HV_FUENTES's 37 nodes at
+                      MFEM's Gauss-Lobatto positions (type HV_TYPE_MFEM_PYR37).  Their
                       Bezier conversion is irrational: decided in floating point with proved
                       bounds (exact arithmetic does not apply, whatever hv_options.exact says;
                       res->exact is 0), undecided HV_ST_INEXACT where that cannot decide */,
@@ -87,16 +89,21 @@ typedef enum {
                       another element than HV_SERENDIPITY's
                       (Gmsh's, which is Bedrosian's, libMesh's and Intrepid2's).  Its Gmsh-style
                       number is HV_TYPE_VTK_PYR13 */,
-  HV_FUENTES = 6   /* order-2 pyramids only: MFEM's H1_ pyramid (Fuentes et al.), 15 nodes: Gmsh's
-                      14-node pyramid's, in Gmsh's order, then the interior node at
-                      (1/4, 1/4, 1/2); its functions are polynomials of degree 2 in each
-                      collapsed coordinate (docs/method.md).  Type number HV_TYPE_MFEM_PYR15 */,
-  HV_BERGOT_POS = 7 /* pyramids of orders 2-3: MFEM's H1Pos_ pyramid, the Bernstein basis of
+  HV_FUENTES = 6   /* pyramids of orders 2-3: MFEM's H1_ pyramid (Fuentes et al.) at equispaced
+                      points.  Order 2, 15 nodes: Gmsh's 14-node pyramid's, in Gmsh's order,
+                      then the interior node at (1/4, 1/4, 1/2) (MFEM's H1_, H1@U_, H1@c_
+                      alike).  Order 3, 37 nodes (MFEM's H1@U_3D_P3): Gmsh's 30-node
+                      pyramid's but its interior one, in Gmsh's order, then the 8 interior
+                      dofs at the collapsed points (i, j, k) / 3, 1 <= i, j, k <= 2, i
+                      fastest (xi = u (1 - w), eta = v (1 - w), zeta = w).  The functions are
+                      polynomials of degree p in each collapsed coordinate (docs/method.md).
+                      Type numbers HV_TYPE_MFEM_PYR15, HV_TYPE_MFEM_PYR37 */,
+  HV_BERGOT_POS = 7 /* pyramids of orders 2-4: MFEM's H1Pos_ pyramid, the Bernstein basis of
                       Bergot's space (Gmsh's pyramids' space): one control point per lattice
                       point, in Gmsh's node order; the function of lattice point (i, j, k) is
                       B^(p-k)_i(u) B^(p-k)_j(v) B^p_k(w) in the collapsed coordinates.  Type
-                      numbers HV_TYPE_MFEM_POS_PYR14, HV_TYPE_MFEM_POS_PYR30 (order 1 is the
-                      Lagrange pyramid, Gmsh's 7) */
+                      numbers HV_TYPE_MFEM_POS_PYR14, HV_TYPE_MFEM_POS_PYR30,
+                      HV_TYPE_MFEM_POS_PYR55 (order 1 is the Lagrange pyramid, Gmsh's 7) */
 } hv_basis;
 /* The type number (hv_mesh.gmsh_type, hv_type_from_gmsh) of VTK's 13-node
  * pyramid (HV_VTK_SERENDIPITY): not a Gmsh type (Gmsh's stop at 140); a .msh
@@ -105,11 +112,16 @@ typedef enum {
 /* The type number of MFEM's order-2 H1 pyramid (HV_FUENTES), 15 nodes: not a
  * Gmsh type either; a .msh file may not use it */
 #define HV_TYPE_MFEM_PYR15 201
-/* The type numbers of MFEM's H1Pos pyramids of orders 2 and 3 (HV_BERGOT_POS):
+/* The type numbers of MFEM's H1Pos pyramids of orders 2, 3 and 4 (HV_BERGOT_POS):
  * not Gmsh types; a .msh file may not use them.  In an hv_mesh these types'
  * elements have basis HV_LAGRANGE (the type says what the nodes are) */
 #define HV_TYPE_MFEM_POS_PYR14 202
 #define HV_TYPE_MFEM_POS_PYR30 203
+#define HV_TYPE_MFEM_POS_PYR55 204
+/* The type number of MFEM's order-3 H1 pyramid (HV_FUENTES at equispaced points,
+ * HV_GAUSS_LOBATTO at MFEM's default ones), 37 nodes: not a Gmsh type; a .msh
+ * file may not use it */
+#define HV_TYPE_MFEM_PYR37 205
 
 /* An element type: shape, polynomial order, basis. */
 typedef struct {
@@ -131,8 +143,8 @@ const char *hv_type_name(const hv_elemtype *type);
  * [out] type       the matching Lagrange hv_elemtype
  * Returns 0, HV_EINVAL (type NULL) or HV_EUNSUPPORTED (orders hovalid lacks).
  * The serendipity types 16, 17, 18, 19 come with basis HV_SERENDIPITY,
- * HV_TYPE_VTK_PYR13 with HV_VTK_SERENDIPITY, HV_TYPE_MFEM_PYR15 with HV_FUENTES,
- * HV_TYPE_MFEM_POS_PYR14 and HV_TYPE_MFEM_POS_PYR30 with HV_BERGOT_POS. */
+ * HV_TYPE_VTK_PYR13 with HV_VTK_SERENDIPITY, HV_TYPE_MFEM_PYR15 and _PYR37 with HV_FUENTES,
+ * HV_TYPE_MFEM_POS_PYR14, _PYR30 and _PYR55 with HV_BERGOT_POS. */
 int hv_type_from_gmsh(int gmsh_type, hv_elemtype *type);
 /* Facts about any Gmsh type hovalid knows of (supported or not).
  * [out] dim, nnodes, name (static string); any may be NULL.  Returns 0 or HV_EINVAL. */

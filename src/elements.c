@@ -29,8 +29,10 @@ static const hv__gmsh_type *gmsh_of(int shape, int order, int serendipity) {
  * types do not exist) */
 static const hv__gmsh_type *gmsh_of_type(const hv_elemtype *t) {
   if (t->basis == HV_BEZIER && t->shape == HV_PYRAMID) return NULL;
+  /* (a Gauss-Lobatto pyramid is MFEM's H1 pyramid, HV_FUENTES's nodes elsewhere) */
   return gmsh_of(t->shape, t->order, t->basis == HV_SERENDIPITY ? 1 : t->basis == HV_VTK_SERENDIPITY ? 2
-                                     : t->basis == HV_FUENTES ? 3 : t->basis == HV_BERGOT_POS ? 4 : 0);
+                                     : t->basis == HV_FUENTES ? 3 : t->basis == HV_BERGOT_POS ? 4
+                                     : t->basis == HV_GAUSS_LOBATTO && t->shape == HV_PYRAMID ? 3 : 0);
 }
 
 int hv_shape_dim(int shape) {
@@ -62,9 +64,11 @@ const char *hv_type_name(const hv_elemtype *t) {
   if (!t || t->shape < 1 || t->shape > 6 || t->order < 1 || t->order > 5) return "?";
   if (t->basis == HV_SERENDIPITY) return t->order == 2 ? ser[t->shape] : "?";
   if (t->basis == HV_VTK_SERENDIPITY) return t->order == 2 && t->shape == HV_PYRAMID ? "pyr13vtk" : "?";
-  if (t->basis == HV_FUENTES) return t->order == 2 && t->shape == HV_PYRAMID ? "pyr15mfem" : "?";
+  if (t->basis == HV_FUENTES || (t->basis == HV_GAUSS_LOBATTO && t->shape == HV_PYRAMID))
+    return t->shape != HV_PYRAMID ? "?" : t->order == 2 ? "pyr15mfem" : t->order == 3 ? "pyr37mfem" : "?";
   if (t->basis == HV_BERGOT_POS)
-    return t->shape != HV_PYRAMID ? "?" : t->order == 2 ? "pyr14pos" : t->order == 3 ? "pyr30pos" : "?";
+    return t->shape != HV_PYRAMID ? "?" : t->order == 2 ? "pyr14pos" : t->order == 3 ? "pyr30pos"
+                                  : t->order == 4 ? "pyr55pos" : "?";
   return full[t->shape][t->order];
 }
 

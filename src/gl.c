@@ -1,5 +1,7 @@
 /* Elements whose nodes are MFEM's Gauss-Lobatto points (basis
- * HV_GAUSS_LOBATTO: MFEM's H1_ collections of order 3 and 4, its default).
+ * HV_GAUSS_LOBATTO: MFEM's H1_ collections of order 3 and 4, its default;
+ * its order-3 H1 pyramid too, whose C has the collapsed net's 64 rows for 37
+ * nodes and an exact apex top layer).
  *
  * Their Bernstein control net Q = C (x - x_0) has an irrational C (entries in
  * Q(sqrt 5) or Q(sqrt 21), tools/gen_gl_tables.py): no exact integer net
@@ -44,7 +46,8 @@ int hv__gl_net(const hv__plan *pl, const hv__gl_type *g, const double *xyz, doub
   const int k = pl->k, nn = g->nnodes; /* k: coordinates per node (3 for surfaces) */
   double D[HV__GL_MAXN * 3], dmax[3] = {0, 0, 0}, m = 0, eta = 0x1p-1074;
   int i, j, c, s = 0;
-  if (pl->rational || nn > HV__GL_MAXN || nn != pl->nnodes) return HV_EINVAL;
+  if (pl->rational || nn > HV__GL_MAXN || nn != pl->nnodes || g->nrows != pl->ncp || g->nrows > HV__GL_MAXN)
+    return HV_EINVAL;
   for (i = 0; i < nn; i++)
     for (c = 0; c < k; c++) {
       double d = xyz[i * k + c] - xyz[c];
@@ -66,15 +69,18 @@ int hv__gl_net(const hv__plan *pl, const hv__gl_type *g, const double *xyz, doub
     for (i = 0; i < nn * k; i++) D[i] = ldexp(D[i], s);
     for (c = 0; c < k; c++) dmax[c] = ldexp(dmax[c], s);
   }
-  /* rows of C: control points in lattice order (complete types: row i is node i's) */
-  for (i = 0; i < nn; i++) {
+  /* rows of C: control points in lattice order (complete types: row i is node
+   * i's; pyramids: the collapsed net's, whose top layer rows are the apex
+   * node's alone, 1.0 exactly, so that the top layer stays exactly constant
+   * as the division by 1 - w needs) */
+  for (i = 0; i < g->nrows; i++) {
     double *q = Q + (size_t)pl->cp_of_row[i] * k;
     const double *row = g->C + (size_t)i * nn;
     for (c = 0; c < k; c++) q[c] = 0;
     for (j = 0; j < nn; j++)
       if (row[j] != 0)
         for (c = 0; c < k; c++) q[c] += row[j] * D[j * k + c];
-    /* the Bezier control points in node order, unscaled (for the witness's
+    /* the Bezier control points in row order, unscaled (for the witness's
      * physical point only) */
     for (c = 0; c < k; c++) xb[i * k + c] = xyz[c] + (s ? ldexp(q[c], -s) : q[c]);
   }

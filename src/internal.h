@@ -271,9 +271,11 @@ static inline int hv__basis_valid(int b) {
 /* gl.c / gl_gen.c (tools/gen_gl_tables.py): MFEM Gauss-Lobatto nodes */
 #define HV__GL_MAXN 64
 typedef struct {
-  int gmsh, nnodes, maxnz; /* Gmsh type; non-zeros of the fullest row of C */
+  int gmsh, nnodes, nrows, maxnz; /* Gmsh type; rows of C (nnodes, or a pyramid's
+                                     (p+1)^3); non-zeros of the fullest row of C */
   double lsum;             /* max_i sum_j |C_ij|, rounded up */
-  const double *C;         /* nnodes x nnodes, row i: control point of node i's lattice */
+  const double *C;         /* nrows x nnodes, row i: control point of node i's lattice (pyramids:
+                              the plan's control point row i, cp_lattice order) */
 } hv__gl_type;
 extern const hv__gl_type hv__gl_types[];
 extern const int hv__gl_ntypes;
@@ -281,7 +283,8 @@ const hv__gl_type *hv__gl_find(int gmsh_type); /* NULL: no such table */
 /* The float control net of a Gauss-Lobatto element (xyz: pl->k coordinates per
  * node): Q (cp order, plus the n0 row of a surface) for the coordinates times
  * 2^s, each component within delta[c] of the exact net, *shift = k s; xb: the
- * Bezier control points in node order (approximate, for physical points).
+ * Bezier control points in row order (approximate, for physical points;
+ * complete types: node order, pyramids: the collapsed net's cp_lattice order).
  * Returns 0, HV_ST_NONFINITE or HV_EINVAL. */
 int hv__gl_net(const hv__plan *pl, const hv__gl_type *g, const double *xyz, double *Q, double *delta,
                int *shift, double *xb);

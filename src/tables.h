@@ -13,11 +13,13 @@ typedef struct {
   int serendipity;        /* 1: a serendipity type (8-node quad, 20-node hex, 15-node
                              prism, 13-node pyramid) on the complete type's control net;
                              2: VTK's 13-node pyramid (HV_VTK_SERENDIPITY);
-                             3: MFEM's 15-node H1 pyramid (HV_FUENTES);
+                             3: MFEM's 15- and 37-node H1 pyramids (HV_FUENTES);
                              4: MFEM's H1Pos pyramids (HV_BERGOT_POS) */
   int conv_den;           /* d: control point = (1/d) * sum_j A_ij node_j */
   const signed char *lattice; /* per node: dim ints, lattice point in units of 1/order
-                             (-1s: a node at no lattice point, HV_FUENTES's interior one) */
+                             (negative: a node at no lattice point, HV_FUENTES's interior
+                             ones: -(i, j, k) for the collapsed point (i, j, k) / order, so
+                             that hv_mirror_perm's swap of the first two maps them too) */
   const int *conv_ptr, *conv_col, *conv_val; /* A in CSR: rows = control points (cp_lattice
                              order), columns = Gmsh nodes */
   int ncp;                /* control points: nnodes, except for serendipity types (the
@@ -28,7 +30,7 @@ typedef struct {
                              elements.c */
 } hv__gmsh_type;
 
-#define HV__NGMSH 204 /* type numbers are below this: Gmsh's (1-140) and hovalid's own (200-203) */
+#define HV__NGMSH 206 /* type numbers are below this: Gmsh's (1-140) and hovalid's own (200-205) */
 #define HV__MAXNODES 125 /* nodes (and ncp) of the largest supported type, hex125: callers
                             size node buffers by it (tools/gen_tables.py asserts it) */
 extern const hv__gmsh_type hv__gmsh_types[];

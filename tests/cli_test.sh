@@ -563,8 +563,9 @@ printf 'MFEM mesh v1.0\nrest\n' > "$T/m.mesh"
 if [ $rc = 3 ] && grep -q "m.mesh:2: expected 'dimension', found 'rest'" "$T/err"; then ok; else ko "MFEM mesh header: exit $rc, $(cat "$T/err")"; fi
 for spec in "hex-p2-bad.mesh 5 3 0" "tet-p3-cubic.mesh 6 0 0" "quad-periodic-l2.mesh 9 0 0" "tri-p3-gl.mesh 8 0 0" "tri-p4-gl-bad.mesh 11 7 0" "quad-p3-cgl.mesh 0 0 4" \
             "mixed-3d-p2.mesh 9 0 0" "tri-straight.mesh 17 1 0" \
-            "pyr-tet-h1pos-p1.mesh 2 0 0" "pyr-tet-h1pos-p2.mesh 2 0 0" "pyr-tet-h1pos-p3.mesh 2 0 0" "pyr-tet-h1-p2.mesh 2 0 0" \
-            "hex-pyr-p2-pos.mesh 7 0 0" "hex-pyr-p3-pos.mesh 7 0 0" "hex-pyr-p3-u.mesh 1 0 6"; do
+            "pyr-tet-h1pos-p1.mesh 2 0 0" "pyr-tet-h1pos-p2.mesh 2 0 0" "pyr-tet-h1pos-p3.mesh 2 0 0" "pyr-tet-h1pos-p4.mesh 2 0 0" "pyr-tet-h1-p2.mesh 2 0 0" \
+            "pyr-tet-h1-p3.mesh 2 0 0" "hex-pyr-p2-pos.mesh 7 0 0" "hex-pyr-p3-pos.mesh 7 0 0" "hex-pyr-p3-u.mesh 7 0 0" \
+            "hex-pyr-p3-gl.mesh 7 0 0" "hex-pyr-p4-u.mesh 1 0 6"; do
   set -- $spec
   check_counts "tests/data/mfem/$1" "$2" "$3" "$4"
 done
@@ -572,12 +573,13 @@ done
 if [ $rc = 1 ] && grep -q "tri6     (gmsh  9): 10 valid, 8 invalid, 0 undecided" "$T/out" &&
    [ "$(sed -n 2p "$T/m.csv" | cut -d, -f1-3)" = "0,tri6,invalid" ] && [ "$(tail -1 "$T/m.csv" | cut -d, -f1)" = 17 ]; then ok
 else ko "MFEM summary/CSV: exit $rc, $(head -c 300 "$T/out") / $(head -3 "$T/m.csv")"; fi
-# MFEM's pyramids hovalid lacks (H1 of order 3: (p - 1)^3 interior dofs) are
+# MFEM's pyramids hovalid lacks (H1 of order 4: (p - 1)^3 interior dofs) are
 # read and skipped by name
-"$HV" tests/data/mfem/hex-pyr-p3-u.mesh > "$T/out"
-if grep -q "skipped MFEM pyramid of order 3: 6 (no element hovalid certifies)" "$T/out"; then ok; else ko "MFEM H1 P3 pyramid: $(cat "$T/out")"; fi
-# MFEM's H1 pyramids of order 2 (pyr15mfem) and H1Pos pyramids of orders 2-3
-# (pyr14pos, pyr30pos; tools/make_mfem_pyramid_testdata.py: counts from MFEM's
+"$HV" tests/data/mfem/hex-pyr-p4-u.mesh > "$T/out"
+if grep -q "skipped MFEM pyramid of order 4: 6 (no element hovalid certifies)" "$T/out"; then ok; else ko "MFEM H1 P4 pyramid: $(cat "$T/out")"; fi
+# MFEM's H1 pyramids of orders 2 and 3 (pyr15mfem, pyr37mfem: equispaced
+# exactly, Gauss-Lobatto in floating point) and H1Pos pyramids of orders 2-4
+# (pyr14pos, pyr30pos, pyr55pos; tools/make_mfem_pyramid_testdata.py: counts from MFEM's
 # det J sampled, --check compares element by element): the summaries name the
 # types, --exact=always and -j 2 give the same verdicts
 while read -r f v i; do
@@ -585,13 +587,21 @@ while read -r f v i; do
   check_counts "tests/data/mfem/$f" "$v" "$i" 0
 done < tests/data/mfem/pyr_expected.txt
 PB=tests/data/mfem/pyr-h1-p2-bad.mesh
-if "$HV" "$PB" | grep -q '^  pyr15mfem (MFEM H1): 9 valid, 3 invalid, 0 undecided$' &&
-   "$HV" --json "$PB" | grep -q '"types": {"pyr15mfem": {"gmsh_type": 201, "valid": 9, "invalid": 3, "undecided": 0}}'; then ok
+if "$HV" "$PB" | grep -q '^  pyr15mfem (MFEM H1): 8 valid, 4 invalid, 0 undecided$' &&
+   "$HV" --json "$PB" | grep -q '"types": {"pyr15mfem": {"gmsh_type": 201, "valid": 8, "invalid": 4, "undecided": 0}}'; then ok
 else ko "pyr15mfem summaries: $("$HV" "$PB" | sed -n 5p)"; fi
-if "$HV" tests/data/mfem/pyr-h1pos-p2-bad.mesh | grep -q '^  pyr14pos (MFEM H1Pos): 6 valid, 6 invalid, 0 undecided$' &&
-   "$HV" --json tests/data/mfem/pyr-h1pos-p3-bad.mesh | grep -q '"types": {"pyr30pos": {"gmsh_type": 203, "valid": 5, "invalid": 7, "undecided": 0}}'; then ok
-else ko "pyr14pos/pyr30pos summaries: $("$HV" tests/data/mfem/pyr-h1pos-p2-bad.mesh | sed -n 5p)"; fi
-for PB in tests/data/mfem/pyr-h1-p2-bad.mesh tests/data/mfem/pyr-h1pos-p2-bad.mesh tests/data/mfem/pyr-h1pos-p3-bad.mesh; do
+if "$HV" tests/data/mfem/pyr-h1pos-p2-bad.mesh | grep -q '^  pyr14pos (MFEM H1Pos): 9 valid, 3 invalid, 0 undecided$' &&
+   "$HV" --json tests/data/mfem/pyr-h1pos-p3-bad.mesh | grep -q '"types": {"pyr30pos": {"gmsh_type": 203, "valid": 5, "invalid": 7, "undecided": 0}}' &&
+   "$HV" --json tests/data/mfem/pyr-h1pos-p4-bad.mesh | grep -q '"types": {"pyr55pos": {"gmsh_type": 204, "valid": 6, "invalid": 6, "undecided": 0}}' &&
+   "$HV" tests/data/mfem/pyr-h1pos-p4-bad.mesh | grep -q '^  pyr55pos (MFEM H1Pos): 6 valid, 6 invalid, 0 undecided$'; then ok
+else ko "pyr14pos/pyr30pos/pyr55pos summaries: $("$HV" tests/data/mfem/pyr-h1pos-p2-bad.mesh | sed -n 5p)"; fi
+if "$HV" tests/data/mfem/pyr-h1u-p3-bad.mesh | grep -q '^  pyr37mfem (MFEM H1): 5 valid, 7 invalid, 0 undecided$' &&
+   "$HV" --json tests/data/mfem/pyr-h1-p3-bad.mesh | grep -q '"types": {"pyr37mfem": {"gmsh_type": 205, "valid": 6, "invalid": 6, "undecided": 0}}' &&
+   { "$HV" --elements="$T/q1.csv" tests/data/mfem/pyr-h1-p3-bad.mesh > /dev/null; [ $? = 1 ]; } &&
+   [ "$(cut -d, -f2,9 "$T/q1.csv" | sort -u | tr '\n' ' ')" = "pyr37mfem,0 type,exact " ]; then ok
+else ko "pyr37mfem summaries: $("$HV" tests/data/mfem/pyr-h1-p3-bad.mesh | sed -n 5p)"; fi
+for PB in tests/data/mfem/pyr-h1-p2-bad.mesh tests/data/mfem/pyr-h1pos-p2-bad.mesh tests/data/mfem/pyr-h1pos-p3-bad.mesh \
+          tests/data/mfem/pyr-h1pos-p4-bad.mesh tests/data/mfem/pyr-h1u-p3-bad.mesh tests/data/mfem/pyr-h1-p3-bad.mesh; do
   "$HV" --elements="$T/q1.csv" -j 1 "$PB" > /dev/null; "$HV" --elements="$T/q2.csv" -j 2 "$PB" > /dev/null
   "$HV" --elements="$T/q3.csv" $x13 "$PB" > /dev/null
   if [ "$(cut -d, -f1-3,6,7 "$T/q1.csv")" = "$(cut -d, -f1-3,6,7 "$T/q2.csv")" ] &&

@@ -31,18 +31,33 @@ static const hv_elemtype FAM[] = {
   /* the orders of issue 9 (complete Lagrange spaces) */
   {HV_TRI, 5, HV_LAGRANGE}, {HV_QUAD, 4, HV_LAGRANGE}, {HV_QUAD, 5, HV_LAGRANGE}, {HV_TET, 5, HV_LAGRANGE},
   {HV_HEX, 4, HV_LAGRANGE}, {HV_PYRAMID, 2, HV_VTK_SERENDIPITY}, {HV_PYRAMID, 2, HV_FUENTES},
-  {HV_PYRAMID, 2, HV_BERGOT_POS}, {HV_PYRAMID, 3, HV_BERGOT_POS}};
+  {HV_PYRAMID, 2, HV_BERGOT_POS}, {HV_PYRAMID, 3, HV_BERGOT_POS}, {HV_PYRAMID, 4, HV_BERGOT_POS},
+  {HV_PYRAMID, 3, HV_FUENTES}};
 #define NFAM ((int)(sizeof FAM / sizeof FAM[0]))
 
 /* The type's space as terms x^e0 y^e1 z^e2 (boxes, prisms: reference
  * coordinates) or, for pyramids, u^e0 v^e1 w^e2 (1 - w)^e3 in the collapsed
  * cube (Bergot-Cohen-Durufle: (1-w)^max(i,j) u^i v^j w^k, k <= p - max(i,j);
- * the 13-node pyramid without i + j > 2 but (1,2), (2,1)). */
+ * the 13-node pyramid without i + j > 2 but (1,2), (2,1)).  MFEM's order-3 H1
+ * pyramid (HV_FUENTES, 37 nodes; measured with MFEM: docs/method.md): the
+ * order-3 Bergot terms and 7 of the bubbles
+ * u^(e0+1) (1-u) v^(e1+1) (1-v) w^(e2+1) (1-w), e0, e1, e2 in {0, 1}, marked
+ * e3 = -1 ((0, 0, 1) left out: bubble (0,0,0) minus it is u (1-u) v (1-v)
+ * w (1-w)^2, a Bergot function). */
 static int fam_terms(const hv_elemtype *t, int (*e)[4]) {
   int p = t->order, n = 0, a, b, c;
   int ser = t->basis == HV_SERENDIPITY;
   if (t->basis == HV_VTK_SERENDIPITY) return 13; /* its own functions (vtk_pyr13) */
-  if (t->basis == HV_FUENTES) return 15;         /* Q_2 on its grid values (fuentes_grid) */
+  if (t->basis == HV_FUENTES && p == 2) return 15; /* Q_2 on its grid values (fuentes_grid) */
+  if (t->basis == HV_FUENTES) {
+    hv_elemtype b3 = {HV_PYRAMID, 3, HV_LAGRANGE};
+    n = fam_terms(&b3, e);
+    for (c = 0; c < 2; c++)
+      for (b = 0; b < 2; b++)
+        for (a = 0; a < 2; a++)
+          if (!(a == 0 && b == 0 && c == 1)) { e[n][0] = a; e[n][1] = b; e[n][2] = c; e[n][3] = -1; n++; }
+    return n;
+  }
   if (t->basis == HV_BERGOT_POS) return hv_type_nnodes(t); /* its own functions (pos_q) */
   for (a = 0; a <= p; a++)
     for (b = 0; b <= p; b++)
@@ -65,7 +80,10 @@ static int fam_terms(const hv_elemtype *t, int (*e)[4]) {
  * pyramids the collapsed ones (the apex at (0, 0, 1)) */
 static void node_coords(const hv_elemtype *t, int i, mpq_t x[3]) {
   int al[3], k;
-  hv_type_node_lattice(t, i, al);
+  if (hv_type_node_lattice(t, i, al) == HV_EUNSUPPORTED) { /* MFEM's interior dof: collapsed -al / p */
+    for (k = 0; k < 3; k++) { mpq_set_si(x[k], -al[k], (unsigned long)t->order); mpq_canonicalize(x[k]); }
+    return;
+  }
   for (k = 0; k < 3; k++) { mpq_set_si(x[k], al[k], (unsigned long)t->order); mpq_canonicalize(x[k]); }
   if (t->shape == HV_PYRAMID) {
     if (al[2] == t->order) { mpq_set_ui(x[0], 0, 1); mpq_set_ui(x[1], 0, 1); return; }
@@ -80,9 +98,11 @@ static void node_coords(const hv_elemtype *t, int i, mpq_t x[3]) {
 /* term e at x, differentiated dd times in direction d (dd 0 or 1); for
  * pyramids differentiation in u or v also divides by (1 - w) (the column of
  * the collapsed-cube formula), so all stay polynomials */
+static void bubble_q(const int *e, const mpq_t x[3], int d, int dd, mpq_t out);
 static void term_q(const hv_elemtype *t, const int *e, const mpq_t x[3], int d, int dd, mpq_t out) {
   mpq_t a, om;
   int k, ex[4] = {e[0], e[1], e[2], e[3]};
+  if (e[3] < 0) { bubble_q(e, x, d, dd, out); return; }
   mpq_init(a); mpq_init(om);
   mpq_set_ui(om, 1, 1); mpq_sub(om, om, x[2]);
   mpq_set_ui(out, 1, 1);
@@ -108,6 +128,35 @@ static void term_q(const hv_elemtype *t, const int *e, const mpq_t x[3], int d, 
   qpow(a, om, ex[3]); mpq_mul(out, out, a);
 done:
   mpq_clear(a); mpq_clear(om);
+}
+
+/* t^(n+1) (1 - t) at t, or (dd) its derivative */
+static void bub1(int n, const mpq_t t, int dd, mpq_t out) {
+  mpq_t a, b;
+  mpq_init(a); mpq_init(b);
+  if (!dd) { qpow(a, t, n + 1); mpq_set_ui(b, 1, 1); mpq_sub(b, b, t); mpq_mul(out, a, b); }
+  else { /* (n+1) t^n - (n+2) t^(n+1) */
+    qpow(a, t, n); mpq_set_ui(b, (unsigned long)n + 1, 1); mpq_mul(a, a, b);
+    qpow(b, t, n + 1); mpq_set_ui(out, (unsigned long)n + 2, 1); mpq_mul(b, b, out);
+    mpq_sub(out, a, b);
+  }
+  mpq_clear(a); mpq_clear(b);
+}
+
+/* MFEM's H1 pyramid's bubble e (fam_terms) at x, or (dd) its derivative column
+ * d (d/du and d/dv divided by 1 - w: the w-factor w^(e2+1) (1-w) becomes
+ * w^(e2+1)) */
+static void bubble_q(const int *e, const mpq_t x[3], int d, int dd, mpq_t out) {
+  mpq_t f;
+  int k;
+  mpq_init(f);
+  mpq_set_ui(out, 1, 1);
+  for (k = 0; k < 3; k++) {
+    if (k == 2 && dd && d < 2) qpow(f, x[2], e[2] + 1);
+    else bub1(e[k], x[k], dd && d == k, f);
+    mpq_mul(out, out, f);
+  }
+  mpq_clear(f);
 }
 
 /* VTK's 13-node pyramid: its shape functions (vtkQuadraticPyramid::
@@ -345,7 +394,7 @@ static void fit_q(const hv_elemtype *t, const double *xyz, int nc, fit_t *F) {
     for (k = 0; k < nm * nc; k++) { mpq_init(F->C[k]); mpq_set_d(F->C[k], xyz[k]); }
     return;
   }
-  if (t->basis == HV_FUENTES) { /* no fit: C holds the 27 grid values */
+  if (t->basis == HV_FUENTES && t->order == 2) { /* no fit: C holds the 27 grid values */
     F->nm = 27;
     F->C = malloc(sizeof(mpq_t) * (size_t)(27 * nc));
     for (k = 0; k < 27; k++)
@@ -394,7 +443,7 @@ static void fit_eval(const hv_elemtype *t, const fit_t *F, const mpq_t x[3], int
   mpq_set_ui(out, 0, 1);
   for (j = 0; j < F->nm; j++) {
     if (t->basis == HV_VTK_SERENDIPITY) { poly3 P; vtk_poly(j, d, dd, &P); poly_eval_q(&P, x, tmp); }
-    else if (t->basis == HV_FUENTES) grid_q(j, x, d, dd, tmp);
+    else if (t->basis == HV_FUENTES && t->order == 2) grid_q(j, x, d, dd, tmp);
     else if (t->basis == HV_BERGOT_POS) pos_q(t, j, x, d, dd, tmp);
     else term_q(t, F->e[j], x, d, dd, tmp);
     mpq_mul(tmp, tmp, F->C[j * F->nc + c]);
@@ -545,10 +594,11 @@ static void test_space_dimensions(void **s) {
   for (i = 0; i < NFAM; i++) assert_int_equal(fam_terms(&FAM[i], e), hv_type_nnodes(&FAM[i]));
   { hv_elemtype t; /* Gmsh numbers and names */
     static const int g[] = {7, 14, 118, 119, 19, 16, 17, 18, 25, 37, 38, 31, 93, HV_TYPE_VTK_PYR13,
-                            HV_TYPE_MFEM_PYR15, HV_TYPE_MFEM_POS_PYR14, HV_TYPE_MFEM_POS_PYR30};
+                            HV_TYPE_MFEM_PYR15, HV_TYPE_MFEM_POS_PYR14, HV_TYPE_MFEM_POS_PYR30,
+                            HV_TYPE_MFEM_POS_PYR55, HV_TYPE_MFEM_PYR37};
     static const char *nm[] = {"pyr5", "pyr14", "pyr30", "pyr55", "pyr13", "quad8", "hex20", "prism15",
                                "tri21", "quad25", "quad36", "tet56", "hex125", "pyr13vtk", "pyr15mfem",
-                               "pyr14pos", "pyr30pos"};
+                               "pyr14pos", "pyr30pos", "pyr55pos", "pyr37mfem"};
     assert_int_equal((int)(sizeof g / sizeof g[0]), NFAM);
     for (i = 0; i < NFAM; i++) {
       assert_int_equal(hv_type_from_gmsh(g[i], &t), 0);
@@ -659,7 +709,8 @@ static void test_verdicts(void **s) {
       hv_options o;
       /* (the complete types of issue 9, order 4-5, and the P4 pyramid: noise /
        * p, else all of them tangle for some draws) */
-      const int hi = t->basis == HV_LAGRANGE && (t->shape != HV_PYRAMID || t->order >= 4);
+      const int hi = (t->basis == HV_LAGRANGE && (t->shape != HV_PYRAMID || t->order >= 4)) ||
+                     (t->basis == HV_FUENTES && t->order == 3); /* (its interior dofs lie close together) */
       make_fam(t, (0.02 + 0.03 * rep) / (hi ? t->order : 1), xyz);
       assert_int_equal(hv_certify(ws, t, xyz, NULL, NULL, &r), 0);
       hv_options_default(&o); o.exact = HV_EXACT_ALWAYS;
@@ -695,6 +746,107 @@ static void test_verdicts(void **s) {
     }
   }
   assert_true(nvalid > 10 && ninvalid > 10); /* both verdicts were exercised */
+}
+
+/* MFEM's H1_3D_P3 pyramid (HV_GAUSS_LOBATTO, the 37 dofs of HV_FUENTES at
+ * MFEM's Gauss-Lobatto positions, src/gl.c).  MFEM's node positions
+ * (H1_FuentesPyramidElement; g the Gauss-Lobatto points of [0, 1]): on the
+ * base (g[a], g[b], 0); on a triangular face with vertices V0 V1 V2 and
+ * barycentric lattice indices n0 n1 n2, sum g[n_i] V_i / sum g[n_i]; interior
+ * dof -(i, j, k) at the collapsed point (g[i], g[j], g[k]).  Returned in
+ * collapsed coordinates. */
+static void gl_pyr_node(int i, double *x) {
+  const hv_elemtype t = {HV_PYRAMID, 3, HV_FUENTES};
+  const double r = 1 / sqrt(5.0), g[4] = {0, (1 - r) / 2, (1 + r) / 2, 1};
+  int al[3], a, b, c, n[3], d, k;
+  double V[3][3] = {{0}}, X[3] = {0, 0, 0}, s;
+  if (hv_type_node_lattice(&t, i, al) == HV_EUNSUPPORTED) {
+    for (k = 0; k < 3; k++) x[k] = g[-al[k]];
+    return;
+  }
+  a = al[0]; b = al[1]; c = al[2];
+  if (c == 3) { x[0] = x[1] = 0; x[2] = 1; return; }
+  if (c == 0) { x[0] = g[a]; x[1] = g[b]; x[2] = 0; return; }
+  V[2][2] = 1; /* the apex */
+  if (b == 0) { V[1][0] = 1; n[0] = 3 - a - c; n[1] = a; }
+  else if (a == 0) { V[1][1] = 1; n[0] = 3 - b - c; n[1] = b; }
+  else if (a == 3 - c) { V[0][0] = 1; V[1][0] = V[1][1] = 1; n[0] = 3 - b - c; n[1] = b; }
+  else { assert_true(b == 3 - c); V[0][1] = 1; V[1][0] = V[1][1] = 1; n[0] = 3 - a - c; n[1] = a; }
+  n[2] = c;
+  s = g[n[0]] + g[n[1]] + g[n[2]];
+  for (d = 0; d < 3; d++) { for (k = 0; k < 3; k++) X[d] += g[n[k]] * V[k][d]; X[d] /= s; }
+  x[0] = X[0] / (1 - X[2]); x[1] = X[1] / (1 - X[2]); x[2] = X[2];
+}
+
+/* An equispaced MFEM pyramid E (HV_FUENTES, order 3, its own terms: fit_eval)
+ * sampled at the Gauss-Lobatto nodes is the same map up to the rounding of
+ * the samples: the float net of src/gl.c (with its proved error) sums to E's
+ * J at random points, and the GL element gets E's verdict (or is undecided,
+ * HV_ST_INEXACT, never the other verdict), brackets containing E's min J,
+ * witnesses where E's J <= 0 (to the samples' rounding), the same answer with
+ * --exact=always (no exact net exists); and with J = 0 at a vertex it is
+ * never valid. */
+static void test_gl_pyramid(void **s) {
+  const hv_elemtype t = {HV_PYRAMID, 3, HV_FUENTES}, tg = {HV_PYRAMID, 3, HV_GAUSS_LOBATTO};
+  const hv__plan *pl = hv__plan_find(ctx, &tg, 0);
+  int rep, i, c, q, nv = 0, ni = 0, nu = 0;
+  (void)s;
+  assert_non_null(pl);
+  assert_int_equal(hv_type_nnodes(&tg), 37);
+  assert_string_equal(hv_type_name(&tg), "pyr37mfem");
+  rng_state = 0x5eed37ull;
+  for (rep = 0; rep < 24; rep++) {
+    double E[37 * 3], G[37 * 3], Q[65 * 3], xb[64 * 3], delta[3], err, x[3], lam[HV__MAXF][4];
+    double *N = malloc(sizeof(double) * (size_t)pl->jsp.n), *work = malloc(sizeof(double) * hv__jacobian_work(pl));
+    hv_result re, rg, ra;
+    hv_options o;
+    int shift;
+    const fit_t *F;
+    make_fam(&t, (0.002 + 0.002 * rep) * (rep == 23 ? 0 : 1), E);
+    if (rep == 23) for (c = 0; c < 3; c++) for (i = 1; i < 37; i++) /* J = 0 at vertex 0: pull its neighbours in */
+      if (i == 1 || i == 3 || i == 4) E[i * 3 + c] = E[c] + 1e-3 * (E[i * 3 + c] - E[c]);
+    F = fit_cached(&t, E);
+    for (i = 0; i < 37; i++) {
+      mpq_t y[3], v;
+      double xn[3];
+      gl_pyr_node(i, xn);
+      for (c = 0; c < 3; c++) { mpq_init(y[c]); mpq_set_d(y[c], xn[c]); }
+      mpq_init(v);
+      for (c = 0; c < 3; c++) { fit_eval(&t, F, (const mpq_t *)y, c, 0, 0, v); G[i * 3 + c] = mpq_get_d(v); }
+      for (c = 0; c < 3; c++) mpq_clear(y[c]);
+      mpq_clear(v);
+    }
+    /* the net: within err of E's J (both maps agree to the samples' rounding) */
+    assert_int_equal(hv__gl_net(pl, hv__gl_find(HV_TYPE_MFEM_PYR37), G, Q, delta, &shift, xb), 0);
+    assert_int_equal(hv__net_d(pl, Q, delta, N, &err, work), 0);
+    assert_true(err > 0);
+    for (q = 0; q < 8; q++) {
+      double sc = ldexp(hv__scale0(pl, 0), -shift), jg, jd;
+      rand_pt(&t, x);
+      point_lambda(pl, x, lam);
+      jg = hv__space_eval(ctx, &pl->jsp, N, lam) * sc;
+      jd = direct_j(&t, E, x);
+      if (!(fabs(jg - jd) <= err * sc + 1e-9 * (1 + fabs(jd)))) { print_error("rep %d: net %g, J %g, err %g\n", rep, jg, jd, err * sc); fail(); }
+    }
+    free(N); free(work);
+    assert_int_equal(hv_certify(ws, &t, E, NULL, NULL, &re), 0);
+    assert_int_equal(hv_certify(ws, &tg, G, NULL, NULL, &rg), 0);
+    assert_int_equal(rg.exact, 0);
+    hv_options_default(&o); o.exact = HV_EXACT_ALWAYS;
+    assert_int_equal(hv_certify(ws, &tg, G, NULL, &o, &ra), 0);
+    assert_int_equal(ra.verdict, rg.verdict); assert_int_equal(ra.status, rg.status);
+    if (rep == 23) { assert_int_not_equal(re.verdict, HV_VALID); assert_int_not_equal(rg.verdict, HV_VALID); continue; }
+    if (rg.verdict == HV_UNDECIDED) { assert_int_equal(rg.status, HV_ST_INEXACT); nu++; continue; }
+    assert_int_equal(rg.verdict, re.verdict);
+    {
+      double tol = 1e-9 * (fabs(re.jmin_lower) + fabs(re.jmin_upper) + 1e-300);
+      assert_true(rg.jmin_lower <= re.jmin_upper + tol && re.jmin_lower <= rg.jmin_upper + tol);
+      if (rg.verdict == HV_VALID) { nv++; assert_true(rg.jmin_lower > 0); }
+      else { ni++; assert_true(rg.jmin_upper <= 0); assert_true(direct_j(&t, E, rg.witness_ref) <= tol); }
+    }
+  }
+  print_message("GL pyramid: valid %d, invalid %d, undecided %d\n", nv, ni, nu);
+  assert_true(nv >= 3 && ni >= 3);
 }
 
 /* A straight pyramid over a planar base: x = B(u, v) (1 - w) + A w with B the
@@ -810,7 +962,7 @@ static void test_invariance(void **s) {
 static void test_mirror(void **s) {
   int g, ntypes = 0, nflip = 0;
   (void)s;
-  for (g = 1; g < HV__NGMSH; g++) { /* Gmsh's types and hovalid's own (200-203) */
+  for (g = 1; g < HV__NGMSH; g++) { /* Gmsh's types and hovalid's own (200-204) */
     hv_elemtype t;
     int perm[128], nn, n, i, k, b;
     if (hv_type_from_gmsh(g, &t)) continue;
@@ -1149,6 +1301,7 @@ int main(void) {
     cmocka_unit_test(test_sum_equals_direct),
     cmocka_unit_test(test_exact_at_rational_points),
     cmocka_unit_test(test_verdicts),
+    cmocka_unit_test(test_gl_pyramid),
     cmocka_unit_test(test_linear_pyramid_is_its_base),
     cmocka_unit_test(test_serendipity_is_complete),
     cmocka_unit_test(test_invariance),

@@ -181,11 +181,16 @@ static void test_net_subnormal_scaling(void **s) {
       const hv__plan *p = hv__plan_find(ctx, &t, 0);
       if (p && p->gt->gmsh == g->gmsh) pl = p;
     }
+    if (!pl) { /* MFEM's order-3 H1 pyramid (tests/test_families.c tests its map) */
+      hv_elemtype t = {HV_PYRAMID, 3, HV_GAUSS_LOBATTO};
+      const hv__plan *p = hv__plan_find(ctx, &t, 0);
+      if (p && p->gt->gmsh == g->gmsh) pl = p;
+    }
     assert_non_null(pl);
     int k = pl->k;
     double xyz[64 * 3], Q[65 * 3], xb[64 * 3], delta[3], bestsum = 0;
     long double ref = 0;
-    for (i = 0; i < nn; i++) { /* the row with the largest sum |C_ij| */
+    for (i = 0; i < g->nrows; i++) { /* the row with the largest sum |C_ij| */
       double a = 0;
       for (j = 0; j < nn; j++) a += fabs(g->C[i * nn + j]);
       if (a > bestsum) { bestsum = a; best = i; }

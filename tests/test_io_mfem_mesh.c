@@ -102,6 +102,34 @@ static double pos_pyr(int p, const int *al, const double *x) {
 
 static int (*lat)[3];
 
+/* MFEM's order-3 H1 pyramid (HV_TYPE_MFEM_PYR37: HV_FUENTES at equispaced
+ * nodes, HV_GAUSS_LOBATTO at MFEM's default ones), whose interior dofs are at
+ * no lattice point: its map at the reference point ref through hovalid's own
+ * conversion (the exact table of tables_gen.c, or src/gl_gen.c's) to the
+ * collapsed Q_3 net, summed in Bernstein form */
+static void pyr37_at(const hv_mesh *m, const size_t *cn, int gl, const double *ref, double *v) {
+  const hv__gmsh_type *g = hv__gmsh_find(HV_TYPE_MFEM_PYR37);
+  const hv__gl_type *G = hv__gl_find(HV_TYPE_MFEM_PYR37);
+  double x[3] = {0, 0, ref[2]};
+  int i, j, c;
+  assert_non_null(g); assert_non_null(G);
+  if (ref[2] < 1) { x[0] = ref[0] / (1 - ref[2]); x[1] = ref[1] / (1 - ref[2]); }
+  v[0] = v[1] = v[2] = 0;
+  for (i = 0; i < g->ncp; i++) {
+    const signed char *a = g->cp_lattice + 3 * i;
+    double b = 1, q[3] = {0, 0, 0};
+    for (c = 0; c < 3; c++) b *= binom(3, a[c]) * hv__ipow(x[c], a[c]) * hv__ipow(1 - x[c], 3 - a[c]);
+    if (gl) {
+      for (j = 0; j < 37; j++)
+        for (c = 0; c < 3; c++) q[c] += G->C[(size_t)i * 37 + j] * m->xyz[3 * cn[j] + c];
+    } else {
+      for (j = g->conv_ptr[i]; j < g->conv_ptr[i + 1]; j++)
+        for (c = 0; c < 3; c++) q[c] += g->conv_val[j] * m->xyz[3 * cn[g->conv_col[j]] + c] / g->conv_den;
+    }
+    for (c = 0; c < 3; c++) v[c] += b * q[c];
+  }
+}
+
 /* every element's nodes at MFEM's positions; returns the number of elements checked */
 static long check_positions(const hv_mesh *m, const expect_t *x) {
   long e, checked = 0;
@@ -130,8 +158,9 @@ static long check_positions(const hv_mesh *m, const expect_t *x) {
         hv_type_node_lattice(&t, i, al);
         if (al[0] == lat[k][0] && al[1] == lat[k][1] && al[2] == lat[k][2]) node = i;
       }
-      assert_true(node >= 0);
-      if (t.basis == HV_BERGOT_POS) { /* MFEM's H1Pos pyramid: control points */
+      if (m->gmsh_type[e] != HV_TYPE_MFEM_PYR37) assert_true(node >= 0); /* (its interior: at no lattice point) */
+      if (m->gmsh_type[e] == HV_TYPE_MFEM_PYR37) pyr37_at(m, cn, basis == HV_GAUSS_LOBATTO, ref, v);
+      else if (t.basis == HV_BERGOT_POS) { /* MFEM's H1Pos pyramid: control points */
         for (i = 0; i < n; i++) {
           double b;
           hv_type_node_lattice(&t, i, al);
@@ -215,11 +244,13 @@ static const struct { const char *name; int certified, invalid, skipped; } CASES
   /* MFEM's H1 pyramids share a face with a hexahedron whose face dofs are
    * checked: the pyramids' faces count in the numbering.  Order 2 is
    * certified (HV_TYPE_MFEM_PYR15: its 14 lattice nodes checked against
-   * MFEM's map, its verdicts against MFEM's determinants), order 3 kept and
+   * MFEM's map, its verdicts against MFEM's determinants), order 3 too
+   * (HV_TYPE_MFEM_PYR37, equispaced and Gauss-Lobatto: its map at every
+   * lattice point through hovalid's conversion, pyr37_at), order 4 kept and
    * skipped */
-  {"hex-pyr-p2", 7, 0, 0}, {"hex-pyr-p3-u", 1, 0, 6},
-  /* H1Pos pyramids (pyr14pos, pyr30pos): control points, evaluated (pos_pyr) */
-  {"hex-pyr-p2-pos", 7, 0, 0}, {"hex-pyr-p3-pos", 7, 0, 0},
+  {"hex-pyr-p2", 7, 0, 0}, {"hex-pyr-p3-u", 7, 0, 0}, {"hex-pyr-p3-gl", 7, 0, 0}, {"hex-pyr-p4-u", 1, 0, 6},
+  /* H1Pos pyramids (pyr14pos, pyr30pos, pyr55pos): control points, evaluated (pos_pyr) */
+  {"hex-pyr-p2-pos", 7, 0, 0}, {"hex-pyr-p3-pos", 7, 0, 0}, {"hex-pyr-p4-pos", 7, 0, 0},
   {"tri-p2-bad", 18, -1, 0}, {"quad-p3-u-bad", 9, -1, 0}, {"tet-p2-bad", 6, -1, 0}, {"hex-p2-bad", 8, -1, 0},
   {"prism-p2-bad", 16, -1, 0},
 };

@@ -67,8 +67,9 @@ static inline int monomials(const hv_elemtype *t, int (*e)[3]) {
 
 /* Reference nodes of a type (from its lattice) and a perturbed physical element:
  * the straight reference map times a random matrix, plus noise of size eps.
- * (A node at no lattice point, MFEM's order-2 H1 pyramid's interior one, sits
- * at (1/4, 1/4, 1/2).) */
+ * (A node at no lattice point, an interior one of MFEM's H1 pyramid, lattice
+ * entry -(i, j, k), sits at the collapsed point (i, j, k) / p: (1/4, 1/4, 1/2)
+ * at order 2.) */
 static inline void make_element(const hv_elemtype *t, double eps, double *xyz) {
   int nn = hv_type_nnodes(t), n = hv_shape_dim(t->shape), i, c, k;
   double A[3][3];
@@ -76,8 +77,10 @@ static inline void make_element(const hv_elemtype *t, double eps, double *xyz) {
   for (i = 0; i < nn; i++) {
     int al[3];
     double r[3];
-    if (hv_type_node_lattice(t, i, al) == HV_EUNSUPPORTED) { r[0] = r[1] = 0.25; r[2] = 0.5; }
-    else for (k = 0; k < 3; k++) r[k] = al[k] / (double)t->order;
+    if (hv_type_node_lattice(t, i, al) == HV_EUNSUPPORTED) {
+      double w = -al[2] / (double)t->order;
+      r[0] = -al[0] / (double)t->order * (1 - w); r[1] = -al[1] / (double)t->order * (1 - w); r[2] = w;
+    } else for (k = 0; k < 3; k++) r[k] = al[k] / (double)t->order;
     for (c = 0; c < n; c++) {
       double s = 0;
       for (k = 0; k < n; k++) s += A[c][k] * r[k];

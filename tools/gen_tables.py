@@ -15,7 +15,7 @@ Gmsh's 13-node one, has a row of its own under a number no Gmsh type uses
 (Fuentes et al.; 15 nodes) likewise (MFEM_PYR15), checked against MFEM's own
 CalcShape (PyMFEM) when the mfem package is importable (it is optional: a
 note on stderr says when the check did not run; the output is the same), and
-so are MFEM's H1Pos pyramids of orders 2 and 3 (MFEM_POS).
+so are MFEM's H1Pos pyramids of orders 2 to 4 (MFEM_POS).
 
 Usage: python3 tools/gen_tables.py > src/tables_gen.c
 (with PyMFEM's site-packages on PYTHONPATH for the MFEM checks, e.g.
@@ -25,6 +25,7 @@ import sys
 from fractions import Fraction
 from math import comb, factorial
 import gmsh
+import fuentes_pyramid
 
 SUPPORTED = {  # gmsh type -> (shape name, order)
     2: ("HV_TRI", 1), 9: ("HV_TRI", 2), 21: ("HV_TRI", 3), 23: ("HV_TRI", 4), 25: ("HV_TRI", 5),
@@ -35,6 +36,7 @@ SUPPORTED = {  # gmsh type -> (shape name, order)
     7: ("HV_PYRAMID", 1), 14: ("HV_PYRAMID", 2), 118: ("HV_PYRAMID", 3), 119: ("HV_PYRAMID", 4),
     16: ("HV_QUAD", 2), 17: ("HV_HEX", 2), 18: ("HV_PRISM", 2), 19: ("HV_PYRAMID", 2),
     200: ("HV_PYRAMID", 2), 201: ("HV_PYRAMID", 2), 202: ("HV_PYRAMID", 2), 203: ("HV_PYRAMID", 3),
+    204: ("HV_PYRAMID", 4), 205: ("HV_PYRAMID", 3),
 }
 # Serendipity types: the complete type of the same shape and order whose
 # control net (space and lattice order) they use.
@@ -157,15 +159,15 @@ def check_mfem_pyr15(nodes, cpl, V, rng):
     return out
 
 
-# MFEM's H1Pos pyramids of orders 2 and 3 (H1Pos_PyramidElement; basis
+# MFEM's H1Pos pyramids of orders 2 to 4 (H1Pos_PyramidElement; basis
 # HV_BERGOT_POS, serendipity flag 4): the Bernstein basis of Bergot's space, one
-# function per lattice point, Gmsh 14's / 118's nodes in Gmsh's order.  The
+# function per lattice point, Gmsh 14's / 118's / 119's nodes in Gmsh's order.  The
 # function of lattice point (i, j, k) (units 1/p of xi, eta, zeta) is, in the
 # collapsed coordinates,
 #     B^(p-k)_i(u) B^(p-k)_j(v) B^p_k(w)
 # (B^n_i the Bernstein polynomials of [0, 1]; measured with MFEM: 3e-16 at
 # random points, checked in check_mfem_pos).  Order 1 is Gmsh's type 7.
-MFEM_POS = {202: 14, 203: 118}
+MFEM_POS = {202: 14, 203: 118, 204: 119}
 
 
 def mfem_pos_fun(p, l, x):
@@ -206,6 +208,61 @@ def check_mfem_pos(t, p, lat, rng):
             vals.append(a[d])
         assert sorted(vals) == sorted(a)
         out.append(((u, v, w), vals))
+    return out
+
+
+# MFEM's H1 pyramid of order 3 (HV_TYPE_MFEM_PYR37, basis HV_FUENTES,
+# serendipity flag 3 like MFEM_PYR15; hovalid's numbers): 37 dofs, the 29
+# surface lattice points of Gmsh 118 in Gmsh's order, then the 8 interior dofs
+# (lattice entries (-i, -j, -k): the collapsed point (i, j, k) / 3, MFEM's
+# order).  At equispaced points (MFEM's H1@U_3D_P3) its nodal functions are
+# rational: tools/fuentes_pyramid.py gives the space and the nodes, exactly;
+# checked against MFEM's CalcShape when PyMFEM is importable.  At MFEM's
+# Gauss-Lobatto points (H1_3D_P3) the same element has irrational nodes:
+# tools/gen_gl_tables.py converts those in floating point.
+MFEM_PYR37 = 205
+
+
+def check_mfem_fuentes(p, lat, rng):
+    """MFEM's H1@U_3D_Pp CalcShape against the exact nodal functions of
+    fuentes_pyramid at random points; returns [(x, values)] for main()'s
+    check of the Bernstein form, or None without PyMFEM"""
+    try:
+        import mfem.ser as mfem
+    except ImportError:
+        sys.stderr.write("gen_tables.py: PyMFEM (mfem) not importable: MFEM's H1 pyramid (type %d) "
+                         "not checked against MFEM this time\n" % MFEM_PYR37)
+        return None
+    fec = mfem.FiniteElementCollection.New("H1@U_3D_P%d" % p)
+    fe = fec.FiniteElementForGeometry(mfem.Geometry.PYRAMID)
+    nd = fe.GetDof()
+    assert nd == len(lat)
+    ir = fe.GetNodes()
+    cp = [Fraction(i, p) for i in range(p + 1)]
+    one = Fraction(1)
+    mine = []
+    for l in lat:  # hovalid node -> MFEM dof, by position
+        u, v, w = fuentes_pyramid.node_collapsed(p, l, cp, one)
+        mine.append((float(u * (1 - w)), float(v * (1 - w)), float(w)))
+    perm = []
+    for x in mine:
+        d = [q for q in range(nd) if max(abs(a - b) for a, b in zip(x, (ir.IntPoint(q).x, ir.IntPoint(q).y, ir.IntPoint(q).z))) < 1e-12]
+        assert len(d) == 1, (x, d)
+        perm.append(d[0])
+    pts = []
+    for _ in range(50):
+        pts.append((Fraction(rng.random()), Fraction(rng.random()), Fraction(0.99 * rng.random())))
+    V = fuentes_pyramid.nodal_values(p, lat, cp, pts, Fraction, one)
+    out = []
+    for x, row in zip(pts, V):
+        ip = mfem.IntegrationPoint()
+        ip.Set3(float(x[0] * (1 - x[2])), float(x[1] * (1 - x[2])), float(x[2]))
+        s = mfem.Vector(nd)
+        fe.CalcShape(ip, s)
+        a = s.GetDataArray()
+        vals = [float(a[perm[j]]) for j in range(nd)]
+        assert max(abs(float(r) - m) for r, m in zip(row, vals)) < 1e-12, (x, row, vals)
+        out.append(((float(x[0]), float(x[1]), float(x[2])), vals))
     return out
 
 
@@ -368,6 +425,17 @@ def main():
     for t, g in sorted(MFEM_POS.items()):  # MFEM's H1Pos pyramids: Gmsh's lattice nodes
         assert t not in info
         infos.append((t, "Pyramid %d (MFEM H1Pos)" % info[g][4], 3, info[g][3], info[g][4], info[g][5]))
+    # MFEM's 37-node pyramid: Gmsh 118's surface nodes, then the interior
+    # ones (Gmsh coordinates of their equispaced positions)
+    assert MFEM_PYR37 not in info
+    ref37 = [c for i in range(30) for c in info[118][5][3 * i:3 * i + 3]
+             if lattice("HV_PYRAMID", 3, info[118][5][3 * i:3 * i + 3]) != [1, 1, 1]]
+    for l in fuentes_pyramid.interior(3):
+        u, v, w = (Fraction(-c, 3) for c in l)
+        ref37 += [float(2 * u * (1 - w) - 1 + w), float(2 * v * (1 - w) - 1 + w), float(w)]
+    infos.append((MFEM_PYR37, "Pyramid 37 (MFEM H1)", 3, 3, 37, ref37))
+    # hv__gmsh_find (elements.c) searches the table by bisection
+    assert [x[0] for x in infos] == sorted(x[0] for x in infos)
     import vtk
     vcell = vtk.vtkQuadraticPyramid()
     pc = vcell.GetParametricCoords()
@@ -392,6 +460,9 @@ def main():
         assert nn <= 125, t  # HV__MAXNODES (tables.h): the callers' node buffers
         if t == MFEM_PYR15:  # the interior node is no lattice point: (-1, -1, -1)
             lat = [lattice(shape, p, ref[i * ndim:(i + 1) * ndim]) for i in range(nn - 1)] + [[-1, -1, -1]]
+        elif t == MFEM_PYR37:  # the interior dofs (i, j, k) / 3 collapsed: (-i, -j, -k)
+            lat = [lattice(shape, p, ref[i * ndim:(i + 1) * ndim]) for i in range(29)] + \
+                [list(l) for l in fuentes_pyramid.interior(3)]
         else:
             lat = [lattice(shape, p, ref[i * ndim:(i + 1) * ndim]) for i in range(nn)]
         assert len(set(map(tuple, lat))) == nn
@@ -411,6 +482,15 @@ def main():
             nodes = [tuple(Fraction(c, p) for c in l) for l in lat[:-1]] + [MFEM_PYR15_INTERIOR]
             V = [mfem_pyr15_row(l, nodes) for l in cpl]
             mfem_pts = check_mfem_pyr15(nodes, cpl, V, rng)
+        elif t == MFEM_PYR37:
+            cp = [Fraction(i, p) for i in range(p + 1)]
+            pts = [(Fraction(l[0], p), Fraction(l[1], p), Fraction(l[2], p)) for l in cpl]
+            V = fuentes_pyramid.nodal_values(p, [tuple(l) for l in lat], cp, pts, Fraction, Fraction(1))
+            # the nodal property, exactly: node j's function is 1 at node j, 0 at the others
+            X = [fuentes_pyramid.node_collapsed(p, tuple(l), cp, Fraction(1)) for l in lat]
+            VX = fuentes_pyramid.nodal_values(p, [tuple(l) for l in lat], cp, X, Fraction, Fraction(1))
+            assert all(VX[i][j] == (1 if i == j else 0) for i in range(nn) for j in range(nn))
+            mfem_pts = check_mfem_fuentes(p, [tuple(l) for l in lat], rng)
         elif t in MFEM_POS:
             V = [[mfem_pos_fun(p, lj, [Fraction(c, p) for c in l]) for lj in lat] for l in cpl]
             mfem_pts = check_mfem_pos(t, p, lat, rng)
@@ -467,7 +547,7 @@ def main():
                 g[1] *= 1 - g[2]
             pts.append(g)
         flat = [c for g in pts for c in (g + [0, 0, 0])[:3]]
-        if t == MFEM_PYR15 or t in MFEM_POS:  # MFEM's own functions at MFEM's random points
+        if t == MFEM_PYR15 or t == MFEM_PYR37 or t in MFEM_POS:  # MFEM's own functions at MFEM's random points
             pts, bf = [], []
             for x, sv in mfem_pts or []:
                 g = [2 * x[0] * (1 - x[2]) - 1 + x[2], 2 * x[1] * (1 - x[2]) - 1 + x[2], x[2]]
@@ -509,7 +589,7 @@ def main():
         if t in sup:
             shape, p, nn, d, ncp, cpn = sup[t]
             w('  {%d, "%s", %d, %d, %d, %s, %d, %d, lat_%d, conv_ptr_%d, conv_col_%d, conv_val_%d, %d, %s},\n'
-              % (t, name, dim, order, nn, shape, 2 if t == VTK_PYR13 else 3 if t == MFEM_PYR15 else 4 if t in MFEM_POS else int(t in SERENDIPITY), d, t, t, t, t, ncp, cpn))
+              % (t, name, dim, order, nn, shape, 2 if t == VTK_PYR13 else 3 if t in (MFEM_PYR15, MFEM_PYR37) else 4 if t in MFEM_POS else int(t in SERENDIPITY), d, t, t, t, t, ncp, cpn))
         else:
             w('  {%d, "%s", %d, %d, %d, 0, 0, 0, 0, 0, 0, 0, 0, 0},\n' % (t, name, dim, order, nn))
     w("};\nconst int hv__gmsh_ntypes = %d;\n" % len(infos))

@@ -4,24 +4,24 @@ for the CLI tests (tests/data/mfem/), and the check of hovalid's verdicts on
 them against MFEM's own det J.
 
 Written:
-  * pyr-tet-{h1pos-p1,h1pos-p2,h1pos-p3,h1-p2}.mesh: one pyramid and one tetrahedron on
+  * pyr-tet-{h1pos-p1,h1pos-p2,h1pos-p3,h1pos-p4,h1-p2}.mesh: one pyramid and one tetrahedron on
     its face (1, 2, 4), nodes of MFEM's H1Pos_ (Bernstein) or H1_ collection of
     that order (MFEM's interpolation of the straight mesh).  The H1Pos pyramid
-    has Bergot's dof count (14, 30: the lattice points), the H1 one
+    has Bergot's dof count (14, 30, 55: the lattice points), the H1 one
     p^3 + 3p + 1 (15 at p = 2).
-  * pyr-{h1-p2,h1pos-p2,h1pos-p3}{,-bad}.mesh: two unit cubes, each cut into
+  * pyr-{h1-p2,h1pos-p2,h1pos-p3,h1pos-p4}{,-bad}.mesh: two unit cubes, each cut into
     six pyramids with the apex at the cube's centre (bases rotated at random,
     so that every vertex of a base is the first one somewhere; the cubes'
     common face is a base in both, seen in two orientations), nodes (H1_3D_P2)
-    or control points (H1Pos_3D_P2, _P3) warped by a smooth map; the -bad mesh
+    or control points (H1Pos_3D_P2, _P3, _P4) warped by a smooth map; the -bad mesh
     also has every dof (the interior ones too) moved by random noise, so that
     some pyramids tangle.
   * pyr_expected.txt: per mesh, the valid and invalid counts by MFEM's det J
     (ElementTransformation::Jacobian sampled on the 17^3 grid of the collapsed
-    cube, w < 1; the mesh is drawn again until no element's least sample is
+    cube, w < 1, and at w = 1 - 1e-7 for the apex directions; the mesh is drawn again until no element's least sample is
     within 2% of its largest |det J| of 0).
 MFEM's H1 pyramids of order 2 are hovalid's pyr15mfem (HV_TYPE_MFEM_PYR15),
-its H1Pos pyramids of order 2 and 3 pyr14pos and pyr30pos (order 1: pyr5);
+its H1Pos pyramids of orders 2, 3 and 4 pyr14pos, pyr30pos and pyr55pos (order 1: pyr5);
 the other orders are read and skipped.
 
 --check HOVALID: hovalid's verdicts on the pyr-{h1,h1pos}-p* meshes against MFEM's
@@ -127,10 +127,13 @@ def sampled(path, n=N):
         assert m.GetElementBaseGeometry(e) == mfem.Geometry.PYRAMID
         T = m.GetElementTransformation(e)
         lo, big = float("inf"), 0.0
-        for k in range(n):
+        # w = 1 - 1e-7: the apex directions, where J_ref is the limit of J
+        # along the ray of direction (u, v) (an H1Pos P4 pyramid of the -bad
+        # mesh has J > 0 up to w = 0.99 and < 0 in the last 1%)
+        for w in [k / n for k in range(n)] + [1 - 1e-7]:
             for j in range(n + 1):
                 for i in range(n + 1):
-                    u, v, w = i / n, j / n, k / n
+                    u, v = i / n, j / n
                     d = det_at(T, u, v, w)
                     lo, big = min(lo, d), max(big, abs(d))
         out.append((lo, big))
@@ -147,15 +150,21 @@ def det_at(T, u, v, w):
 # name, noise, collection (hovalid's type: TYPE)
 CASES = [("pyr-h1-p2", 0.0, "H1_3D_P2"), ("pyr-h1-p2-bad", 0.06, "H1_3D_P2"),
          ("pyr-h1pos-p2", 0.0, "H1Pos_3D_P2"), ("pyr-h1pos-p2-bad", 0.2, "H1Pos_3D_P2"),
-         ("pyr-h1pos-p3", 0.0, "H1Pos_3D_P3"), ("pyr-h1pos-p3-bad", 0.14, "H1Pos_3D_P3")]
-TYPE = {"H1_3D_P2": "pyr15mfem", "H1Pos_3D_P2": "pyr14pos", "H1Pos_3D_P3": "pyr30pos"}
+         ("pyr-h1pos-p3", 0.0, "H1Pos_3D_P3"), ("pyr-h1pos-p3-bad", 0.14, "H1Pos_3D_P3"),
+         ("pyr-h1pos-p4", 0.0, "H1Pos_3D_P4"), ("pyr-h1pos-p4-bad", 0.1, "H1Pos_3D_P4"),
+         ("pyr-h1u-p3", 0.0, "H1@U_3D_P3"), ("pyr-h1u-p3-bad", 0.008, "H1@U_3D_P3"),
+         ("pyr-h1-p3", 0.0, "H1_3D_P3"), ("pyr-h1-p3-bad", 0.01, "H1_3D_P3")]
+TYPE = {"H1_3D_P2": "pyr15mfem", "H1Pos_3D_P2": "pyr14pos", "H1Pos_3D_P3": "pyr30pos", "H1Pos_3D_P4": "pyr55pos",
+        "H1@U_3D_P3": "pyr37mfem", "H1_3D_P3": "pyr37mfem"}
 
 
 def write_all():
     make("h1pos", 1, "%s/pyr-tet-h1pos-p1.mesh" % OUT)
     make("h1pos", 2, "%s/pyr-tet-h1pos-p2.mesh" % OUT)
     make("h1pos", 3, "%s/pyr-tet-h1pos-p3.mesh" % OUT)
+    make("h1pos", 4, "%s/pyr-tet-h1pos-p4.mesh" % OUT)
     make("h1", 2, "%s/pyr-tet-h1-p2.mesh" % OUT)
+    make("h1", 3, "%s/pyr-tet-h1-p3.mesh" % OUT)
     lines = []
     for name, noise, fecname in CASES:
         path = "%s/%s.mesh" % (OUT, name)
@@ -175,7 +184,7 @@ def write_all():
         print("%s: seed %d, %d pyramids, %d valid by MFEM's det J" % (path, seed, len(s), nv))
     with open(os.path.join(OUT, "pyr_expected.txt"), "w") as f:
         f.write("# file valid invalid -- by tools/make_mfem_pyramid_testdata.py (MFEM's det J sampled on the\n"
-                "# 17^3 grid of the collapsed cube)\n")
+                "# 17^3 grid of the collapsed cube and at w = 1 - 1e-7)\n")
         f.write("\n".join(lines) + "\n")
 
 

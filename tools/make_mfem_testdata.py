@@ -262,12 +262,15 @@ def main():
         ("hex-p2-pos", [5], 2, "H1Pos_3D_P2", V, 0),
         ("prism-p2", [6], 2, "H1_3D_P2", V, 0),
         ("mixed-3d-p2", [5, 6, 4], 1, "H1_3D_P2", V, 0),
-        # pyramids (MFEM's own H1 pyramid: order 2 certified, order 3 read and skipped) beside hexahedra
+        # pyramids (MFEM's own H1 pyramid: orders 2 and 3 certified, order 4 read and skipped) beside hexahedra
         ("hex-pyr-p2", [5, 7], 1, "H1_3D_P2", V, 0),
         ("hex-pyr-p3-u", [7, 5], 1, "H1@U_3D_P3", B, 0),
-        # MFEM's H1Pos pyramids (hovalid's pyr14pos, pyr30pos) beside hexahedra
+        ("hex-pyr-p3-gl", [5, 7], 1, "H1_3D_P3", V, 0),
+        ("hex-pyr-p4-u", [7, 5], 1, "H1@U_3D_P4", B, 0),
+        # MFEM's H1Pos pyramids (hovalid's pyr14pos, pyr30pos, pyr55pos) beside hexahedra
         ("hex-pyr-p2-pos", [5, 7], 1, "H1Pos_3D_P2", V, 0),
         ("hex-pyr-p3-pos", [7, 5], 1, "H1Pos_3D_P3", B, 0),
+        ("hex-pyr-p4-pos", [5, 7], 1, "H1Pos_3D_P4", V, 0),
         ("tri-p2-bad", [2], 3, "H1_2D_P2", V, 0.3),
         ("quad-p3-u-bad", [3], 3, "H1@U_2D_P3", V, 0.3),
         ("tet-p2-bad", [4], 1, "H1_3D_P2", B, 0.3),

@@ -13,7 +13,8 @@ and whether the fitted polynomials are constant on the top face w = 1 (the
 apex), which makes the map a collapsed hexahedron whose top layer is the apex
 (docs/method.md, "Pyramids").  H1's node positions are printed for order 2
 (rational: then an exact conversion exists).  This is the evidence of
-docs/method.md's "MFEM's pyramids"; hovalid certifies H1 of order 2 (pyr15mfem).
+docs/method.md's "MFEM's pyramids"; hovalid certifies H1 of orders 2 and 3 (pyr15mfem, pyr37mfem;
+the space of the latter: tools/fuentes_pyramid.py).
 Usage: /tmp/mfemvenv/bin/python tools/mfem_pyramid_space.py
 """
 from fractions import Fraction

@@ -229,9 +229,9 @@ void hv__cli_report(const hv__cli_args *A, const hv__cli_stats *S) {
       hv_elemtype t; hv_type_from_gmsh(g, &t);
       if (g == HV_TYPE_VTK_PYR13) /* hovalid's number for a VTK cell, not Gmsh's */
         printf("  %-8s (VTK 27): %lld valid, %lld invalid, %lld undecided\n", hv_type_name(&t), b[0], b[1], b[2]);
-      else if (g == HV_TYPE_MFEM_PYR15) /* and for MFEM's H1 and H1Pos pyramids */
+      else if (g == HV_TYPE_MFEM_PYR15 || g == HV_TYPE_MFEM_PYR37) /* and for MFEM's H1 and H1Pos pyramids */
         printf("  %-8s (MFEM H1): %lld valid, %lld invalid, %lld undecided\n", hv_type_name(&t), b[0], b[1], b[2]);
-      else if (g == HV_TYPE_MFEM_POS_PYR14 || g == HV_TYPE_MFEM_POS_PYR30)
+      else if (g == HV_TYPE_MFEM_POS_PYR14 || g == HV_TYPE_MFEM_POS_PYR30 || g == HV_TYPE_MFEM_POS_PYR55)
         printf("  %-8s (MFEM H1Pos): %lld valid, %lld invalid, %lld undecided\n", hv_type_name(&t), b[0], b[1], b[2]);
       else printf("  %-8s (gmsh %2d): %lld valid, %lld invalid, %lld undecided\n", hv_type_name(&t), g, b[0], b[1], b[2]);
     }

@@ -24,7 +24,7 @@
  *
  * Node positions: H1Pos and L2_T2 (Positive) are Bernstein control points
  * (HV_BEZIER; H1Pos pyramids: Gmsh's type 7 at order 1, where Bernstein is
- * Lagrange, HV_TYPE_MFEM_POS_PYR14 / _PYR30 at orders 2-3, basis HV_LAGRANGE
+ * Lagrange, HV_TYPE_MFEM_POS_PYR14 / _PYR30 / _PYR55 at orders 2-4, basis HV_LAGRANGE
  * in the mesh); equispaced bases (H1@U, L2_T4, the legacy collections) and the
  * Gauss-Lobatto (H1_, L2_T1) and closed Gauss-Legendre (H1@c, L2_T7) bases of
  * order <= 2 (whose points are the equispaced ones) are Lagrange nodes,
@@ -36,8 +36,9 @@
  * kept with basis HV_NODES_OTHER, and skipped (no exact conversion exists; a
  * rounded one is not certified as if exact).  Orders and shapes hovalid lacks keep their Gmsh type (nodes then in
  * lexicographic lattice order), or a negative type when Gmsh has none (MFEM's
- * H1 pyramids of order >= 3, whose interior dofs are no lattice points; order
- * 2 is hovalid's HV_TYPE_MFEM_PYR15).
+ * H1 pyramids of order >= 4, whose interior dofs are no lattice points; orders
+ * 2 and 3 are hovalid's HV_TYPE_MFEM_PYR15 / _PYR37, the GL one of order 3
+ * with basis HV_GAUSS_LOBATTO).
  *
  * Hostile input: one element, boundary element or vertex per line, as MFEM
  * writes them (a line with too few or too many numbers is an error there);
@@ -290,25 +291,28 @@ static int geo_build(geo_t *G, int g, int p, int bern) {
     /* MFEM's H1 pyramid (Fuentes et al.) is not the Lagrange pyramid: its
      * vertices, edges and faces are lattice points, then (p - 1)^3 interior
      * dofs that are not; nodes: the surface points (lexicographic), then the
-     * interior dofs in MFEM's order.  Order 2 is hovalid's type
-     * HV_TYPE_MFEM_PYR15 (Gmsh 14's nodes in Gmsh's order, then the interior
-     * one; the same element for MFEM's GL, closed GL and equispaced H1 bases,
-     * checked with MFEM).  Higher orders are not certified yet (no type; their
-     * space lies in the collapsed cube's Q_p too: docs/method.md, "MFEM's
+     * interior dofs in MFEM's order.  Orders 2 and 3 are hovalid's types
+     * HV_TYPE_MFEM_PYR15 / _PYR37 (Gmsh 14's / 118's surface nodes in Gmsh's
+     * order, then the interior ones; at order 2 the same element for MFEM's
+     * GL, closed GL and equispaced H1 bases, checked with MFEM; at order 3 the
+     * equispaced one is HV_FUENTES, the GL one HV_GAUSS_LOBATTO, the closed GL
+     * one skipped).  Higher orders are not certified yet (no type; their space
+     * lies in the collapsed cube's Q_p too: docs/method.md, "MFEM's
      * pyramids"). */
     int nb = 0;
     for (k = 0; k < q; k++) G->node[k] = -1;
-    if (p == 2) {
-      const hv_elemtype t15 = {HV_PYRAMID, 2, HV_FUENTES};
-      if (hv_type_nnodes(&t15) != 15) return HV_EINVAL;
-      for (k = 0; k < 14; k++) {
+    if (p == 2 || p == 3) {
+      const hv_elemtype tf = {HV_PYRAMID, p, HV_FUENTES};
+      const int nt = p == 2 ? 15 : 37, ni = (p - 1) * (p - 1) * (p - 1);
+      if (hv_type_nnodes(&tf) != nt) return HV_EINVAL;
+      for (k = 0; k < nt - ni; k++) {
         int al[3];
-        if (hv_type_node_lattice(&t15, k, al)) return HV_EINVAL;
+        if (hv_type_node_lattice(&tf, k, al)) return HV_EINVAL;
         G->node[key(p, al[0], al[1], al[2])] = k;
       }
-      G->nint = 1;
-      G->nn = 15;
-      G->gmsh = HV_TYPE_MFEM_PYR15;
+      G->nint = ni;
+      G->nn = nt;
+      G->gmsh = p == 2 ? HV_TYPE_MFEM_PYR15 : HV_TYPE_MFEM_PYR37;
       G->used = 1;
       return 0;
     }
@@ -329,14 +333,14 @@ static int geo_build(geo_t *G, int g, int p, int bern) {
     if (d == 2) G->nint = n - gnv[g] - ne * (p - 1);
     else G->nint = n - gnv[g] - ne * (p - 1) - tri * (p - 1) * (p - 2) / 2 - quad * (p - 1) * (p - 1);
   }
-  /* H1Pos pyramids: the dofs of the lattice (14, 30 for p = 2, 3), the
+  /* H1Pos pyramids: the dofs of the lattice (14, 30, 55 for p = 2, 3, 4), the
    * Bernstein basis of Bergot's space (Gmsh's pyramids' space): hovalid's
-   * HV_TYPE_MFEM_POS_PYR14 / _PYR30 at orders 2 and 3 (Gmsh 14's / 118's node
-   * order, as built above), kept and skipped above that.  Order 1 is Gmsh's
-   * type 7 (its Bernstein basis is the Lagrange one) */
+   * HV_TYPE_MFEM_POS_PYR14 / _PYR30 / _PYR55 at orders 2 to 4 (Gmsh 14's /
+   * 118's / 119's node order, as built above), kept and skipped above that.
+   * Order 1 is Gmsh's type 7 (its Bernstein basis is the Lagrange one) */
   if (g == 7 && p > 1)
     G->gmsh = p == 2 && G->gmsh == 14 ? HV_TYPE_MFEM_POS_PYR14 : p == 3 && G->gmsh == 118 ? HV_TYPE_MFEM_POS_PYR30
-                                                                                           : -(700 + p);
+              : p == 4 && G->gmsh == 119 ? HV_TYPE_MFEM_POS_PYR55 : -(700 + p);
   G->used = 1;
   return 0;
 }
@@ -870,7 +874,7 @@ int hv__read_mfem_mesh_buf(const char *path, char *buf, size_t len, hv_mesh *m, 
       m->basis = malloc(sizeof(int) * (T.ne + 1));
       if (!m->basis) { nomem(r); goto fail; }
       for (e = 0; e < T.ne; e++)
-        /* (H1Pos pyramids: order 1 is the Lagrange pyramid, orders 2-3 types of
+        /* (H1Pos pyramids: order 1 is the Lagrange pyramid, orders 2-4 types of
          * their own, whose number says what the nodes are) */
         m->basis[e] = fec.pos == POS_BERN && T.geom[e] == 7 ? HV_LAGRANGE
                       : fec.pos == POS_BERN ? HV_BEZIER
