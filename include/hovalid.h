@@ -151,8 +151,11 @@ int hv_type_from_gmsh(int gmsh_type, hv_elemtype *type);
 int hv_gmsh_type_info(int gmsh_type, int *dim, int *nnodes, const char **name);
 /* The lattice point of node i of a type: alpha[k] in 0..order such that the node
  * sits at xi_k = alpha[k] / order on the reference element.  Returns 0, HV_EINVAL, or
- * HV_EUNSUPPORTED for a node at no lattice point (HV_FUENTES's interior node: alpha
- * is then -1s). */
+ * HV_EUNSUPPORTED for a node at no lattice point (HV_FUENTES's interior nodes: alpha
+ * is then -(i, j, k), the node at the collapsed point (i, j, k) / order, i.e.
+ * xi = i/p (1 - k/p), eta = j/p (1 - k/p), zeta = k/p: -1s at order 2; with
+ * HV_GAUSS_LOBATTO the Gauss-Lobatto points g[i], g[j], g[k] take the place of
+ * i/p, j/p, k/p, as for every other index). */
 int hv_type_node_lattice(const hv_elemtype *type, int i, int alpha[3]);
 /* The renumbering that mirrors an element of a Gmsh type (xi_1 <-> xi_2 on the
  * reference element): new_conn[i] = conn[perm[i]] gives the element whose
