@@ -577,9 +577,8 @@ int hv_context_new(hv_context **out) {
   ctx->nplan = 3 * hv__gmsh_ntypes;
   ctx->plan = calloc((size_t)ctx->nplan, sizeof(hv__plan));
   ctx->state = calloc((size_t)ctx->nplan, sizeof *ctx->state);
-  ctx->rc = calloc((size_t)ctx->nplan, sizeof *ctx->rc);
   ctx->lock = malloc(sizeof *ctx->lock);
-  if (!ctx->plan || !ctx->state || !ctx->rc || !ctx->lock) rc = HV_ENOMEM;
+  if (!ctx->plan || !ctx->state || !ctx->lock) rc = HV_ENOMEM;
   else if (pthread_mutex_init(ctx->lock, NULL)) { free(ctx->lock); ctx->lock = NULL; rc = HV_ENOMEM; }
   for (i = 0; i < hv__gmsh_ntypes && !rc; i++) {
     const hv__gmsh_type *g = &hv__gmsh_types[i];
@@ -598,7 +597,7 @@ void hv_context_free(hv_context *ctx) {
   int m, d, i;
   if (!ctx) return;
   for (i = 0; ctx->plan && i < ctx->nplan; i++) plan_free(&ctx->plan[i]); /* (a plan never built is zeros) */
-  free(ctx->plan); free(ctx->state); free(ctx->rc);
+  free(ctx->plan); free(ctx->state);
   if (ctx->lock) { pthread_mutex_destroy(ctx->lock); free(ctx->lock); }
   for (m = 1; m <= 3; m++) for (d = 0; d <= HV__MAXDEG; d++) hv__simplex_free(&ctx->simp[m][d]);
   free(ctx);
@@ -609,7 +608,8 @@ void hv_context_free(hv_context *ctx) {
  * the whole plan the builder wrote before its release; a build runs under the
  * lock, and the state is read again there (another thread may have built it
  * meanwhile).  The context is const to its users: what changes are the
- * arrays it points to, each slot once, from TODO to BUILT or FAILED. */
+ * arrays it points to, each slot once, from TODO to BUILT or to the error
+ * of its build. */
 static int plan_get(const hv_context *ctx, int k, const hv__plan **out) {
   int st = atomic_load_explicit(&ctx->state[k], memory_order_acquire);
   *out = NULL;
@@ -624,14 +624,14 @@ static int plan_get(const hv_context *ctx, int k, const hv__plan **out) {
         int deg[3] = {g->order, g->order, g->order};
         rc = plan_build_deg(ctx, pl, g->shape, deg, g, 0, 1);
       } else rc = plan_build(ctx, pl, g, k % 3);
-      if (rc) { plan_free(pl); memset(pl, 0, sizeof *pl); ctx->rc[k] = rc; }
-      st = rc ? HV__PLAN_FAILED : HV__PLAN_BUILT;
+      if (rc) { plan_free(pl); memset(pl, 0, sizeof *pl); }
+      st = rc ? rc : HV__PLAN_BUILT; /* a failed build keeps its error (< 0) as its state */
       atomic_store_explicit(&ctx->state[k], st, memory_order_release);
     }
     pthread_mutex_unlock(ctx->lock);
   }
   if (st == HV__PLAN_BUILT) { *out = &ctx->plan[k]; return 0; }
-  return st == HV__PLAN_FAILED ? ctx->rc[k] : HV_EUNSUPPORTED;
+  return st < 0 ? st : HV_EUNSUPPORTED;
 }
 
 int hv__plan_get(const hv_context *ctx, const hv_elemtype *t, int variant, const hv__plan **pl) {

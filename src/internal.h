@@ -153,7 +153,9 @@ typedef struct {
 #endif
 } hv__plan;
 
-enum { HV__PLAN_NONE, HV__PLAN_TODO, HV__PLAN_BUILT, HV__PLAN_FAILED }; /* no such plan, not built yet, built, failed */
+/* a plan's state: no such plan, not built yet, built; or the (negative) HV_E...
+ * error of a build that failed */
+enum { HV__PLAN_NONE, HV__PLAN_TODO, HV__PLAN_BUILT };
 /* A context's plans are built on first use (elements.c, plan_get): building
  * all of them took 20-40 ms, which every run of the tool paid for the one or
  * two types its mesh has.  Thread-safe: a plan's state is read with acquire
@@ -162,8 +164,7 @@ struct hv_context {
   hv__simplex simp[4][HV__MAXDEG + 1]; /* [m][d], m = 1..3 */
   int nplan;                 /* 3 per entry of hv__gmsh_types: polynomial, rational, surface */
   hv__plan *plan;
-  _Atomic int *state;        /* per plan: an HV__PLAN_... state */
-  int *rc;                   /* per plan: the error of a failed build */
+  _Atomic int *state;        /* per plan: an HV__PLAN_... state, or a build's error */
   pthread_mutex_t *lock;     /* held while a plan is built */
 };
 
