@@ -1071,9 +1071,19 @@ static HV__INLINE void node_rows(const double *xyz, const size_t *const *cn, int
                *p3 = xyz + 3 * cn[3][i];
   hv__v2u a0 = *(const hv__v2u *)p0, a1 = *(const hv__v2u *)p1, a2 = *(const hv__v2u *)p2,
           a3 = *(const hv__v2u *)p3;
+#if defined(__clang__) || __GNUC__ >= 12
+  /* as shuffles: from the element-wise constructors below GCC made scalar
+   * loads, 12 a node instead of 4 (P2 tets: 4 % of the instructions) */
+  typedef double v2 __attribute__((vector_size(16)));
+  v2 b0 = a0, b1 = a1, b2 = a2, b3 = a3;
+  hv__v4 A = __builtin_shufflevector(b0, b2, 0, 1, 2, 3), B = __builtin_shufflevector(b1, b3, 0, 1, 2, 3);
+  r[0] = __builtin_shufflevector(A, B, 0, 4, 2, 6); /* unpcklpd */
+  r[1] = __builtin_shufflevector(A, B, 1, 5, 3, 7); /* unpckhpd */
+#else
   hv__v4 A = {a0[0], a0[1], a2[0], a2[1]}, B = {a1[0], a1[1], a3[0], a3[1]};
   r[0] = (hv__v4){A[0], B[0], A[2], B[2]}; /* unpcklpd */
   r[1] = (hv__v4){A[1], B[1], A[3], B[3]}; /* unpckhpd */
+#endif
   if (n == 3) r[2] = (hv__v4){p0[2], p1[2], p2[2], p3[2]};
 }
 #if !defined(__clang__)
@@ -1165,15 +1175,18 @@ static HV__INLINE int lanes_front(const hv__plan *pl, const double *restrict xyz
         double a = fabs(Q[4 * (i * n + c) + l]);
         qmax[4 * c + l] = a > qmax[4 * c + l] ? a : qmax[4 * c + l];
       }
-  { /* bound() lane by lane: the same operations in the same order */
+  { /* bound() lane by lane: the same operations in the same order (the
+     * plan's constants read once: with them read in the loop GCC made it lane
+     * by lane, 40 instructions of a group) */
     double pq[4] = {1, 1, 1, 1}, dp[4] = {0, 0, 0, 0};
+    const double cg = pl->conv_gamma, ga = pl->gabs, eg = pl->err_gamma;
     for (c = 0; c < n; c++)
       for (l = 0; l < 4; l++) {
-        double q = qmax[4 * c + l], d = pl->conv_gamma * mx[4 * c + l];
+        double q = qmax[4 * c + l], d = cg * mx[4 * c + l];
         dp[l] = dp[l] * (q + d) + pq[l] * d;
         pq[l] *= q;
       }
-    for (l = 0; l < 4; l++) err[l] = hv__bound_of(pl, pq[l], dp[l]);
+    for (l = 0; l < 4; l++) err[l] = hv__bound_from(ga, eg, pq[l], dp[l]);
   }
   return all;
 }
@@ -1221,6 +1234,7 @@ static HV__INLINE int lanes_sufficient(const double *restrict N4, const int nj, 
   double a[4], b[4], cm[4], z[4];
   int i, l;
   for (l = 0; l < 4; l++) { a[l] = N4[l]; b[l] = N4[l]; cm[l] = N4[4 * corner[0] + l]; z[l] = N4[l]; }
+#pragma GCC unroll 16
   for (i = 1; i + 1 < nj; i += 2)
     for (l = 0; l < 4; l++) {
       a[l] = N4[4 * i + l] < a[l] ? N4[4 * i + l] : a[l];
@@ -1345,24 +1359,45 @@ HV__WIDE void hv__sufficient4(const hv__plan *pl, const double *N4, const double
  * (use = ok, jmax = 0, scale in range: its branch-free case) */
 #define LANE_NX (27 * 3) /* the largest node and net arrays of a type with a 4-lane kernel (hex27) */
 #define LANE_NJ 256      /* and J space (hex27: 216) */
+/* The number of groups of four from element e0 (at most ngroup) before the
+ * first with an element not of type gt or not of nn nodes: four groups
+ * tested at once (a loop that vectorises: about one instruction an element
+ * instead of eight group by group; lanes_run asks four groups at a time, since
+ * its runs are often short), group by group when one fails or fewer are
+ * asked */
+static HV__INLINE long long uniform_groups(const hv_mesh *m, long long e0, long long ngroup, int gt, size_t nn) {
+  const int *restrict ty = m->gmsh_type + e0;
+  const size_t *restrict cp = m->conn_ptr + e0;
+  long long g = 0;
+  int i, bad;
+  for (; g + 4 <= ngroup; g += 4) {
+    bad = 0;
+    for (i = 0; i < 16; i++) bad |= (ty[4 * g + i] != gt) | (cp[4 * g + i + 1] - cp[4 * g + i] != nn);
+    if (bad) break;
+  }
+  for (; g < ngroup; g++) {
+    bad = 0;
+    for (i = 0; i < 4; i++) bad |= (ty[4 * g + i] != gt) | (cp[4 * g + i + 1] - cp[4 * g + i] != nn);
+    if (bad) break;
+  }
+  return g;
+}
+
 static HV__INLINE long long lanes_run(const hv__plan *pl, const hv_mesh *m, long long e0, long long ngroup,
                                       hv_result *res, double *restrict N4, double *restrict err4,
                                       int *restrict ok, int *have, const int n, const int nn, const int ncp,
                                       const int nj, const int ncorner) {
   double X4[4 * LANE_NX], Q4[4 * LANE_NX], lo[4], up[4];
   int oks[4], maybe[4], l, gt = m->gmsh_type[e0];
-  long long g;
+  long long g, uni = 0; /* groups 0 .. uni - 1 are of type gt and nn nodes */
   const double scale = pl->scale0[1];
   *have = 0;
   if (!(scale > 0x1p-900 && scale < 0x1p900) || nn * n > LANE_NX || ncp * n > LANE_NX || nj > LANE_NJ) return 0;
   for (g = 0; g < ngroup; g++) {
     const long long e = e0 + 4 * g;
     const size_t *cp = m->conn_ptr + e;
-    const int *ty = m->gmsh_type + e;
     const size_t *cn[4];
-    if ((ty[0] != gt) | (ty[1] != gt) | (ty[2] != gt) | (ty[3] != gt)) break;
-    if ((cp[1] - cp[0] != (size_t)nn) | (cp[2] - cp[1] != (size_t)nn) | (cp[3] - cp[2] != (size_t)nn) |
-        (cp[4] - cp[3] != (size_t)nn)) break;
+    if (g == uni && (uni += uniform_groups(m, e, ngroup - g < 4 ? ngroup - g : 4, gt, (size_t)nn)) == g) break;
 #ifdef __GNUC__
     /* the nodes of the group 2 groups ahead, both ends of each: a node's 16 or
      * 24 bytes at a 24-byte stride cross a cache line for 1 in 8 nodes in 2D
@@ -1384,6 +1419,7 @@ static HV__INLINE long long lanes_run(const hv__plan *pl, const hv_mesh *m, long
           lanes_sufficient(N4, nj, pl->corner, ncorner, err4, scale, lo, up, oks, maybe))) {
       *have = 1; break; /* this group's front is in N4, err4, ok */
     }
+#pragma GCC unroll 4
     for (l = 0; l < 4; l++) valid_by_test(&res[4 * g + l], lo[l], up[l], INFINITY);
   }
   return g;

@@ -238,8 +238,11 @@ size_t hv__jacobian_work(const hv__plan *pl);
  * prod (qmax_c + delta_c) - prod qmax_c (part (b) there): jacobian.c's
  * paths and the 4-lane path of certify.c */
 #define HV__TINY 0x1p-800
+static inline double hv__bound_from(double gabs, double err_gamma, double pq, double dp) {
+  return gabs * (err_gamma * pq + dp) * (1 + 16 * 0x1p-53) + HV__TINY;
+}
 static inline double hv__bound_of(const hv__plan *pl, double pq, double dp) {
-  return pl->gabs * (pl->err_gamma * pq + dp) * (1 + 16 * 0x1p-53) + HV__TINY;
+  return hv__bound_from(pl->gabs, pl->err_gamma, pq, dp);
 }
 /* The 4-lane path (certify.c) for a run of groups of four consecutive
  * elements e0 + 4 g + l (g < ngroup) of pl's type in mesh m (no basis array):
