@@ -303,15 +303,19 @@ static void physical_point(const hv_workspace *ws, const hv__plan *pl, int lagra
   /* At a vertex of the reference element (every barycentric coordinate 0 or
    * 1; most witnesses are there) x is the vertex's node: Lagrange, Bezier and
    * rational Bezier maps all interpolate their vertices. */
-  int vertex = 1;
-  for (f = 0; f < pl->cp.nf; f++)
-    for (c = 0; c <= pl->cp.fdim[f]; c++) vertex &= lam[f][c] == 0 || lam[f][c] == 1;
-  for (i = 0; i < nn && vertex && pl->ncp == nn; i++) { /* Gmsh numbers the vertices first */
-    int a[HV__MAXF][4], hit = 1;
-    hv__space_alpha(ctx, &pl->cp, pl->cp_of_row[i], a);
-    for (f = 0; f < pl->cp.nf; f++)
-      for (c = 0; c <= pl->cp.fdim[f]; c++) hit &= lam[f][c] == 0 || a[f][c] == pl->cp.fdeg[f];
-    if (hit) { for (c = 0; c < 3; c++) out[c] = c < n ? xyz[i * n + c] : 0; return; }
+  int vertex = 1, key = 0;
+  for (f = pl->cp.nf - 1; f >= 0; f--) {
+    int vf = 0;
+    for (c = 0; c <= pl->cp.fdim[f]; c++) {
+      vertex &= lam[f][c] == 0 || lam[f][c] == 1;
+      if (lam[f][c] == 1) vf = c;
+    }
+    key = key * 4 + vf;
+  }
+  /* (the plan's table: the first input point at that vertex) */
+  if (vertex && (i = pl->vtx_node[key]) >= 0) {
+    for (c = 0; c < 3; c++) out[c] = c < n ? xyz[i * n + c] : 0;
+    return;
   }
   if (lagrange && !w && pl->wit_tab) { /* a quarter point of the element: the table */
     int pt = 0, quarter = 1;
@@ -1537,6 +1541,45 @@ int hv__certify_plan(hv_workspace *ws, const hv__plan *pl, int lagrange, const d
   return hv__certify_net(ws, pl, lagrange, xyz, w, NULL, opt_in, N, err, scale, sexp, NULL, res);
 }
 
+/* Most invalid elements are invalid at a corner of the element, and most of
+ * them tangled (a corner with J > 0 too): the first pop of loop_d on the root
+ * (err, depth 0, lower = dkey(down(min N - err)), nothing stuck, so
+ * fmin(lower, stuck_lower) = lower), its corner loop and its LOOP_INVALID end,
+ * classify_d's first line (L->pos, or no classification: tangled) and
+ * hv__certify_net's result, step for step, without the search's set-up (its
+ * slots, heap and root copy: ~1000 instructions an element, 18 % of the
+ * certification of the P2 tet benchmark, whose 3.9 % invalid elements all end
+ * there).  Returns 1 with res filled as hv__certify_net fills it, or 0 with res
+ * untouched (the search then finds the same corners first). */
+static int root_corner(const hv_workspace *ws, const hv__plan *pl, int lagrange, const double *xyz,
+                       const double *w, const hv__netsrc *src, const double *N, double err, double scale,
+                       int sexp, const double *tested, const hv_options *opt, hv_result *res) {
+  double upper = INFINITY, amax, rmin;
+  int ci, neg = -1, pos = 0;
+  node_t root;
+  for (ci = 0; ci < pl->ncorner; ci++) {
+    double v = N[pl->corner[ci]];
+    double hi = hv__up(v + err), lo = hv__down(v - err);
+    if (hi < upper) upper = hi;
+    if (hi <= 0 && neg < 0) neg = ci; /* strict_only is 0 in the search */
+    if (lo > 0) pos = 1;
+  }
+  if (neg < 0 || !(pos || !opt->classify)) return 0;
+  rmin = tested ? tested[0] : net_min(N, pl->jsp.n, &amax);
+  memset(res, 0, sizeof *res);
+  res->verdict = HV_INVALID;
+  res->status = HV_ST_TANGLED;
+  res->subdomains = 1;
+  res->jmin_lower = mul_down(dkey(hv__down(rmin - err)), scale, sexp);
+  res->jmin_upper = mul_up(upper, scale, sexp);
+  res->jmax_upper = opt->jmax ? hv__net_max_up(N, pl->jsp.n, 1, err, scale, sexp) : INFINITY;
+  root_geometry(pl, &root);
+  corner_point(pl, &root, neg, res->witness_ref);
+  if (src) src->point(src, res->witness_ref, res->witness_xyz);
+  else physical_point(ws, pl, lagrange, xyz, w, res->witness_ref, res->witness_xyz);
+  return 1;
+}
+
 int hv__certify_net(hv_workspace *ws, const hv__plan *pl, int lagrange, const double *xyz,
                     const double *w, const hv__netsrc *src, const hv_options *opt_in,
                     const double *Nin, double err, double scale, int sexp, const double *tested,
@@ -1555,6 +1598,8 @@ int hv__certify_net(hv_workspace *ws, const hv__plan *pl, int lagrange, const do
     if (opt.jmax) res->jmax_upper = hv__net_max_up(Nin, pl->jsp.n, 1, err, scale, sexp);
     return 0;
   }
+  if (opt.exact != HV_EXACT_ALWAYS && root_corner(ws, pl, lagrange, xyz, w, src, Nin, err, scale, sexp, tested,
+                                                 &opt, res)) return 0;
   memset(res, 0, sizeof *res);
   res->jmin_lower = -INFINITY; res->jmin_upper = INFINITY;
   nj = pl->jsp.n;

@@ -279,6 +279,21 @@ static int plan_build_deg(const hv_context *ctx, hv__plan *pl, int shape, const 
     pl->cp_of_row[i] = hv__space_rank(ctx, &pl->cp, a);
     if (pl->cp_of_row[i] < 0) return HV_EINVAL;
   }
+  /* the first input point at each vertex of the element (physical_point):
+   * vertex key sum_f v_f 4^f, v_f the barycentric coordinate of factor f
+   * equal to 1 there (its lattice index at fdeg) */
+  for (i = 0; i < 64; i++) pl->vtx_node[i] = -1;
+  for (i = 0; i < pl->ncp && pl->ncp == pl->nnodes; i++) {
+    int a[HV__MAXF][4], key = 0, isv = 1, c;
+    hv__space_alpha(ctx, &pl->cp, pl->cp_of_row[i], a);
+    for (f = nf - 1; f >= 0; f--) {
+      int vf = -1;
+      for (c = 0; c <= fdim[f]; c++) if (a[f][c] == fdeg[f]) vf = c;
+      isv &= vf >= 0;
+      key = key * 4 + (vf > 0 ? vf : 0);
+    }
+    if (isv && pl->vtx_node[key] < 0) pl->vtx_node[key] = i;
+  }
   /* derivative vectors (DESIGN 1.2, 1.3); dscale collects the factors p dropped
    * from d/dxi (d x / d xi_k = p sum B^{p-1} (P+ - P-)) */
   pl->dscale = 1;

@@ -125,6 +125,8 @@ typedef struct {
   double conv_gamma;        /* Lagrange: |Q^ - Q| <= conv_gamma * Xmax_c */
   hv__kernel kernel;        /* Lagrange polynomial fast path, or NULL */
   hv__kernel kernel4;       /* the same, four elements at once */
+  int vtx_node[64];         /* input point at vertex sum_f v_f 4^f of the element (v_f: the
+                               barycentric coordinate of factor f that is 1), -1: none */
   size_t work;              /* hv__jacobian_work() */
   /* probe tables (certify.c): per factor f of jsp, the factor's Bernstein
    * basis at every point q/4 of the quarter lattice of its simplex (the points
