@@ -111,6 +111,44 @@ static void test_float_vs_exact(void **s) {
                 agree, undec_never, ninvalid, nsub);
 }
 
+/* Invalid at a corner with another corner positive: hv__certify_net's
+ * shortcut (root_corner) must give what the search gives -- one sub-domain,
+ * the witness a vertex of the element, its physical point that vertex's node
+ * bit for bit, the status the exact path proves -- for every family; and it
+ * must be reached (counted), so that the test cannot pass on the search alone. */
+static void test_corner_witness(void **s) {
+  static const hv_elemtype types[] = {{HV_TRI, 2, 0}, {HV_QUAD, 2, 0}, {HV_TET, 2, 0}, {HV_HEX, 2, 0},
+                                      {HV_PRISM, 2, 0}, {HV_TET, 3, 0}, {HV_TRI, 3, 0}};
+  int ti, i;
+  (void)s;
+  for (ti = 0; ti < 7; ti++) {
+    const hv_elemtype *t = &types[ti];
+    int n = hv_shape_dim(t->shape), nn = hv_type_nnodes(t), hits = 0;
+    for (i = 0; i < 300; i++) {
+      double x[HV__MAXNODES * 3];
+      int k, c, found = -1;
+      make_element(t, 0.45, x);
+      hv_result r = run(t, x, NULL, HV_EXACT_AUTO);
+      check_result(t, x, &r);
+      if (r.verdict != HV_INVALID || r.subdomains != 1 || r.exact) continue;
+      for (k = 0; k < nn && found < 0; k++) { /* a vertex node at the witness? */
+        int al[3], ord = t->order, same = 1;
+        assert_int_equal(hv_type_node_lattice(t, k, al), 0);
+        for (c = 0; c < n; c++) same &= r.witness_ref[c] * ord == al[c] && (al[c] == 0 || al[c] == ord);
+        if (same) found = k;
+      }
+      if (found < 0) continue; /* a probe's witness (inside) */
+      hits++;
+      for (c = 0; c < n; c++) assert_true(r.witness_xyz[c] == x[found * n + c]);
+      hv_result rx = run(t, x, NULL, HV_EXACT_ALWAYS);
+      assert_int_equal(rx.verdict, HV_INVALID);
+      assert_int_equal(r.status, rx.status);
+      assert_true(r.jmin_upper <= 0 && r.jmin_lower <= rx.jmin_upper);
+    }
+    assert_true(hits > 10);
+  }
+}
+
 static void transform(const hv_elemtype *t, const double *x, double *y, const double *off, int e2, int mirror) {
   int i, c, n = hv_shape_dim(t->shape), nn = hv_type_nnodes(t);
   for (i = 0; i < nn; i++)
@@ -1332,6 +1370,7 @@ int main(void) {
     cmocka_unit_test(test_invariances),
     cmocka_unit_test(test_symmetries),
     cmocka_unit_test(test_float_vs_exact),
+    cmocka_unit_test(test_corner_witness),
     cmocka_unit_test(test_jmax_upper),
     cmocka_unit_test(test_edge_probe),
     cmocka_unit_test(test_escalation_near_zero),
