@@ -1134,8 +1134,11 @@ static HV__INLINE int lanes_front(const hv__plan *pl, const double *restrict xyz
     }
   }
 #endif
+  /* (from node 1: node 0's differences are x_0 - x_0, +0 unless x_0 is not
+   * finite, and then every difference is NaN or infinite: the same mx and the
+   * same verdict of the test below) */
 #pragma GCC unroll 32
-  for (i = 0; i < nn; i++)
+  for (i = 1; i < nn; i++)
 #pragma GCC unroll 3
     for (c = 0; c < n; c++)
       for (l = 0; l < 4; l++) {
