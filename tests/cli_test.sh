@@ -601,6 +601,40 @@ if command -v python3 > /dev/null 2>&1; then
   else ko "NC tree 10^6 deep: exit $rc, $(head -c 300 "$T/err")"; fi
   rm -f "$T/deep.mesh"
 fi
+# MFEM's legacy non-conforming meshes ("MFEM mesh v1.1" with vertex_parents,
+# coarse_elements; tools/make_mfem_legacy_testdata.py converts MFEM's NC v1.0
+# output and checks MFEM reads the result as the original): the counts by
+# MFEM's sampled det J, MFEM's element numbers as tags, the same verdicts with
+# -j 2 and --exact=always; a tree and a vertex_parents chain 10^6 deep (54 MB,
+# made here) in linear time and bounded memory: refused after both walks, or
+# at the first (a cycle)
+while read -r f v i; do
+  case "$f" in "#"*|"") continue;; esac
+  check_counts "tests/data/mfem_legacy/$f" "$v" "$i" 0
+done < tests/data/mfem_legacy/expected.txt
+check_counts tests/data/mfem_legacy/square4.mesh 4 0 0
+for f in tests/data/mfem_legacy/quad-p2-bad.mesh tests/data/mfem_legacy/hex-p2-bad.mesh; do
+  "$HV" --elements="$T/c1.csv" -j 1 "$f" > /dev/null; "$HV" --elements="$T/c2.csv" -j 2 "$f" > /dev/null
+  "$HV" --elements="$T/c3.csv" $x13 "$f" > /dev/null
+  n=$(grep -c "^E " "${f%.mesh}.expected")
+  if [ "$(cut -d, -f1-3,6,7 "$T/c1.csv")" = "$(cut -d, -f1-3,6,7 "$T/c2.csv")" ] &&
+     [ "$(cut -d, -f1-3,7 "$T/c1.csv")" = "$(cut -d, -f1-3,7 "$T/c3.csv")" ] &&
+     [ "$(cut -d, -f1 "$T/c1.csv" | sed 1d | tr '\n' ' ')" = "$(seq 0 $((n - 1)) | tr '\n' ' ')" ]; then ok
+  else ko "$f: -j 1, -j 2 and --exact=always differ, or the tags are not 0..$((n - 1))"; fi
+done
+if command -v python3 > /dev/null 2>&1; then
+  if ldd "$HV" 2>/dev/null | grep -q libasan; then lim=unlimited; else lim=2000000; fi
+  python3 tools/make_bad_mfem_legacy.py --deep 1000000 "$T/deep.mesh"
+  (ulimit -v $lim; timeout 60 "$HV" "$T/deep.mesh" > "$T/out" 2> "$T/err"); rc=$?
+  if [ $rc = 3 ] && grep -q "deep.mesh: vertex id 1000004: a curved legacy mesh's vertex ids are 0..1000003" "$T/err" &&
+     [ ! -s "$T/out" ]; then ok
+  else ko "legacy NC tree 10^6 deep: exit $rc, $(head -c 300 "$T/err")"; fi
+  python3 tools/make_bad_mfem_legacy.py --deep 1000000 "$T/deep.mesh" bad
+  (ulimit -v $lim; timeout 60 "$HV" "$T/deep.mesh" > "$T/out" 2> "$T/err"); rc=$?
+  if [ $rc = 3 ] && grep -q "deep.mesh:1000016: vertex_parents: vertex 5 depends on itself (a cycle)" "$T/err" && [ ! -s "$T/out" ]; then ok
+  else ko "legacy NC vertex_parents cycle 10^6 long: exit $rc, $(head -c 300 "$T/err")"; fi
+  rm -f "$T/deep.mesh"
+fi
 # MFEM's pyramids hovalid lacks (H1 of order 4: (p - 1)^3 interior dofs) are
 # read and skipped by name
 "$HV" tests/data/mfem/hex-pyr-p4-u.mesh > "$T/out"

@@ -268,6 +268,17 @@ static const struct { const char *name; int certified, invalid, skipped; } NC_CA
   {"quad-l2-p2", 70, 0, 0}, {"hex-l2-p2", 62, 0, 0},
 };
 
+/* legacy non-conforming meshes (MFEM mesh v1.1 with vertex_parents, made by
+ * tools/make_mfem_legacy_testdata.py from MFEM's NC v1.0 output): MFEM's
+ * elements (the file's leaf order) at MFEM's positions */
+static const struct { const char *name; int certified, invalid, skipped; } LEGACY_CASES[] = {
+  {"quad-straight", 55, 0, 0}, {"quad-straight-nc", 39, 0, 0}, {"quad-iso-p2", 99, 0, 0}, {"quad-p3", 20, 0, 0},
+  {"quad-p3-nc", 15, 0, 0}, {"quad-p2-bad", 41, -1, 0}, {"tri-straight", 225, 0, 0}, {"tri-p2", 192, 0, 0},
+  {"hex-straight", 37, 0, 0}, {"hex-iso-p2", 106, 0, 0}, {"hex-p2", 38, 0, 0}, {"hex-p3-nc", 6, 0, 0},
+  {"hex-iso-p3", 50, 0, 0}, {"hex-p2-bad", 36, -1, 0}, {"tet-p2", 153, 0, 0}, {"prism-p2", 156, 0, 0}, {"prism-straight-nc", 16, 0, 0},
+  {"quad-l2-p2", 51, 0, 0}, {"conf-ce-gap", 4, 0, 0},
+};
+
 static void run_cases(const char *dir, const char *name, int certified, int invalid, int skipped_want) {
   {
     char path[256], err[512];
@@ -299,6 +310,19 @@ static void test_nc_against_mfem(void **state) {
     printf("  %s\n", NC_CASES[c].name);
     fflush(stdout);
     run_cases("tests/data/mfem_nc/", NC_CASES[c].name, NC_CASES[c].certified, NC_CASES[c].invalid, NC_CASES[c].skipped);
+  }
+  free(lat);
+}
+
+static void test_legacy_against_mfem(void **state) {
+  (void)state;
+  size_t c;
+  lat = malloc(sizeof(int[3]) * 40000);
+  for (c = 0; c < sizeof LEGACY_CASES / sizeof LEGACY_CASES[0]; c++) {
+    printf("  legacy %s\n", LEGACY_CASES[c].name);
+    fflush(stdout);
+    run_cases("tests/data/mfem_legacy/", LEGACY_CASES[c].name, LEGACY_CASES[c].certified, LEGACY_CASES[c].invalid,
+              LEGACY_CASES[c].skipped);
   }
   free(lat);
 }
@@ -405,6 +429,7 @@ int main(void) {
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(test_against_mfem),
     cmocka_unit_test(test_nc_against_mfem),
+    cmocka_unit_test(test_legacy_against_mfem),
     cmocka_unit_test(test_orderings),
     cmocka_unit_test(test_planar_and_args),
     cmocka_unit_test(test_real),

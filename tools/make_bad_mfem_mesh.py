@@ -58,8 +58,8 @@ CASES = [
     ("mm-bad-header.mesh", mesh(head="MFEM mesh v9.9\n"), "1: 'MFEM mesh v9.9' is not an MFEM mesh format hovalid reads"),
     # an ordinary mesh's rows under the NC header: read as NC rows (rank attr geom ...)
     ("mm-nc.mesh", mesh(head="MFEM NC mesh v1.0\n"), "12: element 0: a point (geometry 0) in a 2D mesh"),
-    ("mm-v11-nc.mesh", mesh(version="1.1", boundary="0\n\nvertex_parents\n0\n"),
-     "18: 'vertex_parents': legacy non-conforming MFEM meshes (MFEM mesh v1.1 with vertex_parents) are not read"),
+    # (v1.1 with vertex_parents, MFEM's legacy non-conforming format, is read:
+    # its hostile files are tools/make_bad_mfem_legacy.py's)
     ("mm-no-dimension.mesh", "MFEM mesh v1.0\n\nelements\n0\n", "3: section 'elements' repeated or out of order (expected 'dimension')"),
     ("mm-dimension-range.mesh", mesh(dim=4), "8: the dimension 4 is out of range (1..3)"),
     ("mm-1d.mesh", mesh(dim=1), "8: a 1D mesh: hovalid certifies 2D and 3D elements"),

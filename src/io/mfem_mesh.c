@@ -3,8 +3,9 @@
  * (skipped), boundary (checked, skipped: lower dimensional), vertices, and for
  * curved meshes the 'nodes' GridFunction (FiniteElementSpace,
  * FiniteElementCollection, VDim, Ordering, values).  Non-conforming meshes
- * ("MFEM NC mesh v1.0"): their leaf mesh is rebuilt first (read_nc, below),
- * then read as a conforming one.
+ * ("MFEM NC mesh v1.0", and the legacy "MFEM mesh v1.1" with vertex_parents):
+ * their leaf mesh is rebuilt first (read_nc, below), then read as a
+ * conforming one.
  *
  * Degrees of freedom, as MFEM numbers them (checked against MFEM 4.10 by
  * tools/make_mfem_testdata.py and tests/test_io_mfem_mesh.c):
@@ -446,10 +447,13 @@ typedef struct {
   long *eline;          /* ne: line of each element */
   size_t *bvtx; size_t nbv;  /* boundary vertices */
   size_t cap, bcap;
+  /* legacy NC meshes (GridFunction::LegacyNCReorder): per vertex, the index
+   * its nodes' vertex dofs have in the file and that orients its edges */
+  size_t *lkey;
 } top_t;
 
 static void top_free(top_t *T) {
-  free(T->geom); free(T->voff); free(T->vtx); free(T->eline); free(T->bvtx);
+  free(T->geom); free(T->voff); free(T->vtx); free(T->eline); free(T->bvtx); free(T->lkey);
   memset(T, 0, sizeof *T);
 }
 
@@ -546,7 +550,21 @@ static int read_attr_sets(lx_t *r, const char *sec) {
  * roots after non-roots; elements no root reaches) or vertex hierarchy
  * (unknown vertices, a vertex given parents twice, two vertices with the same
  * parents, cycles).  Walks are iterative with explicit stacks: linear time,
- * no recursion depth. */
+ * no recursion depth.
+ *
+ * The legacy form (MFEM <= 4.0: "MFEM mesh v1.1" with vertex_parents, read by
+ * NCMesh::LoadLegacyFormat) fills the same tables: rows "attr geom vertices"
+ * are the leaves, in the order the Mesh keeps (its element numbers); a
+ * required boundary; optional vertex_parents; optional coarse_elements, rows
+ * "ref_type children" numbered after the leaves, each child an element
+ * defined before it, geometry that of the first child; the roots are the
+ * elements no row has as child, in that numbering; then 'vertices': a count
+ * and 'nodes', or the space dimension and every vertex's coordinates by id,
+ * of which MFEM keeps the top-level ones.  MFEM's Mesh numbers the vertices
+ * in the tree's order but reorders the file's nodes (GridFunction::
+ * LegacyNCReorder): vertex dofs are by vertex id, edges oriented from the
+ * lower id, faces and interiors as for the Mesh (T->lkey).  Checked against
+ * MFEM 4.10 by tools/make_mfem_legacy_testdata.py. */
 
 static int cmp_u64(const void *a, const void *b) {
   uint64_t x = *(const uint64_t *)a, y = *(const uint64_t *)b;
@@ -633,21 +651,22 @@ static int nc_geti(lx_t *r, long line, long long *v, long long lo, long long hi,
 /* Reads an NC mesh up to its 'coordinates' (then read: m->xyz of the leaf
  * Mesh's vertices) or 'nodes' (*curved = 1, the GridFunction follows); fills
  * T with the leaf Mesh (elements in MFEM's order, MFEM's vertex numbers). */
-static int read_nc(lx_t *r, top_t *T, long long *dimp, hv_mesh *m, int *curved, int *vdim) {
+static int read_nc(lx_t *r, top_t *T, long long *dimp, hv_mesh *m, int *curved, int *vdim, int legacy) {
   nc_t N;
   const char *t; size_t n;
-  long long v, dim, cnt;
-  size_t e, i, k, nleaf = 0, nref = 0, nroots = 0, *stk = NULL, *sti = NULL, *vidx = NULL, *order = NULL;
+  long long v, dim, cnt, nvert = -1;
+  size_t e, i, k, nleaf = 0, nref = 0, nroots = 0, *stk = NULL, *sti = NULL, *vidx = NULL, *order = NULL, *roots = NULL;
   unsigned char *sst = NULL, *mark = NULL;
   double *pos = NULL, *coord = NULL;
   size_t ncoord = 0, icap;
-  int sdim = 0, rc = 0;
+  int sdim = 0, rc = 0, has_vp = 0;
   memset(&N, 0, sizeof N);
 
   if (expect(r, "dimension") || geti(r, &dim, 1, 3, "the dimension")) goto fail;
   if (dim == 1) { ufail(r, r->tline, "a 1D mesh: hovalid certifies 2D and 3D elements"); goto fail; }
   *dimp = dim;
   if (!next(r, &t, &n)) { lfail(r, r->tline, "unexpected end of file: expected 'elements'"); goto fail; }
+  if (legacy) goto elements;
   if (is(t, n, "rank")) {
     if (geti(r, &v, LLONG_MIN / 2, LLONG_MAX / 2, "a rank")) goto fail;
     if (v != 0) {
@@ -660,6 +679,7 @@ static int read_nc(lx_t *r, top_t *T, long long *dimp, hv_mesh *m, int *curved, 
     if (geti(r, &v, 0, 0, "the sfc_version (MFEM reads 0)")) goto fail;
     if (!next(r, &t, &n)) { lfail(r, r->tline, "unexpected end of file: expected 'elements'"); goto fail; }
   }
+elements:
   if (!is(t, n, "elements")) { lfail(r, r->tline, "expected 'elements', found '%.*s'", (int)(n < 40 ? n : 40), t); goto fail; }
 
   /* the element rows */
@@ -682,14 +702,18 @@ static int read_nc(lx_t *r, top_t *T, long long *dimp, hv_mesh *m, int *curved, 
     int c, nc;
     if (line < 0) { lfail(r, r->line, "unexpected end of file: element %zu of %zu is missing", e, N.ne); goto fail; }
     N.line[e] = line; N.parent[e] = SIZE_MAX; N.rt[e] = 0;
-    if (geti(r, &rk, LLONG_MIN / 2, LLONG_MAX / 2, "a rank") ||
-        nc_geti(r, line, &a, INT_MIN, INT_MAX, "element", e, "attribute") ||
-        nc_geti(r, line, &g, -1, 7, "element", e, "geometry")) goto fail;
+    /* legacy rows are leaves: attribute, geometry, vertices */
+    if (legacy) rk = 0;
+    if ((!legacy && geti(r, &rk, LLONG_MIN / 2, LLONG_MAX / 2, "a rank")) ||
+        (legacy ? geti(r, &a, INT_MIN, INT_MAX, "an attribute")
+                : nc_geti(r, line, &a, INT_MIN, INT_MAX, "element", e, "attribute")) ||
+        nc_geti(r, line, &g, legacy ? 0 : -1, 7, "element", e, "geometry")) goto fail;
     N.rank[e] = rk; N.geom[e] = (signed char)g;
     if (g >= 0) {
       if (gdim[g] != dim) { lfail(r, line, "element %zu: a %s (geometry %lld) in a %lldD mesh", e, gname[g], g, dim); goto fail; }
       if (g == 7) { ufail(r, line, "element %zu: pyramids in non-conforming MFEM meshes are not read", e); goto fail; }
-      if (nc_geti(r, line, &rt, 0, 7, "element", e, "refinement type")) goto fail;
+      if (legacy) rt = 0;
+      else if (nc_geti(r, line, &rt, 0, 7, "element", e, "refinement type")) goto fail;
       if (rt && !nc_ref_ok((int)g, (int)rt)) {
         lfail(r, line, "element %zu: refinement type %lld is not one MFEM makes for a %s", e, rt, gname[g]);
         goto fail;
@@ -707,31 +731,6 @@ static int read_nc(lx_t *r, top_t *T, long long *dimp, hv_mesh *m, int *curved, 
     if (next_line(r) == line) { lfail(r, line, "element %zu: more numbers on its line than its row has", e); goto fail; }
     N.off[e + 1] = q;
   }
-
-  /* the tree: every child used and of one parent, the roots first, every
-   * element reached from a root */
-  for (e = 0; e < N.ne; e++) {
-    if (N.geom[e] < 0 || !N.rt[e]) continue;
-    for (k = N.off[e]; k < N.off[e + 1]; k++) {
-      size_t c = (size_t)N.item[k];
-      if (N.geom[c] < 0) { lfail(r, N.line[e], "element %zu: child %zu is an unused element", e, c); goto fail; }
-      if (c == e) { lfail(r, N.line[e], "element %zu is its own child (a cycle in the refinement tree)", e); goto fail; }
-      if (N.parent[c] != SIZE_MAX) {
-        lfail(r, N.line[e], "element %zu: child %zu is already a child of element %zu", e, c, N.parent[c]);
-        goto fail;
-      }
-      N.parent[c] = e;
-    }
-  }
-  while (nroots < N.ne && N.geom[nroots] >= 0 && N.parent[nroots] == SIZE_MAX) nroots++;
-  for (e = nroots; e < N.ne; e++)
-    if (N.geom[e] >= 0 && N.parent[e] == SIZE_MAX) {
-      lfail(r, N.line[e], "element %zu has no parent, but is not among the first elements (MFEM: the roots come first)", e);
-      goto fail;
-    }
-  if (!nroots && N.ne) { lfail(r, N.line[0], "no root element"); goto fail; }
-  N.state = calloc(nroots + 1, 1);
-  if (!N.state) { nomem(r); goto fail; }
 
   /* leaf vertices: node ids -> dense numbers (first appearance) */
   for (e = 0, k = 0; e < N.ne; e++) if (N.geom[e] >= 0 && !N.rt[e]) k += N.off[e + 1] - N.off[e];
@@ -754,8 +753,10 @@ static int read_nc(lx_t *r, top_t *T, long long *dimp, hv_mesh *m, int *curved, 
   for (i = 0; i < N.nn; i++) N.p1[i] = N.p2[i] = SIZE_MAX;
 
   if (!next(r, &t, &n)) { lfail(r, r->tline, "unexpected end of file: expected 'coordinates' or 'nodes'"); goto fail; }
+  if (legacy && !is(t, n, "boundary")) { lfail(r, r->tline, "expected 'boundary', found '%.*s'", (int)(n < 40 ? n : 40), t); goto fail; }
   if (is(t, n, "boundary")) {
-    /* checked and dropped: the leaf Mesh's elements do not depend on it */
+    /* checked and dropped: the leaf Mesh's elements do not depend on it (MFEM
+     * looks its faces up by these vertices, so each must be a leaf's) */
     long long nb, a, g;
     if (geti(r, &nb, 0, LLONG_MAX, "a boundary element count") || fits(r, nb, 3, "boundary elements")) goto fail;
     for (i = 0; i < (size_t)nb; i++) {
@@ -765,14 +766,20 @@ static int read_nc(lx_t *r, top_t *T, long long *dimp, hv_mesh *m, int *curved, 
       if (geti(r, &a, INT_MIN, INT_MAX, "an attribute") ||
           nc_geti(r, line, &g, 0, 3, "boundary element", i, "geometry")) goto fail;
       if (gdim[g] != dim - 1) { lfail(r, line, "boundary element %zu: a %s (geometry %lld) in a %lldD mesh", i, gname[g], g, dim); goto fail; }
-      for (c = 0; c < gnv[g]; c++)
+      for (c = 0; c < gnv[g]; c++) {
         if (nc_geti(r, line, &v, 0, INT_MAX, "boundary element", i, "vertex index")) goto fail;
+        if (hash_find(&N.H, (uint64_t)v, 0) == SIZE_MAX) {
+          lfail(r, line, "boundary element %zu: vertex %lld is not a vertex of any leaf element", i, v);
+          goto fail;
+        }
+      }
       if (next_line(r) == line) { lfail(r, line, "boundary element %zu: a %s has %d vertices, this line has more numbers", i, gname[g], gnv[g]); goto fail; }
     }
     if (!next(r, &t, &n)) { lfail(r, r->tline, "unexpected end of file: expected 'coordinates' or 'nodes'"); goto fail; }
   }
   if (is(t, n, "vertex_parents")) {
     long long np;
+    has_vp = 1;
     if (geti(r, &np, 0, LLONG_MAX, "a vertex_parents count") || fits(r, np, 3, "vertex parents")) goto fail;
     if (hash_init(&N.PH, (size_t)np)) { nomem(r); goto fail; }
     for (i = 0; i < (size_t)np; i++) {
@@ -806,7 +813,103 @@ static int read_nc(lx_t *r, top_t *T, long long *dimp, hv_mesh *m, int *curved, 
     }
     if (!next(r, &t, &n)) { lfail(r, r->tline, "unexpected end of file: expected 'coordinates' or 'nodes'"); goto fail; }
   }
-  if (is(t, n, "root_state")) {
+  if (legacy && is(t, n, "coarse_elements")) {
+    /* rows "ref_type children": a child is a leaf (0..) or an earlier coarse
+     * element (numbered after the leaves); geometry that of the first child */
+    long long nce, rt, c;
+    size_t q, nn;
+    long cl = r->tline;
+    if (geti(r, &nce, 0, INT_MAX, "a coarse element count") || fits(r, nce, 3, "coarse elements")) goto fail;
+    if (hv__add_ovf(N.ne, (size_t)nce, &nn) || nn >= (size_t)INT_MAX) { lfail(r, cl, "too many elements"); goto fail; }
+    {
+      signed char *g2 = realloc(N.geom, nn + 1);
+      if (g2) N.geom = g2;
+      unsigned char *r2 = g2 ? realloc(N.rt, nn + 1) : NULL;
+      if (r2) N.rt = r2;
+      long long *k2 = r2 ? realloc(N.rank, sizeof(long long) * (nn + 1)) : NULL;
+      if (k2) N.rank = k2;
+      size_t *o2 = k2 ? realloc(N.off, sizeof(size_t) * (nn + 1)) : NULL;
+      if (o2) N.off = o2;
+      long *l2 = o2 ? realloc(N.line, sizeof(long) * (nn + 1)) : NULL;
+      if (l2) N.line = l2;
+      size_t *p2 = l2 ? realloc(N.parent, sizeof(size_t) * (nn + 1)) : NULL;
+      if (p2) N.parent = p2;
+      /* at most 8 children a row, each taking 2 bytes or more */
+      icap = N.off[N.ne] + (8 * (size_t)nce < (r->len - r->pos) / 2 + 1 ? 8 * (size_t)nce : (r->len - r->pos) / 2 + 1);
+      long long *i2 = p2 ? realloc(N.item, sizeof(long long) * (icap + 1)) : NULL;
+      if (i2) N.item = i2;
+      if (!i2) { nomem(r); goto fail; }
+    }
+    q = N.off[N.ne];
+    for (i = 0; i < (size_t)nce; i++) {
+      size_t x = N.ne;
+      long line = next_line(r);
+      int j, nch;
+      if (line < 0) { lfail(r, r->line, "unexpected end of file: coarse element %zu of %lld is missing", i, nce); goto fail; }
+      if (geti(r, &rt, 0, 7, "a refinement type")) goto fail;
+      if (!rt) { lfail(r, line, "coarse element %zu: refinement type 0 (a coarse element has children)", i); goto fail; }
+      nch = nc_nch[rt];
+      N.line[x] = line; N.parent[x] = SIZE_MAX; N.rank[x] = 0; N.rt[x] = (unsigned char)rt;
+      for (j = 0; j < nch; j++) {
+        if (nc_geti(r, line, &c, 0, INT_MAX, "coarse element", i, "child index")) goto fail;
+        if ((size_t)c >= x) {
+          lfail(r, line, "coarse element %zu (element %zu): child %lld is not an element defined before it", i, x, c);
+          goto fail;
+        }
+        if (!j) N.geom[x] = N.geom[c];
+        else if (N.geom[c] != N.geom[x]) {
+          lfail(r, line, "coarse element %zu: child %lld is a %s, its first child a %s", i, c, gname[N.geom[c]], gname[N.geom[x]]);
+          goto fail;
+        }
+        if (q >= icap) { lfail(r, line, "internal error: coarse rows"); goto fail; }
+        N.item[q++] = c;
+      }
+      if (!nc_ref_ok(N.geom[x], (int)rt)) {
+        lfail(r, line, "coarse element %zu: refinement type %lld is not one MFEM makes for a %s", i, rt, gname[N.geom[x]]);
+        goto fail;
+      }
+      if (next_line(r) == line) { lfail(r, line, "coarse element %zu: more than %d children on its line", i, nch); goto fail; }
+      N.off[x + 1] = q; N.ne++; nref++;
+    }
+    if (!next(r, &t, &n)) { lfail(r, r->tline, "unexpected end of file: expected 'vertices'"); goto fail; }
+  }
+
+  /* the tree: every child used and of one parent, the roots first (NC v1.0),
+   * every element reached from a root */
+  for (e = 0; e < N.ne; e++) {
+    if (N.geom[e] < 0 || !N.rt[e]) continue;
+    for (k = N.off[e]; k < N.off[e + 1]; k++) {
+      size_t c = (size_t)N.item[k];
+      if (N.geom[c] < 0) { lfail(r, N.line[e], "element %zu: child %zu is an unused element", e, c); goto fail; }
+      if (c == e) { lfail(r, N.line[e], "element %zu is its own child (a cycle in the refinement tree)", e); goto fail; }
+      if (N.parent[c] != SIZE_MAX) {
+        lfail(r, N.line[e], "element %zu: child %zu is already a child of element %zu", e, c, N.parent[c]);
+        goto fail;
+      }
+      N.parent[c] = e;
+    }
+  }
+  roots = malloc(sizeof(size_t) * (N.ne + 1));
+  if (!roots) { nomem(r); goto fail; }
+  /* legacy: the elements no coarse element has, in the file's order
+   * (NCMesh::LoadCoarseElements) */
+  if (legacy) { for (e = 0; e < N.ne; e++) if (N.parent[e] == SIZE_MAX) roots[nroots++] = e; }
+  else while (nroots < N.ne && N.geom[nroots] >= 0 && N.parent[nroots] == SIZE_MAX) { roots[nroots] = nroots; nroots++; }
+  for (e = nroots; e < N.ne && !legacy; e++)
+    if (N.geom[e] >= 0 && N.parent[e] == SIZE_MAX) {
+      lfail(r, N.line[e], "element %zu has no parent, but is not among the first elements (MFEM: the roots come first)", e);
+      goto fail;
+    }
+  if (!nroots && N.ne) { lfail(r, N.line[0], "no root element"); goto fail; }
+  N.state = calloc(nroots + 1, 1);
+  if (!N.state) { nomem(r); goto fail; }
+
+  /* (legacy: MFEM gives coarse roots Hilbert states, NCMesh::InitRootState,
+   * which order its vertex numbers; nothing read here depends on those:
+   * elements keep the file's order, vertex dofs go by vertex id, edges are
+   * oriented by id and faces framed by their first element.  The states stay
+   * 0; the walk below checks the tree) */
+  if (!legacy && is(t, n, "root_state")) {
     long long ns, s;
     if (geti(r, &ns, 0, (long long)nroots, "a root_state count (at most the number of roots)")) goto fail;
     for (i = 0; i < (size_t)ns; i++) {
@@ -816,12 +919,30 @@ static int read_nc(lx_t *r, top_t *T, long long *dimp, hv_mesh *m, int *curved, 
     }
     if (!next(r, &t, &n)) { lfail(r, r->tline, "unexpected end of file: expected 'coordinates' or 'nodes'"); goto fail; }
   }
+  if (legacy) {
+    /* 'vertices': a count, then 'nodes' or the space dimension and the
+     * coordinates of every vertex by id; MFEM keeps only the top-level ones
+     * (the others are midpoints of their parents) */
+    long cl = r->tline;
+    if (!is(t, n, "vertices")) { lfail(r, cl, "expected 'vertices', found '%.*s'", (int)(n < 40 ? n : 40), t); goto fail; }
+    if (geti(r, &nvert, 0, INT_MAX, "a vertex count")) goto fail;
+    if ((size_t)nvert > N.nn) {
+      lfail(r, cl, "%lld vertices, the leaf elements have %zu (MFEM gives the others no position)", nvert, N.nn);
+      goto fail;
+    }
+    if (!next(r, &t, &n)) { lfail(r, r->tline, "unexpected end of file: expected the vertex dimension or 'nodes'"); goto fail; }
+    if (!is(t, n, "nodes")) {
+      r->pos = (size_t)(t - r->buf); r->line = r->tline; /* not consumed */
+      t = "coordinates"; n = 11;
+    }
+  }
   if (is(t, n, "nodes")) *curved = 1;
   else if (is(t, n, "coordinates")) {
     long long nc, sd;
     long cl = r->tline;
     /* (MFEM reads no space dimension after a count of 0) */
-    if (geti(r, &nc, 0, LLONG_MAX, "a coordinate count")) goto fail;
+    if (legacy) nc = nvert;
+    else if (geti(r, &nc, 0, LLONG_MAX, "a coordinate count")) goto fail;
     sd = dim;
     if (nc && geti(r, &sd, dim, 3, "the space dimension")) goto fail;
     if (fits(r, nc, (size_t)sd, "vertex coordinates")) goto fail;
@@ -880,7 +1001,7 @@ static int read_nc(lx_t *r, top_t *T, long long *dimp, hv_mesh *m, int *curved, 
     size_t nl = 0, seen = 0;
     for (e = 0; e < nroots; e++) {
       size_t sp = 0;
-      stk[sp] = e; sti[sp] = 0; sst[sp] = N.state[e]; sp++;
+      stk[sp] = roots[e]; sti[sp] = 0; sst[sp] = N.state[e]; sp++;
       while (sp) {
         size_t x = stk[sp - 1], j = sti[sp - 1];
         int g = N.geom[x], rt = N.rt[x], s = sst[sp - 1];
@@ -936,11 +1057,29 @@ static int read_nc(lx_t *r, top_t *T, long long *dimp, hv_mesh *m, int *curved, 
     T->vtx = malloc(sizeof(size_t) * (N.off[N.ne] + 1));
     if (!T->geom || !T->voff || !T->eline || !T->vtx) { nomem(r); goto fail; }
     T->voff[0] = 0;
+    /* legacy: the Mesh keeps the file's leaf order (its vertices were
+     * numbered in the tree's order above) */
     for (k = 0; k < nleaf; k++) {
-      size_t x = order[k], q = T->voff[k];
+      size_t x = legacy ? k : order[k], q = T->voff[k];
       T->geom[k] = (unsigned char)N.geom[x]; T->eline[k] = N.line[x];
       for (i = N.off[x]; i < N.off[x + 1]; i++) T->vtx[q++] = vidx[(size_t)N.item[i]];
       T->voff[k + 1] = q;
+    }
+    if (legacy && *curved && has_vp) {
+      /* the file's vertex dofs are by vertex id (the old numbering) and its
+       * edges oriented by it: MFEM reorders them (LegacyNCReorder), which
+       * needs the ids to be 0..n-1.  (Without vertex_parents MFEM makes the
+       * mesh conforming and reads the nodes as they are.) */
+      T->lkey = malloc(sizeof(size_t) * (nv + 1));
+      if (!T->lkey) { nomem(r); goto fail; }
+      for (i = 0; i < N.nn; i++) {
+        if ((uint64_t)N.nid[i] >= N.nn) {
+          lfail(r, 0, "vertex id %lld: a curved legacy mesh's vertex ids are 0..%zu (MFEM reorders its nodes by them)",
+                N.nid[i], N.nn - 1);
+          goto fail;
+        }
+        T->lkey[vidx[i]] = (size_t)N.nid[i];
+      }
     }
     if (!*curved) {
       m->nnodes = nv;
@@ -953,7 +1092,7 @@ static int read_nc(lx_t *r, top_t *T, long long *dimp, hv_mesh *m, int *curved, 
 fail:
   rc = r->rc ? r->rc : HV_EFORMAT;
 done:
-  free(stk); free(sti); free(sst); free(order); free(vidx); free(mark); free(pos); free(coord);
+  free(stk); free(sti); free(sst); free(order); free(vidx); free(mark); free(pos); free(coord); free(roots);
   nc_free(&N);
   return rc;
 }
@@ -971,7 +1110,8 @@ int hv__read_mfem_mesh_buf(const char *path, char *buf, size_t len, hv_mesh *m, 
   long maxl = 0;
   int version, curved = 0, vdim = 0, ordering = 1, g, rc;
   const char *t; size_t n;
-  size_t i, e;
+  size_t i, e, hpos = 0;
+  long hline = 1;
 
   memset(m, 0, sizeof *m);
   memset(&T, 0, sizeof T);
@@ -1003,12 +1143,12 @@ int hv__read_mfem_mesh_buf(const char *path, char *buf, size_t len, hv_mesh *m, 
             (int)(n < 60 ? n : 60), t);
       goto fail;
     }
-    R.pos = q;
+    R.pos = hpos = q; hline = R.line;
   }
 
   if (version == NCVER) {
     /* the leaf Mesh of the refinement tree, then as a conforming mesh */
-    if (read_nc(r, &T, &dim, m, &curved, &vdim)) goto fail;
+    if (read_nc(r, &T, &dim, m, &curved, &vdim, 0)) goto fail;
     goto nc_join;
   }
   if (expect(r, "dimension") || geti(r, &dim, 1, 3, "the dimension")) goto fail;
@@ -1038,12 +1178,12 @@ int hv__read_mfem_mesh_buf(const char *path, char *buf, size_t len, hv_mesh *m, 
     if (read_elem(r, "boundary element", e, (int)dim - 1, &g, &T.bvtx, &T.nbv, &T.bcap, &maxv, &maxl)) goto fail;
   if (version == 13 && read_attr_sets(r, "bdr_attribute_sets")) goto fail;
   if (version == 11 && next(r, &t, &n) && (is(t, n, "vertex_parents") || is(t, n, "coarse_elements"))) {
-    /* MFEM reads these (NCMesh::LoadLegacyFormat) with the file's leaf order
-     * and its legacy vertex order (LegacyToNewVertexOrdering): not the
-     * machinery of "MFEM NC mesh v1.0", not checked against MFEM */
-    ufail(r, R.tline, "'%.*s': legacy non-conforming MFEM meshes (MFEM mesh v1.1 with vertex_parents) are not "
-          "read (hovalid reads MFEM NC mesh v1.0, which MFEM itself writes)", (int)n, t);
-    goto fail;
+    /* MFEM's legacy non-conforming format (NCMesh::LoadLegacyFormat): read
+     * again from the top by the machinery of NC v1.0 */
+    top_free(&T);
+    R.pos = hpos; R.line = hline;
+    if (read_nc(r, &T, &dim, m, &curved, &vdim, 1)) goto fail;
+    goto nc_join;
   } else if (version == 11) {
     R.pos = (size_t)(t - buf); R.line = R.tline; /* not consumed */
   }
@@ -1251,11 +1391,11 @@ nc_join:
           Gg = &G[g];
           for (k = 0; k < gnv[g]; k++) {
             for (c = 0; c < 3; c++) A[k][c] = p * gvert[g][k][c];
-            put(cn, Gg, p, A[k][0], A[k][1], A[k][2], vmap[ev[k]]);
+            put(cn, Gg, p, A[k][0], A[k][1], A[k][2], T.lkey ? T.lkey[ev[k]] : vmap[ev[k]]);
           }
           for (j = 0; j < gne[g]; j++, qe++) {
             int lo = gedge[g][j][0], hi = gedge[g][j][1], s;
-            if (vmap[ev[lo]] > vmap[ev[hi]]) { lo = gedge[g][j][1]; hi = gedge[g][j][0]; }
+            if (T.lkey ? T.lkey[ev[lo]] > T.lkey[ev[hi]] : vmap[ev[lo]] > vmap[ev[hi]]) { lo = gedge[g][j][1]; hi = gedge[g][j][0]; }
             for (s = 1; s < p; s++) {
               int P[3];
               for (c = 0; c < 3; c++) P[c] = A[lo][c] + s * (A[hi][c] - A[lo][c]) / p;
