@@ -613,6 +613,10 @@ while read -r f v i; do
   check_counts "tests/data/mfem_legacy/$f" "$v" "$i" 0
 done < tests/data/mfem_legacy/expected.txt
 check_counts tests/data/mfem_legacy/square4.mesh 4 0 0
+# vertex_parents rows in any order (a parent's own parents given later)
+"$HV" --elements="$T/c1.csv" tests/data/mfem_legacy/square4.mesh > /dev/null
+"$HV" --elements="$T/c2.csv" tests/data/mfem_legacy/square4-vp-reversed.mesh > /dev/null
+if [ -s "$T/c1.csv" ] && cmp -s "$T/c1.csv" "$T/c2.csv"; then ok; else ko "legacy vertex_parents reversed: other results"; fi
 for f in tests/data/mfem_legacy/quad-p2-bad.mesh tests/data/mfem_legacy/hex-p2-bad.mesh; do
   "$HV" --elements="$T/c1.csv" -j 1 "$f" > /dev/null; "$HV" --elements="$T/c2.csv" -j 2 "$f" > /dev/null
   "$HV" --elements="$T/c3.csv" $x13 "$f" > /dev/null

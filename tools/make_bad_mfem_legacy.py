@@ -164,9 +164,14 @@ def main():
         tab.append("%s\t%s:%s" % (name, name, want))
     with open(os.path.join(OUT, "mfemlegacy_errors.txt"), "w") as f:
         f.write("\n".join(tab) + "\n")
-    # the valid base mesh, for the CLI's check that it is read
+    # the valid base mesh, for the CLI's check that it is read, and the same
+    # with its vertex_parents rows reversed (a row may name a parent whose own
+    # parents come later: MFEM reads them in any order)
     with open(os.path.join("tests", "data", "mfem_legacy", "square4.mesh"), "w") as f:
         f.write(mesh())
+    rows = PARENTS.split("\n")[1:-1]
+    with open(os.path.join("tests", "data", "mfem_legacy", "square4-vp-reversed.mesh"), "w") as f:
+        f.write(mesh(parents="5\n" + "\n".join(reversed(rows)) + "\n"))
 
 
 if __name__ == "__main__":
