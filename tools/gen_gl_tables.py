@@ -33,13 +33,15 @@ import fuentes_pyramid
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 # (Gmsh type, shape, dim, order)
 TYPES = [(21, "tri", 2, 3), (23, "tri", 2, 4), (29, "tet", 3, 3), (30, "tet", 3, 4),
-         (36, "quad", 2, 3), (92, "hex", 3, 3), (205, "pyr", 3, 3)]
+         (36, "quad", 2, 3), (92, "hex", 3, 3), (205, "pyr", 3, 3), (206, "pyr", 3, 4)]
 # 205: MFEM's H1_3D_P3 pyramid (hovalid's HV_TYPE_MFEM_PYR37 at the
 # Gauss-Lobatto nodes; tools/fuentes_pyramid.py: its space and MFEM's node
 # positions).  Its rows are the (p+1)^3 points of the collapsed cube's net
 # (cplat_205, the plan's control-point order), its columns the 37 nodes: the
 # nodal functions' values at the collapsed lattice, in Q(sqrt 5), times the
-# inverse of the Q_p Bernstein collocation matrix there (rational).
+# inverse of the Q_p Bernstein collocation matrix there (rational).  206:
+# MFEM's H1_3D_P4 pyramid (HV_TYPE_MFEM_PYR77) the same way: 125 rows, 77
+# nodes, entries in Q(sqrt 21).
 
 
 class Q:

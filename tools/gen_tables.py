@@ -36,7 +36,7 @@ SUPPORTED = {  # gmsh type -> (shape name, order)
     7: ("HV_PYRAMID", 1), 14: ("HV_PYRAMID", 2), 118: ("HV_PYRAMID", 3), 119: ("HV_PYRAMID", 4),
     16: ("HV_QUAD", 2), 17: ("HV_HEX", 2), 18: ("HV_PRISM", 2), 19: ("HV_PYRAMID", 2),
     200: ("HV_PYRAMID", 2), 201: ("HV_PYRAMID", 2), 202: ("HV_PYRAMID", 2), 203: ("HV_PYRAMID", 3),
-    204: ("HV_PYRAMID", 4), 205: ("HV_PYRAMID", 3),
+    204: ("HV_PYRAMID", 4), 205: ("HV_PYRAMID", 3), 206: ("HV_PYRAMID", 4),
 }
 # Serendipity types: the complete type of the same shape and order whose
 # control net (space and lattice order) they use.
@@ -221,6 +221,18 @@ def check_mfem_pos(t, p, lat, rng):
 # Gauss-Lobatto points (H1_3D_P3) the same element has irrational nodes:
 # tools/gen_gl_tables.py converts those in floating point.
 MFEM_PYR37 = 205
+# MFEM's H1 pyramid of order 4 (HV_TYPE_MFEM_PYR77), the same construction:
+# Gmsh 119's 50 surface lattice points in Gmsh's order, then the 27 interior
+# dofs.  MFEM_FUENTES: hovalid type -> (Gmsh type of its surface nodes, order)
+MFEM_PYR77 = 206
+MFEM_FUENTES = {MFEM_PYR37: (118, 3), MFEM_PYR77: (119, 4)}
+
+
+def fuentes_interior(p, l):
+    """a lattice point of Gmsh's order-p pyramid strictly inside it (MFEM's H1
+    pyramid has its own interior dofs instead)"""
+    a, b, c = l
+    return 0 < c < p and 0 < a < p - c and 0 < b < p - c
 
 
 def check_mfem_fuentes(p, lat, rng):
@@ -231,7 +243,7 @@ def check_mfem_fuentes(p, lat, rng):
         import mfem.ser as mfem
     except ImportError:
         sys.stderr.write("gen_tables.py: PyMFEM (mfem) not importable: MFEM's H1 pyramid (type %d) "
-                         "not checked against MFEM this time\n" % MFEM_PYR37)
+                         "not checked against MFEM this time\n" % {3: MFEM_PYR37, 4: MFEM_PYR77}[p])
         return None
     fec = mfem.FiniteElementCollection.New("H1@U_3D_P%d" % p)
     fe = fec.FiniteElementForGeometry(mfem.Geometry.PYRAMID)
@@ -425,15 +437,19 @@ def main():
     for t, g in sorted(MFEM_POS.items()):  # MFEM's H1Pos pyramids: Gmsh's lattice nodes
         assert t not in info
         infos.append((t, "Pyramid %d (MFEM H1Pos)" % info[g][4], 3, info[g][3], info[g][4], info[g][5]))
-    # MFEM's 37-node pyramid: Gmsh 118's surface nodes, then the interior
-    # ones (Gmsh coordinates of their equispaced positions)
-    assert MFEM_PYR37 not in info
-    ref37 = [c for i in range(30) for c in info[118][5][3 * i:3 * i + 3]
-             if lattice("HV_PYRAMID", 3, info[118][5][3 * i:3 * i + 3]) != [1, 1, 1]]
-    for l in fuentes_pyramid.interior(3):
-        u, v, w = (Fraction(-c, 3) for c in l)
-        ref37 += [float(2 * u * (1 - w) - 1 + w), float(2 * v * (1 - w) - 1 + w), float(w)]
-    infos.append((MFEM_PYR37, "Pyramid 37 (MFEM H1)", 3, 3, 37, ref37))
+    # MFEM's 37- and 77-node pyramids: Gmsh 118's / 119's surface nodes, then
+    # the interior ones (Gmsh coordinates of their equispaced positions)
+    for t, (g, p) in sorted(MFEM_FUENTES.items()):
+        assert t not in info
+        ng = info[g][4]
+        ref = [c for i in range(ng) for c in info[g][5][3 * i:3 * i + 3]
+               if not fuentes_interior(p, lattice("HV_PYRAMID", p, info[g][5][3 * i:3 * i + 3]))]
+        for l in fuentes_pyramid.interior(p):
+            u, v, w = (Fraction(-c, p) for c in l)
+            ref += [float(2 * u * (1 - w) - 1 + w), float(2 * v * (1 - w) - 1 + w), float(w)]
+        nn = len(ref) // 3
+        assert nn == p ** 3 + 3 * p + 1
+        infos.append((t, "Pyramid %d (MFEM H1)" % nn, 3, p, nn, ref))
     # hv__gmsh_find (elements.c) searches the table by bisection
     assert [x[0] for x in infos] == sorted(x[0] for x in infos)
     import vtk
@@ -460,9 +476,10 @@ def main():
         assert nn <= 125, t  # HV__MAXNODES (tables.h): the callers' node buffers
         if t == MFEM_PYR15:  # the interior node is no lattice point: (-1, -1, -1)
             lat = [lattice(shape, p, ref[i * ndim:(i + 1) * ndim]) for i in range(nn - 1)] + [[-1, -1, -1]]
-        elif t == MFEM_PYR37:  # the interior dofs (i, j, k) / 3 collapsed: (-i, -j, -k)
-            lat = [lattice(shape, p, ref[i * ndim:(i + 1) * ndim]) for i in range(29)] + \
-                [list(l) for l in fuentes_pyramid.interior(3)]
+        elif t in MFEM_FUENTES:  # the interior dofs (i, j, k) / p collapsed: (-i, -j, -k)
+            ni = len(fuentes_pyramid.interior(p))
+            lat = [lattice(shape, p, ref[i * ndim:(i + 1) * ndim]) for i in range(nn - ni)] + \
+                [list(l) for l in fuentes_pyramid.interior(p)]
         else:
             lat = [lattice(shape, p, ref[i * ndim:(i + 1) * ndim]) for i in range(nn)]
         assert len(set(map(tuple, lat))) == nn
@@ -482,7 +499,7 @@ def main():
             nodes = [tuple(Fraction(c, p) for c in l) for l in lat[:-1]] + [MFEM_PYR15_INTERIOR]
             V = [mfem_pyr15_row(l, nodes) for l in cpl]
             mfem_pts = check_mfem_pyr15(nodes, cpl, V, rng)
-        elif t == MFEM_PYR37:
+        elif t in MFEM_FUENTES:
             cp = [Fraction(i, p) for i in range(p + 1)]
             pts = [(Fraction(l[0], p), Fraction(l[1], p), Fraction(l[2], p)) for l in cpl]
             V = fuentes_pyramid.nodal_values(p, [tuple(l) for l in lat], cp, pts, Fraction, Fraction(1))
@@ -547,7 +564,7 @@ def main():
                 g[1] *= 1 - g[2]
             pts.append(g)
         flat = [c for g in pts for c in (g + [0, 0, 0])[:3]]
-        if t == MFEM_PYR15 or t == MFEM_PYR37 or t in MFEM_POS:  # MFEM's own functions at MFEM's random points
+        if t == MFEM_PYR15 or t in MFEM_FUENTES or t in MFEM_POS:  # MFEM's own functions at MFEM's random points
             pts, bf = [], []
             for x, sv in mfem_pts or []:
                 g = [2 * x[0] * (1 - x[2]) - 1 + x[2], 2 * x[1] * (1 - x[2]) - 1 + x[2], x[2]]
@@ -589,7 +606,7 @@ def main():
         if t in sup:
             shape, p, nn, d, ncp, cpn = sup[t]
             w('  {%d, "%s", %d, %d, %d, %s, %d, %d, lat_%d, conv_ptr_%d, conv_col_%d, conv_val_%d, %d, %s},\n'
-              % (t, name, dim, order, nn, shape, 2 if t == VTK_PYR13 else 3 if t in (MFEM_PYR15, MFEM_PYR37) else 4 if t in MFEM_POS else int(t in SERENDIPITY), d, t, t, t, t, ncp, cpn))
+              % (t, name, dim, order, nn, shape, 2 if t == VTK_PYR13 else 3 if t == MFEM_PYR15 or t in MFEM_FUENTES else 4 if t in MFEM_POS else int(t in SERENDIPITY), d, t, t, t, t, ncp, cpn))
         else:
             w('  {%d, "%s", %d, %d, %d, 0, 0, 0, 0, 0, 0, 0, 0, 0},\n' % (t, name, dim, order, nn))
     w("};\nconst int hv__gmsh_ntypes = %d;\n" % len(infos))
