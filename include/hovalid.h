@@ -80,8 +80,9 @@ typedef enum {
                       at x_d = g[alpha_d] / sum_k g[alpha_k] (simplices) or x_d = g[alpha_d]
                       (boxes), g the p + 1 Gauss-Lobatto points of [0, 1].  Orders 3 and 4 of
                       triangles and tetrahedra, order 3 of quadrilaterals and hexahedra, and
-                      {HV_PYRAMID, 3}: MFEM's H1_3D_P3 pyramid, HV_FUENTES's 37 nodes at
-                      MFEM's Gauss-Lobatto positions (type HV_TYPE_MFEM_PYR37).  Their
+                      {HV_PYRAMID, 3} and {HV_PYRAMID, 4}: MFEM's H1_3D_P3 / H1_3D_P4
+                      pyramids, HV_FUENTES's 37 / 77 nodes at MFEM's Gauss-Lobatto
+                      positions (types HV_TYPE_MFEM_PYR37, HV_TYPE_MFEM_PYR77).  Their
                       Bezier conversion is irrational: decided in floating point with proved
                       bounds (exact arithmetic does not apply, whatever hv_options.exact says;
                       res->exact is 0), undecided HV_ST_INEXACT where that cannot decide */,
@@ -90,15 +91,18 @@ typedef enum {
                       another element than HV_SERENDIPITY's
                       (Gmsh's, which is Bedrosian's, libMesh's and Intrepid2's).  Its Gmsh-style
                       number is HV_TYPE_VTK_PYR13 */,
-  HV_FUENTES = 6   /* pyramids of orders 2-3: MFEM's H1_ pyramid (Fuentes et al.) at equispaced
+  HV_FUENTES = 6   /* pyramids of orders 2-4: MFEM's H1_ pyramid (Fuentes et al.) at equispaced
                       points.  Order 2, 15 nodes: Gmsh's 14-node pyramid's, in Gmsh's order,
                       then the interior node at (1/4, 1/4, 1/2) (MFEM's H1_, H1@U_, H1@c_
                       alike).  Order 3, 37 nodes (MFEM's H1@U_3D_P3): Gmsh's 30-node
                       pyramid's but its interior one, in Gmsh's order, then the 8 interior
                       dofs at the collapsed points (i, j, k) / 3, 1 <= i, j, k <= 2, i
-                      fastest (xi = u (1 - w), eta = v (1 - w), zeta = w).  The functions are
-                      polynomials of degree p in each collapsed coordinate (docs/method.md).
-                      Type numbers HV_TYPE_MFEM_PYR15, HV_TYPE_MFEM_PYR37 */,
+                      fastest (xi = u (1 - w), eta = v (1 - w), zeta = w).  Order 4, 77
+                      nodes (H1@U_3D_P4): Gmsh's 55-node pyramid's 50 surface nodes, in
+                      Gmsh's order, then the 27 interior dofs at (i, j, k) / 4, 1 <= i, j,
+                      k <= 3, i fastest.  The functions are polynomials of degree p in each
+                      collapsed coordinate (docs/method.md).  Type numbers
+                      HV_TYPE_MFEM_PYR15, HV_TYPE_MFEM_PYR37, HV_TYPE_MFEM_PYR77 */,
   HV_BERGOT_POS = 7 /* pyramids of orders 2-4: MFEM's H1Pos_ pyramid, the Bernstein basis of
                       Bergot's space (Gmsh's pyramids' space): one control point per lattice
                       point, in Gmsh's node order; the function of lattice point (i, j, k) is
@@ -123,6 +127,9 @@ typedef enum {
  * HV_GAUSS_LOBATTO at MFEM's default ones), 37 nodes: not a Gmsh type; a .msh
  * file may not use it */
 #define HV_TYPE_MFEM_PYR37 205
+/* The type number of MFEM's order-4 H1 pyramid (HV_FUENTES / HV_GAUSS_LOBATTO as
+ * for _PYR37), 77 nodes: not a Gmsh type; a .msh file may not use it */
+#define HV_TYPE_MFEM_PYR77 206
 
 /* An element type: shape, polynomial order, basis. */
 typedef struct {
@@ -136,7 +143,8 @@ typedef struct {
 int hv_type_nnodes(const hv_elemtype *type);
 /* Parametric (= physical) dimension of a shape: 2 or 3; 0 for an unknown shape. */
 int hv_shape_dim(int shape);
-/* Short name of a type, e.g. "tet10"; "?" for unknown. */
+/* Short name of a type, e.g. "tet10"; "?" for a type hovalid does not
+ * certify (hv_type_nnodes < 0: e.g. {HV_PYRAMID, 2, HV_GAUSS_LOBATTO}). */
 const char *hv_type_name(const hv_elemtype *type);
 
 /* Gmsh element types.
@@ -144,7 +152,7 @@ const char *hv_type_name(const hv_elemtype *type);
  * [out] type       the matching Lagrange hv_elemtype
  * Returns 0, HV_EINVAL (type NULL) or HV_EUNSUPPORTED (orders hovalid lacks).
  * The serendipity types 16, 17, 18, 19 come with basis HV_SERENDIPITY,
- * HV_TYPE_VTK_PYR13 with HV_VTK_SERENDIPITY, HV_TYPE_MFEM_PYR15 and _PYR37 with HV_FUENTES,
+ * HV_TYPE_VTK_PYR13 with HV_VTK_SERENDIPITY, HV_TYPE_MFEM_PYR15, _PYR37 and _PYR77 with HV_FUENTES,
  * HV_TYPE_MFEM_POS_PYR14, _PYR30 and _PYR55 with HV_BERGOT_POS. */
 int hv_type_from_gmsh(int gmsh_type, hv_elemtype *type);
 /* Facts about any Gmsh type hovalid knows of (supported or not).

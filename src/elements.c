@@ -21,6 +21,7 @@ const hv__gmsh_type *hv__gmsh_find(int gmsh_type) {
 /* the Gmsh type of a shape, order and node set (serendipity or complete) */
 static const hv__gmsh_type *gmsh_of(int shape, int order, int serendipity) {
   int i;
+  if (!shape) return NULL; /* (the table's unsupported rows have shape 0: {0, 0, 0} is no type) */
   for (i = 0; i < hv__gmsh_ntypes; i++)
     if (hv__gmsh_types[i].shape == shape && hv__gmsh_types[i].order == order &&
         hv__gmsh_types[i].serendipity == serendipity) return &hv__gmsh_types[i];
@@ -64,10 +65,18 @@ const char *hv_type_name(const hv_elemtype *t) {
     {"?", "pyr5", "pyr14", "pyr30", "pyr55", "?"}};
   static const char *ser[7] = {"?", "?", "quad8", "?", "hex20", "prism15", "pyr13"};
   if (!t || t->shape < 1 || t->shape > 6 || t->order < 1 || t->order > 5) return "?";
+  /* a name only for what exists: {HV_PYRAMID, 2, HV_GAUSS_LOBATTO} (no table)
+   * is not pyr15mfem, {HV_PYRAMID, 2, HV_BEZIER} not pyr14, {HV_HEX, 4,
+   * HV_GAUSS_LOBATTO} not hex125 (the tables below name only supported
+   * shapes and orders per basis; hv_type_nnodes's search only where they
+   * cannot tell: the CLI names every invalid element) */
+  if (!hv__basis_valid(t->basis) || (t->basis == HV_BEZIER && t->shape == HV_PYRAMID) ||
+      (t->basis == HV_GAUSS_LOBATTO && hv_type_nnodes(t) < 0)) return "?";
   if (t->basis == HV_SERENDIPITY) return t->order == 2 ? ser[t->shape] : "?";
   if (t->basis == HV_VTK_SERENDIPITY) return t->order == 2 && t->shape == HV_PYRAMID ? "pyr13vtk" : "?";
   if (t->basis == HV_FUENTES || (t->basis == HV_GAUSS_LOBATTO && t->shape == HV_PYRAMID))
-    return t->shape != HV_PYRAMID ? "?" : t->order == 2 ? "pyr15mfem" : t->order == 3 ? "pyr37mfem" : "?";
+    return t->shape != HV_PYRAMID ? "?" : t->order == 2 ? "pyr15mfem" : t->order == 3 ? "pyr37mfem"
+                                  : t->order == 4 ? "pyr77mfem" : "?";
   if (t->basis == HV_BERGOT_POS)
     return t->shape != HV_PYRAMID ? "?" : t->order == 2 ? "pyr14pos" : t->order == 3 ? "pyr30pos"
                                   : t->order == 4 ? "pyr55pos" : "?";

@@ -292,7 +292,7 @@ static inline int hv__basis_valid(int b) {
          b == HV_VTK_SERENDIPITY || b == HV_FUENTES || b == HV_BERGOT_POS;
 }
 /* gl.c / gl_gen.c (tools/gen_gl_tables.py): MFEM Gauss-Lobatto nodes */
-#define HV__GL_MAXN 64
+#define HV__GL_MAXN 128 /* rows (and nodes) of the largest table: the P4 pyramid's 125 rows; only the Gauss-Lobatto path's stack buffers (gl.c, hv__certify_gl) use it */
 typedef struct {
   int gmsh, nnodes, nrows, maxnz; /* Gmsh type; rows of C (nnodes, or a pyramid's
                                      (p+1)^3); non-zeros of the fullest row of C */

@@ -13,7 +13,7 @@ typedef struct {
   int serendipity;        /* 1: a serendipity type (8-node quad, 20-node hex, 15-node
                              prism, 13-node pyramid) on the complete type's control net;
                              2: VTK's 13-node pyramid (HV_VTK_SERENDIPITY);
-                             3: MFEM's 15- and 37-node H1 pyramids (HV_FUENTES);
+                             3: MFEM's 15-, 37- and 77-node H1 pyramids (HV_FUENTES);
                              4: MFEM's H1Pos pyramids (HV_BERGOT_POS) */
   int conv_den;           /* d: control point = (1/d) * sum_j A_ij node_j */
   const signed char *lattice; /* per node: dim ints, lattice point in units of 1/order
@@ -30,7 +30,7 @@ typedef struct {
                              elements.c */
 } hv__gmsh_type;
 
-#define HV__NGMSH 206 /* type numbers are below this: Gmsh's (1-140) and hovalid's own (200-205) */
+#define HV__NGMSH 207 /* type numbers are below this: Gmsh's (1-140) and hovalid's own (200-206) */
 #define HV__MAXNODES 125 /* nodes (and ncp) of the largest supported type, hex125: callers
                             size node buffers by it (tools/gen_tables.py asserts it) */
 extern const hv__gmsh_type hv__gmsh_types[];

@@ -565,7 +565,8 @@ for spec in "hex-p2-bad.mesh 5 3 0" "tet-p3-cubic.mesh 6 0 0" "quad-periodic-l2.
             "mixed-3d-p2.mesh 9 0 0" "tri-straight.mesh 17 1 0" \
             "pyr-tet-h1pos-p1.mesh 2 0 0" "pyr-tet-h1pos-p2.mesh 2 0 0" "pyr-tet-h1pos-p3.mesh 2 0 0" "pyr-tet-h1pos-p4.mesh 2 0 0" "pyr-tet-h1-p2.mesh 2 0 0" \
             "pyr-tet-h1-p3.mesh 2 0 0" "hex-pyr-p2-pos.mesh 7 0 0" "hex-pyr-p3-pos.mesh 7 0 0" "hex-pyr-p3-u.mesh 7 0 0" \
-            "hex-pyr-p3-gl.mesh 7 0 0" "hex-pyr-p4-u.mesh 1 0 6"; do
+            "hex-pyr-p3-gl.mesh 7 0 0" "hex-pyr-p4-u.mesh 7 0 0" "hex-pyr-p4-gl.mesh 6 0 1" "pyr-tet-h1-p4.mesh 2 0 0" \
+            "hex-pyr-p5-u.mesh 0 0 7"; do
   set -- $spec
   check_counts "tests/data/mfem/$1" "$2" "$3" "$4"
 done
@@ -601,11 +602,18 @@ if command -v python3 > /dev/null 2>&1; then
   else ko "NC tree 10^6 deep: exit $rc, $(head -c 300 "$T/err")"; fi
   rm -f "$T/deep.mesh"
 fi
-# MFEM's pyramids hovalid lacks (H1 of order 4: (p - 1)^3 interior dofs) are
+# MFEM's pyramids hovalid lacks (H1 of order 5: (p - 1)^3 interior dofs) are
 # read and skipped by name
+"$HV" tests/data/mfem/hex-pyr-p5-u.mesh > "$T/out"
+if grep -q "skipped MFEM pyramid of order 5: 6 (no element hovalid certifies)" "$T/out"; then ok; else ko "MFEM H1 P5 pyramid: $(cat "$T/out")"; fi
+# the summary's type column is as wide as its longest name (pyr77mfem, 9:
+# hex125's row padded to it; it was %-8s, one column off)
 "$HV" tests/data/mfem/hex-pyr-p4-u.mesh > "$T/out"
-if grep -q "skipped MFEM pyramid of order 4: 6 (no element hovalid certifies)" "$T/out"; then ok; else ko "MFEM H1 P4 pyramid: $(cat "$T/out")"; fi
-# MFEM's H1 pyramids of orders 2 and 3 (pyr15mfem, pyr37mfem: equispaced
+if grep -q '^  hex125    (gmsh 93): 1 valid' "$T/out" && grep -q '^  pyr77mfem (MFEM H1): 6 valid' "$T/out" &&
+   "$HV" tests/data/mfem/pyr-h1-p2-bad.mesh | grep -q '^  pyr15mfem (MFEM H1): ' &&
+   "$HV" tests/data/box-tet10-perturbed.msh | grep -q '^  tet10    (gmsh 11): '; then ok
+else ko "summary type column: $(cat "$T/out")"; fi
+# MFEM's H1 pyramids of orders 2, 3 and 4 (pyr15mfem, pyr37mfem, pyr77mfem: equispaced
 # exactly, Gauss-Lobatto in floating point) and H1Pos pyramids of orders 2-4
 # (pyr14pos, pyr30pos, pyr55pos; tools/make_mfem_pyramid_testdata.py: counts from MFEM's
 # det J sampled, --check compares element by element): the summaries name the
@@ -628,8 +636,14 @@ if "$HV" tests/data/mfem/pyr-h1u-p3-bad.mesh | grep -q '^  pyr37mfem (MFEM H1): 
    { "$HV" --elements="$T/q1.csv" tests/data/mfem/pyr-h1-p3-bad.mesh > /dev/null; [ $? = 1 ]; } &&
    [ "$(cut -d, -f2,9 "$T/q1.csv" | sort -u | tr '\n' ' ')" = "pyr37mfem,0 type,exact " ]; then ok
 else ko "pyr37mfem summaries: $("$HV" tests/data/mfem/pyr-h1-p3-bad.mesh | sed -n 5p)"; fi
+if "$HV" tests/data/mfem/pyr-h1u-p4-bad.mesh | grep -q '^  pyr77mfem (MFEM H1): 8 valid, 4 invalid, 0 undecided$' &&
+   "$HV" --json tests/data/mfem/pyr-h1-p4-bad.mesh | grep -q '"types": {"pyr77mfem": {"gmsh_type": 206, "valid": 6, "invalid": 6, "undecided": 0}}' &&
+   { "$HV" --elements="$T/q1.csv" tests/data/mfem/pyr-h1-p4-bad.mesh > /dev/null; [ $? = 1 ]; } &&
+   [ "$(cut -d, -f2,9 "$T/q1.csv" | sort -u | tr '\n' ' ')" = "pyr77mfem,0 type,exact " ]; then ok
+else ko "pyr77mfem summaries: $("$HV" tests/data/mfem/pyr-h1-p4-bad.mesh | sed -n 5p)"; fi
 for PB in tests/data/mfem/pyr-h1-p2-bad.mesh tests/data/mfem/pyr-h1pos-p2-bad.mesh tests/data/mfem/pyr-h1pos-p3-bad.mesh \
-          tests/data/mfem/pyr-h1pos-p4-bad.mesh tests/data/mfem/pyr-h1u-p3-bad.mesh tests/data/mfem/pyr-h1-p3-bad.mesh; do
+          tests/data/mfem/pyr-h1pos-p4-bad.mesh tests/data/mfem/pyr-h1u-p3-bad.mesh tests/data/mfem/pyr-h1-p3-bad.mesh \
+          tests/data/mfem/pyr-h1u-p4-bad.mesh tests/data/mfem/pyr-h1-p4-bad.mesh; do
   "$HV" --elements="$T/q1.csv" -j 1 "$PB" > /dev/null; "$HV" --elements="$T/q2.csv" -j 2 "$PB" > /dev/null
   "$HV" --elements="$T/q3.csv" $x13 "$PB" > /dev/null
   if [ "$(cut -d, -f1-3,6,7 "$T/q1.csv")" = "$(cut -d, -f1-3,6,7 "$T/q2.csv")" ] &&

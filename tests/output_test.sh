@@ -210,8 +210,8 @@ done
 rm -f "$T/full.vtu"
 
 # --json: skipped types without a Gmsh number in skipped_types, by the text summary's names
-"$HV" --json tests/data/mfem/hex-pyr-p4-u.mesh > "$T/s.json" 2>&1
-if grep -q '"skipped_types": {[^}]*"MFEM pyramid of order 4": {"name": "MFEM pyramid of order 4", "lower_dimension": 0, "unsupported": [1-9]' "$T/s.json"; then ok; else ko "MFEM skipped_types: $(grep -o '"skipped_types.*' "$T/s.json" | head -c 300)"; fi
+"$HV" --json tests/data/mfem/hex-pyr-p5-u.mesh > "$T/s.json" 2>&1
+if grep -q '"skipped_types": {.*"MFEM pyramid of order 5": {"name": "MFEM pyramid of order 5", "lower_dimension": 0, "unsupported": [1-9]' "$T/s.json"; then ok; else ko "MFEM skipped_types: $(grep -o '"skipped_types.*' "$T/s.json" | head -c 300)"; fi
 if "$HV" --json tests/data/cgns/mixed.cgns > "$T/s.json" 2> /dev/null || [ $? -le 2 ]; then
   if grep -q '"skipped_types": {.*"CGNS TRI_9": {"name": "CGNS TRI_9"' "$T/s.json"; then ok; else ko "CGNS skipped_types: $(grep -o '"skipped_types.*' "$T/s.json" | head -c 300)"; fi
 fi

@@ -32,7 +32,7 @@ static const hv_elemtype FAM[] = {
   {HV_TRI, 5, HV_LAGRANGE}, {HV_QUAD, 4, HV_LAGRANGE}, {HV_QUAD, 5, HV_LAGRANGE}, {HV_TET, 5, HV_LAGRANGE},
   {HV_HEX, 4, HV_LAGRANGE}, {HV_PYRAMID, 2, HV_VTK_SERENDIPITY}, {HV_PYRAMID, 2, HV_FUENTES},
   {HV_PYRAMID, 2, HV_BERGOT_POS}, {HV_PYRAMID, 3, HV_BERGOT_POS}, {HV_PYRAMID, 4, HV_BERGOT_POS},
-  {HV_PYRAMID, 3, HV_FUENTES}};
+  {HV_PYRAMID, 3, HV_FUENTES}, {HV_PYRAMID, 4, HV_FUENTES}};
 #define NFAM ((int)(sizeof FAM / sizeof FAM[0]))
 
 /* The type's space as terms x^e0 y^e1 z^e2 (boxes, prisms: reference
@@ -43,19 +43,24 @@ static const hv_elemtype FAM[] = {
  * order-3 Bergot terms and 7 of the bubbles
  * u^(e0+1) (1-u) v^(e1+1) (1-v) w^(e2+1) (1-w), e0, e1, e2 in {0, 1}, marked
  * e3 = -1 ((0, 0, 1) left out: bubble (0,0,0) minus it is u (1-u) v (1-v)
- * w (1-w)^2, a Bergot function). */
+ * w (1-w)^2, a Bergot function).  Order 4 (77 nodes): the order-4 Bergot
+ * terms and 22 of the 27 bubbles, e0, e1, e2 in {0, 1, 2}, without (0, 0, 1)
+ * and the four e2 = 2, e0, e1 <= 1 (in the span of the others: the fit's
+ * exact Gauss-Jordan would find no pivot if the 77 were dependent). */
 static int fam_terms(const hv_elemtype *t, int (*e)[4]) {
   int p = t->order, n = 0, a, b, c;
   int ser = t->basis == HV_SERENDIPITY;
   if (t->basis == HV_VTK_SERENDIPITY) return 13; /* its own functions (vtk_pyr13) */
   if (t->basis == HV_FUENTES && p == 2) return 15; /* Q_2 on its grid values (fuentes_grid) */
   if (t->basis == HV_FUENTES) {
-    hv_elemtype b3 = {HV_PYRAMID, 3, HV_LAGRANGE};
-    n = fam_terms(&b3, e);
-    for (c = 0; c < 2; c++)
-      for (b = 0; b < 2; b++)
-        for (a = 0; a < 2; a++)
-          if (!(a == 0 && b == 0 && c == 1)) { e[n][0] = a; e[n][1] = b; e[n][2] = c; e[n][3] = -1; n++; }
+    hv_elemtype bp = {HV_PYRAMID, p, HV_LAGRANGE};
+    n = fam_terms(&bp, e);
+    for (c = 0; c < p - 1; c++)
+      for (b = 0; b < p - 1; b++)
+        for (a = 0; a < p - 1; a++)
+          if (!(a == 0 && b == 0 && c == 1) && !(c == 2 && a <= 1 && b <= 1)) {
+            e[n][0] = a; e[n][1] = b; e[n][2] = c; e[n][3] = -1; n++;
+          }
     return n;
   }
   if (t->basis == HV_BERGOT_POS) return hv_type_nnodes(t); /* its own functions (pos_q) */
@@ -595,10 +600,10 @@ static void test_space_dimensions(void **s) {
   { hv_elemtype t; /* Gmsh numbers and names */
     static const int g[] = {7, 14, 118, 119, 19, 16, 17, 18, 25, 37, 38, 31, 93, HV_TYPE_VTK_PYR13,
                             HV_TYPE_MFEM_PYR15, HV_TYPE_MFEM_POS_PYR14, HV_TYPE_MFEM_POS_PYR30,
-                            HV_TYPE_MFEM_POS_PYR55, HV_TYPE_MFEM_PYR37};
+                            HV_TYPE_MFEM_POS_PYR55, HV_TYPE_MFEM_PYR37, HV_TYPE_MFEM_PYR77};
     static const char *nm[] = {"pyr5", "pyr14", "pyr30", "pyr55", "pyr13", "quad8", "hex20", "prism15",
                                "tri21", "quad25", "quad36", "tet56", "hex125", "pyr13vtk", "pyr15mfem",
-                               "pyr14pos", "pyr30pos", "pyr55pos", "pyr37mfem"};
+                               "pyr14pos", "pyr30pos", "pyr55pos", "pyr37mfem", "pyr77mfem"};
     assert_int_equal((int)(sizeof g / sizeof g[0]), NFAM);
     for (i = 0; i < NFAM; i++) {
       assert_int_equal(hv_type_from_gmsh(g[i], &t), 0);
@@ -606,6 +611,27 @@ static void test_space_dimensions(void **s) {
       assert_int_equal(t.basis, FAM[i].basis);
       assert_string_equal(hv_type_name(&t), nm[i]);
     }
+  }
+  { /* a name only for a type hovalid certifies: {HV_PYRAMID, 2, HV_GAUSS_LOBATTO}
+     * was "pyr15mfem", {HV_PYRAMID, 2, HV_BEZIER} "pyr14", {HV_HEX, 4,
+     * HV_GAUSS_LOBATTO} "hex125", none of them certified */
+    int sh, o, b;
+    for (sh = 0; sh <= 7; sh++)
+      for (o = 0; o <= 6; o++)
+        for (b = 0; b <= 8; b++) {
+          hv_elemtype u = {sh, o, b};
+          const char *nm = hv_type_name(&u);
+          if ((strcmp(nm, "?") != 0) != (hv_type_nnodes(&u) > 0)) {
+            print_error("{%d, %d, %d}: named '%s', hv_type_nnodes %d\n", sh, o, b, nm, hv_type_nnodes(&u));
+            fail();
+          }
+        }
+    hv_elemtype g2 = {HV_PYRAMID, 2, HV_GAUSS_LOBATTO}, g3 = {HV_PYRAMID, 3, HV_GAUSS_LOBATTO},
+                g4 = {HV_PYRAMID, 4, HV_GAUSS_LOBATTO}, t4 = {HV_TET, 4, HV_GAUSS_LOBATTO};
+    assert_string_equal(hv_type_name(&g2), "?");
+    assert_string_equal(hv_type_name(&g3), "pyr37mfem");
+    assert_string_equal(hv_type_name(&g4), "pyr77mfem");
+    assert_string_equal(hv_type_name(&t4), "tet35");
   }
   { /* no Bezier pyramids, no rational serendipity */
     hv_elemtype b = {HV_PYRAMID, 2, HV_BEZIER};
@@ -650,7 +676,8 @@ static void test_sum_equals_direct(void **s) {
       /* measured (J ~ 1): 1e-14 (pyr5) to 1.2e-6 (pyr55: the P4 pyramid's conversion has
        * denominator 139968 and large entries), and 8e-5 on hex125 (den 46656: its
        * control net amplifies the nodes' noise) */
-      if (!(err > 0 && err * scale < (pl->nnodes == 125 && t->shape == HV_HEX ? 1e-3 : 1e-5))) { print_error("%s: err %g\n", hv_type_name(t), err * scale); fail(); }
+      /* (pyr77mfem: 3.6e-4, the noise of 0.05 amplified alike) */
+      if (!(err > 0 && err * scale < ((pl->nnodes == 125 && t->shape == HV_HEX) || pl->nnodes == 77 ? 1e-3 : 1e-5))) { print_error("%s: err %g\n", hv_type_name(t), err * scale); fail(); }
       free(work);
     }
   }
@@ -710,8 +737,12 @@ static void test_verdicts(void **s) {
       /* (the complete types of issue 9, order 4-5, and the P4 pyramid: noise /
        * p, else all of them tangle for some draws) */
       const int hi = (t->basis == HV_LAGRANGE && (t->shape != HV_PYRAMID || t->order >= 4)) ||
-                     (t->basis == HV_FUENTES && t->order == 3); /* (its interior dofs lie close together) */
-      make_fam(t, (0.02 + 0.03 * rep) / (hi ? t->order : 1), xyz);
+                     (t->basis == HV_FUENTES && t->order >= 3); /* (its interior dofs lie close together) */
+      /* (MFEM's P4 pyramid tangles at a noise of 0.005 already: its 27
+       * interior dofs are 1/4 apart, its conversion's entries up to 4e4 / 46656) */
+      const double eps = t->basis == HV_FUENTES && t->order == 4 ? 0.0004 + 0.0004 * rep
+                         : (0.02 + 0.03 * rep) / (hi ? t->order : 1);
+      make_fam(t, eps, xyz);
       assert_int_equal(hv_certify(ws, t, xyz, NULL, NULL, &r), 0);
       hv_options_default(&o); o.exact = HV_EXACT_ALWAYS;
       assert_int_equal(hv_certify(ws, t, xyz, NULL, &o, &r2), 0);
@@ -748,16 +779,18 @@ static void test_verdicts(void **s) {
   assert_true(nvalid > 10 && ninvalid > 10); /* both verdicts were exercised */
 }
 
-/* MFEM's H1_3D_P3 pyramid (HV_GAUSS_LOBATTO, the 37 dofs of HV_FUENTES at
+/* MFEM's H1_3D_P3 / P4 pyramids (HV_GAUSS_LOBATTO, the 37 / 77 dofs of HV_FUENTES at
  * MFEM's Gauss-Lobatto positions, src/gl.c).  MFEM's node positions
  * (H1_FuentesPyramidElement; g the Gauss-Lobatto points of [0, 1]): on the
  * base (g[a], g[b], 0); on a triangular face with vertices V0 V1 V2 and
  * barycentric lattice indices n0 n1 n2, sum g[n_i] V_i / sum g[n_i]; interior
  * dof -(i, j, k) at the collapsed point (g[i], g[j], g[k]).  Returned in
  * collapsed coordinates. */
-static void gl_pyr_node(int i, double *x) {
-  const hv_elemtype t = {HV_PYRAMID, 3, HV_FUENTES};
-  const double r = 1 / sqrt(5.0), g[4] = {0, (1 - r) / 2, (1 + r) / 2, 1};
+static void gl_pyr_node(int p, int i, double *x) {
+  const hv_elemtype t = {HV_PYRAMID, p, HV_FUENTES};
+  const double r = p == 3 ? 1 / sqrt(5.0) : sqrt(3.0 / 7);
+  const double g3[4] = {0, (1 - r) / 2, (1 + r) / 2, 1}, g4[5] = {0, (1 - r) / 2, 0.5, (1 + r) / 2, 1};
+  const double *g = p == 3 ? g3 : g4;
   int al[3], a, b, c, n[3], d, k;
   double V[3][3] = {{0}}, X[3] = {0, 0, 0}, s;
   if (hv_type_node_lattice(&t, i, al) == HV_EUNSUPPORTED) {
@@ -765,20 +798,20 @@ static void gl_pyr_node(int i, double *x) {
     return;
   }
   a = al[0]; b = al[1]; c = al[2];
-  if (c == 3) { x[0] = x[1] = 0; x[2] = 1; return; }
+  if (c == p) { x[0] = x[1] = 0; x[2] = 1; return; }
   if (c == 0) { x[0] = g[a]; x[1] = g[b]; x[2] = 0; return; }
   V[2][2] = 1; /* the apex */
-  if (b == 0) { V[1][0] = 1; n[0] = 3 - a - c; n[1] = a; }
-  else if (a == 0) { V[1][1] = 1; n[0] = 3 - b - c; n[1] = b; }
-  else if (a == 3 - c) { V[0][0] = 1; V[1][0] = V[1][1] = 1; n[0] = 3 - b - c; n[1] = b; }
-  else { assert_true(b == 3 - c); V[0][1] = 1; V[1][0] = V[1][1] = 1; n[0] = 3 - a - c; n[1] = a; }
+  if (b == 0) { V[1][0] = 1; n[0] = p - a - c; n[1] = a; }
+  else if (a == 0) { V[1][1] = 1; n[0] = p - b - c; n[1] = b; }
+  else if (a == p - c) { V[0][0] = 1; V[1][0] = V[1][1] = 1; n[0] = p - b - c; n[1] = b; }
+  else { assert_true(b == p - c); V[0][1] = 1; V[1][0] = V[1][1] = 1; n[0] = p - a - c; n[1] = a; }
   n[2] = c;
   s = g[n[0]] + g[n[1]] + g[n[2]];
   for (d = 0; d < 3; d++) { for (k = 0; k < 3; k++) X[d] += g[n[k]] * V[k][d]; X[d] /= s; }
   x[0] = X[0] / (1 - X[2]); x[1] = X[1] / (1 - X[2]); x[2] = X[2];
 }
 
-/* An equispaced MFEM pyramid E (HV_FUENTES, order 3, its own terms: fit_eval)
+/* An equispaced MFEM pyramid E (HV_FUENTES, order 3 or 4, its own terms: fit_eval)
  * sampled at the Gauss-Lobatto nodes is the same map up to the rounding of
  * the samples: the float net of src/gl.c (with its proved error) sums to E's
  * J at random points, and the GL element gets E's verdict (or is undecided,
@@ -786,30 +819,32 @@ static void gl_pyr_node(int i, double *x) {
  * witnesses where E's J <= 0 (to the samples' rounding), the same answer with
  * --exact=always (no exact net exists); and with J = 0 at a vertex it is
  * never valid. */
-static void test_gl_pyramid(void **s) {
-  const hv_elemtype t = {HV_PYRAMID, 3, HV_FUENTES}, tg = {HV_PYRAMID, 3, HV_GAUSS_LOBATTO};
+static void gl_pyramid(int p) {
+  const hv_elemtype t = {HV_PYRAMID, p, HV_FUENTES}, tg = {HV_PYRAMID, p, HV_GAUSS_LOBATTO};
   const hv__plan *pl = hv__plan_find(ctx, &tg, 0);
+  const int nn = p * p * p + 3 * p + 1;
+  /* (the P4 pyramid: smaller noise, see test_verdicts) */
+  const double e0 = p == 3 ? 0.002 : 0.0002;
   int rep, i, c, q, nv = 0, ni = 0, nu = 0;
-  (void)s;
   assert_non_null(pl);
-  assert_int_equal(hv_type_nnodes(&tg), 37);
-  assert_string_equal(hv_type_name(&tg), "pyr37mfem");
-  rng_state = 0x5eed37ull;
+  assert_int_equal(hv_type_nnodes(&tg), nn);
+  assert_string_equal(hv_type_name(&tg), p == 3 ? "pyr37mfem" : "pyr77mfem");
+  rng_state = p == 3 ? 0x5eed37ull : 0x5eed77ull;
   for (rep = 0; rep < 24; rep++) {
-    double E[37 * 3], G[37 * 3], Q[65 * 3], xb[64 * 3], delta[3], err, x[3], lam[HV__MAXF][4];
+    double E[77 * 3], G[77 * 3], Q[126 * 3], xb[125 * 3], delta[3], err, x[3], lam[HV__MAXF][4];
     double *N = malloc(sizeof(double) * (size_t)pl->jsp.n), *work = malloc(sizeof(double) * hv__jacobian_work(pl));
     hv_result re, rg, ra;
     hv_options o;
     int shift;
     const fit_t *F;
-    make_fam(&t, (0.002 + 0.002 * rep) * (rep == 23 ? 0 : 1), E);
-    if (rep == 23) for (c = 0; c < 3; c++) for (i = 1; i < 37; i++) /* J = 0 at vertex 0: pull its neighbours in */
+    make_fam(&t, (e0 + e0 * rep) * (rep == 23 ? 0 : 1), E);
+    if (rep == 23) for (c = 0; c < 3; c++) for (i = 1; i < nn; i++) /* J = 0 at vertex 0: pull its neighbours in */
       if (i == 1 || i == 3 || i == 4) E[i * 3 + c] = E[c] + 1e-3 * (E[i * 3 + c] - E[c]);
     F = fit_cached(&t, E);
-    for (i = 0; i < 37; i++) {
+    for (i = 0; i < nn; i++) {
       mpq_t y[3], v;
       double xn[3];
-      gl_pyr_node(i, xn);
+      gl_pyr_node(p, i, xn);
       for (c = 0; c < 3; c++) { mpq_init(y[c]); mpq_set_d(y[c], xn[c]); }
       mpq_init(v);
       for (c = 0; c < 3; c++) { fit_eval(&t, F, (const mpq_t *)y, c, 0, 0, v); G[i * 3 + c] = mpq_get_d(v); }
@@ -817,7 +852,7 @@ static void test_gl_pyramid(void **s) {
       mpq_clear(v);
     }
     /* the net: within err of E's J (both maps agree to the samples' rounding) */
-    assert_int_equal(hv__gl_net(pl, hv__gl_find(HV_TYPE_MFEM_PYR37), G, Q, delta, &shift, xb), 0);
+    assert_int_equal(hv__gl_net(pl, hv__gl_find(p == 3 ? HV_TYPE_MFEM_PYR37 : HV_TYPE_MFEM_PYR77), G, Q, delta, &shift, xb), 0);
     assert_int_equal(hv__net_d(pl, Q, delta, N, &err, work), 0);
     assert_true(err > 0);
     for (q = 0; q < 8; q++) {
@@ -845,9 +880,10 @@ static void test_gl_pyramid(void **s) {
       else { ni++; assert_true(rg.jmin_upper <= 0); assert_true(direct_j(&t, E, rg.witness_ref) <= tol); }
     }
   }
-  print_message("GL pyramid: valid %d, invalid %d, undecided %d\n", nv, ni, nu);
+  print_message("GL pyramid P%d: valid %d, invalid %d, undecided %d\n", p, nv, ni, nu);
   assert_true(nv >= 3 && ni >= 3);
 }
+static void test_gl_pyramid(void **s) { (void)s; gl_pyramid(3); gl_pyramid(4); }
 
 /* A straight pyramid over a planar base: x = B(u, v) (1 - w) + A w with B the
  * bilinear base and A the apex at height h gives J = h J_B(u, v) for every w

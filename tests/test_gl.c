@@ -181,14 +181,14 @@ static void test_net_subnormal_scaling(void **s) {
       const hv__plan *p = hv__plan_find(ctx, &t, 0);
       if (p && p->gt->gmsh == g->gmsh) pl = p;
     }
-    if (!pl) { /* MFEM's order-3 H1 pyramid (tests/test_families.c tests its map) */
-      hv_elemtype t = {HV_PYRAMID, 3, HV_GAUSS_LOBATTO};
+    for (ti = 3; ti <= 4 && !pl; ti++) { /* MFEM's order-3 and 4 H1 pyramids (tests/test_families.c tests their maps) */
+      hv_elemtype t = {HV_PYRAMID, ti, HV_GAUSS_LOBATTO};
       const hv__plan *p = hv__plan_find(ctx, &t, 0);
       if (p && p->gt->gmsh == g->gmsh) pl = p;
     }
     assert_non_null(pl);
     int k = pl->k;
-    double xyz[64 * 3], Q[65 * 3], xb[64 * 3], delta[3], bestsum = 0;
+    double xyz[HV__GL_MAXN * 3], Q[(HV__GL_MAXN + 1) * 3], xb[HV__GL_MAXN * 3], delta[3], bestsum = 0;
     long double ref = 0;
     for (i = 0; i < g->nrows; i++) { /* the row with the largest sum |C_ij| */
       double a = 0;

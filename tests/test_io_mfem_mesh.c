@@ -102,26 +102,28 @@ static double pos_pyr(int p, const int *al, const double *x) {
 
 static int (*lat)[3];
 
-/* MFEM's order-3 H1 pyramid (HV_TYPE_MFEM_PYR37: HV_FUENTES at equispaced
- * nodes, HV_GAUSS_LOBATTO at MFEM's default ones), whose interior dofs are at
- * no lattice point: its map at the reference point ref through hovalid's own
- * conversion (the exact table of tables_gen.c, or src/gl_gen.c's) to the
- * collapsed Q_3 net, summed in Bernstein form */
-static void pyr37_at(const hv_mesh *m, const size_t *cn, int gl, const double *ref, double *v) {
-  const hv__gmsh_type *g = hv__gmsh_find(HV_TYPE_MFEM_PYR37);
-  const hv__gl_type *G = hv__gl_find(HV_TYPE_MFEM_PYR37);
+/* MFEM's order-3 and order-4 H1 pyramids (HV_TYPE_MFEM_PYR37, _PYR77:
+ * HV_FUENTES at equispaced nodes, HV_GAUSS_LOBATTO at MFEM's default ones),
+ * whose interior dofs are at no lattice point: the map at the reference point
+ * ref through hovalid's own conversion (the exact table of tables_gen.c, or
+ * src/gl_gen.c's) to the collapsed Q_p net, summed in Bernstein form */
+static int fuentes_type(int gmsh) { return gmsh == HV_TYPE_MFEM_PYR37 || gmsh == HV_TYPE_MFEM_PYR77; }
+static void fuentes_at(const hv_mesh *m, int type, const size_t *cn, int gl, const double *ref, double *v) {
+  const hv__gmsh_type *g = hv__gmsh_find(type);
+  const hv__gl_type *G = hv__gl_find(type);
   double x[3] = {0, 0, ref[2]};
-  int i, j, c;
+  int i, j, c, p, nn;
   assert_non_null(g); assert_non_null(G);
+  p = g->order; nn = g->nnodes;
   if (ref[2] < 1) { x[0] = ref[0] / (1 - ref[2]); x[1] = ref[1] / (1 - ref[2]); }
   v[0] = v[1] = v[2] = 0;
   for (i = 0; i < g->ncp; i++) {
     const signed char *a = g->cp_lattice + 3 * i;
     double b = 1, q[3] = {0, 0, 0};
-    for (c = 0; c < 3; c++) b *= binom(3, a[c]) * hv__ipow(x[c], a[c]) * hv__ipow(1 - x[c], 3 - a[c]);
+    for (c = 0; c < 3; c++) b *= binom(p, a[c]) * hv__ipow(x[c], a[c]) * hv__ipow(1 - x[c], p - a[c]);
     if (gl) {
-      for (j = 0; j < 37; j++)
-        for (c = 0; c < 3; c++) q[c] += G->C[(size_t)i * 37 + j] * m->xyz[3 * cn[j] + c];
+      for (j = 0; j < nn; j++)
+        for (c = 0; c < 3; c++) q[c] += G->C[(size_t)i * nn + j] * m->xyz[3 * cn[j] + c];
     } else {
       for (j = g->conv_ptr[i]; j < g->conv_ptr[i + 1]; j++)
         for (c = 0; c < 3; c++) q[c] += g->conv_val[j] * m->xyz[3 * cn[g->conv_col[j]] + c] / g->conv_den;
@@ -158,8 +160,8 @@ static long check_positions(const hv_mesh *m, const expect_t *x) {
         hv_type_node_lattice(&t, i, al);
         if (al[0] == lat[k][0] && al[1] == lat[k][1] && al[2] == lat[k][2]) node = i;
       }
-      if (m->gmsh_type[e] != HV_TYPE_MFEM_PYR37) assert_true(node >= 0); /* (its interior: at no lattice point) */
-      if (m->gmsh_type[e] == HV_TYPE_MFEM_PYR37) pyr37_at(m, cn, basis == HV_GAUSS_LOBATTO, ref, v);
+      if (!fuentes_type(m->gmsh_type[e])) assert_true(node >= 0); /* (its interior: at no lattice point) */
+      if (fuentes_type(m->gmsh_type[e])) fuentes_at(m, m->gmsh_type[e], cn, basis == HV_GAUSS_LOBATTO, ref, v);
       else if (t.basis == HV_BERGOT_POS) { /* MFEM's H1Pos pyramid: control points */
         for (i = 0; i < n; i++) {
           double b;
@@ -246,9 +248,11 @@ static const struct { const char *name; int certified, invalid, skipped; } CASES
    * certified (HV_TYPE_MFEM_PYR15: its 14 lattice nodes checked against
    * MFEM's map, its verdicts against MFEM's determinants), order 3 too
    * (HV_TYPE_MFEM_PYR37, equispaced and Gauss-Lobatto: its map at every
-   * lattice point through hovalid's conversion, pyr37_at), order 4 kept and
-   * skipped */
-  {"hex-pyr-p2", 7, 0, 0}, {"hex-pyr-p3-u", 7, 0, 0}, {"hex-pyr-p3-gl", 7, 0, 0}, {"hex-pyr-p4-u", 1, 0, 6},
+   * lattice point through hovalid's conversion, fuentes_at), order 4 too
+   * (HV_TYPE_MFEM_PYR77, likewise) */
+  {"hex-pyr-p2", 7, 0, 0}, {"hex-pyr-p3-u", 7, 0, 0}, {"hex-pyr-p3-gl", 7, 0, 0}, {"hex-pyr-p4-u", 7, 0, 0},
+  {"hex-pyr-p4-gl", 7, 0, 1}, /* (its order-4 GL hexahedron: no table, skipped) */
+  {"hex-pyr-p5-u", 0, 0, 7}, /* order 5: read, skipped (hex216 and the pyramids: no type) */
   /* H1Pos pyramids (pyr14pos, pyr30pos, pyr55pos): control points, evaluated (pos_pyr) */
   {"hex-pyr-p2-pos", 7, 0, 0}, {"hex-pyr-p3-pos", 7, 0, 0}, {"hex-pyr-p4-pos", 7, 0, 0},
   {"tri-p2-bad", 18, -1, 0}, {"quad-p3-u-bad", 9, -1, 0}, {"tet-p2-bad", 6, -1, 0}, {"hex-p2-bad", 8, -1, 0},

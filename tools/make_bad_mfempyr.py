@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Write the malformed files of tests/data/bad/ about hovalid's type number for
-MFEM's order-2 and order-3 H1 pyramids (HV_TYPE_MFEM_PYR15 = 201,
-HV_TYPE_MFEM_PYR37 = 205) and H1Pos pyramid (HV_TYPE_MFEM_POS_PYR14 = 202),
-not Gmsh types: a .msh file may not use them, or a 15-, 37- or 14-node
+MFEM's order-2, 3 and 4 H1 pyramids (HV_TYPE_MFEM_PYR15 = 201,
+HV_TYPE_MFEM_PYR37 = 205, HV_TYPE_MFEM_PYR77 = 206) and H1Pos pyramid
+(HV_TYPE_MFEM_POS_PYR14 = 202), not Gmsh types: a .msh file may not use
+them, or a 15-, 37-, 77- or 14-node
 element would be read as MFEM's; and the
 table tests/data/bad/mfempyr_errors.txt (FILE<TAB>text the message must
 contain).  Python standard library only.  Run from the repository root:
@@ -12,7 +13,7 @@ import struct
 
 OUT = "tests/data/bad"
 T = 201
-N = {201: 15, 202: 14, 205: 37}
+N = {201: 15, 202: 14, 205: 37, 206: 77}
 # the 15 nodes of a straight pyramid (base [0,1]^2, apex (0,0,1)): Gmsh 14's,
 # then the interior node (1/4, 1/4, 1/2)
 NODES = [(0, 0, 0), (1, 0, 0), (1, 1, 0), (0, 1, 0), (0, 0, 1), (.5, 0, 0), (0, .5, 0), (0, 0, .5),
@@ -20,6 +21,8 @@ NODES = [(0, 0, 0), (1, 0, 0), (1, 1, 0), (0, 1, 0), (0, 0, 1), (.5, 0, 0), (0, 
 # 37 nodes for type 205 (MFEM's order-3 H1 pyramid): the type is refused before
 # any position matters, so the last 22 are placeholders inside the pyramid
 NODES += [(.1 + .01 * i, .1, .2) for i in range(22)]
+# 77 for type 206 (the order-4 one), placeholders likewise
+NODES += [(.1 + .01 * i, .2, .1) for i in range(40)]
 
 
 def msh22_ascii(T):
@@ -59,13 +62,16 @@ def main():
                               ("mfempyr-type202-v41-bin.msh", msh41_bin(202), ":9: unknown element type 202 (element 1)"),
                               ("mfempyr-type205-v22.msh", msh22_ascii(205), ":46: unknown element type 205 (element 1)"),
                               ("mfempyr-type205-v41.msh", msh41_ascii(205), ":85: unknown element type 205 (element 1)"),
-                              ("mfempyr-type205-v41-bin.msh", msh41_bin(205), ":9: unknown element type 205 (element 1)")):
+                              ("mfempyr-type205-v41-bin.msh", msh41_bin(205), ":9: unknown element type 205 (element 1)"),
+                              ("mfempyr-type206-v22.msh", msh22_ascii(206), ":86: unknown element type 206 (element 1)"),
+                              ("mfempyr-type206-v41.msh", msh41_ascii(206), ":165: unknown element type 206 (element 1)"),
+                              ("mfempyr-type206-v41-bin.msh", msh41_bin(206), ":9: unknown element type 206 (element 1)")):
         with open(os.path.join(OUT, name), "wb") as f:
             f.write(data)
         rows.append((name, name + where))
     with open(os.path.join(OUT, "mfempyr_errors.txt"), "w") as f:
-        f.write("# tests/data/bad files of tools/make_bad_mfempyr.py: element types 201, 202 and 205 (hovalid's\n"
-                "# numbers for MFEM's 15-node H1, 14-node H1Pos and 37-node H1 pyramids) are not Gmsh types, and a\n"
+        f.write("# tests/data/bad files of tools/make_bad_mfempyr.py: element types 201, 202, 205 and 206 (hovalid's\n"
+                "# numbers for MFEM's 15-node H1, 14-node H1Pos, 37- and 77-node H1 pyramids) are not Gmsh types, and a\n"
                 "# .msh file may not use them\n")
         for name, want in rows:
             f.write("%s\t%s\n" % (name, want))

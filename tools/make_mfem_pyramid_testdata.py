@@ -20,7 +20,8 @@ Written:
     (ElementTransformation::Jacobian sampled on the 17^3 grid of the collapsed
     cube, w < 1, and at w = 1 - 1e-7 for the apex directions; the mesh is drawn again until no element's least sample is
     within 2% of its largest |det J| of 0).
-MFEM's H1 pyramids of order 2 are hovalid's pyr15mfem (HV_TYPE_MFEM_PYR15),
+MFEM's H1 pyramids of orders 2, 3 and 4 are hovalid's pyr15mfem, pyr37mfem and pyr77mfem
+(H1_ at the Gauss-Lobatto points, H1@U_ at equispaced ones),
 its H1Pos pyramids of orders 2, 3 and 4 pyr14pos, pyr30pos and pyr55pos (order 1: pyr5);
 the other orders are read and skipped.
 
@@ -30,7 +31,9 @@ lower bound below every sample; MFEM's det J <= 0 at every invalid element's
 witness (u, v, w), taken as xi = u (1 - w), eta = v (1 - w), zeta = w), with
 the default options, --exact=always and -j 2, which must give the same
 verdicts.
-Usage: /tmp/mfemvenv/bin/python tools/make_mfem_pyramid_testdata.py [--check build/hovalid]"""
+--only NAME...: write only those meshes (CASES' names, pyr-tet-h1-p4, ...) and
+their lines of pyr_expected.txt.
+Usage: /tmp/mfemvenv/bin/python tools/make_mfem_pyramid_testdata.py [--check build/hovalid | --only NAME...]"""
 import math
 import os
 import random
@@ -153,20 +156,30 @@ CASES = [("pyr-h1-p2", 0.0, "H1_3D_P2"), ("pyr-h1-p2-bad", 0.06, "H1_3D_P2"),
          ("pyr-h1pos-p3", 0.0, "H1Pos_3D_P3"), ("pyr-h1pos-p3-bad", 0.14, "H1Pos_3D_P3"),
          ("pyr-h1pos-p4", 0.0, "H1Pos_3D_P4"), ("pyr-h1pos-p4-bad", 0.1, "H1Pos_3D_P4"),
          ("pyr-h1u-p3", 0.0, "H1@U_3D_P3"), ("pyr-h1u-p3-bad", 0.008, "H1@U_3D_P3"),
-         ("pyr-h1-p3", 0.0, "H1_3D_P3"), ("pyr-h1-p3-bad", 0.01, "H1_3D_P3")]
+         ("pyr-h1-p3", 0.0, "H1_3D_P3"), ("pyr-h1-p3-bad", 0.01, "H1_3D_P3"),
+         ("pyr-h1u-p4", 0.0, "H1@U_3D_P4"), ("pyr-h1u-p4-bad", 0.0015, "H1@U_3D_P4"),
+         ("pyr-h1-p4", 0.0, "H1_3D_P4"), ("pyr-h1-p4-bad", 0.003, "H1_3D_P4")]
 TYPE = {"H1_3D_P2": "pyr15mfem", "H1Pos_3D_P2": "pyr14pos", "H1Pos_3D_P3": "pyr30pos", "H1Pos_3D_P4": "pyr55pos",
-        "H1@U_3D_P3": "pyr37mfem", "H1_3D_P3": "pyr37mfem"}
+        "H1@U_3D_P3": "pyr37mfem", "H1_3D_P3": "pyr37mfem", "H1@U_3D_P4": "pyr77mfem", "H1_3D_P4": "pyr77mfem"}
 
 
-def write_all():
-    make("h1pos", 1, "%s/pyr-tet-h1pos-p1.mesh" % OUT)
-    make("h1pos", 2, "%s/pyr-tet-h1pos-p2.mesh" % OUT)
-    make("h1pos", 3, "%s/pyr-tet-h1pos-p3.mesh" % OUT)
-    make("h1pos", 4, "%s/pyr-tet-h1pos-p4.mesh" % OUT)
-    make("h1", 2, "%s/pyr-tet-h1-p2.mesh" % OUT)
-    make("h1", 3, "%s/pyr-tet-h1-p3.mesh" % OUT)
+def write_all(only=None):
+    """every file, or (only: a list of case names) those cases' meshes and
+    their lines of pyr_expected.txt, the other lines kept"""
+    for kind, p in (("h1pos", 1), ("h1pos", 2), ("h1pos", 3), ("h1pos", 4), ("h1", 2), ("h1", 3), ("h1", 4)):
+        name = "pyr-tet-%s-p%d" % (kind, p)
+        if only is None or name in only:
+            make(kind, p, "%s/%s.mesh" % (OUT, name))
     lines = []
+    if only is not None:
+
+        keep = {l.split()[0][:-5]: l.rstrip("\n") for l in open(os.path.join(OUT, "pyr_expected.txt"))
+                if not l.startswith("#")}
     for name, noise, fecname in CASES:
+        if only is not None and name not in only:
+            if name in keep:
+                lines.append(keep[name])
+            continue
         path = "%s/%s.mesh" % (OUT, name)
         for seed in range(1, 200):
             make_cubes(path, seed, noise, fecname)
@@ -230,6 +243,8 @@ def check(hv):
 def main():
     if len(sys.argv) == 3 and sys.argv[1] == "--check":
         sys.exit(check(sys.argv[2]))
+    if len(sys.argv) > 2 and sys.argv[1] == "--only":
+        sys.exit(write_all(sys.argv[2:]))
     write_all()
 
 

@@ -262,11 +262,14 @@ def main():
         ("hex-p2-pos", [5], 2, "H1Pos_3D_P2", V, 0),
         ("prism-p2", [6], 2, "H1_3D_P2", V, 0),
         ("mixed-3d-p2", [5, 6, 4], 1, "H1_3D_P2", V, 0),
-        # pyramids (MFEM's own H1 pyramid: orders 2 and 3 certified, order 4 read and skipped) beside hexahedra
+        # pyramids (MFEM's own H1 pyramid: orders 2-4 certified; the order-4
+        # Gauss-Lobatto hexahedron is skipped: no table) beside hexahedra
         ("hex-pyr-p2", [5, 7], 1, "H1_3D_P2", V, 0),
         ("hex-pyr-p3-u", [7, 5], 1, "H1@U_3D_P3", B, 0),
         ("hex-pyr-p3-gl", [5, 7], 1, "H1_3D_P3", V, 0),
         ("hex-pyr-p4-u", [7, 5], 1, "H1@U_3D_P4", B, 0),
+        ("hex-pyr-p4-gl", [5, 7], 1, "H1_3D_P4", V, 0),
+        ("hex-pyr-p5-u", [7, 5], 1, "H1@U_3D_P5", B, 0),  # order 5: read, skipped by name
         # MFEM's H1Pos pyramids (hovalid's pyr14pos, pyr30pos, pyr55pos) beside hexahedra
         ("hex-pyr-p2-pos", [5, 7], 1, "H1Pos_3D_P2", V, 0),
         ("hex-pyr-p3-pos", [7, 5], 1, "H1Pos_3D_P3", B, 0),

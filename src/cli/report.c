@@ -223,17 +223,26 @@ void hv__cli_report(const hv__cli_args *A, const hv__cli_stats *S) {
            S->st[HV_ST_REVERSED], S->st[HV_ST_TANGLED], S->st[HV_ST_COLLAPSED], S->st[HV_ST_DEGENERATE]);
     printf("  undecided  %lld (budget %lld, depth %lld, inexact %lld, non-finite input %lld)\n", S->n[2],
            S->st[HV_ST_BUDGET], S->st[HV_ST_DEPTH], S->st[HV_ST_INEXACT], S->st[HV_ST_NONFINITE]);
-    for (g = 0; g < NTYPE; g++) {
-      const long long *b = S->by_type[g];
-      if (!(b[0] + b[1] + b[2])) continue;
-      hv_elemtype t; hv_type_from_gmsh(g, &t);
-      if (g == HV_TYPE_VTK_PYR13) /* hovalid's number for a VTK cell, not Gmsh's */
-        printf("  %-8s (VTK 27): %lld valid, %lld invalid, %lld undecided\n", hv_type_name(&t), b[0], b[1], b[2]);
-      else if (g == HV_TYPE_MFEM_PYR15 || g == HV_TYPE_MFEM_PYR37) /* and for MFEM's H1 and H1Pos pyramids */
-        printf("  %-8s (MFEM H1): %lld valid, %lld invalid, %lld undecided\n", hv_type_name(&t), b[0], b[1], b[2]);
-      else if (g == HV_TYPE_MFEM_POS_PYR14 || g == HV_TYPE_MFEM_POS_PYR30 || g == HV_TYPE_MFEM_POS_PYR55)
-        printf("  %-8s (MFEM H1Pos): %lld valid, %lld invalid, %lld undecided\n", hv_type_name(&t), b[0], b[1], b[2]);
-      else printf("  %-8s (gmsh %2d): %lld valid, %lld invalid, %lld undecided\n", hv_type_name(&t), g, b[0], b[1], b[2]);
+    {
+      int wd = 8; /* the type column: as wide as the longest name it shows (pyr37mfem is 9) */
+      for (g = 0; g < NTYPE; g++) {
+        const long long *b = S->by_type[g];
+        hv_elemtype t;
+        if (!(b[0] + b[1] + b[2]) || hv_type_from_gmsh(g, &t)) continue;
+        if ((int)strlen(hv_type_name(&t)) > wd) wd = (int)strlen(hv_type_name(&t));
+      }
+      for (g = 0; g < NTYPE; g++) {
+        const long long *b = S->by_type[g];
+        if (!(b[0] + b[1] + b[2])) continue;
+        hv_elemtype t; hv_type_from_gmsh(g, &t);
+        if (g == HV_TYPE_VTK_PYR13) /* hovalid's number for a VTK cell, not Gmsh's */
+          printf("  %-*s (VTK 27): %lld valid, %lld invalid, %lld undecided\n", wd, hv_type_name(&t), b[0], b[1], b[2]);
+        else if (g == HV_TYPE_MFEM_PYR15 || g == HV_TYPE_MFEM_PYR37 || g == HV_TYPE_MFEM_PYR77) /* and for MFEM's H1 and H1Pos pyramids */
+          printf("  %-*s (MFEM H1): %lld valid, %lld invalid, %lld undecided\n", wd, hv_type_name(&t), b[0], b[1], b[2]);
+        else if (g == HV_TYPE_MFEM_POS_PYR14 || g == HV_TYPE_MFEM_POS_PYR30 || g == HV_TYPE_MFEM_POS_PYR55)
+          printf("  %-*s (MFEM H1Pos): %lld valid, %lld invalid, %lld undecided\n", wd, hv_type_name(&t), b[0], b[1], b[2]);
+        else printf("  %-*s (gmsh %2d): %lld valid, %lld invalid, %lld undecided\n", wd, hv_type_name(&t), g, b[0], b[1], b[2]);
+      }
     }
     for (g = 0; g < S->nkind; g++)
       printf("  %-12s spans: %lld valid, %lld invalid, %lld undecided\n", S->kind[g], S->by_kind[g][0],

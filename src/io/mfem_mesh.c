@@ -38,9 +38,9 @@
  * kept with basis HV_NODES_OTHER, and skipped (no exact conversion exists; a
  * rounded one is not certified as if exact).  Orders and shapes hovalid lacks keep their Gmsh type (nodes then in
  * lexicographic lattice order), or a negative type when Gmsh has none (MFEM's
- * H1 pyramids of order >= 4, whose interior dofs are no lattice points; orders
- * 2 and 3 are hovalid's HV_TYPE_MFEM_PYR15 / _PYR37, the GL one of order 3
- * with basis HV_GAUSS_LOBATTO).
+ * H1 pyramids of order >= 5, whose interior dofs are no lattice points; orders
+ * 2, 3 and 4 are hovalid's HV_TYPE_MFEM_PYR15 / _PYR37 / _PYR77, the GL ones
+ * of orders 3 and 4 with basis HV_GAUSS_LOBATTO).
  *
  * Hostile input: one element, boundary element or vertex per line, as MFEM
  * writes them (a line with too few or too many numbers is an error there);
@@ -294,19 +294,20 @@ static int geo_build(geo_t *G, int g, int p, int bern) {
     /* MFEM's H1 pyramid (Fuentes et al.) is not the Lagrange pyramid: its
      * vertices, edges and faces are lattice points, then (p - 1)^3 interior
      * dofs that are not; nodes: the surface points (lexicographic), then the
-     * interior dofs in MFEM's order.  Orders 2 and 3 are hovalid's types
-     * HV_TYPE_MFEM_PYR15 / _PYR37 (Gmsh 14's / 118's surface nodes in Gmsh's
-     * order, then the interior ones; at order 2 the same element for MFEM's
-     * GL, closed GL and equispaced H1 bases, checked with MFEM; at order 3 the
-     * equispaced one is HV_FUENTES, the GL one HV_GAUSS_LOBATTO, the closed GL
-     * one skipped).  Higher orders are not certified yet (no type; their space
+     * interior dofs in MFEM's order.  Orders 2, 3 and 4 are hovalid's types
+     * HV_TYPE_MFEM_PYR15 / _PYR37 / _PYR77 (Gmsh 14's / 118's / 119's surface
+     * nodes in Gmsh's order, then the interior ones; at order 2 the same
+     * element for MFEM's GL, closed GL and equispaced H1 bases, checked with
+     * MFEM; at orders 3 and 4 the equispaced one is HV_FUENTES, the GL one
+     * HV_GAUSS_LOBATTO, the closed GL one skipped).  Higher orders are not
+     * certified yet (no type; their space
      * lies in the collapsed cube's Q_p too: docs/method.md, "MFEM's
      * pyramids"). */
     int nb = 0;
     for (k = 0; k < q; k++) G->node[k] = -1;
-    if (p == 2 || p == 3) {
+    if (p >= 2 && p <= 4) {
       const hv_elemtype tf = {HV_PYRAMID, p, HV_FUENTES};
-      const int nt = p == 2 ? 15 : 37, ni = (p - 1) * (p - 1) * (p - 1);
+      const int nt = p * p * p + 3 * p + 1, ni = (p - 1) * (p - 1) * (p - 1);
       if (hv_type_nnodes(&tf) != nt) return HV_EINVAL;
       for (k = 0; k < nt - ni; k++) {
         int al[3];
@@ -315,7 +316,7 @@ static int geo_build(geo_t *G, int g, int p, int bern) {
       }
       G->nint = ni;
       G->nn = nt;
-      G->gmsh = p == 2 ? HV_TYPE_MFEM_PYR15 : HV_TYPE_MFEM_PYR37;
+      G->gmsh = p == 2 ? HV_TYPE_MFEM_PYR15 : p == 3 ? HV_TYPE_MFEM_PYR37 : HV_TYPE_MFEM_PYR77;
       G->used = 1;
       return 0;
     }
