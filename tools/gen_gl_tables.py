@@ -33,7 +33,8 @@ import fuentes_pyramid
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 # (Gmsh type, shape, dim, order)
 TYPES = [(21, "tri", 2, 3), (23, "tri", 2, 4), (29, "tet", 3, 3), (30, "tet", 3, 4),
-         (36, "quad", 2, 3), (92, "hex", 3, 3), (205, "pyr", 3, 3), (206, "pyr", 3, 4)]
+         (36, "quad", 2, 3), (92, "hex", 3, 3), (205, "pyr", 3, 3), (206, "pyr", 3, 4),
+         (205, "pyr", 3, 3, "cgl")]
 # 205: MFEM's H1_3D_P3 pyramid (hovalid's HV_TYPE_MFEM_PYR37 at the
 # Gauss-Lobatto nodes; tools/fuentes_pyramid.py: its space and MFEM's node
 # positions).  Its rows are the (p+1)^3 points of the collapsed cube's net
@@ -41,7 +42,10 @@ TYPES = [(21, "tri", 2, 3), (23, "tri", 2, 4), (29, "tet", 3, 3), (30, "tet", 3,
 # nodal functions' values at the collapsed lattice, in Q(sqrt 5), times the
 # inverse of the Q_p Bernstein collocation matrix there (rational).  206:
 # MFEM's H1_3D_P4 pyramid (HV_TYPE_MFEM_PYR77) the same way: 125 rows, 77
-# nodes, entries in Q(sqrt 21).
+# nodes, entries in Q(sqrt 21).  (205, ..., "cgl"): MFEM's H1@c_3D_P3 pyramid,
+# the same element at MFEM's closed Gauss-Legendre points (ClosedGL: 0, 1 and
+# the midpoints of the 3 Gauss-Legendre points, 1/2 -+ sqrt(15)/20), entries in
+# Q(sqrt 15); basis HV_CLOSED_GL.  The other rows are HV_GAUSS_LOBATTO's.
 
 
 class Q:
@@ -96,7 +100,12 @@ def round_double(x):
     return a
 
 
-def gl_points(p):
+def gl_points(p, kind="gl"):
+    if kind == "cgl":  # MFEM's ClosedGL (Poly_1D): 0, the midpoints of the p Gauss-Legendre points, 1
+        assert p == 3
+        Q.D = 15
+        r = Q(0, F(1, 20))  # sqrt(15)/20: the Gauss-Legendre points 1/2 -+ sqrt(15)/10, 1/2 averaged
+        return [Q(0), Q(F(1, 2)) - r, Q(F(1, 2)) + r, Q(1)]
     if p == 3:
         Q.D = 5
         r = Q(0, F(1, 5))  # 1/sqrt 5 = sqrt(5)/5
@@ -133,21 +142,22 @@ def pyramid_conversion(p, lats, cpl, cp):
     return [[sum((Binv[i][q] * V[q][j] for q in range(len(cpl))), Q(0)) for j in range(n)] for i in range(len(cpl))]
 
 
-def check_mfem_pyramid(p, lats, cpl, Cd):
-    """the rounded table against MFEM's CalcShape (H1_3D_Pp) at random
-    points, when PyMFEM is importable (optional: the output is the same)"""
+def check_mfem_pyramid(p, lats, cpl, Cd, kind="gl"):
+    """the rounded table against MFEM's CalcShape (H1_3D_Pp, or H1@c_3D_Pp)
+    at random points, when PyMFEM is importable (optional: the output is the
+    same)"""
     try:
         import mfem.ser as mfem
     except ImportError:
         sys.stderr.write("gen_gl_tables.py: PyMFEM not importable: the GL pyramid not checked against MFEM\n")
         return
     import random
-    fec = mfem.FiniteElementCollection.New("H1_3D_P%d" % p)
+    fec = mfem.FiniteElementCollection.New(("H1@c_3D_P%d" if kind == "cgl" else "H1_3D_P%d") % p)
     fe = fec.FiniteElementForGeometry(mfem.Geometry.PYRAMID)
     nd = fe.GetDof()
     assert nd == len(lats)
     ir = fe.GetNodes()
-    cpf = [float(F(c.a)) + float(F(c.b)) * math.sqrt(Q.D) for c in gl_points(p)]
+    cpf = [float(F(c.a)) + float(F(c.b)) * math.sqrt(Q.D) for c in gl_points(p, kind)]
     perm = []
     for l in lats:  # hovalid node -> MFEM dof, by position (MFEM's GetNodes)
         u, v, w = fuentes_pyramid.node_collapsed(p, l, cpf, 1.0)
@@ -230,12 +240,15 @@ def main():
            " * control point of node i's lattice multi-index (pyramids: point i of the",
            " * collapsed net, cplat order), column j node j (Gmsh order),",
            " * each entry the double nearest to the exact (irrational) value; L the",
-           " * largest row sum of |C| rounded up, M the most non-zeros in a row. */",
+           " * largest row sum of |C| rounded up, M the most non-zeros in a row;",
+           " * per Gmsh type and node set (HV_GAUSS_LOBATTO, HV_CLOSED_GL). */",
            '#include "internal.h"', ""]
     rows = []
     cplat = lattices("cplat")
-    for g, shape, dim, p in TYPES:
-        cp = gl_points(p)
+    for ty in TYPES:
+        g, shape, dim, p = ty[:4]
+        kind = ty[4] if len(ty) > 4 else "gl"
+        cp = gl_points(p, kind)
         L = lat[g]
         nn = len(L) // dim
         alphas = [L[i * dim:(i + 1) * dim] for i in range(nn)]
@@ -273,12 +286,14 @@ def main():
             for v, vd in zip(row, rowd):
                 assert v.iszero() == (vd == 0)
         if shape == "pyr":
-            check_mfem_pyramid(p, [tuple(a) for a in alphas], cpl, Cd)
-        out.append("static const double gl_%d[%d] = {" % (g, nrows * nn))
+            check_mfem_pyramid(p, [tuple(a) for a in alphas], cpl, Cd, kind)
+        arr = "gl_%d%s" % (g, "_cgl" if kind == "cgl" else "")
+        out.append("static const double %s[%d] = {" % (arr, nrows * nn))
         for row in Cd:
             out.append("  " + ", ".join(repr(v) for v in row) + ",")
         out.append("};")
-        rows.append("  {%d, %d, %d, %d, %r, gl_%d}," % (g, nn, nrows, M, Lup, g))
+        rows.append("  {%d, %s, %d, %d, %d, %r, %s}," % (g, "HV_CLOSED_GL" if kind == "cgl" else "HV_GAUSS_LOBATTO",
+                                                     nn, nrows, M, Lup, arr))
     out.append("")
     out.append("const hv__gl_type hv__gl_types[] = {")
     out += rows
