@@ -108,7 +108,14 @@ typedef enum {
                       point, in Gmsh's node order; the function of lattice point (i, j, k) is
                       B^(p-k)_i(u) B^(p-k)_j(v) B^p_k(w) in the collapsed coordinates.  Type
                       numbers HV_TYPE_MFEM_POS_PYR14, HV_TYPE_MFEM_POS_PYR30,
-                      HV_TYPE_MFEM_POS_PYR55 (order 1 is the Lagrange pyramid, Gmsh's 7) */
+                      HV_TYPE_MFEM_POS_PYR55 (order 1 is the Lagrange pyramid, Gmsh's 7) */,
+  HV_CLOSED_GL = 8 /* HV_GAUSS_LOBATTO's nodes and rules with MFEM's closed Gauss-Legendre
+                      points (its H1@c_ bases: 0, 1 and the midpoints of the p
+                      Gauss-Legendre points of [0, 1]) for g.  {HV_PYRAMID, 3} only:
+                      MFEM's H1@c_3D_P3 pyramid (type HV_TYPE_MFEM_PYR37's 37 nodes at
+                      g = 0, 1/2 -+ sqrt(15)/20, 1); decided in floating point as
+                      HV_GAUSS_LOBATTO (res->exact 0, undecided HV_ST_INEXACT where the
+                      proved bound cannot decide) */
 } hv_basis;
 /* The type number (hv_mesh.gmsh_type, hv_type_from_gmsh) of VTK's 13-node
  * pyramid (HV_VTK_SERENDIPITY): not a Gmsh type (Gmsh's stop at 140); a .msh
@@ -163,7 +170,7 @@ int hv_gmsh_type_info(int gmsh_type, int *dim, int *nnodes, const char **name);
  * HV_EUNSUPPORTED for a node at no lattice point (HV_FUENTES's interior nodes: alpha
  * is then -(i, j, k), the node at the collapsed point (i, j, k) / order, i.e.
  * xi = i/p (1 - k/p), eta = j/p (1 - k/p), zeta = k/p: -1s at order 2; with
- * HV_GAUSS_LOBATTO the Gauss-Lobatto points g[i], g[j], g[k] take the place of
+ * HV_GAUSS_LOBATTO (HV_CLOSED_GL) the Gauss-Lobatto (closed Gauss-Legendre) points g[i], g[j], g[k] take the place of
  * i/p, j/p, k/p, as for every other index). */
 int hv_type_node_lattice(const hv_elemtype *type, int i, int alpha[3]);
 /* The renumbering that mirrors an element of a Gmsh type (xi_1 <-> xi_2 on the

@@ -25,7 +25,7 @@ static int type_skip_reason(const hv_mesh *m, int g) {
  * Gauss-Lobatto nodes of a type without a table)?  Kept out of line: the
  * common mesh has no basis array and elem_plan stays small enough to inline */
 __attribute__((noinline, cold)) static int basis_refused(const hv_mesh *m, long long e) {
-  return m->basis[e] == HV_NODES_OTHER || (m->basis[e] == HV_GAUSS_LOBATTO && !hv__gl_find(m->gmsh_type[e]));
+  return m->basis[e] == HV_NODES_OTHER || (hv__basis_gl(m->basis[e]) && !hv__gl_find(m->gmsh_type[e], m->basis[e]));
 }
 
 int hv_mesh_skip_reason(const hv_mesh *m, size_t e) {
@@ -104,7 +104,7 @@ static int certify1(hv_workspace *ws, const hv__plan *pl, const hv_mesh *m, long
    * nodes are not the control points of their net): Lagrange only */
   if (m->basis && m->basis[e] == HV_BEZIER && pl->ncp != pl->nnodes) return HV_EINVAL;
   gather(m, pl, e, xyz);
-  if (m->basis && m->basis[e] == HV_GAUSS_LOBATTO) return hv__certify_gl(ws, pl, xyz, opt, r);
+  if (m->basis && hv__basis_gl(m->basis[e])) return hv__certify_gl(ws, pl, m->basis[e], xyz, opt, r);
   if (m->basis && m->basis[e] == HV_BEZIER && pl->surface) return hv__certify_plan(ws, pl, 0, xyz, NULL, opt, r);
   if (m->basis && m->basis[e] == HV_BEZIER) {
     /* a Bezier net (VTK Bezier cells), rational when the mesh has weights */

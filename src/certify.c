@@ -1413,7 +1413,7 @@ static int check_args(hv_workspace *ws, const hv_elemtype *t, const double *xyz,
   if (w && t->basis != HV_BEZIER) return HV_EINVAL;
   int rc = hv__plan_get(ws->ctx, t, w != NULL, pl);
   if (rc && rc != HV_EUNSUPPORTED) return rc; /* a plan that could not be built (memory) */
-  if (!*pl || (t->basis == HV_GAUSS_LOBATTO && !hv__gl_find((*pl)->gt->gmsh))) return HV_EUNSUPPORTED;
+  if (!*pl || (hv__basis_gl(t->basis) && !hv__gl_find((*pl)->gt->gmsh, t->basis))) return HV_EUNSUPPORTED;
   return 0;
 }
 
@@ -1425,7 +1425,7 @@ int hv_control_coefficients(hv_workspace *ws, const hv_elemtype *t, const double
   int rc = check_args(ws, t, xyz, w, &pl);
   if (rc) return rc;
   if (!ncoef || (coef && !err)) return HV_EINVAL;
-  if (t->basis == HV_GAUSS_LOBATTO) return HV_EUNSUPPORTED; /* a float net of its own: hv_certify */
+  if (hv__basis_gl(t->basis)) return HV_EUNSUPPORTED; /* a float net of its own: hv_certify */
   if (!coef) { *ncoef = pl->jsp.n; return 0; }
   if (*ncoef < pl->jsp.n) return HV_EINVAL;
   *ncoef = pl->jsp.n;
@@ -1441,7 +1441,7 @@ int hv_certify(hv_workspace *ws, const hv_elemtype *t, const double *xyz,
   if (rc) return rc;
   if (!res) return HV_EINVAL;
   if ((rc = hv__fpenv_check())) return rc;
-  if (t->basis == HV_GAUSS_LOBATTO) return hv__certify_gl(ws, pl, xyz, opt_in, res);
+  if (hv__basis_gl(t->basis)) return hv__certify_gl(ws, pl, t->basis, xyz, opt_in, res);
   return hv__certify_plan(ws, pl, t->basis != HV_BEZIER, xyz, w, opt_in, res);
 }
 
@@ -1453,9 +1453,9 @@ int hv_certify_surface(hv_workspace *ws, const hv_elemtype *t, const double *xyz
   if (!hv__basis_valid(t->basis)) return HV_EINVAL;
   if (hv_shape_dim(t->shape) != 2) return HV_EINVAL;
   if ((rc = hv__plan_get(ws->ctx, t, 2, &pl))) return rc; /* HV_EUNSUPPORTED, or memory */
-  if (t->basis == HV_GAUSS_LOBATTO && !hv__gl_find(pl->gt->gmsh)) return HV_EUNSUPPORTED;
+  if (hv__basis_gl(t->basis) && !hv__gl_find(pl->gt->gmsh, t->basis)) return HV_EUNSUPPORTED;
   if ((rc = hv__fpenv_check())) return rc;
-  if (t->basis == HV_GAUSS_LOBATTO) return hv__certify_gl(ws, pl, xyz, opt, res);
+  if (hv__basis_gl(t->basis)) return hv__certify_gl(ws, pl, t->basis, xyz, opt, res);
   return hv__certify_plan(ws, pl, t->basis != HV_BEZIER, xyz, NULL, opt, res);
 }
 
@@ -1470,9 +1470,9 @@ static int undecided_input(hv_result *res, int st) {
 
 /* Gauss-Lobatto nodes (gl.c): the float net with its proved delta, then the
  * loop in floating point only (no exact net exists) */
-int hv__certify_gl(hv_workspace *ws, const hv__plan *pl, const double *xyz, const hv_options *opt_in,
+int hv__certify_gl(hv_workspace *ws, const hv__plan *pl, int basis, const double *xyz, const hv_options *opt_in,
                    hv_result *res) {
-  const hv__gl_type *g = hv__gl_find(pl->gt->gmsh);
+  const hv__gl_type *g = hv__gl_find(pl->gt->gmsh, basis);
   double Q[(HV__GL_MAXN + 1) * 3], xb[HV__GL_MAXN * 3], delta[3], err, *N;
   hv_options opt;
   int rc, st, shift;

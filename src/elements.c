@@ -35,7 +35,7 @@ static const hv__gmsh_type *gmsh_of_type(const hv_elemtype *t) {
   /* (a Gauss-Lobatto pyramid is MFEM's H1 pyramid, HV_FUENTES's nodes elsewhere) */
   return gmsh_of(t->shape, t->order, t->basis == HV_SERENDIPITY ? 1 : t->basis == HV_VTK_SERENDIPITY ? 2
                                      : t->basis == HV_FUENTES ? 3 : t->basis == HV_BERGOT_POS ? 4
-                                     : t->basis == HV_GAUSS_LOBATTO && t->shape == HV_PYRAMID ? 3 : 0);
+                                     : hv__basis_gl(t->basis) && t->shape == HV_PYRAMID ? 3 : 0);
 }
 
 int hv_shape_dim(int shape) {
@@ -50,7 +50,7 @@ int hv_type_nnodes(const hv_elemtype *t) {
   const hv__gmsh_type *g;
   if (!t || !hv__basis_valid(t->basis)) return HV_EINVAL;
   g = gmsh_of_type(t);
-  if (g && t->basis == HV_GAUSS_LOBATTO && !hv__gl_find(g->gmsh)) return HV_EUNSUPPORTED;
+  if (g && hv__basis_gl(t->basis) && !hv__gl_find(g->gmsh, t->basis)) return HV_EUNSUPPORTED;
   return g ? g->nnodes : HV_EUNSUPPORTED;
 }
 
@@ -71,10 +71,10 @@ const char *hv_type_name(const hv_elemtype *t) {
    * shapes and orders per basis; hv_type_nnodes's search only where they
    * cannot tell: the CLI names every invalid element) */
   if (!hv__basis_valid(t->basis) || (t->basis == HV_BEZIER && t->shape == HV_PYRAMID) ||
-      (t->basis == HV_GAUSS_LOBATTO && hv_type_nnodes(t) < 0)) return "?";
+      (hv__basis_gl(t->basis) && hv_type_nnodes(t) < 0)) return "?";
   if (t->basis == HV_SERENDIPITY) return t->order == 2 ? ser[t->shape] : "?";
   if (t->basis == HV_VTK_SERENDIPITY) return t->order == 2 && t->shape == HV_PYRAMID ? "pyr13vtk" : "?";
-  if (t->basis == HV_FUENTES || (t->basis == HV_GAUSS_LOBATTO && t->shape == HV_PYRAMID))
+  if (t->basis == HV_FUENTES || (hv__basis_gl(t->basis) && t->shape == HV_PYRAMID))
     return t->shape != HV_PYRAMID ? "?" : t->order == 2 ? "pyr15mfem" : t->order == 3 ? "pyr37mfem"
                                   : t->order == 4 ? "pyr77mfem" : "?";
   if (t->basis == HV_BERGOT_POS)

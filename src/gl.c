@@ -1,7 +1,8 @@
 /* Elements whose nodes are MFEM's Gauss-Lobatto points (basis
  * HV_GAUSS_LOBATTO: MFEM's H1_ collections of order 3 and 4, its default;
- * its order-3 H1 pyramid too, whose C has the collapsed net's 64 rows for 37
- * nodes and an exact apex top layer).
+ * its order-3 and 4 H1 pyramids too, whose C has the collapsed net's 64 / 125
+ * rows for 37 / 77 nodes and an exact apex top layer; and HV_CLOSED_GL, the
+ * order-3 pyramid at MFEM's closed Gauss-Legendre points, in Q(sqrt 15)).
  *
  * Their Bernstein control net Q = C (x - x_0) has an irrational C (entries in
  * Q(sqrt 5) or Q(sqrt 21), tools/gen_gl_tables.py): no exact integer net
@@ -34,10 +35,10 @@
 #include <string.h>
 #include "internal.h"
 
-const hv__gl_type *hv__gl_find(int gmsh_type) {
+const hv__gl_type *hv__gl_find(int gmsh_type, int basis) {
   int i;
   for (i = 0; i < hv__gl_ntypes; i++)
-    if (hv__gl_types[i].gmsh == gmsh_type) return &hv__gl_types[i];
+    if (hv__gl_types[i].gmsh == gmsh_type && hv__gl_types[i].basis == basis) return &hv__gl_types[i];
   return NULL;
 }
 

@@ -289,12 +289,16 @@ void hv__split_z(const hv__lines *l, mpz_t *in, mpz_t *left, mpz_t *right, int d
  * hv_mesh marker only) */
 static inline int hv__basis_valid(int b) {
   return b == HV_LAGRANGE || b == HV_BEZIER || b == HV_SERENDIPITY || b == HV_GAUSS_LOBATTO ||
-         b == HV_VTK_SERENDIPITY || b == HV_FUENTES || b == HV_BERGOT_POS;
+         b == HV_VTK_SERENDIPITY || b == HV_FUENTES || b == HV_BERGOT_POS || b == HV_CLOSED_GL;
 }
+/* nodes at irrational points, decided by gl.c's float net (HV_GAUSS_LOBATTO,
+ * HV_CLOSED_GL) */
+static inline int hv__basis_gl(int b) { return b == HV_GAUSS_LOBATTO || b == HV_CLOSED_GL; }
 /* gl.c / gl_gen.c (tools/gen_gl_tables.py): MFEM Gauss-Lobatto nodes */
 #define HV__GL_MAXN 128 /* rows (and nodes) of the largest table: the P4 pyramid's 125 rows; only the Gauss-Lobatto path's stack buffers (gl.c, hv__certify_gl) use it */
 typedef struct {
-  int gmsh, nnodes, nrows, maxnz; /* Gmsh type; rows of C (nnodes, or a pyramid's
+  int gmsh, basis;          /* Gmsh type; its node set: HV_GAUSS_LOBATTO or HV_CLOSED_GL */
+  int nnodes, nrows, maxnz; /* rows of C (nnodes, or a pyramid's
                                      (p+1)^3); non-zeros of the fullest row of C */
   double lsum;             /* max_i sum_j |C_ij|, rounded up */
   const double *C;         /* nrows x nnodes, row i: control point of node i's lattice (pyramids:
@@ -302,7 +306,7 @@ typedef struct {
 } hv__gl_type;
 extern const hv__gl_type hv__gl_types[];
 extern const int hv__gl_ntypes;
-const hv__gl_type *hv__gl_find(int gmsh_type); /* NULL: no such table */
+const hv__gl_type *hv__gl_find(int gmsh_type, int basis); /* NULL: no such table */
 /* The float control net of a Gauss-Lobatto element (xyz: pl->k coordinates per
  * node): Q (cp order, plus the n0 row of a surface) for the coordinates times
  * 2^s, each component within delta[c] of the exact net, *shift = k s; xb: the
@@ -312,7 +316,7 @@ const hv__gl_type *hv__gl_find(int gmsh_type); /* NULL: no such table */
 int hv__gl_net(const hv__plan *pl, const hv__gl_type *g, const double *xyz, double *Q, double *delta,
                int *shift, double *xb);
 /* hv_certify for such an element (plan of the Lagrange type of the same shape) */
-int hv__certify_gl(hv_workspace *ws, const hv__plan *pl, const double *xyz, const hv_options *opt,
+int hv__certify_gl(hv_workspace *ws, const hv__plan *pl, int basis, const double *xyz, const hv_options *opt,
                    hv_result *res);
 
 /* io/vtk_gen.c: VTK cell types (tools/gen_vtk_tables.py) */

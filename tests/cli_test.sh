@@ -566,7 +566,7 @@ for spec in "hex-p2-bad.mesh 5 3 0" "tet-p3-cubic.mesh 6 0 0" "quad-periodic-l2.
             "pyr-tet-h1pos-p1.mesh 2 0 0" "pyr-tet-h1pos-p2.mesh 2 0 0" "pyr-tet-h1pos-p3.mesh 2 0 0" "pyr-tet-h1pos-p4.mesh 2 0 0" "pyr-tet-h1-p2.mesh 2 0 0" \
             "pyr-tet-h1-p3.mesh 2 0 0" "hex-pyr-p2-pos.mesh 7 0 0" "hex-pyr-p3-pos.mesh 7 0 0" "hex-pyr-p3-u.mesh 7 0 0" \
             "hex-pyr-p3-gl.mesh 7 0 0" "hex-pyr-p4-u.mesh 7 0 0" "hex-pyr-p4-gl.mesh 6 0 1" "pyr-tet-h1-p4.mesh 2 0 0" \
-            "hex-pyr-p5-u.mesh 0 0 7"; do
+            "hex-pyr-p5-u.mesh 0 0 7" "hex-pyr-p3-cgl.mesh 6 0 1"; do
   set -- $spec
   check_counts "tests/data/mfem/$1" "$2" "$3" "$4"
 done
@@ -641,9 +641,13 @@ if "$HV" tests/data/mfem/pyr-h1u-p4-bad.mesh | grep -q '^  pyr77mfem (MFEM H1): 
    { "$HV" --elements="$T/q1.csv" tests/data/mfem/pyr-h1-p4-bad.mesh > /dev/null; [ $? = 1 ]; } &&
    [ "$(cut -d, -f2,9 "$T/q1.csv" | sort -u | tr '\n' ' ')" = "pyr77mfem,0 type,exact " ]; then ok
 else ko "pyr77mfem summaries: $("$HV" tests/data/mfem/pyr-h1-p4-bad.mesh | sed -n 5p)"; fi
+# MFEM's closed Gauss-Legendre (H1@c_) order-3 pyramid: pyr37mfem in floating point (exact column 0)
+if { "$HV" --elements="$T/q1.csv" tests/data/mfem/pyr-h1c-p3-bad.mesh > /dev/null; [ $? = 1 ]; } &&
+   [ "$(cut -d, -f2,9 "$T/q1.csv" | sort -u | tr '\n' ' ')" = "pyr37mfem,0 type,exact " ]; then ok
+else ko "pyr37mfem closed GL: $("$HV" tests/data/mfem/pyr-h1c-p3-bad.mesh | sed -n 5p)"; fi
 for PB in tests/data/mfem/pyr-h1-p2-bad.mesh tests/data/mfem/pyr-h1pos-p2-bad.mesh tests/data/mfem/pyr-h1pos-p3-bad.mesh \
           tests/data/mfem/pyr-h1pos-p4-bad.mesh tests/data/mfem/pyr-h1u-p3-bad.mesh tests/data/mfem/pyr-h1-p3-bad.mesh \
-          tests/data/mfem/pyr-h1u-p4-bad.mesh tests/data/mfem/pyr-h1-p4-bad.mesh; do
+          tests/data/mfem/pyr-h1u-p4-bad.mesh tests/data/mfem/pyr-h1-p4-bad.mesh tests/data/mfem/pyr-h1c-p3-bad.mesh; do
   "$HV" --elements="$T/q1.csv" -j 1 "$PB" > /dev/null; "$HV" --elements="$T/q2.csv" -j 2 "$PB" > /dev/null
   "$HV" --elements="$T/q3.csv" $x13 "$PB" > /dev/null
   if [ "$(cut -d, -f1-3,6,7 "$T/q1.csv")" = "$(cut -d, -f1-3,6,7 "$T/q2.csv")" ] &&

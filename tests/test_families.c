@@ -786,11 +786,15 @@ static void test_verdicts(void **s) {
  * barycentric lattice indices n0 n1 n2, sum g[n_i] V_i / sum g[n_i]; interior
  * dof -(i, j, k) at the collapsed point (g[i], g[j], g[k]).  Returned in
  * collapsed coordinates. */
-static void gl_pyr_node(int p, int i, double *x) {
+static void gl_pyr_node(int p, int basis, int i, double *x) {
   const hv_elemtype t = {HV_PYRAMID, p, HV_FUENTES};
-  const double r = p == 3 ? 1 / sqrt(5.0) : sqrt(3.0 / 7);
+  /* Gauss-Lobatto: the roots of P_p'; closed Gauss-Legendre (MFEM's ClosedGL,
+   * p = 3): 0, 1 and the midpoints of the Gauss-Legendre points 1/2 -+
+   * sqrt(15)/10, 1/2 */
+  const double r = basis == HV_CLOSED_GL ? sqrt(15.0) / 10 : p == 3 ? 1 / sqrt(5.0) : sqrt(3.0 / 7);
   const double g3[4] = {0, (1 - r) / 2, (1 + r) / 2, 1}, g4[5] = {0, (1 - r) / 2, 0.5, (1 + r) / 2, 1};
-  const double *g = p == 3 ? g3 : g4;
+  const double gc[4] = {0, ((0.5 - r) + 0.5) / 2, (0.5 + (0.5 + r)) / 2, 1};
+  const double *g = basis == HV_CLOSED_GL ? gc : p == 3 ? g3 : g4;
   int al[3], a, b, c, n[3], d, k;
   double V[3][3] = {{0}}, X[3] = {0, 0, 0}, s;
   if (hv_type_node_lattice(&t, i, al) == HV_EUNSUPPORTED) {
@@ -819,8 +823,8 @@ static void gl_pyr_node(int p, int i, double *x) {
  * witnesses where E's J <= 0 (to the samples' rounding), the same answer with
  * --exact=always (no exact net exists); and with J = 0 at a vertex it is
  * never valid. */
-static void gl_pyramid(int p) {
-  const hv_elemtype t = {HV_PYRAMID, p, HV_FUENTES}, tg = {HV_PYRAMID, p, HV_GAUSS_LOBATTO};
+static void gl_pyramid(int p, int basis) {
+  const hv_elemtype t = {HV_PYRAMID, p, HV_FUENTES}, tg = {HV_PYRAMID, p, basis};
   const hv__plan *pl = hv__plan_find(ctx, &tg, 0);
   const int nn = p * p * p + 3 * p + 1;
   /* (the P4 pyramid: smaller noise, see test_verdicts) */
@@ -844,7 +848,7 @@ static void gl_pyramid(int p) {
     for (i = 0; i < nn; i++) {
       mpq_t y[3], v;
       double xn[3];
-      gl_pyr_node(p, i, xn);
+      gl_pyr_node(p, basis, i, xn);
       for (c = 0; c < 3; c++) { mpq_init(y[c]); mpq_set_d(y[c], xn[c]); }
       mpq_init(v);
       for (c = 0; c < 3; c++) { fit_eval(&t, F, (const mpq_t *)y, c, 0, 0, v); G[i * 3 + c] = mpq_get_d(v); }
@@ -852,7 +856,7 @@ static void gl_pyramid(int p) {
       mpq_clear(v);
     }
     /* the net: within err of E's J (both maps agree to the samples' rounding) */
-    assert_int_equal(hv__gl_net(pl, hv__gl_find(p == 3 ? HV_TYPE_MFEM_PYR37 : HV_TYPE_MFEM_PYR77), G, Q, delta, &shift, xb), 0);
+    assert_int_equal(hv__gl_net(pl, hv__gl_find(p == 3 ? HV_TYPE_MFEM_PYR37 : HV_TYPE_MFEM_PYR77, tg.basis), G, Q, delta, &shift, xb), 0);
     assert_int_equal(hv__net_d(pl, Q, delta, N, &err, work), 0);
     assert_true(err > 0);
     for (q = 0; q < 8; q++) {
@@ -880,10 +884,16 @@ static void gl_pyramid(int p) {
       else { ni++; assert_true(rg.jmin_upper <= 0); assert_true(direct_j(&t, E, rg.witness_ref) <= tol); }
     }
   }
-  print_message("GL pyramid P%d: valid %d, invalid %d, undecided %d\n", p, nv, ni, nu);
+  print_message("%s pyramid P%d: valid %d, invalid %d, undecided %d\n", basis == HV_CLOSED_GL ? "closed GL" : "GL", p, nv, ni, nu);
   assert_true(nv >= 3 && ni >= 3);
 }
-static void test_gl_pyramid(void **s) { (void)s; gl_pyramid(3); gl_pyramid(4); }
+static void test_gl_pyramid(void **s) {
+  hv_elemtype c4 = {HV_PYRAMID, 4, HV_CLOSED_GL}, c3 = {HV_TET, 3, HV_CLOSED_GL};
+  (void)s;
+  gl_pyramid(3, HV_GAUSS_LOBATTO); gl_pyramid(4, HV_GAUSS_LOBATTO); gl_pyramid(3, HV_CLOSED_GL);
+  assert_int_equal(hv_type_nnodes(&c4), HV_EUNSUPPORTED); /* (closed GL: the order-3 pyramid only) */
+  assert_int_equal(hv_type_nnodes(&c3), HV_EUNSUPPORTED);
+}
 
 /* A straight pyramid over a planar base: x = B(u, v) (1 - w) + A w with B the
  * bilinear base and A the apex at height h gives J = h J_B(u, v) for every w

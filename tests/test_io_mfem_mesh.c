@@ -103,14 +103,16 @@ static double pos_pyr(int p, const int *al, const double *x) {
 static int (*lat)[3];
 
 /* MFEM's order-3 and order-4 H1 pyramids (HV_TYPE_MFEM_PYR37, _PYR77:
- * HV_FUENTES at equispaced nodes, HV_GAUSS_LOBATTO at MFEM's default ones),
+ * HV_FUENTES at equispaced nodes, HV_GAUSS_LOBATTO at MFEM's default ones,
+ * HV_CLOSED_GL at its closed Gauss-Legendre ones, order 3),
  * whose interior dofs are at no lattice point: the map at the reference point
  * ref through hovalid's own conversion (the exact table of tables_gen.c, or
  * src/gl_gen.c's) to the collapsed Q_p net, summed in Bernstein form */
 static int fuentes_type(int gmsh) { return gmsh == HV_TYPE_MFEM_PYR37 || gmsh == HV_TYPE_MFEM_PYR77; }
+/* gl: 0 (equispaced: the exact table) or the element's basis (HV_GAUSS_LOBATTO, HV_CLOSED_GL) */
 static void fuentes_at(const hv_mesh *m, int type, const size_t *cn, int gl, const double *ref, double *v) {
   const hv__gmsh_type *g = hv__gmsh_find(type);
-  const hv__gl_type *G = hv__gl_find(type);
+  const hv__gl_type *G = hv__gl_find(type, gl ? gl : HV_GAUSS_LOBATTO);
   double x[3] = {0, 0, ref[2]};
   int i, j, c, p, nn;
   assert_non_null(g); assert_non_null(G);
@@ -161,7 +163,7 @@ static long check_positions(const hv_mesh *m, const expect_t *x) {
         if (al[0] == lat[k][0] && al[1] == lat[k][1] && al[2] == lat[k][2]) node = i;
       }
       if (!fuentes_type(m->gmsh_type[e])) assert_true(node >= 0); /* (its interior: at no lattice point) */
-      if (fuentes_type(m->gmsh_type[e])) fuentes_at(m, m->gmsh_type[e], cn, basis == HV_GAUSS_LOBATTO, ref, v);
+      if (fuentes_type(m->gmsh_type[e])) fuentes_at(m, m->gmsh_type[e], cn, basis == HV_GAUSS_LOBATTO || basis == HV_CLOSED_GL ? basis : 0, ref, v);
       else if (t.basis == HV_BERGOT_POS) { /* MFEM's H1Pos pyramid: control points */
         for (i = 0; i < n; i++) {
           double b;
@@ -180,7 +182,7 @@ static long check_positions(const hv_mesh *m, const expect_t *x) {
         /* through hovalid's own conversion (src/gl_gen.c): control point i =
          * sum_j C_ij node_j, then the Bernstein sum at the lattice point:
          * MFEM's map there, to rounding */
-        const hv__gl_type *g = hv__gl_find(m->gmsh_type[e]);
+        const hv__gl_type *g = hv__gl_find(m->gmsh_type[e], HV_GAUSS_LOBATTO);
         int j;
         assert_non_null(g);
         for (i = 0; i < n; i++) {
@@ -252,6 +254,7 @@ static const struct { const char *name; int certified, invalid, skipped; } CASES
    * (HV_TYPE_MFEM_PYR77, likewise) */
   {"hex-pyr-p2", 7, 0, 0}, {"hex-pyr-p3-u", 7, 0, 0}, {"hex-pyr-p3-gl", 7, 0, 0}, {"hex-pyr-p4-u", 7, 0, 0},
   {"hex-pyr-p4-gl", 7, 0, 1}, /* (its order-4 GL hexahedron: no table, skipped) */
+  {"hex-pyr-p3-cgl", 7, 0, 1}, /* closed GL (HV_CLOSED_GL): the pyramids; its hex64 skipped */
   {"hex-pyr-p5-u", 0, 0, 7}, /* order 5: read, skipped (hex216 and the pyramids: no type) */
   /* H1Pos pyramids (pyr14pos, pyr30pos, pyr55pos): control points, evaluated (pos_pyr) */
   {"hex-pyr-p2-pos", 7, 0, 0}, {"hex-pyr-p3-pos", 7, 0, 0}, {"hex-pyr-p4-pos", 7, 0, 0},

@@ -21,7 +21,8 @@ Written:
     cube, w < 1, and at w = 1 - 1e-7 for the apex directions; the mesh is drawn again until no element's least sample is
     within 2% of its largest |det J| of 0).
 MFEM's H1 pyramids of orders 2, 3 and 4 are hovalid's pyr15mfem, pyr37mfem and pyr77mfem
-(H1_ at the Gauss-Lobatto points, H1@U_ at equispaced ones),
+(H1_ at the Gauss-Lobatto points, H1@U_ at equispaced ones, H1@c_ at the closed
+Gauss-Legendre ones, order 3),
 its H1Pos pyramids of orders 2, 3 and 4 pyr14pos, pyr30pos and pyr55pos (order 1: pyr5);
 the other orders are read and skipped.
 
@@ -158,9 +159,11 @@ CASES = [("pyr-h1-p2", 0.0, "H1_3D_P2"), ("pyr-h1-p2-bad", 0.06, "H1_3D_P2"),
          ("pyr-h1u-p3", 0.0, "H1@U_3D_P3"), ("pyr-h1u-p3-bad", 0.008, "H1@U_3D_P3"),
          ("pyr-h1-p3", 0.0, "H1_3D_P3"), ("pyr-h1-p3-bad", 0.01, "H1_3D_P3"),
          ("pyr-h1u-p4", 0.0, "H1@U_3D_P4"), ("pyr-h1u-p4-bad", 0.0015, "H1@U_3D_P4"),
-         ("pyr-h1-p4", 0.0, "H1_3D_P4"), ("pyr-h1-p4-bad", 0.003, "H1_3D_P4")]
+         ("pyr-h1-p4", 0.0, "H1_3D_P4"), ("pyr-h1-p4-bad", 0.003, "H1_3D_P4"),
+         ("pyr-h1c-p3", 0.0, "H1@c_3D_P3"), ("pyr-h1c-p3-bad", 0.01, "H1@c_3D_P3")]
 TYPE = {"H1_3D_P2": "pyr15mfem", "H1Pos_3D_P2": "pyr14pos", "H1Pos_3D_P3": "pyr30pos", "H1Pos_3D_P4": "pyr55pos",
-        "H1@U_3D_P3": "pyr37mfem", "H1_3D_P3": "pyr37mfem", "H1@U_3D_P4": "pyr77mfem", "H1_3D_P4": "pyr77mfem"}
+        "H1@U_3D_P3": "pyr37mfem", "H1_3D_P3": "pyr37mfem", "H1@U_3D_P4": "pyr77mfem", "H1_3D_P4": "pyr77mfem",
+        "H1@c_3D_P3": "pyr37mfem"}
 
 
 def write_all(only=None):

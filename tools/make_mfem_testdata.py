@@ -269,6 +269,7 @@ def main():
         ("hex-pyr-p3-gl", [5, 7], 1, "H1_3D_P3", V, 0),
         ("hex-pyr-p4-u", [7, 5], 1, "H1@U_3D_P4", B, 0),
         ("hex-pyr-p4-gl", [5, 7], 1, "H1_3D_P4", V, 0),
+        ("hex-pyr-p3-cgl", [7, 5], 1, "H1@c_3D_P3", B, 0),  # closed GL: the pyramids only (HV_CLOSED_GL)
         ("hex-pyr-p5-u", [7, 5], 1, "H1@U_3D_P5", B, 0),  # order 5: read, skipped by name
         # MFEM's H1Pos pyramids (hovalid's pyr14pos, pyr30pos, pyr55pos) beside hexahedra
         ("hex-pyr-p2-pos", [5, 7], 1, "H1Pos_3D_P2", V, 0),

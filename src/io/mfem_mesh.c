@@ -40,7 +40,8 @@
  * lexicographic lattice order), or a negative type when Gmsh has none (MFEM's
  * H1 pyramids of order >= 5, whose interior dofs are no lattice points; orders
  * 2, 3 and 4 are hovalid's HV_TYPE_MFEM_PYR15 / _PYR37 / _PYR77, the GL ones
- * of orders 3 and 4 with basis HV_GAUSS_LOBATTO).
+ * of orders 3 and 4 with basis HV_GAUSS_LOBATTO, the closed Gauss-Legendre one
+ * (H1@c_) of order 3 with HV_CLOSED_GL).
  *
  * Hostile input: one element, boundary element or vertex per line, as MFEM
  * writes them (a line with too few or too many numbers is an error there);
@@ -299,7 +300,8 @@ static int geo_build(geo_t *G, int g, int p, int bern) {
      * nodes in Gmsh's order, then the interior ones; at order 2 the same
      * element for MFEM's GL, closed GL and equispaced H1 bases, checked with
      * MFEM; at orders 3 and 4 the equispaced one is HV_FUENTES, the GL one
-     * HV_GAUSS_LOBATTO, the closed GL one skipped).  Higher orders are not
+     * HV_GAUSS_LOBATTO, the closed GL one of order 3 HV_CLOSED_GL, of order 4
+     * skipped).  Higher orders are not
      * certified yet (no type; their space
      * lies in the collapsed cube's Q_p too: docs/method.md, "MFEM's
      * pyramids"). */
@@ -389,7 +391,7 @@ static size_t hash_get(hash_t *h, uint64_t k0, uint64_t k1, int *isnew) {
 /* ---- the finite element collection ---------------------------------------- */
 
 enum { FAM_H1 = 1, FAM_L2 = 2 };
-enum { POS_EQUI = 0, POS_BERN = 1, POS_OTHER = 2, POS_GL = 3 };
+enum { POS_EQUI = 0, POS_BERN = 1, POS_OTHER = 2, POS_GL = 3, POS_CGL = 4 };
 typedef struct {
   int fam, order, dim, pos;
   int cubic; /* legacy "Cubic": its hexahedron's interior order */
@@ -433,6 +435,7 @@ static int parse_fec(lx_t *r, const char *t, size_t n, int dim, fec_t *f) {
   else if (b == 4) f->pos = POS_EQUI;
   else if ((b == 1 || b == 7) && p <= 2) f->pos = POS_EQUI;
   else if (b == 1) f->pos = POS_GL;
+  else if (b == 7) f->pos = POS_CGL; /* (a table for the order-3 pyramid only; the rest skipped) */
   else f->pos = POS_OTHER;
   return 0;
 }
@@ -1335,7 +1338,9 @@ nc_join:
          * their own, whose number says what the nodes are) */
         m->basis[e] = fec.pos == POS_BERN && T.geom[e] == 7 ? HV_LAGRANGE
                       : fec.pos == POS_BERN ? HV_BEZIER
-                      : fec.pos == POS_GL && hv__gl_find(m->gmsh_type[e]) ? HV_GAUSS_LOBATTO : HV_NODES_OTHER;
+                      : fec.pos == POS_GL && hv__gl_find(m->gmsh_type[e], HV_GAUSS_LOBATTO) ? HV_GAUSS_LOBATTO
+                      : fec.pos == POS_CGL && hv__gl_find(m->gmsh_type[e], HV_CLOSED_GL) ? HV_CLOSED_GL
+                      : HV_NODES_OTHER;
     }
   }
 

@@ -112,7 +112,7 @@ static inline void fuzz_certify_mesh(const hv_mesh *m) {
       FUZZ_CHECK(m->conn[k] < m->nnodes, "element %zu: node %zu of %zu", e, m->conn[k], m->nnodes);
     if (m->basis)
       FUZZ_CHECK(m->basis[e] == HV_LAGRANGE || m->basis[e] == HV_BEZIER || m->basis[e] == HV_NODES_OTHER ||
-                 m->basis[e] == HV_GAUSS_LOBATTO,
+                 m->basis[e] == HV_GAUSS_LOBATTO || m->basis[e] == HV_CLOSED_GL,
                  "element %zu: basis %d", e, m->basis[e]);
   }
   hv_result *res = malloc(sizeof(hv_result) * (m->nelem + 1));
