@@ -32,7 +32,7 @@ SUPPORTED = {  # gmsh type -> (shape name, order)
     4: ("HV_TET", 1), 11: ("HV_TET", 2), 29: ("HV_TET", 3), 30: ("HV_TET", 4), 31: ("HV_TET", 5),
     3: ("HV_QUAD", 1), 10: ("HV_QUAD", 2), 36: ("HV_QUAD", 3), 37: ("HV_QUAD", 4), 38: ("HV_QUAD", 5),
     5: ("HV_HEX", 1), 12: ("HV_HEX", 2), 92: ("HV_HEX", 3), 93: ("HV_HEX", 4),
-    6: ("HV_PRISM", 1), 13: ("HV_PRISM", 2),
+    6: ("HV_PRISM", 1), 13: ("HV_PRISM", 2), 90: ("HV_PRISM", 3), 91: ("HV_PRISM", 4),
     7: ("HV_PYRAMID", 1), 14: ("HV_PYRAMID", 2), 118: ("HV_PYRAMID", 3), 119: ("HV_PYRAMID", 4),
     16: ("HV_QUAD", 2), 17: ("HV_HEX", 2), 18: ("HV_PRISM", 2), 19: ("HV_PYRAMID", 2),
     200: ("HV_PYRAMID", 2), 201: ("HV_PYRAMID", 2), 202: ("HV_PYRAMID", 2), 203: ("HV_PYRAMID", 3),
@@ -266,6 +266,141 @@ def check_mfem_fuentes(p, lat, rng):
     return out
 
 
+# Gmsh's prisms of orders 3 and 4 (types 90, 91: "Prism 40", "Prism 75"):
+# Gmsh 4.15 writes them (gmsh -3 -order 3 on a mesh with prisms) but cannot
+# describe them (getElementProperties, getBasisFunctions and getJacobians all
+# fail: "FaceClosureFull not implemented for prisms of order 3"), so their
+# nodes are Gmsh's own rule re-implemented: gmshGenerateMonomialsPrism
+# (src/numeric/pointsGenerators.cpp) with MPrism's edge and face tables
+# (src/geo/MPrism.h).  main() checks it against getElementProperties at orders
+# 1 and 2 and against the nodes Gmsh's mesher writes at orders 3 and 4
+# (gmsh_prism_mesher_check), and the tables against the tensor Lagrange
+# functions of those nodes (prism_lagrange) instead of Gmsh's.
+GMSH_PRISM_NEW = {90: ("Prism 40", 3), 91: ("Prism 75", 4)}
+PRISM_EDGES = [(0, 1), (0, 2), (0, 3), (1, 2), (1, 4), (2, 5), (3, 4), (3, 5), (4, 5)]
+PRISM_FACES = [(0, 2, 1, -1), (3, 4, 5, -1), (0, 1, 4, 3), (0, 3, 5, 2), (1, 2, 5, 4)]
+
+
+def gmsh_line_monomials(p):
+    return [0] if p == 0 else [0, p] + list(range(1, p))
+
+
+def gmsh_edges_then_inner(corners, edges, p, inner):
+    m = list(corners)
+    for i0, i1 in edges:
+        u = [(b - a) // p for a, b in zip(m[i0], m[i1])]
+        m += [tuple(a + i * d for a, d in zip(m[i0], u)) for i in range(1, p)]
+    return m + [tuple(c + 1 for c in x) for x in inner]
+
+
+def gmsh_tri_monomials(p):
+    if p == 0:
+        return [(0, 0)]
+    if p == 1:
+        return [(0, 0), (1, 0), (0, 1)]
+    return gmsh_edges_then_inner([(0, 0), (p, 0), (0, p)], [(0, 1), (1, 2), (2, 0)], p,
+                                 gmsh_tri_monomials(p - 3) if p > 2 else [])
+
+
+def gmsh_quad_monomials(p):
+    if p == 0:
+        return [(0, 0)]
+    if p == 1:
+        return [(0, 0), (1, 0), (1, 1), (0, 1)]
+    return gmsh_edges_then_inner([(0, 0), (p, 0), (p, p), (0, p)], [(0, 1), (1, 2), (2, 3), (3, 0)], p,
+                                 gmsh_quad_monomials(p - 2))
+
+
+def gmsh_prism_monomials(p):
+    """Gmsh's prism nodes of order p >= 1 as integer (u, v, w) in units of 1/p
+    (w from the bottom face): corners, edges (PRISM_EDGES, each from its first
+    corner), then faces (PRISM_FACES: the quadrilateral ones spanned by corners
+    0 -> 1 and 0 -> 3 of the face, the triangles by 0 -> 1 and 0 -> 2), then the
+    interior (the inner triangle's nodes, each with the inner line's, Gmsh's
+    line order: ends first)."""
+    m = [(0, 0, 0), (p, 0, 0), (0, p, 0), (0, 0, p), (p, 0, p), (0, p, p)]
+    if p == 1:
+        return m
+    m = gmsh_edges_then_inner(m, PRISM_EDGES, p, [])
+    dq = [(a + 1, b + 1) for a, b in gmsh_quad_monomials(p - 2)]
+    dt = [(a + 1, b + 1) for a, b in gmsh_tri_monomials(p - 3)] if p > 2 else []
+    for f in PRISM_FACES:
+        if f[3] != -1:
+            i2, dd = f[3], dq
+        elif p > 2:
+            i2, dd = f[2], dt
+        else:
+            continue
+        u = [(b - a) // p for a, b in zip(m[f[0]], m[f[1]])]
+        v = [(b - a) // p for a, b in zip(m[f[0]], m[i2])]
+        m += [tuple(c + uc * a + vc * b for c, uc, vc in zip(m[f[0]], u, v)) for a, b in dd]
+    if p > 2:
+        m += [(1 + a, 1 + b, 1 + c) for a, b in gmsh_tri_monomials(p - 3) for c in gmsh_line_monomials(p - 2)]
+    assert len(m) == (p + 1) ** 2 * (p + 2) // 2 and len(set(m)) == len(m)
+    return m
+
+
+def gmsh_prism_ref(p):
+    """Gmsh's reference coordinates of gmsh_prism_monomials(p), flat"""
+    return [c for a, b, k in gmsh_prism_monomials(p) for c in (a / p, b / p, 2 * k / p - 1)]
+
+
+def gmsh_prism_mesher_check(p, t):
+    """Gmsh's mesher, order p, on an extruded box of unstructured triangles
+    (straight prisms, so affine): every type-t element's nodes, mapped back
+    by its corners, must be gmsh_prism_monomials(p)'s points in that order."""
+    gmsh.model.add("prism%d" % p)
+    r = gmsh.model.occ.addRectangle(0, 0, 0, 1, 0.7)
+    gmsh.model.occ.extrude([(2, r)], 0, 0, 0.5, numElements=[3], recombine=True)
+    gmsh.model.occ.synchronize()
+    gmsh.option.setNumber("Mesh.MeshSizeMax", 0.3)
+    gmsh.model.mesh.generate(3)
+    gmsh.model.mesh.setOrder(p)
+    et, tags = gmsh.model.mesh.getElementsByType(t)
+    tags = [int(x) for x in tags]
+    nn = len(tags) // len(et)
+    mine = gmsh_prism_monomials(p)
+    assert nn == len(mine) and len(et) > 100, (t, nn, len(et))
+    xyz = {}
+    nt, nc, _ = gmsh.model.mesh.getNodes()
+    for q, tag in enumerate(nt):
+        xyz[int(tag)] = [float(c) for c in nc[3 * q:3 * q + 3]]
+    for e in range(len(et)):
+        X = [xyz[tg] for tg in tags[e * nn:(e + 1) * nn]]
+        o = X[0]
+        M = [[X[c][r] - o[r] for c in (1, 2, 3)] for r in range(3)]  # columns: the edges from corner 0
+        det = lambda A: (A[0][0] * (A[1][1] * A[2][2] - A[1][2] * A[2][1]) - A[0][1] * (A[1][0] * A[2][2] - A[1][2] * A[2][0])
+                         + A[0][2] * (A[1][0] * A[2][1] - A[1][1] * A[2][0]))
+        dm = det(M)
+        for x, l in zip(X, mine):
+            b = [x[r] - o[r] for r in range(3)]
+            for c in range(3):  # Cramer
+                Mc = [[b[r] if cc == c else M[r][cc] for cc in range(3)] for r in range(3)]
+                assert abs(det(Mc) / dm * p - l[c]) < 1e-8, (t, e, l)
+    gmsh.model.remove()
+
+
+def prism_lagrange(p, lat, x):
+    """The Lagrange functions of the prism lattice nodes lat (units 1/p) at x
+    (Fractions): triangle Lagrange x segment Lagrange, products of lines"""
+    u, v, w = x
+    l0 = 1 - u - v
+
+    def ln(n, t):  # prod_{m < n} (p t - m) / (n - m)
+        r = Fraction(1)
+        for mm in range(n):
+            r *= (p * t - mm) / Fraction(n - mm)
+        return r
+
+    def seg(c, t):
+        r = Fraction(1)
+        for mm in range(p + 1):
+            if mm != c:
+                r *= (p * t - mm) / Fraction(c - mm)
+        return r
+    return [ln(a, u) * ln(b, v) * ln(p - a - b, l0) * seg(c, w) for a, b, c in lat]
+
+
 # VTK point k of its 13-node pyramid is Gmsh 19's node VTK_PYR13_PERM[k]
 VTK_PYR13_PERM = [0, 1, 2, 3, 4, 5, 8, 10, 6, 7, 9, 11, 12]
 
@@ -410,9 +545,16 @@ def main():
         try:
             name, dim, order, nn, ref, npri = gmsh.model.mesh.getElementProperties(t)
         except Exception:
+            if t in GMSH_PRISM_NEW:  # Gmsh writes them but cannot describe them
+                name, order = GMSH_PRISM_NEW[t]
+                gmsh_prism_mesher_check(order, t)
+                ref = gmsh_prism_ref(order)
+                infos.append((t, name, 3, order, len(ref) // 3, ref))
             continue
         infos.append((t, name, dim, order, nn, list(ref)))
     info = {x[0]: x for x in infos}
+    for t, p in ((6, 1), (13, 2), (90, 3), (91, 4)):  # gmsh_prism_ref is Gmsh's rule (90, 91: as Gmsh
+        assert max(abs(a - b) for a, b in zip(info[t][5], gmsh_prism_ref(p))) < 1e-12, t  # tells, if it can)
     # VTK's 13-node pyramid: Gmsh 19's nodes (the same points), VTK's functions
     assert VTK_PYR13 not in info
     infos.append((VTK_PYR13, "Pyramid 13 (VTK)", 3, 2, 13, info[19][5]))
@@ -561,6 +703,8 @@ def main():
                 for k in range(nn):
                     assert abs(float(ex[k]) - wk[k]) < 1e-12, (k, float(ex[k]), wk[k])
                     bf[q * nn + VTK_PYR13_PERM[k]] = wk[k]
+        elif t in GMSH_PRISM_NEW:  # Gmsh cannot evaluate them: the tensor Lagrange functions
+            bf = [float(y) for g in pts for y in prism_lagrange(p, lat, [Fraction(c) for c in to_hovalid(shape, g)])]
         else:
             _, bf, _ = gmsh.model.mesh.getBasisFunctions(t, flat, "Lagrange")
         for q, g in enumerate(pts):
