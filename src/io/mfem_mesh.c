@@ -341,6 +341,12 @@ static int geo_build(geo_t *G, int g, int p, int bern) {
    * HV_TYPE_MFEM_POS_PYR14 / _PYR30 / _PYR55 at orders 2 to 4 (Gmsh 14's /
    * 118's / 119's node order, as built above), kept and skipped above that.
    * Order 1 is Gmsh's type 7 (its Bernstein basis is the Lagrange one) */
+  /* H1Pos prisms of order >= 4 (three or more dofs on a triangular face): MFEM
+   * lays their triangular face dofs out otherwise than its H1 prisms' (measured
+   * with MFEM 4.10: the face frame above gives MFEM's map for H1@U_3D_P4 at
+   * every lattice point, not for H1Pos_3D_P4); not certified until that layout
+   * is known: kept, skipped */
+  if (g == 6 && p >= 4 && bern) G->gmsh = -(100 * g + p);
   if (g == 7 && p > 1)
     G->gmsh = p == 2 && G->gmsh == 14 ? HV_TYPE_MFEM_POS_PYR14 : p == 3 && G->gmsh == 118 ? HV_TYPE_MFEM_POS_PYR30
               : p == 4 && G->gmsh == 119 ? HV_TYPE_MFEM_POS_PYR55 : -(700 + p);
