@@ -60,7 +60,7 @@ const char *hv_type_name(const hv_elemtype *t) {
     {"?", "quad4", "quad9", "quad16", "quad25", "quad36"},
     {"?", "tet4", "tet10", "tet20", "tet35", "tet56"},
     {"?", "hex8", "hex27", "hex64", "hex125", "?"},
-    {"?", "prism6", "prism18", "?", "?", "?"},
+    {"?", "prism6", "prism18", "prism40", "prism75", "?"},
     {"?", "pyr5", "pyr14", "pyr30", "pyr55", "?"}};
   static const char *ser[7] = {"?", "?", "quad8", "?", "hex20", "prism15", "pyr13"};
   if (!t || t->shape < 1 || t->shape > 6 || t->order < 1 || t->order > 5) return "?";

@@ -34,6 +34,11 @@ while read -r f v i s; do
   case "$f" in "#"*|"") continue;; esac
   check_counts "tests/data/order5/$f" "$v" "$i" "$s"
 done < tests/data/order5/expected.txt
+# Gmsh's prisms of orders 3-4 (types 90, 91): tools/make_prism3_testdata.py
+while read -r f v i s; do
+  case "$f" in "#"*|"") continue;; esac
+  check_counts "tests/data/prism3/$f" "$v" "$i" "$s"
+done < tests/data/prism3/expected.txt
 
 REAL=../shared/data/real
 if [ -d "$REAL" ]; then
@@ -296,7 +301,7 @@ else
   echo "note: python3 not found, MFEM timing and memory checks skipped"
 fi
 for f in tests/data/box-tet10-perturbed.msh tests/data/disk-tri10-perturbed.msh tests/data/cube-hex27-perturbed.msh \
-         tests/data/order5/*.msh; do
+         tests/data/order5/*.msh tests/data/prism3/*.msh; do
   "$HV" -j 1 --elements="$T/a.csv" "$f" > /dev/null
   "$HV" -j 2 --elements="$T/b.csv" "$f" > /dev/null
   if cmp -s "$T/a.csv" "$T/b.csv"; then ok; else ko "$f: CSV differs between -j 1 and -j 2"; fi

@@ -1021,8 +1021,8 @@ static void test_lanes_every_type(void **s) {
     for (e = 0; e < (size_t)ne; e++) {
       double x[HV__MAXNODES * 3];
       int kind = (int)(layout ? (e / 4) % 12 : e % 12);
-      /* (order 5 and hex125: a noise of 0.1 / p tangles most tet56 and hex125) */
-      const int fine = t->order >= 5 || (t->shape == HV_HEX && t->order == 4);
+      /* (order 5, hex125 and prism75: a noise of 0.1 / p tangles most tet56, hex125, prism75) */
+      const int fine = t->order >= 5 || ((t->shape == HV_HEX || t->shape == HV_PRISM) && t->order == 4);
       make_element(t, (kind == 3 ? 0.4 : fine ? 0.03 : 0.1) / t->order, x);
       for (i = 0; i < nn; i++)
         for (c = 0; c < n; c++) {

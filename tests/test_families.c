@@ -32,7 +32,9 @@ static const hv_elemtype FAM[] = {
   {HV_TRI, 5, HV_LAGRANGE}, {HV_QUAD, 4, HV_LAGRANGE}, {HV_QUAD, 5, HV_LAGRANGE}, {HV_TET, 5, HV_LAGRANGE},
   {HV_HEX, 4, HV_LAGRANGE}, {HV_PYRAMID, 2, HV_VTK_SERENDIPITY}, {HV_PYRAMID, 2, HV_FUENTES},
   {HV_PYRAMID, 2, HV_BERGOT_POS}, {HV_PYRAMID, 3, HV_BERGOT_POS}, {HV_PYRAMID, 4, HV_BERGOT_POS},
-  {HV_PYRAMID, 3, HV_FUENTES}};
+  {HV_PYRAMID, 3, HV_FUENTES},
+  /* Gmsh's prisms of orders 3-4 (types 90, 91) */
+  {HV_PRISM, 3, HV_LAGRANGE}, {HV_PRISM, 4, HV_LAGRANGE}};
 #define NFAM ((int)(sizeof FAM / sizeof FAM[0]))
 
 /* The type's space as terms x^e0 y^e1 z^e2 (boxes, prisms: reference
@@ -69,7 +71,7 @@ static int fam_terms(const hv_elemtype *t, int (*e)[4]) {
         case HV_TRI: ok = c == 0 && a + b <= p; break;
         case HV_HEX: ok = !ser || a + b + c - lin <= 2; break;
         case HV_TET: ok = a + b + c <= p; break;
-        case HV_PRISM: ok = a + b <= 2 && (c <= 1 || a + b <= 1); break;
+        case HV_PRISM: ok = ser ? a + b <= 2 && (c <= 1 || a + b <= 1) : a + b <= p; break;
         }
         if (ok) { e[n][0] = a; e[n][1] = b; e[n][2] = c; e[n][3] = t->shape == HV_PYRAMID ? m : 0; n++; }
       }
@@ -595,10 +597,10 @@ static void test_space_dimensions(void **s) {
   { hv_elemtype t; /* Gmsh numbers and names */
     static const int g[] = {7, 14, 118, 119, 19, 16, 17, 18, 25, 37, 38, 31, 93, HV_TYPE_VTK_PYR13,
                             HV_TYPE_MFEM_PYR15, HV_TYPE_MFEM_POS_PYR14, HV_TYPE_MFEM_POS_PYR30,
-                            HV_TYPE_MFEM_POS_PYR55, HV_TYPE_MFEM_PYR37};
+                            HV_TYPE_MFEM_POS_PYR55, HV_TYPE_MFEM_PYR37, 90, 91};
     static const char *nm[] = {"pyr5", "pyr14", "pyr30", "pyr55", "pyr13", "quad8", "hex20", "prism15",
                                "tri21", "quad25", "quad36", "tet56", "hex125", "pyr13vtk", "pyr15mfem",
-                               "pyr14pos", "pyr30pos", "pyr55pos", "pyr37mfem"};
+                               "pyr14pos", "pyr30pos", "pyr55pos", "pyr37mfem", "prism40", "prism75"};
     assert_int_equal((int)(sizeof g / sizeof g[0]), NFAM);
     for (i = 0; i < NFAM; i++) {
       assert_int_equal(hv_type_from_gmsh(g[i], &t), 0);

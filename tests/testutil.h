@@ -42,7 +42,8 @@ static const hv_elemtype ALL_TYPES[] = {
   {HV_HEX, 1, 0}, {HV_HEX, 2, 0}, {HV_HEX, 3, 0},
   {HV_PRISM, 1, 0}, {HV_PRISM, 2, 0},
   /* issue 9: served by the generic table path (no generated kernels) */
-  {HV_TRI, 5, 0}, {HV_TET, 5, 0}, {HV_QUAD, 4, 0}, {HV_QUAD, 5, 0}, {HV_HEX, 4, 0}};
+  {HV_TRI, 5, 0}, {HV_TET, 5, 0}, {HV_QUAD, 4, 0}, {HV_QUAD, 5, 0}, {HV_HEX, 4, 0},
+  {HV_PRISM, 3, 0}, {HV_PRISM, 4, 0}};
 #define NJ_MAX 4913 /* (HV__MAXDEG + 1)^3: coefficients of the largest J (or S) space */
 #define NALL ((int)(sizeof ALL_TYPES / sizeof ALL_TYPES[0]))
 

@@ -276,6 +276,15 @@ def main():
         ("tet-p2-bad", [4], 1, "H1_3D_P2", B, 0.3),
         ("hex-p2-bad", [5], 2, "H1_3D_P2", V, 0.3),
         ("prism-p2-bad", [6], 2, "H1_3D_P2", V, 0.3),
+        # prisms of orders 3-4 (Gmsh's prism40 / prism75 node sets): equispaced and
+        # H1Pos certified, Gauss-Lobatto (no table in src/gl_gen.c) kept and skipped
+        ("prism-p3-u", [6], 2, "H1@U_3D_P3", V, 0),
+        ("prism-p3-pos", [6], 2, "H1Pos_3D_P3", B, 0),
+        ("prism-p4-u", [6], 2, "H1@U_3D_P4", B, 0),
+        ("prism-p4-pos", [6], 2, "H1Pos_3D_P4", V, 0),
+        ("prism-p3-gl", [6], 1, "H1_3D_P3", V, 0),
+        ("prism-p3-u-bad", [6], 2, "H1@U_3D_P3", V, 0.3),
+        ("prism-p4-pos-bad", [6], 2, "H1Pos_3D_P4", B, 0.3),
         # Gauss-Lobatto nodes of order 3 and 4 (MFEM's H1_ default): HV_GAUSS_LOBATTO
         ("tri-p4-gl", [2], 2, "H1_2D_P4", B, 0),
         ("quad-p3-gl", [3], 2, "H1_2D_P3", V, 0),

@@ -32,7 +32,7 @@ static const char *usage =
   "files (through the Exodus library, when built with it); CGNS files\n"
   "(unstructured zones, through the CGNS library; CSV rows are CGNS element numbers, zone\n"
   "by zone); Medit .mesh and .meshb files (versions 1-4; ids are positions in the file).\n"
-  "Triangles, tets and quads of order 1-5, hexes of order 1-4, prisms of order 1-2,\n"
+  "Triangles, tets and quads of order 1-5, hexes and prisms of order 1-4,\n"
   "pyramids of order 1-4, serendipity quad8, hex20, prism15, pyr13 (Gmsh's, Exodus's),\n"
   "pyr13vtk (VTK_QUADRATIC_PYRAMID, another element on the same nodes), pyr15mfem and\n"
   "pyr37mfem (MFEM's order-2 and order-3 H1 pyramids), pyr14pos, pyr30pos, pyr55pos (MFEM's\n"
