@@ -9,8 +9,13 @@ VTK cell becomes the Gmsh element of the same shape and order; Bezier cells keep
 their control points in the same positions (hovalid's HV_BEZIER convention).
 Usage: python3 tools/gen_vtk_tables.py > src/io/vtk_gen.c
 """
+import os
+import sys
 import vtk
 import gmsh
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import gen_tables  # noqa: E402  (Gmsh's prism nodes of orders 3-4)
 
 # (vtk type, vtk class, orders, gmsh types by order, basis) ; classic types have one order
 LAGRANGE = [
@@ -18,14 +23,14 @@ LAGRANGE = [
     (vtk.VTK_LAGRANGE_QUADRILATERAL, vtk.vtkLagrangeQuadrilateral, {1: 3, 2: 10, 3: 36, 4: 37, 5: 38}),
     (vtk.VTK_LAGRANGE_TETRAHEDRON, vtk.vtkLagrangeTetra, {1: 4, 2: 11, 3: 29, 4: 30, 5: 31}),
     (vtk.VTK_LAGRANGE_HEXAHEDRON, vtk.vtkLagrangeHexahedron, {1: 5, 2: 12, 3: 92, 4: 93}),
-    (vtk.VTK_LAGRANGE_WEDGE, vtk.vtkLagrangeWedge, {1: 6, 2: 13}),
+    (vtk.VTK_LAGRANGE_WEDGE, vtk.vtkLagrangeWedge, {1: 6, 2: 13, 3: 90, 4: 91}),
 ]
 BEZIER = [
     (vtk.VTK_BEZIER_TRIANGLE, vtk.vtkBezierTriangle, {1: 2, 2: 9, 3: 21, 4: 23, 5: 25}),
     (vtk.VTK_BEZIER_QUADRILATERAL, vtk.vtkBezierQuadrilateral, {1: 3, 2: 10, 3: 36, 4: 37, 5: 38}),
     (vtk.VTK_BEZIER_TETRAHEDRON, vtk.vtkBezierTetra, {1: 4, 2: 11, 3: 29, 4: 30, 5: 31}),
     (vtk.VTK_BEZIER_HEXAHEDRON, vtk.vtkBezierHexahedron, {1: 5, 2: 12, 3: 92, 4: 93}),
-    (vtk.VTK_BEZIER_WEDGE, vtk.vtkBezierWedge, {1: 6, 2: 13}),
+    (vtk.VTK_BEZIER_WEDGE, vtk.vtkBezierWedge, {1: 6, 2: 13, 3: 90, 4: 91}),
 ]
 CLASSIC = [
     (vtk.VTK_TRIANGLE, vtk.vtkTriangle, 2), (vtk.VTK_QUAD, vtk.vtkQuad, 3), (vtk.VTK_TETRA, vtk.vtkTetra, 4),
@@ -58,6 +63,8 @@ SKIPPED = [(vtk.VTK_VERTEX, 15), (vtk.VTK_LINE, 1), (vtk.VTK_QUADRATIC_EDGE, 8),
 
 
 def gmsh_lattice(t):
+    if t in gen_tables.GMSH_PRISM_NEW:  # Gmsh 4.15 cannot describe its 40- and 75-node prisms
+        return gen_tables.gmsh_prism_monomials(gen_tables.GMSH_PRISM_NEW[t][1]), 3
     name, dim, order, nn, ref, npri = gmsh.model.mesh.getElementProperties(19 if t == VTK_PYR13 else t)
     out = []
     for i in range(nn):
