@@ -31,42 +31,46 @@ static const unsigned char perm_17[] = {0,1,2,3,4,5,6,7,8,9,14,15,19,18,10,11,24
 static const unsigned char perm_18[] = {0,1,2,3,4,5,6,7,8,9,10,17,18,19,25,24,23,11,12,13,32,33,34,38,39,40,43,42,41,35,36,37,14,15,16,20,21,22,26,27,28,29,30,31,62,69,65,66,70,68,63,67,64,71,75,72,78,79,76,74,77,73,53,57,54,60,61,58,56,59,55,81,84,80,85,88,87,82,86,83,44,51,47,48,52,50,45,49,46,89,93,90,96,97,94,92,95,91,98,106,99,107,118,109,101,111,100,108,119,110,120,124,121,113,122,112,102,114,103,115,123,116,105,117,104};
 static const unsigned char perm_19[] = {0,1,2,3,4,5};
 static const unsigned char perm_20[] = {0,1,2,3,4,5,6,9,7,12,14,13,8,10,11,15,17,16};
-static const unsigned char perm_21[] = {0,1,2};
-static const unsigned char perm_22[] = {0,1,2,3,4,5};
-static const unsigned char perm_23[] = {0,1,2,3,4,5,6,7,8,9};
-static const unsigned char perm_24[] = {0,1,2,3,4,5,6,7,8,9,10,11,12,13,14};
-static const unsigned char perm_25[] = {0,1,2,3,4,5,6,7,8,9,10,11,12,13,14,15,16,17,18,19,20};
-static const unsigned char perm_26[] = {0,1,2,3};
-static const unsigned char perm_27[] = {0,1,2,3,4,5,6,7,8};
-static const unsigned char perm_28[] = {0,1,2,3,4,5,6,7,9,8,11,10,12,13,15,14};
-static const unsigned char perm_29[] = {0,1,2,3,4,5,6,7,8,9,12,11,10,15,14,13,16,20,17,23,24,21,19,22,18};
-static const unsigned char perm_30[] = {0,1,2,3,4,5,6,7,8,9,10,11,15,14,13,12,19,18,17,16,20,24,25,21,31,32,33,26,30,35,34,27,23,29,28,22};
-static const unsigned char perm_31[] = {0,1,2,3};
-static const unsigned char perm_32[] = {0,1,2,3,4,5,6,7,9,8};
-static const unsigned char perm_33[] = {0,1,2,3,4,5,6,7,8,9,11,10,15,14,13,12,17,19,18,16};
-static const unsigned char perm_34[] = {0,1,2,3,4,5,6,7,8,9,10,11,12,15,14,13,21,20,19,18,17,16,25,26,27,33,31,32,28,29,30,22,23,24,34};
-static const unsigned char perm_35[] = {0,1,2,3,4,5,6,7,8,9,10,11,12,13,14,15,19,18,17,16,27,26,25,24,23,22,21,20,34,35,36,37,38,39,48,46,47,51,49,50,40,41,42,43,44,45,28,29,30,31,32,33,52,53,54,55};
-static const unsigned char perm_36[] = {0,1,2,3,4,5,6,7};
-static const unsigned char perm_37[] = {0,1,2,3,4,5,6,7,8,11,13,9,16,18,19,17,10,12,14,15,22,23,21,24,20,25,26};
-static const unsigned char perm_38[] = {0,1,2,3,4,5,6,7,8,9,14,15,19,18,10,11,24,25,28,29,31,30,26,27,12,13,16,17,20,21,22,23,40,43,41,42,44,45,47,46,36,37,39,38,49,48,50,51,32,35,33,34,52,53,55,54,56,57,59,58,60,61,63,62};
-static const unsigned char perm_39[] = {0,1,2,3,4,5,6,7,8,9,10,17,18,19,25,24,23,11,12,13,32,33,34,38,39,40,43,42,41,35,36,37,14,15,16,20,21,22,26,27,28,29,30,31,62,69,65,66,70,68,63,67,64,71,75,72,78,79,76,74,77,73,53,57,54,60,61,58,56,59,55,81,84,80,85,88,87,82,86,83,44,51,47,48,52,50,45,49,46,89,93,90,96,97,94,92,95,91,98,106,99,107,118,109,101,111,100,108,119,110,120,124,121,113,122,112,102,114,103,115,123,116,105,117,104};
-static const unsigned char perm_40[] = {0,1,2,3,4,5};
-static const unsigned char perm_41[] = {0,1,2,3,4,5,6,9,7,12,14,13,8,10,11,15,17,16};
-static const unsigned char perm_42[] = {0,1,2};
-static const unsigned char perm_43[] = {0,1,2,3};
-static const unsigned char perm_44[] = {0,1,2,3};
-static const unsigned char perm_45[] = {0,1,2,3,4,5,6,7};
-static const unsigned char perm_46[] = {0,1,2,3,4,5};
-static const unsigned char perm_47[] = {0,1,2,3,4,5};
-static const unsigned char perm_48[] = {0,1,2,3,4,5,6,7,8};
-static const unsigned char perm_49[] = {0,1,2,3,4,5,6,7,9,8};
-static const unsigned char perm_50[] = {0,1,2,3,4,5,6,7,8,11,13,9,16,18,19,17,10,12,14,15,22,23,21,24,20,25,26};
-static const unsigned char perm_51[] = {0,1,2,3,4,5,6,9,7,12,14,13,8,10,11,15,17,16};
-static const unsigned char perm_52[] = {0,1,2,3,4,5,6,7};
-static const unsigned char perm_53[] = {0,1,2,3,4,5,6,7,8,11,13,9,16,18,19,17,10,12,14,15};
-static const unsigned char perm_54[] = {0,1,2,3,4,5,6,9,7,12,14,13,8,10,11};
-static const unsigned char perm_55[] = {0,1,2,3,4};
-static const unsigned char perm_56[] = {0,1,2,3,4,5,8,10,6,7,9,11,12};
+static const unsigned char perm_21[] = {0,1,2,3,4,5,6,7,12,13,9,8,18,19,22,23,21,20,10,11,14,15,16,17,24,25,26,27,29,28,34,35,37,36,33,30,32,31,38,39};
+static const unsigned char perm_22[] = {0,1,2,3,4,5,6,7,8,15,16,17,11,10,9,24,25,26,30,31,32,29,28,27,12,13,14,18,19,20,21,22,23,33,35,34,36,37,38,39,43,40,46,47,44,42,45,41,57,61,58,64,65,62,60,63,59,51,55,48,54,56,52,50,53,49,66,69,72,68,71,74,67,70,73};
+static const unsigned char perm_23[] = {0,1,2};
+static const unsigned char perm_24[] = {0,1,2,3,4,5};
+static const unsigned char perm_25[] = {0,1,2,3,4,5,6,7,8,9};
+static const unsigned char perm_26[] = {0,1,2,3,4,5,6,7,8,9,10,11,12,13,14};
+static const unsigned char perm_27[] = {0,1,2,3,4,5,6,7,8,9,10,11,12,13,14,15,16,17,18,19,20};
+static const unsigned char perm_28[] = {0,1,2,3};
+static const unsigned char perm_29[] = {0,1,2,3,4,5,6,7,8};
+static const unsigned char perm_30[] = {0,1,2,3,4,5,6,7,9,8,11,10,12,13,15,14};
+static const unsigned char perm_31[] = {0,1,2,3,4,5,6,7,8,9,12,11,10,15,14,13,16,20,17,23,24,21,19,22,18};
+static const unsigned char perm_32[] = {0,1,2,3,4,5,6,7,8,9,10,11,15,14,13,12,19,18,17,16,20,24,25,21,31,32,33,26,30,35,34,27,23,29,28,22};
+static const unsigned char perm_33[] = {0,1,2,3};
+static const unsigned char perm_34[] = {0,1,2,3,4,5,6,7,9,8};
+static const unsigned char perm_35[] = {0,1,2,3,4,5,6,7,8,9,11,10,15,14,13,12,17,19,18,16};
+static const unsigned char perm_36[] = {0,1,2,3,4,5,6,7,8,9,10,11,12,15,14,13,21,20,19,18,17,16,25,26,27,33,31,32,28,29,30,22,23,24,34};
+static const unsigned char perm_37[] = {0,1,2,3,4,5,6,7,8,9,10,11,12,13,14,15,19,18,17,16,27,26,25,24,23,22,21,20,34,35,36,37,38,39,48,46,47,51,49,50,40,41,42,43,44,45,28,29,30,31,32,33,52,53,54,55};
+static const unsigned char perm_38[] = {0,1,2,3,4,5,6,7};
+static const unsigned char perm_39[] = {0,1,2,3,4,5,6,7,8,11,13,9,16,18,19,17,10,12,14,15,22,23,21,24,20,25,26};
+static const unsigned char perm_40[] = {0,1,2,3,4,5,6,7,8,9,14,15,19,18,10,11,24,25,28,29,31,30,26,27,12,13,16,17,20,21,22,23,40,43,41,42,44,45,47,46,36,37,39,38,49,48,50,51,32,35,33,34,52,53,55,54,56,57,59,58,60,61,63,62};
+static const unsigned char perm_41[] = {0,1,2,3,4,5,6,7,8,9,10,17,18,19,25,24,23,11,12,13,32,33,34,38,39,40,43,42,41,35,36,37,14,15,16,20,21,22,26,27,28,29,30,31,62,69,65,66,70,68,63,67,64,71,75,72,78,79,76,74,77,73,53,57,54,60,61,58,56,59,55,81,84,80,85,88,87,82,86,83,44,51,47,48,52,50,45,49,46,89,93,90,96,97,94,92,95,91,98,106,99,107,118,109,101,111,100,108,119,110,120,124,121,113,122,112,102,114,103,115,123,116,105,117,104};
+static const unsigned char perm_42[] = {0,1,2,3,4,5};
+static const unsigned char perm_43[] = {0,1,2,3,4,5,6,9,7,12,14,13,8,10,11,15,17,16};
+static const unsigned char perm_44[] = {0,1,2,3,4,5,6,7,12,13,9,8,18,19,22,23,21,20,10,11,14,15,16,17,24,25,26,27,29,28,34,35,37,36,33,30,32,31,38,39};
+static const unsigned char perm_45[] = {0,1,2,3,4,5,6,7,8,15,16,17,11,10,9,24,25,26,30,31,32,29,28,27,12,13,14,18,19,20,21,22,23,33,35,34,36,37,38,39,43,40,46,47,44,42,45,41,57,61,58,64,65,62,60,63,59,51,55,48,54,56,52,50,53,49,66,69,72,68,71,74,67,70,73};
+static const unsigned char perm_46[] = {0,1,2};
+static const unsigned char perm_47[] = {0,1,2,3};
+static const unsigned char perm_48[] = {0,1,2,3};
+static const unsigned char perm_49[] = {0,1,2,3,4,5,6,7};
+static const unsigned char perm_50[] = {0,1,2,3,4,5};
+static const unsigned char perm_51[] = {0,1,2,3,4,5};
+static const unsigned char perm_52[] = {0,1,2,3,4,5,6,7,8};
+static const unsigned char perm_53[] = {0,1,2,3,4,5,6,7,9,8};
+static const unsigned char perm_54[] = {0,1,2,3,4,5,6,7,8,11,13,9,16,18,19,17,10,12,14,15,22,23,21,24,20,25,26};
+static const unsigned char perm_55[] = {0,1,2,3,4,5,6,9,7,12,14,13,8,10,11,15,17,16};
+static const unsigned char perm_56[] = {0,1,2,3,4,5,6,7};
+static const unsigned char perm_57[] = {0,1,2,3,4,5,6,7,8,11,13,9,16,18,19,17,10,12,14,15};
+static const unsigned char perm_58[] = {0,1,2,3,4,5,6,9,7,12,14,13,8,10,11};
+static const unsigned char perm_59[] = {0,1,2,3,4};
+static const unsigned char perm_60[] = {0,1,2,3,4,5,8,10,6,7,9,11,12};
 
 const hv__vtk_type hv__vtk_types[] = {
   {69, 3, 2, HV_LAGRANGE, perm_0},
@@ -90,42 +94,46 @@ const hv__vtk_type hv__vtk_types[] = {
   {72, 125, 93, HV_LAGRANGE, perm_18},
   {73, 6, 6, HV_LAGRANGE, perm_19},
   {73, 18, 13, HV_LAGRANGE, perm_20},
-  {76, 3, 2, HV_BEZIER, perm_21},
-  {76, 6, 9, HV_BEZIER, perm_22},
-  {76, 10, 21, HV_BEZIER, perm_23},
-  {76, 15, 23, HV_BEZIER, perm_24},
-  {76, 21, 25, HV_BEZIER, perm_25},
-  {77, 4, 3, HV_BEZIER, perm_26},
-  {77, 9, 10, HV_BEZIER, perm_27},
-  {77, 16, 36, HV_BEZIER, perm_28},
-  {77, 25, 37, HV_BEZIER, perm_29},
-  {77, 36, 38, HV_BEZIER, perm_30},
-  {78, 4, 4, HV_BEZIER, perm_31},
-  {78, 10, 11, HV_BEZIER, perm_32},
-  {78, 20, 29, HV_BEZIER, perm_33},
-  {78, 35, 30, HV_BEZIER, perm_34},
-  {78, 56, 31, HV_BEZIER, perm_35},
-  {79, 8, 5, HV_BEZIER, perm_36},
-  {79, 27, 12, HV_BEZIER, perm_37},
-  {79, 64, 92, HV_BEZIER, perm_38},
-  {79, 125, 93, HV_BEZIER, perm_39},
-  {80, 6, 6, HV_BEZIER, perm_40},
-  {80, 18, 13, HV_BEZIER, perm_41},
-  {5, 3, 2, HV_LAGRANGE, perm_42},
-  {9, 4, 3, HV_LAGRANGE, perm_43},
-  {10, 4, 4, HV_LAGRANGE, perm_44},
-  {12, 8, 5, HV_LAGRANGE, perm_45},
-  {13, 6, 6, HV_LAGRANGE, perm_46},
-  {22, 6, 9, HV_LAGRANGE, perm_47},
-  {28, 9, 10, HV_LAGRANGE, perm_48},
-  {24, 10, 11, HV_LAGRANGE, perm_49},
-  {29, 27, 12, HV_LAGRANGE, perm_50},
-  {32, 18, 13, HV_LAGRANGE, perm_51},
-  {23, 8, 16, HV_LAGRANGE, perm_52},
-  {25, 20, 17, HV_LAGRANGE, perm_53},
-  {26, 15, 18, HV_LAGRANGE, perm_54},
-  {14, 5, 7, HV_LAGRANGE, perm_55},
-  {27, 13, 200, HV_LAGRANGE, perm_56},
+  {73, 40, 90, HV_LAGRANGE, perm_21},
+  {73, 75, 91, HV_LAGRANGE, perm_22},
+  {76, 3, 2, HV_BEZIER, perm_23},
+  {76, 6, 9, HV_BEZIER, perm_24},
+  {76, 10, 21, HV_BEZIER, perm_25},
+  {76, 15, 23, HV_BEZIER, perm_26},
+  {76, 21, 25, HV_BEZIER, perm_27},
+  {77, 4, 3, HV_BEZIER, perm_28},
+  {77, 9, 10, HV_BEZIER, perm_29},
+  {77, 16, 36, HV_BEZIER, perm_30},
+  {77, 25, 37, HV_BEZIER, perm_31},
+  {77, 36, 38, HV_BEZIER, perm_32},
+  {78, 4, 4, HV_BEZIER, perm_33},
+  {78, 10, 11, HV_BEZIER, perm_34},
+  {78, 20, 29, HV_BEZIER, perm_35},
+  {78, 35, 30, HV_BEZIER, perm_36},
+  {78, 56, 31, HV_BEZIER, perm_37},
+  {79, 8, 5, HV_BEZIER, perm_38},
+  {79, 27, 12, HV_BEZIER, perm_39},
+  {79, 64, 92, HV_BEZIER, perm_40},
+  {79, 125, 93, HV_BEZIER, perm_41},
+  {80, 6, 6, HV_BEZIER, perm_42},
+  {80, 18, 13, HV_BEZIER, perm_43},
+  {80, 40, 90, HV_BEZIER, perm_44},
+  {80, 75, 91, HV_BEZIER, perm_45},
+  {5, 3, 2, HV_LAGRANGE, perm_46},
+  {9, 4, 3, HV_LAGRANGE, perm_47},
+  {10, 4, 4, HV_LAGRANGE, perm_48},
+  {12, 8, 5, HV_LAGRANGE, perm_49},
+  {13, 6, 6, HV_LAGRANGE, perm_50},
+  {22, 6, 9, HV_LAGRANGE, perm_51},
+  {28, 9, 10, HV_LAGRANGE, perm_52},
+  {24, 10, 11, HV_LAGRANGE, perm_53},
+  {29, 27, 12, HV_LAGRANGE, perm_54},
+  {32, 18, 13, HV_LAGRANGE, perm_55},
+  {23, 8, 16, HV_LAGRANGE, perm_56},
+  {25, 20, 17, HV_LAGRANGE, perm_57},
+  {26, 15, 18, HV_LAGRANGE, perm_58},
+  {14, 5, 7, HV_LAGRANGE, perm_59},
+  {27, 13, 200, HV_LAGRANGE, perm_60},
   {1, 0, 15, 0, 0},
   {3, 0, 1, 0, 0},
   {21, 0, 8, 0, 0},
@@ -134,4 +142,4 @@ const hv__vtk_type hv__vtk_types[] = {
   {74, 0, 0, 0, 0},
   {81, 0, 0, 0, 0},
 };
-const int hv__vtk_ntypes = 64;
+const int hv__vtk_ntypes = 68;
