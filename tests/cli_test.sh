@@ -126,6 +126,11 @@ while read -r f v i; do
   case "$f" in "#"*|"") continue;; esac
   check_vtk "tests/data/vtk/$f" "$v" "$i"
 done < tests/data/vtk/order5_expected.txt
+# Lagrange/Bezier wedges of orders 3-4, prism40 / prism75 (tools/make_vtk_prism3_testdata.py)
+while read -r f v i; do
+  case "$f" in "#"*|"") continue;; esac
+  check_vtk "tests/data/vtk/$f" "$v" "$i"
+done < tests/data/vtk/prism3_expected.txt
 if [ -d "$REAL" ]; then
   while read -r f v i; do
     case "$f" in "#"*|"") continue;; esac
