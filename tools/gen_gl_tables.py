@@ -33,7 +33,12 @@ import fuentes_pyramid
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 # (Gmsh type, shape, dim, order)
 TYPES = [(21, "tri", 2, 3), (23, "tri", 2, 4), (29, "tet", 3, 3), (30, "tet", 3, 4),
-         (36, "quad", 2, 3), (92, "hex", 3, 3), (205, "pyr", 3, 3)]
+         (36, "quad", 2, 3), (92, "hex", 3, 3), (205, "pyr", 3, 3), (90, "prism", 3, 3)]
+# 90: MFEM's H1_3D_P3 wedge, Gmsh's 40-node prism's nodes: MFEM places them at
+# the products of its Gauss-Lobatto triangle's points (simplex rule on the
+# first two indices) and the segment's (measured: GetNodes, every dof to 1e-12);
+# checked against MFEM's CalcShape when PyMFEM is importable (check_mfem_fe).
+# (Order 4, 75 nodes, is over HV__GL_MAXN = 64: not added.)
 # 205: MFEM's H1_3D_P3 pyramid (hovalid's HV_TYPE_MFEM_PYR37 at the
 # Gauss-Lobatto nodes; tools/fuentes_pyramid.py: its space and MFEM's node
 # positions).  Its rows are the (p+1)^3 points of the collapsed cube's net
@@ -168,9 +173,54 @@ def check_mfem_pyramid(p, lats, cpl, Cd):
             assert abs(mine - a[perm[j]]) < 1e-11, (j, mine, a[perm[j]])
 
 
+def check_mfem_fe(g, geom, p, lats, Cd):
+    """the rounded table of a complete type against MFEM's CalcShape
+    (H1_<dim>D_Pp) at random points, when PyMFEM is importable (optional: the
+    output is the same); nodes matched to MFEM's dofs by position"""
+    try:
+        import mfem.ser as mfem
+    except ImportError:
+        sys.stderr.write("gen_gl_tables.py: PyMFEM not importable: type %d not checked against MFEM\n" % g)
+        return
+    import random
+    fec = mfem.FiniteElementCollection.New("H1_3D_P%d" % p)
+    fe = fec.FiniteElementForGeometry(geom(mfem))
+    nd = fe.GetDof()
+    assert nd == len(lats)
+    ir = fe.GetNodes()
+    cpf = [float(F(c.a)) + float(F(c.b)) * math.sqrt(Q.D) for c in gl_points(p)]
+    perm = []
+    for l in lats:
+        x = [float(F(c.a)) + float(F(c.b)) * math.sqrt(Q.D) for c in node_position("prism", 3, p, l, gl_points(p))]
+        d = [k for k in range(nd) if max(abs(a - b) for a, b in
+                                         zip(x, (ir.IntPoint(k).x, ir.IntPoint(k).y, ir.IntPoint(k).z))) < 1e-12]
+        assert len(d) == 1, (l, x, d)
+        perm.append(d[0])
+    rng = random.Random(5)
+    n = 0
+    while n < 100:
+        u, v, w = rng.random(), rng.random(), rng.random()
+        if u + v > 1:
+            continue
+        n += 1
+        ip = mfem.IntegrationPoint()
+        ip.Set3(u, v, w)
+        s = mfem.Vector(nd)
+        fe.CalcShape(ip, s)
+        a = s.GetDataArray()
+        X = [F(u), F(v), F(w)]
+        B = [bernstein("prism", 3, p, l, [Q(c) for c in X]) for l in lats]
+        for j in range(nd):
+            mine = sum(Cd[i][j] * float(B[i].a) for i in range(nd))
+            assert abs(mine - a[perm[j]]) < 1e-11, (g, j, mine, a[perm[j]])
+    del cpf
+
+
 def node_position(shape, dim, p, a, cp):
     if shape in ("quad", "hex"):
         return [cp[a[d]] for d in range(dim)]
+    if shape == "prism":  # MFEM's wedge: the triangle's position times the segment's
+        return node_position("tri", 2, p, a[:2], cp) + [cp[a[2]]]
     bary = list(a) + [p - sum(a)]
     w = sum((cp[k] for k in bary), Q(0))
     return [cp[a[d]] / w for d in range(dim)]
@@ -178,6 +228,8 @@ def node_position(shape, dim, p, a, cp):
 
 def bernstein(shape, dim, p, a, x):
     """B_a(x) in the field"""
+    if shape == "prism":
+        return bernstein("tri", 2, p, a[:2], x[:2]) * bernstein("quad", 1, p, a[2:], x[2:])
     if shape in ("quad", "hex"):
         v = Q(1)
         for d in range(dim):
@@ -272,6 +324,8 @@ def main():
                 assert v.iszero() == (vd == 0)
         if shape == "pyr":
             check_mfem_pyramid(p, [tuple(a) for a in alphas], cpl, Cd)
+        if shape == "prism":
+            check_mfem_fe(g, lambda mfem: mfem.Geometry.PRISM, p, [tuple(a) for a in alphas], Cd)
         out.append("static const double gl_%d[%d] = {" % (g, nrows * nn))
         for row in Cd:
             out.append("  " + ", ".join(repr(v) for v in row) + ",")
