@@ -14,7 +14,7 @@ static int setup(void **s) { (void)s; return hv_context_new(&ctx) || hv_workspac
 static int teardown(void **s) { (void)s; hv_workspace_free(ws); hv_context_free(ctx); return 0; }
 
 static const hv_elemtype GLT[] = {{HV_TRI, 3, 0}, {HV_TRI, 4, 0}, {HV_TET, 3, 0},
-                                  {HV_TET, 4, 0}, {HV_QUAD, 3, 0}, {HV_HEX, 3, 0}};
+                                  {HV_TET, 4, 0}, {HV_QUAD, 3, 0}, {HV_HEX, 3, 0}, {HV_PRISM, 3, 0}};
 #define NGL ((int)(sizeof GLT / sizeof GLT[0]))
 
 /* the Gauss-Lobatto points of [0, 1] (closed forms) */
@@ -31,6 +31,7 @@ static void gl_node(const hv_elemtype *t, int i, double *x) {
   hv_type_node_lattice(t, i, al);
   x[0] = x[1] = x[2] = 0;
   if (t->shape == HV_QUAD || t->shape == HV_HEX) { for (d = 0; d < n; d++) x[d] = g[al[d]]; return; }
+  if (t->shape == HV_PRISM) { x[2] = g[al[2]]; n = 2; } /* MFEM's wedge: the triangle's point times the segment's */
   int rest = p;
   for (d = 0; d < n; d++) { w += g[al[d]]; rest -= al[d]; }
   w += g[rest];

@@ -253,12 +253,12 @@ static const struct { const char *name; int certified, invalid, skipped; } CASES
   {"hex-pyr-p2-pos", 7, 0, 0}, {"hex-pyr-p3-pos", 7, 0, 0}, {"hex-pyr-p4-pos", 7, 0, 0},
   {"tri-p2-bad", 18, -1, 0}, {"quad-p3-u-bad", 9, -1, 0}, {"tet-p2-bad", 6, -1, 0}, {"hex-p2-bad", 8, -1, 0},
   {"prism-p2-bad", 16, -1, 0},
-  /* prisms of orders 3-4 (prism40, prism75): equispaced nodes (orders 3, 4) and
-   * H1Pos control points (order 3) certified; H1Pos of order 4 (its triangular
-   * face dofs are not laid out as H1's: mfem_mesh.c) and Gauss-Lobatto ones (no
-   * table) kept and skipped */
+  /* prisms of orders 3-4 (prism40, prism75): equispaced nodes (orders 3, 4),
+   * H1Pos control points (order 3) and Gauss-Lobatto nodes (order 3, src/gl.c's
+   * table: positions through it) certified; H1Pos of order 4 (its triangular
+   * face dofs are not laid out as H1's: mfem_mesh.c) kept and skipped */
   {"prism-p3-u", 16, 0, 0}, {"prism-p3-pos", 16, 0, 0}, {"prism-p4-u", 16, 0, 0}, {"prism-p4-pos", 0, 0, 16},
-  {"prism-p3-gl", 2, 0, 2}, {"prism-p3-u-bad", 16, 6, 0}, {"prism-p4-pos-bad", 0, 0, 16},
+  {"prism-p3-gl", 2, 0, 0}, {"prism-p3-u-bad", 16, 6, 0}, {"prism-p4-pos-bad", 0, 0, 16},
 };
 
 /* non-conforming meshes (tools/make_mfem_nc_testdata.py): MFEM's leaf
