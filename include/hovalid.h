@@ -78,8 +78,10 @@ typedef enum {
   HV_GAUSS_LOBATTO = 4 /* Lagrange nodes in Gmsh order at MFEM's Gauss-Lobatto points (its H1_
                       default): the node of lattice index alpha (barycentric for simplices)
                       at x_d = g[alpha_d] / sum_k g[alpha_k] (simplices) or x_d = g[alpha_d]
-                      (boxes), g the p + 1 Gauss-Lobatto points of [0, 1].  Orders 3 and 4 of
-                      triangles and tetrahedra, order 3 of quadrilaterals and hexahedra, and
+                      (boxes; prisms: the triangle's x, y times the segment's z = g[alpha_3]),
+                      g the p + 1 Gauss-Lobatto points of [0, 1].  Orders 3 and 4 of
+                      triangles and tetrahedra, order 3 of quadrilaterals, hexahedra and
+                      prisms, and
                       {HV_PYRAMID, 3}: MFEM's H1_3D_P3 pyramid, HV_FUENTES's 37 nodes at
                       MFEM's Gauss-Lobatto positions (type HV_TYPE_MFEM_PYR37).  Their
                       Bezier conversion is irrational: decided in floating point with proved
@@ -127,7 +129,7 @@ typedef enum {
 /* An element type: shape, polynomial order, basis. */
 typedef struct {
   int shape; /* hv_shape */
-  int order; /* 1..4 for simplices and pyramids, 1..3 for boxes, 1..2 for prisms;
+  int order; /* 1..5 for simplices and quadrilaterals, 1..4 for hexahedra, prisms and pyramids;
                 2 for the serendipity types */
   int basis; /* hv_basis */
 } hv_elemtype;
