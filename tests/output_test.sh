@@ -222,3 +222,18 @@ if grep -q '"files": \[{"file": "tests/data/box-tet10-perturbed.msh", "elements"
 else ko "--json several files: $(grep -o '"files.*' "$T/f.json" | head -c 400)"; fi
 "$HV" --json --list=0 tests/data/quad8.msh > "$T/f.json" 2>&1
 if ! grep -q '"files"' "$T/f.json"; then ok; else ko "--json one file has \"files\""; fi
+# MFEM's Gauss-Lobatto nodes of order 3 are no Gmsh / VTK Lagrange element:
+# written as the straight cells of their corners (tet4, VTK_TETRA),
+# never as a curved element on the wrong points (they were tet20 / VTK 71)
+"$HV" --quiet --output="$T/gl.msh" tests/data/mfem/tet-p3-gl.mesh > /dev/null 2>&1
+if [ "$(awk '/^\$Elements/{f=1;getline;next} /^\$EndElements/{f=0} f && NF==4 && $1==3 {print $3}' "$T/gl.msh" | sort -u)" = 4 ]; then ok
+else ko "GL tets in .msh: types $(awk '/^\$Elements/{f=1;getline;next} /^\$EndElements/{f=0} f && NF==4 && $1==3 {print $3}' "$T/gl.msh" | sort -u)"; fi
+if [ -n "$PY" ]; then
+  "$HV" --quiet --output="$T/gl.vtu" tests/data/mfem/tet-p3-gl.mesh > /dev/null 2>&1
+  t=$($PY -c "
+import base64, re, sys
+s = open(sys.argv[1]).read()
+m = re.search(r'Name=\"types\" format=\"binary\">\s*(\S+)', s)
+print(sorted(set(base64.b64decode(m.group(1))[8:])) if m else 'none')" "$T/gl.vtu")
+  if [ "$t" = "[10]" ]; then ok; else ko "GL tets in .vtu: cell types $t"; fi
+fi

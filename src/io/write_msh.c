@@ -20,7 +20,10 @@ static int msh_type(const hv_mesh *m, size_t e, int *np) {
   int basis = m->basis ? m->basis[e] : HV_LAGRANGE;
   const hv__gmsh_type *gt = g > 0 ? hv__gmsh_find(g) : NULL;
   if (!gt || gt->nnodes != nn || gt->nnodes == 0) return 0;
-  if (basis == HV_BEZIER || (basis == HV_NODES_OTHER && gt->order > 1) || gt->serendipity >= 2) { /* (.msh has no weights either) */
+  /* (.msh has no weights either; Gauss-Lobatto nodes above order 2 are not
+   * Gmsh's equispaced ones) */
+  if (basis == HV_BEZIER || (basis == HV_NODES_OTHER && gt->order > 1) ||
+      (hv__basis_gl(basis) && gt->order > 2) || gt->serendipity >= 2) {
     if (!(nc = hv__wcorners(gt, &lin))) return 0;
     *np = nc;
     return lin;

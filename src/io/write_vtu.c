@@ -65,7 +65,8 @@ static void vtk_cell(const hv_mesh *m, size_t e, int *vt, int *np, const unsigne
     *np = nn;
     return;
   }
-  if (basis != HV_NODES_OTHER)
+  /* (Gauss-Lobatto nodes above order 2 are not VTK's equispaced Lagrange points) */
+  if (basis != HV_NODES_OTHER && !(hv__basis_gl(basis) && gt->order > 2))
     for (i = 0; i < hv__vtk_ntypes; i++) {
       const hv__vtk_type *v = &hv__vtk_types[i];
       if (v->gmsh != g || v->npts != nn) continue;
