@@ -599,6 +599,28 @@ static inline int coef_neg_proved(double lower, double err) {
  * allow_escalate: return LOOP_ESCALATE when a needed sign is beyond double. */
 /* an end without a proof: to the exact loop once precision may have mattered */
 #define UNDECIDED_OR_EXACT (allow_escalate && L->inexact ? LOOP_ESCALATE : LOOP_UNDECIDED)
+/* The corners of a float piece (coefficients c, bound e: the true values of J
+ * at its vertices lie within e of them): *upper lowered to the least
+ * up(v + e); *pos = 1 when a corner is proved > 0; *amb = 1 when a corner's
+ * sign is not proved (proved <= 0, or < 0 when strict_only, counts as
+ * proved).  Returns the first corner proved <= 0 (< 0 when strict_only),
+ * *strict = 1 when it is proved < 0, or -1 (then *strict is untouched).
+ * loop_d's corner step, and root_corner's (which must do exactly what it
+ * does). */
+static inline int corner_scan(const hv__plan *pl, const double *c, double e, int strict_only, double *upper,
+                              int *pos, int *amb, int *strict) {
+  int ci, neg = -1;
+  for (ci = 0; ci < pl->ncorner; ci++) {
+    double v = c[pl->corner[ci]];
+    double hi = hv__up(v + e), lo = hv__down(v - e);
+    if (hi < *upper) *upper = hi;
+    if (hi <= 0 && neg < 0 && (hi < 0 || !strict_only)) { neg = ci; *strict = hi < 0; }
+    if (lo > 0) *pos = 1;
+    if (!(lo > 0) && !(strict_only ? hi < 0 : hi <= 0)) *amb = 1; /* sign of J at this corner unknown */
+  }
+  return neg;
+}
+
 static int loop_d(loop_t *L, const double *N, double err, int allow_escalate, const double *root) {
   const hv__plan *pl = L->pl;
   hv_workspace *ws = L->ws;
@@ -623,21 +645,13 @@ static int loop_d(loop_t *L, const double *N, double err, int allow_escalate, co
   heap_push(&hp, 0);
   while (1) {
     if (!hp.n) { L->lower = L->stuck_lower; return UNDECIDED_OR_EXACT; } /* only stuck pieces were left */
-    int s = heap_pop(&hp), ci;
+    int s = heap_pop(&hp);
     node_t *cur = &nd[s];
     const double *c = ws->pool + (size_t)s * nj;
     int amb = 0;
     L->count++;
     /* corners: true values of J at points */
-    int neg = -1;
-    for (ci = 0; ci < pl->ncorner; ci++) {
-      double v = c[pl->corner[ci]], e = cur->err;
-      double hi = hv__up(v + e), lo = hv__down(v - e);
-      if (hi < L->upper) L->upper = hi;
-      if (hi <= 0 && neg < 0 && (hi < 0 || !L->strict_only)) { neg = ci; L->strict = hi < 0; }
-      if (lo > 0) L->pos = 1;
-      if (!(lo > 0) && !(L->strict_only ? hi < 0 : hi <= 0)) amb = 1; /* sign of J at this corner unknown */
-    }
+    int neg = corner_scan(pl, c, cur->err, L->strict_only, &L->upper, &L->pos, &amb, &L->strict);
     if (neg >= 0) {
       corner_point(pl, cur, neg, L->witness);
       /* the least bound left: this piece's (the least queued) and the stuck ones' */
@@ -1372,21 +1386,18 @@ HV__WIDE void hv__sufficient4(const hv__plan *pl, const double *N4, const double
  * instead of eight group by group; lanes_run asks four groups at a time, since
  * its runs are often short), group by group when one fails or fewer are
  * asked */
+static HV__INLINE int other_elems(const int *restrict ty, const size_t *restrict cp, int gt, size_t nn,
+                                   const int k) {
+  int i, bad = 0;
+  for (i = 0; i < k; i++) bad |= (ty[i] != gt) | (cp[i + 1] - cp[i] != nn);
+  return bad;
+}
 static HV__INLINE long long uniform_groups(const hv_mesh *m, long long e0, long long ngroup, int gt, size_t nn) {
-  const int *restrict ty = m->gmsh_type + e0;
-  const size_t *restrict cp = m->conn_ptr + e0;
+  const int *ty = m->gmsh_type + e0;
+  const size_t *cp = m->conn_ptr + e0;
   long long g = 0;
-  int i, bad;
-  for (; g + 4 <= ngroup; g += 4) {
-    bad = 0;
-    for (i = 0; i < 16; i++) bad |= (ty[4 * g + i] != gt) | (cp[4 * g + i + 1] - cp[4 * g + i] != nn);
-    if (bad) break;
-  }
-  for (; g < ngroup; g++) {
-    bad = 0;
-    for (i = 0; i < 4; i++) bad |= (ty[4 * g + i] != gt) | (cp[4 * g + i + 1] - cp[4 * g + i] != nn);
-    if (bad) break;
-  }
+  for (; g + 4 <= ngroup && !other_elems(ty + 4 * g, cp + 4 * g, gt, nn, 16); g += 4) continue;
+  for (; g < ngroup && !other_elems(ty + 4 * g, cp + 4 * g, gt, nn, 4); g++) continue;
   return g;
 }
 
@@ -1558,15 +1569,9 @@ static int root_corner(const hv_workspace *ws, const hv__plan *pl, int lagrange,
                        const double *w, const hv__netsrc *src, const double *N, double err, double scale,
                        int sexp, const double *tested, const hv_options *opt, hv_result *res) {
   double upper = INFINITY, amax, rmin;
-  int ci, neg = -1, pos = 0;
+  int pos = 0, amb = 0, strict = 0;
+  int neg = corner_scan(pl, N, err, 0, &upper, &pos, &amb, &strict); /* strict_only is 0 in the search */
   node_t root;
-  for (ci = 0; ci < pl->ncorner; ci++) {
-    double v = N[pl->corner[ci]];
-    double hi = hv__up(v + err), lo = hv__down(v - err);
-    if (hi < upper) upper = hi;
-    if (hi <= 0 && neg < 0) neg = ci; /* strict_only is 0 in the search */
-    if (lo > 0) pos = 1;
-  }
   if (neg < 0 || !(pos || !opt->classify)) return 0;
   rmin = tested ? tested[0] : net_min(N, pl->jsp.n, &amax);
   memset(res, 0, sizeof *res);
