@@ -18,10 +18,14 @@
 #define HV_CLI_BLOCK 65536
 #endif
 /* One thread waits for nobody: its blocks are smaller, so that its results
- * (88 bytes each: 720 kB) stay in L2 between the stores and the tally; 2e5
- * P2 triangles at -j 1: 1.17x faster with 8192 than with 65 536 (2048: 1.19x,
- * 16 384: 1.11x; interleaved best of 11) */
-#define HV_CLI_BLOCK1 (HV_CLI_BLOCK < 8192 ? HV_CLI_BLOCK : 8192)
+ * (88 bytes each) stay in L2 between the stores and the tally and leave L2 to
+ * the nodes, which the certification reads in the mesh's order (Gmsh's 2D
+ * meshes: in no spatial order, so mostly L2 misses).  2e5 P2 triangles at
+ * -j 1: 1.17x faster with 8192 than with 65 536 (interleaved best of 11);
+ * then, each pass after L2 was flushed (as after reading), best of 40
+ * interleaved: 2048 (180 kB) 1.07x faster than 8192 (P2 tets 1.03x), 1024
+ * and 4096 the same as 2048, 512 slower (tools/bench.py: see README) */
+#define HV_CLI_BLOCK1 (HV_CLI_BLOCK < 2048 ? HV_CLI_BLOCK : 2048)
 /* MFEM's geometry numbers (Geometry::Type) */
 
 typedef struct {
