@@ -81,7 +81,7 @@ _MESHIO_GMSH = {
     "tetra": 4, "tetra10": 11, "tetra20": 29, "tetra35": 30, "hexahedron": 5, "hexahedron20": 17,
     "hexahedron27": 12, "hexahedron64": 92, "wedge": 6, "wedge15": 18, "wedge18": 13,
     "pyramid": 7, "pyramid13": 19, "pyramid14": 14, "triangle21": 25, "quad25": 37, "quad36": 38,
-    "tetra56": 31, "hexahedron125": 93}
+    "tetra56": 31, "hexahedron125": 93, "wedge40": 90, "wedge75": 91}
 # meshio's names that are VTK cell types, and the VTK type (meshio._vtk_common)
 _MESHIO_VTK = {
     "vertex": 1, "line": 3, "triangle": 5, "quad": 9, "tetra": 10, "hexahedron": 12, "wedge": 13,

@@ -430,7 +430,8 @@ def test_meshio_gmsh_order_types():
     """meshio's types without a VTK cell (triangle10) stay in Gmsh order: meshio.read of a .msh
     gives certify_file's results"""
     for rel in ("disk-tri10-perturbed.msh", "order5/disk-tri21.msh", "order5/disk-quad25.msh",
-                "order5/disk-quad36.msh", "order5/ball-tet56.msh", "order5/cube-hex125.msh"):
+                "order5/disk-quad36.msh", "order5/ball-tet56.msh", "order5/cube-hex125.msh",
+                "prism3/cyl-prism40.msh", "prism3/cyl-prism75.msh"):
         src = os.path.join(DATA, rel)
         r = hovalid.certify_meshio(meshio.read(src))
         f = hovalid.certify_file(src)
