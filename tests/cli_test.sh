@@ -494,6 +494,14 @@ printf "Tetrahedra\n1\n1 2 4 10 0\nHexahedraQ2\n1\n$(seq -s ' ' 1 27) 0\nTetrahe
 if [ $rc = 1 ] && grep -q "skipped Medit HexahedraQ2: 1 (no node order known" "$T/hq.out" && [ "$(cut -d, -f1 "$T/hq.csv" | tail -n +2 | tr '\n' ' ')" = "1 3 " ]; then ok
 else ko "Medit HexahedraQ2 without Ordering: exit $rc, $(cat "$T/hq.out"), ids $(cut -d, -f1 "$T/hq.csv" | tr '\n' ' ')"; fi
 "$HV" --json "$T/hq.mesh" | grep -q '"skipped_medit_types": {"HexahedraQ2": 1}' && ok || ko "Medit skipped types in --json"
+# PrismsP3 / P4 without their Ordering (tools/make_medit_prism3_testdata.py): skipped, by keyword
+medit_no_ordering() {
+  "$HV" "tests/data/medit/cyl-$1-no-ordering.mesh" > "$T/po.out"; rc=$?
+  if [ $rc = 0 ] && grep -q "skipped Medit $2: $3 (no node order known" "$T/po.out"; then ok
+  else ko "Medit $2 without Ordering: exit $rc, $(cat "$T/po.out")"; fi
+}
+medit_no_ordering prism40 PrismsP3 50
+medit_no_ordering prism75 PrismsP4 30
 if (ulimit -v 2000000 && "$HV" --version) > /dev/null 2>&1; then
   while IFS='	' read -r f want; do
     case "$f" in "#"*|"") continue;; esac

@@ -27,15 +27,16 @@ static hv_result *certify(const hv_mesh *m) {
   return res;
 }
 
-/* every element of a (a .msh file, points aside) and of b in turn: the same
- * type, the same node coordinates in the same order, the same result bit for
- * bit; returns the number of certified ones */
-static int same_elements(const hv_mesh *a, const hv_result *ra, const hv_mesh *b, const hv_result *rb) {
+/* every element of a (a .msh file, points aside; only those of Gmsh type
+ * only when only > 0) and of b in turn: the same type, the same node
+ * coordinates in the same order, the same result bit for bit; returns the
+ * number of certified ones */
+static int same_elements(const hv_mesh *a, const hv_result *ra, const hv_mesh *b, const hv_result *rb, int only) {
   int checked = 0, g, order[64], no = 0, k;
   size_t i, j, c;
   for (i = 0; i < a->nelem; i++) { /* the generator writes the types in order of first appearance */
     g = a->gmsh_type[i];
-    if (g == 15) continue;
+    if (g == 15 || (only > 0 && g != only)) continue;
     for (k = 0; k < no && order[k] != g; k++) {}
     if (k == no) order[no++] = g;
   }
@@ -80,39 +81,44 @@ static void test_args(void **s) {
 }
 
 static void test_same_as_msh(void **s) {
-  static const struct { const char *msh, *medit; int n, f32, bezier; } pairs[] = {
-    {"box-tet10-perturbed", "box-tet10-v1.mesh", 184, 1, 0},
-    {"box-tet10-perturbed", "box-tet10-v2.mesh", 184, 0, 0},
-    {"box-tet10-perturbed", "box-tet10-v4.mesh", 184, 0, 0},
-    {"box-tet10-perturbed", "box-tet10-v1-le.meshb", 184, 1, 0},
-    {"box-tet10-perturbed", "box-tet10-v1-be.meshb", 184, 1, 0},
-    {"box-tet10-perturbed", "box-tet10-v2-le.meshb", 184, 0, 0},
-    {"box-tet10-perturbed", "box-tet10-v3-be.meshb", 184, 0, 0},
-    {"box-tet10-perturbed", "box-tet10-v4-le.meshb", 184, 0, 0},
-    {"box-tet10-perturbed", "box-tet10-v4-be.meshb", 184, 0, 0},
-    {"box-tet10-perturbed", "box-tet10-ordering.mesh", 184, 0, 0},
-    {"box-tet10-perturbed", "box-tet10-ordering-v3-le.meshb", 184, 0, 0},
-    {"disk-tri10-perturbed", "disk-tri10-v2.mesh", 64, 0, 0},
-    {"disk-tri10-perturbed", "disk-tri10-v2-le.meshb", 64, 0, 0},
-    {"disk-tri10-perturbed", "disk-tri10-ordering.mesh", 64, 0, 0},
-    {"disk-tri10-perturbed", "disk-tri10-ordering-v3-le.meshb", 64, 0, 0},
-    {"disk-tri10-perturbed", "disk-tri10-bezier.mesh", 64, 0, 1},
-    {"disk-tri10-perturbed", "disk-tri10-bezier-v2-le.meshb", 64, 0, 1},
-    {"slab-prism18-perturbed", "slab-prism18-v2.mesh", 28, 0, 0},
-    {"slab-prism18-perturbed", "slab-prism18-v3-be.meshb", 28, 0, 0},
-    {"slab-prism18-perturbed", "slab-prism18-ordering.mesh", 28, 0, 0},
-    {"slab-prism18-perturbed", "slab-prism18-ordering-v3-le.meshb", 28, 0, 0},
-    {"cube-hex27-perturbed", "cube-hex27-v2.mesh", 8, 0, 0},
-    {"cube-hex27-perturbed", "cube-hex27-v4-le.meshb", 8, 0, 0},
-    {"square-quad9-perturbed", "square-quad9-v2.mesh", 21, 0, 0},
-    {"square-quad9-perturbed", "square-quad9-v2-be.meshb", 21, 0, 0},
-    {"square-quad9-perturbed", "square-quad9-ordering.mesh", 21, 0, 0},
-    {"square-quad9-perturbed", "square-quad9-ordering-v3-le.meshb", 21, 0, 0},
+  static const struct { const char *msh, *medit; int n, f32, bezier, only; } pairs[] = {
+    {"box-tet10-perturbed", "box-tet10-v1.mesh", 184, 1, 0, 0},
+    {"box-tet10-perturbed", "box-tet10-v2.mesh", 184, 0, 0, 0},
+    {"box-tet10-perturbed", "box-tet10-v4.mesh", 184, 0, 0, 0},
+    {"box-tet10-perturbed", "box-tet10-v1-le.meshb", 184, 1, 0, 0},
+    {"box-tet10-perturbed", "box-tet10-v1-be.meshb", 184, 1, 0, 0},
+    {"box-tet10-perturbed", "box-tet10-v2-le.meshb", 184, 0, 0, 0},
+    {"box-tet10-perturbed", "box-tet10-v3-be.meshb", 184, 0, 0, 0},
+    {"box-tet10-perturbed", "box-tet10-v4-le.meshb", 184, 0, 0, 0},
+    {"box-tet10-perturbed", "box-tet10-v4-be.meshb", 184, 0, 0, 0},
+    {"box-tet10-perturbed", "box-tet10-ordering.mesh", 184, 0, 0, 0},
+    {"box-tet10-perturbed", "box-tet10-ordering-v3-le.meshb", 184, 0, 0, 0},
+    {"disk-tri10-perturbed", "disk-tri10-v2.mesh", 64, 0, 0, 0},
+    {"disk-tri10-perturbed", "disk-tri10-v2-le.meshb", 64, 0, 0, 0},
+    {"disk-tri10-perturbed", "disk-tri10-ordering.mesh", 64, 0, 0, 0},
+    {"disk-tri10-perturbed", "disk-tri10-ordering-v3-le.meshb", 64, 0, 0, 0},
+    {"disk-tri10-perturbed", "disk-tri10-bezier.mesh", 64, 0, 1, 0},
+    {"disk-tri10-perturbed", "disk-tri10-bezier-v2-le.meshb", 64, 0, 1, 0},
+    {"slab-prism18-perturbed", "slab-prism18-v2.mesh", 28, 0, 0, 0},
+    {"slab-prism18-perturbed", "slab-prism18-v3-be.meshb", 28, 0, 0, 0},
+    {"slab-prism18-perturbed", "slab-prism18-ordering.mesh", 28, 0, 0, 0},
+    {"slab-prism18-perturbed", "slab-prism18-ordering-v3-le.meshb", 28, 0, 0, 0},
+    {"cube-hex27-perturbed", "cube-hex27-v2.mesh", 8, 0, 0, 0},
+    {"cube-hex27-perturbed", "cube-hex27-v4-le.meshb", 8, 0, 0, 0},
+    {"square-quad9-perturbed", "square-quad9-v2.mesh", 21, 0, 0, 0},
+    {"square-quad9-perturbed", "square-quad9-v2-be.meshb", 21, 0, 0, 0},
+    {"square-quad9-perturbed", "square-quad9-ordering.mesh", 21, 0, 0, 0},
+    {"square-quad9-perturbed", "square-quad9-ordering-v3-le.meshb", 21, 0, 0, 0},
     /* QuadrilateralsQ4, HexahedraQ4: read only with their Ordering (tools/make_medit_q4_testdata.py) */
-    {"order5/disk-quad25", "disk-quad25-q4-ordering.mesh", 20, 0, 0},
-    {"order5/disk-quad25", "disk-quad25-q4-ordering-v3-le.meshb", 20, 0, 0},
-    {"order5/cube-hex125", "cube-hex125-q4-ordering.mesh", 8, 0, 0},
-    {"order5/cube-hex125", "cube-hex125-q4-ordering-v3-le.meshb", 8, 0, 0},
+    {"order5/disk-quad25", "disk-quad25-q4-ordering.mesh", 20, 0, 0, 0},
+    {"order5/disk-quad25", "disk-quad25-q4-ordering-v3-le.meshb", 20, 0, 0, 0},
+    {"order5/cube-hex125", "cube-hex125-q4-ordering.mesh", 8, 0, 0, 0},
+    {"order5/cube-hex125", "cube-hex125-q4-ordering-v3-le.meshb", 8, 0, 0, 0},
+    /* PrismsP3 / P4: the same, only the prisms written (tools/make_medit_prism3_testdata.py) */
+    {"prism3/cyl-prism40", "cyl-prism40-ordering.mesh", 50, 0, 0, 90},
+    {"prism3/cyl-prism40", "cyl-prism40-ordering-v3-le.meshb", 50, 0, 0, 90},
+    {"prism3/cyl-prism75", "cyl-prism75-ordering.mesh", 30, 0, 0, 91},
+    {"prism3/cyl-prism75", "cyl-prism75-ordering-v3-le.meshb", 30, 0, 0, 91},
   };
   size_t k, i;
   (void)s;
@@ -134,7 +140,7 @@ static void test_same_as_msh(void **s) {
     assert_int_equal(a.dim, b.dim);
     assert_int_equal(a.planar, b.planar);
     hv_result *ra = certify(&a), *rb = certify(&b);
-    int n = same_elements(&a, ra, &b, rb);
+    int n = same_elements(&a, ra, &b, rb, pairs[k].only);
     if (n != pairs[k].n) fail_msg("%s: %d elements compared, %d expected", pb, n, pairs[k].n);
     free(ra); free(rb);
     hv_mesh_free(&a); hv_mesh_free(&b);

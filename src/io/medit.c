@@ -27,10 +27,11 @@
  *    MElement::writeMESH): Gmsh's order, but the P2 tetrahedron's nodes 8
  *    and 9 swapped (edges 01 12 20 03 13 23) and the P2 prism in Gmsh's
  *    meditPrism18 order (corners, bottom edges 01 12 20, top edges 34 45 53,
- *    vertical edges 03 14 25, faces 0143 1254 0253).  QuadrilateralsQ3/Q4 and
- *    HexahedraQ2/Q3/Q4 have no such default: read only with their Ordering,
- *    otherwise kept and skipped (gmsh_type -(HV_MEDIT_TYPE0 + code)), as are
- *    the kinds hovalid does not certify (P2-P4 pyramids, P3-P4 prisms).
+ *    vertical edges 03 14 25, faces 0143 1254 0253).  QuadrilateralsQ3/Q4,
+ *    HexahedraQ2/Q3/Q4 and PrismsP3/P4 have no such default: read only with
+ *    their Ordering, otherwise kept and skipped (gmsh_type -(HV_MEDIT_TYPE0 +
+ *    code)), as are P2-P4 pyramids (libMeshb's three Bezier indices of a
+ *    pyramid node are not pinned down: hovalid would have to guess).
  *
  * Reals of version 1 are float32 in ASCII files too (libMeshb reads them with
  * "%f"): they are rounded to float as it does.
@@ -165,8 +166,8 @@ static const kind_t kinds[] = {
   {97, HV_TET, 35, 30, 148, 1, NULL},
   {49, HV_PYRAMID, 5, 7, 0, 1, NULL}, {87, HV_PYRAMID, 14, 0, 0, 0, NULL}, {100, HV_PYRAMID, 30, 0, 0, 0, NULL},
   {101, HV_PYRAMID, 55, 0, 0, 0, NULL},
-  {9, HV_PRISM, 6, 6, 151, 1, NULL}, {86, HV_PRISM, 18, 13, 137, 1, pri18}, {102, HV_PRISM, 40, 0, 0, 0, NULL},
-  {103, HV_PRISM, 75, 0, 0, 0, NULL},
+  {9, HV_PRISM, 6, 6, 151, 1, NULL}, {86, HV_PRISM, 18, 13, 137, 1, pri18}, {102, HV_PRISM, 40, 90, 138, 0, NULL},
+  {103, HV_PRISM, 75, 91, 152, 0, NULL},
   {10, HV_HEX, 8, 5, 153, 1, NULL}, {33, HV_HEX, 27, 12, 139, 0, NULL}, {98, HV_HEX, 64, 92, 140, 0, NULL},
   {99, HV_HEX, 125, 93, 154, 0, NULL}};
 #define NKIND ((int)(sizeof kinds / sizeof *kinds))
