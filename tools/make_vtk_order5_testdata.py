@@ -13,7 +13,6 @@ of 3p + 1 points per direction (J has degree up to 12), re-drawn until
 clear-cut.  Needs vtk (9.7) and gmsh.  Usage: python3 tools/make_vtk_order5_testdata.py
 """
 import os
-import random
 import sys
 import vtk
 
@@ -33,19 +32,7 @@ KINDS = [  # name, vtk type, class, dim, orders
 
 
 def main():
-    mv.rnd = random.Random(20261216)
-    base = mv.samples
-    lines = []
-    for kind, vt, cls, dim, orders in KINDS:
-        for order in orders:
-            mv.samples = lambda t, d, m=3 * order: base(t, d, m)
-            for binary in (0, 1):
-                rational = kind.startswith("bezier") and binary == 1
-                lines.append("%s %d %d" % mv.make(kind, vt, cls, dim, order, 8, binary, rational))
-                print(lines[-1], file=sys.stderr)
-    with open(os.path.join(mv.OUT, "order5_expected.txt"), "w") as f:
-        f.write("# file valid invalid -- by tools/make_vtk_order5_testdata.py (VTK's EvaluateLocation, sampled J)\n")
-        f.write("\n".join(lines) + "\n")
+    mv.make_set(KINDS, 20261216, "order5_expected.txt", "make_vtk_order5_testdata.py")
 
 
 if __name__ == "__main__":

@@ -11,7 +11,6 @@ direction, re-drawn until clear-cut; Bezier ones with rational weights in the
 binary files.  Needs vtk (9.7) and gmsh.  Usage: python3 tools/make_vtk_prism3_testdata.py
 """
 import os
-import random
 import sys
 import vtk
 
@@ -25,19 +24,7 @@ KINDS = [  # name, vtk type, class, dim, orders
 
 
 def main():
-    mv.rnd = random.Random(20261217)
-    base = mv.samples
-    lines = []
-    for kind, vt, cls, dim, orders in KINDS:
-        for order in orders:
-            mv.samples = lambda t, d, m=3 * order: base(t, d, m)
-            for binary in (0, 1):
-                rational = kind.startswith("bezier") and binary == 1
-                lines.append("%s %d %d" % mv.make(kind, vt, cls, dim, order, 8, binary, rational))
-                print(lines[-1], file=sys.stderr)
-    with open(os.path.join(mv.OUT, "prism3_expected.txt"), "w") as f:
-        f.write("# file valid invalid -- by tools/make_vtk_prism3_testdata.py (VTK's EvaluateLocation, sampled J)\n")
-        f.write("\n".join(lines) + "\n")
+    mv.make_set(KINDS, 20261217, "prism3_expected.txt", "make_vtk_prism3_testdata.py")
 
 
 if __name__ == "__main__":

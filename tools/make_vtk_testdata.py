@@ -28,6 +28,7 @@ Usage: python3 tools/make_vtk_testdata.py
 import math
 import os
 import random
+import sys
 import vtk
 
 from gen_vtk_tables import ref_coords  # the same cell set-up as the permutation tables
@@ -231,6 +232,30 @@ def make_pair(name, vt, cls, n, gt, ncell):
         f.write("$EndElements\n")
     v, iv = sum(verdicts), len(verdicts) - sum(verdicts)
     return ["pair-%s.vtu %d %d" % (name, v, iv), "pair-%s.msh %d %d" % (name, v, iv)]
+
+
+def make_set(kinds, seed, expected, script):
+    """the files of kinds (name, vtk type, class, dim, orders), ASCII and
+    binary (Bezier ones rational in binary), on a grid of 3p + 1 points per
+    direction, with a seed of their own (the other files stay as they are);
+    their counts in OUT/expected"""
+    global rnd, samples
+    rnd = random.Random(seed)
+    base = samples
+    lines = []
+    try:
+        for kind, vt, cls, dim, orders in kinds:
+            for order in orders:
+                samples = lambda t, d, m=3 * order: base(t, d, m)
+                for binary in (0, 1):
+                    rational = kind.startswith("bezier") and binary == 1
+                    lines.append("%s %d %d" % make(kind, vt, cls, dim, order, 8, binary, rational))
+                    print(lines[-1], file=sys.stderr)
+    finally:
+        samples = base
+    with open(os.path.join(OUT, expected), "w") as f:
+        f.write("# file valid invalid -- by tools/%s (VTK's EvaluateLocation, sampled J)\n" % script)
+        f.write("\n".join(lines) + "\n")
 
 
 def main():
