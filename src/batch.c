@@ -183,12 +183,30 @@ static int certify4(hv_workspace *ws, const hv__plan *pl, const hv_mesh *m, long
 static int mesh_plans(const hv_context *ctx, const hv_mesh *m, size_t first, size_t count,
                       const hv__plan **plan_of) {
   unsigned char present[HV__NGMSH] = {0};
+  const int *ty = m->gmsh_type + first;
   size_t e;
   int g;
-  for (e = first; e < first + count; e++) {
-    int gt = m->gmsh_type[e];
-    if (gt >= 0 && gt < HV__NGMSH) present[gt] = 1;
+  unsigned diff = 0;
+  /* one type throughout (the common case) in a loop that vectorises; the
+   * element by element scan (14 instructions an element: 5 % of the
+   * certification of P2 triangles in blocks of 2048) only for mixed blocks */
+  e = 0;
+#ifdef __GNUC__
+  if (count >= 4) { /* (GCC 12 at -O2 does not vectorise the plain loop: 6 instructions an element) */
+    typedef unsigned u4 __attribute__((vector_size(16)));
+    u4 acc = {0, 0, 0, 0}, t0 = {(unsigned)ty[0], (unsigned)ty[0], (unsigned)ty[0], (unsigned)ty[0]}, v;
+    for (; e + 4 <= count; e += 4) { memcpy(&v, ty + e, sizeof v); acc |= v ^ t0; }
+    diff = (acc[0] | acc[1]) | (acc[2] | acc[3]);
   }
+#endif
+  for (; e < count; e++) diff |= (unsigned)ty[e] ^ (unsigned)ty[0];
+  if (!diff) {
+    if (count && ty[0] >= 0 && ty[0] < HV__NGMSH) present[ty[0]] = 1;
+  } else
+    for (e = 0; e < count; e++) {
+      int gt = ty[e];
+      if (gt >= 0 && gt < HV__NGMSH) present[gt] = 1;
+    }
   for (g = 0; g < HV__NGMSH; g++) {
     hv_elemtype t;
     int dim = 0, rc;
