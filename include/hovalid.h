@@ -80,8 +80,7 @@ typedef enum {
                       at x_d = g[alpha_d] / sum_k g[alpha_k] (simplices) or x_d = g[alpha_d]
                       (boxes; prisms: the triangle's x, y times the segment's z = g[alpha_3]),
                       g the p + 1 Gauss-Lobatto points of [0, 1].  Orders 3 and 4 of
-                      triangles and tetrahedra, order 3 of quadrilaterals, hexahedra and
-                      prisms, and
+                      triangles, quadrilaterals, tetrahedra, hexahedra and prisms, and
                       {HV_PYRAMID, 3} and {HV_PYRAMID, 4}: MFEM's H1_3D_P3 / H1_3D_P4
                       pyramids, HV_FUENTES's 37 / 77 nodes at MFEM's Gauss-Lobatto
                       positions (types HV_TYPE_MFEM_PYR37, HV_TYPE_MFEM_PYR77).  Their
@@ -113,9 +112,10 @@ typedef enum {
                       HV_TYPE_MFEM_POS_PYR55 (order 1 is the Lagrange pyramid, Gmsh's 7) */,
   HV_CLOSED_GL = 8 /* HV_GAUSS_LOBATTO's nodes and rules with MFEM's closed Gauss-Legendre
                       points (its H1@c_ bases: 0, 1 and the midpoints of the p
-                      Gauss-Legendre points of [0, 1]) for g.  {HV_PYRAMID, 3} only:
-                      MFEM's H1@c_3D_P3 pyramid (type HV_TYPE_MFEM_PYR37's 37 nodes at
-                      g = 0, 1/2 -+ sqrt(15)/20, 1); decided in floating point as
+                      Gauss-Legendre points of [0, 1]) for g.  Order 3 only, g = 0,
+                      1/2 -+ sqrt(15)/20, 1: triangles, quadrilaterals, tetrahedra,
+                      hexahedra, prisms and MFEM's H1@c_3D_P3 pyramid (type
+                      HV_TYPE_MFEM_PYR37's 37 nodes); decided in floating point as
                       HV_GAUSS_LOBATTO (res->exact 0, undecided HV_ST_INEXACT where the
                       proved bound cannot decide) */
 } hv_basis;

@@ -2,10 +2,10 @@
  * HV_GAUSS_LOBATTO: MFEM's H1_ collections of order 3 and 4, its default;
  * its order-3 and 4 H1 pyramids too, whose C has the collapsed net's 64 / 125
  * rows for 37 / 77 nodes and an exact apex top layer; and HV_CLOSED_GL, the
- * order-3 pyramid at MFEM's closed Gauss-Legendre points, in Q(sqrt 15)).
+ * order-3 elements at MFEM's closed Gauss-Legendre points, in Q(sqrt 15)).
  *
  * Their Bernstein control net Q = C (x - x_0) has an irrational C (entries in
- * Q(sqrt 5) or Q(sqrt 21), tools/gen_gl_tables.py): no exact integer net
+ * Q(sqrt 5), Q(sqrt 15) or Q(sqrt 21), tools/gen_gl_tables.py): no exact integer net
  * exists, so these elements are decided in floating point with a proved
  * bound on the control net, and where that cannot decide they are undecided
  * (HV_ST_INEXACT), never guessed.

@@ -1,4 +1,5 @@
-/* Elements at MFEM's Gauss-Lobatto nodes (HV_GAUSS_LOBATTO, src/gl.c): an
+/* Elements at MFEM's Gauss-Lobatto nodes (HV_GAUSS_LOBATTO, src/gl.c; and
+ * HV_CLOSED_GL, its closed Gauss-Legendre ones of order 3): an
  * equispaced Lagrange element E defines a polynomial map; its values at the
  * Gauss-Lobatto node positions (MFEM's formula, computed here in double from
  * the closed forms of the points) define the same map up to rounding.  The
@@ -13,22 +14,35 @@ static hv_workspace *ws;
 static int setup(void **s) { (void)s; return hv_context_new(&ctx) || hv_workspace_new(ctx, &ws); }
 static int teardown(void **s) { (void)s; hv_workspace_free(ws); hv_context_free(ctx); return 0; }
 
-static const hv_elemtype GLT[] = {{HV_TRI, 3, 0}, {HV_TRI, 4, 0}, {HV_TET, 3, 0},
-                                  {HV_TET, 4, 0}, {HV_QUAD, 3, 0}, {HV_HEX, 3, 0}, {HV_PRISM, 3, 0}};
+/* the types with tables, and their node set (basis): the equispaced element
+ * is {shape, order, HV_LAGRANGE} */
+static const hv_elemtype GLT[] = {{HV_TRI, 3, HV_GAUSS_LOBATTO}, {HV_TRI, 4, HV_GAUSS_LOBATTO},
+                                  {HV_TET, 3, HV_GAUSS_LOBATTO}, {HV_TET, 4, HV_GAUSS_LOBATTO},
+                                  {HV_QUAD, 3, HV_GAUSS_LOBATTO}, {HV_HEX, 3, HV_GAUSS_LOBATTO},
+                                  {HV_PRISM, 3, HV_GAUSS_LOBATTO}, {HV_QUAD, 4, HV_GAUSS_LOBATTO},
+                                  {HV_HEX, 4, HV_GAUSS_LOBATTO}, {HV_PRISM, 4, HV_GAUSS_LOBATTO},
+                                  {HV_TRI, 3, HV_CLOSED_GL}, {HV_QUAD, 3, HV_CLOSED_GL},
+                                  {HV_TET, 3, HV_CLOSED_GL}, {HV_HEX, 3, HV_CLOSED_GL},
+                                  {HV_PRISM, 3, HV_CLOSED_GL}};
 #define NGL ((int)(sizeof GLT / sizeof GLT[0]))
+#define MAXNN 125 /* hex125 */
 
-/* the Gauss-Lobatto points of [0, 1] (closed forms) */
-static void gl_points(int p, double *g) {
-  if (p == 3) { double r = 1 / sqrt(5.0); g[0] = 0; g[1] = (1 - r) / 2; g[2] = (1 + r) / 2; g[3] = 1; }
+/* the Gauss-Lobatto points of [0, 1] (closed forms), or (basis HV_CLOSED_GL,
+ * order 3) MFEM's closed Gauss-Legendre ones: 0, 1/2 -+ sqrt(15)/20, 1 */
+static void gl_points(int p, int basis, double *g) {
+  if (basis == HV_CLOSED_GL) { double r = sqrt(15.0) / 20; g[0] = 0; g[1] = 0.5 - r; g[2] = 0.5 + r; g[3] = 1; }
+  else if (p == 3) { double r = 1 / sqrt(5.0); g[0] = 0; g[1] = (1 - r) / 2; g[2] = (1 + r) / 2; g[3] = 1; }
   else { double r = sqrt(3.0 / 7.0); g[0] = 0; g[1] = (1 - r) / 2; g[2] = 0.5; g[3] = (1 + r) / 2; g[4] = 1; }
 }
 
-/* MFEM's position of node i (fem/fe/fe_h1.cpp) */
+/* MFEM's position of node i (fem/fe/fe_h1.cpp) of t, at t->basis's points */
 static void gl_node(const hv_elemtype *t, int i, double *x) {
   int al[3], d, n = hv_shape_dim(t->shape), p = t->order;
   double g[5], w = 0;
-  gl_points(p, g);
-  hv_type_node_lattice(t, i, al);
+  hv_elemtype te = *t;
+  te.basis = HV_LAGRANGE; /* (the lattice index of node i) */
+  gl_points(p, t->basis, g);
+  hv_type_node_lattice(&te, i, al);
   x[0] = x[1] = x[2] = 0;
   if (t->shape == HV_QUAD || t->shape == HV_HEX) { for (d = 0; d < n; d++) x[d] = g[al[d]]; return; }
   if (t->shape == HV_PRISM) { x[2] = g[al[2]]; n = 2; } /* MFEM's wedge: the triangle's point times the segment's */
@@ -38,13 +52,13 @@ static void gl_node(const hv_elemtype *t, int i, double *x) {
   for (d = 0; d < n; d++) x[d] = g[al[d]] / w;
 }
 
-/* G: E's map sampled at the Gauss-Lobatto nodes (n coordinates per node; a
- * surface when n3: E's third coordinate a function of the first two) */
-static void sample(const hv_elemtype *t, const double *E, double *G) {
+/* G: E's map (type t, equispaced) sampled at the nodes of tg (n coordinates
+ * per node) */
+static void sample(const hv_elemtype *t, const hv_elemtype *tg, const double *E, double *G) {
   int nn = hv_type_nnodes(t), n = hv_shape_dim(t->shape), i, c;
   for (i = 0; i < nn; i++) {
     double xi[3], x[3];
-    gl_node(t, i, xi);
+    gl_node(tg, i, xi);
     direct_pos(t, E, xi, x);
     for (c = 0; c < n; c++) G[i * n + c] = x[c];
   }
@@ -54,17 +68,18 @@ static void test_same_map(void **s) {
   int ti, rep, nv = 0, ni = 0, nu = 0;
   (void)s;
   for (ti = 0; ti < NGL; ti++) {
-    hv_elemtype t = GLT[ti], tg = t;
-    int n = hv_shape_dim(t.shape), nn = hv_type_nnodes(&t);
-    tg.basis = HV_GAUSS_LOBATTO;
+    hv_elemtype t = GLT[ti], tg = GLT[ti];
+    int n, nn;
+    t.basis = HV_LAGRANGE;
+    n = hv_shape_dim(t.shape); nn = hv_type_nnodes(&t);
     assert_int_equal(hv_type_nnodes(&tg), nn);
     for (rep = 0; rep < 16; rep++) {
-      double E[64 * 3], G[64 * 3];
+      double E[MAXNN * 3], G[MAXNN * 3];
       hv_result re, rg, ra;
       hv_options o;
       make_element(&t, 0.002 + 0.003 * rep, E);
       if (rep & 1) for (int i = 0; i < nn; i++) E[i * n] = -E[i * n]; /* both orientations */
-      sample(&t, E, G);
+      sample(&t, &tg, E, G);
       assert_int_equal(hv_certify(ws, &t, E, NULL, NULL, &re), 0);
       assert_int_equal(hv_certify(ws, &tg, G, NULL, NULL, &rg), 0);
       assert_int_equal(rg.exact, 0);
@@ -99,18 +114,19 @@ static void test_never_valid_at_zero(void **s) {
   int ti;
   (void)s;
   for (ti = 0; ti < NGL; ti++) {
-    hv_elemtype t = GLT[ti], tg = t;
-    int n = hv_shape_dim(t.shape), nn = hv_type_nnodes(&t), i, c;
-    double E[64 * 3], G[64 * 3];
+    hv_elemtype t = GLT[ti], tg = GLT[ti];
+    int n, nn, i, c;
+    double E[MAXNN * 3], G[MAXNN * 3];
     hv_result re, rg;
-    tg.basis = HV_GAUSS_LOBATTO;
+    t.basis = HV_LAGRANGE;
+    n = hv_shape_dim(t.shape); nn = hv_type_nnodes(&t);
     for (i = 0; i < nn; i++) { /* the straight reference element, vertex 1 moved onto vertex 0 */
       int al[3];
       hv_type_node_lattice(&t, i, al);
       for (c = 0; c < n; c++) E[i * n + c] = al[c] / (double)t.order;
     }
     for (c = 0; c < n; c++) E[1 * n + c] = E[c];
-    sample(&t, E, G);
+    sample(&t, &tg, E, G);
     assert_int_equal(hv_certify(ws, &t, E, NULL, NULL, &re), 0);
     assert_int_equal(hv_certify(ws, &tg, G, NULL, NULL, &rg), 0);
     assert_int_not_equal(re.verdict, HV_VALID);
@@ -123,12 +139,13 @@ static void test_surface_and_bad(void **s) {
   int ti, rep;
   (void)s;
   for (ti = 0; ti < NGL; ti++) {
-    hv_elemtype t = GLT[ti], tg = t;
-    int nn = hv_type_nnodes(&t), i;
+    hv_elemtype t = GLT[ti], tg = GLT[ti];
+    int nn, i;
+    t.basis = HV_LAGRANGE;
+    nn = hv_type_nnodes(&t);
     if (hv_shape_dim(t.shape) != 2) continue;
-    tg.basis = HV_GAUSS_LOBATTO;
     for (rep = 0; rep < 6; rep++) {
-      double E[64 * 2], E3[64 * 3], G[64 * 3];
+      double E[MAXNN * 2], E3[MAXNN * 3], G[MAXNN * 3];
       hv_result re, rg;
       make_element(&t, 0.02 + 0.05 * rep, E);
       for (i = 0; i < nn; i++) { /* lifted onto z = 0.3 x^2 - 0.2 y^2: the map stays a polynomial of its space? no: */
@@ -137,7 +154,7 @@ static void test_surface_and_bad(void **s) {
       /* a plane z = a x + b y: the lifted map is E's, plus z linear in it */
       for (i = 0; i < nn; i++) {
         double xi[3], x[3];
-        gl_node(&t, i, xi);
+        gl_node(&tg, i, xi);
         direct_pos(&t, E, xi, x);
         G[3 * i] = x[0]; G[3 * i + 1] = x[1]; G[3 * i + 2] = 0.25 * x[0] + 0.1 * x[1];
       }
@@ -179,7 +196,9 @@ static void test_net_subnormal_scaling(void **s) {
     int ti, nn = g->nnodes, i, j, shift, best = 0;
     for (ti = 0; ti < NGL; ti++) {
       hv_elemtype t = GLT[ti];
-      const hv__plan *p = hv__plan_find(ctx, &t, 0);
+      const hv__plan *p;
+      t.basis = HV_LAGRANGE;
+      p = hv__plan_find(ctx, &t, 0);
       if (p && p->gt->gmsh == g->gmsh) pl = p;
     }
     for (ti = 3; ti <= 4 && !pl; ti++) { /* MFEM's order-3 and 4 H1 pyramids (tests/test_families.c tests their maps) */

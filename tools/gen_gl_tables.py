@@ -34,7 +34,10 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 # (Gmsh type, shape, dim, order)
 TYPES = [(21, "tri", 2, 3), (23, "tri", 2, 4), (29, "tet", 3, 3), (30, "tet", 3, 4),
          (36, "quad", 2, 3), (92, "hex", 3, 3), (205, "pyr", 3, 3), (206, "pyr", 3, 4),
-         (205, "pyr", 3, 3, "cgl"), (90, "prism", 3, 3)]
+         (205, "pyr", 3, 3, "cgl"), (90, "prism", 3, 3),
+         (37, "quad", 2, 4), (93, "hex", 3, 4), (91, "prism", 3, 4),
+         (21, "tri", 2, 3, "cgl"), (36, "quad", 2, 3, "cgl"), (29, "tet", 3, 3, "cgl"), (92, "hex", 3, 3, "cgl"),
+         (90, "prism", 3, 3, "cgl")]
 # 90: MFEM's H1_3D_P3 wedge, Gmsh's 40-node prism's nodes: MFEM places them at
 # the products of its Gauss-Lobatto triangle's points (simplex rule on the
 # first two indices) and the segment's (measured: GetNodes, every dof to 1e-12);
@@ -185,47 +188,48 @@ def check_mfem_pyramid(p, lats, cpl, Cd, kind="gl"):
             assert abs(mine - a[perm[j]]) < 1e-11, (j, mine, a[perm[j]])
 
 
-def check_mfem_fe(g, geom, p, lats, Cd):
+def check_mfem_fe(g, shape, dim, p, lats, Cd, kind="gl"):
     """the rounded table of a complete type against MFEM's CalcShape
-    (H1_<dim>D_Pp) at random points, when PyMFEM is importable (optional: the
-    output is the same); nodes matched to MFEM's dofs by position"""
+    (H1_<dim>D_Pp, or H1@c_<dim>D_Pp) at random points, when PyMFEM is
+    importable (optional: the output is the same); nodes matched to MFEM's
+    dofs by position (GetNodes, to 1e-12)"""
     try:
         import mfem.ser as mfem
     except ImportError:
         sys.stderr.write("gen_gl_tables.py: PyMFEM not importable: type %d not checked against MFEM\n" % g)
         return
     import random
-    fec = mfem.FiniteElementCollection.New("H1_3D_P%d" % p)
-    fe = fec.FiniteElementForGeometry(geom(mfem))
+    fec = mfem.FiniteElementCollection.New(("H1@c_%dD_P%d" if kind == "cgl" else "H1_%dD_P%d") % (dim, p))
+    geom = {"tri": mfem.Geometry.TRIANGLE, "quad": mfem.Geometry.SQUARE, "tet": mfem.Geometry.TETRAHEDRON,
+            "hex": mfem.Geometry.CUBE, "prism": mfem.Geometry.PRISM}[shape]
+    fe = fec.FiniteElementForGeometry(geom)
     nd = fe.GetDof()
     assert nd == len(lats)
     ir = fe.GetNodes()
-    cpf = [float(F(c.a)) + float(F(c.b)) * math.sqrt(Q.D) for c in gl_points(p)]
+    cp = gl_points(p, kind)
     perm = []
     for l in lats:
-        x = [float(F(c.a)) + float(F(c.b)) * math.sqrt(Q.D) for c in node_position("prism", 3, p, l, gl_points(p))]
+        x = [float(F(c.a)) + float(F(c.b)) * math.sqrt(Q.D) for c in node_position(shape, dim, p, l, cp)]
         d = [k for k in range(nd) if max(abs(a - b) for a, b in
                                          zip(x, (ir.IntPoint(k).x, ir.IntPoint(k).y, ir.IntPoint(k).z))) < 1e-12]
         assert len(d) == 1, (l, x, d)
         perm.append(d[0])
     rng = random.Random(5)
     n = 0
-    while n < 100:
-        u, v, w = rng.random(), rng.random(), rng.random()
-        if u + v > 1:
+    while n < (30 if nd > 64 else 100):
+        X = [rng.random() for _ in range(dim)]
+        if (shape in ("tri", "tet") and sum(X) > 1) or (shape == "prism" and X[0] + X[1] > 1):
             continue
         n += 1
         ip = mfem.IntegrationPoint()
-        ip.Set3(u, v, w)
+        ip.Set3(*(X + [0.0] * (3 - dim)))
         s = mfem.Vector(nd)
         fe.CalcShape(ip, s)
         a = s.GetDataArray()
-        X = [F(u), F(v), F(w)]
-        B = [bernstein("prism", 3, p, l, [Q(c) for c in X]) for l in lats]
+        B = [float(bernstein(shape, dim, p, l, [Q(F(c)) for c in X]).a) for l in lats]
         for j in range(nd):
-            mine = sum(Cd[i][j] * float(B[i].a) for i in range(nd))
+            mine = sum(Cd[i][j] * B[i] for i in range(nd))
             assert abs(mine - a[perm[j]]) < 1e-11, (g, j, mine, a[perm[j]])
-    del cpf
 
 
 def node_position(shape, dim, p, a, cp):
@@ -339,8 +343,8 @@ def main():
                 assert v.iszero() == (vd == 0)
         if shape == "pyr":
             check_mfem_pyramid(p, [tuple(a) for a in alphas], cpl, Cd, kind)
-        if shape == "prism":
-            check_mfem_fe(g, lambda mfem: mfem.Geometry.PRISM, p, [tuple(a) for a in alphas], Cd)
+        if shape != "pyr" and (kind == "cgl" or g not in (21, 23, 29, 30, 36, 92)):  # (the older rows: checked otherwise)
+            check_mfem_fe(g, shape, dim, p, [tuple(a) for a in alphas], Cd, kind)
         arr = "gl_%d%s" % (g, "_cgl" if kind == "cgl" else "")
         out.append("static const double %s[%d] = {" % (arr, nrows * nn))
         for row in Cd:
