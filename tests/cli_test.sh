@@ -571,12 +571,12 @@ fi
 printf 'MFEM mesh v1.0\nrest\n' > "$T/m.mesh"
 "$HV" "$T/m.mesh" > /dev/null 2> "$T/err"; rc=$?
 if [ $rc = 3 ] && grep -q "m.mesh:2: expected 'dimension', found 'rest'" "$T/err"; then ok; else ko "MFEM mesh header: exit $rc, $(cat "$T/err")"; fi
-for spec in "hex-p2-bad.mesh 5 3 0" "tet-p3-cubic.mesh 6 0 0" "quad-periodic-l2.mesh 9 0 0" "tri-p3-gl.mesh 8 0 0" "tri-p4-gl-bad.mesh 11 7 0" "quad-p3-cgl.mesh 0 0 4" \
+for spec in "hex-p2-bad.mesh 5 3 0" "tet-p3-cubic.mesh 6 0 0" "quad-periodic-l2.mesh 9 0 0" "tri-p3-gl.mesh 8 0 0" "tri-p4-gl-bad.mesh 11 7 0" "quad-p3-cgl.mesh 4 0 0" \
             "mixed-3d-p2.mesh 9 0 0" "tri-straight.mesh 17 1 0" \
             "pyr-tet-h1pos-p1.mesh 2 0 0" "pyr-tet-h1pos-p2.mesh 2 0 0" "pyr-tet-h1pos-p3.mesh 2 0 0" "pyr-tet-h1pos-p4.mesh 2 0 0" "pyr-tet-h1-p2.mesh 2 0 0" \
             "pyr-tet-h1-p3.mesh 2 0 0" "hex-pyr-p2-pos.mesh 7 0 0" "hex-pyr-p3-pos.mesh 7 0 0" "hex-pyr-p3-u.mesh 7 0 0" \
-            "hex-pyr-p3-gl.mesh 7 0 0" "hex-pyr-p4-u.mesh 7 0 0" "hex-pyr-p4-gl.mesh 6 0 1" "pyr-tet-h1-p4.mesh 2 0 0" \
-            "hex-pyr-p5-u.mesh 0 0 7" "hex-pyr-p3-cgl.mesh 6 0 1"; do
+            "hex-pyr-p3-gl.mesh 7 0 0" "hex-pyr-p4-u.mesh 7 0 0" "hex-pyr-p4-gl.mesh 7 0 0" "pyr-tet-h1-p4.mesh 2 0 0" \
+            "hex-pyr-p5-u.mesh 0 0 7" "hex-pyr-p3-cgl.mesh 7 0 0"; do
   set -- $spec
   check_counts "tests/data/mfem/$1" "$2" "$3" "$4"
 done
@@ -702,8 +702,25 @@ for PB in tests/data/mfem/pyr-h1-p2-bad.mesh tests/data/mfem/pyr-h1pos-p2-bad.me
      [ "$(cut -d, -f1-3,7 "$T/q1.csv")" = "$(cut -d, -f1-3,7 "$T/q3.csv")" ] && [ "$(wc -l < "$T/q1.csv")" = 13 ]; then ok
   else ko "$PB: -j 1, -j 2 and --exact=always differ"; fi
 done
-"$HV" tests/data/mfem/quad-p3-cgl.mesh > "$T/out"
-if grep -q "skipped Quadrilateral 16 (gmsh 36): 4 (nodes not at equispaced points" "$T/out"; then ok; else ko "MFEM closed GL P3: $(cat "$T/out")"; fi
+# MFEM's Gauss-Lobatto order 4 (quad25, hex125, prism75), closed Gauss-Legendre order 3
+# (every shape) and H1Pos / L2 positive prism75 (tools/make_mfem_testdata.py NEW_CASES:
+# counts by its --check, every verdict and witness against MFEM's det J); the -bad
+# ones give the same verdicts with -j 2, the GL ones exact 0 with --exact=always
+while read -r mf v i; do
+  case "$mf" in "#"*|"") continue;; esac
+  check_counts "tests/data/mfem/$mf" "$v" "$i" 0
+  case "$mf" in *-bad.mesh)
+    rm -f "$T/q1.csv" "$T/q2.csv"
+    "$HV" --elements="$T/q1.csv" -j 1 "tests/data/mfem/$mf" > /dev/null; "$HV" --elements="$T/q2.csv" -j 2 "tests/data/mfem/$mf" > /dev/null
+    if [ -s "$T/q1.csv" ] && [ "$(cut -d, -f1-3,6,7 "$T/q1.csv")" = "$(cut -d, -f1-3,6,7 "$T/q2.csv")" ]; then ok; else ko "$mf: -j 1 and -j 2 differ"; fi;;
+  esac
+done < tests/data/mfem/mfemall_expected.txt
+if [ $gmp = 1 ]; then xa=--exact=always; else xa=--exact=auto; fi
+for spec in "quad-p3-cgl quad16" "hex-p4-gl-bad hex125" "prism-p4-gl-bad prism75" "quad-p4-gl-bad quad25" "prism-p3-cgl-bad prism40"; do
+  set -- $spec
+  "$HV" $xa --elements="$T/q1.csv" "tests/data/mfem/$1.mesh" > /dev/null
+  if [ "$(sed 1d "$T/q1.csv" | cut -d, -f2,9 | sort -u)" = "$2,0" ]; then ok; else ko "$1: types/exact column $(sed 1d "$T/q1.csv" | cut -d, -f2,9 | sort -u | tr '\n' ' ')"; fi
+done
 # Gauss-Lobatto nodes: certified in floating point only (never exact), also with --exact=always
 # (without GMP --exact=always is refused, exit 3: the default mode there)
 if [ $gmp = 1 ]; then xa=--exact=always; else xa=--exact=auto; fi

@@ -178,11 +178,11 @@ static long check_positions(const hv_mesh *m, const expect_t *x) {
           b = bern(shape, p, al, ref);
           for (c = 0; c < 3; c++) v[c] += b * m->xyz[3 * cn[i] + c];
         }
-      } else if (basis == HV_GAUSS_LOBATTO) {
+      } else if (basis == HV_GAUSS_LOBATTO || basis == HV_CLOSED_GL) {
         /* through hovalid's own conversion (src/gl_gen.c): control point i =
          * sum_j C_ij node_j, then the Bernstein sum at the lattice point:
          * MFEM's map there, to rounding */
-        const hv__gl_type *g = hv__gl_find(m->gmsh_type[e], HV_GAUSS_LOBATTO);
+        const hv__gl_type *g = hv__gl_find(m->gmsh_type[e], basis);
         int j;
         assert_non_null(g);
         for (i = 0; i < n; i++) {
@@ -239,7 +239,7 @@ static const struct { const char *name; int certified, invalid, skipped; } CASES
   {"tri-p2-o0", 18, 0, 0}, {"tri-p2-o1", 18, 0, 0}, {"tri-p3-u", 18, 0, 0}, {"tri-p4-pos", 8, 0, 0},
   {"tri-p3-gl", 8, 0, 0}, {"tri-p4-gl", 8, 0, 0}, {"quad-p3-gl", 4, 0, 0}, {"tet-p3-gl", 6, 0, 0},
   {"tet-p4-gl", 6, 0, 0}, {"hex-p3-gl", 1, 0, 0}, {"quad-p3-gl-bad", 9, -1, 0}, {"tet-p3-gl-bad", 6, -1, 0},
-  {"tri-p4-gl-bad", 18, -1, 0}, {"quad-p3-cgl", 4, 0, 4},
+  {"tri-p4-gl-bad", 18, -1, 0}, {"quad-p3-cgl", 4, 0, 0},
   {"quad-p2", 9, 0, 0}, {"quad-p3-u", 9, 0, 0}, {"quad-p3-cubic", 4, 0, 0}, {"quad-p2-pos", 9, 0, 0},
   {"quad-l2-p2", 9, 0, 0}, {"quad-l2-p3-pos", 4, 0, 0}, {"mixed-2d-p2", 12, 0, 0}, {"quad-periodic-l2", 9, 0, 0},
   {"tet-p2", 48, 0, 0}, {"tet-p3-u", 6, 0, 0}, {"tet-p3-cubic", 6, 0, 0}, {"tet-p4-pos", 6, 0, 0},
@@ -253,19 +253,29 @@ static const struct { const char *name; int certified, invalid, skipped; } CASES
    * lattice point through hovalid's conversion, fuentes_at), order 4 too
    * (HV_TYPE_MFEM_PYR77, likewise) */
   {"hex-pyr-p2", 7, 0, 0}, {"hex-pyr-p3-u", 7, 0, 0}, {"hex-pyr-p3-gl", 7, 0, 0}, {"hex-pyr-p4-u", 7, 0, 0},
-  {"hex-pyr-p4-gl", 7, 0, 1}, /* (its order-4 GL hexahedron: no table, skipped) */
-  {"hex-pyr-p3-cgl", 7, 0, 1}, /* closed GL (HV_CLOSED_GL): the pyramids; its hex64 skipped */
+  {"hex-pyr-p4-gl", 7, 0, 0}, /* (its order-4 GL hexahedron: hex125, src/gl_gen.c's table) */
+  {"hex-pyr-p3-cgl", 7, 0, 0}, /* closed GL (HV_CLOSED_GL): the pyramids and the hex64 */
   {"hex-pyr-p5-u", 0, 0, 7}, /* order 5: read, skipped (hex216 and the pyramids: no type) */
   /* H1Pos pyramids (pyr14pos, pyr30pos, pyr55pos): control points, evaluated (pos_pyr) */
   {"hex-pyr-p2-pos", 7, 0, 0}, {"hex-pyr-p3-pos", 7, 0, 0}, {"hex-pyr-p4-pos", 7, 0, 0},
   {"tri-p2-bad", 18, -1, 0}, {"quad-p3-u-bad", 9, -1, 0}, {"tet-p2-bad", 6, -1, 0}, {"hex-p2-bad", 8, -1, 0},
   {"prism-p2-bad", 16, -1, 0},
   /* prisms of orders 3-4 (prism40, prism75): equispaced nodes (orders 3, 4),
-   * H1Pos control points (order 3) and Gauss-Lobatto nodes (order 3, src/gl.c's
-   * table: positions through it) certified; H1Pos of order 4 (its triangular
-   * face dofs are not laid out as H1's: mfem_mesh.c) kept and skipped */
+   * H1Pos control points (order 3) and Gauss-Lobatto nodes (orders 3 and 4,
+   * src/gl.c's tables: positions through them) certified; H1Pos of order 4
+   * (its triangular face dofs are not laid out as H1's: mfem_mesh.c) kept and
+   * skipped */
   {"prism-p3-u", 16, 0, 0}, {"prism-p3-pos", 16, 0, 0}, {"prism-p4-u", 16, 0, 0}, {"prism-p4-pos", 0, 0, 16},
   {"prism-p3-gl", 2, 0, 0}, {"prism-p3-u-bad", 16, 6, 0}, {"prism-p4-pos-bad", 0, 0, 16},
+  /* since tools/mfem_coverage.py's survey: Gauss-Lobatto quad25, hex125 and
+   * prism75 (src/gl_gen.c's tables: before, skipped), closed Gauss-Legendre of order 3 on every
+   * shape (HV_CLOSED_GL: before, skipped but for pyramids) */
+  {"quad-p4-gl", 4, 0, 0}, {"quad-p4-gl-bad", 9, 3, 0}, {"hex-p4-gl", 8, 0, 0}, {"hex-p4-gl-bad", 8, 2, 0},
+  {"prism-p4-gl", 16, 0, 0}, {"prism-p4-gl-bad", 16, 5, 0}, {"prism-l2-p4-gl", 2, 0, 0},
+  {"tri-p3-cgl", 8, 0, 0}, {"tri-p3-cgl-bad", 18, 8, 0},
+  {"quad-p3-cgl-bad", 9, 3, 0}, {"tet-p3-cgl", 6, 0, 0}, {"tet-p3-cgl-bad", 6, 1, 0}, {"hex-p3-cgl", 8, 0, 0},
+  {"hex-p3-cgl-bad", 8, 3, 0}, {"prism-p3-cgl", 16, 0, 0}, {"prism-p3-cgl-bad", 16, 10, 0},
+  {"hex-l2-p3-cgl-bad", 1, 1, 0},
 };
 
 /* non-conforming meshes (tools/make_mfem_nc_testdata.py): MFEM's leaf

@@ -16,7 +16,10 @@ lattice points a / p (a integer, lexicographic: last coordinate slowest) of
 the element at the collection's order p, and the least Jacobian determinant
 MFEM finds on the lattice of order 2 p + 2.
 
-usage: make_mfem_testdata.py OUTDIR
+usage: make_mfem_testdata.py OUTDIR          every mesh
+       make_mfem_testdata.py --only NAME...  those (into tests/data/mfem)
+       make_mfem_testdata.py --check HOVALID [NAME...]  hovalid against MFEM
+         (default: NEW_CASES), from the repository root
 """
 import itertools
 import math
@@ -230,8 +233,75 @@ def perturb(m, rng, frac):
     return picked
 
 
+B_, V_ = 0, 1  # Ordering byNODES, byVDIM
+# the cases certified since tools/mfem_coverage.py's survey (positions checked
+# by tests/test_io_mfem_mesh.c, verdicts and witnesses by --check)
+NEW_CASES = [
+    # Gauss-Lobatto (MFEM's default H1_) of order 4 on quadrilaterals,
+    # hexahedra and prisms: quad25, hex125, prism75 with HV_GAUSS_LOBATTO
+    ("quad-p4-gl", [3], 2, "H1_2D_P4", V_, 0), ("quad-p4-gl-bad", [3], 3, "H1_2D_P4", B_, 0.3),
+    ("hex-p4-gl", [5], 2, "H1_3D_P4", B_, 0), ("hex-p4-gl-bad", [5], 2, "H1_3D_P4", V_, 0.3),
+    ("prism-p4-gl", [6], 2, "H1_3D_P4", V_, 0), ("prism-p4-gl-bad", [6], 2, "H1_3D_P4", B_, 0.3),
+    ("prism-l2-p4-gl", [6], 1, "L2_T1_3D_P4", V_, 0),
+    # closed Gauss-Legendre of order 3 (H1@c_, L2_T7): HV_CLOSED_GL
+    ("tri-p3-cgl", [2], 2, "H1@c_2D_P3", B_, 0), ("tri-p3-cgl-bad", [2], 3, "H1@c_2D_P3", V_, 0.3),
+    ("quad-p3-cgl-bad", [3], 3, "H1@c_2D_P3", B_, 0.3),
+    ("tet-p3-cgl", [4], 1, "H1@c_3D_P3", V_, 0), ("tet-p3-cgl-bad", [4], 1, "H1@c_3D_P3", B_, 0.3),
+    ("hex-p3-cgl", [5], 2, "H1@c_3D_P3", V_, 0), ("hex-p3-cgl-bad", [5], 2, "H1@c_3D_P3", B_, 0.3),
+    ("prism-p3-cgl", [6], 2, "H1@c_3D_P3", B_, 0), ("prism-p3-cgl-bad", [6], 2, "H1@c_3D_P3", V_, 0.3),
+    ("hex-l2-p3-cgl-bad", [5], 1, "L2_T7_3D_P3", V_, 0.3),
+]
+
+
+def check(hv, names):
+    """hovalid on tests/data/mfem/NAME.mesh against MFEM: every element's
+    verdict that of MFEM's det J sampled on the lattice of order 4p + 2 (each
+    element clear-cut: |min| > 1e-6 max |det J|), MFEM's det J <= 0 at every
+    witness, the same verdicts with --exact=always and -j 2.  Returns the
+    number of disagreements and prints "name valid invalid" per mesh."""
+    import csv
+    import subprocess
+    import tempfile
+    from mfem_coverage import mfem_min_det
+    bad = 0
+    for name in names:
+        path = os.path.join("tests/data/mfem", name + ".mesh")
+        runs = []
+        for extra in ([], ["--exact=always"], ["-j", "2"]):
+            with tempfile.TemporaryDirectory() as d:
+                c = os.path.join(d, "e.csv")
+                subprocess.run([hv, "--elements=" + c] + extra + [path], stdout=subprocess.DEVNULL, check=False)
+                runs.append(list(csv.DictReader(open(c))))
+        rows = runs[0]
+        if any([(r["verdict"], r["status"]) for r in x] != [(r["verdict"], r["status"]) for r in rows] for x in runs[1:]):
+            print("%s: verdicts differ with --exact=always or -j 2" % name)
+            bad += 1
+        ref, wit = mfem_min_det(path, rows, 4)
+        for r in rows:
+            e = int(r["element"])
+            lo, hi = ref[e]
+            if abs(lo) <= 1e-6 * hi:
+                print("%s element %d: not clear-cut (MFEM's min det J %g)" % (name, e, lo))
+                bad += 1
+            if r["verdict"] != ("valid" if lo > 0 else "invalid"):
+                print("%s element %d: hovalid %s, MFEM's sampled det J %g" % (name, e, r["verdict"], lo))
+                bad += 1
+            if r["verdict"] == "valid" and not float(r["jmin_lower"]) <= lo * (1 + 1e-12):
+                print("%s element %d: lower bound %s above MFEM's sample %g" % (name, e, r["jmin_lower"], lo))
+                bad += 1
+            if r["verdict"] == "invalid" and wit[e] > 1e-9 * hi:
+                print("%s element %d: MFEM's det J at the witness %s is %g" % (name, e, r["witness"], wit[e]))
+                bad += 1
+        nv = sum(1 for r in rows if r["verdict"] == "valid")
+        print("%s.mesh %d %d" % (name, nv, len(rows) - nv))
+    return bad
+
+
 def main():
-    out = sys.argv[1] if len(sys.argv) > 1 else "tests/data/mfem"
+    if len(sys.argv) > 2 and sys.argv[1] == "--check":
+        sys.exit(1 if check(sys.argv[2], sys.argv[3:] or [c[0] for c in NEW_CASES]) else 0)
+    only = sys.argv[2:] if len(sys.argv) > 2 and sys.argv[1] == "--only" else None
+    out = "tests/data/mfem" if only is not None or len(sys.argv) < 2 else sys.argv[1]
     os.makedirs(out, exist_ok=True)
     B, V = mfem.Ordering.byNODES, mfem.Ordering.byVDIM
     cases = [
@@ -298,10 +368,12 @@ def main():
         ("quad-p3-gl-bad", [3], 3, "H1_2D_P3", V, 0.3),
         ("tet-p3-gl-bad", [4], 1, "H1_3D_P3", B, 0.3),
         ("tri-p4-gl-bad", [2], 3, "H1_2D_P4", V, 0.3),
-        # closed Gauss-Legendre nodes of order 3: no conversion, kept and skipped
+        # closed Gauss-Legendre nodes of order 3 (H1@c_): HV_CLOSED_GL, src/gl_gen.c's tables
         ("quad-p3-cgl", [3], 2, "H1@c_2D_P3", V, 0),
-    ]
+    ] + NEW_CASES
     for name, geoms, n, fec, ordering, bad in cases:
+        if only is not None and name not in only:
+            continue
         # the -o0 / -o1 pair: the same mesh in both Orderings
         rng = random.Random(name.replace("-o0", "").replace("-o1", ""))
         m = rotated(geoms, n, rng, name == "tri-straight")
@@ -320,6 +392,8 @@ def main():
         m.Print(path)
         record(path, os.path.join(out, name + ".expected"))
         print(name, m.GetNE(), "elements")
+    if only is not None:
+        return
     # periodic: L2 nodes on a mesh whose vertices are identified
     src = mfem.Mesh.MakeCartesian2D(3, 3, mfem.Element.QUADRILATERAL, True, 1.0, 1.0)
     src.SetCurvature(2, True, 2, mfem.Ordering.byVDIM)

@@ -35,8 +35,8 @@ COLLS = [("H1", "H1_%dD_P%d"), ("H1@U", "H1@U_%dD_P%d"), ("H1@c", "H1@c_%dD_P%d"
          ("L2_T4", "L2_T4_%dD_P%d"), ("L2_T7", "L2_T7_%dD_P%d")]
 
 
-def mfem_min_det(path, rows):
-    """per element, MFEM's least det J on the lattice of order 2p + 2 and max
+def mfem_min_det(path, rows, k=2):
+    """per element, MFEM's least det J on the lattice of order k p + 2 and max
     |det J|; and MFEM's det J at the witness of each invalid row"""
     sys.stdout.flush()
     keep = os.dup(1)
@@ -47,7 +47,7 @@ def mfem_min_det(path, rows):
         os.dup2(keep, 1)
         os.close(keep)
     p = m.GetNodes().FESpace().GetMaxElementOrder()
-    q = 2 * p + 2
+    q = k * p + 2
     out = []
     for e in range(m.GetNE()):
         g = m.GetElementGeometry(e)

@@ -34,8 +34,9 @@
  * certified exactly as written.  Gauss-Lobatto bases (H1_, L2_T1) of order
  * >= 3 put the nodes at irrational points: HV_GAUSS_LOBATTO for the types
  * src/gl.c has tables of (certified in floating point with proved bounds, no
- * exact path), HV_NODES_OTHER for the others.  Other bases put the nodes
- * elsewhere (open bases inside the element, closed Gauss-Legendre): read and
+ * exact path), HV_NODES_OTHER for the others; closed Gauss-Legendre ones
+ * (H1@c, L2_T7) likewise with HV_CLOSED_GL (tables of order 3).  Other bases
+ * put the nodes elsewhere (open bases inside the element): read and
  * kept with basis HV_NODES_OTHER, and skipped (no exact conversion exists; a
  * rounded one is not certified as if exact).  Orders and shapes hovalid lacks keep their Gmsh type (nodes then in
  * lexicographic lattice order), or a negative type when Gmsh has none (MFEM's
@@ -442,7 +443,7 @@ static int parse_fec(lx_t *r, const char *t, size_t n, int dim, fec_t *f) {
   else if (b == 4) f->pos = POS_EQUI;
   else if ((b == 1 || b == 7) && p <= 2) f->pos = POS_EQUI;
   else if (b == 1) f->pos = POS_GL;
-  else if (b == 7) f->pos = POS_CGL; /* (a table for the order-3 pyramid only; the rest skipped) */
+  else if (b == 7) f->pos = POS_CGL; /* (tables for order 3; order 4 skipped) */
   else f->pos = POS_OTHER;
   return 0;
 }
