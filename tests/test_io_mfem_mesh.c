@@ -261,18 +261,18 @@ static const struct { const char *name; int certified, invalid, skipped; } CASES
   {"tri-p2-bad", 18, -1, 0}, {"quad-p3-u-bad", 9, -1, 0}, {"tet-p2-bad", 6, -1, 0}, {"hex-p2-bad", 8, -1, 0},
   {"prism-p2-bad", 16, -1, 0},
   /* prisms of orders 3-4 (prism40, prism75): equispaced nodes (orders 3, 4),
-   * H1Pos control points (order 3) and Gauss-Lobatto nodes (orders 3 and 4,
-   * src/gl.c's tables: positions through them) certified; H1Pos of order 4
-   * (its triangular face dofs are not laid out as H1's: mfem_mesh.c) kept and
-   * skipped */
-  {"prism-p3-u", 16, 0, 0}, {"prism-p3-pos", 16, 0, 0}, {"prism-p4-u", 16, 0, 0}, {"prism-p4-pos", 0, 0, 16},
-  {"prism-p3-gl", 2, 0, 0}, {"prism-p3-u-bad", 16, 6, 0}, {"prism-p4-pos-bad", 0, 0, 16},
+   * H1Pos control points (orders 3, 4: at order 4 the bottom face's dofs
+   * transposed, mfem_mesh.c; before: skipped) and Gauss-Lobatto nodes
+   * (orders 3 and 4, src/gl.c's tables: positions through them) certified */
+  {"prism-p3-u", 16, 0, 0}, {"prism-p3-pos", 16, 0, 0}, {"prism-p4-u", 16, 0, 0}, {"prism-p4-pos", 16, 0, 0},
+  {"prism-p3-gl", 2, 0, 0}, {"prism-p3-u-bad", 16, 6, 0}, {"prism-p4-pos-bad", 16, 4, 0},
   /* since tools/mfem_coverage.py's survey: Gauss-Lobatto quad25, hex125 and
-   * prism75 (src/gl_gen.c's tables: before, skipped), closed Gauss-Legendre of order 3 on every
+   * prism75 (src/gl_gen.c's tables: before, skipped), the L2 positive prism75
+   * (before: skipped with H1Pos's), closed Gauss-Legendre of order 3 on every
    * shape (HV_CLOSED_GL: before, skipped but for pyramids) */
   {"quad-p4-gl", 4, 0, 0}, {"quad-p4-gl-bad", 9, 3, 0}, {"hex-p4-gl", 8, 0, 0}, {"hex-p4-gl-bad", 8, 2, 0},
   {"prism-p4-gl", 16, 0, 0}, {"prism-p4-gl-bad", 16, 5, 0}, {"prism-l2-p4-gl", 2, 0, 0},
-  {"tri-p3-cgl", 8, 0, 0}, {"tri-p3-cgl-bad", 18, 8, 0},
+  {"prism-l2-p4-pos-bad", 16, 1, 0}, {"tri-p3-cgl", 8, 0, 0}, {"tri-p3-cgl-bad", 18, 8, 0},
   {"quad-p3-cgl-bad", 9, 3, 0}, {"tet-p3-cgl", 6, 0, 0}, {"tet-p3-cgl-bad", 6, 1, 0}, {"hex-p3-cgl", 8, 0, 0},
   {"hex-p3-cgl-bad", 8, 3, 0}, {"prism-p3-cgl", 16, 0, 0}, {"prism-p3-cgl-bad", 16, 10, 0},
   {"hex-l2-p3-cgl-bad", 1, 1, 0},

@@ -243,6 +243,8 @@ NEW_CASES = [
     ("hex-p4-gl", [5], 2, "H1_3D_P4", B_, 0), ("hex-p4-gl-bad", [5], 2, "H1_3D_P4", V_, 0.3),
     ("prism-p4-gl", [6], 2, "H1_3D_P4", V_, 0), ("prism-p4-gl-bad", [6], 2, "H1_3D_P4", B_, 0.3),
     ("prism-l2-p4-gl", [6], 1, "L2_T1_3D_P4", V_, 0),
+    # H1Pos / L2 positive prisms of order 4 (the bottom face's dofs transposed)
+    ("prism-l2-p4-pos-bad", [6], 2, "L2_T2_3D_P4", B_, 0.3),
     # closed Gauss-Legendre of order 3 (H1@c_, L2_T7): HV_CLOSED_GL
     ("tri-p3-cgl", [2], 2, "H1@c_2D_P3", B_, 0), ("tri-p3-cgl-bad", [2], 3, "H1@c_2D_P3", V_, 0.3),
     ("quad-p3-cgl-bad", [3], 3, "H1@c_2D_P3", B_, 0.3),

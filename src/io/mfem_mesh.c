@@ -17,7 +17,8 @@
  *    (faces numbered by first appearance; a face's points are laid out in the
  *    frame of the first element that has it: for j, for i, point s0 + i/p
  *    (s1 - s0) + j/p (s_last - s0) with s the face's vertices in that
- *    element's local face order), then every element's interior points in
+ *    element's local face order; H1Pos prisms' bottom faces transposed), then
+ *    every element's interior points in
  *    lexicographic order (the legacy "Cubic" hexahedron has its own order);
  *  - L2 family (L2_T<b>_): every element's points in lexicographic order, one
  *    block per element.
@@ -346,12 +347,7 @@ static int geo_build(geo_t *G, int g, int p, int bern) {
    * HV_TYPE_MFEM_POS_PYR14 / _PYR30 / _PYR55 at orders 2 to 4 (Gmsh 14's /
    * 118's / 119's node order, as built above), kept and skipped above that.
    * Order 1 is Gmsh's type 7 (its Bernstein basis is the Lagrange one) */
-  /* H1Pos prisms of order >= 4 (three or more dofs on a triangular face): MFEM
-   * lays their triangular face dofs out otherwise than its H1 prisms' (measured
-   * with MFEM 4.10: the face frame above gives MFEM's map for H1@U_3D_P4 at
-   * every lattice point, not for H1Pos_3D_P4); not certified until that layout
-   * is known: kept, skipped */
-  if (g == 6 && p >= 4 && bern) G->gmsh = -(100 * g + p);
+  /* (H1Pos prisms: their bottom face's dofs transposed, see the face loop) */
   if (g == 7 && p > 1)
     G->gmsh = p == 2 && G->gmsh == 14 ? HV_TYPE_MFEM_POS_PYR14 : p == 3 && G->gmsh == 118 ? HV_TYPE_MFEM_POS_PYR30
               : p == 4 && G->gmsh == 119 ? HV_TYPE_MFEM_POS_PYR55 : -(700 + p);
@@ -1427,6 +1423,13 @@ nc_join:
                 if (nfv == 3 && a + b >= p) continue;
                 for (c = 0; c < 3; c++)
                   P[c] = A[ls[0]][c] + a * (A[ls[1]][c] - A[ls[0]][c]) / p + b * (A[last][c] - A[ls[0]][c]) / p;
+                /* MFEM's H1Pos wedge (H1Pos_WedgeElement) orders its bottom
+                 * face's dofs as its triangle's, (0, 1, 2), not in the face's
+                 * frame (0, 2, 1) as H1's wedge: the point (x, y, 0) of the
+                 * H1 layout is (y, x, 0) (measured with MFEM 4.10 against
+                 * H1@U_3D_Pp, p = 4, 5, 6, every element and lattice point,
+                 * faces in every orientation; the top face is H1's) */
+                if (g == 6 && j == 0 && fec.pos == POS_BERN) { int t = P[0]; P[0] = P[1]; P[1] = t; }
                 put(cn, Gg, p, P[0], P[1], P[2], dof++);
               }
           }
