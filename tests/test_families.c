@@ -616,7 +616,8 @@ static void test_space_dimensions(void **s) {
   }
   { /* a name only for a type hovalid certifies: {HV_PYRAMID, 2, HV_GAUSS_LOBATTO}
      * was "pyr15mfem", {HV_PYRAMID, 2, HV_BEZIER} "pyr14", {HV_HEX, 4,
-     * HV_GAUSS_LOBATTO} "hex125", none of them certified */
+     * HV_GAUSS_LOBATTO} "hex125" before it had a table, none of them certified
+     * then (the loop: named exactly when hv_type_nnodes > 0) */
     int sh, o, b;
     for (sh = 0; sh <= 7; sh++)
       for (o = 0; o <= 6; o++)
@@ -890,11 +891,12 @@ static void gl_pyramid(int p, int basis) {
   assert_true(nv >= 3 && ni >= 3);
 }
 static void test_gl_pyramid(void **s) {
-  hv_elemtype c4 = {HV_PYRAMID, 4, HV_CLOSED_GL}, c3 = {HV_TET, 3, HV_CLOSED_GL};
+  hv_elemtype c4 = {HV_PYRAMID, 4, HV_CLOSED_GL}, c3 = {HV_TET, 3, HV_CLOSED_GL}, t4 = {HV_TET, 4, HV_CLOSED_GL};
   (void)s;
   gl_pyramid(3, HV_GAUSS_LOBATTO); gl_pyramid(4, HV_GAUSS_LOBATTO); gl_pyramid(3, HV_CLOSED_GL);
-  assert_int_equal(hv_type_nnodes(&c4), HV_EUNSUPPORTED); /* (closed GL: the order-3 pyramid only) */
-  assert_int_equal(hv_type_nnodes(&c3), HV_EUNSUPPORTED);
+  assert_int_equal(hv_type_nnodes(&c4), HV_EUNSUPPORTED); /* (closed GL: order 3 only) */
+  assert_int_equal(hv_type_nnodes(&t4), HV_EUNSUPPORTED);
+  assert_int_equal(hv_type_nnodes(&c3), 20); /* (tests/test_gl.c tests it) */
 }
 
 /* A straight pyramid over a planar base: x = B(u, v) (1 - w) + A w with B the
