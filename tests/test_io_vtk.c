@@ -278,6 +278,38 @@ static void test_many_arrays_linear(void **s) {
   free(buf); free(arrays);
 }
 
+/* Empty-element tags ("<PointData/>", "<DataArray .../>"): the attribute
+ * search of such a tag ran past its "/" and failed there through a vr_t
+ * without a buffer (fuzz_vtk under clang's UBSan: "applying zero offset to
+ * null pointer" in line_of, on tests/data/bad/vtk-app-no-offset.vtu; GCC's
+ * UBSan does not report it).  The file reads, or is refused with its line. */
+static void test_empty_element_tags(void **s) {
+  static const char *const doc[] = {
+    "<VTKFile type=\"UnstructuredGrid\">\n<UnstructuredGrid>\n<Piece NumberOfPoints=\"4\" NumberOfCells=\"1\">\n"
+    "<PointData/>\n<CellData/>\n"
+    "<Points><DataArray type=\"Float64\" NumberOfComponents=\"3\">0 0 0 1 0 0 0 1 0 0 0 1</DataArray></Points>\n"
+    "<Cells>\n<DataArray type=\"Int32\" Name=\"connectivity\">0 1 2 3</DataArray>\n"
+    "<DataArray type=\"Int32\" Name=\"offsets\">4</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\">10</DataArray>\n"
+    "</Cells>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n",
+    "<VTKFile type=\"UnstructuredGrid\">\n<UnstructuredGrid>\n<Piece NumberOfPoints=\"4\" NumberOfCells=\"1\">\n"
+    "<Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"appended\"/></Points>\n"
+    "</Piece>\n</UnstructuredGrid>\n<AppendedData encoding=\"raw\">_</AppendedData>\n</VTKFile>\n"};
+  hv_mesh m;
+  char err[256], buf[1024];
+  int rc;
+  (void)s;
+  snprintf(buf, sizeof buf, "%s", doc[0]);
+  rc = hv__read_vtk_buf("empty.vtu", buf, strlen(buf), &m, err, sizeof err);
+  if (rc) print_error("%s\n", err);
+  assert_int_equal(rc, 0);
+  assert_int_equal(m.nelem, 1);
+  hv_mesh_free(&m);
+  snprintf(buf, sizeof buf, "%s", doc[1]);
+  rc = hv__read_vtk_buf("empty.vtu", buf, strlen(buf), &m, err, sizeof err);
+  assert_int_equal(rc, HV_EFORMAT);
+  assert_non_null(strstr(err, "empty.vtu:4: appended Points DataArray without offset"));
+}
+
 /* every prefix (from a stride on) and random one-byte edits of a good file:
  * read, or refused as "name:line: ..." with HV_EFORMAT; nothing else */
 static void check_edits(const char *path, size_t stride, int nedit) {
@@ -369,6 +401,7 @@ int main(void) {
     cmocka_unit_test(test_nan),
     cmocka_unit_test(test_skipped_orders),
     cmocka_unit_test(test_many_arrays_linear),
+    cmocka_unit_test(test_empty_element_tags),
     cmocka_unit_test(test_prefixes_and_edits),
     cmocka_unit_test(test_vtk_cell_type),
     cmocka_unit_test(test_vtk8_hexes),

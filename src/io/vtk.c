@@ -412,12 +412,16 @@ static int next_attr(vr_t *r, const char *t, const char **pp, const char *e, con
   return 1;
 }
 
-/* attribute name of an already checked tag: 1 and its value, or 0 */
+/* attribute name of an already checked tag (ae at its '>' or the '/' of
+ * "/>"): 1 and its value, or 0.  The tag's end is inside the bound, so the
+ * search ends there; dummy has no buffer, and its rc set keeps vfail() from
+ * formatting a message for it (line_of() on a NULL buffer is undefined). */
 static int xattr(const char *a, const char *ae, const char *name, const char **v, size_t *vl) {
   vr_t dummy = {0};
   const char *nm;
   size_t nl, l = strlen(name);
-  while (next_attr(&dummy, a, &a, ae + 1, &nm, &nl, v, vl) == 1)
+  dummy.rc = HV_EFORMAT;
+  while (next_attr(&dummy, a, &a, ae + (*ae == '/' ? 2 : 1), &nm, &nl, v, vl) == 1)
     if (nl == l && !memcmp(nm, name, l)) return 1;
   return 0;
 }
