@@ -184,7 +184,8 @@ fuzz:
 # detection, hv_certify's soundness invariants.  Each runs FUZZ_SECONDS on its seed
 # corpus tools/fuzz/corpus/<harness>/ (new inputs go to build-fuzz/corpus/<harness>/),
 # one at a time; any crash, leak, timeout or out-of-memory fails the target and
-# leaves its input in build-fuzz/artifacts/.  FUZZ_ARGS adds libFuzzer options.
+# leaves its input in build-fuzz/artifacts/.  FUZZ_ARGS adds libFuzzer options;
+# tools/fuzz/<harness>.dict, where there is one, is passed with -dict=.
 # certify runs with -entropic=0: with its ~10^5 features the entropic schedule's
 # bookkeeping (UpdateFeatureFrequency, AddRareFeature) took 89% of the time (perf:
 # 56 inputs/s with it, 1,014 without, the machine loaded); the inputs and checks are the same.
@@ -229,7 +230,7 @@ fuzz-long: fuzz-build
 	for h in $(FUZZ_HARNESSES); do \
 	  mkdir -p build-fuzz/corpus/$$h; echo "== fuzz_$$h ($(FUZZ_SECONDS) s)"; \
 	  build-fuzz/fuzz_$$h -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=2048 \
-	    -print_final_stats=1 -artifact_prefix=build-fuzz/artifacts/$$h- $$(test $$h = certify && echo -entropic=0) $(FUZZ_ARGS) \
+	    -print_final_stats=1 -artifact_prefix=build-fuzz/artifacts/$$h- $$(test $$h = certify && echo -entropic=0) $$(test -f tools/fuzz/$$h.dict && echo -dict=tools/fuzz/$$h.dict) $(FUZZ_ARGS) \
 	    build-fuzz/corpus/$$h tools/fuzz/corpus/$$h > build-fuzz/fuzz_$$h.log 2>&1 \
 	    || { fail="$$fail $$h"; grep -E -A12 "^==[0-9]+==ERROR|^SUMMARY|violated|^=+$$" build-fuzz/fuzz_$$h.log | head -30; }; \
 	  grep -E "^stat::number_of_executed_units|^Done" build-fuzz/fuzz_$$h.log || true; \

@@ -2,7 +2,8 @@
 """Seed inputs for the libFuzzer harnesses (tools/fuzz/fuzz_*.c), written to
 OUT/<harness>/: small files of this repository's tests/data, and files made
 here (Gmsh meshes in the four encodings, legacy VTK, MFEM NURBS meshes in both
-forms, 2D and 3D, Medit meshes (ASCII and binary, both byte orders),
+forms, 2D and 3D, MFEM meshes (one prism per collection of orders 3-4),
+Medit meshes (ASCII and binary, both byte orders),
 format-detection heads, encoded hv_certify inputs, classic netCDF headers).
 `make fuzz-corpus` runs this and merges (libFuzzer -merge=1) the result into
 tools/fuzz/corpus/<harness>/, the committed corpus.
@@ -18,7 +19,7 @@ MAXSIZE = 8192  # repository files larger than this are left out (small seeds on
 
 # ---- Gmsh ----------------------------------------------------------------------
 
-DIM = {15: 0, 1: 1, 8: 1, 2: 2, 3: 2, 9: 2, 10: 2, 21: 2, 4: 3, 5: 3, 6: 3, 11: 3}
+DIM = {15: 0, 1: 1, 8: 1, 2: 2, 3: 2, 9: 2, 10: 2, 21: 2, 4: 3, 5: 3, 6: 3, 11: 3, 90: 3, 91: 3}
 
 
 def tet10(o, push=0.0):
@@ -82,6 +83,31 @@ def mesh2d():
     m.add(2, [(6, 0), (6, 1), (7, 0)])  # reversed
     t = m.add(8, [(8, 0), (9, 0), (8.5, 0.2)])
     m.ref(15, t[:1])
+    return m
+
+
+def gmsh_prism_nodes(p):
+    """Gmsh's node points of its prism of order p (types 90, 91 for p = 3, 4),
+    (u, v, w) in units of 1/p: tools/gen_tables.py's, which needs no Gmsh for
+    them (a stand-in module is enough to import it)"""
+    import types
+    sys.path.insert(0, os.path.join(ROOT, "tools"))
+    sys.modules.setdefault("gmsh", types.ModuleType("gmsh"))
+    import gen_tables
+    return gen_tables.gmsh_prism_monomials(p)
+
+
+def mesh_prism_ho():
+    """one straight P3 prism (type 90) and one P4 (type 91), and a P3 whose
+    top-face nodes are pushed below its bottom (tangled), with a triangle face"""
+    m = Mesh()
+    for k, (gt, p) in enumerate(((90, 3), (91, 4), (90, 3))):
+        lat = gmsh_prism_nodes(p)
+        pts = [(2 * k + a / p + 0.25 * b / p, b / p, 0.8 * c / p) for a, b, c in lat]
+        if k == 2:
+            pts = [(x, y, z - 1.2 if i >= 6 and z > 0.7 else z) for i, (x, y, z) in enumerate(pts)]
+        t = m.add(gt, pts)
+    m.ref(2, t[:3])
     return m
 
 
@@ -163,6 +189,68 @@ def vtk_legacy_2d():
     s += "POINTS 6 float\n" + " ".join("%g %g %g" % p for p in pts) + "\n"
     s += "CELLS 2 11\n6 0 1 2 3 4 5\n3 0 2 1\nCELL_TYPES 2\n22\n5\n"
     return s.encode()
+
+
+def vtu_first_cell(path):
+    """an ASCII .vtu of tests/data cut to its first cell and that cell's points
+    (which must be the file's first ones, as in tools/make_vtk_testdata.py's
+    files): a small seed for the element types of big test files"""
+    import re
+    with open(path) as f:
+        s = f.read()
+    arr = r'(<DataArray[^>]*Name="([^"]+)"[^>]*>)([^<]*)'
+    vals = {m.group(2): m.group(3).split() for m in re.finditer(arr, s)}
+    n = int(vals["offsets"][0])
+    assert sorted(int(c) for c in vals["connectivity"][:n]) == list(range(n)), path
+    npts = int(re.search(r'NumberOfPoints="(\d+)"', s).group(1))
+    ncells = int(re.search(r'NumberOfCells="(\d+)"', s).group(1))
+
+    def cut(m):
+        v = m.group(3).split()
+        sec = max(("Point", s.rfind("<Point", 0, m.start())), ("Cell", s.rfind("<Cell", 0, m.start())),
+                  key=lambda t: t[1])[0]
+        if m.group(2) == "connectivity":
+            keep = n
+        elif sec == "Point":
+            keep = len(v) // npts * n
+        else:
+            keep = len(v) // ncells
+        return m.group(1) + "\n" + " ".join(v[:keep]) + "\n"
+    s = re.sub(arr, cut, s)
+    s = re.sub(r' Range(Min|Max)="[^"]*"', "", s)
+    s = re.sub(r"(?s)\s*<InformationKey.*?</InformationKey>", "", s)
+    s = s.replace('NumberOfPoints="%d"' % npts, 'NumberOfPoints="%d"' % n)
+    s = s.replace('NumberOfCells="%d"' % ncells, 'NumberOfCells="1"')
+    return s.encode()
+
+
+# ---- MFEM meshes (MFEM mesh v1.x, MFEM NC mesh) ------------------------------------
+
+def mfem_prism_one(fec, p, ordering, bad=False):
+    """one prism with the FiniteElementSpace fec of order p: its (p+1)^2(p+2)/2
+    nodes at the affine image of the lattice (lexicographic, a fastest), which
+    is L2's order; the H1 spaces lay dofs out otherwise (vertices, edges, faces,
+    interior), so theirs is some other element of the right size"""
+    lat = [(a, b, c) for c in range(p + 1) for b in range(p + 1) for a in range(p + 1 - b)]
+    pts = [(a / p + 0.3 * b / p, b / p, c / p * (-1 if bad and a + b == 0 and c == p else 1)) for a, b, c in lat]
+    s = "MFEM mesh v1.0\n\ndimension\n3\n\nelements\n1\n1 6 0 1 2 3 4 5\n\nboundary\n2\n1 2 0 2 1\n2 2 3 4 5\n\n"
+    s += "vertices\n6\n\nnodes\nFiniteElementSpace\nFiniteElementCollection: %s\nVDim: 3\nOrdering: %d\n\n" % (fec, ordering)
+    if ordering:
+        s += "".join("%.17g %.17g %.17g\n" % q for q in pts)
+    else:
+        s += "".join("%.17g\n" % q[c] for c in range(3) for q in pts)
+    return s.encode()
+
+
+def mfem_mesh_seeds():
+    out = {}
+    for p in (3, 4):
+        for i, fec in enumerate(("H1_3D_P%d", "H1@U_3D_P%d", "H1Pos_3D_P%d", "H1@c_3D_P%d", "L2_T1_3D_P%d",
+                                 "L2_T4_3D_P%d", "L2_T2_3D_P%d")):
+            f = fec % p
+            out["gen-prism-%s.mesh" % f.replace("@", "")] = mfem_prism_one(f, p, (i + p) % 2)
+        out["gen-prism-L2_T4_3D_P%d-bad.mesh" % p] = mfem_prism_one("L2_T4_3D_P%d" % p, p, 1, bad=True)
+    return out
 
 
 # ---- MFEM NURBS ---------------------------------------------------------------------
@@ -322,7 +410,7 @@ def main():
     if len(sys.argv) != 2:
         sys.exit(__doc__)
     out = sys.argv[1]
-    dirs = {h: os.path.join(out, h) for h in ("msh", "vtk", "mfem", "detect", "certify", "exodus", "cgns", "medit", "exodus_header")}
+    dirs = {h: os.path.join(out, h) for h in ("msh", "vtk", "mfem", "mfem_mesh", "detect", "certify", "exodus", "cgns", "medit", "exodus_header")}
     for d in dirs.values():
         shutil.rmtree(d, ignore_errors=True)
         os.makedirs(d)
@@ -383,6 +471,30 @@ def main():
              b"\0\0\0\x01\0\0\0\x02", b"$NOD\n", b""]
     for i, h in enumerate(heads):
         put("detect", "head-%02d" % i, h)
+    # mfem_mesh: the MFEM meshes (not NURBS) of tests/data and its subdirectories,
+    # small ones, and up to 16 kB those of the legacy non-conforming form,
+    # pyramids and prisms of orders 3-4 (their smallest files)
+    for d, _, files in sorted(os.walk(data)):
+        for f in sorted(files):
+            p = os.path.join(d, f)
+            with open(p, "rb") as fh:
+                head = fh.read(16)
+            if head.startswith(b"MFEM mesh v1") or head.startswith(b"MFEM NC mesh"):
+                new = "legacy" in p or "pyr" in f or "prism-p3" in f or "prism-p4" in f or "-nc" in f
+                if os.path.getsize(p) <= (16384 if new else MAXSIZE):
+                    rel = os.path.relpath(p, data).replace(os.sep, "-")
+                    shutil.copy(p, os.path.join(dirs["mfem_mesh"], rel))
+    for n, b in mfem_mesh_seeds().items():
+        put("mfem_mesh", n, b)
+    # msh: prisms of orders 3-4 (types 90, 91) in the four encodings
+    for b in (0, 1):
+        put("msh", "gen-prism-ho-v22-%s.msh" % ("bin" if b else "ascii"), msh22(mesh_prism_ho(), b))
+        put("msh", "gen-prism-ho-v41-%s.msh" % ("bin" if b else "ascii"), msh41(mesh_prism_ho(), b))
+    # vtk: the wedges of orders 3-4 cut to one cell
+    for kind in ("lagrange", "bezier"):
+        for p in (3, 4):
+            f = "%s-wedge-p%d-ascii.vtu" % (kind, p)
+            put("vtk", "cut-" + f, vtu_first_cell(os.path.join(data, "vtk", f)))
     for n, b in medit_seeds().items():
         put("medit", n, b)
     md = os.path.join(data, "medit")
