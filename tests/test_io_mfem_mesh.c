@@ -232,7 +232,10 @@ static void check_verdicts(const hv_mesh *m, const expect_t *x, long *nvalid, lo
   hv_context_free(ctx);
 }
 
-static const struct { const char *name; int certified, invalid, skipped; } CASES[] = {
+/* a mesh of a directory, and what it must give: elements whose positions
+ * match MFEM's, invalid ones (-1: some), skipped ones */
+typedef struct { const char *name; int certified, invalid, skipped; } case_t;
+static const case_t CASES[] = {
   /* certified = elements whose positions are checked against MFEM and whose
    * verdict is compared; invalid: how many MFEM's own maps make invalid */
   {"tri-straight", 18, 1, 0}, {"quad-straight", 9, 0, 0}, {"hex-straight", 8, 0, 0}, {"prism-straight", 16, 0, 0},
@@ -280,7 +283,7 @@ static const struct { const char *name; int certified, invalid, skipped; } CASES
 
 /* non-conforming meshes (tools/make_mfem_nc_testdata.py): MFEM's leaf
  * elements, in MFEM's order, at MFEM's positions */
-static const struct { const char *name; int certified, invalid, skipped; } NC_CASES[] = {
+static const case_t NC_CASES[] = {
   {"quad-straight", 30, 0, 0}, {"quad-iso-straight", 43, 0, 0}, {"quad-p2-o0", 78, 0, 0}, {"quad-p2-o1", 78, 0, 0},
   {"quad-iso-p2", 81, 0, 0}, {"quad-p3", 21, 0, 0}, {"quad-p3-u", 24, 0, 0}, {"quad-p2-pos", 42, 0, 0},
   {"quad-p3-pos", 8, 0, 0}, {"quad-p2-bad", 47, -1, 0}, {"tri-straight", 186, 0, 0}, {"tri-p2", 183, 0, 0},
@@ -294,7 +297,7 @@ static const struct { const char *name; int certified, invalid, skipped; } NC_CA
 /* legacy non-conforming meshes (MFEM mesh v1.1 with vertex_parents, made by
  * tools/make_mfem_legacy_testdata.py from MFEM's NC v1.0 output): MFEM's
  * elements (the file's leaf order) at MFEM's positions */
-static const struct { const char *name; int certified, invalid, skipped; } LEGACY_CASES[] = {
+static const case_t LEGACY_CASES[] = {
   {"quad-straight", 55, 0, 0}, {"quad-straight-nc", 39, 0, 0}, {"quad-iso-p2", 99, 0, 0}, {"quad-p3", 20, 0, 0},
   {"quad-p3-nc", 15, 0, 0}, {"quad-p2-bad", 41, -1, 0}, {"tri-straight", 225, 0, 0}, {"tri-p2", 192, 0, 0},
   {"hex-straight", 37, 0, 0}, {"hex-iso-p2", 106, 0, 0}, {"hex-p2", 38, 0, 0}, {"hex-p3-nc", 6, 0, 0},
@@ -302,79 +305,51 @@ static const struct { const char *name; int certified, invalid, skipped; } LEGAC
   {"quad-l2-p2", 51, 0, 0}, {"conf-ce-gap", 4, 0, 0},
 };
 
-static void run_cases(const char *dir, const char *name, int certified, int invalid, int skipped_want) {
-  {
-    char path[256], err[512];
-    hv_mesh m;
-    expect_t x;
-    long nv, ni, skipped = 0;
-    size_t e;
-    snprintf(path, sizeof path, "%s%s.mesh", dir, name);
-    if (hv_read_mfem(path, &m, err, sizeof err)) { print_error("%s\n", err); fail(); }
-    snprintf(path, sizeof path, "%s%s.expected", dir, name);
-    exp_read(path, &x);
-    assert_int_equal(check_positions(&m, &x), certified);
-    check_verdicts(&m, &x, &nv, &ni);
-    for (e = 0; e < m.nelem; e++) skipped += hv_mesh_skip_reason(&m, e) != 0;
-    assert_int_equal(skipped, skipped_want);
-    if (invalid >= 0) assert_int_equal(ni, invalid);
-    else assert_true(ni > 0); /* the perturbed meshes have invalid elements */
-    if (!skipped_want) assert_int_equal(nv + ni, (long)m.nelem);
-    exp_free(&x);
-    hv_mesh_free(&m);
+static void run_case(const char *dir, const case_t *k) {
+  char path[256], err[512];
+  hv_mesh m;
+  expect_t x;
+  long nv, ni, skipped = 0;
+  size_t e;
+  snprintf(path, sizeof path, "%s%s.mesh", dir, k->name);
+  if (hv_read_mfem(path, &m, err, sizeof err)) { print_error("%s\n", err); fail(); }
+  snprintf(path, sizeof path, "%s%s.expected", dir, k->name);
+  exp_read(path, &x);
+  assert_int_equal(check_positions(&m, &x), k->certified);
+  check_verdicts(&m, &x, &nv, &ni);
+  for (e = 0; e < m.nelem; e++) skipped += hv_mesh_skip_reason(&m, e) != 0;
+  assert_int_equal(skipped, k->skipped);
+  if (k->invalid >= 0) assert_int_equal(ni, k->invalid);
+  else assert_true(ni > 0); /* the perturbed meshes have invalid elements */
+  if (!k->skipped) assert_int_equal(nv + ni, (long)m.nelem);
+  exp_free(&x);
+  hv_mesh_free(&m);
+}
+
+/* every case of a table, each named on stdout (label: "" or a prefix) */
+static void run_table(const char *dir, const char *label, const case_t *cs, size_t n) {
+  size_t c;
+  lat = malloc(sizeof(int[3]) * 40000);
+  for (c = 0; c < n; c++) {
+    if (label) { printf("  %s%s\n", label, cs[c].name); fflush(stdout); }
+    run_case(dir, &cs[c]);
   }
+  free(lat);
 }
 
 static void test_nc_against_mfem(void **state) {
   (void)state;
-  size_t c;
-  lat = malloc(sizeof(int[3]) * 40000);
-  for (c = 0; c < sizeof NC_CASES / sizeof NC_CASES[0]; c++) {
-    printf("  %s\n", NC_CASES[c].name);
-    fflush(stdout);
-    run_cases("tests/data/mfem_nc/", NC_CASES[c].name, NC_CASES[c].certified, NC_CASES[c].invalid, NC_CASES[c].skipped);
-  }
-  free(lat);
+  run_table("tests/data/mfem_nc/", "", NC_CASES, sizeof NC_CASES / sizeof NC_CASES[0]);
 }
 
 static void test_legacy_against_mfem(void **state) {
   (void)state;
-  size_t c;
-  lat = malloc(sizeof(int[3]) * 40000);
-  for (c = 0; c < sizeof LEGACY_CASES / sizeof LEGACY_CASES[0]; c++) {
-    printf("  legacy %s\n", LEGACY_CASES[c].name);
-    fflush(stdout);
-    run_cases("tests/data/mfem_legacy/", LEGACY_CASES[c].name, LEGACY_CASES[c].certified, LEGACY_CASES[c].invalid,
-              LEGACY_CASES[c].skipped);
-  }
-  free(lat);
+  run_table("tests/data/mfem_legacy/", "legacy ", LEGACY_CASES, sizeof LEGACY_CASES / sizeof LEGACY_CASES[0]);
 }
 
 static void test_against_mfem(void **state) {
   (void)state;
-  size_t c;
-  lat = malloc(sizeof(int[3]) * 40000);
-  for (c = 0; c < sizeof CASES / sizeof CASES[0]; c++) {
-    char path[256], err[512];
-    hv_mesh m;
-    expect_t x;
-    long nv, ni, skipped = 0;
-    size_t e;
-    snprintf(path, sizeof path, D "%s.mesh", CASES[c].name);
-    if (hv_read_mfem(path, &m, err, sizeof err)) { print_error("%s\n", err); fail(); }
-    snprintf(path, sizeof path, D "%s.expected", CASES[c].name);
-    exp_read(path, &x);
-    assert_int_equal(check_positions(&m, &x), CASES[c].certified);
-    check_verdicts(&m, &x, &nv, &ni);
-    for (e = 0; e < m.nelem; e++) skipped += hv_mesh_skip_reason(&m, e) != 0;
-    assert_int_equal(skipped, CASES[c].skipped);
-    if (CASES[c].invalid >= 0) assert_int_equal(ni, CASES[c].invalid);
-    else assert_true(ni > 0); /* the perturbed meshes have invalid elements */
-    if (!CASES[c].skipped) assert_int_equal(nv + ni, (long)m.nelem);
-    exp_free(&x);
-    hv_mesh_free(&m);
-  }
-  free(lat);
+  run_table(D, NULL, CASES, sizeof CASES / sizeof CASES[0]);
 }
 
 /* Ordering byNODES and byVDIM of one mesh: the same hv_mesh */
