@@ -127,7 +127,7 @@ static int certify4(hv_workspace *ws, const hv__plan *pl, const hv_mesh *m, long
                     const int *okpre) {
   double X4[4 * HV__LANE_NX], Q4[4 * HV__LANE_NX], N4b[4 * HV__LANE_NJ], err4b[4];
   const double *N4 = N4b, *err4 = err4b;
-  double Nt[4][HV__LANE_NJ], Xt[HV__LANE_NX]; /* the lanes apart (nodes: one at a time) */
+  double Nt[HV__LANE_NJ], Xt[HV__LANE_NX]; /* a lane apart (net and nodes) */
   double st4[8];                           /* per lane: min and max |.| of its net */
   const size_t *cn[4];
   int ok[4], use[4], done[4], l, i, rc, nn = pl->nnodes, nx = nn * pl->k, nj = pl->jsp.n, ok4 = 1;
@@ -155,23 +155,28 @@ static int certify4(hv_workspace *ws, const hv__plan *pl, const hv_mesh *m, long
   if (done[0] & done[1] & done[2] & done[3]) return 0; /* the common case: all valid by the test */
   int left = 0;
   for (l = 0; l < 4; l++) left += !done[l] && ok[l];
-  if (left) { /* the lanes that go on: their nets' statistics, the lanes apart in one pass */
-    hv__lanes_stats(N4, nj, st4);
-    for (i = 0; i < nj; i++) {
-      const double *s = N4 + 4 * i;
-      Nt[0][i] = s[0]; Nt[1][i] = s[1]; Nt[2][i] = s[2]; Nt[3][i] = s[3];
-    }
-  }
+  if (left) hv__lanes_stats(N4, nj, st4); /* the lanes that go on: their nets' statistics */
   for (l = 0; l < 4; l++) {
     if (done[l]) continue;
     if (!ok[l]) { /* outside the common range (or non-finite): the scalar path */
       if ((rc = certify1(ws, pl, m, e0 + l, opt, &r[l]))) return rc;
       continue;
     }
+    /* invalid at a corner (most invalid elements): hv__certify_net's result
+     * from the lane as it is, the witness a node read from the mesh -- the
+     * copies below and that function's set-up were 2/3 of the work of such
+     * an element (callgrind, invalid-heavy P3 tets) */
+    if (use[l] && (i = hv__root_corner_lane(pl, N4 + l, 4, err4[l], pl->scale0[1], st4 + 2 * l, opt, &r[l])) >= 0) {
+      const double *p = m->xyz + 3 * m->conn[cp[l] + (size_t)i];
+      int c;
+      for (c = 0; c < 3; c++) r[l].witness_xyz[c] = c < pl->n ? p[c] : 0;
+      continue;
+    }
     /* its nodes and net, already computed; the sufficient test failed on this
      * net already (use[l]): not again */
+    for (i = 0; i < nj; i++) Nt[i] = N4[4 * i + l];
     gather(m, pl, e0 + l, Xt);
-    if ((rc = hv__certify_net(ws, pl, 1, Xt, NULL, NULL, opt, Nt[l], err4[l], pl->scale0[1], 0,
+    if ((rc = hv__certify_net(ws, pl, 1, Xt, NULL, NULL, opt, Nt, err4[l], pl->scale0[1], 0,
                               use[l] ? st4 + 2 * l : NULL, &r[l]))) return rc;
   }
   return 0;

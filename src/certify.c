@@ -289,21 +289,25 @@ static int quarter_rank(const hv__simplex *sq, const int *q, int m) {
   return sq->rank[key];
 }
 
-/* x(xi) from the nodes, for reporting the physical witness (rounded) */
-static void physical_point(const hv_workspace *ws, const hv__plan *pl, int lagrange,
-                           const double *xyz, const double *w, const double xi[3], double out[3]) {
-  const hv_context *ctx = ws->ctx;
-  int n = pl->n, nn = pl->nnodes, i, j, c, f, d = 0;
-  double lam[HV__MAXF][4] = {{0}}, num[3] = {0, 0, 0}, den = 0;
+/* the barycentric coordinates lam of the reference point xi, factor by factor */
+static void bary(const hv__plan *pl, const double xi[3], double lam[HV__MAXF][4]) {
+  int f, c, d = 0;
   for (f = 0; f < pl->cp.nf; f++) {
     double s = 0;
     for (c = 1; c <= pl->cp.fdim[f]; c++) { lam[f][c] = xi[d++]; s += lam[f][c]; }
     lam[f][0] = 1 - s;
   }
-  /* At a vertex of the reference element (every barycentric coordinate 0 or
-   * 1; most witnesses are there) x is the vertex's node: Lagrange, Bezier and
-   * rational Bezier maps all interpolate their vertices. */
-  int vertex = 1, key = 0;
+}
+
+/* At a vertex of the reference element (every barycentric coordinate 0 or 1;
+ * most witnesses are there) x is the vertex's node: Lagrange, Bezier and
+ * rational Bezier maps all interpolate their vertices.  The input point at
+ * the vertex xi (the plan's table: the first one there), or -1 when xi is not
+ * a vertex or no input point is there. */
+static int vertex_node(const hv__plan *pl, const double xi[3]) {
+  double lam[HV__MAXF][4] = {{0}};
+  int vertex = 1, key = 0, f, c;
+  bary(pl, xi, lam);
   for (f = pl->cp.nf - 1; f >= 0; f--) {
     int vf = 0;
     for (c = 0; c <= pl->cp.fdim[f]; c++) {
@@ -312,11 +316,20 @@ static void physical_point(const hv_workspace *ws, const hv__plan *pl, int lagra
     }
     key = key * 4 + vf;
   }
-  /* (the plan's table: the first input point at that vertex) */
-  if (vertex && (i = pl->vtx_node[key]) >= 0) {
+  return vertex ? pl->vtx_node[key] : -1;
+}
+
+/* x(xi) from the nodes, for reporting the physical witness (rounded) */
+static void physical_point(const hv_workspace *ws, const hv__plan *pl, int lagrange,
+                           const double *xyz, const double *w, const double xi[3], double out[3]) {
+  const hv_context *ctx = ws->ctx;
+  int n = pl->n, nn = pl->nnodes, i, j, c, f;
+  double lam[HV__MAXF][4] = {{0}}, num[3] = {0, 0, 0}, den = 0;
+  if ((i = vertex_node(pl, xi)) >= 0) {
     for (c = 0; c < 3; c++) out[c] = c < n ? xyz[i * n + c] : 0;
     return;
   }
+  bary(pl, xi, lam);
   if (lagrange && !w && pl->wit_tab) { /* a quarter point of the element: the table */
     int pt = 0, quarter = 1;
     for (f = 0; f < pl->cp.nf && quarter; f++) {
@@ -607,11 +620,11 @@ static inline int coef_neg_proved(double lower, double err) {
  * *strict = 1 when it is proved < 0, or -1 (then *strict is untouched).
  * loop_d's corner step, and root_corner's (which must do exactly what it
  * does). */
-static inline int corner_scan(const hv__plan *pl, const double *c, double e, int strict_only, double *upper,
-                              int *pos, int *amb, int *strict) {
+static inline int corner_scan(const hv__plan *pl, const double *c, int stride, double e, int strict_only,
+                              double *upper, int *pos, int *amb, int *strict) {
   int ci, neg = -1;
   for (ci = 0; ci < pl->ncorner; ci++) {
-    double v = c[pl->corner[ci]];
+    double v = c[(size_t)pl->corner[ci] * stride];
     double hi = hv__up(v + e), lo = hv__down(v - e);
     if (hi < *upper) *upper = hi;
     if (hi <= 0 && neg < 0 && (hi < 0 || !strict_only)) { neg = ci; *strict = hi < 0; }
@@ -651,7 +664,7 @@ static int loop_d(loop_t *L, const double *N, double err, int allow_escalate, co
     int amb = 0;
     L->count++;
     /* corners: true values of J at points */
-    int neg = corner_scan(pl, c, cur->err, L->strict_only, &L->upper, &L->pos, &amb, &L->strict);
+    int neg = corner_scan(pl, c, 1, cur->err, L->strict_only, &L->upper, &L->pos, &amb, &L->strict);
     if (neg >= 0) {
       corner_point(pl, cur, neg, L->witness);
       /* the least bound left: this piece's (the least queued) and the stuck ones' */
@@ -1565,27 +1578,48 @@ int hv__certify_plan(hv_workspace *ws, const hv__plan *pl, int lagrange, const d
  * certification of the P2 tet benchmark, whose 3.9 % invalid elements all end
  * there).  Returns 1 with res filled as hv__certify_net fills it, or 0 with res
  * untouched (the search then finds the same corners first). */
-static int root_corner(const hv_workspace *ws, const hv__plan *pl, int lagrange, const double *xyz,
-                       const double *w, const hv__netsrc *src, const double *N, double err, double scale,
-                       int sexp, const double *tested, const hv_options *opt, hv_result *res) {
+/* root_corner's test and result but the witness's physical point, on a net
+ * of stride `stride` (tested, when given: its min, as net_min finds it) */
+static int root_corner_net(const hv__plan *pl, const double *N, int stride, double err, double scale, int sexp,
+                           const double *tested, const hv_options *opt, hv_result *res) {
   double upper = INFINITY, amax, rmin;
   int pos = 0, amb = 0, strict = 0;
-  int neg = corner_scan(pl, N, err, 0, &upper, &pos, &amb, &strict); /* strict_only is 0 in the search */
+  int neg = corner_scan(pl, N, stride, err, 0, &upper, &pos, &amb, &strict); /* strict_only is 0 in the search */
   node_t root;
   if (neg < 0 || !(pos || !opt->classify)) return 0;
-  rmin = tested ? tested[0] : net_min(N, pl->jsp.n, &amax);
+  rmin = tested ? tested[0] : net_min(N, pl->jsp.n, &amax); /* (stride 1 without tested: the callers) */
   memset(res, 0, sizeof *res);
   res->verdict = HV_INVALID;
   res->status = HV_ST_TANGLED;
   res->subdomains = 1;
   res->jmin_lower = mul_down(dkey(hv__down(rmin - err)), scale, sexp);
   res->jmin_upper = mul_up(upper, scale, sexp);
-  res->jmax_upper = opt->jmax ? hv__net_max_up(N, pl->jsp.n, 1, err, scale, sexp) : INFINITY;
+  res->jmax_upper = opt->jmax ? hv__net_max_up(N, pl->jsp.n, stride, err, scale, sexp) : INFINITY;
   root_geometry(pl, &root);
   corner_point(pl, &root, neg, res->witness_ref);
+  return 1;
+}
+
+static int root_corner(const hv_workspace *ws, const hv__plan *pl, int lagrange, const double *xyz,
+                       const double *w, const hv__netsrc *src, const double *N, double err, double scale,
+                       int sexp, const double *tested, const hv_options *opt, hv_result *res) {
+  if (!root_corner_net(pl, N, 1, err, scale, sexp, tested, opt, res)) return 0;
   if (src) src->point(src, res->witness_ref, res->witness_xyz);
   else physical_point(ws, pl, lagrange, xyz, w, res->witness_ref, res->witness_xyz);
   return 1;
+}
+
+int hv__root_corner_lane(const hv__plan *pl, const double *N, int stride, double err, double scale,
+                         const double *tested, const hv_options *opt, hv_result *res) {
+  hv_options d;
+  hv_result r;
+  int i;
+  if (!opt) { hv_options_default(&d); opt = &d; }
+  if (!tested || opt->exact == HV_EXACT_ALWAYS || !root_corner_net(pl, N, stride, err, scale, 0, tested, opt, &r))
+    return -1;
+  if ((i = vertex_node(pl, r.witness_ref)) < 0) return -1; /* (physical_point's other cases: not here) */
+  *res = r;
+  return i;
 }
 
 int hv__certify_net(hv_workspace *ws, const hv__plan *pl, int lagrange, const double *xyz,

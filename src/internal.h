@@ -403,6 +403,16 @@ int hv__certify_net(hv_workspace *ws, const hv__plan *pl, int lagrange, const do
                     const double *w, const hv__netsrc *src, const hv_options *opt,
                     const double *N, double err, double scale, int sexp, const double *tested,
                     hv_result *res);
+/* hv__certify_net's first step on a Lagrange element whose net failed the
+ * sufficient test (tested as there, scale with sexp 0), when a corner alone
+ * decides it (invalid, a witness at a vertex): for a net in lanes (coefficient
+ * i at N[i stride]).  Returns the index of the element's input point at the
+ * witness, with res filled as hv__certify_net fills it but witness_xyz, which
+ * is that point's coordinates (zeros past the mesh's dimension); -1 with res
+ * untouched when hv__certify_net has to go on (no such corner, or
+ * exact = always, or tested NULL). */
+int hv__root_corner_lane(const hv__plan *pl, const double *N, int stride, double err, double scale,
+                         const double *tested, const hv_options *opt, hv_result *res);
 
 /* io/write.c: what the mesh writers share */
 #include <stdio.h>
