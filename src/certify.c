@@ -53,6 +53,7 @@ typedef struct {
   double err;                     /* float: bound on |coef - exact| */
   int shift;                      /* exact: coefficients are 2^shift times the net */
   int depth;
+  double cmin;                    /* float: the least computed coefficient (choose_split_near) */
   double vtx[HV__MAXF][4][3];     /* per factor: vertices of the sub-domain */
 } node_t;
 
@@ -224,6 +225,50 @@ static int choose_split(const hv__plan *pl, const node_t *nd, double *len2) {
     if (len > bl) { bl = len; best = s; }
   }
   *len2 = bl;
+  return best;
+}
+
+/* The float loop's split of a simplex piece: among its edges at least 0.55
+ * times as long as the longest (squared lengths), the one nearest the piece's
+ * least coefficient c_alpha -- the largest alpha_a + alpha_b, the domain point
+ * alpha / d lying nearest edge (a, b) -- ties to the longer edge, then to the
+ * first; the longest edge (choose_split) when that coefficient is not found
+ * (NaN).  *len2 is the longest edge's squared length either way (can_split's
+ * measure of size).  0.55 > 1/2, the squared ratio of the reference
+ * simplex's short edges (1) to its long ones (sqrt 2): a short one is never
+ * taken while a long one is there.  Measured (the same verdicts, any split is sound): on 1.9e5
+ * invalid-heavy P3 tets (tools/bench.py's p3tet_bad) the valid elements that
+ * need subdivision took 11 % fewer sub-domains with ties only (ratio 1) and
+ * 18 % fewer with 0.55; 0.49 admits the short edges and left 119 elements
+ * undecided.  The exact loop keeps choose_split (geometry only). */
+static int choose_split_near(const hv__plan *pl, const hv_context *ctx, const node_t *nd, const double *c,
+                             int nj, double *len2) {
+  int t, s, best = 0, bs = -1, k, m = pl->jsp.fdim[0];
+  double len[6], bl = -1, lim, cm = nd->cmin;
+  const unsigned char *al;
+  if (pl->nsplit > 6) return choose_split(pl, nd, len2); /* (not a triangle or tetrahedron) */
+  for (s = 0; s < pl->nsplit; s++) { /* the edges of a triangle or tetrahedron */
+    const hv__lines *l = &pl->split[s];
+    len[s] = 0;
+    for (k = 0; k < m; k++) {
+      double d = nd->vtx[0][l->vi][k] - nd->vtx[0][l->vj][k];
+      len[s] += d * d;
+    }
+    if (len[s] > bl) { bl = len[s]; best = s; }
+  }
+  *len2 = bl;
+  /* the first least coefficient, four at a time (no branch a coefficient) */
+  for (t = 0; t + 4 <= nj && !((c[t] == cm) | (c[t + 1] == cm) | (c[t + 2] == cm) | (c[t + 3] == cm)); t += 4)
+    continue;
+  for (; t < nj && !(c[t] == cm); t++) continue;
+  if (t == nj) return best;
+  al = ctx->simp[m][pl->jsp.fdeg[0]].alpha + 4 * t;
+  lim = 0.55 * bl;
+  bl = -1;
+  for (s = 0; s < pl->nsplit; s++) {
+    int sc = al[pl->split[s].vi] + al[pl->split[s].vj];
+    if (len[s] >= lim && (sc > bs || (sc == bs && len[s] > bl))) { bs = sc; bl = len[s]; best = s; }
+  }
   return best;
 }
 
@@ -653,6 +698,7 @@ static int loop_d(loop_t *L, const double *N, double err, int allow_escalate, co
   if (root) amax = root[1];
   nd[0].lower = dkey(hv__down(rmin - err));
   nd[0].amax = amax;
+  nd[0].cmin = rmin;
   nslot = 1;
   hp.h = ws->heap; hp.n = 0; hp.nd = nd;
   heap_push(&hp, 0);
@@ -698,9 +744,10 @@ static int loop_d(loop_t *L, const double *N, double err, int allow_escalate, co
      *  (E) escalate now: amb, or (P) on a piece with no true coefficient
      *      proved < 0 (coef_neg_proved).
      * A piece with a coefficient proved < 0 and every corner proved > 0 (not
-     * amb, no witness) is split by the exact loop too, into the same two
-     * pieces (choose_split and can_split see only the geometry): splitting it
-     * here does work the exact loop would do, whatever the size of err.
+     * amb, no witness) is one the exact loop would have to split too (its
+     * true coefficient is < 0 in either arithmetic): splitting it here does
+     * work the exact loop would do, whatever the size of err (the two loops
+     * may choose different edges of a simplex: choose_split_near).
      * Only a piece that may be positive in truth (m - err <= 0 <= m + err,
      * m its least computed coefficient)
      * is one the exact loop could set aside where double cannot: that, or a
@@ -738,7 +785,8 @@ static int loop_d(loop_t *L, const double *N, double err, int allow_escalate, co
       L->out_of_budget = 1;
       return UNDECIDED_OR_EXACT;
     }
-    int sp = choose_split(pl, cur, &len2), ls, rs;
+    int sp = pl->jsp.nf == 1 ? choose_split_near(pl, ws->ctx, cur, c, nj, &len2) : choose_split(pl, cur, &len2), ls,
+        rs;
     if (!can_split(pl, cur, sp, len2, lim2)) {
       /* dropped undecided; the search goes on elsewhere (a witness may be there) */
       L->stuck++;
@@ -768,6 +816,7 @@ static int loop_d(loop_t *L, const double *N, double err, int allow_escalate, co
     nd[ls].err = nd[rs].err = e2;
     double ml = spl->kern ? st[0] : net_min(lc, nj, &st[1]), mr = spl->kern ? st[2] : net_min(rcf, nj, &st[3]);
     nd[ls].amax = st[1]; nd[rs].amax = st[3];
+    nd[ls].cmin = ml; nd[rs].cmin = mr;
     nd[ls].lower = dkey(hv__down(ml - e2));
     nd[rs].lower = dkey(hv__down(mr - e2));
     /* slot s is free again */
