@@ -163,9 +163,10 @@ static int certify4(hv_workspace *ws, const hv__plan *pl, const hv_mesh *m, long
       continue;
     }
     /* invalid at a corner (most invalid elements): hv__certify_net's result
-     * from the lane as it is, the witness a node read from the mesh -- the
-     * copies below and that function's set-up were 2/3 of the work of such
-     * an element (callgrind, invalid-heavy P3 tets) */
+     * from the lane as it is, the witness a node read from the mesh, without
+     * the copies below and that function's set-up (about 160 instructions of
+     * such an element; callgrind on invalid-heavy P3 tets: 1.3 % of the
+     * certification) */
     if (use[l] && (i = hv__root_corner_lane(pl, N4 + l, 4, err4[l], pl->scale0[1], st4 + 2 * l, opt, &r[l])) >= 0) {
       const double *p = m->xyz + 3 * m->conn[cp[l] + (size_t)i];
       int c;
