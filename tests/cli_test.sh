@@ -763,6 +763,21 @@ if [ -w /dev/full ]; then
     if [ $rc = 3 ] && grep -q "cannot write /dev/full" "$T/err"; then ok; else ko "NURBS CSV on /dev/full: exit $rc"; fi
   fi
 fi
+# --elements=-: the CSV on standard output (the same bytes as in a file, NURBS
+# spans too), the summary on standard error, no file named '-'
+for f in tests/data/box-tet10-perturbed.msh "$REAL/mfem-square-disc-nurbs-patch.mesh"; do
+  [ -f "$f" ] || continue
+  had=0; [ -e ./- ] && had=1
+  "$HV" --elements=- "$f" > "$T/so.csv" 2> "$T/se.txt"; rc=$?
+  "$HV" --elements="$T/sf.csv" "$f" > "$T/sf.txt" 2>&1; rc2=$?
+  if [ $rc = $rc2 ] && cmp -s "$T/so.csv" "$T/sf.csv" && grep -q "^hovalid .*elements" "$T/se.txt" &&
+     { [ $had = 1 ] || [ ! -e ./- ]; }; then ok
+  else ko "--elements=- on $f: exit $rc (file: $rc2), $(head -c 200 "$T/se.txt")"; fi
+done
+if [ -w /dev/full ]; then
+  "$HV" --elements=- tests/data/box-tet10-perturbed.msh > /dev/full 2> "$T/err"; rc=$?
+  if [ $rc = 3 ] && grep -q "cannot write the CSV to standard output" "$T/err"; then ok; else ko "--elements=- on /dev/full: exit $rc"; fi
+fi
 # a later bad file: exit 3 and the CSV of an earlier run left as it was
 echo keep > "$T/k.csv"
 "$HV" --elements="$T/k.csv" tests/data/box-tet10-v41-bin.msh tests/data/bad/truncated.msh > /dev/null 2>&1; rc=$?

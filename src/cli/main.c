@@ -51,11 +51,17 @@ int main(int argc, char **argv) {
   if (!S) { fputs("hovalid: out of memory\n", stderr); return 3; }
   status = hv__cli_run(&A, S);
   if (!status) {
-    hv__cli_report(&A, S);
-    status = S->n[1] ? 1 : S->n[2] ? 2 : 0;
+    /* --elements=-: the CSV went to standard output, the summary goes to
+     * standard error (its write checks below then check that stream) */
+    if (A.csv && !strcmp(A.csv, "-") && dup2(STDERR_FILENO, STDOUT_FILENO) < 0) {
+      fprintf(stderr, "hovalid: cannot send the summary to standard error: %s\n", strerror(errno));
+      status = 3;
+    } else hv__cli_report(&A, S);
+    if (!status) status = S->n[1] ? 1 : S->n[2] ? 2 : 0;
     /* stdout on a full disk or a closed pipe: an error, not a success */
     if (fflush(stdout) || ferror(stdout)) {
-      fprintf(stderr, "hovalid: cannot write the summary to standard output: %s\n", strerror(errno));
+      fprintf(stderr, "hovalid: cannot write the summary to standard %s: %s\n",
+              A.csv && !strcmp(A.csv, "-") ? "error" : "output", strerror(errno));
       status = 3;
     }
   }

@@ -22,6 +22,9 @@ static mode_t old_umask(void) {
   return m;
 }
 
+/* the CSV's destination in messages ('-' is standard output) */
+static const char *csv_name(const char *csv) { return strcmp(csv, "-") ? csv : "the CSV to standard output"; }
+
 static double now(void) {
   struct timespec t;
   clock_gettime(CLOCK_MONOTONIC, &t);
@@ -384,7 +387,7 @@ static int run_nurbs(const hv__cli_args *A, const char *path, hv_nurbs_mesh *pnm
   if (out) S->tcsv += now() - c0;
   if (out) ch->len = 0;
   if (rc == HV_ENOMEM) fputs("hovalid: out of memory\n", stderr);
-  else if (rc == HV_EIO) fprintf(stderr, "hovalid: cannot write %s: %s\n", csv, strerror(errno));
+  else if (rc == HV_EIO) fprintf(stderr, "hovalid: cannot write %s: %s\n", csv_name(csv), strerror(errno));
   if (!rc && (A->output || A->extract || A->witnesses || A->fix)) rc = write_patch_outputs(A, ws, &nm, off, all, S);
   free(all); free(off);
   hv_nurbs_mesh_free(&nm);
@@ -440,9 +443,10 @@ int hv__cli_run(const hv__cli_args *A, hv__cli_stats *S) {
      * partial CSV (and an older one stays as it was) */
     size_t cl = strlen(csv);
     struct stat cst;
-    if (!stat(csv, &cst) && !S_ISREG(cst.st_mode)) { /* /dev/stdout, a FIFO: written as it goes */
+    if (!strcmp(csv, "-")) out = stdout; /* standard output (main.c sends the summary to stderr) */
+    else if (!stat(csv, &cst) && !S_ISREG(cst.st_mode)) { /* /dev/stdout, a FIFO: written as it goes */
       out = fopen(csv, "w");
-      if (!out) { fprintf(stderr, "hovalid: cannot write %s: %s\n", csv, strerror(errno)); goto done; }
+      if (!out) { fprintf(stderr, "hovalid: cannot write %s: %s\n", csv_name(csv), strerror(errno)); goto done; }
     } else {
       tmpcsv = malloc(cl + 16);
       if (!tmpcsv) { fputs("hovalid: out of memory\n", stderr); goto done; }
@@ -577,7 +581,7 @@ int hv__cli_run(const hv__cli_args *A, hv__cli_stats *S) {
       t1 = now();
       if (out && (rc = csv_block(out, ch, &m, b0, nb, res, tname, nfiles > 1 ? files[i] : NULL))) {
         if (rc == HV_ENOMEM) fputs("hovalid: out of memory\n", stderr);
-        else fprintf(stderr, "hovalid: cannot write %s: %s\n", csv, strerror(errno));
+        else fprintf(stderr, "hovalid: cannot write %s: %s\n", csv_name(csv), strerror(errno));
         free(all); hv_mesh_free(&m); goto done;
       }
       if (out) S->tcsv += now() - t1;
@@ -596,7 +600,9 @@ int hv__cli_run(const hv__cli_args *A, hv__cli_stats *S) {
     FILE *o = out;
     int bad = ferror(o);
     out = NULL;
-    if (fclose(o) || bad) { fprintf(stderr, "hovalid: cannot write %s: %s\n", csv, strerror(errno)); goto done; }
+    if (o == stdout) bad |= fflush(o) != 0 || ferror(o); /* (stays open for the summary's checks) */
+    else bad |= fclose(o) != 0;
+    if (bad) { fprintf(stderr, "hovalid: cannot write %s: %s\n", csv_name(csv), strerror(errno)); goto done; }
     if (tmpcsv && rename(tmpcsv, csv)) { fprintf(stderr, "hovalid: cannot write %s: %s\n", csv, strerror(errno)); goto done; }
     free(tmpcsv); tmpcsv = NULL;
     S->tcsv += now() - tc;
@@ -605,7 +611,7 @@ int hv__cli_run(const hv__cli_args *A, hv__cli_stats *S) {
 done:
   progress_end(&P);
   hv_workspace_free(ws);
-  if (out) fclose(out);
+  if (out && out != stdout) fclose(out);
   if (tmpcsv) { unlink(tmpcsv); free(tmpcsv); }
   hv_context_free(ctx);
   free(res_blk);
