@@ -399,6 +399,18 @@ static void physical_point(const hv_workspace *ws, const hv__plan *pl, int lagra
   }
   for (i = 0; i < pl->ncp; i++) { /* sum of the control points' Bernstein terms */
     double P[3] = {0, 0, 0};
+    /* Bernstein value of control point i, first: a term with b = 0 (every
+     * control point off the face of an edge or face witness) adds +-0 to num
+     * and den, which started at +0 and so never hold -0: skipping it changes
+     * no bit (P is finite: an element with a witness has finite nodes, and
+     * weights are finite), and saves its control point's conversion */
+    int a[HV__MAXF][4];
+    double b;
+    hv__space_alpha(ctx, &pl->cp, pl->cp_of_row[i], a);
+    b = hv__space_multinom(ctx, &pl->cp, pl->cp_of_row[i]);
+    for (f = 0; f < pl->cp.nf; f++)
+      for (c = 0; c <= pl->cp.fdim[f]; c++) b *= hv__ipow(lam[f][c], a[f][c]);
+    if (b == 0) continue;
     if (lagrange) {
       for (j = pl->gt->conv_ptr[i]; j < pl->gt->conv_ptr[i + 1]; j++)
         for (c = 0; c < n; c++) P[c] += pl->gt->conv_val[j] * xyz[pl->gt->conv_col[j] * n + c];
@@ -406,13 +418,6 @@ static void physical_point(const hv_workspace *ws, const hv__plan *pl, int lagra
     } else {
       for (c = 0; c < n; c++) P[c] = xyz[i * n + c];
     }
-    /* Bernstein value of control point i */
-    int a[HV__MAXF][4];
-    double b;
-    hv__space_alpha(ctx, &pl->cp, pl->cp_of_row[i], a);
-    b = hv__space_multinom(ctx, &pl->cp, pl->cp_of_row[i]);
-    for (f = 0; f < pl->cp.nf; f++)
-      for (c = 0; c <= pl->cp.fdim[f]; c++) b *= hv__ipow(lam[f][c], a[f][c]);
     double wi = w ? w[i] : 1;
     for (c = 0; c < n; c++) num[c] += b * wi * P[c];
     den += b * wi;
