@@ -279,6 +279,13 @@ static const case_t CASES[] = {
   {"quad-p3-cgl-bad", 9, 3, 0}, {"tet-p3-cgl", 6, 0, 0}, {"tet-p3-cgl-bad", 6, 1, 0}, {"hex-p3-cgl", 8, 0, 0},
   {"hex-p3-cgl-bad", 8, 3, 0}, {"prism-p3-cgl", 16, 0, 0}, {"prism-p3-cgl-bad", 16, 10, 0},
   {"hex-l2-p3-cgl-bad", 1, 1, 0},
+  /* L2_T2 (positive) pyramids, orders 1-4: H1Pos's pyramids (pyr5, pyr14pos,
+   * pyr30pos, pyr55pos) with one lexicographic block of dofs per element
+   * (before: refused); beside a hexahedron, and perturbed ones whose invalid
+   * counts are MFEM's (the .expected files' least det J < 0) */
+  {"hex-pyr-l2-p1-pos", 7, 0, 0}, {"hex-pyr-l2-p2-pos", 7, 0, 0}, {"hex-pyr-l2-p3-pos", 7, 0, 0},
+  {"hex-pyr-l2-p4-pos", 7, 0, 0}, {"pyr-l2-p2-pos-bad", 48, 21, 0}, {"pyr-l2-p3-pos-bad", 6, 5, 0},
+  {"pyr-l2-p4-pos-bad", 6, 4, 0},
 };
 
 /* non-conforming meshes (tools/make_mfem_nc_testdata.py): MFEM's leaf

@@ -179,6 +179,90 @@ def set_nodes(m, fecname, ordering):
     m.SetNodalFESpace(fes)
 
 
+def shape_perm(fe_to, fe_from, rng):
+    """local dof i of fe_to is local dof perm[i] of fe_from: the same function
+    (CalcShape at 40 random points, the match asserted to 1e-14).  Found from
+    the functions, not from GetNodes: MFEM 4.10's L2_T2 pyramid reports every
+    node with z = 0."""
+    g = fe_to.GetGeomType()
+    pts = []
+    for _ in range(40):
+        u, v, w = rng.random(), rng.random(), rng.random()
+        pts.append((u * (1 - w), v * (1 - w), w) if g == mfem.Geometry.PYRAMID else (u, v, w))
+    def shapes(fe):
+        out = []
+        for x in pts:
+            ip = mfem.IntegrationPoint()
+            ip.Set3(*x)
+            s = mfem.Vector(fe.GetDof())
+            fe.CalcShape(ip, s)
+            out.append(list(s.GetDataArray()))
+        return out
+    st, sf = shapes(fe_to), shapes(fe_from)
+    n = fe_to.GetDof()
+    assert fe_from.GetDof() == n
+    perm = []
+    for i in range(n):
+        j = min(range(n), key=lambda j: max(abs(st[t][i] - sf[t][j]) for t in range(len(pts))))
+        assert max(abs(st[t][i] - sf[t][j]) for t in range(len(pts))) < 1e-14, (i, j)
+        perm.append(j)
+    assert sorted(perm) == list(range(n))
+    return perm
+
+
+def copy_to_l2(m, l2name, ordering, rng):
+    """m's nodes (an H1Pos space) copied, element by element, into the L2_T2
+    space of the same order (the same Bernstein functions: shape_perm), which
+    becomes m's nodal space.  Not SetNodalFESpace's own projection: with
+    MFEM 4.10's L2_T2 pyramids (their GetNodes z = 0) it makes even a straight
+    pyramid flat (det J = 0 at (0.2, 0.2, 0.3); H1Pos: 0.5).  MFEM's map of every
+    element is asserted to be the H1Pos one at 20 random points."""
+    old = m.GetNodes()
+    fh = old.FESpace()
+    sdim = m.SpaceDimension()
+    vals, maps = [], []
+    for e in range(m.GetNE()):
+        vd = fh.GetElementVDofs(e)
+        nd = len(vd) // sdim
+        vals.append([[old[vd[k + c * nd]] for c in range(sdim)] for k in range(nd)])
+        T = m.GetElementTransformation(e)
+        pts = []
+        for _ in range(20):
+            u, v, w = rng.random(), rng.random(), rng.random()
+            x = (u * (1 - w), v * (1 - w), w) if m.GetElementGeometry(e) == 7 else (u, v, w)
+            ip = mfem.IntegrationPoint()
+            ip.Set3(*x)
+            T.SetIntPoint(ip)
+            pts.append((x, list(T.Transform(ip, mfem.Vector(sdim))), T.Jacobian().Det()))
+        maps.append(pts)
+    fec = mfem.FiniteElementCollection.New(l2name)
+    fes = mfem.FiniteElementSpace(m, fec, sdim, ordering)
+    KEEP.extend([fec, fes])
+    perms = {}
+    for e in range(m.GetNE()):
+        g = m.GetElementGeometry(e)
+        if g not in perms:
+            perms[g] = shape_perm(fes.GetFE(e), fh.GetFE(e), rng)
+    m.SetNodalFESpace(fes)
+    nodes = m.GetNodes()
+    for e in range(m.GetNE()):
+        vd = fes.GetElementVDofs(e)
+        nd = len(vd) // sdim
+        perm = perms[m.GetElementGeometry(e)]
+        for k in range(nd):
+            for c in range(sdim):
+                nodes[vd[k + c * nd]] = vals[e][perm[k]][c]
+    for e in range(m.GetNE()):
+        T = m.GetElementTransformation(e)
+        for x, X, dj in maps[e]:
+            ip = mfem.IntegrationPoint()
+            ip.Set3(*x)
+            T.SetIntPoint(ip)
+            Y = list(T.Transform(ip, mfem.Vector(sdim)))
+            assert max(abs(a - b) for a, b in zip(X, Y)) < 1e-13, (e, x, X, Y)
+            assert abs(T.Jacobian().Det() - dj) <= 1e-12 * (1 + abs(dj)), (e, x)
+
+
 def record(path, out):
     m = mfem.Mesh(path, 1, 0, False)
     nodes = m.GetNodes()
@@ -252,6 +336,15 @@ NEW_CASES = [
     ("hex-p3-cgl", [5], 2, "H1@c_3D_P3", V_, 0), ("hex-p3-cgl-bad", [5], 2, "H1@c_3D_P3", B_, 0.3),
     ("prism-p3-cgl", [6], 2, "H1@c_3D_P3", B_, 0), ("prism-p3-cgl-bad", [6], 2, "H1@c_3D_P3", V_, 0.3),
     ("hex-l2-p3-cgl-bad", [5], 1, "L2_T7_3D_P3", V_, 0.3),
+    # L2_T2 (positive) pyramids beside hexahedra, orders 1-4: hovalid's pyr5,
+    # pyr14pos, pyr30pos, pyr55pos; the nodes of the H1Pos mesh copied in
+    ("hex-pyr-l2-p1-pos", [7, 5], 1, "H1Pos_3D_P1>L2_T2_3D_P1", V_, 0),
+    ("hex-pyr-l2-p2-pos", [5, 7], 1, "H1Pos_3D_P2>L2_T2_3D_P2", B_, 0),
+    ("hex-pyr-l2-p3-pos", [7, 5], 1, "H1Pos_3D_P3>L2_T2_3D_P3", V_, 0),
+    ("hex-pyr-l2-p4-pos", [5, 7], 1, "H1Pos_3D_P4>L2_T2_3D_P4", B_, 0),
+    ("pyr-l2-p2-pos-bad", [7], 2, "H1Pos_3D_P2>L2_T2_3D_P2", V_, 0.3),
+    ("pyr-l2-p3-pos-bad", [7], 1, "H1Pos_3D_P3>L2_T2_3D_P3", B_, 0.5),
+    ("pyr-l2-p4-pos-bad", [7], 1, "H1Pos_3D_P4>L2_T2_3D_P4", V_, 0.5),
 ]
 
 
@@ -386,10 +479,14 @@ def main():
                 for c in range(m.Dimension()):
                     v[c] = v[c] + rng.uniform(-0.05, 0.05)
         else:
+            # "H1Pos_3D_P2>L2_T2_3D_P2": made in the first, copied into the second
+            fec, l2 = fec.split(">") if ">" in fec else (fec, None)
             set_nodes(m, fec, ordering)
             m.Transform(Warp(m.Dimension()))
             if bad:
                 perturb(m, rng, bad)
+            if l2:
+                copy_to_l2(m, l2, ordering, rng)
         path = os.path.join(out, name + ".mesh")
         m.Print(path)
         record(path, os.path.join(out, name + ".expected"))

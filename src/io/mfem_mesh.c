@@ -27,7 +27,7 @@
  * holds one node per dof, elements in Gmsh node order.
  *
  * Node positions: H1Pos and L2_T2 (Positive) are Bernstein control points
- * (HV_BEZIER; H1Pos pyramids: Gmsh's type 7 at order 1, where Bernstein is
+ * (HV_BEZIER; H1Pos and L2_T2 pyramids: Gmsh's type 7 at order 1, where Bernstein is
  * Lagrange, HV_TYPE_MFEM_POS_PYR14 / _PYR30 / _PYR55 at orders 2-4, basis HV_LAGRANGE
  * in the mesh); equispaced bases (H1@U, L2_T4, the legacy collections) and the
  * Gauss-Lobatto (H1_, L2_T1) and closed Gauss-Legendre (H1@c, L2_T7) bases of
@@ -1306,7 +1306,14 @@ nc_join:
     /* every Gmsh node gets a dof */
     for (i = 0; i < m->conn_ptr[T.ne]; i++) m->conn[i] = SIZE_MAX;
     if (fec.fam == FAM_L2) {
-      if (G[7].used) { ufail(r, 0, "an L2 space on pyramids: its layout is not read"); goto fail; }
+      /* L2_T2 (Positive) pyramids are H1Pos's elements (the same Bernstein
+       * functions of Bergot's space, one per lattice point: checked with
+       * MFEM 4.10's CalcShape, orders 1-4, tools/make_mfem_testdata.py's
+       * shape_perm), so geo_build's H1Pos table serves, with the L2 layout:
+       * the lattice points of each element in lexicographic order.  The
+       * other L2 bases' pyramids (L2_PyramidElement, MFEM's Fuentes-type
+       * L2 pyramid, (p + 1)^3 dofs) are not read yet */
+      if (G[7].used && fec.pos != POS_BERN) { ufail(r, 0, "an L2 space on pyramids other than L2_T2 (Positive): its layout is not read"); goto fail; }
       for (e = 0; e < T.ne; e++) {
         const geo_t *Gg = &G[T.geom[e]];
         int k;
