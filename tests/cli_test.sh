@@ -723,6 +723,14 @@ while read -r mf v i; do
     if [ -s "$T/q1.csv" ] && [ "$(cut -d, -f1-3,6,7 "$T/q1.csv")" = "$(cut -d, -f1-3,6,7 "$T/q2.csv")" ]; then ok; else ko "$mf: -j 1 and -j 2 differ"; fi;;
   esac
 done < tests/data/mfem/mfemall_expected.txt
+# MFEM's L2_T1 pyramids (L2_FuentesPyramidElement, (p + 1)^3 dofs): read, the 6 pyramids
+# skipped and counted, the hexahedron after their dofs certified (tools/make_mfem_testdata.py)
+for spec in "pyr-hex-l2-p2 2" "pyr-hex-l2-p3 3"; do
+  set -- $spec
+  check_counts "tests/data/mfem/$1.mesh" 1 0 6
+  if "$HV" "tests/data/mfem/$1.mesh" | grep -q "^  skipped MFEM pyramid of order $2: 6 (no element hovalid certifies)\$"; then ok
+  else ko "$1: the skipped pyramids' line"; fi
+done
 if [ $gmp = 1 ]; then xa=--exact=always; else xa=--exact=auto; fi
 for spec in "quad-p3-cgl quad16" "hex-p4-gl-bad hex125" "prism-p4-gl-bad prism75" "quad-p4-gl-bad quad25" "prism-p3-cgl-bad prism40"; do
   set -- $spec

@@ -286,6 +286,10 @@ static const case_t CASES[] = {
   {"hex-pyr-l2-p1-pos", 7, 0, 0}, {"hex-pyr-l2-p2-pos", 7, 0, 0}, {"hex-pyr-l2-p3-pos", 7, 0, 0},
   {"hex-pyr-l2-p4-pos", 7, 0, 0}, {"pyr-l2-p2-pos-bad", 48, 21, 0}, {"pyr-l2-p3-pos-bad", 6, 5, 0},
   {"pyr-l2-p4-pos-bad", 6, 4, 0},
+  /* MFEM's other L2 pyramids ((p + 1)^3 dofs, L2_T1 here): read and skipped
+   * (no type), the hexahedron after their blocks certified at MFEM's
+   * positions (before: the mesh refused) */
+  {"pyr-hex-l2-p2", 1, 0, 6}, {"pyr-hex-l2-p3", 1, 0, 6},
 };
 
 /* non-conforming meshes (tools/make_mfem_nc_testdata.py): MFEM's leaf

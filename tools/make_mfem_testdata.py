@@ -345,6 +345,10 @@ NEW_CASES = [
     ("pyr-l2-p2-pos-bad", [7], 2, "H1Pos_3D_P2>L2_T2_3D_P2", V_, 0.3),
     ("pyr-l2-p3-pos-bad", [7], 1, "H1Pos_3D_P3>L2_T2_3D_P3", B_, 0.5),
     ("pyr-l2-p4-pos-bad", [7], 1, "H1Pos_3D_P4>L2_T2_3D_P4", V_, 0.5),
+    # MFEM's other L2 pyramids (L2_FuentesPyramidElement, (p + 1)^3 dofs):
+    # read and skipped, the hexahedron after them certified (its dofs after
+    # the pyramids' blocks)
+    ("pyr-hex-l2-p2", [7, 5], 1, "L2_T1_3D_P2", V_, 0), ("pyr-hex-l2-p3", [7, 5], 1, "L2_T1_3D_P3", B_, 0),
 ]
 
 

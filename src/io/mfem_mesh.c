@@ -266,8 +266,10 @@ static void put(size_t *cn, const geo_t *G, int p, int a, int b, int c, size_t d
   cn[G->node[key(p, a, b, c)]] = d;
 }
 
-/* bern: the H1Pos (Bernstein) collection, whose pyramids are not H1's */
-static int geo_build(geo_t *G, int g, int p, int bern) {
+/* bern: the H1Pos (Bernstein) collection, whose pyramids are not H1's;
+ * l2fu: an L2 collection of another basis, whose pyramid is MFEM's
+ * L2_FuentesPyramidElement (below) */
+static int geo_build(geo_t *G, int g, int p, int bern, int l2fu) {
   int a, b, c, n = 0, d = gdim[g], cz = d == 3 ? p : 0, k = 0, q = (p + 1) * (p + 1) * (p + 1);
   hv_elemtype t;
   G->node = malloc(sizeof(int) * (size_t)q);
@@ -294,6 +296,25 @@ static int geo_build(geo_t *G, int g, int p, int bern) {
     for (k = 0; k < n; k++) G->node[G->lex[k]] = k;
   }
   if (!G->gmsh) G->gmsh = -(100 * g + p); /* no Gmsh type: kept, skipped */
+  if (g == 7 && l2fu) {
+    /* MFEM's L2 pyramid of the non-Positive bases (L2_FuentesPyramidElement;
+     * measured with MFEM 4.10, tools/mfem_l2_pyramid.py): (p + 1)^3 dofs
+     * (i, j, k), i fastest, at (op_i (1 - a op_k), op_j (1 - a op_k), a op_k)
+     * (op: the basis' 1D points; a = 1 for open bases, the largest
+     * Gauss-Legendre point of p + 1 for closed ones), each function
+     * l_i(u) l_j(v) L_k(w) of the collapsed coordinates: Q_p of the collapsed
+     * cube, no dof at the apex.  Its map is single-valued at the apex only if
+     * x(u, v, 1) is constant, which rounding (and any projection of a
+     * non-polynomial map) breaks, and J = det[x_u, x_v, x_w] / (1 - w)^2 then
+     * runs to +-infinity there.  Read (one lexicographic block per element,
+     * every point of the cube's lattice) and skipped: no type */
+    for (k = 0; k < q; k++) { G->node[k] = k; G->lex[k] = k; }
+    G->nn = q;
+    G->nint = 0;
+    G->gmsh = -(700 + p);
+    G->used = 1;
+    return 0;
+  }
   if (g == 7 && p > 1 && !bern) {
     /* MFEM's H1 pyramid (Fuentes et al.) is not the Lagrange pyramid: its
      * vertices, edges and faces are lattice points, then (p - 1)^3 interior
@@ -1259,7 +1280,7 @@ nc_join:
     int p = curved ? fec.order : 1;
     for (e = 0; e < T.ne; e++) {
       g = T.geom[e];
-      if (!G[g].used && (rc = geo_build(&G[g], g, p, curved && fec.pos == POS_BERN))) { if (rc == HV_ENOMEM) nomem(r); else lfail(r, 0, "internal error"); goto fail; }
+      if (!G[g].used && (rc = geo_build(&G[g], g, p, curved && fec.pos == POS_BERN, curved && fec.fam == FAM_L2 && fec.pos != POS_BERN))) { if (rc == HV_ENOMEM) nomem(r); else lfail(r, 0, "internal error"); goto fail; }
     }
     /* MFEM's legacy Quadratic and Cubic collections have no pyramid (MFEM:
      * "unknown geometry type"): no element to read the nodes as */
@@ -1311,9 +1332,7 @@ nc_join:
        * MFEM 4.10's CalcShape, orders 1-4, tools/make_mfem_testdata.py's
        * shape_perm), so geo_build's H1Pos table serves, with the L2 layout:
        * the lattice points of each element in lexicographic order.  The
-       * other L2 bases' pyramids (L2_PyramidElement, MFEM's Fuentes-type
-       * L2 pyramid, (p + 1)^3 dofs) are not read yet */
-      if (G[7].used && fec.pos != POS_BERN) { ufail(r, 0, "an L2 space on pyramids other than L2_T2 (Positive): its layout is not read"); goto fail; }
+       * other L2 bases' pyramids ((p + 1)^3 dofs): read, skipped (geo_build) */
       for (e = 0; e < T.ne; e++) {
         const geo_t *Gg = &G[T.geom[e]];
         int k;
