@@ -678,6 +678,13 @@ while read -r f v i; do
   case "$f" in "#"*|"") continue;; esac
   check_counts "tests/data/mfem/$f" "$v" "$i" 0
 done < tests/data/mfem/pyr_expected.txt
+# L2_T2 pyramids: pyr-l2pos-* hold pyr-h1pos-*'s control points in MFEM's L2 layout
+# (tools/make_mfem_pyramid_testdata.py): the same element CSV, byte for byte
+for p in p2 p2-bad p3 p3-bad p4 p4-bad; do
+  rm -f "$T/q1.csv" "$T/q2.csv"
+  "$HV" --elements="$T/q1.csv" "tests/data/mfem/pyr-h1pos-$p.mesh" > /dev/null; "$HV" --elements="$T/q2.csv" "tests/data/mfem/pyr-l2pos-$p.mesh" > /dev/null
+  if [ -s "$T/q1.csv" ] && cmp -s "$T/q1.csv" "$T/q2.csv"; then ok; else ko "pyr-l2pos-$p: not pyr-h1pos-$p's verdicts"; fi
+done
 PB=tests/data/mfem/pyr-h1-p2-bad.mesh
 if "$HV" "$PB" | grep -q '^  pyr15mfem (MFEM H1): 8 valid, 4 invalid, 0 undecided$' &&
    "$HV" --json "$PB" | grep -q '"types": {"pyr15mfem": {"gmsh_type": 201, "valid": 8, "invalid": 4, "undecided": 0}}'; then ok

@@ -16,6 +16,9 @@ Written:
     or control points (H1Pos_3D_P2, _P3, _P4) warped by a smooth map; the -bad mesh
     also has every dof (the interior ones too) moved by random noise, so that
     some pyramids tangle.
+  * pyr-l2pos-{p2,p3,p4}{,-bad}.mesh: the pyr-h1pos meshes (the same seeds
+    and noise), their control points copied into L2_T2_3D_Pp (Positive) (MFEM's
+    SetNodalFESpace onto it flattens pyramids: tools/mfem_l2_pyramid.py).
   * pyr_expected.txt: per mesh, the valid and invalid counts by MFEM's det J
     (ElementTransformation::Jacobian sampled on the 17^3 grid of the collapsed
     cube, w < 1, and at w = 1 - 1e-7 for the apex directions; the mesh is drawn again until no element's least sample is
@@ -111,6 +114,9 @@ def make_cubes(path, seed, noise, fecname):
         m.AddPyramid(*e, i % 3 + 1)
     m.FinalizeTopology()
     m.Finalize(True, True)
+    # "H1Pos_3D_P2>L2_T2_3D_P2": made in the first, then copied into the
+    # second (make_mfem_testdata.copy_to_l2: the same map, asserted)
+    fecname, l2 = fecname.split(">") if ">" in fecname else (fecname, None)
     fec = mfem.FiniteElementCollection.New(fecname)
     fes = mfem.FiniteElementSpace(m, fec, 3, mfem.Ordering.byVDIM)
     m.SetNodalFESpace(fes)
@@ -120,6 +126,10 @@ def make_cubes(path, seed, noise, fecname):
         X = warp(a[3 * d], a[3 * d + 1], a[3 * d + 2])
         for k in range(3):
             a[3 * d + k] = X[k] + (noise * rnd.uniform(-1, 1) if noise else 0.0)
+    if l2:
+        from make_mfem_testdata import KEEP, copy_to_l2
+        KEEP.extend([fec, fes])
+        copy_to_l2(m, l2, mfem.Ordering.byVDIM, random.Random(seed))
     m.Print(path)
 
 
@@ -160,10 +170,16 @@ CASES = [("pyr-h1-p2", 0.0, "H1_3D_P2"), ("pyr-h1-p2-bad", 0.06, "H1_3D_P2"),
          ("pyr-h1-p3", 0.0, "H1_3D_P3"), ("pyr-h1-p3-bad", 0.01, "H1_3D_P3"),
          ("pyr-h1u-p4", 0.0, "H1@U_3D_P4"), ("pyr-h1u-p4-bad", 0.0015, "H1@U_3D_P4"),
          ("pyr-h1-p4", 0.0, "H1_3D_P4"), ("pyr-h1-p4-bad", 0.003, "H1_3D_P4"),
-         ("pyr-h1c-p3", 0.0, "H1@c_3D_P3"), ("pyr-h1c-p3-bad", 0.01, "H1@c_3D_P3")]
+         ("pyr-h1c-p3", 0.0, "H1@c_3D_P3"), ("pyr-h1c-p3-bad", 0.01, "H1@c_3D_P3"),
+         # L2_T2 (Positive) pyramids: the H1Pos meshes' control points copied
+         # (the same seeds and noise draw the same maps as pyr-h1pos-p*)
+         ("pyr-l2pos-p2", 0.0, "H1Pos_3D_P2>L2_T2_3D_P2"), ("pyr-l2pos-p2-bad", 0.2, "H1Pos_3D_P2>L2_T2_3D_P2"),
+         ("pyr-l2pos-p3", 0.0, "H1Pos_3D_P3>L2_T2_3D_P3"), ("pyr-l2pos-p3-bad", 0.14, "H1Pos_3D_P3>L2_T2_3D_P3"),
+         ("pyr-l2pos-p4", 0.0, "H1Pos_3D_P4>L2_T2_3D_P4"), ("pyr-l2pos-p4-bad", 0.1, "H1Pos_3D_P4>L2_T2_3D_P4")]
 TYPE = {"H1_3D_P2": "pyr15mfem", "H1Pos_3D_P2": "pyr14pos", "H1Pos_3D_P3": "pyr30pos", "H1Pos_3D_P4": "pyr55pos",
         "H1@U_3D_P3": "pyr37mfem", "H1_3D_P3": "pyr37mfem", "H1@U_3D_P4": "pyr77mfem", "H1_3D_P4": "pyr77mfem",
-        "H1@c_3D_P3": "pyr37mfem"}
+        "H1@c_3D_P3": "pyr37mfem", "H1Pos_3D_P2>L2_T2_3D_P2": "pyr14pos", "H1Pos_3D_P3>L2_T2_3D_P3": "pyr30pos",
+        "H1Pos_3D_P4>L2_T2_3D_P4": "pyr55pos"}
 
 
 def write_all(only=None):
