@@ -678,6 +678,13 @@ while read -r f v i; do
   case "$f" in "#"*|"") continue;; esac
   check_counts "tests/data/mfem/$f" "$v" "$i" 0
 done < tests/data/mfem/pyr_expected.txt
+# L2_T2 pyramids: pyr-l2pos-* hold pyr-h1pos-*'s control points in MFEM's L2 layout
+# (tools/make_mfem_pyramid_testdata.py): the same element CSV, byte for byte
+for p in p2 p2-bad p3 p3-bad p4 p4-bad; do
+  rm -f "$T/q1.csv" "$T/q2.csv"
+  "$HV" --elements="$T/q1.csv" "tests/data/mfem/pyr-h1pos-$p.mesh" > /dev/null; "$HV" --elements="$T/q2.csv" "tests/data/mfem/pyr-l2pos-$p.mesh" > /dev/null
+  if [ -s "$T/q1.csv" ] && cmp -s "$T/q1.csv" "$T/q2.csv"; then ok; else ko "pyr-l2pos-$p: not pyr-h1pos-$p's verdicts"; fi
+done
 PB=tests/data/mfem/pyr-h1-p2-bad.mesh
 if "$HV" "$PB" | grep -q '^  pyr15mfem (MFEM H1): 8 valid, 4 invalid, 0 undecided$' &&
    "$HV" --json "$PB" | grep -q '"types": {"pyr15mfem": {"gmsh_type": 201, "valid": 8, "invalid": 4, "undecided": 0}}'; then ok
@@ -723,6 +730,14 @@ while read -r mf v i; do
     if [ -s "$T/q1.csv" ] && [ "$(cut -d, -f1-3,6,7 "$T/q1.csv")" = "$(cut -d, -f1-3,6,7 "$T/q2.csv")" ]; then ok; else ko "$mf: -j 1 and -j 2 differ"; fi;;
   esac
 done < tests/data/mfem/mfemall_expected.txt
+# MFEM's L2_T1 pyramids (L2_FuentesPyramidElement, (p + 1)^3 dofs): read, the 6 pyramids
+# skipped and counted, the hexahedron after their dofs certified (tools/make_mfem_testdata.py)
+for spec in "pyr-hex-l2-p2 2" "pyr-hex-l2-p3 3"; do
+  set -- $spec
+  check_counts "tests/data/mfem/$1.mesh" 1 0 6
+  if "$HV" "tests/data/mfem/$1.mesh" | grep -q "^  skipped MFEM pyramid of order $2: 6 (no element hovalid certifies)\$"; then ok
+  else ko "$1: the skipped pyramids' line"; fi
+done
 if [ $gmp = 1 ]; then xa=--exact=always; else xa=--exact=auto; fi
 for spec in "quad-p3-cgl quad16" "hex-p4-gl-bad hex125" "prism-p4-gl-bad prism75" "quad-p4-gl-bad quad25" "prism-p3-cgl-bad prism40"; do
   set -- $spec
