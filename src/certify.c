@@ -1632,8 +1632,9 @@ int hv__certify_plan(hv_workspace *ws, const hv__plan *pl, int lagrange, const d
  * certification of the P2 tet benchmark, whose 3.9 % invalid elements all end
  * there).  Returns 1 with res filled as hv__certify_net fills it, or 0 with res
  * untouched (the search then finds the same corners first). */
-/* root_corner's test and result but the witness's physical point, on a net
- * of stride `stride` (tested, when given: its min, as net_min finds it) */
+/* (root_corner, below, is this and the witness's physical point.)  Its test
+ * and result on a net of stride `stride` (tested, when given: its min, as
+ * net_min finds it) */
 static int root_corner_net(const hv__plan *pl, const double *N, int stride, double err, double scale, int sexp,
                            const double *tested, const hv_options *opt, hv_result *res) {
   double upper = INFINITY, amax, rmin;

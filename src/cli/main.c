@@ -53,7 +53,8 @@ int main(int argc, char **argv) {
   if (!status) {
     /* --elements=-: the CSV went to standard output, the summary goes to
      * standard error (its write checks below then check that stream) */
-    if (A.csv && !strcmp(A.csv, "-") && dup2(STDERR_FILENO, STDOUT_FILENO) < 0) {
+    int csv_stdout = A.csv && !strcmp(A.csv, "-");
+    if (csv_stdout && dup2(STDERR_FILENO, STDOUT_FILENO) < 0) {
       fprintf(stderr, "hovalid: cannot send the summary to standard error: %s\n", strerror(errno));
       status = 3;
     } else hv__cli_report(&A, S);
@@ -61,7 +62,7 @@ int main(int argc, char **argv) {
     /* stdout on a full disk or a closed pipe: an error, not a success */
     if (fflush(stdout) || ferror(stdout)) {
       fprintf(stderr, "hovalid: cannot write the summary to standard %s: %s\n",
-              A.csv && !strcmp(A.csv, "-") ? "error" : "output", strerror(errno));
+              csv_stdout ? "error" : "output", strerror(errno));
       status = 3;
     }
   }
